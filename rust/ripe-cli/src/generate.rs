@@ -1,7 +1,7 @@
 //! `ripe generate`: N variants of one species (seeds S, S+1, …) at one deformity, each exported
 //! with its textures (base albedo at the start of ageing, normal map from the height), plus a
 //! manifest in JSON and CSV. Shapes are generated over the cores by
-//! `ripe::shape::pipeline::generate_batch`, textures and files by [`parallel_map`]; both keep
+//! `ripe::generate_batch`, textures and files by [`parallel_map`]; both keep
 //! input order, so the bytes do not depend on `--threads`.
 
 use std::path::PathBuf;

@@ -8,7 +8,7 @@ use std::path::PathBuf;
 
 use ripe::Mesh;
 use ripe::export::gltf::{Material, Node, Scene, to_glb};
-use ripe::rng;
+use ripe::stages::rng;
 use serde_json::json;
 
 use crate::common::{Progress, json_text, parallel_map};

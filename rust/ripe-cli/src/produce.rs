@@ -26,30 +26,28 @@ pub fn variants(
     threads: usize,
     progress: &(dyn Fn(usize, usize) -> bool + Sync),
 ) -> Result<Vec<Variant>, Failure> {
-    Ok(ripe::shape::pipeline::generate_batch(
-        species, items, threads, progress,
-    )?)
+    Ok(ripe::generate_batch(species, items, threads, progress)?)
 }
 
 /// What every item of a species shares at one texture size (the texel grid on the base shape,
 /// the base texture, the ramps): built once per species, then cheap per item.
 pub struct Prep {
-    prepared: std::sync::Arc<ripe::ageing::Prepared>,
+    prepared: std::sync::Arc<ripe::PreparedAgeing>,
     size: u32,
 }
 
 impl Prep {
     /// Prepares the ageing of `species` at `size` texels.
     pub fn new(species: &Species, size: u32) -> Result<Prep, Failure> {
-        let metric = ripe::shape::surface_metric(&species.shape, size)?;
+        let metric = ripe::stages::shape::surface_metric(&species.shape, size)?;
         let prepared =
-            ripe::ageing::Prepared::new(&species.ageing, &metric, &ripe::Limits::default())?;
+            ripe::PreparedAgeing::new(&species.ageing, &metric, &ripe::Limits::default())?;
         Ok(Prep { prepared, size })
     }
 
     /// The textures of item `seed` at the start of ageing (its base albedo).
     pub fn start_look(&self, seed: u64) -> Result<Look, Failure> {
-        let manager = ripe::ageing::Manager::from_prepared(&self.prepared, seed)?;
+        let manager = ripe::AgeingManager::from_prepared(&self.prepared, seed)?;
         Ok(Live {
             manager,
             size: self.size,
@@ -60,7 +58,7 @@ impl Prep {
     /// The baked ageing of item `seed`.
     pub fn baked(&self, seed: u64) -> Result<Baked, Failure> {
         Ok(Baked {
-            bake: ripe::ageing::Bake::from_prepared(&self.prepared, seed)?,
+            bake: ripe::Bake::from_prepared(&self.prepared, seed)?,
             size: self.size,
         })
     }
@@ -68,7 +66,7 @@ impl Prep {
 
 /// A live ageing run (the manager stepping its p-systems), for day-by-day output.
 pub struct Live {
-    manager: ripe::ageing::Manager,
+    manager: ripe::AgeingManager,
     size: u32,
 }
 
@@ -76,7 +74,7 @@ impl Live {
     /// Starts the ageing of `(species, seed)` at `size` texels.
     pub fn new(species: &Species, seed: u64, size: u32) -> Result<Live, Failure> {
         Ok(Live {
-            manager: ripe::ageing::Manager::new(species, seed, size)?,
+            manager: ripe::AgeingManager::new(species, seed, size)?,
             size,
         })
     }
@@ -116,7 +114,7 @@ pub fn time_range(species: &Species, seed: u64) -> Result<(f32, f32), Failure> {
 
 /// A baked ageing run: the textures at any time, as a pure function of the time.
 pub struct Baked {
-    bake: ripe::ageing::Bake,
+    bake: ripe::Bake,
     size: u32,
 }
 
@@ -137,7 +135,7 @@ impl Baked {
 }
 
 /// Millimetres per texel of a `size` atlas on `mesh`: the body chart (the lower
-/// [`ripe::atlas::BODY_V_MAX`] of the texture) spread over the mesh's surface area.
+/// [`ripe::stages::atlas::BODY_V_MAX`] of the texture) spread over the mesh's surface area.
 pub fn mm_per_texel(mesh: &Mesh, size: u32) -> f32 {
     let mut area = 0.0f64;
     for t in mesh.indices.chunks_exact(3) {
@@ -154,7 +152,7 @@ pub fn mm_per_texel(mesh: &Mesh, size: u32) -> f32 {
         ];
         area += 0.5 * (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt();
     }
-    let texels = f64::from(size) * f64::from(size) * f64::from(ripe::atlas::BODY_V_MAX);
+    let texels = f64::from(size) * f64::from(size) * f64::from(ripe::stages::atlas::BODY_V_MAX);
     ((area * 1e6 / texels).sqrt() as f32).max(1e-3)
 }
 

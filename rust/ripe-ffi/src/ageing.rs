@@ -9,7 +9,7 @@ use libc::c_char;
 use std::borrow::Cow;
 use std::sync::Arc;
 
-use ripe::ageing::{Bake, Manager, Prepared};
+use ripe::{AgeingManager as Manager, Bake, PreparedAgeing as Prepared};
 
 use crate::args;
 use crate::boundary::{Failure, FfiResult, guard};
@@ -187,7 +187,7 @@ pub unsafe extern "C" fn ripe_ageing_prep_new(
                 format!("must be at most {} (got {size})", limits.max_texture_size),
             ));
         }
-        let metric = ripe::shape::surface_metric(&species.shape, size)?;
+        let metric = ripe::stages::shape::surface_metric(&species.shape, size)?;
         let prep = Prepared::new(&species.ageing, &metric, &limits)?;
         let id = PREPS.insert(prep)?;
         // SAFETY: checked by `out_ptr`.
@@ -579,7 +579,7 @@ pub unsafe extern "C" fn ripe_ageing_seed(
         let name = unsafe { args::in_str(name, name_len, "name")? };
         let u = args::float_in(u, 0.0, 1.0, "u")?;
         let v = args::float_in(v, 0.0, 1.0, "v")?;
-        let max_r = ripe::ageing::manager::MAX_SEED_RADIUS_M;
+        let max_r = ripe::stages::ageing::manager::MAX_SEED_RADIUS_M;
         let r = args::float_in(radius_m, 0.0, max_r, "radius_m")?;
         manager(ageing)?.with(|m| Ok(m.seed_particles(name, u, v, r)?))
     })

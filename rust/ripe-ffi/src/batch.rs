@@ -55,7 +55,7 @@ fn run_batch(
     user_data: *mut c_void,
 ) -> ripe::Result<Vec<ripe::Variant>> {
     let Some(callback) = progress else {
-        return ripe::shape::pipeline::generate_batch(species, items, threads, &|_, _| true);
+        return ripe::generate_batch(species, items, threads, &|_, _| true);
     };
     let total = u32::try_from(items.len()).unwrap_or(u32::MAX);
     let state = Mutex::new(Progress::default());
@@ -81,7 +81,7 @@ fn run_batch(
             if force_panic {
                 panic!("forced in a batch worker by a test");
             }
-            ripe::shape::pipeline::generate_batch(species, items, threads, &report)
+            ripe::generate_batch(species, items, threads, &report)
         });
         // Pump: the caller's thread reports progress and relays its answer to the workers.
         let mut reported = None;

@@ -160,7 +160,7 @@ pub unsafe extern "C" fn ripe_mesh_generate(
         let deformity = check_deformity(deformity, "deformity")?;
         let species = self::preset(preset)?;
         check_lod(&species, lod)?;
-        let variant = ripe::shape::generate(&species, seed, deformity)?;
+        let variant = ripe::generate(&species, seed, deformity)?;
         // SAFETY: `out` holds one handle (checked by `out_ptr`) and one entry is made.
         unsafe { register_into(split_lods(variant, lod)?, out) }
     })
@@ -191,7 +191,7 @@ pub unsafe extern "C" fn ripe_mesh_generate_lods(
         let deformity = check_deformity(deformity, "deformity")?;
         let species = self::preset(preset)?;
         let out = args::out_array(out_meshes, out_len, lod_count(&species), "out_meshes")?;
-        let variant = ripe::shape::generate(&species, seed, deformity)?;
+        let variant = ripe::generate(&species, seed, deformity)?;
         let entries = split_lods(variant, RIPE_ALL_LODS)?;
         if entries.len() > out_len {
             return Err(Failure::new(

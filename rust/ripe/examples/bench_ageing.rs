@@ -12,8 +12,8 @@ mod fixtures;
 
 use std::time::{Duration, Instant};
 
-use ripe::ageing::{Bake, Manager, Prepared, Rect};
-use ripe::rng::{self, RngCore, unit_f32};
+use ripe::stages::ageing::{Bake, Manager, Prepared, Rect};
+use ripe::stages::rng::{self, RngCore, unit_f32};
 
 fn median(mut v: Vec<Duration>) -> Duration {
     v.sort();

@@ -15,9 +15,9 @@ use std::collections::BTreeMap;
 use std::time::{Duration, Instant};
 
 use ripe::presets;
-use ripe::shape::pipeline::{build_mesh_a, surface_settings};
-use ripe::shape::sample::sample;
-use ripe::shape::{StageTimings, decimate, generate_timed, surface};
+use ripe::stages::shape::pipeline::{build_mesh_a, surface_settings};
+use ripe::stages::shape::sample::sample;
+use ripe::stages::shape::{StageTimings, decimate, generate_timed, surface};
 use ripe::{Limits, Species};
 
 fn median(mut v: Vec<Duration>) -> Duration {

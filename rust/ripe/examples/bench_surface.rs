@@ -19,8 +19,8 @@ use std::time::{Duration, Instant};
 
 use glam::Vec3;
 use ripe::Limits;
-use ripe::shape::surface::synthetic::ellipsoid;
-use ripe::shape::{
+use ripe::stages::shape::surface::synthetic::ellipsoid;
+use ripe::stages::shape::{
     SmoothingMode, StageTimings, SurfaceSettings, decimate, field, polygonize, smooth, surface, uv,
 };
 

@@ -35,7 +35,7 @@ enum Segment {
 /// Collects [`SpecError`]s while walking a parsed preset.
 ///
 /// ```
-/// use ripe::validate::Validator;
+/// use ripe::stages::validate::Validator;
 /// let mut v = Validator::new();
 /// v.field("shape", |v| v.field("edge_length", |v| v.positive(-1.0)));
 /// assert_eq!(v.errors()[0].to_string(), "shape.edge_length: must be > 0 (got -1)");

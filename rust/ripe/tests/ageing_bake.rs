@@ -5,8 +5,8 @@
 mod fixtures;
 
 use ripe::Error;
-use ripe::ageing::{Bake, Manager, RAMP_LEN};
-use ripe::rng::{self, Rng};
+use ripe::stages::ageing::{Bake, Manager, RAMP_LEN};
+use ripe::stages::rng::{self, Rng};
 
 #[test]
 fn live_equals_baked_at_many_times() {

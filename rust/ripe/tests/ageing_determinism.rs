@@ -4,8 +4,8 @@
 #[path = "ageing_fixtures.rs"]
 mod fixtures;
 
-use ripe::ageing::{AgeingSpec, Manager};
-use ripe::rng::{self, unit_f32};
+use ripe::stages::ageing::{AgeingSpec, Manager};
+use ripe::stages::rng::{self, unit_f32};
 
 const SIZE: u32 = 96;
 const T: f32 = 6.02;
@@ -123,7 +123,8 @@ fn thread_count_does_not_matter() {
         assert!(g == want);
     }
     let bake =
-        ripe::ageing::Bake::from_spec(&banana(), 15, SIZE, &fixtures::banana_metric(SIZE)).unwrap();
+        ripe::stages::ageing::Bake::from_spec(&banana(), 15, SIZE, &fixtures::banana_metric(SIZE))
+            .unwrap();
     let n = (SIZE * SIZE) as usize;
     let mut one = (vec![0u8; n * 4], vec![0u16; n], vec![0u8; n]);
     let mut three = one.clone();
@@ -157,7 +158,7 @@ fn runtime_seeds_replay_on_seek_and_bake() {
     assert_eq!(m.covered_texels(bruise), 0);
     m.seek(5.0).unwrap();
     assert!(snapshot(&m) == at5, "the recorded seed replays");
-    let bake = ripe::ageing::Bake::from_manager(&m).unwrap();
+    let bake = ripe::stages::ageing::Bake::from_manager(&m).unwrap();
     let n = (SIZE * SIZE) as usize;
     let (mut al, mut h, mut de) = (vec![0u8; n * 4], vec![0u16; n], vec![0u8; n]);
     bake.composite_threads(m.sim_time(), &mut al, &mut h, Some(&mut de), 1)

@@ -3,9 +3,9 @@
 #[path = "ageing_fixtures.rs"]
 mod fixtures;
 
-use ripe::ageing::{AgeingSpec, Bake, Manager};
-use ripe::atlas::SurfaceMetric;
-use ripe::validate::Validator;
+use ripe::stages::ageing::{AgeingSpec, Bake, Manager};
+use ripe::stages::atlas::SurfaceMetric;
+use ripe::stages::validate::Validator;
 use ripe::{Error, Limits};
 
 fn errors(spec: &AgeingSpec) -> Vec<String> {

@@ -2,9 +2,9 @@
 //! them; plus helpers the ageing tests and the benchmark share. Time axis in days.
 #![allow(dead_code)]
 
-use ripe::ageing::AgeingSpec;
-use ripe::atlas::SurfaceMetric;
-use ripe::validate::Validator;
+use ripe::stages::ageing::AgeingSpec;
+use ripe::stages::atlas::SurfaceMetric;
+use ripe::stages::validate::Validator;
 
 /// A bruise every species carries, inactive until `Manager::seed_particles` starts it: spreads
 /// 1.5 mm/day up to 8 mm, browning and sinking over two days.
@@ -300,10 +300,11 @@ fn shipped_presets_carry_these_sections() {
 fn every_shipped_species_ages_on_its_own_surface() {
     for (id, _) in all() {
         let species = ripe::presets::builtin(id).unwrap();
-        let mut m =
-            ripe::ageing::Manager::new(&species, 5, 32).unwrap_or_else(|e| panic!("{id}: {e}"));
+        let mut m = ripe::stages::ageing::Manager::new(&species, 5, 32)
+            .unwrap_or_else(|e| panic!("{id}: {e}"));
         m.seek(m.end_time()).unwrap();
-        let b = ripe::ageing::Bake::new(&species, 5, 32).unwrap_or_else(|e| panic!("{id}: {e}"));
+        let b = ripe::stages::ageing::Bake::new(&species, 5, 32)
+            .unwrap_or_else(|e| panic!("{id}: {e}"));
         let (mut al, mut h) = (vec![0u8; 32 * 32 * 4], vec![0u16; 32 * 32]);
         b.composite(m.sim_time(), &mut al, &mut h).unwrap();
         assert!(
@@ -317,10 +318,10 @@ fn every_shipped_species_ages_on_its_own_surface() {
 fn manager_and_bake_run_on_the_real_surface_metric() {
     let species = ripe::presets::builtin("banana").unwrap();
     let size = 64;
-    let metric = ripe::shape::surface_metric(&species.shape, size).unwrap();
-    let mut m = ripe::ageing::Manager::new(&species, 3, size).unwrap();
+    let metric = ripe::stages::shape::surface_metric(&species.shape, size).unwrap();
+    let mut m = ripe::stages::ageing::Manager::new(&species, 3, size).unwrap();
     m.seek(8.0).unwrap();
-    let bake = ripe::ageing::Bake::new(&species, 3, size).unwrap();
+    let bake = ripe::stages::ageing::Bake::new(&species, 3, size).unwrap();
     let n = (size * size) as usize;
     let (mut al, mut h) = (vec![0u8; n * 4], vec![0u16; n]);
     bake.composite(m.sim_time(), &mut al, &mut h).unwrap();

@@ -4,8 +4,8 @@
 #[path = "ageing_fixtures.rs"]
 mod fixtures;
 
-use ripe::ageing::{AgeingSpec, Manager};
-use ripe::atlas::{self, SurfaceMetric};
+use ripe::stages::ageing::{AgeingSpec, Manager};
+use ripe::stages::atlas::{self, SurfaceMetric};
 
 fn parse(json: &str) -> AgeingSpec {
     fixtures::spec(json)

@@ -1,7 +1,8 @@
 //! A preset that passes validation but whose settings cannot give a watertight surface gets a
 //! clear error from `generate`, never a broken mesh.
 
-use ripe::{Error, Species, presets, shape};
+use ripe::stages::shape;
+use ripe::{Error, Species, presets};
 
 fn granny_with(edit: impl FnOnce(&mut serde_json::Value)) -> Species {
     let (_, json) = presets::BUILTIN

@@ -9,10 +9,11 @@
 use std::collections::BTreeMap;
 use std::sync::OnceLock;
 
-use ripe::shape::check::check_mesh;
-use ripe::shape::sample::sample;
-use ripe::shape::{generate, generate_batch, surface_metric};
-use ripe::{Error, Limits, Mesh, Species, Variant, atlas, presets};
+use ripe::stages::atlas;
+use ripe::stages::shape::check::check_mesh;
+use ripe::stages::shape::sample::sample;
+use ripe::stages::shape::{generate, generate_batch, surface_metric};
+use ripe::{Error, Limits, Mesh, Species, Variant, presets};
 
 fn seeds() -> u64 {
     std::env::var("RIPE_TEST_SEEDS")

@@ -1,7 +1,7 @@
 //! Variant sampling: determinism, independent per-node streams, deformity scaling, spawn
 //! statistics and the spawn limits.
 
-use ripe::shape::sample::{Skeleton, nominal_skeleton, sample};
+use ripe::stages::shape::sample::{Skeleton, nominal_skeleton, sample};
 use ripe::{Limits, Species, presets};
 
 fn preset(nodes: &str) -> Species {

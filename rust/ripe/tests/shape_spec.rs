@@ -290,13 +290,13 @@ fn node_limit_is_enforced() {
 fn generate_rejects_bad_deformity() {
     let s = presets::builtin("orange").expect("preset");
     for d in [f32::NAN, -0.1, 1.5, f32::INFINITY] {
-        match ripe::shape::generate(&s, 1, d) {
+        match ripe::stages::shape::generate(&s, 1, d) {
             Err(Error::Argument { name, .. }) => assert_eq!(name, "deformity"),
             other => panic!("deformity {d}: {other:?}"),
         }
     }
     let none = |_: usize, _: usize| true;
-    match ripe::shape::generate_batch(&s, &[(1, 0.5)], 0, &none) {
+    match ripe::stages::shape::generate_batch(&s, &[(1, 0.5)], 0, &none) {
         Err(Error::Argument { name, .. }) => assert_eq!(name, "threads"),
         other => panic!("{other:?}"),
     }

@@ -7,11 +7,11 @@
 use std::collections::BTreeMap;
 
 use glam::Vec3;
-use ripe::shape::pipeline::{build_mesh_a, deviation, sweep_spacing};
-use ripe::shape::sample::{nominal_skeleton, sample};
-use ripe::shape::subdivide::subdivide;
-use ripe::shape::sweep::{Tube, sweep};
-use ripe::shape::{StageTimings, SweepMesh};
+use ripe::stages::shape::pipeline::{build_mesh_a, deviation, sweep_spacing};
+use ripe::stages::shape::sample::{nominal_skeleton, sample};
+use ripe::stages::shape::subdivide::subdivide;
+use ripe::stages::shape::sweep::{Tube, sweep};
+use ripe::stages::shape::{StageTimings, SweepMesh};
 use ripe::{Limits, Species, presets};
 
 /// Topology of one chart of mesh-a.

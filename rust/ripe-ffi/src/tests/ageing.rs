@@ -517,7 +517,7 @@ fn a_bake_composites_what_the_live_manager_shows() {
 
 #[test]
 fn ramp_len_matches_the_core() {
-    assert_eq!(RIPE_RAMP_LEN as usize, ripe::ageing::RAMP_LEN);
+    assert_eq!(RIPE_RAMP_LEN as usize, ripe::stages::ageing::RAMP_LEN);
 }
 
 #[test]

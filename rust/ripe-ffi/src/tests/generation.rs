@@ -78,7 +78,7 @@ fn rust_bytes(mesh: &ripe::Mesh) -> Vec<Vec<u8>> {
 #[test]
 fn the_c_mesh_is_byte_identical_to_the_rust_one() {
     let (p, species) = first_builtin();
-    let variant = ripe::shape::generate(&species, 11, 0.4).expect("generates");
+    let variant = ripe::generate(&species, 11, 0.4).expect("generates");
     let last = (variant.lods.len() - 1) as u32;
     for lod in [0, last] {
         let mut m = RipeMesh::default();
@@ -181,7 +181,7 @@ fn a_batch_equals_single_generation_and_reports_on_the_callers_thread() {
         log.calls
     );
     for (i, m) in out.iter().enumerate() {
-        let v = ripe::shape::generate(&species, seeds[i], defs[i]).expect("generates");
+        let v = ripe::generate(&species, seeds[i], defs[i]).expect("generates");
         assert_eq!(bytes_of(*m), rust_bytes(&v.lods[0]), "item {i}");
         ripe_mesh_free(*m);
     }
@@ -356,7 +356,7 @@ fn all_lods_come_from_one_generation_in_order() {
     assert_eq!(unsafe { ripe_preset_lod_count(p, &mut n) }, RipeStatus::Ok);
     assert_eq!(n as usize, species.shape.mesh.lod_triangles.len());
     let n = n as usize;
-    let variant = ripe::shape::generate(&species, 21, 0.3).expect("generates");
+    let variant = ripe::generate(&species, 21, 0.3).expect("generates");
     let mut lods = vec![RipeMesh { id: 1 }; n];
     // SAFETY: arrays of the lengths passed.
     unsafe {
@@ -425,7 +425,7 @@ fn all_lods_come_from_one_generation_in_order() {
     for k in 0..n {
         assert_eq!(bytes_of(all[k]), bytes_of(lods[k]), "item 0 LOD {k}");
     }
-    let other = ripe::shape::generate(&species, 22, 0.6).expect("generates");
+    let other = ripe::generate(&species, 22, 0.6).expect("generates");
     assert_eq!(bytes_of(all[n + n - 1]), rust_bytes(&other.lods[n - 1]));
     for m in lods.iter().chain(&all) {
         ripe_mesh_free(*m);
