@@ -81,7 +81,11 @@ impl Species {
                 v.error("must not be empty");
             }
         });
-        v.field("shape", |v| self.shape.validate(v, limits));
+        v.field("shape", |v| {
+            if self.shape.validate(v, limits) {
+                crate::shape::budget::validate(&self.shape, v, limits);
+            }
+        });
         v.field("ageing", |v| self.ageing.validate(v, limits));
         v.finish()
     }

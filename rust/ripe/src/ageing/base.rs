@@ -8,7 +8,8 @@
 
 use crate::Limits;
 
-use super::field::{Compiled, decode_png};
+use super::embedded::decode_png;
+use super::field::Compiled;
 use super::grid::Grid;
 use super::spec::BaseTexture;
 

@@ -10,13 +10,15 @@
 //!   ──► Bake      the same run recorded as per-texel arrival/departure times: composite(t)
 //! ```
 //!
-//! One file per algorithm: [`field`] (procedural and image sources), [`base`] (base texture),
+//! One file per algorithm: [`embedded`] (base64 and PNG decoding), [`field`] (procedural and
+//! image sources), [`base`] (base texture),
 //! [`grid`] (texel graph over the atlas, seams, metric), [`emission`], [`propagation`],
 //! [`maturation`] (ramps), [`composite`] (the blend), [`manager`], [`bake`].
 
 pub mod bake;
 pub mod base;
 pub mod composite;
+pub mod embedded;
 pub mod emission;
 pub mod field;
 pub mod grid;

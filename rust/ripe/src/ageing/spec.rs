@@ -524,7 +524,7 @@ impl BaseTexture {
             }
             BaseTexture::Png { png_base64 } => {
                 v.field("png_base64", |v| {
-                    if let Err(e) = super::field::decode_png(png_base64, limits) {
+                    if let Err(e) = super::embedded::decode_png(png_base64, limits) {
                         v.error(e);
                     }
                 });
@@ -616,7 +616,7 @@ impl Field {
                 channel,
             } => {
                 v.field("png_base64", |v| {
-                    if let Err(e) = super::field::decode_png(png_base64, limits) {
+                    if let Err(e) = super::embedded::decode_png(png_base64, limits) {
                         v.error(e);
                     }
                 });

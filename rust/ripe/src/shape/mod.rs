@@ -16,6 +16,7 @@
 
 use glam::Vec3;
 
+pub mod budget;
 pub mod check;
 pub mod decimate;
 pub mod field;

@@ -327,53 +327,12 @@ pub struct ShapeSpec {
     pub nodes: Vec<Node>,
 }
 
-/// Rough resource estimates of a spec, used to reject absurd resolutions before any memory is
-/// taken.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ResourceEstimate {
-    /// Surface area of the shape's bounding box in m² (an upper bound for convex produce).
-    pub area_m2: f64,
-    /// Mesh-a triangles after edge splitting.
-    pub sweep_triangles: f64,
-    /// Marching-cubes cells inside the metaball shell.
-    pub grid_cells: f64,
-    /// Mesh-b triangles (outer and inner shell surfaces).
-    pub surface_triangles: f64,
-}
-
 impl ShapeSpec {
-    /// The bounding-box extent of the nominal skeleton inflated by its radii, or the stated
-    /// `size_mm.max`, whichever is larger, in metres (×1.5 for variation).
-    fn nominal_extent(&self) -> [f64; 3] {
-        let stated = f64::from(self.size_mm.max) * 1e-3;
-        let mut ext = [stated; 3];
-        if let Ok(skel) = super::sample::nominal_skeleton(self) {
-            let (lo, hi) = skel.bounds();
-            for k in 0..3 {
-                ext[k] = ext[k].max(f64::from(hi[k] - lo[k]));
-            }
-        }
-        let grow = f64::from(self.size_variation.max).max(1.0) * 1.5;
-        ext.map(|e| e * grow)
-    }
-
-    /// Estimates mesh sizes from the spec's size, `d` and cell size.
-    pub fn estimate(&self) -> ResourceEstimate {
-        let [x, y, z] = self.nominal_extent();
-        let area = 2.0 * (x * y + y * z + z * x);
-        let d = f64::from(self.mesh.edge_length).max(1e-9);
-        let cell = f64::from(self.mesh.cell_size).max(1e-9);
-        let r = f64::from(self.mesh.metaball_radius).max(0.0);
-        ResourceEstimate {
-            area_m2: area,
-            sweep_triangles: area / (0.433 * d * d),
-            grid_cells: area * (2.0 * r + cell) / (cell * cell * cell),
-            surface_triangles: 2.0 * 2.0 * area / (cell * cell),
-        }
-    }
-
-    /// Checks every rule, recording broken ones at their paths.
-    pub fn validate(&self, v: &mut Validator, limits: &Limits) {
+    /// Checks every rule of the spec itself, recording broken ones at their paths. Returns
+    /// whether the mesh settings and the skeleton are sound enough for the resource estimate of
+    /// [`super::budget`], which [`crate::Species::validate`] runs next (it needs the sampler, which
+    /// depends on this module, so it cannot run from here).
+    pub fn validate(&self, v: &mut Validator, limits: &Limits) -> bool {
         v.field("size_mm", |v| self.size_mm.check_positive(v, 10_000.0));
         v.field("size_variation", |v| {
             self.size_variation.check_positive(v, 10.0)
@@ -386,9 +345,7 @@ impl ShapeSpec {
         });
         let mesh_ok = v.field("mesh", |v| self.validate_mesh(v, limits));
         let nodes_ok = v.field("nodes", |v| self.validate_nodes(v, limits));
-        if mesh_ok && nodes_ok {
-            self.validate_resources(v, limits);
-        }
+        mesh_ok && nodes_ok
     }
 
     /// Mesh settings; returns whether the numbers are usable for the resource estimate.
@@ -463,36 +420,6 @@ impl ShapeSpec {
             v.index(i, |v| validate_node(node, i, self.nodes.len(), v));
         }
         v.errors().len() == before
-    }
-
-    fn validate_resources(&self, v: &mut Validator, limits: &Limits) {
-        let est = self.estimate();
-        v.field("mesh", |v| {
-            v.field("edge_length", |v| {
-                if est.sweep_triangles > limits.max_triangles as f64 {
-                    v.error(format!(
-                        "too fine: mesh-a would have about {:.3e} triangles, the limit is {} \
-                         (raise edge_length)",
-                        est.sweep_triangles, limits.max_triangles
-                    ));
-                }
-            });
-            v.field("cell_size", |v| {
-                if est.grid_cells > limits.max_grid_cells as f64 {
-                    v.error(format!(
-                        "too fine: the field would touch about {:.3e} grid cells, the limit is {} \
-                         (raise cell_size)",
-                        est.grid_cells, limits.max_grid_cells
-                    ));
-                } else if est.surface_triangles > limits.max_triangles as f64 {
-                    v.error(format!(
-                        "too fine: mesh-b would have about {:.3e} triangles, the limit is {} \
-                         (raise cell_size)",
-                        est.surface_triangles, limits.max_triangles
-                    ));
-                }
-            });
-        });
     }
 }
 
