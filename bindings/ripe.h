@@ -805,6 +805,16 @@ enum RipeStatus ripe_mesh_generate_batch(struct RipePreset preset, const uint64_
 enum RipeStatus ripe_last_error_message(char *buf, size_t len, size_t *out_len);
 
 /**
+ * A static English description of a status number (a `RipeStatus` value).
+ *
+ * Returns a pointer to a static NUL-terminated string, never NULL; the caller must not free
+ * it. An unknown number gives `"unknown status"`.
+ *
+ * Thread safety: may be called from any thread at any time.
+ */
+const char *ripe_status_message(uint32_t status);
+
+/**
  * Generates the variant `(preset, seed, deformity)` and writes a handle to its LOD `lod` to
  * `*out_mesh`. The same inputs give the same bytes on every run, machine and thread count. The
  * caller owns the handle and releases it with `ripe_mesh_free`.
@@ -1147,16 +1157,6 @@ enum RipeStatus ripe_preset_lod_count(struct RipePreset preset, uint32_t *out_co
  * finish normally, later calls get `INVALID_HANDLE`.
  */
 enum RipeStatus ripe_preset_free(struct RipePreset preset);
-
-/**
- * A static English description of a status number (a `RipeStatus` value).
- *
- * Returns a pointer to a static NUL-terminated string, never NULL; the caller must not free
- * it. An unknown number gives `"unknown status"`.
- *
- * Thread safety: may be called from any thread at any time.
- */
-const char *ripe_status_message(uint32_t status);
 
 #ifdef __cplusplus
 }  // extern "C"

@@ -488,6 +488,17 @@ namespace Ripe.Native
         internal static extern RipeStatus ripe_last_error_message(byte* buf, nuint len, nuint* out_len);
 
         /// <summary>
+        ///  A static English description of a status number (a `RipeStatus` value).
+        ///
+        ///  Returns a pointer to a static NUL-terminated string, never NULL; the caller must not free
+        ///  it. An unknown number gives `"unknown status"`.
+        ///
+        ///  Thread safety: may be called from any thread at any time.
+        /// </summary>
+        [DllImport(__DllName, EntryPoint = "ripe_status_message", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        internal static extern byte* ripe_status_message(uint status);
+
+        /// <summary>
         ///  The library version (`"0.1.0"`), as in `Cargo.toml`.
         ///
         ///  Returns a pointer to a static NUL-terminated string, never NULL; the caller must not free it.
@@ -874,17 +885,6 @@ namespace Ripe.Native
         /// </summary>
         [DllImport(__DllName, EntryPoint = "ripe_preset_free", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
         internal static extern RipeStatus ripe_preset_free(RipePreset preset);
-
-        /// <summary>
-        ///  A static English description of a status number (a `RipeStatus` value).
-        ///
-        ///  Returns a pointer to a static NUL-terminated string, never NULL; the caller must not free
-        ///  it. An unknown number gives `"unknown status"`.
-        ///
-        ///  Thread safety: may be called from any thread at any time.
-        /// </summary>
-        [DllImport(__DllName, EntryPoint = "ripe_status_message", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
-        internal static extern byte* ripe_status_message(uint status);
 
 
     }

@@ -6,8 +6,7 @@
 use libc::c_char;
 use std::mem::size_of;
 
-use crate::boundary::{Failure, FfiResult};
-use crate::status::RipeStatus;
+use crate::status::{Failure, FfiResult, RipeStatus};
 
 /// Checks that an output pointer is non-NULL and aligned for `T`.
 pub fn out_ptr<T>(p: *mut T, name: &str) -> FfiResult<*mut T> {

@@ -2,7 +2,8 @@
 //!
 //! Every exported body runs in [`guard`]: a Rust panic becomes `RIPE_STATUS_PANIC`, a core error
 //! its status, and the text of either is kept for [`ripe_last_error_message`] on the calling
-//! thread. Success clears that text.
+//! thread. Success clears that text. The two calls that turn a status into text
+//! ([`ripe_status_message`], [`ripe_last_error_message`]) live here too.
 
 use libc::c_char;
 use std::cell::RefCell;
@@ -10,50 +11,8 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use crate::args;
 use crate::status::RipeStatus;
-
-/// A failed call: its status and a message naming what and where.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Failure {
-    /// The status returned to the caller.
-    pub status: RipeStatus,
-    /// The last error message stored for the calling thread.
-    pub message: String,
-}
-
-impl Failure {
-    /// A failure with a status and a message.
-    pub fn new(status: RipeStatus, message: impl Into<String>) -> Self {
-        Failure {
-            status,
-            message: message.into(),
-        }
-    }
-
-    /// `RIPE_STATUS_INVALID_ARGUMENT` naming the argument.
-    pub fn argument(name: &str, message: impl std::fmt::Display) -> Self {
-        Failure::new(
-            RipeStatus::InvalidArgument,
-            format!("argument `{name}`: {message}"),
-        )
-    }
-
-    /// `RIPE_STATUS_NULL_POINTER` naming the argument.
-    pub fn null(name: &str) -> Self {
-        Failure::new(
-            RipeStatus::NullPointer,
-            format!("argument `{name}` is NULL"),
-        )
-    }
-}
-
-impl From<ripe::Error> for Failure {
-    fn from(e: ripe::Error) -> Self {
-        Failure::new(RipeStatus::of(&e), e.to_string())
-    }
-}
-
-/// Result type of the checked bodies.
-pub type FfiResult<T = ()> = Result<T, Failure>;
+// Re-exported so the exports can take the boundary's whole vocabulary from one place.
+pub use crate::status::{Failure, FfiResult};
 
 thread_local! {
     static LAST_ERROR: RefCell<String> = const { RefCell::new(String::new()) };
@@ -155,4 +114,19 @@ pub unsafe extern "C" fn ripe_last_error_message(
         Ok(Err(failure)) => failure.status,
         Err(_) => RipeStatus::Panic,
     }
+}
+
+/// A static English description of a status number (a `RipeStatus` value).
+///
+/// Returns a pointer to a static NUL-terminated string, never NULL; the caller must not free
+/// it. An unknown number gives `"unknown status"`.
+///
+/// Thread safety: may be called from any thread at any time.
+#[unsafe(no_mangle)]
+pub extern "C" fn ripe_status_message(status: u32) -> *const c_char {
+    let unknown = c"unknown status".as_ptr();
+    guard_value(unknown, || {
+        let known = RipeStatus::ALL.iter().find(|s| **s as u32 == status);
+        known.map_or(unknown, |s| s.message().as_ptr())
+    })
 }

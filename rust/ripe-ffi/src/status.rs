@@ -1,6 +1,7 @@
-//! Status codes of the C ABI: fixed numbers, never reused, each with a static message.
+//! Status codes of the C ABI: fixed numbers, never reused, each with a static message; and the
+//! [`Failure`] (a status with a detailed message) that every checked body returns. This module
+//! depends on nothing else of the crate: [`crate::args`] and [`crate::boundary`] build on it.
 
-use libc::c_char;
 use std::ffi::CStr;
 
 /// The result of every `ripe_*` call that can fail. The numbers are part of the ABI: they never
@@ -103,17 +104,46 @@ impl RipeStatus {
     }
 }
 
-/// A static English description of a status number (a `RipeStatus` value).
-///
-/// Returns a pointer to a static NUL-terminated string, never NULL; the caller must not free
-/// it. An unknown number gives `"unknown status"`.
-///
-/// Thread safety: may be called from any thread at any time.
-#[unsafe(no_mangle)]
-pub extern "C" fn ripe_status_message(status: u32) -> *const c_char {
-    let unknown = c"unknown status".as_ptr();
-    crate::boundary::guard_value(unknown, || {
-        let known = RipeStatus::ALL.iter().find(|s| **s as u32 == status);
-        known.map_or(unknown, |s| s.message().as_ptr())
-    })
+/// A failed call: its status and a message naming what and where.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Failure {
+    /// The status returned to the caller.
+    pub status: RipeStatus,
+    /// The last error message stored for the calling thread.
+    pub message: String,
 }
+
+impl Failure {
+    /// A failure with a status and a message.
+    pub fn new(status: RipeStatus, message: impl Into<String>) -> Self {
+        Failure {
+            status,
+            message: message.into(),
+        }
+    }
+
+    /// `RIPE_STATUS_INVALID_ARGUMENT` naming the argument.
+    pub fn argument(name: &str, message: impl std::fmt::Display) -> Self {
+        Failure::new(
+            RipeStatus::InvalidArgument,
+            format!("argument `{name}`: {message}"),
+        )
+    }
+
+    /// `RIPE_STATUS_NULL_POINTER` naming the argument.
+    pub fn null(name: &str) -> Self {
+        Failure::new(
+            RipeStatus::NullPointer,
+            format!("argument `{name}` is NULL"),
+        )
+    }
+}
+
+impl From<ripe::Error> for Failure {
+    fn from(e: ripe::Error) -> Self {
+        Failure::new(RipeStatus::of(&e), e.to_string())
+    }
+}
+
+/// Result type of the checked bodies.
+pub type FfiResult<T = ()> = Result<T, Failure>;
