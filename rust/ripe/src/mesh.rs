@@ -85,10 +85,16 @@ pub struct Variant {
     pub deformity: f32,
     /// The LOD chain, one mesh per triangle target of the preset, LOD 0 (most detailed) first.
     pub lods: Vec<Mesh>,
-    /// Shape deviation from the species' base shape: the RMS distance in metres between the
-    /// variant's skeleton-swept surface and the base's, normalised by the base's size
-    /// (see `shape::pipeline` for the exact definition).
+    /// Shape deviation from the species' base shape: the area-weighted RMS surface distance
+    /// between the variant's skin (growths included, parts excluded) and the base skin after
+    /// factoring out uniform scale and aligning them rigidly, divided by the base's largest
+    /// extent (see `shape::deviation` for the exact definition).
     pub deviation: f32,
+    /// The largest surface distance of the same alignment, divided by the base's largest extent.
+    pub deviation_max: f32,
+    /// The variant's linear size relative to the base shape (cube root of the volume ratio),
+    /// the uniform scale that [`Variant::deviation`] leaves out.
+    pub scale: f32,
     /// Number of skeleton nodes that were spawned at random (growths, forks).
     pub spawned_nodes: usize,
 }

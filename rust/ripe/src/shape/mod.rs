@@ -18,6 +18,7 @@ use glam::Vec3;
 
 pub mod check;
 pub mod decimate;
+pub mod deviation;
 pub mod field;
 pub mod pipeline;
 pub mod polygonize;

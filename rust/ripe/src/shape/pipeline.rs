@@ -4,14 +4,14 @@
 //! sample → sweep → subdivide → surface::build_surface → decimate::lod_chain
 //! ```
 //!
-//! **Deviation** (what [`Variant::deviation`] holds): the body tube of the variant and the body
-//! tube of the species' base shape (every variation neutral, no spawns; the same for every seed)
-//! are both evaluated at the same fixed sweep-coordinate grid (`DEVIATION_GRID_U` ×
-//! `DEVIATION_GRID_V` points, poles excluded). The deviation is the RMS of the distances between
-//! corresponding points divided by the base's largest bounding-box extent. It measures how far
-//! the skeleton and cross-sections moved (size changes included); spawned branches are counted by
-//! [`Variant::spawned_nodes`] instead. It is computed before the metaball stage, so it does not
-//! depend on grid resolution.
+//! **Deviation** (what [`Variant::deviation`], [`Variant::deviation_max`] and [`Variant::scale`]
+//! hold): mesh-b of the variant (the skin with its growths, forks and lobes, before decimation;
+//! parts are not in it) against mesh-b of the species' base shape (every variation neutral, no
+//! spawns, no malformations; built once per shape spec and cached), by
+//! [`deviation::surface_deviation`]: volume scale factored out, rigidly aligned by ICP, then the
+//! area-weighted RMS and the maximum of the symmetric surface distance divided by the base's
+//! largest extent. [`deviation()`] is the older skeleton-level figure (swept tubes on a fixed
+//! grid, size included), kept for cheap checks of the sampler.
 //!
 //! **Batches** run items on `threads` scoped worker threads that take items in input order; every
 //! item depends only on its own `(seed, deformity)`, so the results are byte-identical to a
@@ -22,12 +22,14 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 
 use glam::Vec3;
 
+use super::deviation::{self, Reference, SurfaceDeviation};
 use super::sample::{self, Skeleton};
 use super::subdivide::subdivide;
 use super::sweep::{self, Tube};
 use super::{ShapeSpec, StageTimings, SurfaceSettings, SweepMesh, check, decimate, surface};
 use crate::atlas::{self, SurfaceMetric};
 use crate::{Error, Limits, Result, Species, Variant};
+use std::sync::Arc;
 
 /// Points around the body in the deviation grid.
 pub const DEVIATION_GRID_U: usize = 32;
@@ -62,18 +64,20 @@ pub fn generate_timed(
     let mesh_a = build_mesh_a(spec, &skel, &limits, timings)?;
     let settings = surface_settings(spec);
     let mesh_b = surface::build_surface(&mesh_a, &settings, &limits, timings)?;
+    let measure = timings.time("deviation", || measure_skin(spec, &mesh_b))?;
     let lods = timings.time("decimate", || {
         decimate::lod_chain(&mesh_b, &spec.mesh.lod_triangles)
     })?;
     timings.time("verify", || verify_lods(&lods, spec))?;
-    let deviation = timings.time("deviation", || deviation(spec, &skel))?;
     Ok(Variant {
         species_id: species.id.clone(),
         preset_hash: species.content_hash(),
         seed,
         deformity,
         lods,
-        deviation,
+        deviation: measure.rms,
+        deviation_max: measure.max,
+        scale: measure.scale,
         spawned_nodes: skel.spawned_nodes,
     })
 }
@@ -153,6 +157,43 @@ pub fn build_mesh_a(
     })
 }
 
+/// The surface deviation of a skin (mesh-b, no parts) from the base skin of `spec` (see the
+/// module doc).
+pub fn measure_skin(spec: &ShapeSpec, skin: &crate::Mesh) -> Result<SurfaceDeviation> {
+    let base = base_reference(spec)?;
+    deviation::surface_deviation(&base, &skin.positions, &skin.indices)
+}
+
+/// Most base shapes kept by [`base_reference`].
+const BASE_CACHE: usize = 32;
+
+/// The base skin of `spec` (nominal skeleton through the surface stages) prepared as a
+/// deviation reference. Built once per distinct shape spec (keyed by its canonical JSON, so two
+/// specs share an entry only when they are equal) and kept in a small process-wide cache; the
+/// result does not depend on the cache.
+pub fn base_reference(spec: &ShapeSpec) -> Result<Arc<Reference>> {
+    static CACHE: Mutex<Vec<(String, Arc<Reference>)>> = Mutex::new(Vec::new());
+    let key = serde_json::to_string(spec).unwrap_or_default();
+    if let Ok(cache) = CACHE.lock() {
+        if let Some((_, r)) = cache.iter().find(|(k, _)| *k == key) {
+            return Ok(Arc::clone(r));
+        }
+    }
+    let limits = Limits::default();
+    let mut timings = StageTimings::default();
+    let skel = sample::nominal_skeleton(spec)?;
+    let mesh_a = build_mesh_a(spec, &skel, &limits, &mut timings)?;
+    let skin = surface::build_surface(&mesh_a, &surface_settings(spec), &limits, &mut timings)?;
+    let r = Arc::new(Reference::new(&skin.positions, &skin.indices)?);
+    if let Ok(mut cache) = CACHE.lock() {
+        if cache.len() >= BASE_CACHE {
+            cache.remove(0);
+        }
+        cache.push((key, Arc::clone(&r)));
+    }
+    Ok(r)
+}
+
 /// The body tube's points on the fixed deviation grid.
 fn deviation_grid(tube: &Tube) -> Vec<Vec3> {
     let us: Vec<f32> = (0..DEVIATION_GRID_U)
@@ -166,7 +207,9 @@ fn deviation_grid(tube: &Tube) -> Vec<Vec3> {
     pts
 }
 
-/// The deviation of a sampled skeleton from the species' base shape (see the module doc).
+/// The skeleton-level deviation of a sampled skeleton from the species' base shape: the RMS of
+/// the distances between the body tubes' points on a fixed sweep grid over the base's largest
+/// extent (size changes included; spawned branches and the surface stages not seen).
 pub fn deviation(spec: &ShapeSpec, skel: &Skeleton) -> Result<f32> {
     let base = sample::nominal_skeleton(spec)?;
     let a = deviation_grid(&Tube::new(&base, 0)?);
