@@ -5,7 +5,8 @@
 // - every asmdef is there, editor-only assemblies are editor-only, test assemblies are gated by
 //   UNITY_INCLUDE_TESTS, and every reference names an assembly that exists;
 // - every file and folder outside `~` folders has a .meta, each with a unique 32-hex GUID, and no
-//   .meta is left without its asset (except native plugin import settings: binaries are built).
+//   .meta is left without its asset (native plug-ins and their .meta files are written together by
+//   Tools~/build-native.sh and Tools~/pack.py, never committed).
 using System;
 using System.Collections.Generic;
 using System.IO;
@@ -174,7 +175,7 @@ namespace Ripe.Tests.Package
                 if (rel.EndsWith(".meta", StringComparison.Ordinal))
                 {
                     string asset = path.Substring(0, path.Length - 5);
-                    if (!File.Exists(asset) && !Directory.Exists(asset) && !rel.StartsWith("Runtime/Plugins/", StringComparison.Ordinal))
+                    if (!File.Exists(asset) && !Directory.Exists(asset))
                         problems.Add(rel + " has no asset");
                     var m = Regex.Match(File.ReadAllText(path), @"(?m)^guid:\s*([0-9a-f]{32})\s*$");
                     if (!m.Success)

@@ -4,7 +4,7 @@
 Each GUID is the first 32 hex digits of MD5("com.ripe.produce/" + path inside the package), so
 the same path always gets the same GUID on every machine and branch (Unity only needs GUIDs to be
 unique and stable). Importer settings follow the asset's type; native plug-ins get their platform
-settings from PLUGINS.
+settings from unity_package/Tools~/plugin_metas.py (written with the binaries, never in git).
 
   metas.py --write   create or refresh the .meta files this engineer owns
   metas.py --check   exit 1 listing every missing or stale one (run by tests/csharp/run.sh)
@@ -19,6 +19,11 @@ PACKAGE = "com.ripe.produce"
 # Paths (inside the package) owned by other engineers: their .meta files are theirs too.
 NOT_MINE = ("Editor", "Samples~", "Documentation~", "Runtime/Layout", "Tests/Editor", "Tools~")
 
+# Runtime/Plugins is not in git: the native binaries and their .meta files (import settings per
+# platform) are written by Tools~/build-native.sh and Tools~/pack.py for the binaries present
+# (Tools~/plugin_metas.py), so git never holds a .meta without its asset.
+GENERATED = ("Runtime/Plugins",)
+
 
 def guid(path):
     return hashlib.md5((PACKAGE + "/" + path).encode("utf-8")).hexdigest()
@@ -27,49 +32,11 @@ def guid(path):
 TAIL = "  userData: \n  assetBundleName: \n  assetBundleVariant: \n"
 
 
-def plugin_meta(g, editor_os, editor_cpu, platforms):
-    """A PluginImporter .meta enabling the library for the editor on editor_os (None: no editor)
-    and for the listed (first, key, cpu, extra settings) platforms, excluding every other."""
-    any_excludes = {
-        "Editor": 0 if editor_os else 1,
-        "Linux64": 1, "OSXUniversal": 1, "Win64": 1, "Android": 1, "iOS": 1, "WebGL": 1, "Win": 1,
-    }
-    for first, key, _, _ in platforms:
-        any_excludes[key] = 0
-    s = "fileFormatVersion: 2\nguid: %s\nPluginImporter:\n  externalObjects: {}\n  serializedVersion: 2\n" % g
-    s += "  iconMap: {}\n  executionOrder: {}\n  defineConstraints: []\n  isPreloaded: 0\n  isOverridable: 1\n"
-    s += "  isExplicitlyReferenced: 0\n  validateReferences: 1\n  platformData:\n"
-    s += "  - first:\n      : Any\n    second:\n      enabled: 0\n      settings:\n"
-    for k in sorted(any_excludes):
-        s += "        Exclude %s: %d\n" % (k, any_excludes[k])
-    s += "  - first:\n      Any: \n    second:\n      enabled: 0\n      settings: {}\n"
-    s += "  - first:\n      Editor: Editor\n    second:\n      enabled: %d\n      settings:\n" % (1 if editor_os else 0)
-    s += "        CPU: %s\n        DefaultValueInitialized: true\n        OS: %s\n" % (editor_cpu or "AnyCPU", editor_os or "AnyOS")
-    for first, key, cpu, extra in platforms:
-        s += "  - first:\n      %s: %s\n    second:\n      enabled: 1\n      settings:\n" % (first, key)
-        s += "        CPU: %s\n" % cpu
-        for k, v in extra:
-            s += "        %s: %s\n" % (k, v)
-    return s + TAIL
-
-
-# Plug-in binaries: path → (editor OS, editor CPU, [(first, key, CPU, extra settings)]).
-PLUGINS = {
-    "Runtime/Plugins/Linux/x86_64/libripe.so": ("Linux", "x86_64", [("Standalone", "Linux64", "x86_64", [])]),
-    "Runtime/Plugins/Windows/x86_64/ripe.dll": ("Windows", "x86_64", [("Standalone", "Win64", "x86_64", [])]),
-    "Runtime/Plugins/macOS/libripe.dylib": ("OSX", "AnyCPU", [("Standalone", "OSXUniversal", "AnyCPU", [])]),
-    "Runtime/Plugins/Android/arm64-v8a/libripe.so": (None, None, [("Android", "Android", "ARM64", [])]),
-    "Runtime/Plugins/iOS/libripe.a": (None, None, [("iPhone", "iOS", "AnyCPU", [("AddToEmbeddedBinaries", "false"), ("CompileFlags", ""), ("FrameworkDependencies", "")])]),
-}
-
-
 def meta_for(path, is_dir):
     g = guid(path)
     head = "fileFormatVersion: 2\nguid: %s\n" % g
     if is_dir:
         return head + "folderAsset: yes\nDefaultImporter:\n  externalObjects: {}\n" + TAIL
-    if path in PLUGINS:
-        return plugin_meta(g, *PLUGINS[path])
     ext = os.path.splitext(path)[1]
     if ext == ".cs":
         return head + ("MonoImporter:\n  externalObjects: {}\n  serializedVersion: 2\n  defaultReferences: []\n"
@@ -82,13 +49,17 @@ def meta_for(path, is_dir):
         return head + "ShaderIncludeImporter:\n  externalObjects: {}\n" + TAIL
     if path == "package.json":
         return head + "PackageManifestImporter:\n  externalObjects: {}\n" + TAIL
+    if ext == ".mat":
+        return head + "NativeFormatImporter:\n  externalObjects: {}\n  mainObjectFileID: 2100000\n" + TAIL
+    if ext == ".xml":
+        return head + "TextScriptImporter:\n  externalObjects: {}\n" + TAIL
     if ext in (".md", ".json", ".txt"):
         return head + "TextScriptImporter:\n  externalObjects: {}\n" + TAIL
     return head + "DefaultImporter:\n  externalObjects: {}\n" + TAIL
 
 
 def mine(rel):
-    return not any(rel == p or rel.startswith(p + "/") for p in NOT_MINE)
+    return not any(rel == p or rel.startswith(p + "/") for p in NOT_MINE + GENERATED)
 
 
 def wanted():
@@ -106,12 +77,7 @@ def wanted():
             rel = (rel_dir + "/" + f).lstrip("/")
             if f.endswith(".meta") or f.startswith(".") or not mine(rel):
                 continue
-            # Built binaries are not committed; their .meta files come from PLUGINS below.
-            if rel in PLUGINS:
-                continue
             out.append((rel, False))
-    for p in PLUGINS:
-        out.append((p, False))
     return out
 
 
@@ -138,6 +104,8 @@ def main():
                 continue
             rel = os.path.relpath(os.path.join(dirpath, f[:-5]), ROOT).replace(os.sep, "/")
             if mine(rel) and "~" not in rel and rel not in wanted_set:
+                bad.append(rel + ".meta has no asset")
+            elif any(rel == p or rel.startswith(p + "/") for p in GENERATED) and not os.path.exists(os.path.join(ROOT, rel)):
                 bad.append(rel + ".meta has no asset")
     for b in bad:
         print("meta: " + b)

@@ -139,6 +139,42 @@ else
   bad "compile tests"
 fi
 
+# 4b. The Unity layer through Unity's lifecycle: the behaving stand-in (tests/unity_stub) and the
+#     real library (tests/csharp/lifecycle: spawning, baking, live ageing and tile upload).
+if [ -f "$build/Ripe.Runtime.Unity.dll" ] && [ -f "$libdir/libripe.so" ]; then
+  mapfile -t life_src < <(find tests/csharp/lifecycle -name '*.cs' | sort)
+  if mcs -langversion:7.2 -nologo -unsafe -target:library -r:"$build/UnityEngine.dll" -r:"$build/Ripe.Runtime.Unity.dll" -r:"$build/nunit.framework.dll" \
+      -out:"$build/Ripe.Tests.Lifecycle.dll" "${life_src[@]}"; then
+    ok "compile lifecycle tests"
+    (cd "$build" && LD_LIBRARY_PATH="$libdir${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" \
+      timeout 600 nunit-console -nologo -labels -noshadow -xml=Lifecycle.xml Ripe.Tests.Lifecycle.dll) | grep -vE '^\s*$' | tail -n 40
+    if [ -f "$build/Lifecycle.xml" ]; then
+      read -r total bad_count < <(python3 - "$build/Lifecycle.xml" <<'PY'
+import sys, xml.etree.ElementTree as ET
+r = ET.parse(sys.argv[1]).getroot()
+total = failed = 0
+for c in r.iter("test-case"):
+    if c.get("executed") != "True":
+        continue
+    total += 1
+    if c.get("success") != "True":
+        failed += 1
+print(total, failed)
+PY
+)
+      passed=$((passed + total - bad_count))
+      failed=$((failed + bad_count))
+      [ "$total" -gt 0 ] || bad "no lifecycle test ran"
+    else
+      bad "nunit-console wrote no lifecycle result"
+    fi
+  else
+    bad "compile lifecycle tests"
+  fi
+else
+  bad "lifecycle tests need the Unity layer and $libdir/libripe.so"
+fi
+
 # 5. The budget benchmark (printed, never a pass/fail on time).
 if mcs -langversion:7.2 -nologo -unsafe -optimize+ -r:"$build/Ripe.Runtime.dll" -out:"$build/RipeBench.exe" tests/csharp/bench/*.cs "$pkg/Tests/Runtime/TestPresetData.cs"; then
   if (cd "$build" && LD_LIBRARY_PATH="$libdir${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" timeout 300 mono RipeBench.exe ${RIPE_BENCH_ARGS:-}); then

@@ -54,6 +54,20 @@ namespace Ripe
             return bake;
         }
 
+        /// <summary>Bakes item <paramref name="seed"/> from its species' shared preparation (the
+        /// same bytes as <see cref="Create(Preset, ulong, int)"/> at the preparation's size).</summary>
+        public static AgeingBake Create(AgeingPreparation prep, ulong seed)
+        {
+            if (prep == null) throw new ArgumentNullException("prep");
+            var bake = new AgeingBake();
+            RipeBake handle;
+            using (var use = prep.Handle.Use("AgeingPreparation"))
+                NativeCall.Check(NativeMethods.ripe_bake_new_from_prep(new RipeAgeingPrep { id = use.Id }, seed, &handle));
+            bake.Handle.Adopt(handle.id);
+            bake.ReadInfo();
+            return bake;
+        }
+
         /// <summary>Bakes the run of a live manager, with the seeds (bruises) it was given so far.</summary>
         public static AgeingBake FromManager(AgeingManager manager)
         {

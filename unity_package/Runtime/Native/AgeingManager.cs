@@ -40,6 +40,25 @@ namespace Ripe
             using (var use = preset.Handle.Use("Preset"))
                 NativeCall.Check(NativeMethods.ripe_ageing_new(new RipePreset { id = use.Id }, seed, (uint)size, &handle));
             Handle.Adopt(handle.id);
+            ReadInfo();
+        }
+
+        /// <summary>A manager for item <paramref name="seed"/> from its species' shared
+        /// preparation (the same bytes as the preset constructor at the preparation's size,
+        /// without redoing the species' work per item).</summary>
+        /// <exception cref="RipeException">InvalidHandle (a disposed preparation), Limit.</exception>
+        public AgeingManager(AgeingPreparation prep, ulong seed)
+        {
+            if (prep == null) throw new ArgumentNullException("prep");
+            RipeAgeing handle;
+            using (var use = prep.Handle.Use("AgeingPreparation"))
+                NativeCall.Check(NativeMethods.ripe_ageing_new_from_prep(new RipeAgeingPrep { id = use.Id }, seed, &handle));
+            Handle.Adopt(handle.id);
+            ReadInfo();
+        }
+
+        private void ReadInfo()
+        {
             RipeAgeingInfo info;
             NativeCall.Check(NativeMethods.ripe_ageing_info(NativeStruct, &info));
             Size = (int)info.size;
@@ -178,6 +197,27 @@ namespace Ripe
         public void CopyHeightRect(PixelRect rect, ushort* texture, int capacity)
         {
             CopyRect(rect, 2, (byte*)texture, capacity * 2, true);
+        }
+
+        /// <summary>Copies the albedo texels of <paramref name="rect"/>, tightly packed (4 ×
+        /// Width × Height bytes, row 0 first), to <paramref name="destination"/> of
+        /// <paramref name="capacity"/> bytes: a staging tile's pixel memory.</summary>
+        public void CopyAlbedoPacked(PixelRect rect, byte* destination, int capacity)
+        {
+            if (rect.IsEmpty) return;
+            var r = new RipeRect { x = (uint)rect.X, y = (uint)rect.Y, w = (uint)rect.Width, h = (uint)rect.Height };
+            using (var use = Handle.Use("AgeingManager"))
+                NativeCall.Check(NativeMethods.ripe_ageing_copy_albedo(new RipeAgeing { id = use.Id }, &r, destination, NativeCall.Size(capacity)));
+        }
+
+        /// <summary>Copies the height texels of <paramref name="rect"/>, tightly packed (Width ×
+        /// Height values), to <paramref name="destination"/> of <paramref name="capacity"/> values.</summary>
+        public void CopyHeightPacked(PixelRect rect, ushort* destination, int capacity)
+        {
+            if (rect.IsEmpty) return;
+            var r = new RipeRect { x = (uint)rect.X, y = (uint)rect.Y, w = (uint)rect.Width, h = (uint)rect.Height };
+            using (var use = Handle.Use("AgeingManager"))
+                NativeCall.Check(NativeMethods.ripe_ageing_copy_height(new RipeAgeing { id = use.Id }, &r, destination, NativeCall.Size(capacity)));
         }
 
         private void CopyRect(PixelRect rect, int texelBytes, byte* texture, int capacityBytes, bool height)

@@ -40,6 +40,7 @@ namespace Ripe
         /// <summary>The ids of the built-in presets, in the library's fixed order.</summary>
         public static string[] BuiltinIds()
         {
+            RipeLibrary.EnsureReady();
             int n = checked((int)NativeMethods.ripe_preset_builtin_count().ToUInt64());
             var ids = new string[n];
             for (int i = 0; i < n; i++)
@@ -55,6 +56,7 @@ namespace Ripe
         public static Preset Builtin(string id)
         {
             if (id == null) throw new ArgumentNullException("id");
+            RipeLibrary.EnsureReady();
             byte[] name = Encoding.UTF8.GetBytes(id);
             var preset = new Preset();
             RipePreset handle;
@@ -69,6 +71,7 @@ namespace Ripe
         public static Preset FromJson(string json)
         {
             if (json == null) throw new ArgumentNullException("json");
+            RipeLibrary.EnsureReady();
             byte[] text = Encoding.UTF8.GetBytes(json);
             var preset = new Preset();
             RipePreset handle;
@@ -81,6 +84,7 @@ namespace Ripe
         /// <summary>Validates preset JSON without loading it.</summary>
         public static PresetValidation Validate(string json)
         {
+            RipeLibrary.EnsureReady();
             if (json == null) throw new ArgumentNullException("json");
             byte[] text = Encoding.UTF8.GetBytes(json);
             fixed (byte* p = text.Length == 0 ? new byte[1] : text)

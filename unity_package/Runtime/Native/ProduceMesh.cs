@@ -102,6 +102,82 @@ namespace Ripe
             return result;
         }
 
+        /// <summary>The preset's LOD count (how many meshes GenerateLods gives per variant).</summary>
+        public static int LodCount(Preset preset)
+        {
+            if (preset == null) throw new ArgumentNullException("preset");
+            uint n;
+            using (var use = preset.Handle.Use("Preset"))
+                NativeCall.Check(NativeMethods.ripe_preset_lod_count(new RipePreset { id = use.Id }, &n));
+            return (int)n;
+        }
+
+        /// <summary>Generates the variant (preset, seed, deformity) once and keeps every LOD, LOD 0
+        /// first: the same bytes as Generate for each LOD, one native generation instead of one per LOD.</summary>
+        /// <exception cref="RipeException">InvalidArgument (deformity NaN or outside [0, 1]), Limit, Geometry.</exception>
+        public static ProduceMesh[] GenerateLods(Preset preset, ulong seed, float deformity)
+        {
+            int lods = LodCount(preset);
+            var handles = new RipeMesh[lods];
+            fixed (RipeMesh* o = handles)
+            {
+                using (var use = preset.Handle.Use("Preset"))
+                    NativeCall.Check(NativeMethods.ripe_mesh_generate_lods(new RipePreset { id = use.Id }, seed, deformity, o, (UIntPtr)(uint)lods));
+            }
+            return Adopt(handles, lods);
+        }
+
+        /// <summary>Every LOD of variant i from (<paramref name="seeds"/>[i],
+        /// <paramref name="deformities"/>[i]), one generation per item over
+        /// <paramref name="threads"/> native workers (0: one per core): result[i][k] is LOD k of item
+        /// i, the same bytes as GenerateLods for each item. All or nothing.</summary>
+        public static ProduceMesh[][] GenerateBatchLods(Preset preset, ulong[] seeds, float[] deformities, int threads = 0)
+        {
+            if (preset == null) throw new ArgumentNullException("preset");
+            if (seeds == null) throw new ArgumentNullException("seeds");
+            if (deformities == null) throw new ArgumentNullException("deformities");
+            if (seeds.Length != deformities.Length)
+                throw new ArgumentException("seeds and deformities differ in length (" + seeds.Length + " and " + deformities.Length + ")", "deformities");
+            if (threads < 0) throw new ArgumentOutOfRangeException("threads", threads, "a thread count is 0 or more");
+            int n = seeds.Length;
+            var result = new ProduceMesh[n][];
+            if (n == 0) return result;
+            int lods = LodCount(preset);
+            int total = checked(n * lods);
+            var handles = new RipeMesh[total];
+            fixed (ulong* s = seeds)
+            fixed (float* d = deformities)
+            fixed (RipeMesh* o = handles)
+            {
+                using (var use = preset.Handle.Use("Preset"))
+                    NativeCall.Check(NativeMethods.ripe_mesh_generate_batch(new RipePreset { id = use.Id }, s, d, (UIntPtr)(uint)n,
+                        AllLods, (uint)threads, default, null, o, (UIntPtr)(uint)total));
+            }
+            ProduceMesh[] all = Adopt(handles, total);
+            for (int i = 0; i < n; i++)
+            {
+                result[i] = new ProduceMesh[lods];
+                Array.Copy(all, i * lods, result[i], 0, lods);
+            }
+            return result;
+        }
+
+        // RIPE_ALL_LODS of ripe.h: every LOD of each item, item-major.
+        private const uint AllLods = 0xFFFFFFFF;
+
+        private static ProduceMesh[] Adopt(RipeMesh[] handles, int count)
+        {
+            var result = new ProduceMesh[count];
+            for (int i = 0; i < count; i++)
+            {
+                var mesh = new ProduceMesh();
+                mesh.Handle.Adopt(handles[i].id);
+                result[i] = mesh;
+            }
+            for (int i = 0; i < count; i++) result[i].ReadFacts();
+            return result;
+        }
+
         private void ReadFacts()
         {
             RipeMesh h = NativeStruct();

@@ -29,6 +29,35 @@ namespace Ripe
         /// <summary>The native library's ABI version.</summary>
         public static uint AbiVersion { get { return NativeMethods.ripe_abi_version(); } }
 
+        private static volatile bool _checked;
+        private static readonly object Gate = new object();
+
+        /// <summary>Checks the library once per process, at first use (every native object starts
+        /// from a Preset, whose factories call this): throws a clear InvalidOperationException
+        /// when the library is missing from the build (DllNotFoundException), lacks an entry
+        /// point, or has another ABI version. Later calls cost one field read.</summary>
+        public static void EnsureReady()
+        {
+            if (_checked) return;
+            lock (Gate)
+            {
+                if (_checked) return;
+                try
+                {
+                    CheckAbi();
+                }
+                catch (System.DllNotFoundException e)
+                {
+                    throw new System.InvalidOperationException("the native ripe library is not in this build: install the package from its release tarball (com.ripe.produce-" + PackageVersion + ".tgz, which holds the libraries) or build it with Tools~/build-native.sh for this platform (" + e.Message + ")", e);
+                }
+                catch (System.EntryPointNotFoundException e)
+                {
+                    throw new System.InvalidOperationException("the loaded native ripe library is not the one this package needs (an entry point is missing): rebuild it with Tools~/build-native.sh (" + e.Message + ")", e);
+                }
+                _checked = true;
+            }
+        }
+
         /// <summary>Throws when the loaded library's ABI differs from the bindings'.</summary>
         public static void CheckAbi()
         {

@@ -62,6 +62,9 @@ namespace Ripe
             Shader.SetGlobalFloat(SceneDayProperty, (float)Timeline.Day);
         }
 
+        // Domain reload off: no clock is active when a play session starts (RipeSession).
+        internal static void ResetStatics() { Active = null; }
+
         void Init()
         {
             if (_timeline != null) return;

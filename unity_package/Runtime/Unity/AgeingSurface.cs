@@ -1,9 +1,9 @@
 // The ageing of one item's texture, live or baked.
 //
-// Live: an AgeingManager steps the item's p-systems natively to the clock's day (seek when the day
-// jumps or goes back); only the rectangle that changed is written into the texture's own pixel
-// memory (Texture2D.GetPixelData) before one Apply(false). The scheduler of the AgeingClock
-// decides when, within its per-frame budget.
+// Live: an AgeingManager (made from the species' shared preparation, RipeSession) steps the
+// item's p-systems natively to the clock's day (seek when the day jumps or goes back); only the
+// tiles that changed go to the GPU (TileUpload: staging tiles and Graphics.CopyTexture). The
+// scheduler of the AgeingClock decides when, within its per-frame budget.
 // Baked: the bake's arrival-time maps and ramps become textures once; the item's start day goes
 // into a MaterialPropertyBlock once; the shader reads the scene's day from a global property the
 // clock sets once a frame. No CPU work per item per frame, no native call per frame.
@@ -69,7 +69,7 @@ namespace Ripe
             _renderers = renderers;
             if (mode == AgeingMode.Baked)
             {
-                _bake = AgeingBake.Create(preset, seed, size);
+                _bake = AgeingBake.Create(RipeSession.Preparation(preset, size), seed);
                 // The base is kept as raw sRGB bytes (linear texture): the shader blends as the CPU does.
                 _albedo = NewTexture(size, size, TextureFormat.RGBA32, true, "base");
                 NativeArray<byte> basePixels = _albedo.GetPixelData<byte>(0);
@@ -102,10 +102,10 @@ namespace Ripe
                 foreach (Renderer r in renderers) r.SetPropertyBlock(block);
                 return;
             }
-            _manager = new AgeingManager(preset, seed, size);
+            _manager = new AgeingManager(RipeSession.Preparation(preset, size), seed);
             _tracker = new LiveAgeingTracker(startDay, _manager.StartDay, _manager.EndDay, _manager.TimeStep);
             _albedo = NewTexture(size, size, TextureFormat.RGBA32, false, "albedo");
-            _height = NewTexture(size, size, TextureFormat.R16, true, "height");
+            _height = NewTexture(size, size, TileUpload.HeightFormat(), true, "height");
             var live = new MaterialPropertyBlock();
             live.SetTexture(AlbedoProperty, _albedo);
             live.SetTexture(HeightProperty, _height);
@@ -204,27 +204,19 @@ namespace Ripe
             _tracker.Plan(sceneDay, Jumps, out seek, out day);
             _manager.Seek(_tracker.Day);
             _shownDay = _tracker.Day;
-            NativeArray<byte> albedo = _albedo.GetPixelData<byte>(0);
-            _manager.CopyAlbedo((byte*)albedo.GetUnsafePtr(), albedo.Length);
-            NativeArray<ushort> height = _height.GetPixelData<ushort>(0);
-            _manager.CopyHeight((ushort*)height.GetUnsafePtr(), height.Length);
-            _albedo.Apply(false);
-            _height.Apply(false);
+            TileUpload.UploadAll(_manager, _albedo, _height);
             _manager.TakeChanged();
         }
 
-        unsafe void UploadChanged()
+        void UploadChanged()
         {
-            PixelRect rect = _manager.TakeChanged();
-            if (rect.IsEmpty) return;
-            // Only the changed rectangle is written into the textures' pixel memory.
-            NativeArray<byte> albedo = _albedo.GetPixelData<byte>(0);
-            _manager.CopyAlbedoRect(rect, (byte*)albedo.GetUnsafePtr(), albedo.Length);
-            NativeArray<ushort> height = _height.GetPixelData<ushort>(0);
-            _manager.CopyHeightRect(rect, (ushort*)height.GetUnsafePtr(), height.Length);
-            _albedo.Apply(false);
-            _height.Apply(false);
+            // Only the tiles of the changed rectangle go to the GPU.
+            TileUpload.UploadRect(_manager, _manager.TakeChanged(), _albedo, _height);
         }
+
+        /// <summary>The height texture (live and frozen modes): R16, or RHalf / RFloat where the
+        /// device lacks R16.</summary>
+        public Texture2D HeightMap { get { return _height; } }
 
         static Vector4 RampDays(AgeingBake bake)
         {

@@ -49,7 +49,6 @@ namespace Ripe
         [SerializeField] bool buildOnAwake = true;
 
         static readonly List<ProduceItem> s_Active = new List<ProduceItem>();
-        static readonly Dictionary<string, Preset> s_Presets = new Dictionary<string, Preset>();
 
         readonly List<Mesh> _meshes = new List<Mesh>();
         Mesh _bakedMesh; // a layout's baked mesh asset: shared, never destroyed here
@@ -100,6 +99,17 @@ namespace Ripe
             }
         }
 
+        /// <summary>Ageing texture size in texels (square); takes effect at the next Build.</summary>
+        public int TextureSize
+        {
+            get { return textureSize; }
+            set
+            {
+                if (value < 8 || value > 4096) throw new System.ArgumentOutOfRangeException("value", value, "an ageing texture is 8 to 4096 texels wide");
+                textureSize = value;
+            }
+        }
+
         /// <summary>Sets what the item is; call Build after.</summary>
         public void Configure(string preset, ulong itemSeed, float itemDeformity, float itemStartDay, AgeingMode mode)
         {
@@ -117,12 +127,10 @@ namespace Ripe
         {
             Clear();
             _preset = LoadPreset(out _ownsPreset);
-            var sources = new List<ProduceMesh>();
+            // One native generation gives every LOD.
+            ProduceMesh[] sources = ProduceMesh.GenerateLods(_preset, seed, deformity);
             try
             {
-                sources.Add(ProduceMesh.Generate(_preset, seed, deformity, 0));
-                int lods = sources[0].Info.LodCount;
-                for (int lod = 1; lod < lods; lod++) sources.Add(ProduceMesh.Generate(_preset, seed, deformity, lod));
                 BuildFrom(sources);
             }
             finally
@@ -181,18 +189,15 @@ namespace Ripe
             else _surface.Initialise(preset, seed, textureSize, startDay, ageing, renderers);
         }
 
-        /// <summary>The session's shared instance of a built-in preset (loaded once, never freed
-        /// while the application runs).</summary>
+        /// <summary>The session's shared instance of a built-in preset (loaded once; released
+        /// when the application quits, see RipeSession).</summary>
         public static Preset SharedBuiltin(string id)
         {
-            Preset p;
-            if (!s_Presets.TryGetValue(id, out p))
-            {
-                p = Preset.Builtin(id);
-                s_Presets[id] = p;
-            }
-            return p;
+            return RipeSession.Builtin(id);
         }
+
+        // Domain reload off: the list of enabled items starts empty in each play session.
+        internal static void ResetStatics() { s_Active.Clear(); }
 
         void BuildFrom(IList<ProduceMesh> sources)
         {
@@ -293,14 +298,9 @@ namespace Ripe
         Material MakeMaterial()
         {
             if (materialTemplate != null) return new Material(materialTemplate);
+            // The package's materials live in Runtime/Resources, so a player keeps their shaders.
             bool urp = UnityEngine.Rendering.GraphicsSettings.currentRenderPipeline != null;
-            string name = ageing == AgeingMode.Baked
-                ? (urp ? "Ripe/URP/Produce Baked" : "Ripe/Produce Baked")
-                : (urp ? "Ripe/URP/Produce" : "Ripe/Produce");
-            Shader shader = Shader.Find(name);
-            if (shader == null)
-                throw new System.InvalidOperationException("shader '" + name + "' is missing: add it to Always Included Shaders or assign a material template");
-            return new Material(shader);
+            return new Material(RipeSession.MaterialFor(ageing, urp));
         }
 
         void Clear()

@@ -35,6 +35,8 @@ namespace Ripe
         [SerializeField] ShelfLayout layout = null;
 
         [SerializeField] AgeingMode ageing = AgeingMode.Live;
+        [Tooltip("Ageing texture size of every item, in texels (square): 512 costs 1.5 MiB of GPU memory an item live, 256 a quarter of it.")]
+        [SerializeField] int textureSize = 512;
         [SerializeField] bool spawnOnStart = true;
 
         readonly List<ProduceItem> _items = new List<ProduceItem>();
@@ -69,7 +71,8 @@ namespace Ripe
             var itemOfSlot = new Dictionary<int, ProduceItem>();
             BakeUseReport bakeReport = layout != null ? new BakeUseReport() : null;
 
-            // One native batch per species and LOD, over every core; the items are built from it.
+            // One native batch per species (every LOD of each item from one generation), over every
+            // core; the items are built from it.
             // Slots of the same preset (id and, from a layout, content hash) form one group.
             var bySpecies = new Dictionary<string, List<SlotPlan>>();
             var order = new List<string>();
@@ -95,22 +98,16 @@ namespace Ripe
                 var seeds = new ulong[group.Count];
                 var defs = new float[group.Count];
                 for (int i = 0; i < group.Count; i++) { seeds[i] = group[i].Seed; defs[i] = group[i].Deformity; }
-                var lods = new List<ProduceMesh[]>();
+                ProduceMesh[][] lods = null;
                 try
                 {
-                    lods.Add(ProduceMesh.GenerateBatch(preset, seeds, defs, 0, 0));
-                    int lodCount = lods[0][0].Info.LodCount;
-                    for (int lod = 1; lod < lodCount; lod++) lods.Add(ProduceMesh.GenerateBatch(preset, seeds, defs, lod, 0));
+                    lods = ProduceMesh.GenerateBatchLods(preset, seeds, defs, 0);
                     for (int i = 0; i < group.Count; i++)
                     {
                         SlotPlan slot = group[i];
-                        var go = new GameObject(string.Format("Slot {0:00} {1}", slot.Slot, slot.PresetId));
-                        go.transform.SetParent(transform, false);
-                        ProduceItem item = go.AddComponent<ProduceItem>();
-                        item.Configure(slot.PresetId, slot.Seed, slot.Deformity, startDays[slot.Slot], ageing);
-                        var mine = new ProduceMesh[lods.Count];
-                        for (int lod = 0; lod < lods.Count; lod++) mine[lod] = lods[lod][i];
-                        item.Build(preset, mine);
+                        ProduceItem item = NewItem(slot, startDays[slot.Slot]);
+                        item.Build(preset, lods[i]);
+                        item.gameObject.SetActive(true);
                         string expected = hashes[slot.Slot];
                         if (!string.IsNullOrEmpty(expected) && expected != item.PresetHash)
                             Debug.LogError(string.Format("Ripe: slot {0} of layout '{1}' was curated with preset {2} hash {3}, the loaded preset's hash is {4}: the stimulus differs from the curated one",
@@ -120,8 +117,9 @@ namespace Ripe
                 }
                 finally
                 {
-                    foreach (ProduceMesh[] level in lods)
-                        foreach (ProduceMesh m in level) m.Dispose();
+                    if (lods != null)
+                        foreach (ProduceMesh[] item in lods)
+                            foreach (ProduceMesh m in item) m.Dispose();
                 }
             }
 
@@ -160,13 +158,25 @@ namespace Ripe
             if (preset != null && !string.IsNullOrEmpty(hash) && preset.Hash != hash)
                 Debug.LogError(string.Format("Ripe: slot {0} of layout '{1}' was curated with preset {2} hash {3}, the loaded preset's hash is {4}: its ageing differs from the curated one",
                     slot.Slot, layout.name, slot.PresetId, hash, preset.Hash), this);
+            ProduceItem item = NewItem(slot, slotStartDay);
+            item.BuildFromBake(bake, decision.Use == BakeUse.BakedMeshAndMaps, preset);
+            item.gameObject.SetActive(true);
+            itemOfSlot[slot.Slot] = item;
+            return true;
+        }
+
+        // A slot's item, configured while its GameObject is inactive: AddComponent on an active
+        // object runs Awake at once, which would build a default item before Configure. Awake and
+        // OnEnable run when the caller activates it after Build.
+        ProduceItem NewItem(SlotPlan slot, float slotStartDay)
+        {
             var go = new GameObject(string.Format("Slot {0:00} {1}", slot.Slot, slot.PresetId));
+            go.SetActive(false);
             go.transform.SetParent(transform, false);
             ProduceItem item = go.AddComponent<ProduceItem>();
             item.Configure(slot.PresetId, slot.Seed, slot.Deformity, slotStartDay, ageing);
-            item.BuildFromBake(bake, decision.Use == BakeUse.BakedMeshAndMaps, preset);
-            itemOfSlot[slot.Slot] = item;
-            return true;
+            item.TextureSize = textureSize;
+            return item;
         }
 
         // A layout's preset: its preset asset with that content hash when the layout has one (a

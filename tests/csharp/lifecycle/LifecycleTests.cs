@@ -1,0 +1,330 @@
+// The Unity layer through Unity's component lifecycle, on Mono against the behaving stand-in
+// (tests/unity_stub: AddComponent runs Awake/OnEnable on active objects, Destroy is deferred to
+// the frame's end and destroyed objects compare equal to null, SystemInfo answers format and
+// copy support, textures keep what reached the "GPU") and the real native library.
+using System;
+using System.Collections.Generic;
+using System.Reflection;
+using NUnit.Framework;
+using Ripe.Layout;
+using UnityEngine;
+
+namespace Ripe.Tests.Lifecycle
+{
+    static class Fixture
+    {
+        public static void Set(object target, string field, object value)
+        {
+            FieldInfo f = target.GetType().GetField(field, BindingFlags.Instance | BindingFlags.NonPublic | BindingFlags.Public);
+            if (f == null) throw new MissingFieldException(target.GetType().Name, field);
+            f.SetValue(target, value);
+        }
+
+        public static T Get<T>(object target, string field)
+        {
+            FieldInfo f = target.GetType().GetField(field, BindingFlags.Instance | BindingFlags.NonPublic | BindingFlags.Public);
+            return (T)f.GetValue(target);
+        }
+
+        // A player: the package's Resources materials exist; no shader can be found by name.
+        public static void Player()
+        {
+            StandIn.Reset();
+            StandIn.IsEditor = false;
+            foreach (string path in new[] { RipeSession.ProduceMaterial, RipeSession.ProduceBakedMaterial, RipeSession.ProduceUrpMaterial, RipeSession.ProduceBakedUrpMaterial })
+                StandIn.ResourceAssets[path] = new Material(StandIn.NewShader(path, false)) { name = path };
+        }
+
+        public static ShelfSpawner Spawner(int columns, int rows, AgeingMode mode, int textureSize)
+        {
+            var go = new GameObject("Shelf");
+            go.SetActive(false); // configure before Start, as a scene file would
+            ShelfSpawner s = go.AddComponent<ShelfSpawner>();
+            Set(s, "columns", columns);
+            Set(s, "rows", rows);
+            Set(s, "size", new Vector3(0.12f * columns, 0.3f, 0.14f * rows));
+            Set(s, "ageing", mode);
+            Set(s, "textureSize", textureSize);
+            Set(s, "species", new[] { new SpeciesShare(AgeingPresetId(), 1) });
+            go.SetActive(true);
+            return s;
+        }
+
+        static string s_Ageing;
+
+        // The first built-in preset whose items age (live ageing needs p-systems).
+        public static string AgeingPresetId()
+        {
+            if (s_Ageing != null) return s_Ageing;
+            foreach (string id in Preset.BuiltinIds())
+                using (Preset p = Preset.Builtin(id))
+                using (var m = new AgeingManager(p, 1, 8))
+                    if (m.PSystemCount > 0) return s_Ageing = id;
+            return s_Ageing = Preset.BuiltinIds()[0];
+        }
+    }
+
+    [TestFixture]
+    public class StandInBehavesLikeUnity
+    {
+        sealed class Probe : MonoBehaviour
+        {
+            public readonly List<string> Calls = new List<string>();
+            void Awake() { Calls.Add("Awake"); }
+            void OnEnable() { Calls.Add("OnEnable"); }
+            void Start() { Calls.Add("Start"); }
+            void OnDisable() { Calls.Add("OnDisable"); }
+            void OnDestroy() { Calls.Add("OnDestroy"); }
+        }
+
+        [SetUp] public void Clean() { StandIn.Reset(); }
+
+        [Test]
+        public void AddComponentAwakensAtOnceOnActiveObjectsAndOnActivationOtherwise()
+        {
+            var active = new GameObject("a").AddComponent<Probe>();
+            CollectionAssert.AreEqual(new[] { "Awake", "OnEnable" }, active.Calls, "inside AddComponent");
+            var go = new GameObject("b");
+            go.SetActive(false);
+            var later = go.AddComponent<Probe>();
+            Assert.IsEmpty(later.Calls, "an inactive object's component waits");
+            go.SetActive(true);
+            CollectionAssert.AreEqual(new[] { "Awake", "OnEnable" }, later.Calls);
+            StandIn.Frame();
+            Assert.AreEqual("Start", later.Calls[2]);
+        }
+
+        [Test]
+        public void DestroyIsDeferredThenTheObjectEqualsNull()
+        {
+            var p = new GameObject("c").AddComponent<Probe>();
+            GameObject go = p.gameObject;
+            UnityEngine.Object.Destroy(go);
+            Assert.IsTrue(go != null, "alive until the frame ends");
+            StandIn.Frame();
+            Assert.IsTrue(go == null, "a destroyed object equals null");
+            Assert.IsFalse((bool)p);
+            Assert.IsFalse((object)p == null, "the C# object is still there");
+            CollectionAssert.AreEqual(new[] { "Awake", "OnEnable", "Start", "OnDisable", "OnDestroy" }, p.Calls);
+            Assert.Throws<MissingReferenceException>(() => { var t = p.transform; });
+        }
+
+        [Test]
+        public void SystemInfoAnswersFormatsAndCopySupport()
+        {
+            Assert.IsTrue(SystemInfo.SupportsTextureFormat(TextureFormat.R16));
+            StandIn.UnsupportedFormats.Add(TextureFormat.R16);
+            Assert.IsFalse(SystemInfo.SupportsTextureFormat(TextureFormat.R16));
+            Assert.AreEqual(TextureFormat.RHalf, TileUpload.HeightFormat());
+            StandIn.UnsupportedFormats.Add(TextureFormat.RHalf);
+            Assert.AreEqual(TextureFormat.RFloat, TileUpload.HeightFormat());
+            Assert.Throws<ArgumentException>(() => SystemInfo.SupportsTextureFormat((TextureFormat)12345));
+        }
+    }
+
+    [TestFixture]
+    public class SpawningThroughTheLifecycle
+    {
+        [SetUp] public void Clean() { Fixture.Player(); }
+
+        [Test]
+        public void ASpawnedShelfBuildsEachSlotOnceInAPlayerWithoutShaderFind()
+        {
+            ShelfSpawner s = Fixture.Spawner(3, 2, AgeingMode.Frozen, 32);
+            int meshesBefore = StandIn.MeshesCreated;
+            StandIn.Frame(); // Start → Spawn
+            Assert.AreEqual(6, s.Items.Count);
+            int lods = ProduceMesh.LodCount(RipeSession.Builtin(Fixture.AgeingPresetId()));
+            Assert.AreEqual(6 * lods, StandIn.MeshesCreated - meshesBefore, "one mesh per slot and LOD: no default item is built inside AddComponent");
+            var seeds = new HashSet<ulong>();
+            foreach (ProduceItem item in s.Items)
+            {
+                Assert.IsTrue(item.gameObject.activeInHierarchy);
+                Assert.IsTrue(seeds.Add(item.Seed), "every slot its own seed");
+                LODGroup g = item.GetComponent<LODGroup>();
+                if (lods > 1)
+                {
+                    Assert.IsTrue(g != null);
+                    Assert.AreEqual(lods, g.lodCount);
+                    foreach (LOD l in g.GetLODs()) Assert.AreSame(item.GetComponent<MeshRenderer>().sharedMaterial, l.renderers[0].sharedMaterial, "one material per item, shared by its LODs");
+                }
+                Assert.AreEqual(RipeSession.ProduceMaterial, item.GetComponent<MeshRenderer>().sharedMaterial.name, "the material comes from Resources");
+            }
+            Assert.AreEqual(6, ProduceItem.Active.Count);
+            Assert.IsEmpty(StandIn.LogsOf("Error"));
+        }
+
+        [Test]
+        public void ItemsOfASpeciesShareOneAgeingPreparation()
+        {
+            int before = RipeSession.PreparationCount;
+            ShelfSpawner s = Fixture.Spawner(4, 1, AgeingMode.Frozen, 24); // a size no other test uses
+            StandIn.Frame();
+            Assert.AreEqual(4, s.Items.Count);
+            Assert.AreEqual(before + 1, RipeSession.PreparationCount, "one species at one size: one preparation");
+        }
+
+        [Test]
+        public void DespawnedItemsAreNullAfterTheFrameAndLeaveTheActiveList()
+        {
+            ShelfSpawner s = Fixture.Spawner(2, 1, AgeingMode.Frozen, 16);
+            StandIn.Frame();
+            var items = new List<ProduceItem>(s.Items);
+            s.Despawn();
+            StandIn.Frame();
+            foreach (ProduceItem i in items) Assert.IsTrue(i == null);
+            Assert.AreEqual(0, ProduceItem.Active.Count);
+        }
+
+        [Test]
+        public void ABakedLayoutSpawnsWithNoMeshGenerated()
+        {
+            string id = Fixture.AgeingPresetId();
+            Preset preset = RipeSession.Builtin(id);
+            var layout = ScriptableObject.CreateInstance<ShelfLayout>();
+            var bakes = new List<BakedVariant>();
+            for (int slot = 0; slot < 2; slot++)
+            {
+                ulong seed = 40 + (ulong)(slot % 1); // both slots show the same stimulus: one bake
+                layout.Model.Assign(slot, new StimulusSpec(id, preset.Hash, seed, 0.25f), 0f);
+                if (slot > 0) continue;
+                using (ProduceMesh m = ProduceMesh.Generate(preset, seed, 0.25f, 0))
+                    bakes.Add(new BakedVariant { PresetHash = preset.Hash, Seed = seed, Deformity = 0.25f, Mesh = ProduceMeshBuilder.Build(m) });
+            }
+            layout.SetBaked(bakes, layout.ComputeHash());
+            ShelfSpawner s = Fixture.Spawner(2, 1, AgeingMode.Frozen, 16);
+            Fixture.Set(s, "layout", layout);
+            int meshes = StandIn.MeshesCreated;
+            StandIn.Frame();
+            Assert.AreEqual(2, s.Items.Count);
+            Assert.AreEqual(meshes, StandIn.MeshesCreated, "no mesh generated: the bake's mesh asset is used");
+            foreach (ProduceItem i in s.Items)
+            {
+                Assert.IsTrue(i.FromBake);
+                Assert.AreSame(bakes[0].Mesh, i.GetComponent<MeshFilter>().sharedMesh, "one bake shared by the items of one stimulus");
+            }
+        }
+    }
+
+    [TestFixture]
+    public class LiveAgeingThroughTheLifecycle
+    {
+        [SetUp] public void Clean() { Fixture.Player(); }
+
+        static AgeingClock Clock(float daysPerSecond)
+        {
+            var go = new GameObject("Clock");
+            go.SetActive(false);
+            AgeingClock c = go.AddComponent<AgeingClock>();
+            Fixture.Set(c, "daysPerSecond", daysPerSecond);
+            Fixture.Set(c, "frameBudgetMilliseconds", 1000f);
+            go.SetActive(true);
+            return c;
+        }
+
+        // What the GPU copy must hold: a fresh manager of the same item (from the preset, not the
+        // shared preparation) at the day it shows, with the same bruise at the same day.
+        static void AssertShown(ProduceItem item, int size, double bruiseDay = -1, Vector2 bruiseUv = default(Vector2))
+        {
+            AgeingSurface surface = item.Surface;
+            using (var m = new AgeingManager(RipeSession.Builtin(item.PresetId), item.Seed, size))
+            {
+                if (bruiseDay >= 0)
+                {
+                    m.Seek(bruiseDay);
+                    m.SeedParticles(AgeingManager.BruisePSystem, bruiseUv.x, bruiseUv.y, Radius);
+                }
+                m.Seek(surface.ShownDay);
+                CollectionAssert.AreEqual(m.Albedo(), StandIn.GpuPixels(surface.Albedo), "the albedo on the GPU equals the native texture at the shown day");
+                byte[] h = StandIn.GpuPixels(surface.HeightMap);
+                ushort[] want = m.Height();
+                if (surface.HeightMap.format == TextureFormat.R16)
+                {
+                    for (int i = 0; i < want.Length; i++) Assert.AreEqual(want[i], BitConverter.ToUInt16(h, 2 * i), "height texel " + i);
+                }
+                else
+                {
+                    Assert.AreEqual(TextureFormat.RHalf, surface.HeightMap.format);
+                    for (int i = 0; i < want.Length; i++)
+                        Assert.AreEqual(want[i] / 65535f, HalfFloat.ToSingle(BitConverter.ToUInt16(h, 2 * i)), 1e-3f, "height texel " + i);
+                }
+            }
+        }
+
+        const float Radius = 0.004f;
+
+        static void Run(int size, bool tiles, bool r16)
+        {
+            if (!tiles) StandIn.CopyTextureSupport = UnityEngine.Rendering.CopyTextureSupport.None;
+            if (!r16) StandIn.UnsupportedFormats.Add(TextureFormat.R16);
+            AgeingClock clock = Clock(2f);
+            ShelfSpawner s = Fixture.Spawner(2, 1, AgeingMode.Live, size);
+            StandIn.Frame();
+            Assert.AreEqual(2, s.Items.Count);
+            ProduceItem item = s.Items[0];
+            AssertShown(item, size);
+            Assert.AreEqual(tiles, !item.Surface.Albedo.isReadable, "with tiles the CPU copy is freed after the first upload");
+            long bytes = TileUpload.UploadedBytes;
+            StandIn.DeltaTime = 0.5f;
+            for (int f = 0; f < 3; f++) StandIn.Frame();
+            Assert.Greater(item.Surface.ShownDay, 0.5, "the clock aged the item");
+            AssertShown(item, size);
+            AssertShown(s.Items[1], size);
+            Assert.Greater(TileUpload.UploadedBytes, bytes, "updates were uploaded");
+            var uv = new Vector2(0.4f, 0.6f);
+            double bruiseDay = item.Surface.ShownDay;
+            Assert.IsTrue(item.StartBruise(uv, Radius));
+            for (int f = 0; f < 3; f++) StandIn.Frame();
+            AssertShown(item, size, bruiseDay, uv);
+            clock.JumpToDay(bruiseDay + 0.1);
+            StandIn.Frame();
+            AssertShown(item, size, bruiseDay, uv);
+            Assert.IsTrue(item.StartBruiseAt(item.transform.position), "a squeeze at the item's centre finds its surface");
+        }
+
+        [Test] public void TilesReachTheGpuAsTheNativeTextureShowsThem() { Run(96, true, true); }
+
+        [Test] public void WithoutR16TheHeightMapIsHalfFloat() { Run(64, true, false); }
+
+        [Test] public void WithoutCopyTextureWholeTexturesAreApplied() { Run(64, false, true); }
+
+        [Test]
+        public void ASmallChangeUploadsTilesNotTheTexture()
+        {
+            AgeingClock clock = Clock(0f);
+            ShelfSpawner s = Fixture.Spawner(1, 1, AgeingMode.Live, 256);
+            StandIn.Frame();
+            ProduceItem item = s.Items[0];
+            long before = TileUpload.UploadedBytes;
+            double day = item.Surface.ShownDay;
+            Assert.IsTrue(item.StartBruise(new Vector2(0.5f, 0.5f), Radius));
+            StandIn.Frame();
+            long sent = TileUpload.UploadedBytes - before;
+            Assert.Greater(sent, 0L, "the bruise was uploaded");
+            Assert.Less(sent, 256L * 256 * 6 / 4, "a bruise sends a few tiles, not the 384 KiB of both textures");
+            AssertShown(item, 256, day, new Vector2(0.5f, 0.5f));
+            GC.KeepAlive(clock);
+        }
+    }
+
+    [TestFixture]
+    public class PlayModeWithoutDomainReload
+    {
+        [Test]
+        public void SubsystemRegistrationClearsStaticsAndQuitReleasesNativeObjects()
+        {
+            Fixture.Player();
+            Fixture.Spawner(2, 1, AgeingMode.Frozen, 16);
+            StandIn.Frame();
+            Assert.Greater(RipeSession.PreparationCount, 0);
+            StandIn.Quit();
+            Assert.AreEqual(0, RipeSession.PreparationCount, "Application.quitting releases the shared native objects");
+            StandIn.Reset(); // the scene unloads
+            int n = StandIn.RunInitializeOnLoad(typeof(RipeSession).Assembly, RuntimeInitializeLoadType.SubsystemRegistration);
+            Assert.GreaterOrEqual(n, 1);
+            Assert.AreEqual(0, ProduceItem.Active.Count);
+            Assert.IsNull(AgeingClock.Active);
+            Assert.AreEqual(0L, TileUpload.UploadedBytes);
+        }
+    }
+}

@@ -1,0 +1,236 @@
+// Live texture upload of only what changed: the changed rectangle is cut into cells of a
+// 64-texel grid; each cell's texels go into a small staging texture (its edge the next power of
+// two of the cell, 8 to 64), which one Apply(false) sends to the GPU, and Graphics.CopyTexture
+// (the region overload, GPU side) puts it in place in the item's texture. The item's textures
+// are made non-readable after their first whole upload (Apply(false, true)), so their CPU copy
+// is freed. Where the device cannot copy textures (SystemInfo.copyTextureSupport is None), the
+// rectangle is written into the readable texture and the whole texture is applied.
+//
+// Staging textures are shared by every item (a ring of four per format, edge and colour space):
+// Apply and CopyTexture are queued on the render thread in call order, so a staging texture
+// reused later in the frame is copied before it is overwritten.
+//
+// Height maps: R16 where the device samples it (SystemInfo.SupportsTextureFormat), else RHalf,
+// else RFloat, the same [0, 1] value (32768 = no displacement) either way.
+
+using System.Collections.Generic;
+using Unity.Collections;
+using Unity.Collections.LowLevel.Unsafe;
+using UnityEngine;
+using UnityEngine.Rendering;
+
+namespace Ripe
+{
+    /// <summary>Uploads changed texels of live ageing textures as tiles; counts the bytes sent.</summary>
+    public static class TileUpload
+    {
+        /// <summary>Edge of the tile grid, in texels.</summary>
+        public const int TileEdge = 64;
+        const int Ring = 4;
+
+        static readonly Dictionary<long, Texture2D[]> s_Staging = new Dictionary<long, Texture2D[]>();
+        static readonly Dictionary<long, int> s_Next = new Dictionary<long, int>();
+        static readonly byte[] s_Albedo = new byte[TileEdge * TileEdge * 4];
+        static readonly ushort[] s_Height = new ushort[TileEdge * TileEdge];
+
+        /// <summary>Bytes sent to the GPU by live ageing since the session started (staging tiles,
+        /// or whole textures on the fall-back path).</summary>
+        public static long UploadedBytes { get; private set; }
+
+        /// <summary>Tiles sent since the session started.</summary>
+        public static long UploadedTiles { get; private set; }
+
+        /// <summary>Whether tiles can be copied on this device (else whole textures are applied).</summary>
+        public static bool TilesSupported
+        {
+            get { return (SystemInfo.copyTextureSupport & CopyTextureSupport.Basic) != 0; }
+        }
+
+        /// <summary>The height map's format on this device: R16, else RHalf, else RFloat.</summary>
+        public static TextureFormat HeightFormat()
+        {
+            if (SystemInfo.SupportsTextureFormat(TextureFormat.R16)) return TextureFormat.R16;
+            if (SystemInfo.SupportsTextureFormat(TextureFormat.RHalf)) return TextureFormat.RHalf;
+            return TextureFormat.RFloat;
+        }
+
+        /// <summary>Writes the whole textures from the manager and applies them; with tiles
+        /// supported the textures become non-readable (their CPU copy is freed).</summary>
+        public static unsafe void UploadAll(AgeingManager manager, Texture2D albedo, Texture2D height)
+        {
+            int size = manager.Size;
+            NativeArray<byte> a = albedo.GetPixelData<byte>(0);
+            manager.CopyAlbedo((byte*)a.GetUnsafePtr(), a.Length);
+            if (height.format == TextureFormat.R16)
+            {
+                NativeArray<ushort> h = height.GetPixelData<ushort>(0);
+                manager.CopyHeight((ushort*)h.GetUnsafePtr(), h.Length);
+            }
+            else
+            {
+                ushort[] values = manager.Height();
+                WriteHeight(values, size, size, size, height);
+            }
+            bool freeCpu = TilesSupported;
+            albedo.Apply(false, freeCpu);
+            height.Apply(false, freeCpu);
+            UploadedBytes += (long)size * size * (4 + HeightBytes(height.format));
+        }
+
+        /// <summary>Sends the texels of <paramref name="rect"/> from the manager to the textures.</summary>
+        public static unsafe void UploadRect(AgeingManager manager, PixelRect rect, Texture2D albedo, Texture2D height)
+        {
+            if (rect.IsEmpty) return;
+            if (!TilesSupported)
+            {
+                NativeArray<byte> a = albedo.GetPixelData<byte>(0);
+                manager.CopyAlbedoRect(rect, (byte*)a.GetUnsafePtr(), a.Length);
+                if (height.format == TextureFormat.R16)
+                {
+                    NativeArray<ushort> h = height.GetPixelData<ushort>(0);
+                    manager.CopyHeightRect(rect, (ushort*)h.GetUnsafePtr(), h.Length);
+                }
+                else
+                {
+                    ushort[] values = PackedHeight(manager, rect);
+                    WriteHeightAt(values, rect, manager.Size, height);
+                }
+                albedo.Apply(false);
+                height.Apply(false);
+                UploadedBytes += (long)manager.Size * manager.Size * (4 + HeightBytes(height.format));
+                return;
+            }
+            int x1 = rect.X + rect.Width, y1 = rect.Y + rect.Height;
+            for (int ty = rect.Y / TileEdge * TileEdge; ty < y1; ty += TileEdge)
+            {
+                for (int tx = rect.X / TileEdge * TileEdge; tx < x1; tx += TileEdge)
+                {
+                    int x = System.Math.Max(tx, rect.X), y = System.Math.Max(ty, rect.Y);
+                    int w = System.Math.Min(tx + TileEdge, x1) - x, h = System.Math.Min(ty + TileEdge, y1) - y;
+                    UploadTile(manager, new PixelRect(x, y, w, h), albedo, height);
+                }
+            }
+        }
+
+        static unsafe void UploadTile(AgeingManager manager, PixelRect cell, Texture2D albedo, Texture2D height)
+        {
+            int edge = StagingEdge(System.Math.Max(cell.Width, cell.Height));
+            var tight = new PixelRect(0, 0, cell.Width, cell.Height);
+
+            Texture2D sa = Staging(TextureFormat.RGBA32, edge, false);
+            fixed (byte* tmp = s_Albedo)
+            {
+                manager.CopyAlbedoPacked(cell, tmp, s_Albedo.Length);
+                NativeArray<byte> dst = sa.GetPixelData<byte>(0);
+                PixelRect.CopyInto(tight, tmp, 4, edge, (byte*)dst.GetUnsafePtr(), dst.Length);
+            }
+            sa.Apply(false);
+            Graphics.CopyTexture(sa, 0, 0, 0, 0, cell.Width, cell.Height, albedo, 0, 0, cell.X, cell.Y);
+
+            Texture2D sh = Staging(height.format, edge, true);
+            fixed (ushort* tmp = s_Height)
+            {
+                manager.CopyHeightPacked(cell, tmp, s_Height.Length);
+                if (height.format == TextureFormat.R16)
+                {
+                    NativeArray<ushort> dst = sh.GetPixelData<ushort>(0);
+                    PixelRect.CopyInto(tight, (byte*)tmp, 2, edge, (byte*)dst.GetUnsafePtr(), dst.Length * 2);
+                }
+                else
+                {
+                    WriteHeight(s_Height, cell.Width, cell.Height, edge, sh);
+                }
+            }
+            sh.Apply(false);
+            Graphics.CopyTexture(sh, 0, 0, 0, 0, cell.Width, cell.Height, height, 0, 0, cell.X, cell.Y);
+            UploadedBytes += (long)edge * edge * (4 + HeightBytes(height.format));
+            UploadedTiles++;
+        }
+
+        static ushort[] PackedHeight(AgeingManager manager, PixelRect rect)
+        {
+            var values = new ushort[rect.Area];
+            unsafe
+            {
+                fixed (ushort* p = values) manager.CopyHeightPacked(rect, p, values.Length);
+            }
+            return values;
+        }
+
+        // Tightly packed w × h height values into rows of `stride` texels of a RHalf or RFloat texture.
+        static void WriteHeight(ushort[] values, int w, int h, int stride, Texture2D texture)
+        {
+            if (texture.format == TextureFormat.RHalf)
+            {
+                NativeArray<ushort> dst = texture.GetPixelData<ushort>(0);
+                for (int y = 0; y < h; y++)
+                    for (int x = 0; x < w; x++) dst[y * stride + x] = HalfFloat.FromSingle(values[y * w + x] / 65535f);
+            }
+            else
+            {
+                NativeArray<float> dst = texture.GetPixelData<float>(0);
+                for (int y = 0; y < h; y++)
+                    for (int x = 0; x < w; x++) dst[y * stride + x] = values[y * w + x] / 65535f;
+            }
+        }
+
+        static void WriteHeightAt(ushort[] values, PixelRect rect, int size, Texture2D texture)
+        {
+            if (texture.format == TextureFormat.RHalf)
+            {
+                NativeArray<ushort> dst = texture.GetPixelData<ushort>(0);
+                for (int y = 0; y < rect.Height; y++)
+                    for (int x = 0; x < rect.Width; x++) dst[(rect.Y + y) * size + rect.X + x] = HalfFloat.FromSingle(values[y * rect.Width + x] / 65535f);
+            }
+            else
+            {
+                NativeArray<float> dst = texture.GetPixelData<float>(0);
+                for (int y = 0; y < rect.Height; y++)
+                    for (int x = 0; x < rect.Width; x++) dst[(rect.Y + y) * size + rect.X + x] = values[y * rect.Width + x] / 65535f;
+            }
+        }
+
+        /// <summary>Bytes a height texel takes in <paramref name="format"/>.</summary>
+        public static int HeightBytes(TextureFormat format)
+        {
+            return format == TextureFormat.RFloat ? 4 : 2;
+        }
+
+        /// <summary>The staging edge for a cell whose longer side is <paramref name="side"/> texels.</summary>
+        public static int StagingEdge(int side)
+        {
+            int edge = 8;
+            while (edge < side) edge *= 2;
+            return edge;
+        }
+
+        static Texture2D Staging(TextureFormat format, int edge, bool linear)
+        {
+            long key = ((long)format << 32) | ((long)edge << 1) | (linear ? 1L : 0L);
+            Texture2D[] ring;
+            if (!s_Staging.TryGetValue(key, out ring))
+            {
+                ring = new Texture2D[Ring];
+                s_Staging[key] = ring;
+                s_Next[key] = 0;
+            }
+            int i = s_Next[key];
+            s_Next[key] = (i + 1) % Ring;
+            if (ring[i] == null)
+                ring[i] = new Texture2D(edge, edge, format, false, linear) { name = "Ripe staging " + edge, hideFlags = HideFlags.HideAndDontSave };
+            return ring[i];
+        }
+
+        /// <summary>Frees the staging textures and zeroes the counters (a new play session).</summary>
+        public static void Reset()
+        {
+            foreach (Texture2D[] ring in s_Staging.Values)
+                foreach (Texture2D t in ring)
+                    if (t != null) Object.Destroy(t);
+            s_Staging.Clear();
+            s_Next.Clear();
+            UploadedBytes = 0;
+            UploadedTiles = 0;
+        }
+    }
+}
