@@ -3,7 +3,7 @@
 //! gives the expected maximum and RMS; bad surfaces are refused by name.
 
 use glam::{Quat, Vec3};
-use ripe::shape::deviation::{Reference, closest_on_triangle, surface_deviation};
+use ripe::stages::shape::deviation::{Reference, closest_on_triangle, surface_deviation};
 
 const R: f32 = 0.04;
 const LAT: usize = 64;
