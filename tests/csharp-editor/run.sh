@@ -91,7 +91,7 @@ if [ "$engine_ok" -eq 1 ]; then
     runtime+=("$out/NativeMethods.mono.cs")
   fi
   # 649/414: fields Unity serialises are assigned by Unity, not by code.
-  compile "Runtime (with Layout) compiles against the stand-in" "$out/Ripe.Runtime.dll" -unsafe -nowarn:414,649,1691 \
+  compile "Runtime (with Layout) compiles against the stand-in" "$out/Ripe.Runtime.dll" -unsafe -define:RIPE_PHYSICS -nowarn:414,649,1691 \
     -r:"$out/UnityEngine.dll" "${runtime[@]}" && runtime_ok=1
 else
   fail "Runtime compiles (needs UnityEngine stand-in)"

@@ -7,7 +7,10 @@
 #   3. compile the UnityEngine stand-in (tests/unity_stub) and the whole Unity layer against it.
 #   4. compile the NUnit tests (unity_package/Tests/Runtime) and run them with nunit-console,
 #      LD_LIBRARY_PATH pointing at ${CARGO_TARGET_DIR:-target}/release/libripe.so.
-#   5. compile and run the budget benchmark (tests/csharp/bench): printed, not timed.
+#   4b. lifecycle tests (tests/csharp/lifecycle) against the behaving stand-in and the library;
+#   4c. pack the UPM tarball (Tools~/pack.py), check it, load the library from it on Mono;
+#   5. compile and run the budget benchmark (tests/csharp/bench): printed, not timed;
+#   6. the spawn / live-upload benchmark (tests/csharp/bench-unity): printed, not timed.
 # Last line: `N passed, N failed` (each NUnit test counts, and each step above).
 set -u -o pipefail
 cd "$(dirname "$0")/../.."
@@ -89,7 +92,8 @@ mapfile -t stub_src < <(find tests/unity_stub -name '*.cs' ! -path '*/UnityEdito
 if mcs -langversion:7.2 -nologo -unsafe -target:library -out:"$build/UnityEngine.dll" "${stub_src[@]}"; then
   ok "compile UnityEngine stand-in"
   mapfile -t unity_src < <(find "$pkg/Runtime" -name '*.cs' ! -path '*/Generated/*' | sort)
-  if mcs -langversion:7.2 -nologo -unsafe -target:library -nowarn:414,649,1691 -r:"$build/UnityEngine.dll" -out:"$build/Ripe.Runtime.Unity.dll" \
+  # RIPE_PHYSICS: the physics module is present (Ripe.Runtime.asmdef versionDefines).
+  if mcs -langversion:7.2 -nologo -unsafe -target:library -define:RIPE_PHYSICS -nowarn:414,649,1691 -r:"$build/UnityEngine.dll" -out:"$build/Ripe.Runtime.Unity.dll" \
       "${unity_src[@]}" "$build/NativeMethods.mono.cs"; then
     ok "compile Unity layer against the stand-in"
   else
@@ -175,6 +179,29 @@ else
   bad "lifecycle tests need the Unity layer and $libdir/libripe.so"
 fi
 
+# 4c. The installable package: Tools~/pack.py makes the UPM tarball with the library built here;
+#     it is unpacked and checked (.meta ↔ asset, npm-pack layout), and the library is loaded from it.
+pkgdir="$build/tarball"
+rm -rf "$pkgdir"
+mkdir -p "$pkgdir"
+if [ -f "$libdir/libripe.so" ] && python3 "$pkg/Tools~/pack.py" --out "$pkgdir" --lib "Runtime/Plugins/Linux/x86_64/libripe.so=$libdir/libripe.so"; then
+  ok "pack the UPM tarball"
+  tgz=$(ls "$pkgdir"/com.ripe.produce-*.tgz)
+  if python3 tests/csharp/package/check_tarball.py "$tgz" "$pkgdir/unpacked"; then ok "tarball: every .meta has its asset and every asset its .meta"; else bad "tarball contents"; fi
+  plug="$root/$pkgdir/unpacked/package/Runtime/Plugins/Linux/x86_64"
+  if mcs -langversion:7.2 -nologo -r:"$build/Ripe.Runtime.dll" -out:"$build/LoadFromPackage.exe" tests/csharp/package/LoadFromPackage.cs \
+      && (cd "$build" && LD_LIBRARY_PATH="$plug" timeout 60 mono LoadFromPackage.exe "$plug"); then
+    ok "the library loads from the unpacked package on Mono"
+  else
+    bad "the library loads from the unpacked package on Mono"
+  fi
+else
+  bad "pack the UPM tarball (Tools~/pack.py)"
+fi
+# No .meta in git without its asset in git.
+orphans=$(git ls-files "$pkg" | python3 -c 'import sys; s=set(l.strip() for l in sys.stdin); d=set(); [d.update("/".join(p.split("/")[:i]) for i in range(1, len(p.split("/")))) for p in s]; print("\n".join(sorted(m for m in s if m.endswith(".meta") and m[:-5] not in s and m[:-5] not in d)))')
+if [ -z "$orphans" ]; then ok "git holds no .meta without its asset"; else echo "$orphans"; bad "orphan .meta files in git"; fi
+
 # 5. The budget benchmark (printed, never a pass/fail on time).
 if mcs -langversion:7.2 -nologo -unsafe -optimize+ -r:"$build/Ripe.Runtime.dll" -out:"$build/RipeBench.exe" tests/csharp/bench/*.cs "$pkg/Tests/Runtime/TestPresetData.cs"; then
   if (cd "$build" && LD_LIBRARY_PATH="$libdir${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" timeout 300 mono RipeBench.exe ${RIPE_BENCH_ARGS:-}); then
@@ -184,6 +211,18 @@ if mcs -langversion:7.2 -nologo -unsafe -optimize+ -r:"$build/Ripe.Runtime.dll" 
   fi
 else
   bad "compile budget benchmark"
+fi
+
+# 6. The spawning and live-upload benchmark through the stand-in (printed, never a pass/fail on time).
+if [ -f "$build/Ripe.Runtime.Unity.dll" ] && mcs -langversion:7.2 -nologo -unsafe -optimize+ -r:"$build/UnityEngine.dll" -r:"$build/Ripe.Runtime.Unity.dll" \
+    -out:"$build/RipeSpawnBench.exe" tests/csharp/bench-unity/*.cs; then
+  if (cd "$build" && LD_LIBRARY_PATH="$libdir${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" timeout 300 mono RipeSpawnBench.exe ${RIPE_SPAWN_BENCH_ARGS:-200 256 90 1}); then
+    ok "spawn benchmark ran"
+  else
+    bad "spawn benchmark"
+  fi
+else
+  bad "compile spawn benchmark"
 fi
 
 finish

@@ -149,6 +149,9 @@ namespace Ripe.Tests.Lifecycle
                     foreach (LOD l in g.GetLODs()) Assert.AreSame(item.GetComponent<MeshRenderer>().sharedMaterial, l.renderers[0].sharedMaterial, "one material per item, shared by its LODs");
                 }
                 Assert.AreEqual(RipeSession.ProduceMaterial, item.GetComponent<MeshRenderer>().sharedMaterial.name, "the material comes from Resources");
+                Assert.IsTrue(item.GetComponent<MeshCollider>() != null && item.GetComponent<MeshCollider>().convex, "a convex collider to grab");
+                Assert.That(item.Mass, Is.InRange(0.02f, 1.0f), "mass from volume × density: a fruit weighs grams to a kilogram");
+                Assert.AreEqual(item.Mass, item.GetComponent<Rigidbody>().mass);
             }
             Assert.AreEqual(6, ProduceItem.Active.Count);
             Assert.IsEmpty(StandIn.LogsOf("Error"));

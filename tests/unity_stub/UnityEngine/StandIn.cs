@@ -203,16 +203,21 @@ namespace UnityEngine
             c.m_Destroyed = true;
         }
 
+        static readonly Dictionary<KeyValuePair<Type, string>, MethodInfo> s_Messages = new Dictionary<KeyValuePair<Type, string>, MethodInfo>();
+
         internal static void Call(object target, string message)
         {
-            for (Type t = target.GetType(); t != null && t != typeof(MonoBehaviour) && t != typeof(ScriptableObject); t = t.BaseType)
+            var key = new KeyValuePair<Type, string>(target.GetType(), message);
+            MethodInfo m;
+            if (!s_Messages.TryGetValue(key, out m))
             {
-                MethodInfo m = t.GetMethod(message, BindingFlags.Instance | BindingFlags.Public | BindingFlags.NonPublic | BindingFlags.DeclaredOnly, null, Type.EmptyTypes, null);
-                if (m == null) continue;
-                try { m.Invoke(target, null); }
-                catch (TargetInvocationException e) { throw new Exception(target.GetType().Name + "." + message + " threw: " + e.InnerException.Message, e.InnerException); }
-                return;
+                for (Type t = target.GetType(); m == null && t != null && t != typeof(MonoBehaviour) && t != typeof(ScriptableObject); t = t.BaseType)
+                    m = t.GetMethod(message, BindingFlags.Instance | BindingFlags.Public | BindingFlags.NonPublic | BindingFlags.DeclaredOnly, null, Type.EmptyTypes, null);
+                s_Messages[key] = m;
             }
+            if (m == null) return;
+            try { m.Invoke(target, null); }
+            catch (TargetInvocationException e) { throw new Exception(target.GetType().Name + "." + message + " threw: " + e.InnerException.Message, e.InnerException); }
         }
     }
 

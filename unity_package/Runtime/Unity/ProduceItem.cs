@@ -239,6 +239,28 @@ namespace Ripe
             _surface = GetComponent<AgeingSurface>();
             if (_surface == null) _surface = gameObject.AddComponent<AgeingSurface>();
             _surface.Initialise(_preset, seed, textureSize, startDay, ageing, renderers.ToArray());
+            MeshArrays lod0 = sources[0].ToArrays(false);
+            AddPhysics(_meshes[_meshes.Count - 1], MeshVolume.Of(lod0.Positions, lod0.Indices));
+        }
+
+        /// <summary>Mass in kilograms: LOD 0's enclosed volume × the species' density (after Build).</summary>
+        public float Mass { get; private set; }
+
+        // A convex collider of the coarsest LOD (Unity hulls it) and a kinematic rigidbody with the
+        // item's mass, so a grab (XR Interaction Toolkit, or any physics hand) can pick it up; it
+        // stays put on the shelf until something makes it non-kinematic.
+        void AddPhysics(Mesh colliderMesh, double volume)
+        {
+            Mass = (float)(volume * MeshVolume.DensityOf(PresetId));
+#if RIPE_PHYSICS
+            MeshCollider collider = GetComponent<MeshCollider>();
+            if (collider == null) collider = gameObject.AddComponent<MeshCollider>();
+            collider.convex = true;
+            collider.sharedMesh = colliderMesh;
+            Rigidbody body = GetComponent<Rigidbody>();
+            if (body == null) { body = gameObject.AddComponent<Rigidbody>(); body.isKinematic = true; }
+            body.mass = Mass;
+#endif
         }
 
         /// <summary>Starts a bruise at texture coordinate (u, v) covering <paramref name="radius"/>

@@ -1,0 +1,174 @@
+// Spawning and live-upload benchmark of the Unity layer on Mono (printed, never a timed test),
+// through the behaving stand-in (tests/unity_stub) and the real native library:
+//   1. a 200-item shelf spawned generated (ShelfSpawner.Spawn: one native batch per species with
+//      every LOD, shared ageing preparation, live managers, first whole upload);
+//   2. the same shelf spawned from a layout's bake (baked mesh and maps: no native call);
+//   3. live ageing frames: bytes sent to the GPU per frame by the tile upload (TileUpload).
+//
+//   mono RipeSpawnBench.exe [items=200] [size=256] [frames=180] [runs=3]
+//
+// What it cannot measure here: the GPU's own cost of Apply and CopyTexture, Unity's object
+// creation (GameObject, Mesh) in native code, and the render thread.
+using System;
+using System.Collections.Generic;
+using System.Diagnostics;
+using System.Reflection;
+using Ripe;
+using Ripe.Layout;
+using UnityEngine;
+
+static class SpawnBench
+{
+    static void Set(object target, string field, object value)
+    {
+        target.GetType().GetField(field, BindingFlags.Instance | BindingFlags.NonPublic).SetValue(target, value);
+    }
+
+    static double Median(List<double> v) { v.Sort(); return v[v.Count / 2]; }
+
+    static ShelfSpawner Spawner(int columns, int rows, AgeingMode mode, int size, string id, ShelfLayout layout)
+    {
+        var go = new GameObject("Shelf");
+        go.SetActive(false);
+        ShelfSpawner s = go.AddComponent<ShelfSpawner>();
+        Set(s, "columns", columns);
+        Set(s, "rows", rows);
+        Set(s, "size", new Vector3(0.12f * columns, 0.3f, 0.14f * rows));
+        Set(s, "ageing", mode);
+        Set(s, "textureSize", size);
+        Set(s, "spawnOnStart", false);
+        Set(s, "species", new[] { new SpeciesShare(id, 1) });
+        if (layout != null) Set(s, "layout", layout);
+        go.SetActive(true);
+        return s;
+    }
+
+    static int Main(string[] args)
+    {
+        int items = args.Length > 0 ? int.Parse(args[0]) : 200;
+        int size = args.Length > 1 ? int.Parse(args[1]) : 256;
+        int frames = args.Length > 2 ? int.Parse(args[2]) : 180;
+        int runs = args.Length > 3 ? int.Parse(args[3]) : 3;
+        int columns = 20, rows = (items + columns - 1) / columns;
+        StandIn.KeepGpuCopies = false; // count bytes, keep no copies
+        foreach (string path in new[] { RipeSession.ProduceMaterial, RipeSession.ProduceBakedMaterial, RipeSession.ProduceUrpMaterial, RipeSession.ProduceBakedUrpMaterial })
+            StandIn.ResourceAssets[path] = new Material(StandIn.NewShader(path, false)) { name = path };
+        string id = null;
+        foreach (string b in Preset.BuiltinIds())
+            using (Preset p = Preset.Builtin(b))
+            using (var m = new AgeingManager(p, 1, 8))
+                if (m.PSystemCount > 0) { id = b; break; }
+        id = id ?? Preset.BuiltinIds()[0];
+        Console.WriteLine("spawn bench: {0} items ({1} × {2}) of {3}, {4}² live textures, {5} runs, {6} cores (Mono {7})",
+            columns * rows, columns, rows, id, size, runs, Environment.ProcessorCount, Environment.Version);
+
+        // 1. Generated, live mode (the clock exists so items register).
+        var clockGo = new GameObject("Clock");
+        clockGo.SetActive(false);
+        AgeingClock clock = clockGo.AddComponent<AgeingClock>();
+        Set(clock, "daysPerSecond", 1f);
+        Set(clock, "frameBudgetMilliseconds", 2f);
+        clockGo.SetActive(true);
+        var generated = new List<double>();
+        ShelfSpawner live = null;
+        for (int r = 0; r < runs; r++)
+        {
+            if (live != null) { UnityEngine.Object.Destroy(live.gameObject); StandIn.FlushDestroyed(); }
+            live = Spawner(columns, rows, AgeingMode.Live, size, id, null);
+            var sw = Stopwatch.StartNew();
+            live.Spawn();
+            generated.Add(sw.Elapsed.TotalSeconds);
+        }
+        {
+            // Where the time goes: the native parts alone, on the same seeds.
+            Preset p = RipeSession.Builtin(id);
+            var s = new ulong[columns * rows];
+            var d = new float[s.Length];
+            for (int i = 0; i < s.Length; i++) { s[i] = 7 + (ulong)i; d[i] = 0.25f; }
+            var sw = Stopwatch.StartNew();
+            ProduceMesh[][] meshes = ProduceMesh.GenerateBatchLods(p, s, d, 0);
+            double gen = sw.Elapsed.TotalSeconds;
+            sw.Restart();
+            AgeingPreparation prep = RipeSession.Preparation(p, size);
+            var managers = new List<AgeingManager>();
+            for (int i = 0; i < s.Length; i++) managers.Add(new AgeingManager(prep, s[i]));
+            double age = sw.Elapsed.TotalSeconds;
+            sw.Restart();
+            foreach (AgeingManager m in managers) { m.Seek(0); m.Albedo(); m.Height(); }
+            double first = sw.Elapsed.TotalSeconds;
+            foreach (ProduceMesh[] l in meshes) foreach (ProduceMesh m in l) m.Dispose();
+            foreach (AgeingManager m in managers) m.Dispose();
+            Console.WriteLine("spawn bench: of which native: meshes (one batch, every LOD) {0:F3} s, live managers from the shared preparation {1:F3} s, first textures {2:F3} s", gen, age, first);
+        }
+        Console.WriteLine("spawn bench: generated (live, first upload included): median {0:F3} s, runs {1} (goal ≤ 2 s on 2 cores)",
+            Median(new List<double>(generated)), string.Join(" ", generated.ConvertAll(x => x.ToString("F3"))));
+
+        // 3. Live frames: bytes to the GPU per frame at 1 day/s, then with a bruise per frame.
+        StandIn.DeltaTime = 1f / 90f;
+        var perFrame = new List<double>();
+        var frameMs = new List<double>();
+        for (int f = 0; f < frames; f++)
+        {
+            long before = TileUpload.UploadedBytes;
+            var sw = Stopwatch.StartNew();
+            StandIn.Frame();
+            frameMs.Add(sw.Elapsed.TotalMilliseconds);
+            perFrame.Add(TileUpload.UploadedBytes - before);
+        }
+        double total = 0; foreach (double b in perFrame) total += b;
+        long whole = (long)live.Items.Count * size * size * (4 + TileUpload.HeightBytes(TileUpload.HeightFormat()));
+        Console.WriteLine("spawn bench: live upload at 1 day/s: {0:F0} bytes a frame on average, median {1:F0}, max {2:F0} (the whole textures of every item: {3} bytes); frame median {4:F2} ms",
+            total / frames, Median(new List<double>(perFrame)), Max(perFrame), whole, Median(frameMs));
+        var bruise = new List<double>();
+        for (int f = 0; f < Math.Min(frames, 60); f++)
+        {
+            live.Items[f % live.Items.Count].StartBruise(new Vector2(0.3f + 0.004f * f, 0.5f));
+            long before = TileUpload.UploadedBytes;
+            StandIn.Frame();
+            bruise.Add(TileUpload.UploadedBytes - before);
+        }
+        Console.WriteLine("spawn bench: one bruise a frame: median {0:F0} bytes a frame, max {1:F0}", Median(bruise), Max(bruise));
+        UnityEngine.Object.Destroy(live.gameObject);
+        StandIn.FlushDestroyed();
+
+        // 2. From a bake: every slot's stimulus baked (mesh asset + maps), baked mode.
+        Preset preset = RipeSession.Builtin(id);
+        var layout = ScriptableObject.CreateInstance<ShelfLayout>();
+        layout.Model.Resize(columns * rows);
+        var seeds = new ulong[columns * rows];
+        var defs = new float[seeds.Length];
+        for (int i = 0; i < seeds.Length; i++) { seeds[i] = 1000 + (ulong)i; defs[i] = (i % 4) / 4f; }
+        var bakes = new List<BakedVariant>();
+        ProduceMesh[][] lods = ProduceMesh.GenerateBatchLods(preset, seeds, defs, 0);
+        for (int i = 0; i < seeds.Length; i++)
+        {
+            layout.Model.Assign(i, new StimulusSpec(id, preset.Hash, seeds[i], defs[i]), 0f);
+            bakes.Add(new BakedVariant
+            {
+                PresetHash = preset.Hash, Seed = seeds[i], Deformity = defs[i], Mesh = ProduceMeshBuilder.Build(lods[i][0]),
+                Albedo = new Texture2D(8, 8, TextureFormat.RGBA32, false, true), Arrival = new Texture2D(8, 8, TextureFormat.RGBAHalf, false, true),
+                Departure = new Texture2D(8, 8, TextureFormat.RGBAHalf, false, true), Ramps = new Texture2D(8, 8, TextureFormat.RGBAFloat, false, true),
+                Time = new Vector4(0f, 1f, 20f, 2f), RampDays = new Vector4(1f, 1f, 1f, 1f), HeightScaleMm = 1f,
+            });
+            foreach (ProduceMesh m in lods[i]) m.Dispose();
+        }
+        layout.SetBaked(bakes, layout.ComputeHash());
+        var baked = new List<double>();
+        ShelfSpawner fromBake = null;
+        for (int r = 0; r < runs; r++)
+        {
+            if (fromBake != null) { UnityEngine.Object.Destroy(fromBake.gameObject); StandIn.FlushDestroyed(); }
+            fromBake = Spawner(columns, rows, AgeingMode.Baked, size, id, layout);
+            int meshes = StandIn.MeshesCreated;
+            var sw = Stopwatch.StartNew();
+            fromBake.Spawn();
+            baked.Add(sw.Elapsed.TotalSeconds);
+            if (StandIn.MeshesCreated != meshes) { Console.WriteLine("spawn bench: the baked spawn made meshes"); return 1; }
+        }
+        Console.WriteLine("spawn bench: from a bake (baked mode, no native call): median {0:F4} s, runs {1} (goal ≤ 0.2 s)",
+            Median(new List<double>(baked)), string.Join(" ", baked.ConvertAll(x => x.ToString("F4"))));
+        return 0;
+    }
+
+    static double Max(List<double> v) { double m = 0; foreach (double x in v) m = Math.Max(m, x); return m; }
+}
