@@ -54,7 +54,7 @@ pub fn builtin(id: &str) -> Result<Species> {
         Some((_, json)) => Species::from_json(json),
         None => Err(Error::Unknown {
             kind: "preset",
-            name: id.to_owned(),
+            name: crate::validate::clip(id, crate::validate::MAX_TEXT_BYTES),
             hint: format!("built-in presets: {}", ids().collect::<Vec<_>>().join(", ")),
         }),
     }

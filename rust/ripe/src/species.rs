@@ -6,7 +6,7 @@ use sha2::{Digest, Sha256};
 
 use crate::ageing::AgeingSpec;
 use crate::shape::ShapeSpec;
-use crate::validate::Validator;
+use crate::validate::{MAX_TEXT_BYTES, Validator, clip};
 use crate::{Error, Limits, Result};
 
 /// Largest preset document accepted, in bytes.
@@ -45,18 +45,21 @@ impl Species {
                 limit: MAX_PRESET_BYTES as u64,
             });
         }
+        // A UTF-8 byte order mark (Windows editors write one) is not part of the document.
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         let mut de = serde_json::Deserializer::from_str(text);
         let species: Species = serde_path_to_error::deserialize(&mut de).map_err(|e| {
             let path = e.path().to_string();
             let path = if path == "." { String::new() } else { path };
+            // Both may echo the input (a key, an unknown variant): keep them short.
             Error::Json {
-                path,
-                message: e.into_inner().to_string(),
+                path: clip(&path, MAX_TEXT_BYTES),
+                message: clip(&e.into_inner().to_string(), MAX_TEXT_BYTES),
             }
         })?;
         de.end().map_err(|e| Error::Json {
             path: String::new(),
-            message: e.to_string(),
+            message: clip(&e.to_string(), MAX_TEXT_BYTES),
         })?;
         species.validate(limits)?;
         Ok(species)

@@ -4,6 +4,11 @@
 //! names the first one by its JSON path. This module then checks the rules serde cannot express
 //! (ranges, finiteness, references between nodes and p-systems) and collects *every* broken rule
 //! with its path, e.g. `shape.nodes[3].cross_section.scale.min: must be > 0`.
+//!
+//! The report stays small whatever the input: at most [`MAX_ERRORS`] errors are kept (the rest
+//! are counted in one closing line), every path and message is cut at [`MAX_TEXT_BYTES`], and an
+//! array whose length is out of bounds ([`Validator::length_in`]) gets one error, not one per
+//! element.
 
 use std::fmt;
 
@@ -26,6 +31,26 @@ impl fmt::Display for SpecError {
     }
 }
 
+/// Most errors one validation lists; any more are counted in a closing line.
+pub const MAX_ERRORS: usize = 64;
+
+/// Longest path or message kept in a [`SpecError`], in bytes; longer text (an echoed name, a
+/// deep path) is cut at a character boundary and marked with how much was left out.
+pub const MAX_TEXT_BYTES: usize = 240;
+
+/// `text` cut to at most `max` bytes (at a character boundary) plus a marker saying how many
+/// bytes were left out; unchanged when it fits. For error text that echoes input.
+pub fn clip(text: &str, max: usize) -> String {
+    if text.len() <= max {
+        return text.to_owned();
+    }
+    let mut end = max;
+    while !text.is_char_boundary(end) {
+        end -= 1;
+    }
+    format!("{}… ({} more bytes)", &text[..end], text.len() - end)
+}
+
 #[derive(Debug, Clone)]
 enum Segment {
     Key(String),
@@ -44,6 +69,8 @@ enum Segment {
 pub struct Validator {
     path: Vec<Segment>,
     errors: Vec<SpecError>,
+    /// Errors found beyond [`MAX_ERRORS`], counted but not kept.
+    dropped: usize,
 }
 
 impl Validator {
@@ -89,13 +116,22 @@ impl Validator {
         r
     }
 
-    /// Records an error at the current path.
+    /// Records an error at the current path (counted only, once [`MAX_ERRORS`] are kept).
     pub fn error(&mut self, message: impl Into<String>) {
-        let path = self.path();
+        if self.errors.len() >= MAX_ERRORS {
+            self.dropped += 1;
+            return;
+        }
+        let path = clip(&self.path(), MAX_TEXT_BYTES);
         self.errors.push(SpecError {
             path,
-            message: message.into(),
+            message: clip(&message.into(), MAX_TEXT_BYTES),
         });
+    }
+
+    /// Every error found so far, kept or only counted.
+    pub fn error_count(&self) -> usize {
+        self.errors.len() + self.dropped
     }
 
     /// Requires a finite number. Returns whether it was.
@@ -136,18 +172,38 @@ impl Validator {
         }
     }
 
-    /// The errors so far.
+    /// Requires an array length in `[lo, hi]`; returns whether it was, so that the caller checks
+    /// the elements only of an array of sound length (a million-entry array is one error).
+    pub fn length_in(&mut self, len: usize, lo: usize, hi: usize) -> bool {
+        if (lo..=hi).contains(&len) {
+            true
+        } else {
+            self.error(format!("must hold {lo} to {hi} entries (got {len})"));
+            false
+        }
+    }
+
+    /// The errors kept so far (at most [`MAX_ERRORS`]; see [`Validator::error_count`]).
     pub fn errors(&self) -> &[SpecError] {
         &self.errors
     }
 
-    /// `Ok(())` when no rule was broken, else [`crate::Error::Invalid`] with every error.
-    pub fn finish(self) -> crate::Result<()> {
+    /// `Ok(())` when no rule was broken, else [`crate::Error::Invalid`] with the errors kept and,
+    /// when more were found, a last one (empty path) saying how many more.
+    pub fn finish(mut self) -> crate::Result<()> {
         if self.errors.is_empty() {
-            Ok(())
-        } else {
-            Err(crate::Error::Invalid(self.errors))
+            return Ok(());
         }
+        if self.dropped > 0 {
+            self.errors.push(SpecError {
+                path: String::new(),
+                message: format!(
+                    "… and {} more errors (only the first {MAX_ERRORS} are listed)",
+                    self.dropped
+                ),
+            });
+        }
+        Err(crate::Error::Invalid(self.errors))
     }
 }
 
@@ -176,6 +232,31 @@ mod tests {
         );
         assert_eq!(errs[1].path, "x");
         assert!(errs[1].message.contains("finite"));
+    }
+
+    #[test]
+    fn errors_are_capped_and_clipped() {
+        let mut v = Validator::new();
+        let long = "é".repeat(10_000);
+        v.field(&long, |v| v.error(long.clone()));
+        for i in 0..10_000 {
+            v.index(i, |v| v.positive(-1.0));
+        }
+        assert_eq!(v.error_count(), 10_001);
+        match v.finish() {
+            Err(crate::Error::Invalid(e)) => {
+                assert_eq!(e.len(), MAX_ERRORS + 1);
+                assert!(e[0].path.len() < MAX_TEXT_BYTES + 32, "{}", e[0].path.len());
+                assert!(
+                    e[0].message.ends_with("(19760 more bytes)"),
+                    "{}",
+                    e[0].message
+                );
+                assert!(e[MAX_ERRORS].message.contains("9937 more errors"));
+            }
+            other => panic!("expected Invalid, got {other:?}"),
+        }
+        assert_eq!(clip("abc", 3), "abc");
     }
 
     #[test]

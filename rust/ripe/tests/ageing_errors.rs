@@ -280,8 +280,9 @@ fn species_presets_name_ageing_paths() {
 
 #[test]
 fn absurd_rates_are_held_not_hung() {
+    // `spontaneous_per_day` is bounded by validation (issue 15); it sits at its bound here.
     let json = r#"{ "end_days": 0.2, "psystems": [ { "name": "a", "initial_particles": 5,
-        "emission": { "spontaneous_per_day": 1e30, "rate_per_day": 1e30, "distance_mm": 1e30 },
+        "emission": { "spontaneous_per_day": 1e4, "rate_per_day": 1e30, "distance_mm": 1e30 },
         "propagation": { "rate_mm_per_day": 1e30, "distance_mm": 1e30 },
         "maturation": { "keys": [ { "age_days": 0, "rgba": [0, 0, 0, 1] } ] } } ] }"#;
     let s: AgeingSpec = serde_json::from_str(json).unwrap();

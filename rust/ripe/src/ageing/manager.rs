@@ -451,7 +451,7 @@ impl Manager {
         let Some(k) = self.prep.spec.psystem_index(psystem) else {
             return Err(Error::Unknown {
                 kind: "p-system",
-                name: psystem.to_owned(),
+                name: crate::validate::clip(psystem, crate::validate::MAX_TEXT_BYTES),
                 hint: format!("known: {}", self.psystem_names().join(", ")),
             });
         };

@@ -27,6 +27,9 @@ pub const MAX_STEPS: u64 = 1_000_000;
 pub const MAX_KEYS: usize = 64;
 /// Most particles a p-system may place at its start.
 pub const MAX_INITIAL_PARTICLES: u32 = 100_000;
+/// Largest `emission.spontaneous_per_day`: ten thousand new particles a day (the built-in presets
+/// use at most 350). Beyond it every step would be spent on particles that find no free texel.
+pub const MAX_SPONTANEOUS_PER_DAY: f64 = 10_000.0;
 
 fn default_end() -> f32 {
     10.0
@@ -294,7 +297,7 @@ pub struct PSystemSpec {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct EmissionSpec {
-    /// New particles per day appearing anywhere the mask allows (≥ 0). Default value: 0.
+    /// New particles per day appearing anywhere the mask allows, in `[0, 10000]`. Default value: 0.
     #[serde(default)]
     pub spontaneous_per_day: f32,
     /// New particles per day emitted by each existing particle (≥ 0). Default value: 0.
@@ -424,7 +427,9 @@ impl AgeingSpec {
         });
         v.field("base", |v| self.base.validate(v, limits));
         v.field("psystems", |v| {
-            v.count_in(self.psystems.len() as u64, 0, MAX_PSYSTEMS as u64);
+            if !v.length_in(self.psystems.len(), 0, MAX_PSYSTEMS) {
+                return;
+            }
             let mut names: BTreeMap<&str, usize> = BTreeMap::new();
             for (i, p) in self.psystems.iter().enumerate() {
                 v.index(i, |v| {
@@ -496,7 +501,9 @@ impl BaseTexture {
         match self {
             BaseTexture::Procedural { gradient, layers } => {
                 v.field("gradient", |v| {
-                    v.count_in(gradient.len() as u64, 0, MAX_KEYS as u64);
+                    if !v.length_in(gradient.len(), 0, MAX_KEYS) {
+                        return;
+                    }
                     let mut last = 0.0f32;
                     for (i, k) in gradient.iter().enumerate() {
                         v.index(i, |v| {
@@ -512,7 +519,9 @@ impl BaseTexture {
                     }
                 });
                 v.field("layers", |v| {
-                    v.count_in(layers.len() as u64, 0, MAX_KEYS as u64);
+                    if !v.length_in(layers.len(), 0, MAX_KEYS) {
+                        return;
+                    }
                     for (i, l) in layers.iter().enumerate() {
                         v.index(i, |v| {
                             v.field("rgb", |v| rgb(v, &l.rgb));
@@ -564,7 +573,9 @@ impl Field {
                 v.field("feather", |v| v.in_range(f64::from(*feather), 0.0, 0.5));
             }
             Field::Gradient { keys, .. } => v.field("keys", |v| {
-                v.count_in(keys.len() as u64, 1, MAX_KEYS as u64);
+                if !v.length_in(keys.len(), 1, MAX_KEYS) {
+                    return;
+                }
                 let mut last = 0.0f32;
                 for (i, k) in keys.iter().enumerate() {
                     v.index(i, |v| {
@@ -623,7 +634,9 @@ impl Field {
                 v.field("channel", |v| v.count_in(u64::from(*channel), 0, 3));
             }
             Field::Product { of } | Field::Max { of } => v.field("of", |v| {
-                v.count_in(of.len() as u64, 1, MAX_KEYS as u64);
+                if !v.length_in(of.len(), 1, MAX_KEYS) {
+                    return;
+                }
                 for (i, f) in of.iter().enumerate() {
                     v.index(i, |v| f.validate(v, limits, depth + 1));
                 }
@@ -669,7 +682,11 @@ impl PSystemSpec {
         v.field("emission", |v| {
             let e = &self.emission;
             v.field("spontaneous_per_day", |v| {
-                v.non_negative(f64::from(e.spontaneous_per_day))
+                v.in_range(
+                    f64::from(e.spontaneous_per_day),
+                    0.0,
+                    MAX_SPONTANEOUS_PER_DAY,
+                )
             });
             v.field("rate_per_day", |v| {
                 v.non_negative(f64::from(e.rate_per_day))
@@ -693,7 +710,9 @@ impl PSystemSpec {
         v.field("maturation", |v| {
             v.field("keys", |v| {
                 let keys = &self.maturation.keys;
-                v.count_in(keys.len() as u64, 0, MAX_KEYS as u64);
+                if !v.length_in(keys.len(), 0, MAX_KEYS) {
+                    return;
+                }
                 let mut last = 0.0f32;
                 for (i, k) in keys.iter().enumerate() {
                     v.index(i, |v| {

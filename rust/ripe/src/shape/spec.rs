@@ -351,7 +351,7 @@ impl ShapeSpec {
     /// Mesh settings; returns whether the numbers are usable for the resource estimate.
     fn validate_mesh(&self, v: &mut Validator, limits: &Limits) -> bool {
         let m = &self.mesh;
-        let before = v.errors().len();
+        let before = v.error_count();
         v.field("edge_length", |v| v.positive(f64::from(m.edge_length)));
         v.field("metaball_radius", |v| {
             v.positive(f64::from(m.metaball_radius));
@@ -386,7 +386,9 @@ impl ShapeSpec {
             )
         });
         v.field("lod_triangles", |v| {
-            v.count_in(m.lod_triangles.len() as u64, 1, MAX_LODS as u64);
+            if !v.length_in(m.lod_triangles.len(), 1, MAX_LODS) {
+                return;
+            }
             for (i, &t) in m.lod_triangles.iter().enumerate() {
                 v.index(i, |v| {
                     v.count_in(u64::from(t), 4, limits.max_triangles);
@@ -399,12 +401,12 @@ impl ShapeSpec {
                 });
             }
         });
-        v.errors().len() == before
+        v.error_count() == before
     }
 
     /// The skeleton tree and every node; returns whether the tree is well formed.
     fn validate_nodes(&self, v: &mut Validator, limits: &Limits) -> bool {
-        let before = v.errors().len();
+        let before = v.error_count();
         if self.nodes.is_empty() {
             v.error("must hold at least one node (the root)");
             return false;
@@ -415,11 +417,12 @@ impl ShapeSpec {
                 self.nodes.len(),
                 limits.max_nodes
             ));
+            return false;
         }
         for (i, node) in self.nodes.iter().enumerate() {
             v.index(i, |v| validate_node(node, i, self.nodes.len(), v));
         }
-        v.errors().len() == before
+        v.error_count() == before
     }
 }
 
@@ -463,7 +466,9 @@ fn validate_node(node: &Node, i: usize, count: usize, v: &mut Validator) {
             }
         });
         v.field("profile", |v| {
-            v.count_in(cs.profile.len() as u64, 0, MAX_PROFILE_SAMPLES as u64);
+            if !v.length_in(cs.profile.len(), 0, MAX_PROFILE_SAMPLES) {
+                return;
+            }
             for (k, &x) in cs.profile.iter().enumerate() {
                 v.index(k, |v| {
                     v.positive(f64::from(x));
