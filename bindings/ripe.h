@@ -25,6 +25,9 @@
  *    threads at once, and generation may run on several threads at once; an ageing manager is
  *    used from one thread at a time, and a call that finds it in use by another thread returns
  *    RIPE_STATUS_BUSY (it never blocks or races). Each function says its rule.
+ *  - Linking: libripe.so (ripe.dll, libripe.dylib) needs nothing more. The static libripe.a
+ *    also holds meshoptimizer's C++ objects, so a C program links the C++ runtime too:
+ *    cc app.c libripe.a -lstdc++ -lm -lpthread -ldl (macOS: -lc++ instead of -lstdc++).
  */
 
 #ifndef RIPE_H

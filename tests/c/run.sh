@@ -31,7 +31,7 @@ finish() {
 lib_dir=$(ripe_lib_dir)
 build=tests/build/c
 mkdir -p "$build"
-if [ ! -f "$lib_dir/libripe.so" ]; then
+if [ ! -f "$lib_dir/libripe.so" ] || [ ! -f "$lib_dir/libripe.a" ]; then
   echo "building the release library"
   step "cargo build --release -p ripe-ffi" cargo build --release -p ripe-ffi --quiet
 fi
@@ -56,6 +56,21 @@ every_export_called() {
   [ "$missing" -eq 0 ]
 }
 step "test_ripe.c calls every function of ripe.h" every_export_called
+# libripe.a holds meshoptimizer's C++: a C program links it with -lstdc++ (ripe.h and the README
+# say so); without it the link fails, which is why they say so.
+static_link() {
+  gcc -std=c99 -Wall -Wextra -Werror -Ibindings tests/c/static_link.c -o "$build/static_link" \
+    "$lib_dir/libripe.a" "$@" -lm -lpthread -ldl 2>"$build/static_link.err"
+}
+static_link_without_stdcxx_fails() { ! static_link; }
+static_link_with_stdcxx_runs() { static_link -lstdc++ && "$build/static_link"; }
+if [ -f "$lib_dir/libripe.a" ]; then
+  step "static link without -lstdc++ fails" static_link_without_stdcxx_fails
+  step "static link with -lstdc++ runs" static_link_with_stdcxx_runs
+else
+  echo "FAIL: $lib_dir/libripe.a is missing"
+  failed=$((failed + 1))
+fi
 step "bench_ripe.c compiles" gcc -std=c99 -O2 -Wall -Wextra -Werror -Ibindings \
   tests/c/bench_ripe.c -o "$build/bench_ripe" -L"$lib_dir" -lripe -Wl,-rpath,"$lib_dir"
 if ! gcc -std=c99 -Wall -Wextra -Werror -Ibindings -DRIPE_EXPECTED_VERSION="\"$version\"" \

@@ -168,12 +168,6 @@ pub unsafe extern "C" fn ripe_mesh_generate_batch(
                 format!("must be at most {RIPE_MAX_THREADS} (got {threads})"),
             ));
         }
-        let items = seeds
-            .iter()
-            .zip(deformities)
-            .enumerate()
-            .map(|(i, (&seed, &d))| Ok((seed, check_deformity(d, &format!("deformities[{i}]"))?)))
-            .collect::<FfiResult<Vec<(u64, f32)>>>()?;
         let species = self::preset(preset)?;
         let per_item = if lod == RIPE_ALL_LODS {
             lod_count(&species)
@@ -184,7 +178,14 @@ pub unsafe extern "C" fn ripe_mesh_generate_batch(
         let needed = count
             .checked_mul(per_item)
             .ok_or_else(|| Failure::argument("count", "count * LODs overflows"))?;
+        // The room for the handles first, as the header promises, then every deformity.
         let out = args::out_array(out_meshes, out_len, needed, "out_meshes")?;
+        let items = seeds
+            .iter()
+            .zip(deformities)
+            .enumerate()
+            .map(|(i, (&seed, &d))| Ok((seed, check_deformity(d, &format!("deformities[{i}]"))?)))
+            .collect::<FfiResult<Vec<(u64, f32)>>>()?;
         let threads = match threads {
             0 => std::thread::available_parallelism().map_or(1, |n| n.get()),
             n => n as usize,

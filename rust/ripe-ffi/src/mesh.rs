@@ -188,9 +188,10 @@ pub unsafe extern "C" fn ripe_mesh_generate_lods(
     out_len: usize,
 ) -> RipeStatus {
     guard(|| {
-        let deformity = check_deformity(deformity, "deformity")?;
         let species = self::preset(preset)?;
+        // The room for the handles first, as the header promises.
         let out = args::out_array(out_meshes, out_len, lod_count(&species), "out_meshes")?;
+        let deformity = check_deformity(deformity, "deformity")?;
         let variant = ripe::generate(&species, seed, deformity)?;
         let entries = split_lods(variant, RIPE_ALL_LODS)?;
         if entries.len() > out_len {

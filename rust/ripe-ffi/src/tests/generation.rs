@@ -245,6 +245,23 @@ fn a_batch_checks_every_argument_first() {
             RipeStatus::InvalidArgument
         );
         assert!(last_error().contains("deformities[1]"));
+        // Issue 15: the room for the handles is checked before anything else about the items.
+        assert_eq!(
+            ripe_mesh_generate_batch(
+                p,
+                seeds.as_ptr(),
+                nan.as_ptr(),
+                2,
+                0,
+                1,
+                None,
+                std::ptr::null_mut(),
+                out.as_mut_ptr(),
+                1
+            ),
+            RipeStatus::BufferTooSmall
+        );
+        assert!(last_error().contains("out_meshes"), "{}", last_error());
         let ok = [0.1f32, 0.2];
         assert_eq!(
             ripe_mesh_generate_batch(
@@ -368,6 +385,11 @@ fn all_lods_come_from_one_generation_in_order() {
         assert_eq!(
             ripe_mesh_generate_lods(p, 21, f32::NAN, lods.as_mut_ptr(), n),
             RipeStatus::InvalidArgument
+        );
+        // The room is checked first, before the deformity (the header's promise).
+        assert_eq!(
+            ripe_mesh_generate_lods(p, 21, f32::NAN, lods.as_mut_ptr(), n - 1),
+            RipeStatus::BufferTooSmall
         );
         assert_eq!(
             ripe_mesh_generate_lods(p, 21, 0.3, lods.as_mut_ptr(), n),

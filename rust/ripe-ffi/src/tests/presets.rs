@@ -178,3 +178,26 @@ fn every_builtin_loads_by_name() {
         assert_eq!(ripe_preset_free(p), RipeStatus::Ok);
     }
 }
+
+#[test]
+fn error_text_stays_small_for_huge_input() {
+    // Issue 15: a 16 MiB unknown name was echoed whole; a million-entry array gave 87 MB.
+    let name = "n".repeat(16 << 20);
+    let mut p = RipePreset { id: 0xdead };
+    // SAFETY: live string of that length; writable output.
+    let st = unsafe { ripe_preset_load_builtin(name.as_ptr().cast(), name.len(), &mut p) };
+    assert_eq!(st, RipeStatus::UnknownName);
+    assert!(last_error().len() < 1_000, "{} bytes", last_error().len());
+    assert_eq!(p.id, 0xdead, "nothing written on failure");
+
+    let mut v: serde_json::Value = serde_json::from_str(preset_json()).unwrap();
+    v["shape"]["mesh"]["lod_triangles"] = (0..1_000_000).map(|_| 9).collect();
+    let json = v.to_string();
+    assert!(json.len() < ripe::MAX_PRESET_BYTES);
+    let (st, _) = load(&json);
+    assert_eq!(st, RipeStatus::InvalidPreset);
+    assert!(last_error().len() < 1_000, "{} bytes", last_error().len());
+    let (verdict, report) = validate(&json);
+    assert_eq!(verdict, RipeStatus::InvalidPreset);
+    assert!(report.len() < 1_000, "{} bytes", report.len());
+}
