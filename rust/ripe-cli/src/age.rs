@@ -53,9 +53,6 @@ pub fn parse_days(s: &str) -> Result<Vec<f32>, Failure> {
         }
     }
     let [a, b, step] = v;
-    if a < 0.0 {
-        return Err(bad("START must be >= 0"));
-    }
     if b < a {
         return Err(bad("END must be >= START"));
     }
@@ -67,6 +64,24 @@ pub fn parse_days(s: &str) -> Result<Vec<f32>, Failure> {
         return Err(bad(&format!("{n} frames, at most {MAX_FRAMES}")));
     }
     Ok((0..n).map(|i| (a + i as f64 * step) as f32).collect())
+}
+
+/// The days `ripe age` shows without `--days`: the preset's whole ageing `[t0, t1]`, one day
+/// apart, or every few whole days when that would be more than [`MAX_FRAMES`] frames; the last
+/// frame is `t1` itself. Any valid preset gets at least one frame and at most [`MAX_FRAMES`].
+pub fn default_days(t0: f32, t1: f32) -> Vec<f32> {
+    let (t0, t1) = (f64::from(t0), f64::from(t1).max(f64::from(t0)));
+    let span = t1 - t0;
+    let step = (span / (MAX_FRAMES - 1) as f64).ceil().max(1.0);
+    let n = (span / step).floor() as usize + 1;
+    let mut days: Vec<f32> = (0..n).map(|i| (t0 + i as f64 * step) as f32).collect();
+    if days.last().is_some_and(|&d| f64::from(d) < t1 - 1e-4) {
+        if days.len() == MAX_FRAMES {
+            days.pop();
+        }
+        days.push(t1 as f32);
+    }
+    days
 }
 
 /// The label-friendly text of a day (`7.5`, `14`).
@@ -86,7 +101,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     let (t0, t1) = (manager.start_time(), manager.end_time());
     let days = match &a.days {
         Some(d) => parse_days(d)?,
-        None => parse_days(&format!("{t0}:{t1}:1"))?,
+        None => default_days(t0, t1),
     };
     if let Some(&first) = days.first() {
         if first < t0 {
@@ -187,12 +202,12 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         "strip": "strip.png",
     });
     write(&out.root().join("manifest.json"), &json_text(&manifest))?;
-    eprintln!(
+    crate::console::note(&format!(
         "wrote {} days of {} to {}",
         days.len(),
         species.id,
         out.root().display()
-    );
+    ));
     Ok(())
 }
 
@@ -241,6 +256,7 @@ mod tests {
             vec![0.0, 0.5, 1.0, 1.5, 2.0]
         );
         assert_eq!(parse_days("3:3:1").unwrap(), vec![3.0]);
+        assert_eq!(parse_days("-1:1:1").unwrap(), vec![-1.0, 0.0, 1.0]);
         assert_eq!(parse_days("0:1:0.3").unwrap().len(), 4);
         for bad in [
             "0:14",
@@ -248,7 +264,6 @@ mod tests {
             "5:1:1",
             "0:1:0",
             "0:1:-1",
-            "-1:2:1",
             "0:1e9:0.001",
             "0:inf:1",
         ] {
@@ -266,5 +281,29 @@ mod tests {
         ];
         assert_eq!(downscale_rgba(&rgba, 2, 1), vec![20, 30, 40]);
         assert_eq!(downscale_rgba(&rgba, 2, 4).len(), 48);
+    }
+
+    #[test]
+    fn default_days_fit_any_valid_preset() {
+        // Issue 15: `end_days: 4000` once asked for 4001 frames; `start_days: -1` was refused.
+        for (t0, t1) in [
+            (0.0, 40.0),
+            (-1.0, 40.0),
+            (0.0, 4000.0),
+            (-5.0, 1e5),
+            (3.0, 3.0),
+        ] {
+            let d = default_days(t0, t1);
+            assert!(
+                !d.is_empty() && d.len() <= MAX_FRAMES,
+                "{t0}..{t1}: {}",
+                d.len()
+            );
+            assert_eq!(d[0], t0);
+            assert_eq!(*d.last().unwrap(), t1);
+            assert!(d.windows(2).all(|w| w[1] > w[0]), "{t0}..{t1}");
+        }
+        assert_eq!(default_days(0.0, 3.0), [0.0, 1.0, 2.0, 3.0]);
+        assert_eq!(default_days(-1.0, 40.0).len(), 42);
     }
 }

@@ -12,8 +12,7 @@ use crate::Failure;
 /// or contains a path separator).
 pub fn load_species(preset: &str) -> Result<ripe::Species, Failure> {
     if preset.ends_with(".json") || preset.contains('/') || preset.contains('\\') {
-        let text =
-            std::fs::read_to_string(preset).map_err(|e| Failure::new(format!("{preset}: {e}")))?;
+        let text = crate::console::read_preset(Path::new(preset))?;
         return ripe::Species::from_json(&text).map_err(|e| {
             Failure::new(format!(
                 "{preset}: {e} (run `ripe validate {preset}` for every error)"

@@ -11,7 +11,8 @@ use ripe::export::{obj, png};
 use serde_json::json;
 
 use crate::common::{Progress, file_name, json_text, load_species, parallel_map};
-use crate::out::{OutDir, write};
+use crate::console::{check_interrupt, interrupted};
+use crate::out::{OutDir, UNFINISHED, write};
 use crate::{Failure, produce};
 
 /// Output format of `ripe generate`.
@@ -88,11 +89,15 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         .collect();
 
     // Claim every output before any work, so an existing file stops us before anything is written.
-    let out = OutDir::create(&a.out, a.force)?;
+    let mut out = OutDir::create(&a.out, a.force)?;
+    out.adopt_unfinished();
     let mut names: Vec<String> = stems.iter().flat_map(|s| item_files(s, a.format)).collect();
     names.push("manifest.json".into());
     names.push("manifest.csv".into());
     out.claim_all(&names)?;
+    out.claim(UNFINISHED)?;
+    // From here until the manifest is written the folder says that this run is unfinished.
+    out.mark_unfinished("generate", &names)?;
 
     // In chunks, so that memory stays bounded on large batches: shapes over the cores, then
     // textures and file bytes over the cores, then the files, all in input order.
@@ -105,13 +110,17 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     );
     for (c, chunk) in items.chunks(CHUNK).enumerate() {
         let base = c * CHUNK;
-        let variants = produce::variants(&species, chunk, a.threads, &|_, _| true)?;
+        // SIGINT/SIGTERM stop the batch between items (see `console`).
+        let variants = produce::variants(&species, chunk, a.threads, &|_, _| !interrupted());
+        check_interrupt()?;
+        let variants = variants?;
         for v in &variants {
             if a.lod >= v.lods.len() {
                 return Err(lod_error(a.lod, &species.id, v.lods.len()));
             }
         }
         let files = parallel_map(&variants, a.threads, |k, v| {
+            check_interrupt()?;
             let look = prep.start_look(v.seed)?;
             let mesh = &v.lods[a.lod];
             let stem = &stems[base + k];
@@ -165,6 +174,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         })?;
         for ((v, item_files), stem) in variants.iter().zip(&files).zip(&stems[base..]) {
             for (name, bytes) in item_files {
+                check_interrupt()?;
                 write(&out.root().join(name), bytes)?;
             }
             let mesh = &v.lods[a.lod];
@@ -218,13 +228,14 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     let mpath = out.root().join("manifest.json");
     write(&mpath, &json_text(&manifest))?;
     write(&out.root().join("manifest.csv"), csv.as_bytes())?;
-    eprintln!(
+    out.mark_finished()?;
+    crate::console::note(&format!(
         "wrote {} variants of {} to {} ({})",
         items.len(),
         species.id,
         out.root().display(),
         file_name(&mpath)
-    );
+    ));
     Ok(())
 }
 

@@ -12,6 +12,7 @@ use clap::{Parser, Subcommand};
 
 mod age;
 mod common;
+mod console;
 mod font;
 mod generate;
 mod market;
@@ -33,6 +34,14 @@ impl Failure {
         Failure {
             message: message.into(),
             code: 1,
+        }
+    }
+
+    /// Stop now without a word, exit 0: the reader of stdout went away (a closed pipe).
+    pub fn quiet() -> Self {
+        Failure {
+            message: String::new(),
+            code: 0,
         }
     }
 }
@@ -165,16 +174,16 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 } else {
                     format!(": {}", s.description)
                 };
-                println!("{id:<28} {}{desc}", s.name);
+                console::out(&format!("{id:<28} {}{desc}\n", s.name))?;
             }
             Ok(())
         }
         Command::Validate { file } => validate(&file),
         Command::Schema { markdown } => {
             if markdown {
-                print!("{}", schema::markdown());
+                console::out(&schema::markdown())?;
             } else {
-                print!("{}", schema::schema_text());
+                console::out(&schema::schema_text())?;
             }
             Ok(())
         }
@@ -248,7 +257,11 @@ fn run(cli: Cli) -> Result<(), Failure> {
             }
             let (w, h, rgb) = render::contact_sheet(&items, cell, columns);
             out::write(&out, &ripe::export::png::rgb8(w, h, &rgb)?)?;
-            eprintln!("wrote {} ({} items, {w}×{h})", out.display(), items.len());
+            console::note(&format!(
+                "wrote {} ({} items, {w}×{h})",
+                out.display(),
+                items.len()
+            ));
             Ok(())
         }
     }
@@ -256,17 +269,16 @@ fn run(cli: Cli) -> Result<(), Failure> {
 
 /// `ripe validate`: every error on its own line with the JSON path and a hint from the schema.
 fn validate(file: &std::path::Path) -> Result<(), Failure> {
-    let text = std::fs::read_to_string(file)
-        .map_err(|e| Failure::new(format!("{}: {e}", file.display())))?;
+    let text = console::read_preset(file)?;
     let errors: Vec<(String, String)> = match ripe::Species::from_json(&text) {
         Ok(s) => {
-            println!(
-                "{}: ok — {} `{}`, content hash {}",
+            console::out(&format!(
+                "{}: ok — {} `{}`, content hash {}\n",
                 file.display(),
                 s.name,
                 s.id,
                 s.content_hash()
-            );
+            ))?;
             return Ok(());
         }
         Err(ripe::Error::Json { path, message }) => vec![(path, message)],
@@ -279,12 +291,15 @@ fn validate(file: &std::path::Path) -> Result<(), Failure> {
         } else {
             format!("{path}: ")
         };
-        println!("{}: error: {at}{message}", file.display());
+        let mut text = format!("{}: error: {at}{message}\n", file.display());
         if let Some(h) = schema::hint_for(path) {
-            println!("  hint: `{path}` {h}");
+            text.push_str(&format!("  hint: `{path}` {h}\n"));
         } else if message.contains("unknown field") {
-            println!("  hint: check the spelling; `ripe schema --markdown` lists every field");
+            text.push_str(
+                "  hint: check the spelling; `ripe schema --markdown` lists every field\n",
+            );
         }
+        console::out(&text)?;
     }
     let n = errors.len();
     Err(Failure::new(format!(
@@ -316,14 +331,17 @@ fn main() -> ExitCode {
             let text = e.render().to_string();
             let first = text.lines().next().unwrap_or("bad arguments");
             let first = first.strip_prefix("error: ").unwrap_or(first);
-            eprintln!("ripe: error: {first} (see `ripe --help`)");
+            console::note(&format!("ripe: error: {first} (see `ripe --help`)"));
             return ExitCode::from(2);
         }
     };
-    match run(cli) {
+    console::install_interrupt_handler();
+    match run(cli).and_then(|()| console::flush()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(f) => {
-            eprintln!("ripe: error: {}", f.message);
+            if !f.message.is_empty() {
+                console::note(&format!("ripe: error: {}", f.message));
+            }
             ExitCode::from(f.code)
         }
     }

@@ -338,12 +338,12 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     });
     write(&out.root().join("manifest.json"), &json_text(&manifest))?;
     write(&out.root().join("manifest.csv"), csv.as_bytes())?;
-    eprintln!(
+    crate::console::note(&format!(
         "wrote a market of {} items ({} species) to {}",
         plan.len(),
         species.len(),
         out.root().display()
-    );
+    ));
     Ok(())
 }
 

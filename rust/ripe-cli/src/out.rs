@@ -12,7 +12,14 @@ use crate::Failure;
 pub struct OutDir {
     root: PathBuf,
     force: bool,
+    /// Names that may be replaced without `--force`: the files of an unfinished earlier run.
+    replaceable: std::collections::BTreeSet<String>,
 }
+
+/// The marker a command writes before its first output file and removes after its manifest:
+/// while it exists, the folder holds a run that did not finish (stopped by a signal, a full disk,
+/// an error), and it lists that run's files so that running the command again replaces them.
+pub const UNFINISHED: &str = "manifest.unfinished.json";
 
 fn check_writable(dir: &Path) -> Result<(), Failure> {
     let probe = dir.join(format!(".ripe-probe.{}.tmp", std::process::id()));
@@ -45,6 +52,7 @@ impl OutDir {
         Ok(OutDir {
             root: root.to_path_buf(),
             force,
+            replaceable: Default::default(),
         })
     }
 
@@ -53,11 +61,66 @@ impl OutDir {
         &self.root
     }
 
-    /// Claims a file name in the folder: fails when it exists and `--force` was not given.
+    /// Claims a file name in the folder: fails when it exists and `--force` was not given,
+    /// unless an unfinished run made it (see [`OutDir::adopt_unfinished`]).
     pub fn claim(&self, name: &str) -> Result<PathBuf, Failure> {
         let p = self.root.join(name);
-        claim_file(&p, self.force)?;
+        claim_file(&p, self.force || self.replaceable.contains(name))?;
         Ok(p)
+    }
+
+    /// Reads the [`UNFINISHED`] marker of an earlier run, when there is one, and lets its files
+    /// (and the marker) be replaced without `--force`. Returns how many files it listed.
+    pub fn adopt_unfinished(&mut self) -> usize {
+        let Ok(text) = std::fs::read_to_string(self.root.join(UNFINISHED)) else {
+            return 0;
+        };
+        let Ok(v) = serde_json::from_str::<serde_json::Value>(&text) else {
+            return 0;
+        };
+        let files: Vec<String> = v["files"]
+            .as_array()
+            .map(|a| {
+                a.iter()
+                    .filter_map(|f| f.as_str().map(String::from))
+                    .collect()
+            })
+            .unwrap_or_default();
+        // Only plain names in this folder: a marker cannot open up files elsewhere.
+        let n = files.len();
+        self.replaceable.extend(
+            files
+                .into_iter()
+                .filter(|f| !f.contains(['/', '\\']) && !f.starts_with('.')),
+        );
+        self.replaceable.insert(UNFINISHED.to_owned());
+        n
+    }
+
+    /// Writes the [`UNFINISHED`] marker listing `files` (the run's outputs) and what made them.
+    pub fn mark_unfinished(&self, command: &str, files: &[String]) -> Result<(), Failure> {
+        let marker = serde_json::json!({
+            "status": "unfinished",
+            "generator": format!("ripe {}", ripe::VERSION),
+            "command": command,
+            "note": "this run did not finish: its files may be missing or from an older run; \
+                     run the command again to replace them (no --force needed)",
+            "files": files,
+        });
+        write(
+            &self.root.join(UNFINISHED),
+            &crate::common::json_text(&marker),
+        )
+    }
+
+    /// Removes the [`UNFINISHED`] marker: the run's manifest is written.
+    pub fn mark_finished(&self) -> Result<(), Failure> {
+        let p = self.root.join(UNFINISHED);
+        match std::fs::remove_file(&p) {
+            Ok(()) => Ok(()),
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(()),
+            Err(e) => Err(Failure::new(format!("{}: {e}", p.display()))),
+        }
     }
 
     /// Claims every name, failing on the first that exists (before anything is written).
