@@ -47,10 +47,10 @@ pub const BANANA: &str = r#"{
       "emission": { "spontaneous_per_day": 350, "rate_per_day": 0.05, "distance_mm": 6,
         "probability": { "kind": "noise", "cells_u": 4, "cells_v": 6, "low": 0.2, "high": 0.8, "salt": 2 },
         "mask": { "kind": "region", "v": [0.04, 0.96] } },
-      "propagation": { "rate_mm_per_day": 0.5, "distance_mm": 0.9, "roughness": 0.5 },
+      "propagation": { "rate_mm_per_day": 0.6, "distance_mm": 1.8, "roughness": 0.6 },
       "maturation": { "keys": [
         { "age_days": 0, "rgba": [0.45, 0.32, 0.12, 0.0] },
-        { "age_days": 0.6, "rgba": [0.3, 0.2, 0.08, 0.85] },
+        { "age_days": 1.5, "rgba": [0.3, 0.2, 0.08, 0.85], "height_mm": -0.02 },
         { "age_days": 2.5, "rgba": [0.14, 0.09, 0.05, 1.0], "height_mm": -0.05 } ] },
       "transition": { "to": "decay", "after_days": 3, "probability": 0.35 } },
     { "name": "decay", "start_days": 5,

@@ -30,6 +30,7 @@ pub struct Bake {
     prep: Arc<Prepared>,
     arrival: Vec<Vec<f32>>,
     departure: Vec<Vec<f32>>,
+    coverage: Vec<Vec<u8>>,
     tiles: Vec<Vec<f32>>,
 }
 
@@ -74,12 +75,18 @@ impl Bake {
         m.run_to_end();
         let prep = Arc::clone(m.prepared());
         let s = prep.grid.size as usize;
-        let (arrival, departure): (Vec<_>, Vec<_>) = m.into_maps().into_iter().unzip();
+        let (mut arrival, mut departure, mut coverage) = (Vec::new(), Vec::new(), Vec::new());
+        for (a, d, c) in m.into_maps() {
+            arrival.push(a);
+            departure.push(d);
+            coverage.push(c);
+        }
         let tiles = arrival.iter().map(|a| composite::tile_min(a, s)).collect();
         Bake {
             prep,
             arrival,
             departure,
+            coverage,
             tiles,
         }
     }
@@ -139,6 +146,12 @@ impl Bake {
     /// empty when the p-system has no transition.
     pub fn departure_map(&self, k: usize) -> Option<&[f32]> {
         self.departure.get(k).map(Vec::as_slice)
+    }
+
+    /// Coverage per texel of p-system `k`, 0–255 (the share of the texel its region takes up,
+    /// multiplying the ramp's opacity: anti-aliased outlines); `None` for an unknown `k`.
+    pub fn coverage_map(&self, k: usize) -> Option<&[u8]> {
+        self.coverage.get(k).map(Vec::as_slice)
     }
 
     /// [`Bake::arrival_map`] quantised to `u16` (see the module doc for the scale).
@@ -230,10 +243,12 @@ impl Bake {
             .iter()
             .zip(&self.departure)
             .zip(&self.prep.ramps)
-            .map(|((a, d), r)| LayerView {
+            .zip(&self.coverage)
+            .map(|(((a, d), r), c)| LayerView {
                 arrival: a,
                 departure: d,
                 ramp: r,
+                coverage: c,
             })
             .collect()
     }

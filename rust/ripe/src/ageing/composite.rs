@@ -3,7 +3,7 @@
 //! One texel at time `t`: start from the base colour and zero height; for each p-system in
 //! order, bottom first, if the texel is covered (`arrival ≤ t < departure`) read its maturation
 //! ramp at age `t − arrival` and blend colour and height over what is below with the ramp's
-//! opacity (`c ← c + (c_k − c)·α_k`). The defect mask is the topmost covering p-system + 1.
+//! opacity times the texel's coverage (`c ← c + (c_k − c)·α_k·cov_k`). The defect mask is the topmost covering p-system + 1.
 //!
 //! This one function serves the live manager (texels the step touched) and the baked composite
 //! (every texel, rows with no covered texel copied from the base), which is why the two agree
@@ -24,6 +24,9 @@ pub struct LayerView<'a> {
     pub departure: &'a [f32],
     /// The maturation ramp.
     pub ramp: &'a Ramp,
+    /// Coverage per texel, 0–255, multiplying the ramp's opacity (anti-aliased outlines);
+    /// empty: 255 everywhere.
+    pub coverage: &'a [u8],
 }
 
 /// Blends texel `i` at time `t`: writes RGBA8 to `rgba`, returns `(height, defect)`.
@@ -45,7 +48,11 @@ pub fn texel(
         if a <= t && (l.departure.is_empty() || t < l.departure[i]) {
             defect = k as u8 + 1;
             let e = l.ramp.sample(t - a);
-            let al = e[3];
+            let al = if l.coverage.is_empty() {
+                e[3]
+            } else {
+                e[3] * f32::from(l.coverage[i]) * (1.0 / 255.0)
+            };
             if al > 0.0 {
                 any = true;
                 c[0] += (e[0] - c[0]) * al;

@@ -96,7 +96,7 @@ impl PSystem {
             let area = grid.area(i) / grid.max_area;
             if r < area * self.emit_weight(grid, i) {
                 let id = self.new_id();
-                if self.queue(i, birth, 0.0, id) {
+                if self.queue(i, birth, 0.0, id, 255) {
                     self.particles.push(i as u32);
                     return;
                 }
@@ -116,7 +116,7 @@ impl PSystem {
         };
         if keep < self.emit_weight(grid, i) {
             let id = self.new_id();
-            if self.queue(i, birth, 0.0, id) {
+            if self.queue(i, birth, 0.0, id, 255) {
                 self.particles.push(i as u32);
             }
         }

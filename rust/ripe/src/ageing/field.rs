@@ -262,6 +262,45 @@ fn value_noise(key: u64, cu: u32, cv: u32, u: f32, v: f32) -> f32 {
     top + (bot - top) * fy
 }
 
+fn hash3(key: u64, x: i32, y: i32, z: i32) -> f32 {
+    let h = mix64(
+        key ^ mix64((x as u32 as u64) << 32 | u64::from(y as u32)) ^ u64::from(z as u32) << 17,
+    );
+    (h >> 40) as f32 * (1.0 / 16_777_216.0)
+}
+
+/// 3D lattice value noise (unit cells, smoothstep interpolant) at `p`, in `[0, 1)`: a pure
+/// function of `(key, p)`, for fields on texel positions ([`super::grid::Grid::pos`]).
+pub fn value_noise3(key: u64, p: [f32; 3]) -> f32 {
+    let f = p.map(f32::floor);
+    let c = [f[0] as i32, f[1] as i32, f[2] as i32];
+    let w = [
+        smooth(p[0] - f[0]),
+        smooth(p[1] - f[1]),
+        smooth(p[2] - f[2]),
+    ];
+    let mut plane = [0.0f32; 2];
+    for (dz, pl) in plane.iter_mut().enumerate() {
+        let z = c[2] + dz as i32;
+        let a = hash3(key, c[0], c[1], z);
+        let b = hash3(key, c[0] + 1, c[1], z);
+        let cc = hash3(key, c[0], c[1] + 1, z);
+        let d = hash3(key, c[0] + 1, c[1] + 1, z);
+        let lo = a + (b - a) * w[0];
+        let hi = cc + (d - cc) * w[0];
+        *pl = lo + (hi - lo) * w[1];
+    }
+    plane[0] + (plane[1] - plane[0]) * w[2]
+}
+
+/// Two octaves of [`value_noise3`] with cells of `cell_mm` (and half that), in `[0, 1)`.
+pub fn fractal3(key: u64, p: [f32; 3], cell_mm: f32) -> f32 {
+    let inv = 1.0 / cell_mm;
+    let a = value_noise3(key, p.map(|x| x * inv));
+    let b = value_noise3(key ^ 0x5bd1_e995, p.map(|x| x * 2.0 * inv + 17.0));
+    (a * 2.0 + b) * (1.0 / 3.0)
+}
+
 fn eval(node: &Node, u: f32, v: f32) -> f32 {
     match node {
         Node::Constant(x) => *x,

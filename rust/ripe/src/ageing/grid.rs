@@ -7,6 +7,16 @@
 //! moving at a speed in mm per day moves at that speed wherever the UVs are stretched. Near a pole
 //! the texel width around `u` tends to 0; it is clamped to [`POLE_CLAMP`] times the width along `v`
 //! so that the graph keeps meaningful distances there.
+//!
+//! Each texel also gets a position in millimetres on a *surface of revolution recovered from the
+//! metric* ([`Grid::pos`]): per chart column, `z` is the running sum of the texel lengths along
+//! `v`, the radius is the chart's circumference at that row (texels around × mm per texel) over
+//! 2π, and the angle is 2π·local `u`. Noise evaluated there is seamless around `u`, has the same
+//! scale in mm everywhere and degrades gracefully at the poles, whatever the atlas layout
+//! (it needs only each chart's rectangle and the metric).
+//!
+//! [`Grid::ring`] lists the 8 neighbours in counter-clockwise order (E, NE, N, NW, W, SW, S, SE;
+//! "N" is `+v`) for the fast-marching updates of [`super::propagation`].
 
 use crate::atlas::{self, SurfaceMetric};
 use crate::{Error, Result};
@@ -43,7 +53,24 @@ pub struct Grid {
     pub edge: Vec<[f32; 2]>,
     /// Largest `mm_u · mm_v` (texel area), for area-uniform sampling.
     pub max_area: f32,
+    /// Per texel: its position in mm on the surface of revolution recovered from the metric
+    /// (see the module doc); charts are set 1 m apart so that their noise differs.
+    pub pos: Vec<[f32; 3]>,
 }
+
+/// Texel offsets `(dx, dy)` of [`Grid::ring`]'s entries, counter-clockwise from `+u`.
+pub const RING: [(i8, i8); 8] = [
+    (1, 0),
+    (1, 1),
+    (0, 1),
+    (-1, 1),
+    (-1, 0),
+    (-1, -1),
+    (0, -1),
+    (1, -1),
+];
+/// A missing [`Grid::ring`] entry (past a chart's `v` end).
+pub const NONE: usize = usize::MAX;
 
 impl Grid {
     /// Builds the grid for `metric` (whose `size` is the texture edge).
@@ -96,13 +123,55 @@ impl Grid {
                 max_area = max_area.max(u * v);
             }
         }
+        let pos = positions(metric, &charts, &chart);
         Ok(Grid {
             size,
             chart,
             charts,
             edge,
             max_area,
+            pos,
         })
+    }
+
+    /// The 8 neighbours of texel `i` in [`RING`] order ([`NONE`] past a chart's `v` end, all
+    /// [`NONE`] outside every chart).
+    #[inline]
+    pub fn ring(&self, i: usize) -> [usize; 8] {
+        let mut r = [NONE; 8];
+        let c = self.chart[i];
+        if c == NO_CHART {
+            return r;
+        }
+        let t = self.charts[usize::from(c)];
+        let s = self.size as usize;
+        let (x, y) = (i % s, i / s);
+        let left = if x as u32 == t.x0 {
+            t.x1 as usize - 1
+        } else {
+            x - 1
+        };
+        let right = if x as u32 + 1 == t.x1 {
+            t.x0 as usize
+        } else {
+            x + 1
+        };
+        let row = y * s;
+        r[0] = row + right;
+        r[4] = row + left;
+        if (y as u32) + 1 < t.y1 {
+            let up = row + s;
+            r[1] = up + right;
+            r[2] = up + x;
+            r[3] = up + left;
+        }
+        if y as u32 > t.y0 {
+            let dn = row - s;
+            r[5] = dn + left;
+            r[6] = dn + x;
+            r[7] = dn + right;
+        }
+        r
     }
 
     /// mm per texel step around `u` at texel `i`.
@@ -213,6 +282,36 @@ impl Grid {
             f(r + right, md);
         }
     }
+}
+
+/// Positions on the surface of revolution recovered from the metric (module doc).
+fn positions(metric: &SurfaceMetric, charts: &[ChartTexels], chart: &[u8]) -> Vec<[f32; 3]> {
+    let s = metric.size as usize;
+    let mut pos = vec![[0.0f32; 3]; s * s];
+    for (c, t) in charts.iter().enumerate() {
+        let w = (t.x1 - t.x0) as usize;
+        if w == 0 {
+            continue;
+        }
+        let off = c as f32 * 1000.0;
+        for x in t.x0 as usize..t.x1 as usize {
+            let th = std::f32::consts::TAU * ((x - t.x0 as usize) as f32 + 0.5) / w as f32;
+            let (sn, cs) = th.sin_cos();
+            let mut z = 0.0f32;
+            for y in t.y0 as usize..t.y1 as usize {
+                let i = y * s + x;
+                if chart[i] != c as u8 {
+                    continue;
+                }
+                let mv = metric.mm_per_texel_v[i];
+                z += 0.5 * mv;
+                let r = w as f32 * metric.mm_per_texel_u[i] / std::f32::consts::TAU;
+                pos[i] = [r * cs + off, r * sn, z];
+                z += 0.5 * mv;
+            }
+        }
+    }
+    pos
 }
 
 #[cfg(test)]

@@ -499,11 +499,11 @@ impl Manager {
         self.time = f64::from(self.prep.spec.end_days);
     }
 
-    /// The per-p-system `(arrival, departure)` maps, consumed.
-    pub(crate) fn into_maps(self) -> Vec<(Vec<f32>, Vec<f32>)> {
+    /// The per-p-system `(arrival, departure, coverage)` maps, consumed.
+    pub(crate) fn into_maps(self) -> Vec<(Vec<f32>, Vec<f32>, Vec<u8>)> {
         self.ps
             .into_iter()
-            .map(|p| (p.arrival, p.departure))
+            .map(|p| (p.arrival, p.departure, p.cov))
             .collect()
     }
 
@@ -696,6 +696,7 @@ fn layer_views<'a>(ps: &'a [PSystem], ramps: &'a [Ramp]) -> Vec<LayerView<'a>> {
             arrival: &p.arrival,
             departure: &p.departure,
             ramp: r,
+            coverage: &p.cov,
         })
         .collect()
 }

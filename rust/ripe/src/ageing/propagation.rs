@@ -1,12 +1,18 @@
 //! # Propagation (paper §III-B step 4): particles cover nearby texels along the surface
 //!
 //! Each particle covers the texels around it as a front moving at `rate_mm_per_day` over the
-//! surface, up to `distance_mm` walked from its origin: a multi-source Dijkstra over the texel
-//! graph of [`super::grid`] (8 neighbours, edge lengths in mm from the surface metric, wrapping
-//! across the `u` seam), keyed by arrival time. Entering texel `j` over an edge of `len` mm costs
-//! `len / (rate · p_j · (1 − roughness · h_j))` days, with `p_j` the propagation mask ×
-//! probability map and `h_j ∈ [0, 1)` a fixed per-texel hash (the front's roughness); `p_j = 0`
-//! blocks. The paper's "m pixels per step" is whatever the front reaches in the step: every
+//! surface, up to `distance_mm` from its origin: the fast marching method (Sethian 1996) for the
+//! eikonal equation `|∇T| = 1 / (rate · p · g)` on the texel grid of [`super::grid`] (edge
+//! lengths in mm from the surface metric, wrapping across the `u` seam), multi-source, keyed by
+//! arrival time. A texel's arrival is the least of the edge updates from its frozen neighbours
+//! and the first-order updates over the 8 triangles around it (orthogonal + diagonal neighbour,
+//! Kimmel and Sethian 1998's triangle update on a regular grid), so fronts are round to within
+//! a few per cent in every direction, not the octagons of an 8-neighbour Dijkstra. `p` is the
+//! propagation mask × probability map (`p = 0` blocks) and `g = 1 − roughness · n` with `n` smooth
+//! fractal value noise over the texel positions of [`super::grid::Grid::pos`] (cells of
+//! [`roughness_cell_mm`]), which makes fronts lobed and irregular like real lesions. The distance
+//! a front has gone is measured the same way with `g` as its only slow-down, so a spot stopped
+//! by `distance_mm` keeps its irregular outline. The paper's "m pixels per step" is whatever the front reaches in the step: every
 //! queued texel whose arrival falls in `(t0, t1]` is covered, in arrival order, so the covered set
 //! at a step boundary does not depend on how time was cut into frames. Cost: `O(m log m)` for the
 //! `m` texels reached, independent of the texture size.
@@ -15,7 +21,7 @@ use std::cmp::Reverse;
 
 use crate::rng::mix64;
 
-use super::grid::Grid;
+use super::grid::{Grid, NONE, RING};
 use super::psystem::{PSystem, key_time, ord_key};
 
 /// A texel leaving a p-system for its transition target.
@@ -25,6 +31,54 @@ pub(crate) struct Departure {
     pub time: f32,
     pub origin: u32,
     pub is_origin: bool,
+    /// The texel's coverage, carried to the target p-system.
+    pub cov: u8,
+}
+
+/// Cell of the front's roughness noise for a p-system spreading up to `distance_mm`: half that
+/// distance, held to `[0.4, 8]` mm (lobes a few per spot, not texel noise).
+pub fn roughness_cell_mm(distance_mm: f32) -> f32 {
+    (distance_mm * 0.5).clamp(0.4, 8.0)
+}
+
+/// Coverage (0–255) of a texel `texel_mm` wide whose centre lies `d` mm from an origin, by a
+/// region reaching `max_d` mm: the share of the texel inside, linear across it (a box filter
+/// of the edge), so outlines are anti-aliased instead of stair-stepped.
+#[inline]
+pub fn edge_coverage(max_d: f32, d: f32, texel_mm: f32) -> u8 {
+    if d <= 0.0 {
+        return 255;
+    }
+    let c = ((max_d - d) / texel_mm.max(1e-6) + 0.5).clamp(0.0, 1.0);
+    (c * 255.0 + 0.5) as u8
+}
+
+/// The first-order eikonal update of a texel at the origin from a triangle with vertices at
+/// `a` and `b` (mm) reached at `ta` and `tb`, with slowness `slow` (days per mm): the least
+/// `ta + λ(tb − ta) + slow·|a + λ(b − a)|` over `λ ∈ (0, 1)`, as `(time, λ, length)`; `None`
+/// when the least lies at a vertex (the edge updates cover those).
+#[inline]
+pub fn triangle(a: [f32; 2], b: [f32; 2], ta: f32, tb: f32, slow: f32) -> Option<(f32, f32, f32)> {
+    let e = [b[0] - a[0], b[1] - a[1]];
+    let ee = e[0] * e[0] + e[1] * e[1];
+    if ee <= 0.0 || slow <= 0.0 {
+        return None;
+    }
+    let le = ee.sqrt();
+    let ae = a[0] * e[0] + a[1] * e[1];
+    let lam0 = -ae / ee;
+    let h2 = (a[0] * a[0] + a[1] * a[1] - ae * ae / ee).max(0.0);
+    let c = -(tb - ta) / (slow * le);
+    if c.abs() >= 1.0 {
+        return None;
+    }
+    let s = c * h2.sqrt() / (1.0 - c * c).sqrt();
+    let lam = lam0 + s / le;
+    if lam <= 0.0 || lam >= 1.0 {
+        return None;
+    }
+    let len = (h2 + s * s).sqrt();
+    Some((ta + lam * (tb - ta) + slow * len, lam, len))
 }
 
 impl PSystem {
@@ -59,33 +113,60 @@ impl PSystem {
         let inv_rate = 1.0 / self.prop_rate;
         let end = self.end;
         let max_d = self.prop_distance;
-        let rough = self.roughness;
-        let jk = self.jitter_key;
-        // Collect first: the map's cache needs `&mut self`.
-        let mut nb = [(0usize, 0f32); 8];
-        let mut n = 0;
-        grid.neighbours(i, |j, len| {
-            nb[n] = (j, len);
-            n += 1;
-        });
-        for &(j, len) in &nb[..n] {
-            let d = d0 + len;
-            if d > max_d || self.is_done(j) {
+        let ring = grid.ring(i);
+        for (q, &j) in ring.iter().enumerate() {
+            if j == NONE || self.is_done(j) {
                 continue;
             }
             let p = self.prop_weight(grid, j);
             if p <= 0.0 {
                 continue;
             }
-            let h = (mix64(jk ^ j as u64) >> 40) as f32 * (1.0 / 16_777_216.0);
-            let tj = t + len * inv_rate / (p * (1.0 - rough * h));
+            let g = self.rough_weight(grid, j);
+            let [mu, mv] = grid.edge[j];
+            let (ox, oy) = RING[q];
+            // From `j` to `i`, in mm of `j`'s metric.
+            let a = [-f32::from(ox) * mu, -f32::from(oy) * mv];
+            let la = (a[0] * a[0] + a[1] * a[1]).sqrt();
+            let slow = inv_rate / (p * g);
+            let mut tj = t + la * slow;
+            let mut dj = d0 + la / g;
+            // The two triangles at `j` that have `i` as a vertex: an orthogonal step pairs with
+            // the diagonals beside it, a diagonal with the orthogonals beside it.
+            let pair = if q % 2 == 0 {
+                [(q + 6) % 8, (q + 2) % 8]
+            } else {
+                [(q + 7) % 8, (q + 1) % 8]
+            };
+            for r in pair {
+                let k = ring[r];
+                if k == NONE || !self.is_done(k) {
+                    continue;
+                }
+                let (kx, ky) = RING[r];
+                let b = [f32::from(kx - ox) * mu, f32::from(ky - oy) * mv];
+                let ck = self.cells[k];
+                if let Some((tt, lam, len)) = triangle(a, b, t, ck.t, slow)
+                    && tt < tj
+                {
+                    tj = tt;
+                    dj = d0 + lam * (ck.dist - d0) + len / g;
+                }
+            }
+            // Never earlier than the texel that reached it (the queue is monotone).
+            let tj = tj.max(t);
+            let cov = edge_coverage(max_d, dj, mu.max(mv));
+            if cov == 0 {
+                continue;
+            }
             // The front stops at the p-system's end.
             if tj < self.cells[j].t && tj < end {
                 let pushed = self.front.push(tj, j);
                 let c = &mut self.cells[j];
                 c.t = pushed;
-                c.dist = d;
+                c.dist = dj;
                 c.origin = origin;
+                self.cov[j] = cov;
             }
         }
     }
@@ -104,6 +185,7 @@ impl PSystem {
                 time: t,
                 origin: self.origin_of(i),
                 is_origin: self.cells[i].dist == 0.0,
+                cov: self.cov[i],
             });
         }
     }
@@ -112,7 +194,7 @@ impl PSystem {
     /// the start of a new front (and, if it was a particle's origin, as a particle).
     pub fn arrive_from(&mut self, source: usize, d: &Departure) {
         let id = (mix64((source as u64) << 32 | u64::from(d.origin)) >> 32) as u32;
-        if self.queue(d.texel, d.time, 0.0, id) && d.is_origin {
+        if self.queue(d.texel, d.time, 0.0, id, d.cov) && d.is_origin {
             self.particles.push(d.texel as u32);
         }
     }
@@ -125,17 +207,18 @@ impl PSystem {
         let rx = ((radius_mm / mu).ceil() as i64).min(i64::from(c.x1 - c.x0) / 2);
         let ry = ((radius_mm / mv).ceil() as i64).min(i64::from(grid.size));
         let id = self.new_id();
-        if self.queue(centre, t, 0.0, id) {
+        if self.queue(centre, t, 0.0, id, 255) {
             self.particles.push(centre as u32);
         }
         for dy in -ry..=ry {
             for dx in -rx..=rx {
                 let d = ((dx as f32 * mu).powi(2) + (dy as f32 * mv).powi(2)).sqrt();
-                if d > radius_mm {
+                let cov = edge_coverage(radius_mm, d, mu.max(mv));
+                if cov == 0 {
                     continue;
                 }
                 if let Some(j) = grid.offset(centre, dx, dy) {
-                    self.queue(j, t, d, id);
+                    self.queue(j, t, d.min(radius_mm), id, cov);
                 }
             }
         }

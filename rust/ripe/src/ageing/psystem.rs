@@ -85,6 +85,8 @@ pub(crate) struct Cell {
     pub prop: u16,
     /// Cached emission map value.
     pub emit: u16,
+    /// Cached front-roughness speed factor (0 = not evaluated yet).
+    pub rough: u16,
 }
 
 const FRESH: Cell = Cell {
@@ -93,6 +95,7 @@ const FRESH: Cell = Cell {
     origin: 0,
     prop: 0,
     emit: 0,
+    rough: 0,
 };
 
 /// Orders `f32` keys (any sign) with a texel as a `u64` for the transition heap.
@@ -120,6 +123,8 @@ pub(crate) struct PSystem {
     pub prop_rate: f32,
     pub prop_distance: f32,
     pub roughness: f32,
+    /// Cell of the roughness noise in mm.
+    pub rough_cell_mm: f32,
     pub ramp_duration: f32,
     pub transition: Option<Transition>,
     pub emit_map: LazyMap,
@@ -128,6 +133,9 @@ pub(crate) struct PSystem {
     pub arrival: Vec<f32>,
     /// Empty when the p-system has no transition (nothing ever departs).
     pub departure: Vec<f32>,
+    /// How much of each texel the covered region takes up, 0–255 (anti-aliased edges where a
+    /// front stopped inside a texel; tentative until the texel is covered).
+    pub cov: Vec<u8>,
     pub done: Vec<u64>,
     /// The front's state per texel.
     pub cells: Vec<Cell>,
@@ -181,6 +189,7 @@ impl PSystem {
             prop_rate: p.propagation.rate_mm_per_day,
             prop_distance: p.propagation.distance_mm,
             roughness: p.propagation.roughness,
+            rough_cell_mm: super::propagation::roughness_cell_mm(p.propagation.distance_mm),
             ramp_duration: p.maturation.keys.last().map_or(0.0, |k| k.age_days),
             transition,
             emit_map,
@@ -191,6 +200,7 @@ impl PSystem {
             } else {
                 Vec::new()
             },
+            cov: vec![255; n],
             done: vec![0; n.div_ceil(64)],
             cells: vec![FRESH; n],
             front: RadixHeap::default(),
@@ -210,12 +220,14 @@ impl PSystem {
         self.initial_done = false;
         self.arrival.fill(f32::INFINITY);
         self.departure.fill(f32::INFINITY);
+        self.cov.fill(255);
         self.done.fill(0);
         for c in &mut self.cells {
             // The map caches depend only on the texel and the seed: they stay.
             *c = Cell {
                 prop: c.prop,
                 emit: c.emit,
+                rough: c.rough,
                 ..FRESH
             };
         }
@@ -271,10 +283,25 @@ impl PSystem {
         self.prop_map.get(grid, i, &mut self.cells[i].prop)
     }
 
-    /// Queues texel `i` to start a particle (or a front) at time `t` with walked distance `d`.
-    /// Returns whether it was queued (not already covered or reached earlier).
+    /// The front's speed factor at texel `i` from the roughness noise, in `(0, 1]`.
     #[inline]
-    pub fn queue(&mut self, i: usize, t: f32, d: f32, origin: u32) -> bool {
+    pub fn rough_weight(&mut self, grid: &Grid, i: usize) -> f32 {
+        let c = self.cells[i].rough;
+        if c != 0 {
+            return f32::from(c) / 65535.0;
+        }
+        let h = super::field::fractal3(self.jitter_key, grid.pos[i], self.rough_cell_mm);
+        let g = (1.0 - self.roughness * h).max(1.0 / 65535.0);
+        let q = ((g * 65535.0 + 0.5) as u16).max(1);
+        self.cells[i].rough = q;
+        f32::from(q) / 65535.0
+    }
+
+    /// Queues texel `i` to start a particle (or a front) at time `t` with walked distance `d`
+    /// and coverage `cov` (0–255). Returns whether it was queued (not already covered or
+    /// reached earlier).
+    #[inline]
+    pub fn queue(&mut self, i: usize, t: f32, d: f32, origin: u32, cov: u8) -> bool {
         if self.is_done(i) || self.cells[i].t <= t {
             return false;
         }
@@ -282,6 +309,7 @@ impl PSystem {
         c.t = self.front.push(t, i);
         c.dist = d;
         c.origin = origin;
+        self.cov[i] = cov;
         true
     }
 

@@ -331,7 +331,8 @@ pub struct PropagationSpec {
     /// only their own texel). Default value: 0.
     #[serde(default)]
     pub rate_mm_per_day: f32,
-    /// Farthest a particle covers from where it started, in mm along the surface (≥ 0).
+    /// Farthest a particle covers from where it started, in mm along the surface (≥ 0); the
+    /// roughness slow-down counts as distance, so a stopped spot keeps its lobed outline.
     /// Default value: 0.
     #[serde(default)]
     pub distance_mm: f32,
@@ -342,7 +343,8 @@ pub struct PropagationSpec {
     /// Where particles may spread (0 never). Default value: everywhere.
     #[serde(default = "field_one")]
     pub mask: Field,
-    /// Random slow-down per texel in `[0, 0.95]` that roughens the front. Default value: 0.5.
+    /// Slow-down of the front by smooth noise over the surface (cells of half `distance_mm`,
+    /// held to 0.4–8 mm), in `[0, 0.95]`: lobed, irregular outlines. Default value: 0.5.
     #[serde(default = "default_roughness")]
     pub roughness: f32,
 }

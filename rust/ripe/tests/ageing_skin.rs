@@ -1,0 +1,179 @@
+//! Skin: lesion outlines show no grid directions, every species' body changes over its ageing.
+
+use ripe::ageing::{Bake, RAMP_LEN};
+use ripe::atlas::SurfaceMetric;
+use ripe::presets;
+
+/// Share of the squared-gradient energy of `img` whose orientation lies within ±5° of a
+/// multiple of 45° (the grid's directions), over the rows `rows` of the body. The image is first
+/// resampled (bilinear) to square cells in mm — rows stretched by the band's median
+/// `mm_v / mm_u` — so that a round spot on a stretched chart is round where it is measured.
+/// Gradients by the Scharr operator (the 3×3 derivative with the least orientation error): a
+/// round soft blob scores about the 80° / 360° = 0.222 of a random orientation.
+fn grid_share(img: &[f32], metric: &SurfaceMetric, rows: std::ops::Range<usize>) -> (f64, f64) {
+    let size = metric.size as usize;
+    let mut ratio: Vec<f32> = rows
+        .clone()
+        .flat_map(|y| (0..size).map(move |x| y * size + x))
+        .map(|i| metric.mm_per_texel_v[i] / metric.mm_per_texel_u[i].max(1e-6))
+        .collect();
+    ratio.sort_by(f32::total_cmp);
+    let k = ratio[ratio.len() / 2].clamp(0.25, 8.0);
+    // Resampled image: `w` columns, `h` rows.
+    let (sx, sy) = if k >= 1.0 { (1.0, k) } else { (1.0 / k, 1.0) };
+    let w = (size as f32 * sx) as usize;
+    let h = (rows.len() as f32 * sy) as usize;
+    let src = |x: f32, y: f32| {
+        let (x, y) = (
+            x.clamp(0.0, size as f32 - 1.0),
+            y.clamp(0.0, rows.len() as f32 - 1.0),
+        );
+        let (x0, y0) = (x.floor() as usize, y.floor() as usize);
+        let (x1, y1) = ((x0 + 1).min(size - 1), (y0 + 1).min(rows.len() - 1));
+        let (fx, fy) = (x - x0 as f32, y - y0 as f32);
+        let at = |x: usize, y: usize| img[(rows.start + y) * size + x];
+        let top = at(x0, y0) + (at(x1, y0) - at(x0, y0)) * fx;
+        let bot = at(x0, y1) + (at(x1, y1) - at(x0, y1)) * fx;
+        top + (bot - top) * fy
+    };
+    let r: Vec<f32> = (0..h)
+        .flat_map(|y| (0..w).map(move |x| (x, y)))
+        .map(|(x, y)| src((x as f32 + 0.5) / sx - 0.5, (y as f32 + 0.5) / sy - 0.5))
+        .collect();
+    let at = |x: usize, y: usize| r[y * w + x];
+    let (mut near, mut total) = (0.0f64, 0.0f64);
+    for y in 1..h - 1 {
+        for x in 1..w - 1 {
+            let gx = 3.0 * (at(x + 1, y - 1) - at(x - 1, y - 1))
+                + 10.0 * (at(x + 1, y) - at(x - 1, y))
+                + 3.0 * (at(x + 1, y + 1) - at(x - 1, y + 1));
+            let gy = 3.0 * (at(x - 1, y + 1) - at(x - 1, y - 1))
+                + 10.0 * (at(x, y + 1) - at(x, y - 1))
+                + 3.0 * (at(x + 1, y + 1) - at(x + 1, y - 1));
+            let e = f64::from(gx * gx + gy * gy);
+            if e <= 0.0 {
+                continue;
+            }
+            let deg = f64::from(gy.atan2(gx)).to_degrees().rem_euclid(45.0);
+            if !(5.0..=40.0).contains(&deg) {
+                near += e;
+            }
+            total += e;
+        }
+    }
+    (near / total.max(1e-30), total)
+}
+
+/// The opacity of p-system `name` per texel at `t` (its ramp at the texel's age): the lesions
+/// alone, without the base texture's detail or other p-systems.
+fn lesion_signal(bake: &Bake, names: &[&str], t: f32) -> Vec<f32> {
+    let n = (bake.size() * bake.size()) as usize;
+    let mut out = vec![0.0f32; n];
+    for name in names {
+        let k = bake.psystem_names().iter().position(|n| n == name).unwrap();
+        let ramp = &bake.ramps()[k];
+        let arr = bake.arrival_map(k).unwrap();
+        let dep = bake.departure_map(k).unwrap();
+        let cov = bake.coverage_map(k).unwrap();
+        let scale = if ramp.duration_days > 0.0 {
+            (RAMP_LEN - 1) as f32 / ramp.duration_days
+        } else {
+            0.0
+        };
+        for (i, o) in out.iter_mut().enumerate() {
+            if arr[i] > t || (!dep.is_empty() && dep[i] <= t) {
+                continue;
+            }
+            let e = (((t - arr[i]) * scale + 0.5) as usize).min(RAMP_LEN - 1);
+            let a = f32::from(ramp.rgba8[e][3]) / 255.0 * f32::from(cov[i]) / 255.0;
+            *o = o.max(a);
+        }
+    }
+    out
+}
+
+#[test]
+fn lesion_outlines_have_no_grid_directions() {
+    let random = 80.0 / 360.0;
+    for (id, names, seed, size, days) in [
+        // The banana's chart is 2.5 times coarser along its length than around: 1024² gives
+        // its sugar spots (1–3 mm) enough texels along `v` to have an outline at all.
+        ("banana", &["dot", "decay"][..], 1u64, 1024, [5.0f32, 7.0]),
+        ("granny_smith", &["blotch", "pit"], 3, 512, [20.0, 40.0]),
+        (
+            "beefsteak_tomato",
+            &["lesion", "sporulation"],
+            2,
+            512,
+            [8.0, 16.0],
+        ),
+    ] {
+        let sp = presets::builtin(id).unwrap();
+        let metric = ripe::shape::surface_metric(&sp.shape, size).unwrap();
+        let bake = Bake::with_metric(&sp, seed, size, metric.clone()).unwrap();
+        // The body's middle band, away from the poles and the atlas edges.
+        let row = |v: f32| (v * ripe::atlas::BODY_V_MAX * size as f32) as usize;
+        let rows = row(0.15)..row(0.85);
+        for t in days {
+            let img = lesion_signal(&bake, names, t);
+            let name = names[0];
+            if let Ok(dir) = std::env::var("RIPE_SKIN_PNG") {
+                let px: Vec<u8> = img.iter().map(|a| (a * 255.0) as u8).collect();
+                image::GrayImage::from_raw(size, size, px)
+                    .unwrap()
+                    .save(format!("{dir}/{id}_{name}_{t}.png"))
+                    .unwrap();
+            }
+            let (share, energy) = grid_share(&img, &metric, rows.clone());
+            println!(
+                "{id} {name} day {t}: grid share {share:.3} (random {random:.3}), energy {energy:.3e}"
+            );
+            assert!(energy > 0.0, "{id}: lesions at day {t}");
+            assert!(
+                share < 1.2 * random,
+                "{id} day {t}: {share:.3} of the outline energy lies along grid directions"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_front_from_a_point_is_round_in_mm() {
+    // One p-system spreading 1 mm/day without roughness on a chart whose texels are 0.5 mm
+    // around and 0.8 mm along: arrival times must be the Euclidean distance in every direction
+    // (an 8-neighbour Dijkstra is 8 % long between its directions).
+    let spec: ripe::ageing::AgeingSpec = serde_json::from_str(
+        r#"{ "start_days": 0, "end_days": 30, "time_step_days": 0.5,
+             "psystems": [ { "name": "spot",
+               "propagation": { "rate_mm_per_day": 1, "distance_mm": 100, "roughness": 0 },
+               "maturation": { "keys": [ { "age_days": 0, "rgba": [0, 0, 0, 1] } ] } } ] }"#,
+    )
+    .unwrap();
+    let size = 128u32;
+    let (mu, mv) = (0.5f32, 0.8f32);
+    let metric = SurfaceMetric::uniform(size, mu, mv);
+    let mut m = ripe::ageing::Manager::from_spec(&spec, 1, size, &metric).unwrap();
+    let (cx, cy) = (64usize, 50usize);
+    let (u, v) = (
+        (cx as f32 + 0.5) / size as f32,
+        (cy as f32 + 0.5) / size as f32,
+    );
+    m.seed_particles("spot", u, v, 0.0).unwrap();
+    m.seek(30.0).unwrap();
+    let arr = m.arrival_map(0).unwrap();
+    let t0 = arr[cy * size as usize + cx];
+    let mut worst = 0.0f32;
+    for deg in (0..360).step_by(5) {
+        let th = (deg as f32).to_radians();
+        let r = 15.0; // mm
+        let x = (cx as f32 + r * th.cos() / mu).round() as usize;
+        let y = (cy as f32 + r * th.sin() / mv).round() as usize;
+        let d = ((x as f32 - cx as f32) * mu).hypot((y as f32 - cy as f32) * mv);
+        let t = arr[y * size as usize + x] - t0;
+        worst = worst.max((t - d).abs() / d);
+    }
+    assert!(
+        worst < 0.03,
+        "arrival off the Euclidean distance by {worst:.3}"
+    );
+}
