@@ -1,5 +1,5 @@
-//! The `ageing` sections of the shipped species presets, as JSON, until the preset files carry
-//! them; plus helpers the ageing tests and the benchmark share. Time axis in days.
+//! Frozen ageing specs for structural tests and the benchmark (banana, Granny Smith, orange as
+//! they shipped on 2026-12-15), the shipped presets' own sections ([`all`]); plus helpers the ageing tests and the benchmark share. Time axis in days.
 #![allow(dead_code)]
 
 use ripe::stages::ageing::AgeingSpec;
@@ -47,10 +47,10 @@ pub const BANANA: &str = r#"{
       "emission": { "spontaneous_per_day": 350, "rate_per_day": 0.05, "distance_mm": 6,
         "probability": { "kind": "noise", "cells_u": 4, "cells_v": 6, "low": 0.2, "high": 0.8, "salt": 2 },
         "mask": { "kind": "region", "v": [0.04, 0.96] } },
-      "propagation": { "rate_mm_per_day": 0.6, "distance_mm": 1.8, "roughness": 0.6 },
+      "propagation": { "rate_mm_per_day": 0.5, "distance_mm": 0.9, "roughness": 0.5 },
       "maturation": { "keys": [
         { "age_days": 0, "rgba": [0.45, 0.32, 0.12, 0.0] },
-        { "age_days": 1.5, "rgba": [0.3, 0.2, 0.08, 0.85], "height_mm": -0.02 },
+        { "age_days": 0.6, "rgba": [0.3, 0.2, 0.08, 0.85] },
         { "age_days": 2.5, "rgba": [0.14, 0.09, 0.05, 1.0], "height_mm": -0.05 } ] },
       "transition": { "to": "decay", "after_days": 3, "probability": 0.35 } },
     { "name": "decay", "start_days": 5,
@@ -99,61 +99,6 @@ pub const GRANNY_SMITH: &str = r#"{
   ]
 }"#;
 
-/// Beefsteak tomato with anthracnose (paper Fig. 16): dark sunken lesions spread; after three
-/// days half of them pass to a sporulating p-system that turns yellow/orange. Height is the
-/// displacement.
-pub const BEEFSTEAK_TOMATO: &str = r#"{
-  "start_days": 0, "end_days": 20, "time_step_days": 0.05, "height_scale_mm": 2,
-  "base": { "kind": "procedural",
-    "gradient": [
-      { "at": 0.0, "rgb": [0.72, 0.12, 0.07] }, { "at": 0.85, "rgb": [0.8, 0.16, 0.08] },
-      { "at": 1.0, "rgb": [0.6, 0.3, 0.1] } ],
-    "layers": [
-      { "rgb": [0.86, 0.25, 0.1], "opacity": 0.45,
-        "mask": { "kind": "noise", "cells_u": 6, "cells_v": 5, "low": 0.5, "high": 0.9, "salt": 1 } } ] },
-  "psystems": [
-    { "name": "lesion", "start_days": 3, "initial_particles": 1,
-      "emission": { "spontaneous_per_day": 0.6, "rate_per_day": 0.1, "distance_mm": 25 },
-      "propagation": { "rate_mm_per_day": 1.6, "distance_mm": 9, "roughness": 0.6,
-        "probability": { "kind": "noise", "cells_u": 10, "cells_v": 8, "low": 0.1, "high": 0.8, "salt": 2 } },
-      "maturation": { "keys": [
-        { "age_days": 0, "rgba": [0.35, 0.12, 0.07, 0.0] },
-        { "age_days": 1, "rgba": [0.25, 0.1, 0.06, 0.8], "height_mm": -0.4 },
-        { "age_days": 3, "rgba": [0.15, 0.07, 0.05, 0.95], "height_mm": -1.0 } ] },
-      "transition": { "to": "sporulation", "after_days": 3, "probability": 0.5 } },
-    { "name": "sporulation",
-      "propagation": { "rate_mm_per_day": 0.6, "distance_mm": 2, "roughness": 0.5 },
-      "maturation": { "keys": [
-        { "age_days": 0, "rgba": [0.15, 0.07, 0.05, 0.95], "height_mm": -1.0 },
-        { "age_days": 2, "rgba": [0.85, 0.55, 0.15, 0.9], "height_mm": -0.8 },
-        { "age_days": 5, "rgba": [0.9, 0.62, 0.2, 0.92], "height_mm": -0.7 } ] } },
-    BRUISE
-  ]
-}"#;
-
-/// Fuji: a red blush ripening over the sun side, plus the bruise.
-pub const FUJI: &str = r#"{
-  "start_days": 0, "end_days": 30, "time_step_days": 0.1,
-  "base": { "kind": "procedural",
-    "gradient": [ { "at": 0.0, "rgb": [0.65, 0.6, 0.25] }, { "at": 0.2, "rgb": [0.85, 0.72, 0.35] },
-                  { "at": 1.0, "rgb": [0.82, 0.7, 0.32] } ],
-    "layers": [
-      { "rgb": [0.75, 0.2, 0.15], "opacity": 0.85,
-        "mask": { "kind": "noise", "cells_u": 3, "cells_v": 2, "low": 0.3, "high": 0.7, "salt": 1 } },
-      { "rgb": [0.62, 0.12, 0.1], "opacity": 0.6,
-        "mask": { "kind": "bands", "count": 40, "width": 0.3, "feather": 0.2 } },
-      { "rgb": [0.9, 0.85, 0.6], "opacity": 0.7,
-        "mask": { "kind": "speckles", "cells_u": 80, "cells_v": 60, "density": 0.3, "radius": 0.1, "salt": 2 } } ] },
-  "psystems": [
-    { "name": "blush", "initial_particles": 3,
-      "propagation": { "rate_mm_per_day": 4, "distance_mm": 60, "roughness": 0.3,
-        "probability": { "kind": "noise", "cells_u": 4, "cells_v": 3, "salt": 3 } },
-      "maturation": { "keys": [ { "age_days": 0, "rgba": [0.7, 0.15, 0.12, 0.0] },
-                                { "age_days": 6, "rgba": [0.6, 0.1, 0.1, 0.6] } ] } },
-    BRUISE
-  ]
-}"#;
-
 /// Orange: plain ripening colour shift, green to orange spreading from the blossom end.
 pub const ORANGE: &str = r#"{
   "start_days": 0, "end_days": 30, "time_step_days": 0.1,
@@ -171,77 +116,18 @@ pub const ORANGE: &str = r#"{
   ]
 }"#;
 
-/// Pear: yellowing from the base up, then brown russet spots.
-pub const PEAR: &str = r#"{
-  "start_days": 0, "end_days": 20, "time_step_days": 0.1,
-  "base": { "kind": "procedural",
-    "gradient": [ { "at": 0.0, "rgb": [0.55, 0.65, 0.25] }, { "at": 1.0, "rgb": [0.62, 0.7, 0.3] } ],
-    "layers": [ { "rgb": [0.5, 0.4, 0.2], "opacity": 0.5,
-      "mask": { "kind": "speckles", "cells_u": 70, "cells_v": 60, "density": 0.4, "radius": 0.12, "salt": 1 } } ] },
-  "psystems": [
-    { "name": "yellowing", "initial_particles": 5,
-      "emission": { "mask": { "kind": "region", "v": [0.0, 0.2] } },
-      "propagation": { "rate_mm_per_day": 10, "distance_mm": 300, "roughness": 0.4 },
-      "maturation": { "keys": [ { "age_days": 0, "rgba": [0.75, 0.72, 0.3, 0.0] },
-                                { "age_days": 6, "rgba": [0.85, 0.78, 0.3, 0.9] } ] } },
-    { "name": "russet", "start_days": 8,
-      "emission": { "spontaneous_per_day": 15 },
-      "propagation": { "rate_mm_per_day": 0.7, "distance_mm": 2, "roughness": 0.6 },
-      "maturation": { "keys": [ { "age_days": 0, "rgba": [0.5, 0.35, 0.18, 0.0] },
-                                { "age_days": 2, "rgba": [0.42, 0.28, 0.14, 0.8] } ] } },
-    BRUISE
-  ]
-}"#;
-
-/// Carrot: the skin dulls and darkens as it dries, from the tip.
-pub const CARROT: &str = r#"{
-  "start_days": 0, "end_days": 21, "time_step_days": 0.1,
-  "base": { "kind": "procedural",
-    "gradient": [ { "at": 0.0, "rgb": [0.85, 0.42, 0.08] }, { "at": 1.0, "rgb": [0.9, 0.48, 0.1] } ],
-    "layers": [ { "rgb": [0.7, 0.35, 0.08], "opacity": 0.6,
-      "mask": { "kind": "speckles", "cells_u": 12, "cells_v": 120, "density": 0.5, "radius": 0.2, "salt": 1 } } ] },
-  "psystems": [
-    { "name": "drying", "start_days": 4, "initial_particles": 3,
-      "emission": { "mask": { "kind": "region", "v": [0.9, 1.0] } },
-      "propagation": { "rate_mm_per_day": 6, "distance_mm": 250, "roughness": 0.5 },
-      "maturation": { "keys": [ { "age_days": 0, "rgba": [0.7, 0.38, 0.12, 0.0] },
-                                { "age_days": 8, "rgba": [0.55, 0.3, 0.12, 0.7], "height_mm": -0.2 } ] } },
-    BRUISE
-  ]
-}"#;
-
-/// Bell pepper: green to red ripening in patches.
-pub const BELL_PEPPER: &str = r#"{
-  "start_days": 0, "end_days": 20, "time_step_days": 0.1,
-  "base": { "kind": "procedural",
-    "gradient": [ { "at": 0.0, "rgb": [0.1, 0.4, 0.1] }, { "at": 1.0, "rgb": [0.14, 0.46, 0.12] } ],
-    "layers": [ { "rgb": [0.2, 0.55, 0.2], "opacity": 0.4,
-      "mask": { "kind": "bands", "count": 4, "width": 0.3, "feather": 0.3 } } ] },
-  "psystems": [
-    { "name": "ripening", "start_days": 2,
-      "emission": { "spontaneous_per_day": 1.5 },
-      "propagation": { "rate_mm_per_day": 7, "distance_mm": 120, "roughness": 0.5,
-        "probability": { "kind": "noise", "cells_u": 5, "cells_v": 4, "low": 0.1, "high": 0.9, "salt": 2 } },
-      "maturation": { "keys": [ { "age_days": 0, "rgba": [0.45, 0.3, 0.05, 0.5] },
-                                { "age_days": 4, "rgba": [0.78, 0.08, 0.05, 1.0] } ] } },
-    BRUISE
-  ]
-}"#;
-
-/// `(species id, ageing JSON)` for every shipped preset.
+/// `(species id, ageing JSON)` for every shipped preset, read from the preset itself (the
+/// constants above are frozen test data for the structural tests and the benchmark).
 pub fn all() -> Vec<(&'static str, String)> {
-    vec![
-        ("granny_smith", expand(GRANNY_SMITH)),
-        ("granny_smith_growth", expand(GRANNY_SMITH)),
-        ("fuji", expand(FUJI)),
-        ("beefsteak_tomato", expand(BEEFSTEAK_TOMATO)),
-        ("beefsteak_tomato_misshapen", expand(BEEFSTEAK_TOMATO)),
-        ("orange", expand(ORANGE)),
-        ("pear", expand(PEAR)),
-        ("banana", expand(BANANA)),
-        ("carrot", expand(CARROT)),
-        ("bell_pepper", expand(BELL_PEPPER)),
-    ]
+    ripe::presets::ids()
+        .map(|id| {
+            let sp = ripe::presets::builtin(id).expect("shipped preset loads");
+            (
+                id,
+                serde_json::to_string(&sp.ageing).expect("ageing serialises"),
+            )
+        })
+        .collect()
 }
 
 /// Substitutes the shared `BRUISE` p-system into a fixture.
@@ -280,18 +166,6 @@ fn every_fixture_parses_and_validates() {
         assert!(
             s.psystems.iter().any(|p| p.name == "bruise"),
             "{id} needs a bruise"
-        );
-    }
-}
-
-#[test]
-fn shipped_presets_carry_these_sections() {
-    for (id, json) in all() {
-        let species = ripe::presets::builtin(id).unwrap_or_else(|e| panic!("{id}: {e}"));
-        let want: AgeingSpec = serde_json::from_str(&json).unwrap();
-        assert!(
-            species.ageing == want,
-            "{id}: preset ageing differs from the fixture"
         );
     }
 }

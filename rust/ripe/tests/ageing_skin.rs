@@ -1,8 +1,8 @@
 //! Skin: lesion outlines show no grid directions, every species' body changes over its ageing.
 
-use ripe::ageing::{Bake, RAMP_LEN};
-use ripe::atlas::SurfaceMetric;
 use ripe::presets;
+use ripe::stages::ageing::{Bake, RAMP_LEN};
+use ripe::stages::atlas::SurfaceMetric;
 
 /// Share of the squared-gradient energy of `img` whose orientation lies within ±5° of a
 /// multiple of 45° (the grid's directions), over the rows `rows` of the body. The image is first
@@ -109,10 +109,10 @@ fn lesion_outlines_have_no_grid_directions() {
         ),
     ] {
         let sp = presets::builtin(id).unwrap();
-        let metric = ripe::shape::surface_metric(&sp.shape, size).unwrap();
+        let metric = ripe::stages::shape::surface_metric(&sp.shape, size).unwrap();
         let bake = Bake::with_metric(&sp, seed, size, metric.clone()).unwrap();
         // The body's middle band, away from the poles and the atlas edges.
-        let row = |v: f32| (v * ripe::atlas::BODY_V_MAX * size as f32) as usize;
+        let row = |v: f32| (v * ripe::stages::atlas::BODY_V_MAX * size as f32) as usize;
         let rows = row(0.15)..row(0.85);
         for t in days {
             let img = lesion_signal(&bake, names, t);
@@ -142,7 +142,7 @@ fn a_front_from_a_point_is_round_in_mm() {
     // One p-system spreading 1 mm/day without roughness on a chart whose texels are 0.5 mm
     // around and 0.8 mm along: arrival times must be the Euclidean distance in every direction
     // (an 8-neighbour Dijkstra is 8 % long between its directions).
-    let spec: ripe::ageing::AgeingSpec = serde_json::from_str(
+    let spec: ripe::stages::ageing::AgeingSpec = serde_json::from_str(
         r#"{ "start_days": 0, "end_days": 30, "time_step_days": 0.5,
              "psystems": [ { "name": "spot",
                "propagation": { "rate_mm_per_day": 1, "distance_mm": 100, "roughness": 0 },
@@ -152,7 +152,7 @@ fn a_front_from_a_point_is_round_in_mm() {
     let size = 128u32;
     let (mu, mv) = (0.5f32, 0.8f32);
     let metric = SurfaceMetric::uniform(size, mu, mv);
-    let mut m = ripe::ageing::Manager::from_spec(&spec, 1, size, &metric).unwrap();
+    let mut m = ripe::stages::ageing::Manager::from_spec(&spec, 1, size, &metric).unwrap();
     let (cx, cy) = (64usize, 50usize);
     let (u, v) = (
         (cx as f32 + 0.5) / size as f32,
