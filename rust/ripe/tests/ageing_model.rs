@@ -11,12 +11,14 @@ fn parse(json: &str) -> AgeingSpec {
     fixtures::spec(json)
 }
 
+/// Texels p-system `k` covers, in its scheduled or (runtime seeds) session layer.
 fn covered(m: &Manager, k: usize) -> Vec<usize> {
+    let session = m.session_arrival_map(k);
     m.arrival_map(k)
         .unwrap()
         .iter()
         .enumerate()
-        .filter(|(_, a)| a.is_finite())
+        .filter(|&(i, a)| a.is_finite() || session.is_some_and(|s| s[i].is_finite()))
         .map(|(i, _)| i)
         .collect()
 }
@@ -256,7 +258,7 @@ fn maturation_colour_and_height_follow_the_ramp() {
     m.seek(1.0).unwrap();
     m.seed_particles("p", 0.5, 0.5, 0.0).unwrap();
     let i = m
-        .arrival_map(0)
+        .session_arrival_map(0)
         .unwrap()
         .iter()
         .position(|a| a.is_finite())

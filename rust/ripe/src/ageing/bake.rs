@@ -7,6 +7,11 @@
 //! manager, so `Bake::composite(m.sim_time())` equals the live [`super::Manager`]'s output byte for
 //! byte. Tiles of 32 texels where no layer has arrived by `t` are copied from the base.
 //!
+//! Layers: one per p-system; a bake of a live manager that was given runtime seeds
+//! ([`Bake::from_manager`]) also holds that manager's session layers, one more per p-system,
+//! after them (same names and ramps). A bake of the scheduled ageing alone
+//! ([`Bake::from_prepared`]) is what a [`super::Session`] adds a session's events to.
+//!
 //! For a shader: [`Bake::arrival_map_u16`] / [`Bake::departure_map_u16`] quantise times over the
 //! run as `q = round((t − start) / (end − start) · 65534)` (65535 = never), a step of
 //! `(end − start) / 65534` days (13 s for a 10-day run); [`Bake::ramps`] gives each p-system's
@@ -28,6 +33,10 @@ pub const NEVER_U16: u16 = u16::MAX;
 #[derive(Debug, Clone)]
 pub struct Bake {
     prep: Arc<Prepared>,
+    seed: u64,
+    /// The p-system each layer belongs to.
+    layer_psystem: Vec<usize>,
+    ramps: Vec<Ramp>,
     arrival: Vec<Vec<f32>>,
     departure: Vec<Vec<f32>>,
     tiles: Vec<Vec<f32>>,
@@ -73,11 +82,21 @@ impl Bake {
     fn finish(mut m: Manager) -> Bake {
         m.run_to_end();
         let prep = Arc::clone(m.prepared());
+        let seed = m.seed();
         let s = prep.grid.size as usize;
         let (arrival, departure): (Vec<_>, Vec<_>) = m.into_maps().into_iter().unzip();
         let tiles = arrival.iter().map(|a| composite::tile_min(a, s)).collect();
+        let n = prep.spec.psystems.len().max(1);
+        let layer_psystem: Vec<usize> = (0..arrival.len()).map(|l| l % n).collect();
+        let ramps = layer_psystem
+            .iter()
+            .map(|&k| prep.ramps[k].clone())
+            .collect();
         Bake {
             prep,
+            seed,
+            layer_psystem,
+            ramps,
             arrival,
             departure,
             tiles,
@@ -109,18 +128,33 @@ impl Bake {
         self.prep.spec.height_scale_mm
     }
 
-    /// Number of p-systems (layers).
+    /// Number of layers: the p-systems, and as many again when the bake holds a manager's
+    /// session layers (see the module doc).
     pub fn psystem_count(&self) -> usize {
         self.arrival.len()
     }
 
-    /// The p-systems' names in layer order.
+    /// Whether the bake holds session layers (made by [`Bake::from_manager`] after runtime
+    /// seeds).
+    pub fn has_session_layers(&self) -> bool {
+        self.arrival.len() > self.prep.spec.psystems.len()
+    }
+
+    /// The item seed the run was made for.
+    pub fn seed(&self) -> u64 {
+        self.seed
+    }
+
+    /// The shared data.
+    pub fn prepared(&self) -> &Arc<Prepared> {
+        &self.prep
+    }
+
+    /// Each layer's p-system name, in layer order.
     pub fn psystem_names(&self) -> Vec<&str> {
-        self.prep
-            .spec
-            .psystems
+        self.layer_psystem
             .iter()
-            .map(|p| p.name.as_str())
+            .map(|&k| self.prep.spec.psystems[k].name.as_str())
             .collect()
     }
 
@@ -174,9 +208,9 @@ impl Bake {
             .collect()
     }
 
-    /// Each p-system's sampled maturation ramp (RGBA8 and height tables over age).
+    /// Each layer's sampled maturation ramp (RGBA8 and height tables over age).
     pub fn ramps(&self) -> &[Ramp] {
-        &self.prep.ramps
+        &self.ramps
     }
 
     /// The texture at `t_days` (clamped to `[start, end]`), a pure function of `t_days`.
@@ -225,15 +259,18 @@ impl Bake {
         Ok(())
     }
 
-    fn layers(&self) -> Vec<LayerView<'_>> {
+    /// The layers for the blend, bottom first.
+    pub(crate) fn layers(&self) -> Vec<LayerView<'_>> {
         self.arrival
             .iter()
             .zip(&self.departure)
-            .zip(&self.prep.ramps)
-            .map(|((a, d), r)| LayerView {
+            .zip(&self.ramps)
+            .zip(&self.layer_psystem)
+            .map(|(((a, d), r), &k)| LayerView {
                 arrival: a,
                 departure: d,
                 ramp: r,
+                defect: k as u8 + 1,
             })
             .collect()
     }

@@ -24,6 +24,9 @@ pub struct LayerView<'a> {
     pub departure: &'a [f32],
     /// The maturation ramp.
     pub ramp: &'a Ramp,
+    /// What the defect mask says where this layer is the topmost covering one: its p-system's
+    /// index + 1 (a session layer reports the p-system it is a copy of).
+    pub defect: u8,
 }
 
 /// Blends texel `i` at time `t`: writes RGBA8 to `rgba`, returns `(height, defect)`.
@@ -40,10 +43,10 @@ pub fn texel(
     let mut h = 0.0f32;
     let mut defect = 0u8;
     let mut any = false;
-    for (k, l) in layers.iter().enumerate() {
+    for l in layers {
         let a = l.arrival[i];
         if a <= t && (l.departure.is_empty() || t < l.departure[i]) {
-            defect = k as u8 + 1;
+            defect = l.defect;
             let e = l.ramp.sample(t - a);
             let al = e[3];
             if al > 0.0 {
@@ -105,18 +108,15 @@ pub fn rows(
     mut defect: Option<&mut [u8]>,
 ) {
     let mut active: Vec<LayerView<'_>> = Vec::with_capacity(layers.len());
-    let mut active_k: Vec<u8> = Vec::with_capacity(layers.len());
     let per_row = size.div_ceil(TILE);
     for y in y0..y1 {
         let r = y - y0;
         for tx in 0..per_row {
             let (x0, x1) = (tx * TILE, ((tx + 1) * TILE).min(size));
             active.clear();
-            active_k.clear();
             for (k, l) in layers.iter().enumerate() {
                 if tiles.is_none_or(|m| m[k][y * per_row + tx] <= t) {
                     active.push(*l);
-                    active_k.push(k as u8);
                 }
             }
             let (o0, o1) = (r * size + x0, r * size + x1);
@@ -135,11 +135,7 @@ pub fn rows(
                 let (h, d) = texel(base, &active, i, t, &mut albedo[o * 4..o * 4 + 4]);
                 height[o] = h;
                 if let Some(dm) = defect.as_deref_mut() {
-                    dm[o] = if d == 0 {
-                        0
-                    } else {
-                        active_k[d as usize - 1] + 1
-                    };
+                    dm[o] = d;
                 }
             }
         }

@@ -8,9 +8,14 @@
 //! maturing band (texels younger than their ramp). The displayed state is the one at the last
 //! completed step, [`Manager::sim_time`].
 //!
+//! Runtime seeds ([`Manager::seed_particles`]) start particles in the item's *session* group
+//! ([`super::group`]): the same p-systems with their own random streams, blended as extra layers
+//! over the scheduled ones, so a seed never changes the scheduled ageing (the bake) and
+//! [`super::Session`] can add the same history to a bake tile by tile, byte for byte.
+//!
 //! Seeking forwards steps; seeking backwards resets to the start and replays, applying the
-//! recorded runtime seeds ([`Manager::seed_particles`]) after the same steps as before, so a seek
-//! to `t` always equals stepping to `t`.
+//! recorded runtime seeds after the same steps as before, so a seek to `t` always equals stepping
+//! to `t`.
 
 use std::sync::Arc;
 
@@ -19,9 +24,8 @@ use crate::{Error, Limits, Result, Species};
 
 use super::composite::{self, HEIGHT_ZERO, LayerView};
 use super::grid::Grid;
+use super::group::{Group, SeedEvent};
 use super::maturation::Ramp;
-use super::propagation::Departure;
-use super::psystem::PSystem;
 use super::spec::AgeingSpec;
 
 /// Smallest texture edge accepted.
@@ -145,6 +149,47 @@ impl Prepared {
         (t as f32).min(self.spec.end_days)
     }
 
+    /// Checks a runtime seed's arguments: `psystem` a known name, `u`, `v` in `[0, 1]` and
+    /// inside a chart, `radius_m` in `[0, MAX_SEED_RADIUS_M]`. Returns the p-system's index, the
+    /// texel and the radius in millimetres.
+    pub(crate) fn resolve_seed(
+        &self,
+        psystem: &str,
+        u: f32,
+        v: f32,
+        radius_m: f32,
+    ) -> Result<(usize, usize, f32)> {
+        let Some(k) = self.spec.psystem_index(psystem) else {
+            let names: Vec<&str> = self.spec.psystems.iter().map(|p| p.name.as_str()).collect();
+            return Err(Error::Unknown {
+                kind: "p-system",
+                name: psystem.to_owned(),
+                hint: format!("known: {}", names.join(", ")),
+            });
+        };
+        for (name, x) in [("u", u), ("v", v)] {
+            if !(x.is_finite() && (0.0..=1.0).contains(&x)) {
+                return Err(Error::argument(
+                    name,
+                    format!("must be in [0, 1] (got {x})"),
+                ));
+            }
+        }
+        if !(radius_m.is_finite() && (0.0..=MAX_SEED_RADIUS_M).contains(&radius_m)) {
+            return Err(Error::argument(
+                "radius_m",
+                format!("must be in [0, {MAX_SEED_RADIUS_M}] metres (got {radius_m})"),
+            ));
+        }
+        let Some(texel) = self.grid.texel_at(u, v) else {
+            return Err(Error::argument(
+                "v",
+                format!("({u}, {v}) lies outside every chart of the atlas"),
+            ));
+        };
+        Ok((k, texel, radius_m * 1000.0))
+    }
+
     /// Whole steps completed by time `t` (a step counts as done within 10⁻⁴ of its end, so
     /// that rounding in a sum of frame times does not lose a step; the end time completes all).
     pub(crate) fn steps_for(&self, t: f64) -> u64 {
@@ -209,14 +254,6 @@ fn transition_order(spec: &AgeingSpec) -> Vec<usize> {
     order
 }
 
-#[derive(Debug, Clone, Copy)]
-struct SeedEvent {
-    step: u64,
-    k: usize,
-    texel: usize,
-    radius_mm: f32,
-}
-
 /// Live ageing of one item: p-systems stepped in fixed steps, blended into RGBA8 albedo, a
 /// height map and a defect mask.
 ///
@@ -226,11 +263,15 @@ struct SeedEvent {
 ///   normal of `(h − 32768) / 32767 × height_scale_mm` millimetres (the spec's
 ///   [`AgeingSpec::height_scale_mm`], default 2 mm), positive outwards;
 /// * [`Manager::defect_mask`]: 0 = unaffected, `k` = p-system `k − 1` is the topmost covering it.
+///
+/// Layers, bottom first: the scheduled p-systems in spec order, then (once a runtime seed was
+/// made) the session group's copies of them in the same order.
 #[derive(Debug)]
 pub struct Manager {
     prep: Arc<Prepared>,
     seed: u64,
-    ps: Vec<PSystem>,
+    sched: Group,
+    session: Option<Group>,
     steps_done: u64,
     time: f64,
     seeds: Vec<SeedEvent>,
@@ -239,7 +280,6 @@ pub struct Manager {
     defect: Vec<u8>,
     dirty: Option<Rect>,
     touched: Vec<u32>,
-    departures: Vec<Departure>,
 }
 
 impl Manager {
@@ -283,19 +323,11 @@ impl Manager {
 
     /// A manager whose outputs are not composited yet (for baking).
     pub(crate) fn unrendered(prep: &Arc<Prepared>, seed: u64) -> Result<Manager> {
-        let ps = (0..prep.spec.psystems.len())
-            .map(|k| PSystem::new(&prep.spec, k, seed, &prep.grid, &prep.limits))
-            .collect::<std::result::Result<Vec<_>, String>>()
-            .map_err(|m| {
-                Error::Invalid(vec![crate::SpecError {
-                    path: "ageing.psystems".into(),
-                    message: m,
-                }])
-            })?;
-        let mut m = Manager {
+        Ok(Manager {
             prep: Arc::clone(prep),
             seed,
-            ps,
+            sched: Group::scheduled(prep, seed)?,
+            session: None,
             steps_done: 0,
             time: f64::from(prep.spec.start_days),
             seeds: Vec::new(),
@@ -304,10 +336,7 @@ impl Manager {
             defect: Vec::new(),
             dirty: None,
             touched: Vec::new(),
-            departures: Vec::new(),
-        };
-        m.init_phase();
-        Ok(m)
+        })
     }
 
     /// The shared data.
@@ -420,25 +449,49 @@ impl Manager {
             .collect()
     }
 
-    /// Texels p-system `k` has covered so far (including ones that passed on).
+    /// Every layer for the blend: scheduled, then session.
+    fn layers(&self) -> Vec<LayerView<'_>> {
+        all_layers(&self.prep, &self.sched, self.session.as_ref())
+    }
+
+    fn groups(&self) -> impl Iterator<Item = &Group> {
+        std::iter::once(&self.sched).chain(self.session.as_ref())
+    }
+
+    /// Texels p-system `k` has covered so far, scheduled and session layers together
+    /// (including ones that passed on).
     pub fn covered_texels(&self, k: usize) -> u64 {
-        self.ps.get(k).map_or(0, |p| p.covered)
+        self.groups()
+            .map(|g| g.ps.get(k).map_or(0, |p| p.covered))
+            .sum()
     }
 
-    /// Particles p-system `k` holds so far (emitted, seeded or passed over).
+    /// Particles p-system `k` holds so far (emitted, seeded or passed over), scheduled and
+    /// session layers together.
     pub fn particle_count(&self, k: usize) -> usize {
-        self.ps.get(k).map_or(0, |p| p.particles.len())
+        self.groups()
+            .map(|g| g.ps.get(k).map_or(0, |p| p.particles.len()))
+            .sum()
     }
 
-    /// Arrival time per texel of p-system `k` (`f32::INFINITY`: not covered yet).
+    /// Arrival time per texel of scheduled p-system `k` (`f32::INFINITY`: not covered yet).
     pub fn arrival_map(&self, k: usize) -> Option<&[f32]> {
-        self.ps.get(k).map(|p| p.arrival.as_slice())
+        self.sched.ps.get(k).map(|p| p.arrival.as_slice())
     }
 
-    /// Departure (transition) time per texel of p-system `k` (`f32::INFINITY`: none yet);
-    /// empty when the p-system has no transition.
+    /// Departure (transition) time per texel of scheduled p-system `k` (`f32::INFINITY`: none
+    /// yet); empty when the p-system has no transition.
     pub fn departure_map(&self, k: usize) -> Option<&[f32]> {
-        self.ps.get(k).map(|p| p.departure.as_slice())
+        self.sched.ps.get(k).map(|p| p.departure.as_slice())
+    }
+
+    /// Arrival time per texel of p-system `k`'s session layer (what runtime seeds started);
+    /// `None` before the first seed or for an unknown `k`.
+    pub fn session_arrival_map(&self, k: usize) -> Option<&[f32]> {
+        self.session
+            .as_ref()
+            .and_then(|g| g.ps.get(k))
+            .map(|p| p.arrival.as_slice())
     }
 
     /// Starts particles of `psystem` at atlas point `(u, v)` now (at [`Manager::sim_time`]):
@@ -448,42 +501,15 @@ impl Manager {
     /// Errors: unknown name ([`Error::Unknown`]); `u`, `v` outside `[0, 1]` or outside every
     /// chart, `radius_m` not in `[0, MAX_SEED_RADIUS_M]` ([`Error::Argument`]).
     pub fn seed_particles(&mut self, psystem: &str, u: f32, v: f32, radius_m: f32) -> Result<()> {
-        let Some(k) = self.prep.spec.psystem_index(psystem) else {
-            return Err(Error::Unknown {
-                kind: "p-system",
-                name: psystem.to_owned(),
-                hint: format!("known: {}", self.psystem_names().join(", ")),
-            });
-        };
-        for (name, x) in [("u", u), ("v", v)] {
-            if !(x.is_finite() && (0.0..=1.0).contains(&x)) {
-                return Err(Error::argument(
-                    name,
-                    format!("must be in [0, 1] (got {x})"),
-                ));
-            }
-        }
-        if !(radius_m.is_finite() && (0.0..=MAX_SEED_RADIUS_M).contains(&radius_m)) {
-            return Err(Error::argument(
-                "radius_m",
-                format!("must be in [0, {MAX_SEED_RADIUS_M}] metres (got {radius_m})"),
-            ));
-        }
-        let Some(texel) = self.prep.grid.texel_at(u, v) else {
-            return Err(Error::argument(
-                "v",
-                format!("({u}, {v}) lies outside every chart of the atlas"),
-            ));
-        };
+        let (k, texel, radius_mm) = self.prep.resolve_seed(psystem, u, v, radius_m)?;
         let ev = SeedEvent {
             step: self.steps_done,
             k,
             texel,
-            radius_mm: radius_m * 1000.0,
+            radius_mm,
         };
         self.seeds.push(ev);
-        self.apply_seed(ev, true);
-        Ok(())
+        self.apply_seed(ev, true)
     }
 
     /// Forgets the recorded seeds (takes effect at the next backward seek).
@@ -499,10 +525,11 @@ impl Manager {
         self.time = f64::from(self.prep.spec.end_days);
     }
 
-    /// The per-p-system `(arrival, departure)` maps, consumed.
+    /// The `(arrival, departure)` maps per layer (scheduled, then session ones), consumed.
     pub(crate) fn into_maps(self) -> Vec<(Vec<f32>, Vec<f32>)> {
-        self.ps
-            .into_iter()
+        std::iter::once(self.sched)
+            .chain(self.session)
+            .flat_map(|g| g.ps)
             .map(|p| (p.arrival, p.departure))
             .collect()
     }
@@ -513,19 +540,20 @@ impl Manager {
         m.seeds = self.seeds.clone();
         // Seeds recorded before any step apply at once.
         for ev in m.seeds.clone().into_iter().filter(|e| e.step == 0) {
-            m.apply_seed(ev, false);
+            m.apply_seed(ev, false)?;
         }
         Ok(m)
     }
 
     fn reset(&mut self) {
-        for (k, p) in self.ps.iter_mut().enumerate() {
-            p.reset(self.seed, k);
+        self.sched.reset(&self.prep, self.seed);
+        if let Some(g) = &mut self.session {
+            g.reset(&self.prep, self.seed);
         }
         self.steps_done = 0;
-        self.init_phase();
         for ev in self.seeds.clone().into_iter().filter(|e| e.step == 0) {
-            self.apply_seed(ev, false);
+            // The session group exists already (made by the first seed).
+            let _ = self.apply_seed(ev, false);
         }
         self.composite_all();
     }
@@ -543,54 +571,20 @@ impl Manager {
         }
     }
 
-    /// The initial phase at the start time: p-systems starting then place their particles.
-    fn init_phase(&mut self) {
-        let t = self.prep.step_time(0);
-        self.run_phase(t, t);
-    }
-
-    /// One p-system pass over `(t0, t1]`, transition sources before targets.
-    fn run_phase(&mut self, t0: f32, t1: f32) {
-        let prep = Arc::clone(&self.prep);
-        for &k in &prep.order {
-            let p = &mut self.ps[k];
-            // 1–3: where and how many, then emit.
-            p.emit(&prep.grid, t0, t1);
-            // 4: propagate.
-            p.propagate(&prep.grid, t1);
-            // 5: mature (the ramps are read at composite time) and pass on.
-            self.departures.clear();
-            p.depart(t1, &mut self.departures);
-            if let Some(tr) = p.transition {
-                for d in &self.departures {
-                    self.touched.push(d.texel as u32);
-                }
-                let deps = std::mem::take(&mut self.departures);
-                for d in &deps {
-                    self.ps[tr.to].arrive_from(k, d);
-                }
-                self.departures = deps;
-            }
-        }
-    }
-
     fn run_step(&mut self, render: bool) {
         let s = self.steps_done;
         let (t0, t1) = (self.prep.step_time(s), self.prep.step_time(s + 1));
-        self.run_phase(t0, t1);
+        let prep = Arc::clone(&self.prep);
+        self.sched.run_phase(&prep, t0, t1, &mut self.touched);
+        if let Some(g) = &mut self.session {
+            g.run_phase(&prep, t0, t1, &mut self.touched);
+        }
         self.steps_done += 1;
         // Texels still maturing change colour; the rest hold still.
-        for p in &mut self.ps {
-            if render {
-                self.touched.extend(p.maturing.iter().map(|&(_, i)| i));
-            }
-            while let Some(&(a, _)) = p.maturing.front() {
-                if t1 - a >= p.ramp_duration {
-                    p.maturing.pop_front();
-                } else {
-                    break;
-                }
-            }
+        let mut touched = render.then_some(&mut self.touched);
+        self.sched.end_step(t1, touched.as_deref_mut());
+        if let Some(g) = &mut self.session {
+            g.end_step(t1, touched);
         }
         let due: Vec<SeedEvent> = self
             .seeds
@@ -599,7 +593,8 @@ impl Manager {
             .copied()
             .collect();
         for ev in due {
-            self.apply_seed(ev, render);
+            // Cannot fail: the session group was made when the seed was recorded.
+            let _ = self.apply_seed(ev, render);
         }
         if render {
             self.composite_touched(t1);
@@ -608,19 +603,22 @@ impl Manager {
         }
     }
 
-    fn apply_seed(&mut self, ev: SeedEvent, render: bool) {
+    fn apply_seed(&mut self, ev: SeedEvent, render: bool) -> Result<()> {
         let t = self.prep.step_time(ev.step);
-        let p = &mut self.ps[ev.k];
-        let before = p.maturing.len();
-        p.seed_disc(&self.prep.grid, ev.texel, ev.radius_mm, t);
-        p.propagate(&self.prep.grid, t);
+        let g = match &mut self.session {
+            Some(g) => g,
+            None => self
+                .session
+                .insert(Group::session(&self.prep, self.seed, self.steps_done)?),
+        };
+        g.apply_seed(&self.prep, ev, t, &mut self.touched);
         if render {
-            let new: Vec<u32> = p.maturing.iter().skip(before).map(|&(_, i)| i).collect();
-            self.touched.extend(new);
             self.composite_touched(t);
+        } else {
+            self.touched.clear();
         }
+        Ok(())
     }
-
     fn composite_touched(&mut self, t: f32) {
         if self.touched.is_empty() {
             return;
@@ -629,7 +627,7 @@ impl Manager {
         let s = self.prep.grid.size;
         let (mut x0, mut y0, mut x1, mut y1) = (u32::MAX, u32::MAX, 0u32, 0u32);
         {
-            let layers = layer_views(&self.ps, &self.prep.ramps);
+            let layers = all_layers(&self.prep, &self.sched, self.session.as_ref());
             let base = &self.prep.base;
             for &i in &touched {
                 let i = i as usize;
@@ -662,7 +660,7 @@ impl Manager {
         let mut albedo = std::mem::take(&mut self.albedo);
         let mut height = std::mem::take(&mut self.height);
         let mut defect = std::mem::take(&mut self.defect);
-        let layers = layer_views(&self.ps, &self.prep.ramps);
+        let layers = self.layers();
         composite::rows(
             &self.prep.base,
             &layers,
@@ -689,14 +687,15 @@ impl Manager {
     }
 }
 
-fn layer_views<'a>(ps: &'a [PSystem], ramps: &'a [Ramp]) -> Vec<LayerView<'a>> {
-    ps.iter()
-        .zip(ramps)
-        .map(|(p, r)| LayerView {
-            arrival: &p.arrival,
-            departure: &p.departure,
-            ramp: r,
-        })
+/// The blend's layers: the scheduled group's, then the session group's.
+fn all_layers<'a>(
+    prep: &'a Prepared,
+    sched: &'a Group,
+    session: Option<&'a Group>,
+) -> Vec<LayerView<'a>> {
+    sched
+        .layers(prep)
+        .chain(session.into_iter().flat_map(|g| g.layers(prep)))
         .collect()
 }
 

@@ -20,14 +20,17 @@ pub mod composite;
 pub mod emission;
 pub mod field;
 pub mod grid;
+mod group;
 pub mod manager;
 pub mod maturation;
 pub mod propagation;
 mod psystem;
 pub mod queue;
+pub mod session;
 pub mod spec;
 
 pub use bake::Bake;
 pub use manager::{Manager, Prepared, Rect};
 pub use maturation::{RAMP_LEN, Ramp};
+pub use session::Session;
 pub use spec::AgeingSpec;
