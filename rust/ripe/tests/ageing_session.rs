@@ -9,7 +9,7 @@ mod fixtures;
 use std::sync::Arc;
 
 use ripe::Limits;
-use ripe::ageing::{Bake, Manager, Prepared, Session};
+use ripe::stages::ageing::{Bake, Manager, Prepared, Session};
 
 const SIZE: u32 = 96;
 
