@@ -19,6 +19,7 @@ use glam::Vec3;
 pub mod check;
 pub mod decimate;
 pub mod field;
+pub mod outline;
 pub mod pipeline;
 pub mod polygonize;
 pub mod sample;

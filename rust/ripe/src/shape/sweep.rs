@@ -7,10 +7,16 @@
 //! * Frames along the curve are rotation-minimizing, computed by the double-reflection method of
 //!   Wang, Jüttler, Zheng and Liu, *Computation of rotation minimizing frames*, ACM TOG 27(1), 2008:
 //!   no twisting and no flips, unlike Frenet frames.
-//! * Cross-sections morph from node to node by a uniform Catmull–Rom blend of their points
-//!   (C¹ along the curve), and each section is read at angle `2πu` by a periodic Catmull–Rom.
-//! * Both ends close with a rounded cap: rings shrink along a quarter ellipse (length
-//!   `end_cap × end radius`) and converge to a pole vertex.
+//! * Cross-sections morph from node to node by a cubic Hermite blend of their points in arc
+//!   length, with finite-difference tangents over the neighbouring nodes' arc lengths (the
+//!   non-uniform Catmull–Rom of Fritsch and Carlson's setting, *Monotone piecewise cubic
+//!   interpolation*, SIAM J. Numer. Anal. 17(2), 1980, without their limiter): radius, aspect and
+//!   shape are C¹ in arc length, like the centre curve, so no kink or waist appears at a node
+//!   whatever the node spacing. Each section is read at angle `2πu` by a periodic Catmull–Rom.
+//! * Both ends close with a rounded cap that continues the tube's slope (C¹ outline): an ellipse
+//!   arc, `end_cap` times longer along the axis than across, tangent to the tube's outline where
+//!   it leaves it; rings shrink along it and converge to a pole vertex. A tube narrowing into its
+//!   end gets a shorter, blunter cap instead of the bulging "foot" a quarter ellipse would add.
 //! * Branches start at their parent node (inside the parent's tube) with the child's section and
 //!   run outward; the metaballs merge the overlap. Branch `i` uses atlas chart `i` (the body is
 //!   chart 0).
@@ -62,6 +68,9 @@ pub struct Tube {
     node_s: Vec<f32>,
     /// Section per real control point.
     sections: Vec<Section>,
+    /// Arc-length derivative of each section point at each real control point (metres per
+    /// metre), the Hermite tangents.
+    slopes: Vec<Section>,
     /// Rotation-minimizing frame normals at `frame_s`.
     frame_s: Vec<f32>,
     frame_n: Vec<Vec3>,
@@ -71,6 +80,74 @@ pub struct Tube {
     cap: [f32; 2],
     /// Cap meridian lengths at the start and end.
     meridian: [f32; 2],
+    /// The caps' ellipse arcs at the start and end.
+    caps: [CapArc; 2],
+}
+
+/// An end cap's outline: the ellipse `((h − centre) / a)² + (r / b)² = 1` in (outward distance
+/// `h` from the tube's end, radius `r`), walked by its angle `φ` from `phi0` (where it leaves the
+/// tube, tangent to it) to `π/2` (the pole). Radii are relative to the end section's mean radius.
+#[derive(Debug, Clone, Copy, Default)]
+struct CapArc {
+    /// Ellipse centre along the outward axis, metres (negative: inside the tube).
+    centre: f32,
+    /// Semi-axis along the axis, metres.
+    a: f32,
+    /// Semi-axis across, relative to the end radius (`≥ 1` when the tube narrows).
+    b: f32,
+    /// Angle where the arc meets the tube.
+    phi0: f32,
+}
+
+impl CapArc {
+    /// Steepest end slope followed (radius lost per unit of outward length); steeper ends get a
+    /// flat cap.
+    const MAX_SLOPE: f32 = 3.0;
+
+    /// The cap of an end with mean radius `r0`, losing `k` of radius per metre outward at the end
+    /// (negative: the tube widens into its end), `end_cap` long per unit radius.
+    fn new(r0: f32, k: f32, end_cap: f32) -> CapArc {
+        let r0 = r0.max(1e-6);
+        let k = if k.is_finite() {
+            k.clamp(-1.0, Self::MAX_SLOPE)
+        } else {
+            0.0
+        };
+        let e = end_cap.max(1e-3);
+        let b = (1.0 + k * k * e * e).sqrt();
+        CapArc {
+            centre: -k * e * e * r0,
+            a: e * b * r0,
+            b,
+            phi0: (k * e / b).clamp(-1.0, 1.0).asin(),
+        }
+    }
+
+    /// `(lift along the axis, section shrink factor)` at arc fraction `f ∈ [0, 1]` (0 at the tube).
+    fn at(&self, f: f32) -> (f32, f32) {
+        let phi = self.phi0 + (std::f32::consts::FRAC_PI_2 - self.phi0) * f.clamp(0.0, 1.0);
+        (
+            (self.centre + self.a * phi.sin()).max(0.0),
+            (self.b * phi.cos()).max(0.0),
+        )
+    }
+
+    /// Length of the cap along the axis.
+    fn length(&self) -> f32 {
+        (self.centre + self.a).max(1e-6)
+    }
+
+    /// Meridian length of the cap for end radius `r0` (polyline of 32 steps).
+    fn meridian(&self, r0: f32) -> f32 {
+        let mut prev = self.at(0.0);
+        let mut len = 0.0;
+        for i in 1..=32 {
+            let p = self.at(i as f32 / 32.0);
+            len += ((p.0 - prev.0).powi(2) + ((p.1 - prev.1) * r0).powi(2)).sqrt();
+            prev = p;
+        }
+        len.max(1e-6)
+    }
 }
 
 /// A frame on the centre curve.
@@ -151,22 +228,50 @@ impl Tube {
             arc: Vec::new(),
             length: 0.0,
             node_s: vec![0.0; n],
+            slopes: Vec::new(),
             sections,
             frame_s: Vec::new(),
             frame_n: Vec::new(),
             fallback_tangent,
             cap: [0.0; 2],
             meridian: [0.0; 2],
+            caps: [CapArc::default(); 2],
         };
         tube.build_arc_table();
+        tube.build_slopes();
         tube.build_frames(ref_node.rotation * Vec3::X, ref_node.rotation * Vec3::Z);
-        for (end, s) in [(0usize, 0.0f32), (1, tube.length)] {
-            let r = mean_radius(&tube.section_at_s(s));
-            let h = (skel.end_cap * r).max(1e-6);
-            tube.cap[end] = h;
-            tube.meridian[end] = quarter_ellipse(h, r.max(1e-6));
+        let last = tube.sections.len() - 1;
+        for (end, node, sign) in [(0usize, 0usize, 1.0f32), (1, last, -1.0)] {
+            let r = mean_radius(&tube.sections[node]);
+            // Radius lost per metre outward: +dr/ds at the start, −dr/ds at the end.
+            let k = sign * radial_slope(&tube.sections[node], &tube.slopes[node]);
+            let arc = CapArc::new(r, k, skel.end_cap);
+            tube.caps[end] = arc;
+            tube.cap[end] = arc.length();
+            tube.meridian[end] = arc.meridian(r.max(1e-6));
         }
         Ok(tube)
+    }
+
+    /// Hermite tangents of every section point: central differences over the neighbouring
+    /// nodes' arc lengths, one-sided at the ends.
+    fn build_slopes(&mut self) {
+        let n = self.sections.len();
+        self.slopes = (0..n)
+            .map(|i| {
+                if n < 2 {
+                    return vec![Vec2::ZERO; SECTION_POINTS];
+                }
+                let (a, b) = (i.saturating_sub(1), (i + 1).min(n - 1));
+                let ds = self.node_s[b] - self.node_s[a];
+                if ds <= MIN_SEGMENT {
+                    return vec![Vec2::ZERO; SECTION_POINTS];
+                }
+                (0..SECTION_POINTS)
+                    .map(|k| (self.sections[b][k] - self.sections[a][k]) / ds)
+                    .collect()
+            })
+            .collect();
     }
 
     /// Number of spline segments.
@@ -344,28 +449,24 @@ impl Tube {
         (j, t)
     }
 
-    /// The four neighbouring node indices of segment `j` (clamped at the ends).
-    fn neighbours(&self, j: usize) -> [usize; 4] {
+    /// The two node indices bounding segment `j` and the segment's arc length.
+    fn ends(&self, j: usize) -> (usize, usize, f32) {
         let last = self.sections.len() - 1;
-        [
-            j.saturating_sub(1),
-            j.min(last),
-            (j + 1).min(last),
-            (j + 2).min(last),
-        ]
+        let (b, c) = (j.min(last), (j + 1).min(last));
+        (b, c, self.node_s[c] - self.node_s[b])
     }
 
     /// The whole morphed section at arc length `s`.
-    fn section_at_s(&self, s: f32) -> Section {
+    pub fn section_at_s(&self, s: f32) -> Section {
         let (j, t) = self.node_segment(s);
-        let [a, b, c, d] = self.neighbours(j);
+        let (b, c, len) = self.ends(j);
         (0..SECTION_POINTS)
             .map(|k| {
-                catmull_rom(
-                    self.sections[a][k],
+                hermite(
                     self.sections[b][k],
+                    self.slopes[b][k] * len,
                     self.sections[c][k],
-                    self.sections[d][k],
+                    self.slopes[c][k] * len,
                     t,
                 )
             })
@@ -396,14 +497,14 @@ impl Tube {
         let (s, lift, shrink) = self.meridian_place(w);
         let f = self.frame_at(s);
         let (j, t) = self.node_segment(s);
-        let [a, b, c, d] = self.neighbours(j);
+        let (b, c, len) = self.ends(j);
         let centre = f.origin + f.t * lift;
         for (o, &u) in out.iter_mut().zip(us) {
-            let p = catmull_rom(
-                section_point(&self.sections[a], u),
+            let p = hermite(
                 section_point(&self.sections[b], u),
+                section_point(&self.slopes[b], u) * len,
                 section_point(&self.sections[c], u),
-                section_point(&self.sections[d], u),
+                section_point(&self.slopes[c], u) * len,
                 t,
             ) * shrink;
             *o = centre + f.n * p.x + f.b * p.y;
@@ -411,15 +512,15 @@ impl Tube {
     }
 
     /// Where meridian length `w` falls: curve arc length, offset along the tangent, section
-    /// shrink factor (1 on the curve, `cos φ` on the caps).
+    /// shrink factor (1 on the curve, the cap arc's relative radius on the caps).
     fn meridian_place(&self, w: f32) -> (f32, f32, f32) {
         let [m0, m1] = self.meridian;
         if w < m0 {
-            let phi = (1.0 - w / m0) * std::f32::consts::FRAC_PI_2;
-            (0.0, -self.cap[0] * phi.sin(), phi.cos())
+            let (lift, shrink) = self.caps[0].at(1.0 - w / m0);
+            (0.0, -lift, shrink)
         } else if w > m0 + self.length {
-            let phi = ((w - m0 - self.length) / m1).min(1.0) * std::f32::consts::FRAC_PI_2;
-            (self.length, self.cap[1] * phi.sin(), phi.cos())
+            let (lift, shrink) = self.caps[1].at((w - m0 - self.length) / m1);
+            (self.length, lift, shrink)
         } else {
             (w - m0, 0.0, 1.0)
         }
@@ -468,16 +569,18 @@ impl Tube {
         let m1_start = self.meridian[0] + self.length;
         ws.extend((1..caps[1]).map(|k| m1_start + self.meridian[1] * k as f32 / caps[1] as f32));
 
-        // Each node's section read at the ring's u values once.
-        let node_ring: Vec<Vec<Vec2>> = self
-            .sections
-            .iter()
-            .map(|s| {
-                (0..ring)
-                    .map(|j| section_point(s, j as f32 / ring as f32))
-                    .collect()
-            })
-            .collect();
+        // Each node's section and its slope read at the ring's u values once.
+        let read = |secs: &[Section]| -> Vec<Vec<Vec2>> {
+            secs.iter()
+                .map(|s| {
+                    (0..ring)
+                        .map(|j| section_point(s, j as f32 / ring as f32))
+                        .collect()
+                })
+                .collect()
+        };
+        let node_ring = read(&self.sections);
+        let slope_ring = read(&self.slopes);
 
         let base = out.positions.len() as u32;
         let chart = self.chart;
@@ -492,11 +595,16 @@ impl Tube {
             let (s, lift, shrink) = self.meridian_place(w);
             let f = self.frame_at(s);
             let (jn, t) = self.node_segment(s);
-            let [a, b, c, d] = self.neighbours(jn);
+            let (b, c, len) = self.ends(jn);
             let v = (w / total).clamp(0.0, 1.0);
-            let rows = (&node_ring[a], &node_ring[b], &node_ring[c], &node_ring[d]);
             for j in 0..ring {
-                let p = catmull_rom(rows.0[j], rows.1[j], rows.2[j], rows.3[j], t) * shrink;
+                let p = hermite(
+                    node_ring[b][j],
+                    slope_ring[b][j] * len,
+                    node_ring[c][j],
+                    slope_ring[c][j] * len,
+                    t,
+                ) * shrink;
                 out.positions
                     .push(f.origin + f.t * lift + f.n * p.x + f.b * p.y);
                 out.sweep.push(SweepCoord {
@@ -543,10 +651,25 @@ fn mean_radius(s: &Section) -> f32 {
     s.iter().map(|p| p.length()).sum::<f32>() / s.len().max(1) as f32
 }
 
-/// A quarter of an ellipse's perimeter (Ramanujan's first approximation).
-fn quarter_ellipse(a: f32, b: f32) -> f32 {
-    let p = std::f32::consts::PI * (3.0 * (a + b) - ((3.0 * a + b) * (a + 3.0 * b)).sqrt());
-    0.25 * p
+/// How fast a section's mean radius changes along the curve, from its points and their slopes.
+fn radial_slope(s: &Section, slope: &Section) -> f32 {
+    let n = s.len().max(1) as f32;
+    s.iter()
+        .zip(slope)
+        .map(|(p, d)| p.normalize_or_zero().dot(*d))
+        .sum::<f32>()
+        / n
+}
+
+/// Cubic Hermite interpolation from `p0` (t = 0) to `p1` (t = 1) with end derivatives `m0`, `m1`
+/// (per unit of `t`).
+fn hermite(p0: Vec2, m0: Vec2, p1: Vec2, m1: Vec2, t: f32) -> Vec2 {
+    let t2 = t * t;
+    let t3 = t2 * t;
+    p0 * (2.0 * t3 - 3.0 * t2 + 1.0)
+        + m0 * (t3 - 2.0 * t2 + t)
+        + p1 * (-2.0 * t3 + 3.0 * t2)
+        + m1 * (t3 - t2)
 }
 
 /// A section read at `u ∈ [0, 1)` (periodic Catmull–Rom through its points).
