@@ -6,8 +6,8 @@
 //! ```
 
 use ripe::Species;
-use ripe::shape::generate;
-use ripe::shape::outline::outline;
+use ripe::generate;
+use ripe::stages::shape::outline::outline;
 
 fn main() {
     let mut files = Vec::new();

@@ -8,9 +8,9 @@
 //! The proportions the presets cite are checked too (height over width, where the widest slice
 //! sits).
 
+use ripe::generate;
 use ripe::presets;
-use ripe::shape::generate;
-use ripe::shape::outline::outline;
+use ripe::stages::shape::outline::outline;
 
 /// Height excluded at each end, in metres: the rounded pole.
 const POLE_ZONE_M: f32 = 3e-3;
