@@ -24,6 +24,9 @@ static class SpawnBench
         target.GetType().GetField(field, BindingFlags.Instance | BindingFlags.NonPublic).SetValue(target, value);
     }
 
+    // The scene's day at spawn: ageing shows by then (the first days change little).
+    const float StartDay = 8f;
+
     static double Median(List<double> v) { v.Sort(); return v[v.Count / 2]; }
 
     static ShelfSpawner Spawner(int columns, int rows, AgeingMode mode, int size, string id, ShelfLayout layout)
@@ -67,6 +70,7 @@ static class SpawnBench
         clockGo.SetActive(false);
         AgeingClock clock = clockGo.AddComponent<AgeingClock>();
         Set(clock, "daysPerSecond", 1f);
+        Set(clock, "startDay", StartDay);
         Set(clock, "frameBudgetMilliseconds", 2f);
         clockGo.SetActive(true);
         var generated = new List<double>();
@@ -117,7 +121,7 @@ static class SpawnBench
         }
         double total = 0; foreach (double b in perFrame) total += b;
         long whole = (long)live.Items.Count * size * size * (4 + TileUpload.HeightBytes(TileUpload.HeightFormat()));
-        Console.WriteLine("spawn bench: live upload at 1 day/s: {0:F0} bytes a frame on average, median {1:F0}, max {2:F0} (the whole textures of every item: {3} bytes); frame median {4:F2} ms",
+        Console.WriteLine("spawn bench: live upload at 1 day/s from day 8: {0:F0} bytes a frame on average, median {1:F0}, max {2:F0} (the whole textures of every item: {3} bytes); frame median {4:F2} ms",
             total / frames, Median(new List<double>(perFrame)), Max(perFrame), whole, Median(frameMs));
         var bruise = new List<double>();
         for (int f = 0; f < Math.Min(frames, 60); f++)

@@ -49,7 +49,9 @@ namespace UnityEngine
                         Behaviour b = c as Behaviour;
                         if (b != null && !b.m_Destroyed && b.enabled) behaviours.Add(b);
                     }
-            behaviours.Sort((a, b) => Order(a).CompareTo(Order(b)));
+            var index = new Dictionary<Behaviour, int>();
+            for (int i = 0; i < behaviours.Count; i++) index[behaviours[i]] = i;
+            behaviours.Sort((a, b) => { int c = Order(a).CompareTo(Order(b)); return c != 0 ? c : index[a].CompareTo(index[b]); });
             foreach (Behaviour b in behaviours)
                 if (!b.m_Started && !b.m_Destroyed && b.isActiveAndEnabled) { b.m_Started = true; Call(b, "Start"); }
             foreach (Behaviour b in behaviours)
@@ -129,10 +131,16 @@ namespace UnityEngine
             return l;
         }
 
+        static readonly Dictionary<Type, int> s_Order = new Dictionary<Type, int>();
+
         static int Order(Behaviour b)
         {
+            int o;
+            if (s_Order.TryGetValue(b.GetType(), out o)) return o;
             var a = (DefaultExecutionOrder)Attribute.GetCustomAttribute(b.GetType(), typeof(DefaultExecutionOrder));
-            return a != null ? a.Order : 0;
+            o = a != null ? a.Order : 0;
+            s_Order[b.GetType()] = o;
+            return o;
         }
 
         internal static void AddLog(string kind, object message)
