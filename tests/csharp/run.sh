@@ -76,6 +76,11 @@ if [ -n "$header_ramp" ] && grep -q "RampEntries = $header_ramp;" "$pkg/Runtime/
 else
   bad "AgeingBake.RampEntries differs from RIPE_RAMP_LEN of bindings/ripe.h (${header_ramp:-missing})"
 fi
+if grep -q "AllLods = 0x$(printf '%X' "$(sed -nE 's/^#define RIPE_ALL_LODS ([0-9]+).*/\1/p' bindings/ripe.h)")" "$pkg/Runtime/Native/ProduceMesh.cs"; then
+  ok "ProduceMesh.AllLods equals RIPE_ALL_LODS of bindings/ripe.h"
+else
+  bad "ProduceMesh.AllLods differs from RIPE_ALL_LODS of bindings/ripe.h"
+fi
 mapfile -t dotnet_src < <(find "$pkg/Runtime/Native" -name '*.cs' ! -path '*/Generated/*' | sort)
 
 # 2. The .NET layer.

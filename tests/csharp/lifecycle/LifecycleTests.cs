@@ -204,8 +204,34 @@ namespace Ripe.Tests.Lifecycle
             foreach (ProduceItem i in s.Items)
             {
                 Assert.IsTrue(i.FromBake);
+                Assert.That(i.Mass, Is.InRange(0.02f, 1.0f), "mass from the baked mesh's volume");
                 Assert.AreSame(bakes[0].Mesh, i.GetComponent<MeshFilter>().sharedMesh, "one bake shared by the items of one stimulus");
             }
+        }
+    }
+
+    [TestFixture]
+    public class BakedAgeingThroughTheLifecycle
+    {
+        [SetUp] public void Clean() { Fixture.Player(); }
+
+        [Test]
+        public void BakedBaseIsBcCompressedOnDesktopAndEveryBakedMapLeavesCpuMemory()
+        {
+            ShelfSpawner s = Fixture.Spawner(1, 1, AgeingMode.Baked, 32);
+            StandIn.Frame();
+            Texture2D b = s.Items[0].Surface.Albedo;
+            Assert.AreEqual(TextureFormat.DXT5, b.format);
+            Assert.IsFalse(b.isReadable, "the CPU copy is freed");
+        }
+
+        [Test]
+        public void WithoutBcTheBakedBaseStaysRgba32()
+        {
+            StandIn.UnsupportedFormats.Add(TextureFormat.DXT5); // a mobile GPU
+            ShelfSpawner s = Fixture.Spawner(1, 1, AgeingMode.Baked, 32);
+            StandIn.Frame();
+            Assert.AreEqual(TextureFormat.RGBA32, s.Items[0].Surface.Albedo.format);
         }
     }
 

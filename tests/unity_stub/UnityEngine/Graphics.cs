@@ -21,7 +21,7 @@ namespace UnityEngine
     public enum TextureWrapMode { Repeat = 0, Clamp = 1, Mirror = 2, MirrorOnce = 3 }
 
     // ref: Runtime/Export/Graphics/GraphicsEnums.cs (public enum TextureFormat) — the values used
-    public enum TextureFormat { RGBA32 = 4, R16 = 9, RHalf = 15, RGBAHalf = 17, RFloat = 18, RGBAFloat = 20, RGBA64 = 74 }
+    public enum TextureFormat { RGBA32 = 4, R16 = 9, DXT1 = 10, DXT5 = 12, RHalf = 15, RGBAHalf = 17, RFloat = 18, RGBAFloat = 20, BC7 = 25, ETC2_RGBA8 = 47, ASTC_6x6 = 50, RGBA64 = 74 }
 
     internal static class Native
     {
@@ -56,6 +56,7 @@ namespace UnityEngine
                 case TextureFormat.RFloat: return 4;
                 case TextureFormat.RGBAFloat: return 16;
                 case TextureFormat.RGBA64: return 8;
+                case TextureFormat.DXT5: case TextureFormat.BC7: case TextureFormat.ETC2_RGBA8: return 1; // 16 bytes a 4×4 block
             }
             throw new ArgumentException("format " + f + " is not modelled");
         }
@@ -329,7 +330,7 @@ namespace UnityEngine
     public sealed partial class Texture2D : Texture
     {
         readonly int m_Width, m_Height;
-        readonly TextureFormat m_Format;
+        TextureFormat m_Format;
         IntPtr m_Cpu;
         bool m_Readable = true;
         internal byte[] m_Gpu;
@@ -384,6 +385,18 @@ namespace UnityEngine
         }
         // ref: Runtime/Export/Graphics/Texture.cs ([uei.ExcludeFromDocs] public void Apply(bool updateMipmaps))
         public void Apply(bool updateMipmaps) { Apply(updateMipmaps, false); }
+
+        // ref: Runtime/Export/Graphics/Texture.bindings.cs (extern public void Compress(bool highQuality))
+        // Desktop: RGBA32 becomes DXT5 (BC3); the stand-in keeps no compressed texels (the bytes are zero).
+        public void Compress(bool highQuality)
+        {
+            StandIn.Alive(this);
+            if (!m_Readable) throw new UnityException("Texture '" + name + "' is not readable");
+            if (m_Format != TextureFormat.RGBA32) throw new NotImplementedException("stand-in: only RGBA32 compresses");
+            m_Format = TextureFormat.DXT5;
+            Native.Free(ref m_Cpu);
+            m_Cpu = Native.Alloc(Bytes);
+        }
 
         internal override void OnDestroyedByStandIn() { Native.Free(ref m_Cpu); m_Gpu = null; }
     }

@@ -28,6 +28,29 @@ namespace Ripe
             return System.Math.Abs(six) / 6.0;
         }
 
+        /// <summary>The same from raw buffers (Unity's MeshData): <paramref name="positions"/> holds
+        /// 3 floats a vertex for <paramref name="vertexCount"/> vertices; <paramref name="indices"/>
+        /// holds <paramref name="count"/> 32-bit (<paramref name="wide"/>) or 16-bit indices.</summary>
+        public static unsafe double Of(float* positions, int vertexCount, void* indices, bool wide, int count)
+        {
+            if (positions == null || indices == null) throw new System.ArgumentNullException(positions == null ? "positions" : "indices");
+            if (count % 3 != 0) throw new System.ArgumentException("a triangle list has a multiple of 3 indices (got " + count + ")", "count");
+            double six = 0;
+            for (int t = 0; t < count; t += 3)
+            {
+                long a, b, c;
+                if (wide) { uint* ix = (uint*)indices; a = ix[t]; b = ix[t + 1]; c = ix[t + 2]; }
+                else { ushort* ix = (ushort*)indices; a = ix[t]; b = ix[t + 1]; c = ix[t + 2]; }
+                if (a >= vertexCount || b >= vertexCount || c >= vertexCount)
+                    throw new System.ArgumentOutOfRangeException("indices", "index at " + t + " is past the " + vertexCount + " vertices");
+                float* pa = positions + 3 * a, pb = positions + 3 * b, pc = positions + 3 * c;
+                six += (double)pa[0] * ((double)pb[1] * pc[2] - (double)pb[2] * pc[1])
+                     - (double)pa[1] * ((double)pb[0] * pc[2] - (double)pb[2] * pc[0])
+                     + (double)pa[2] * ((double)pb[0] * pc[1] - (double)pb[1] * pc[0]);
+            }
+            return System.Math.Abs(six) / 6.0;
+        }
+
         /// <summary>Whole-fruit densities in kg/m³ by built-in species (typical values: apples
         /// float, about 800; carrots and potatoes sink, about 1050); others get 950.</summary>
         public static float DensityOf(string presetId)

@@ -74,22 +74,25 @@ namespace Ripe
                 _albedo = NewTexture(size, size, TextureFormat.RGBA32, true, "base");
                 NativeArray<byte> basePixels = _albedo.GetPixelData<byte>(0);
                 _bake.CopyBase((byte*)basePixels.GetUnsafePtr(), basePixels.Length);
-                _albedo.Apply(false);
+                // The base never changes in baked mode: BC-compressed where the device samples BC
+                // (desktop; a quarter of the memory), and the CPU copies of every baked map freed.
+                if (size % 4 == 0 && SystemInfo.SupportsTextureFormat(TextureFormat.DXT5)) _albedo.Compress(true);
+                _albedo.Apply(false, true);
                 _arrival = NewTexture(size, size, TextureFormat.RGBAHalf, true, "arrival days");
                 NativeArray<ushort> arrival = _arrival.GetPixelData<ushort>(0);
                 _bake.CopyArrivalHalf((ushort*)arrival.GetUnsafePtr(), arrival.Length);
                 _arrival.filterMode = FilterMode.Point;
-                _arrival.Apply(false);
+                _arrival.Apply(false, true);
                 _departure = NewTexture(size, size, TextureFormat.RGBAHalf, true, "departure days");
                 NativeArray<ushort> departure = _departure.GetPixelData<ushort>(0);
                 _bake.CopyDepartureHalf((ushort*)departure.GetUnsafePtr(), departure.Length);
                 _departure.filterMode = FilterMode.Point;
-                _departure.Apply(false);
+                _departure.Apply(false, true);
                 _ramps = NewTexture(_bake.RampLength, 2 * AgeingBake.MaxShaderLayers, TextureFormat.RGBAFloat, true, "ramps");
                 NativeArray<float> ramps = _ramps.GetPixelData<float>(0);
                 _bake.CopyRampsTexture((float*)ramps.GetUnsafePtr(), ramps.Length);
                 _ramps.filterMode = FilterMode.Point;
-                _ramps.Apply(false);
+                _ramps.Apply(false, true);
                 var block = new MaterialPropertyBlock();
                 block.SetTexture(AlbedoProperty, _albedo);
                 block.SetTexture(ArrivalProperty, _arrival);

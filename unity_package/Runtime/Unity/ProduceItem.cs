@@ -187,6 +187,32 @@ namespace Ripe
             if (_surface == null) _surface = gameObject.AddComponent<AgeingSurface>();
             if (maps) _surface.InitialiseFromBake(bake, startDay, renderers);
             else _surface.Initialise(preset, seed, textureSize, startDay, ageing, renderers);
+            AddPhysics(bake.Mesh, VolumeOf(bake.Mesh));
+        }
+
+        // The enclosed volume of a Unity mesh in the package's layout (stream 0 positions).
+        static unsafe double VolumeOf(Mesh mesh)
+        {
+            Mesh.MeshDataArray data = Mesh.AcquireReadOnlyMeshData(mesh);
+            try
+            {
+                Mesh.MeshData md = data[0];
+                var positions = md.GetVertexData<float>(ProduceMeshBuilder.PositionStream);
+                bool wide = md.indexFormat == UnityEngine.Rendering.IndexFormat.UInt32;
+                if (wide)
+                {
+                    var ix = md.GetIndexData<uint>();
+                    return MeshVolume.Of((float*)Unity.Collections.LowLevel.Unsafe.NativeArrayUnsafeUtility.GetUnsafeReadOnlyPtr(positions), md.vertexCount,
+                        Unity.Collections.LowLevel.Unsafe.NativeArrayUnsafeUtility.GetUnsafeReadOnlyPtr(ix), true, ix.Length);
+                }
+                var sx = md.GetIndexData<ushort>();
+                return MeshVolume.Of((float*)Unity.Collections.LowLevel.Unsafe.NativeArrayUnsafeUtility.GetUnsafeReadOnlyPtr(positions), md.vertexCount,
+                    Unity.Collections.LowLevel.Unsafe.NativeArrayUnsafeUtility.GetUnsafeReadOnlyPtr(sx), false, sx.Length);
+            }
+            finally
+            {
+                data.Dispose();
+            }
         }
 
         /// <summary>The session's shared instance of a built-in preset (loaded once; released
