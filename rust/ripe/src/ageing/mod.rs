@@ -8,6 +8,8 @@
 //!   ──► Manager   live: step(dt) / seek(t) in fixed steps; emission → propagation → maturation,
 //!                 transitions; albedo RGBA8, height u16, defect mask, dirty rect
 //!   ──► Bake      the same run recorded as per-texel arrival/departure times: composite(t)
+//!   ──► Session   baked base, live events: runtime seeds in session layers over a bake, 32² tiles
+//!   ──► Shelf     sessions of a shelf on worker threads; finished tiles under a per-frame budget
 //! ```
 //!
 //! One file per algorithm: [`embedded`] (base64 and PNG decoding), [`field`] (procedural and
@@ -29,10 +31,12 @@ pub mod propagation;
 mod psystem;
 pub mod queue;
 pub mod session;
+pub mod shelf;
 pub mod spec;
 
 pub use bake::Bake;
 pub use manager::{Manager, Prepared, Rect};
 pub use maturation::{RAMP_LEN, Ramp};
 pub use session::Session;
+pub use shelf::{Shelf, ShelfTile};
 pub use spec::AgeingSpec;
