@@ -187,6 +187,32 @@ namespace Ripe
             if (_surface == null) _surface = gameObject.AddComponent<AgeingSurface>();
             if (maps) _surface.InitialiseFromBake(bake, startDay, renderers);
             else _surface.Initialise(preset, seed, textureSize, startDay, ageing, renderers);
+            AddPhysics(bake.Mesh, VolumeOf(bake.Mesh));
+        }
+
+        // The enclosed volume of a Unity mesh in the package's layout (stream 0 positions).
+        static unsafe double VolumeOf(Mesh mesh)
+        {
+            Mesh.MeshDataArray data = Mesh.AcquireReadOnlyMeshData(mesh);
+            try
+            {
+                Mesh.MeshData md = data[0];
+                var positions = md.GetVertexData<float>(ProduceMeshBuilder.PositionStream);
+                bool wide = md.indexFormat == UnityEngine.Rendering.IndexFormat.UInt32;
+                if (wide)
+                {
+                    var ix = md.GetIndexData<uint>();
+                    return MeshVolume.Of((float*)Unity.Collections.LowLevel.Unsafe.NativeArrayUnsafeUtility.GetUnsafeReadOnlyPtr(positions), md.vertexCount,
+                        Unity.Collections.LowLevel.Unsafe.NativeArrayUnsafeUtility.GetUnsafeReadOnlyPtr(ix), true, ix.Length);
+                }
+                var sx = md.GetIndexData<ushort>();
+                return MeshVolume.Of((float*)Unity.Collections.LowLevel.Unsafe.NativeArrayUnsafeUtility.GetUnsafeReadOnlyPtr(positions), md.vertexCount,
+                    Unity.Collections.LowLevel.Unsafe.NativeArrayUnsafeUtility.GetUnsafeReadOnlyPtr(sx), false, sx.Length);
+            }
+            finally
+            {
+                data.Dispose();
+            }
         }
 
         /// <summary>The session's shared instance of a built-in preset (loaded once; released
@@ -239,6 +265,28 @@ namespace Ripe
             _surface = GetComponent<AgeingSurface>();
             if (_surface == null) _surface = gameObject.AddComponent<AgeingSurface>();
             _surface.Initialise(_preset, seed, textureSize, startDay, ageing, renderers.ToArray());
+            MeshArrays lod0 = sources[0].ToArrays(false);
+            AddPhysics(_meshes[_meshes.Count - 1], MeshVolume.Of(lod0.Positions, lod0.Indices));
+        }
+
+        /// <summary>Mass in kilograms: LOD 0's enclosed volume × the species' density (after Build).</summary>
+        public float Mass { get; private set; }
+
+        // A convex collider of the coarsest LOD (Unity hulls it) and a kinematic rigidbody with the
+        // item's mass, so a grab (XR Interaction Toolkit, or any physics hand) can pick it up; it
+        // stays put on the shelf until something makes it non-kinematic.
+        void AddPhysics(Mesh colliderMesh, double volume)
+        {
+            Mass = (float)(volume * MeshVolume.DensityOf(PresetId));
+#if RIPE_PHYSICS
+            MeshCollider collider = GetComponent<MeshCollider>();
+            if (collider == null) collider = gameObject.AddComponent<MeshCollider>();
+            collider.convex = true;
+            collider.sharedMesh = colliderMesh;
+            Rigidbody body = GetComponent<Rigidbody>();
+            if (body == null) { body = gameObject.AddComponent<Rigidbody>(); body.isKinematic = true; }
+            body.mass = Mass;
+#endif
         }
 
         /// <summary>Starts a bruise at texture coordinate (u, v) covering <paramref name="radius"/>
