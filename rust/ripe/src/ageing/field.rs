@@ -49,6 +49,13 @@ enum Node {
         radius: f32,
         key: u64,
     },
+    Streaks {
+        count: u32,
+        width: f32,
+        jitter: f32,
+        breaks: f32,
+        key: u64,
+    },
     Image {
         image: Image,
         channel: usize,
@@ -127,6 +134,19 @@ fn compile(field: &Field, seed: u64, limits: &Limits) -> Result<Node, String> {
             density: *density,
             radius: *radius,
             key: mix64(seed ^ mix64(u64::from(*salt) ^ 0x0073_7065_636b)),
+        },
+        Field::Streaks {
+            count,
+            width,
+            jitter,
+            breaks,
+            salt,
+        } => Node::Streaks {
+            count: *count,
+            width: *width,
+            jitter: *jitter,
+            breaks: *breaks,
+            key: mix64(seed ^ mix64(u64::from(*salt) ^ 0x0073_7472_6561)),
         },
         Field::Image {
             png_base64,
@@ -322,11 +342,51 @@ fn eval(node: &Node, u: f32, v: f32) -> f32 {
             }
             best
         }
+        Node::Streaks {
+            count,
+            width,
+            jitter,
+            breaks,
+            key,
+        } => streaks(*count, *width, *jitter, *breaks, *key, u, v),
         Node::Image { image, channel } => f32::from(image.sample(u, v)[*channel]) / 255.0,
         Node::Product(of) => of.iter().map(|n| eval(n, u, v)).product(),
         Node::Max(of) => of.iter().map(|n| eval(n, u, v)).fold(0.0, f32::max),
         Node::Invert(of) => 1.0 - eval(of, u, v).clamp(0.0, 1.0),
     }
+}
+
+/// Jittered streaks along `v` (see [`Field::Streaks`]): streak `k` has its own centre, width,
+/// waviness (a 1D value noise along `v`) and breaks (another, thresholded smoothly).
+fn streaks(count: u32, width: f32, jitter: f32, breaks: f32, key: u64, u: f32, v: f32) -> f32 {
+    let n = count.max(1);
+    let x = u.rem_euclid(1.0) * n as f32;
+    let k0 = x.floor() as i64;
+    let noise1 = |salt: u64, k: u32, t: f32| {
+        let i = t.floor();
+        let f = smooth(t - i);
+        let a = hash01(key ^ salt, k, i as u32);
+        let b = hash01(key ^ salt, k, i as u32 + 1);
+        a + (b - a) * f
+    };
+    let mut best = 0.0f32;
+    for dk in -1..=1i64 {
+        let kk = k0 + dk;
+        let k = kk.rem_euclid(i64::from(n)) as u32;
+        let h = |s: u64| hash01(key ^ s, k, 0x5eed);
+        let wave = (noise1(11, k, v * (3.0 + 4.0 * h(4))) - 0.5) * jitter;
+        let centre = kk as f32 + 0.5 + (h(1) - 0.5) * jitter + wave;
+        let w = width * (1.0 + (h(2) - 0.5) * 1.6 * jitter) * 0.5;
+        let d = (x - centre).abs();
+        let across = smooth((1.0 - d / w.max(1e-4)).clamp(0.0, 1.0));
+        if across <= 0.0 {
+            continue;
+        }
+        let gap = noise1(13, k, v * (4.0 + 6.0 * h(3)) + 7.0 * h(5));
+        let along = smooth(((gap - breaks) / 0.15 + 0.5).clamp(0.0, 1.0));
+        best = best.max(across * along * (0.6 + 0.4 * h(6)));
+    }
+    best
 }
 
 /// Piecewise-linear interpolation of sorted `(position, value)` keys, held at the ends.

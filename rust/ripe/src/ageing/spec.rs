@@ -49,6 +49,12 @@ fn default_octaves() -> u32 {
 fn default_roughness() -> f32 {
     0.5
 }
+fn default_jitter() -> f32 {
+    0.6
+}
+fn default_breaks() -> f32 {
+    0.3
+}
 fn field_one() -> Field {
     Field::Constant { value: 1.0 }
 }
@@ -220,6 +226,24 @@ pub enum Field {
         /// Dot radius as a fraction of a cell, `(0, 0.5]`.
         radius: f32,
         /// Distinguishes speckle fields of one preset. Default value: 0.
+        #[serde(default)]
+        salt: u32,
+    },
+    /// Streaks running along `v` around `u` (apple blush streaks): each streak's position,
+    /// width and waviness jittered, broken along its length by noise, so no two are alike.
+    Streaks {
+        /// Number of streaks around, 1 to the texture-size limit.
+        count: u32,
+        /// Mean lit fraction of each streak's share of `u`, `(0, 1]`.
+        width: f32,
+        /// How far a streak's centre, width and waviness vary, `[0, 1]`. Default value: 0.6.
+        #[serde(default = "default_jitter")]
+        jitter: f32,
+        /// Share of each streak's length missing (broken by noise along `v`), `[0, 1)`.
+        /// Default value: 0.3.
+        #[serde(default = "default_breaks")]
+        breaks: f32,
+        /// Distinguishes streak fields of one preset. Default value: 0.
         #[serde(default)]
         salt: u32,
     },
@@ -610,6 +634,26 @@ impl Field {
                 v.field("radius", |v| {
                     if v.finite(f64::from(*radius)) && !(*radius > 0.0 && *radius <= 0.5) {
                         v.error(format!("must be in (0, 0.5] (got {radius})"));
+                    }
+                });
+            }
+            Field::Streaks {
+                count,
+                width,
+                jitter,
+                breaks,
+                ..
+            } => {
+                v.field("count", |v| lattice(v, *count, limits));
+                v.field("width", |v| {
+                    if v.finite(f64::from(*width)) && !(*width > 0.0 && *width <= 1.0) {
+                        v.error(format!("must be in (0, 1] (got {width})"));
+                    }
+                });
+                v.field("jitter", |v| unit(v, *jitter));
+                v.field("breaks", |v| {
+                    if v.finite(f64::from(*breaks)) && !(*breaks >= 0.0 && *breaks < 1.0) {
+                        v.error(format!("must be in [0, 1) (got {breaks})"));
                     }
                 });
             }
