@@ -24,7 +24,10 @@
  *  - Threads: presets, meshes and bakes are immutable and may be used from any number of
  *    threads at once, and generation may run on several threads at once; an ageing manager is
  *    used from one thread at a time, and a call that finds it in use by another thread returns
- *    RIPE_STATUS_BUSY (it never blocks or races). Each function says its rule.
+ *    RIPE_STATUS_BUSY (it never blocks or races). A shelf is likewise used from one thread at
+ *    a time (BUSY otherwise); its own worker threads step and composite the items' session
+ *    layers and publish finished tiles under a lock the calls take briefly, so no call ever
+ *    races them. Each function says its rule.
  */
 
 #ifndef RIPE_H
@@ -247,6 +250,76 @@ typedef struct RipeRect {
      */
     uint32_t h;
 } RipeRect;
+
+/**
+ * A shelf of items shown from their bakes, whose session events (runtime seeds) run on worker
+ * threads the shelf owns; finished tiles are collected under a per-frame byte budget. Opaque
+ * id; zero is the null handle. Made by `ripe_shelf_new`, released by `ripe_shelf_free` (which
+ * stops and joins the workers). One thread at a time: concurrent calls get `RIPE_STATUS_BUSY`;
+ * the workers never touch what a call reads or writes (no data race).
+ */
+typedef struct RipeShelf {
+    /**
+     * The id; treat as opaque.
+     */
+    uint64_t id;
+} RipeShelf;
+
+/**
+ * One collected tile of a shelf (`ripe_shelf_tile_info`).
+ */
+typedef struct RipeShelfTile {
+    /**
+     * The item (index into the bakes given to `ripe_shelf_new`).
+     */
+    uint32_t item;
+    /**
+     * Tile index in the item's texture, row-major over tiles of 32 × 32 texels.
+     */
+    uint32_t tile;
+    /**
+     * The texels it covers (`w · h` texels; edge tiles may be smaller than 32).
+     */
+    struct RipeRect rect;
+    /**
+     * Simulation time of its bytes, in days.
+     */
+    float sim_time_days;
+    /**
+     * Frames it waited before `ripe_shelf_collect` handed it out.
+     */
+    uint32_t waited_frames;
+} RipeShelfTile;
+
+/**
+ * A shelf's counters (`ripe_shelf_stats`).
+ */
+typedef struct RipeShelfStats {
+    /**
+     * Items.
+     */
+    uint32_t items;
+    /**
+     * Worker threads.
+     */
+    uint32_t threads;
+    /**
+     * Frames handed over (`ripe_shelf_advance` calls).
+     */
+    uint64_t frame;
+    /**
+     * Finished tiles waiting to be collected.
+     */
+    uint32_t backlog;
+    /**
+     * Tiles the last `ripe_shelf_collect` handed out.
+     */
+    uint32_t collected;
+    /**
+     * Nanoseconds the workers have spent stepping and compositing, in total.
+     */
+    uint64_t worker_ns;
+} RipeShelfStats;
 
 /**
  * Progress of a batch: `done` of `total` variants are finished. Return 1 to go on, 0 to cancel
@@ -755,6 +828,137 @@ enum RipeStatus ripe_bake_composite(struct RipeBake bake, float t_days, uint8_t 
  * Thread safety: any thread; calls running on the bake in other threads finish normally.
  */
 enum RipeStatus ripe_bake_free(struct RipeBake bake);
+
+/**
+ * Makes a shelf of `count` items, item `i` shown from `bakes[i]` (bakes of the scheduled ageing
+ * alone, e.g. `ripe_bake_new_from_prep`; items may share a bake), at the bakes' start time, with
+ * `threads` worker threads (1 to 16), and writes its handle to `*out_shelf`; the caller owns it.
+ * The shelf keeps what it needs of the bakes, which may be freed at any time.
+ *
+ * Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE` (a bake; the message names its index);
+ * `INVALID_ARGUMENT` (`count` 0, `threads` out of range, a bake made by
+ * `ripe_bake_from_ageing` after seeds).
+ *
+ * Thread safety: may be called from any number of threads at once.
+ *
+ * # Safety
+ * `bakes` must point to `count` readable handles; `out_shelf` must be NULL or writable.
+ */
+enum RipeStatus ripe_shelf_new(const struct RipeBake *bakes, size_t count, uint32_t threads, struct RipeShelf *out_shelf);
+
+/**
+ * Sets item `item`'s share of the screen, `priority` ≥ 0 (0 = out of view: its tiles upload
+ * last and it steps every 8th frame). Default value: 1.
+ *
+ * Statuses: `OK`; `INVALID_HANDLE`; `INVALID_ARGUMENT` (`item`, `priority` negative or not
+ * finite); `BUSY`.
+ *
+ * Thread safety: one thread at a time per shelf; concurrent use gives `BUSY`.
+ */
+enum RipeStatus ripe_shelf_set_priority(struct RipeShelf shelf, uint32_t item, float priority);
+
+/**
+ * One frame: hands the scene time `t_days` (any finite time, forwards or backwards) to the
+ * workers and returns at once; items with session events are brought there on the workers.
+ *
+ * Statuses: `OK`; `INVALID_HANDLE`; `INVALID_ARGUMENT` (`t_days` not finite); `BUSY`.
+ *
+ * Thread safety: one thread at a time per shelf; concurrent use gives `BUSY`.
+ */
+enum RipeStatus ripe_shelf_advance(struct RipeShelf shelf, float t_days);
+
+/**
+ * Seeds the p-system named by the `name_len` bytes of UTF-8 at `name` on item `item` at atlas
+ * `(u, v)` within `radius_m` metres, at the time of the last `ripe_shelf_advance` (as
+ * `ripe_ageing_seed` does in a live manager; recorded, so seeks replay it). Checked here,
+ * applied by a worker: its tiles come with a later `ripe_shelf_collect`.
+ *
+ * Statuses: `OK`; `NULL_POINTER` (`name`); `INVALID_HANDLE`; `INVALID_ARGUMENT` (`item`, not
+ * UTF-8, NaN, out of range, outside every chart); `UNKNOWN_NAME`; `BUSY`.
+ *
+ * Thread safety: one thread at a time per shelf; concurrent use gives `BUSY`.
+ *
+ * # Safety
+ * `name` must point to `name_len` readable bytes.
+ */
+enum RipeStatus ripe_shelf_seed(struct RipeShelf shelf, uint32_t item, const char *name, size_t name_len, float u, float v, float radius_m);
+
+/**
+ * Collects the tiles the workers finished and hands out the best-scored ones that fit in
+ * `max_bytes` of upload (albedo + height; at least 6144, one full tile): larger items first,
+ * waiting raises a tile's score, a tile that waited 36 frames goes first, so none starves.
+ * Writes how many were handed out to `*out_count`; read them with `ripe_shelf_tile_info` and
+ * `ripe_shelf_copy_tile` (indices `0 .. count`) until the next collect replaces them.
+ *
+ * Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`; `INVALID_ARGUMENT` (`max_bytes`); `BUSY`.
+ *
+ * Thread safety: one thread at a time per shelf; concurrent use gives `BUSY`.
+ *
+ * # Safety
+ * `out_count` must be NULL or writable.
+ */
+enum RipeStatus ripe_shelf_collect(struct RipeShelf shelf, size_t max_bytes, uint32_t *out_count);
+
+/**
+ * Writes collected tile `index`'s item, tile, rectangle and time to `*out_tile`.
+ *
+ * Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`; `INVALID_ARGUMENT` (`index`); `BUSY`.
+ *
+ * Thread safety: one thread at a time per shelf; concurrent use gives `BUSY`.
+ *
+ * # Safety
+ * `out_tile` must be NULL or writable.
+ */
+enum RipeStatus ripe_shelf_tile_info(struct RipeShelf shelf, uint32_t index, struct RipeShelfTile *out_tile);
+
+/**
+ * Copies collected tile `index`: RGBA8 albedo (`w · h · 4` bytes, rows of `w` texels) to
+ * `albedo` and the height map (`w · h` values) to `height`; either may be NULL with length 0 to
+ * skip it. Nothing is written on failure.
+ *
+ * Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`; `INVALID_ARGUMENT` (`index`);
+ * `BUFFER_TOO_SMALL`; `BUSY`.
+ *
+ * Thread safety: one thread at a time per shelf; concurrent use gives `BUSY`.
+ *
+ * # Safety
+ * `albedo` must be NULL or point to `albedo_len` writable bytes, `height` NULL or to
+ * `height_len` writable values.
+ */
+enum RipeStatus ripe_shelf_copy_tile(struct RipeShelf shelf, uint32_t index, uint8_t *albedo, size_t albedo_len, uint16_t *height, size_t height_len);
+
+/**
+ * Brings every item with events to the last handed-over time (out-of-view ones too) and waits
+ * for the workers: for seeks that must show at once, tests and the end of a session.
+ *
+ * Statuses: `OK`; `INVALID_HANDLE`; `BUSY`.
+ *
+ * Thread safety: one thread at a time per shelf; concurrent use gives `BUSY`.
+ */
+enum RipeStatus ripe_shelf_wait_idle(struct RipeShelf shelf);
+
+/**
+ * Writes the shelf's counters to `*out_stats`.
+ *
+ * Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`; `BUSY`.
+ *
+ * Thread safety: one thread at a time per shelf; concurrent use gives `BUSY`.
+ *
+ * # Safety
+ * `out_stats` must be NULL or writable.
+ */
+enum RipeStatus ripe_shelf_stats(struct RipeShelf shelf, struct RipeShelfStats *out_stats);
+
+/**
+ * Releases a shelf, stopping and joining its workers. A null, already freed or stale handle
+ * is ignored.
+ *
+ * Statuses: `OK` always.
+ *
+ * Thread safety: any thread; a call running on the shelf in another thread finishes
+ * normally, later calls get `INVALID_HANDLE`.
+ */
+enum RipeStatus ripe_shelf_free(struct RipeShelf shelf);
 
 /**
  * Generates `count` variants of `preset`, variant `i` from `(seeds[i], deformities[i])`, over

@@ -9,6 +9,7 @@ use libc::c_char;
 use std::borrow::Cow;
 use std::sync::Arc;
 
+use ripe::stages::ageing::{Shelf, ShelfTile};
 use ripe::{AgeingManager as Manager, Bake, PreparedAgeing as Prepared};
 
 use crate::args;
@@ -963,6 +964,372 @@ pub unsafe extern "C" fn ripe_bake_composite(
 pub extern "C" fn ripe_bake_free(bake: RipeBake) -> RipeStatus {
     guard(|| {
         BAKES.remove(bake.id);
+        Ok(())
+    })
+}
+
+// ---------------------------------------------------------------------------------------------
+// Shelves: baked base, live events, on worker threads (ripe::stages::ageing::shelf).
+
+/// A shelf of items shown from their bakes, whose session events (runtime seeds) run on worker
+/// threads the shelf owns; finished tiles are collected under a per-frame byte budget. Opaque
+/// id; zero is the null handle. Made by `ripe_shelf_new`, released by `ripe_shelf_free` (which
+/// stops and joins the workers). One thread at a time: concurrent calls get `RIPE_STATUS_BUSY`;
+/// the workers never touch what a call reads or writes (no data race).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct RipeShelf {
+    /// The id; treat as opaque.
+    pub id: u64,
+}
+
+/// One collected tile of a shelf (`ripe_shelf_tile_info`).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RipeShelfTile {
+    /// The item (index into the bakes given to `ripe_shelf_new`).
+    pub item: u32,
+    /// Tile index in the item's texture, row-major over tiles of 32 × 32 texels.
+    pub tile: u32,
+    /// The texels it covers (`w · h` texels; edge tiles may be smaller than 32).
+    pub rect: RipeRect,
+    /// Simulation time of its bytes, in days.
+    pub sim_time_days: f32,
+    /// Frames it waited before `ripe_shelf_collect` handed it out.
+    pub waited_frames: u32,
+}
+
+/// A shelf's counters (`ripe_shelf_stats`).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RipeShelfStats {
+    /// Items.
+    pub items: u32,
+    /// Worker threads.
+    pub threads: u32,
+    /// Frames handed over (`ripe_shelf_advance` calls).
+    pub frame: u64,
+    /// Finished tiles waiting to be collected.
+    pub backlog: u32,
+    /// Tiles the last `ripe_shelf_collect` handed out.
+    pub collected: u32,
+    /// Nanoseconds the workers have spent stepping and compositing, in total.
+    pub worker_ns: u64,
+}
+
+/// A shelf and the tiles its last collect handed out (the front buffer the caller copies from).
+#[derive(Debug)]
+pub(crate) struct ShelfEntry {
+    shelf: Shelf,
+    front: Vec<ShelfTile>,
+}
+
+type LiveShelf = Exclusive<ShelfEntry>;
+
+pub(crate) static SHELVES: Registry<LiveShelf> = Registry::new(6, "shelf");
+
+fn shelf(handle: RipeShelf) -> FfiResult<Arc<LiveShelf>> {
+    SHELVES.get(handle.id)
+}
+
+/// Makes a shelf of `count` items, item `i` shown from `bakes[i]` (bakes of the scheduled ageing
+/// alone, e.g. `ripe_bake_new_from_prep`; items may share a bake), at the bakes' start time, with
+/// `threads` worker threads (1 to 16), and writes its handle to `*out_shelf`; the caller owns it.
+/// The shelf keeps what it needs of the bakes, which may be freed at any time.
+///
+/// Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE` (a bake; the message names its index);
+/// `INVALID_ARGUMENT` (`count` 0, `threads` out of range, a bake made by
+/// `ripe_bake_from_ageing` after seeds).
+///
+/// Thread safety: may be called from any number of threads at once.
+///
+/// # Safety
+/// `bakes` must point to `count` readable handles; `out_shelf` must be NULL or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn ripe_shelf_new(
+    bakes: *const RipeBake,
+    count: usize,
+    threads: u32,
+    out_shelf: *mut RipeShelf,
+) -> RipeStatus {
+    guard(|| {
+        let out = args::out_ptr(out_shelf, "out_shelf")?;
+        // SAFETY: forwarded contract.
+        let handles = unsafe { args::in_slice(bakes, count, "bakes")? };
+        let mut list = Vec::with_capacity(handles.len());
+        for (i, h) in handles.iter().enumerate() {
+            let b = self::bake(*h).map_err(|f| {
+                Failure::new(f.status, format!("argument `bakes[{i}]`: {}", f.message))
+            })?;
+            list.push(b);
+        }
+        let shelf = Shelf::new(list, threads as usize)?;
+        let id = SHELVES.insert(Exclusive::new(
+            "shelf",
+            ShelfEntry {
+                shelf,
+                front: Vec::new(),
+            },
+        ))?;
+        // SAFETY: checked by `out_ptr`.
+        unsafe { args::write(out, RipeShelf { id }) };
+        Ok(())
+    })
+}
+
+/// Sets item `item`'s share of the screen, `priority` ≥ 0 (0 = out of view: its tiles upload
+/// last and it steps every 8th frame). Default value: 1.
+///
+/// Statuses: `OK`; `INVALID_HANDLE`; `INVALID_ARGUMENT` (`item`, `priority` negative or not
+/// finite); `BUSY`.
+///
+/// Thread safety: one thread at a time per shelf; concurrent use gives `BUSY`.
+#[unsafe(no_mangle)]
+pub extern "C" fn ripe_shelf_set_priority(
+    shelf: RipeShelf,
+    item: u32,
+    priority: f32,
+) -> RipeStatus {
+    guard(|| self::shelf(shelf)?.with(|s| Ok(s.shelf.set_priority(item as usize, priority)?)))
+}
+
+/// One frame: hands the scene time `t_days` (any finite time, forwards or backwards) to the
+/// workers and returns at once; items with session events are brought there on the workers.
+///
+/// Statuses: `OK`; `INVALID_HANDLE`; `INVALID_ARGUMENT` (`t_days` not finite); `BUSY`.
+///
+/// Thread safety: one thread at a time per shelf; concurrent use gives `BUSY`.
+#[unsafe(no_mangle)]
+pub extern "C" fn ripe_shelf_advance(shelf: RipeShelf, t_days: f32) -> RipeStatus {
+    guard(|| self::shelf(shelf)?.with(|s| Ok(s.shelf.advance(t_days)?)))
+}
+
+/// Seeds the p-system named by the `name_len` bytes of UTF-8 at `name` on item `item` at atlas
+/// `(u, v)` within `radius_m` metres, at the time of the last `ripe_shelf_advance` (as
+/// `ripe_ageing_seed` does in a live manager; recorded, so seeks replay it). Checked here,
+/// applied by a worker: its tiles come with a later `ripe_shelf_collect`.
+///
+/// Statuses: `OK`; `NULL_POINTER` (`name`); `INVALID_HANDLE`; `INVALID_ARGUMENT` (`item`, not
+/// UTF-8, NaN, out of range, outside every chart); `UNKNOWN_NAME`; `BUSY`.
+///
+/// Thread safety: one thread at a time per shelf; concurrent use gives `BUSY`.
+///
+/// # Safety
+/// `name` must point to `name_len` readable bytes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn ripe_shelf_seed(
+    shelf: RipeShelf,
+    item: u32,
+    name: *const c_char,
+    name_len: usize,
+    u: f32,
+    v: f32,
+    radius_m: f32,
+) -> RipeStatus {
+    guard(|| {
+        // SAFETY: forwarded contract.
+        let name = unsafe { args::in_str(name, name_len, "name")? };
+        self::shelf(shelf)?.with(|s| Ok(s.shelf.seed(item as usize, name, u, v, radius_m)?))
+    })
+}
+
+/// Collects the tiles the workers finished and hands out the best-scored ones that fit in
+/// `max_bytes` of upload (albedo + height; at least 6144, one full tile): larger items first,
+/// waiting raises a tile's score, a tile that waited 36 frames goes first, so none starves.
+/// Writes how many were handed out to `*out_count`; read them with `ripe_shelf_tile_info` and
+/// `ripe_shelf_copy_tile` (indices `0 .. count`) until the next collect replaces them.
+///
+/// Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`; `INVALID_ARGUMENT` (`max_bytes`); `BUSY`.
+///
+/// Thread safety: one thread at a time per shelf; concurrent use gives `BUSY`.
+///
+/// # Safety
+/// `out_count` must be NULL or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn ripe_shelf_collect(
+    shelf: RipeShelf,
+    max_bytes: usize,
+    out_count: *mut u32,
+) -> RipeStatus {
+    guard(|| {
+        let out = args::out_ptr(out_count, "out_count")?;
+        self::shelf(shelf)?.with(|s| {
+            s.front.clear();
+            s.shelf.collect(max_bytes, &mut s.front)?;
+            // SAFETY: checked by `out_ptr`.
+            unsafe { args::write(out, count_u32(s.front.len())) };
+            Ok(())
+        })
+    })
+}
+
+fn front_tile(s: &ShelfEntry, index: u32) -> FfiResult<&ShelfTile> {
+    s.front.get(index as usize).ok_or_else(|| {
+        Failure::argument(
+            "index",
+            format!(
+                "{index} is out of range: the last collect handed out {} tiles",
+                s.front.len()
+            ),
+        )
+    })
+}
+
+/// Writes collected tile `index`'s item, tile, rectangle and time to `*out_tile`.
+///
+/// Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`; `INVALID_ARGUMENT` (`index`); `BUSY`.
+///
+/// Thread safety: one thread at a time per shelf; concurrent use gives `BUSY`.
+///
+/// # Safety
+/// `out_tile` must be NULL or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn ripe_shelf_tile_info(
+    shelf: RipeShelf,
+    index: u32,
+    out_tile: *mut RipeShelfTile,
+) -> RipeStatus {
+    guard(|| {
+        let out = args::out_ptr(out_tile, "out_tile")?;
+        self::shelf(shelf)?.with(|s| {
+            let t = front_tile(s, index)?;
+            let info = RipeShelfTile {
+                item: t.item,
+                tile: t.tile,
+                rect: RipeRect {
+                    x: t.rect.x,
+                    y: t.rect.y,
+                    w: t.rect.w,
+                    h: t.rect.h,
+                },
+                sim_time_days: t.sim_time,
+                waited_frames: u32::try_from(t.waited_frames).unwrap_or(u32::MAX),
+            };
+            // SAFETY: checked by `out_ptr`.
+            unsafe { args::write(out, info) };
+            Ok(())
+        })
+    })
+}
+
+/// Copies collected tile `index`: RGBA8 albedo (`w · h · 4` bytes, rows of `w` texels) to
+/// `albedo` and the height map (`w · h` values) to `height`; either may be NULL with length 0 to
+/// skip it. Nothing is written on failure.
+///
+/// Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`; `INVALID_ARGUMENT` (`index`);
+/// `BUFFER_TOO_SMALL`; `BUSY`.
+///
+/// Thread safety: one thread at a time per shelf; concurrent use gives `BUSY`.
+///
+/// # Safety
+/// `albedo` must be NULL or point to `albedo_len` writable bytes, `height` NULL or to
+/// `height_len` writable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn ripe_shelf_copy_tile(
+    shelf: RipeShelf,
+    index: u32,
+    albedo: *mut u8,
+    albedo_len: usize,
+    height: *mut u16,
+    height_len: usize,
+) -> RipeStatus {
+    guard(|| {
+        self::shelf(shelf)?.with(|s| {
+            let t = front_tile(s, index)?;
+            let skip_a = albedo.is_null() && albedo_len == 0;
+            let skip_h = height.is_null() && height_len == 0;
+            // Check both before writing either.
+            let a = if skip_a {
+                None
+            } else {
+                Some(args::out_array(
+                    albedo,
+                    albedo_len,
+                    t.albedo.len(),
+                    "albedo",
+                )?)
+            };
+            let h = if skip_h {
+                None
+            } else {
+                Some(args::out_array(
+                    height,
+                    height_len,
+                    t.height.len(),
+                    "height",
+                )?)
+            };
+            if let Some(a) = a {
+                // SAFETY: checked by `out_array`; writable per the caller.
+                unsafe { args::copy_out(&t.albedo, a) };
+            }
+            if let Some(h) = h {
+                // SAFETY: checked by `out_array`; writable per the caller.
+                unsafe { args::copy_out(&t.height, h) };
+            }
+            Ok(())
+        })
+    })
+}
+
+/// Brings every item with events to the last handed-over time (out-of-view ones too) and waits
+/// for the workers: for seeks that must show at once, tests and the end of a session.
+///
+/// Statuses: `OK`; `INVALID_HANDLE`; `BUSY`.
+///
+/// Thread safety: one thread at a time per shelf; concurrent use gives `BUSY`.
+#[unsafe(no_mangle)]
+pub extern "C" fn ripe_shelf_wait_idle(shelf: RipeShelf) -> RipeStatus {
+    guard(|| {
+        self::shelf(shelf)?.with(|s| {
+            s.shelf.wait_idle();
+            Ok(())
+        })
+    })
+}
+
+/// Writes the shelf's counters to `*out_stats`.
+///
+/// Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`; `BUSY`.
+///
+/// Thread safety: one thread at a time per shelf; concurrent use gives `BUSY`.
+///
+/// # Safety
+/// `out_stats` must be NULL or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn ripe_shelf_stats(
+    shelf: RipeShelf,
+    out_stats: *mut RipeShelfStats,
+) -> RipeStatus {
+    guard(|| {
+        let out = args::out_ptr(out_stats, "out_stats")?;
+        self::shelf(shelf)?.with(|s| {
+            let st = RipeShelfStats {
+                items: count_u32(s.shelf.len()),
+                threads: count_u32(s.shelf.threads()),
+                frame: s.shelf.frame(),
+                backlog: count_u32(s.shelf.backlog_len()),
+                collected: count_u32(s.front.len()),
+                worker_ns: s.shelf.worker_ns(),
+            };
+            // SAFETY: checked by `out_ptr`.
+            unsafe { args::write(out, st) };
+            Ok(())
+        })
+    })
+}
+
+/// Releases a shelf, stopping and joining its workers. A null, already freed or stale handle
+/// is ignored.
+///
+/// Statuses: `OK` always.
+///
+/// Thread safety: any thread; a call running on the shelf in another thread finishes
+/// normally, later calls get `INVALID_HANDLE`.
+#[unsafe(no_mangle)]
+pub extern "C" fn ripe_shelf_free(shelf: RipeShelf) -> RipeStatus {
+    guard(|| {
+        SHELVES.remove(shelf.id);
         Ok(())
     })
 }

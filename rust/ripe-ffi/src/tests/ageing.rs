@@ -619,3 +619,251 @@ fn items_from_shared_prep_equal_items_from_the_preset() {
     }
     ripe_preset_free(p);
 }
+
+fn shelf_of_two() -> (RipeShelf, [RipeBake; 2]) {
+    let p = aged_preset();
+    let mut prep = RipeAgeingPrep::default();
+    // SAFETY: writable outputs.
+    unsafe {
+        assert_eq!(ripe_ageing_prep_new(p, SIZE * 2, &mut prep), RipeStatus::Ok);
+    }
+    let mut bakes = [RipeBake::default(); 2];
+    for (i, b) in bakes.iter_mut().enumerate() {
+        // SAFETY: writable output.
+        let st = unsafe { ripe_bake_new_from_prep(prep, 5 + i as u64, b) };
+        assert_eq!(st, RipeStatus::Ok, "{}", last_error());
+    }
+    assert_eq!(ripe_ageing_prep_free(prep), RipeStatus::Ok);
+    let mut s = RipeShelf::default();
+    // SAFETY: two live handles, writable output.
+    let st = unsafe { ripe_shelf_new(bakes.as_ptr(), 2, 2, &mut s) };
+    assert_eq!(st, RipeStatus::Ok, "{}", last_error());
+    (s, bakes)
+}
+
+#[test]
+fn a_shelf_seeds_on_its_workers_and_hands_out_tiles() {
+    let (s, bakes) = shelf_of_two();
+    for b in bakes {
+        assert_eq!(
+            ripe_bake_free(b),
+            RipeStatus::Ok,
+            "the shelf keeps what it needs"
+        );
+    }
+    let name = "bruise";
+    assert_eq!(ripe_shelf_advance(s, 2.0), RipeStatus::Ok);
+    // SAFETY: live text.
+    let st = unsafe { ripe_shelf_seed(s, 1, name.as_ptr().cast(), name.len(), 0.5, 0.5, 0.01) };
+    assert_eq!(st, RipeStatus::Ok, "{}", last_error());
+    assert_eq!(ripe_shelf_set_priority(s, 0, 0.0), RipeStatus::Ok);
+    assert_eq!(ripe_shelf_wait_idle(s), RipeStatus::Ok);
+    let mut n = 0u32;
+    // SAFETY: writable output.
+    assert_eq!(
+        unsafe { ripe_shelf_collect(s, 1 << 20, &mut n) },
+        RipeStatus::Ok
+    );
+    assert!(n > 0, "the bruise's tiles");
+    let mut t = RipeShelfTile::default();
+    // SAFETY: writable output.
+    assert_eq!(
+        unsafe { ripe_shelf_tile_info(s, 0, &mut t) },
+        RipeStatus::Ok
+    );
+    assert_eq!(t.item, 1);
+    assert!(t.rect.w > 0 && t.rect.h > 0 && t.sim_time_days <= 2.0 + 1e-4);
+    let texels = (t.rect.w * t.rect.h) as usize;
+    let (mut a, mut h) = (vec![0u8; texels * 4], vec![0u16; texels]);
+    // SAFETY: buffers of the lengths passed.
+    let st =
+        unsafe { ripe_shelf_copy_tile(s, 0, a.as_mut_ptr(), a.len(), h.as_mut_ptr(), h.len()) };
+    assert_eq!(st, RipeStatus::Ok, "{}", last_error());
+    assert!(h.iter().any(|&v| v != 32768), "the bruise sinks");
+    // Either output may be skipped.
+    // SAFETY: NULL with length 0 skips.
+    let st =
+        unsafe { ripe_shelf_copy_tile(s, 0, a.as_mut_ptr(), a.len(), std::ptr::null_mut(), 0) };
+    assert_eq!(st, RipeStatus::Ok);
+    let mut stats = RipeShelfStats::default();
+    // SAFETY: writable output.
+    assert_eq!(unsafe { ripe_shelf_stats(s, &mut stats) }, RipeStatus::Ok);
+    assert_eq!((stats.items, stats.threads, stats.collected), (2, 2, n));
+    assert!(stats.frame == 1 && stats.worker_ns > 0);
+    assert_eq!(ripe_shelf_free(s), RipeStatus::Ok);
+    assert_eq!(ripe_shelf_free(s), RipeStatus::Ok, "twice is fine");
+}
+
+#[test]
+fn every_shelf_call_reports_bad_input() {
+    let (s, bakes) = shelf_of_two();
+    let null = std::ptr::null_mut();
+    let mut out = RipeShelf::default();
+    // SAFETY: each call gets NULL or live memory of the length passed.
+    unsafe {
+        assert_eq!(
+            ripe_shelf_new(bakes.as_ptr(), 2, 2, null),
+            RipeStatus::NullPointer
+        );
+        assert_eq!(
+            ripe_shelf_new(std::ptr::null(), 2, 2, &mut out),
+            RipeStatus::NullPointer
+        );
+        assert_eq!(
+            ripe_shelf_new(bakes.as_ptr(), 0, 2, &mut out),
+            RipeStatus::InvalidArgument
+        );
+        assert_eq!(
+            ripe_shelf_new(bakes.as_ptr(), 2, 0, &mut out),
+            RipeStatus::InvalidArgument
+        );
+        assert_eq!(
+            ripe_shelf_new(bakes.as_ptr(), 2, 17, &mut out),
+            RipeStatus::InvalidArgument
+        );
+        let stale = [bakes[0], RipeBake { id: 12345 }];
+        assert_eq!(
+            ripe_shelf_new(stale.as_ptr(), 2, 1, &mut out),
+            RipeStatus::InvalidHandle
+        );
+        assert!(last_error().contains("bakes[1]"), "{}", last_error());
+    }
+    assert_eq!(out, RipeShelf::default(), "nothing written on failure");
+    assert_eq!(
+        ripe_shelf_set_priority(s, 2, 1.0),
+        RipeStatus::InvalidArgument
+    );
+    assert_eq!(
+        ripe_shelf_set_priority(s, 0, -1.0),
+        RipeStatus::InvalidArgument
+    );
+    assert_eq!(
+        ripe_shelf_set_priority(s, 0, f32::NAN),
+        RipeStatus::InvalidArgument
+    );
+    assert_eq!(
+        ripe_shelf_advance(s, f32::INFINITY),
+        RipeStatus::InvalidArgument
+    );
+    let name = "bruise";
+    let nope = "nope";
+    // SAFETY: NULL or live text of the length passed.
+    unsafe {
+        assert_eq!(
+            ripe_shelf_seed(s, 0, std::ptr::null(), 3, 0.5, 0.5, 0.0),
+            RipeStatus::NullPointer
+        );
+        assert_eq!(
+            ripe_shelf_seed(s, 9, name.as_ptr().cast(), 6, 0.5, 0.5, 0.0),
+            RipeStatus::InvalidArgument
+        );
+        assert_eq!(
+            ripe_shelf_seed(s, 0, nope.as_ptr().cast(), 4, 0.5, 0.5, 0.0),
+            RipeStatus::UnknownName
+        );
+        assert_eq!(
+            ripe_shelf_seed(s, 0, name.as_ptr().cast(), 6, f32::NAN, 0.5, 0.0),
+            RipeStatus::InvalidArgument
+        );
+        assert_eq!(
+            ripe_shelf_seed(s, 0, name.as_ptr().cast(), 6, 0.5, 0.5, 1.0),
+            RipeStatus::InvalidArgument
+        );
+        let bad_utf8 = [0xffu8, 0xfe];
+        assert_eq!(
+            ripe_shelf_seed(s, 0, bad_utf8.as_ptr().cast(), 2, 0.5, 0.5, 0.0),
+            RipeStatus::InvalidArgument
+        );
+    }
+    let mut n = 7u32;
+    let mut t = RipeShelfTile::default();
+    let mut st = RipeShelfStats::default();
+    let mut a = [0u8; 8];
+    // SAFETY: NULL or live memory of the length passed.
+    unsafe {
+        assert_eq!(
+            ripe_shelf_collect(s, 1 << 20, std::ptr::null_mut()),
+            RipeStatus::NullPointer
+        );
+        assert_eq!(
+            ripe_shelf_collect(s, 100, &mut n),
+            RipeStatus::InvalidArgument
+        );
+        assert_eq!(n, 7, "nothing written on failure");
+        assert_eq!(ripe_shelf_collect(s, 1 << 20, &mut n), RipeStatus::Ok);
+        assert_eq!(n, 0, "no events, no tiles");
+        assert_eq!(
+            ripe_shelf_tile_info(s, 0, &mut t),
+            RipeStatus::InvalidArgument
+        );
+        assert_eq!(
+            ripe_shelf_tile_info(s, 0, std::ptr::null_mut()),
+            RipeStatus::NullPointer
+        );
+        assert_eq!(
+            ripe_shelf_copy_tile(s, 0, a.as_mut_ptr(), 8, std::ptr::null_mut(), 0),
+            RipeStatus::InvalidArgument
+        );
+        assert_eq!(
+            ripe_shelf_stats(s, std::ptr::null_mut()),
+            RipeStatus::NullPointer
+        );
+    }
+    // A tile too big for the buffers.
+    assert_eq!(ripe_shelf_advance(s, 1.0), RipeStatus::Ok);
+    // SAFETY: live text; writable outputs of the lengths passed.
+    unsafe {
+        assert_eq!(
+            ripe_shelf_seed(s, 0, name.as_ptr().cast(), 6, 0.2, 0.5, 0.005),
+            RipeStatus::Ok
+        );
+        assert_eq!(ripe_shelf_wait_idle(s), RipeStatus::Ok);
+        assert_eq!(ripe_shelf_collect(s, 1 << 20, &mut n), RipeStatus::Ok);
+        assert!(n > 0);
+        let mut h = [0u16; 2];
+        assert_eq!(
+            ripe_shelf_copy_tile(s, 0, a.as_mut_ptr(), 8, std::ptr::null_mut(), 0),
+            RipeStatus::BufferTooSmall
+        );
+        assert_eq!(
+            ripe_shelf_copy_tile(s, 0, std::ptr::null_mut(), 0, h.as_mut_ptr(), 2),
+            RipeStatus::BufferTooSmall
+        );
+        assert_eq!(
+            ripe_shelf_copy_tile(s, 0, std::ptr::null_mut(), 8, std::ptr::null_mut(), 0),
+            RipeStatus::NullPointer
+        );
+    }
+    assert_eq!(ripe_shelf_free(s), RipeStatus::Ok);
+    let gone = s;
+    assert_eq!(ripe_shelf_advance(gone, 1.0), RipeStatus::InvalidHandle);
+    assert_eq!(ripe_shelf_wait_idle(gone), RipeStatus::InvalidHandle);
+    assert_eq!(
+        ripe_shelf_set_priority(gone, 0, 1.0),
+        RipeStatus::InvalidHandle
+    );
+    // SAFETY: writable outputs.
+    unsafe {
+        assert_eq!(
+            ripe_shelf_collect(gone, 1 << 20, &mut n),
+            RipeStatus::InvalidHandle
+        );
+        assert_eq!(ripe_shelf_stats(gone, &mut st), RipeStatus::InvalidHandle);
+        assert_eq!(
+            ripe_shelf_tile_info(gone, 0, &mut t),
+            RipeStatus::InvalidHandle
+        );
+        assert_eq!(
+            ripe_shelf_copy_tile(gone, 0, a.as_mut_ptr(), 8, std::ptr::null_mut(), 0),
+            RipeStatus::InvalidHandle
+        );
+        assert_eq!(
+            ripe_shelf_seed(gone, 0, name.as_ptr().cast(), 6, 0.5, 0.5, 0.0),
+            RipeStatus::InvalidHandle
+        );
+    }
+    assert_eq!(ripe_shelf_free(RipeShelf::default()), RipeStatus::Ok);
+    for b in bakes {
+        ripe_bake_free(b);
+    }
+}

@@ -438,6 +438,147 @@ namespace Ripe.Native
         internal static extern RipeStatus ripe_bake_free(RipeBake bake);
 
         /// <summary>
+        ///  Makes a shelf of `count` items, item `i` shown from `bakes[i]` (bakes of the scheduled ageing
+        ///  alone, e.g. `ripe_bake_new_from_prep`; items may share a bake), at the bakes' start time, with
+        ///  `threads` worker threads (1 to 16), and writes its handle to `*out_shelf`; the caller owns it.
+        ///  The shelf keeps what it needs of the bakes, which may be freed at any time.
+        ///
+        ///  Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE` (a bake; the message names its index);
+        ///  `INVALID_ARGUMENT` (`count` 0, `threads` out of range, a bake made by
+        ///  `ripe_bake_from_ageing` after seeds).
+        ///
+        ///  Thread safety: may be called from any number of threads at once.
+        ///
+        ///  # Safety
+        ///  `bakes` must point to `count` readable handles; `out_shelf` must be NULL or writable.
+        /// </summary>
+        [DllImport(__DllName, EntryPoint = "ripe_shelf_new", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        internal static extern RipeStatus ripe_shelf_new(RipeBake* bakes, nuint count, uint threads, RipeShelf* out_shelf);
+
+        /// <summary>
+        ///  Sets item `item`'s share of the screen, `priority` ≥ 0 (0 = out of view: its tiles upload
+        ///  last and it steps every 8th frame). Default value: 1.
+        ///
+        ///  Statuses: `OK`; `INVALID_HANDLE`; `INVALID_ARGUMENT` (`item`, `priority` negative or not
+        ///  finite); `BUSY`.
+        ///
+        ///  Thread safety: one thread at a time per shelf; concurrent use gives `BUSY`.
+        /// </summary>
+        [DllImport(__DllName, EntryPoint = "ripe_shelf_set_priority", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        internal static extern RipeStatus ripe_shelf_set_priority(RipeShelf shelf, uint item, float priority);
+
+        /// <summary>
+        ///  One frame: hands the scene time `t_days` (any finite time, forwards or backwards) to the
+        ///  workers and returns at once; items with session events are brought there on the workers.
+        ///
+        ///  Statuses: `OK`; `INVALID_HANDLE`; `INVALID_ARGUMENT` (`t_days` not finite); `BUSY`.
+        ///
+        ///  Thread safety: one thread at a time per shelf; concurrent use gives `BUSY`.
+        /// </summary>
+        [DllImport(__DllName, EntryPoint = "ripe_shelf_advance", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        internal static extern RipeStatus ripe_shelf_advance(RipeShelf shelf, float t_days);
+
+        /// <summary>
+        ///  Seeds the p-system named by the `name_len` bytes of UTF-8 at `name` on item `item` at atlas
+        ///  `(u, v)` within `radius_m` metres, at the time of the last `ripe_shelf_advance` (as
+        ///  `ripe_ageing_seed` does in a live manager; recorded, so seeks replay it). Checked here,
+        ///  applied by a worker: its tiles come with a later `ripe_shelf_collect`.
+        ///
+        ///  Statuses: `OK`; `NULL_POINTER` (`name`); `INVALID_HANDLE`; `INVALID_ARGUMENT` (`item`, not
+        ///  UTF-8, NaN, out of range, outside every chart); `UNKNOWN_NAME`; `BUSY`.
+        ///
+        ///  Thread safety: one thread at a time per shelf; concurrent use gives `BUSY`.
+        ///
+        ///  # Safety
+        ///  `name` must point to `name_len` readable bytes.
+        /// </summary>
+        [DllImport(__DllName, EntryPoint = "ripe_shelf_seed", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        internal static extern RipeStatus ripe_shelf_seed(RipeShelf shelf, uint item, byte* name, nuint name_len, float u, float v, float radius_m);
+
+        /// <summary>
+        ///  Collects the tiles the workers finished and hands out the best-scored ones that fit in
+        ///  `max_bytes` of upload (albedo + height; at least 6144, one full tile): larger items first,
+        ///  waiting raises a tile's score, a tile that waited 36 frames goes first, so none starves.
+        ///  Writes how many were handed out to `*out_count`; read them with `ripe_shelf_tile_info` and
+        ///  `ripe_shelf_copy_tile` (indices `0 .. count`) until the next collect replaces them.
+        ///
+        ///  Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`; `INVALID_ARGUMENT` (`max_bytes`); `BUSY`.
+        ///
+        ///  Thread safety: one thread at a time per shelf; concurrent use gives `BUSY`.
+        ///
+        ///  # Safety
+        ///  `out_count` must be NULL or writable.
+        /// </summary>
+        [DllImport(__DllName, EntryPoint = "ripe_shelf_collect", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        internal static extern RipeStatus ripe_shelf_collect(RipeShelf shelf, nuint max_bytes, uint* out_count);
+
+        /// <summary>
+        ///  Writes collected tile `index`'s item, tile, rectangle and time to `*out_tile`.
+        ///
+        ///  Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`; `INVALID_ARGUMENT` (`index`); `BUSY`.
+        ///
+        ///  Thread safety: one thread at a time per shelf; concurrent use gives `BUSY`.
+        ///
+        ///  # Safety
+        ///  `out_tile` must be NULL or writable.
+        /// </summary>
+        [DllImport(__DllName, EntryPoint = "ripe_shelf_tile_info", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        internal static extern RipeStatus ripe_shelf_tile_info(RipeShelf shelf, uint index, RipeShelfTile* out_tile);
+
+        /// <summary>
+        ///  Copies collected tile `index`: RGBA8 albedo (`w · h · 4` bytes, rows of `w` texels) to
+        ///  `albedo` and the height map (`w · h` values) to `height`; either may be NULL with length 0 to
+        ///  skip it. Nothing is written on failure.
+        ///
+        ///  Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`; `INVALID_ARGUMENT` (`index`);
+        ///  `BUFFER_TOO_SMALL`; `BUSY`.
+        ///
+        ///  Thread safety: one thread at a time per shelf; concurrent use gives `BUSY`.
+        ///
+        ///  # Safety
+        ///  `albedo` must be NULL or point to `albedo_len` writable bytes, `height` NULL or to
+        ///  `height_len` writable values.
+        /// </summary>
+        [DllImport(__DllName, EntryPoint = "ripe_shelf_copy_tile", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        internal static extern RipeStatus ripe_shelf_copy_tile(RipeShelf shelf, uint index, byte* albedo, nuint albedo_len, ushort* height, nuint height_len);
+
+        /// <summary>
+        ///  Brings every item with events to the last handed-over time (out-of-view ones too) and waits
+        ///  for the workers: for seeks that must show at once, tests and the end of a session.
+        ///
+        ///  Statuses: `OK`; `INVALID_HANDLE`; `BUSY`.
+        ///
+        ///  Thread safety: one thread at a time per shelf; concurrent use gives `BUSY`.
+        /// </summary>
+        [DllImport(__DllName, EntryPoint = "ripe_shelf_wait_idle", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        internal static extern RipeStatus ripe_shelf_wait_idle(RipeShelf shelf);
+
+        /// <summary>
+        ///  Writes the shelf's counters to `*out_stats`.
+        ///
+        ///  Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`; `BUSY`.
+        ///
+        ///  Thread safety: one thread at a time per shelf; concurrent use gives `BUSY`.
+        ///
+        ///  # Safety
+        ///  `out_stats` must be NULL or writable.
+        /// </summary>
+        [DllImport(__DllName, EntryPoint = "ripe_shelf_stats", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        internal static extern RipeStatus ripe_shelf_stats(RipeShelf shelf, RipeShelfStats* out_stats);
+
+        /// <summary>
+        ///  Releases a shelf, stopping and joining its workers. A null, already freed or stale handle
+        ///  is ignored.
+        ///
+        ///  Statuses: `OK` always.
+        ///
+        ///  Thread safety: any thread; a call running on the shelf in another thread finishes
+        ///  normally, later calls get `INVALID_HANDLE`.
+        /// </summary>
+        [DllImport(__DllName, EntryPoint = "ripe_shelf_free", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        internal static extern RipeStatus ripe_shelf_free(RipeShelf shelf);
+
+        /// <summary>
         ///  Generates `count` variants of `preset`, variant `i` from `(seeds[i], deformities[i])`, over
         ///  `threads` worker threads (0: one per available core), and writes a handle to LOD `lod` of
         ///  each, in item order, to `out_meshes[0..count]`; with `lod == RIPE_ALL_LODS`, every LOD of
@@ -928,6 +1069,33 @@ namespace Ripe.Native
         public float time_step_days;
         public float height_scale_mm;
         public float time_quantum_days;
+    }
+
+    [StructLayout(LayoutKind.Sequential)]
+    internal unsafe partial struct RipeShelf
+    {
+        public ulong id;
+    }
+
+    [StructLayout(LayoutKind.Sequential)]
+    internal unsafe partial struct RipeShelfTile
+    {
+        public uint item;
+        public uint tile;
+        public RipeRect rect;
+        public float sim_time_days;
+        public uint waited_frames;
+    }
+
+    [StructLayout(LayoutKind.Sequential)]
+    internal unsafe partial struct RipeShelfStats
+    {
+        public uint items;
+        public uint threads;
+        public ulong frame;
+        public uint backlog;
+        public uint collected;
+        public ulong worker_ns;
     }
 
     [StructLayout(LayoutKind.Sequential)]
