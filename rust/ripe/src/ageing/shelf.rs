@@ -76,6 +76,8 @@ pub struct ShelfTile {
     pub defect: Vec<u8>,
     /// Frames it waited in the backlog before [`Shelf::collect`] handed it out.
     pub waited_frames: u64,
+    /// Runtime seeds of the item these bytes include (the first `events` made on it).
+    pub events: u32,
 }
 
 impl ShelfTile {
@@ -491,6 +493,7 @@ fn run(session: &mut Session, item: u32, ops: &[Op], target: f32) -> Vec<ShelfTi
     }
     let _ = session.seek(target);
     let t = session.sim_time();
+    let events = u32::try_from(session.event_count()).unwrap_or(u32::MAX);
     session
         .take_changed()
         .into_iter()
@@ -504,6 +507,7 @@ fn run(session: &mut Session, item: u32, ops: &[Op], target: f32) -> Vec<ShelfTi
             height: v.height.to_vec(),
             defect: v.defect.to_vec(),
             waited_frames: 0,
+            events,
         })
         .collect()
 }
