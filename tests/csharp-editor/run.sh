@@ -69,7 +69,7 @@ compile "layout logic compiles without UnityEngine" "$out/Ripe.Layout.Core.dll" 
   "$pkg/Runtime/Native/SeedMix.cs"
 
 # 2. The stand-in: the runtime's UnityEngine files plus the editor's Editor*.cs additions, then UnityEditor.
-mapfile -t engine < <(cs_under tests/unity_stub -not -path 'tests/unity_stub/UnityEditor/*')
+mapfile -t engine < <(cs_under tests/unity_stub -not -path 'tests/unity_stub/UnityEditor/*' -not -path 'tests/unity_stub/XRI/*')
 engine_ok=0
 compile "UnityEngine stand-in compiles" "$out/UnityEngine.dll" -unsafe "${engine[@]}" && engine_ok=1
 editor_stub_ok=0

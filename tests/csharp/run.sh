@@ -93,7 +93,7 @@ else
 fi
 
 # 3. UnityEngine stand-in, then the Unity layer against it.
-mapfile -t stub_src < <(find tests/unity_stub -name '*.cs' ! -path '*/UnityEditor/*' | sort)
+mapfile -t stub_src < <(find tests/unity_stub -name '*.cs' ! -path '*/UnityEditor/*' ! -path '*/XRI/*' | sort)
 if mcs -langversion:7.2 -nologo -unsafe -target:library -out:"$build/UnityEngine.dll" "${stub_src[@]}"; then
   ok "compile UnityEngine stand-in"
   mapfile -t unity_src < <(find "$pkg/Runtime" -name '*.cs' ! -path '*/Generated/*' | sort)
@@ -218,10 +218,33 @@ else
   bad "compile budget benchmark"
 fi
 
+# 4d. The optional XR Interaction Toolkit hook (Runtime/XR, compiled in Unity only with XRI 2.x/3.x):
+#     against a stand-in of the XRI members it uses, in both namespace layouts; then a grab seeds a bruise.
+xri_ok=1
+for flavour in 2 3; do
+  defs="-define:RIPE_XRI"; [ "$flavour" = 3 ] && defs="-define:RIPE_XRI -define:RIPE_XRI3 -define:XRI3_NAMESPACES"
+  mkdir -p "$build/xri$flavour"
+  if mcs -langversion:7.2 -nologo -target:library $defs -r:"$build/UnityEngine.dll" -out:"$build/xri$flavour/Unity.XR.Interaction.Toolkit.dll" tests/unity_stub/XRI/*.cs; then
+    mcs -langversion:7.2 -nologo -target:library $defs -r:"$build/UnityEngine.dll" -r:"$build/Ripe.Runtime.Unity.dll" -r:"$build/xri$flavour/Unity.XR.Interaction.Toolkit.dll" \
+      -out:"$build/xri$flavour/Ripe.XR.dll" "$pkg/Runtime/XR/GrabBruise.cs" || xri_ok=0
+  else
+    xri_ok=0
+  fi
+done
+if [ "$xri_ok" -eq 1 ]; then ok "Ripe.XR compiles against XRI 2.x and 3.x layouts"; else bad "Ripe.XR compiles against XRI 2.x and 3.x layouts"; fi
+if [ "$xri_ok" -eq 1 ] && cp "$build/UnityEngine.dll" "$build/Ripe.Runtime.Unity.dll" "$build/xri2/" && \
+   mcs -langversion:7.2 -nologo -r:"$build/xri2/UnityEngine.dll" -r:"$build/xri2/Ripe.Runtime.Unity.dll" -r:"$build/xri2/Unity.XR.Interaction.Toolkit.dll" -r:"$build/xri2/Ripe.XR.dll" \
+     -out:"$build/xri2/GrabBruiseCheck.exe" tests/csharp/xri/GrabBruiseCheck.cs && \
+   (cd "$build/xri2" && LD_LIBRARY_PATH="$libdir${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" timeout 60 mono GrabBruiseCheck.exe); then
+  ok "an XRI grab seeds a bruise where the hand is"
+else
+  bad "an XRI grab seeds a bruise where the hand is"
+fi
+
 # 6. The spawning and live-upload benchmark through the stand-in (printed, never a pass/fail on time).
 if [ -f "$build/Ripe.Runtime.Unity.dll" ] && mcs -langversion:7.2 -nologo -unsafe -optimize+ -r:"$build/UnityEngine.dll" -r:"$build/Ripe.Runtime.Unity.dll" \
     -out:"$build/RipeSpawnBench.exe" tests/csharp/bench-unity/*.cs; then
-  if (cd "$build" && LD_LIBRARY_PATH="$libdir${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" timeout 300 mono RipeSpawnBench.exe ${RIPE_SPAWN_BENCH_ARGS:-200 256 90 1}); then
+  if (cd "$build" && LD_LIBRARY_PATH="$libdir${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" timeout 600 mono RipeSpawnBench.exe ${RIPE_SPAWN_BENCH_ARGS:-200 256 90 1}); then
     ok "spawn benchmark ran"
   else
     bad "spawn benchmark"

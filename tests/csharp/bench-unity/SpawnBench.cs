@@ -74,14 +74,17 @@ static class SpawnBench
         Set(clock, "frameBudgetMilliseconds", 2f);
         clockGo.SetActive(true);
         var generated = new List<double>();
+        var generatedCpu = new List<double>();
         ShelfSpawner live = null;
         for (int r = 0; r < runs; r++)
         {
             if (live != null) { UnityEngine.Object.Destroy(live.gameObject); StandIn.FlushDestroyed(); }
             live = Spawner(columns, rows, AgeingMode.Live, size, id, null);
+            double cpu0 = Cpu();
             var sw = Stopwatch.StartNew();
             live.Spawn();
             generated.Add(sw.Elapsed.TotalSeconds);
+            generatedCpu.Add(Cpu() - cpu0);
         }
         {
             // Where the time goes: the native parts alone, on the same seeds.
@@ -104,8 +107,9 @@ static class SpawnBench
             foreach (AgeingManager m in managers) m.Dispose();
             Console.WriteLine("spawn bench: of which native: meshes (one batch, every LOD) {0:F3} s, live managers from the shared preparation {1:F3} s, first textures {2:F3} s", gen, age, first);
         }
-        Console.WriteLine("spawn bench: generated (live, first upload included): median {0:F3} s, runs {1} (goal ≤ 2 s on 2 cores)",
-            Median(new List<double>(generated)), string.Join(" ", generated.ConvertAll(x => x.ToString("F3"))));
+        Console.WriteLine("spawn bench: generated (live, first upload included): median {0:F3} s wall, runs {1} (goal ≤ 2 s on 2 cores); CPU time median {2:F3} s over all threads, so ≥ {3:F3} s wall on 2 free cores; machine load average {4}",
+            Median(new List<double>(generated)), string.Join(" ", generated.ConvertAll(x => x.ToString("F3"))),
+            Median(new List<double>(generatedCpu)), Median(new List<double>(generatedCpu)) / 2, LoadAverage());
 
         // 3. Live frames: bytes to the GPU per frame at 1 day/s, then with a bruise per frame.
         StandIn.DeltaTime = 1f / 90f;
@@ -172,6 +176,13 @@ static class SpawnBench
         Console.WriteLine("spawn bench: from a bake (baked mode, no native call): median {0:F4} s, runs {1} (goal ≤ 0.2 s)",
             Median(new List<double>(baked)), string.Join(" ", baked.ConvertAll(x => x.ToString("F4"))));
         return 0;
+    }
+
+    static double Cpu() { return Process.GetCurrentProcess().TotalProcessorTime.TotalSeconds; }
+
+    static string LoadAverage()
+    {
+        try { return System.IO.File.ReadAllText("/proc/loadavg").Split(' ')[0]; } catch (Exception) { return "?"; }
     }
 
     static double Max(List<double> v) { double m = 0; foreach (double x in v) m = Math.Max(m, x); return m; }
