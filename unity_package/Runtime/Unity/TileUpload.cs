@@ -114,32 +114,46 @@ namespace Ripe
 
         static unsafe void UploadTile(AgeingManager manager, PixelRect cell, Texture2D albedo, Texture2D height)
         {
+            fixed (byte* a = s_Albedo)
+            fixed (ushort* h = s_Height)
+            {
+                manager.CopyAlbedoPacked(cell, a, s_Albedo.Length);
+                manager.CopyHeightPacked(cell, h, s_Height.Length);
+                UploadPacked(cell, a, h, albedo, height);
+            }
+        }
+
+        /// <summary>Sends one cell of at most <see cref="TileEdge"/>² texels, given tightly packed
+        /// (RGBA8 albedo, u16 height in the core's encoding, row 0 first) from any source (a live
+        /// manager, or a shelf's worker tiles), to its place in the textures through staging
+        /// textures and Graphics.CopyTexture. Needs <see cref="TilesSupported"/>.</summary>
+        public static unsafe void UploadPacked(PixelRect cell, byte* albedoTexels, ushort* heightTexels, Texture2D albedo, Texture2D height)
+        {
+            if (cell.IsEmpty) return;
+            if (cell.Width > TileEdge || cell.Height > TileEdge)
+                throw new System.ArgumentOutOfRangeException("cell", cell, "a cell is at most " + TileEdge + " texels on a side");
+            if (!cell.Inside(albedo.width) || albedo.width != albedo.height || height.width != albedo.width)
+                throw new System.ArgumentOutOfRangeException("cell", cell, "the cell leaves the " + albedo.width + "² textures");
             int edge = StagingEdge(System.Math.Max(cell.Width, cell.Height));
             var tight = new PixelRect(0, 0, cell.Width, cell.Height);
 
             Texture2D sa = Staging(TextureFormat.RGBA32, edge, false);
-            fixed (byte* tmp = s_Albedo)
-            {
-                manager.CopyAlbedoPacked(cell, tmp, s_Albedo.Length);
-                NativeArray<byte> dst = sa.GetPixelData<byte>(0);
-                PixelRect.CopyInto(tight, tmp, 4, edge, (byte*)dst.GetUnsafePtr(), dst.Length);
-            }
+            NativeArray<byte> dstA = sa.GetPixelData<byte>(0);
+            PixelRect.CopyInto(tight, albedoTexels, 4, edge, (byte*)dstA.GetUnsafePtr(), dstA.Length);
             sa.Apply(false);
             Graphics.CopyTexture(sa, 0, 0, 0, 0, cell.Width, cell.Height, albedo, 0, 0, cell.X, cell.Y);
 
             Texture2D sh = Staging(height.format, edge, true);
-            fixed (ushort* tmp = s_Height)
+            if (height.format == TextureFormat.R16)
             {
-                manager.CopyHeightPacked(cell, tmp, s_Height.Length);
-                if (height.format == TextureFormat.R16)
-                {
-                    NativeArray<ushort> dst = sh.GetPixelData<ushort>(0);
-                    PixelRect.CopyInto(tight, (byte*)tmp, 2, edge, (byte*)dst.GetUnsafePtr(), dst.Length * 2);
-                }
-                else
-                {
-                    WriteHeight(s_Height, cell.Width, cell.Height, edge, sh);
-                }
+                NativeArray<ushort> dstH = sh.GetPixelData<ushort>(0);
+                PixelRect.CopyInto(tight, (byte*)heightTexels, 2, edge, (byte*)dstH.GetUnsafePtr(), dstH.Length * 2);
+            }
+            else
+            {
+                var values = new ushort[cell.Area];
+                for (int i = 0; i < values.Length; i++) values[i] = heightTexels[i];
+                WriteHeight(values, cell.Width, cell.Height, edge, sh);
             }
             sh.Apply(false);
             Graphics.CopyTexture(sh, 0, 0, 0, 0, cell.Width, cell.Height, height, 0, 0, cell.X, cell.Y);
