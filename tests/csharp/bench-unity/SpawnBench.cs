@@ -89,7 +89,7 @@ static class SpawnBench
         {
             // Where the time goes: the native parts alone, on the same seeds.
             Preset p = RipeSession.Builtin(id);
-            var s = new ulong[columns * rows];
+            var s = new ulong[Math.Min(columns * rows, 50)]; // a sample keeps the suite short
             var d = new float[s.Length];
             for (int i = 0; i < s.Length; i++) { s[i] = 7 + (ulong)i; d[i] = 0.25f; }
             var sw = Stopwatch.StartNew();
@@ -105,7 +105,8 @@ static class SpawnBench
             double first = sw.Elapsed.TotalSeconds;
             foreach (ProduceMesh[] l in meshes) foreach (ProduceMesh m in l) m.Dispose();
             foreach (AgeingManager m in managers) m.Dispose();
-            Console.WriteLine("spawn bench: of which native: meshes (one batch, every LOD) {0:F3} s, live managers from the shared preparation {1:F3} s, first textures {2:F3} s", gen, age, first);
+            Console.WriteLine("spawn bench: of which native, per item (a {0}-item sample): meshes (one batch, every LOD) {1:F1} ms wall, live managers from the shared preparation {2:F2} ms, first textures {3:F2} ms",
+                s.Length, 1e3 * gen / s.Length, 1e3 * age / s.Length, 1e3 * first / s.Length);
         }
         Console.WriteLine("spawn bench: generated (live, first upload included): median {0:F3} s wall, runs {1} (goal ≤ 2 s on 2 cores); CPU time median {2:F3} s over all threads, so ≥ {3:F3} s wall on 2 free cores; machine load average {4}",
             Median(new List<double>(generated)), string.Join(" ", generated.ConvertAll(x => x.ToString("F3"))),
