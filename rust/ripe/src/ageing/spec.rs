@@ -52,6 +52,12 @@ fn default_octaves() -> u32 {
 fn default_roughness() -> f32 {
     0.5
 }
+fn default_jitter() -> f32 {
+    0.6
+}
+fn default_breaks() -> f32 {
+    0.3
+}
 fn field_one() -> Field {
     Field::Constant { value: 1.0 }
 }
@@ -226,6 +232,24 @@ pub enum Field {
         #[serde(default)]
         salt: u32,
     },
+    /// Streaks running along `v` around `u` (apple blush streaks): each streak's position,
+    /// width and waviness jittered, broken along its length by noise, so no two are alike.
+    Streaks {
+        /// Number of streaks around, 1 to the texture-size limit.
+        count: u32,
+        /// Mean lit fraction of each streak's share of `u`, `(0, 1]`.
+        width: f32,
+        /// How far a streak's centre, width and waviness vary, `[0, 1]`. Default value: 0.6.
+        #[serde(default = "default_jitter")]
+        jitter: f32,
+        /// Share of each streak's length missing (broken by noise along `v`), `[0, 1)`.
+        /// Default value: 0.3.
+        #[serde(default = "default_breaks")]
+        breaks: f32,
+        /// Distinguishes streak fields of one preset. Default value: 0.
+        #[serde(default)]
+        salt: u32,
+    },
     /// One channel of an embedded PNG over the chart, sampled nearest.
     Image {
         /// The PNG file, base64 (standard alphabet, padding optional).
@@ -334,7 +358,8 @@ pub struct PropagationSpec {
     /// only their own texel). Default value: 0.
     #[serde(default)]
     pub rate_mm_per_day: f32,
-    /// Farthest a particle covers from where it started, in mm along the surface (≥ 0).
+    /// Farthest a particle covers from where it started, in mm along the surface (≥ 0); the
+    /// roughness slow-down counts as distance, so a stopped spot keeps its lobed outline.
     /// Default value: 0.
     #[serde(default)]
     pub distance_mm: f32,
@@ -345,7 +370,8 @@ pub struct PropagationSpec {
     /// Where particles may spread (0 never). Default value: everywhere.
     #[serde(default = "field_one")]
     pub mask: Field,
-    /// Random slow-down per texel in `[0, 0.95]` that roughens the front. Default value: 0.5.
+    /// Slow-down of the front by smooth noise over the surface (cells of half `distance_mm`,
+    /// held to 0.4–8 mm), in `[0, 0.95]`: lobed, irregular outlines. Default value: 0.5.
     #[serde(default = "default_roughness")]
     pub roughness: f32,
 }
@@ -619,6 +645,26 @@ impl Field {
                 v.field("radius", |v| {
                     if v.finite(f64::from(*radius)) && !(*radius > 0.0 && *radius <= 0.5) {
                         v.error(format!("must be in (0, 0.5] (got {radius})"));
+                    }
+                });
+            }
+            Field::Streaks {
+                count,
+                width,
+                jitter,
+                breaks,
+                ..
+            } => {
+                v.field("count", |v| lattice(v, *count, limits));
+                v.field("width", |v| {
+                    if v.finite(f64::from(*width)) && !(*width > 0.0 && *width <= 1.0) {
+                        v.error(format!("must be in (0, 1] (got {width})"));
+                    }
+                });
+                v.field("jitter", |v| unit(v, *jitter));
+                v.field("breaks", |v| {
+                    if v.finite(f64::from(*breaks)) && !(*breaks >= 0.0 && *breaks < 1.0) {
+                        v.error(format!("must be in [0, 1) (got {breaks})"));
                     }
                 });
             }

@@ -21,6 +21,7 @@ pub mod check;
 pub mod decimate;
 pub mod deviation;
 pub mod field;
+pub mod outline;
 pub mod pipeline;
 pub mod polygonize;
 pub mod sample;
