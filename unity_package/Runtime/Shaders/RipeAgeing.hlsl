@@ -1,35 +1,60 @@
-// Ripe ageing in a shader: the baked composite and the height bump, shared by the built-in and URP
-// shaders (each defines RIPE_TEX2D(name) and RIPE_SAMPLE_POINT(name, uv) before including this).
+// Ripe ageing in a shader: the per-material inputs, the baked composite, the live height decode and
+// the height bump, shared by the built-in and URP passes. Each pipeline's pass file defines
+// RIPE_TEX2D(name), RIPE_SAMPLE(name, uv) and RIPE_SAMPLE_POINT(name, uv) before including this,
+// and has CBUFFER_START / CBUFFER_END (HLSLSupport.cginc in the built-in pipeline, the render
+// pipeline core's API headers in URP).
 //
 // Baked composite (the CPU's `ageing::composite::texel`, paper §III-B Fig. 6): from the base colour
 // and zero height, for each p-system layer k in order, when the texel is covered at day t
 // (arrival_k <= t < departure_k), read its maturation ramp at age t - arrival_k (nearest entry,
 // floor(age / duration * (N - 1) + 0.5), the last entry for a ramp of length 0) and blend colour
 // and height over what is below with the ramp's opacity: c += (c_k - c) * alpha_k. The ramps are
-// the library's RGBA8 tables, so colours are within 2 steps of 255 of the CPU composite. Blending happens on 0..255 sRGB values as on the CPU; the
-// caller converts the result to linear for lighting.
+// the library's RGBA8 tables, so colours are within 2 steps of 255 of the CPU composite. Blending
+// happens on 0..255 sRGB values as on the CPU; the caller converts the result to linear for
+// lighting in linear-space projects only (in gamma space the sRGB values are what lighting uses).
 //
 // Maps: _RipeArrival / _RipeDeparture are RGBAHalf (or RGBAFloat), channel k = the day layer k
 // covers / leaves the texel, >= 65000 = never; _RipeRamps is RGBAFloat, RAMP_LEN wide, row 2k =
 // layer k's colour (rgb 0..1) and opacity (a), row 2k + 1 = its height (r, height-map units).
 // Without a departure map (time.y = 0) no texel ever leaves its layer.
 //
+// Live height map: R16 UNorm (32768 = no displacement) where the device samples R16; otherwise
+// (SystemInfo.SupportsTextureFormat(R16) false, e.g. GLES3 devices without EXT_texture_norm16)
+// RHalf, else RFloat, holding the same [0, 1] value (TileUpload.HeightFormat), so one decode
+// serves every format and no variant is needed. RHalf keeps 11 bits near 0.5: steps of 32 units,
+// 2 µm at the default 2 mm full scale.
+//
 // Bump: Mikkelsen, "Bump Mapping Unparametrized Surfaces on the GPU" (2010): the surface gradient
 // of the height from screen-space derivatives; no tangent frame needed.
+//
+// SRP Batcher: every material property that is not a texture is in UnityPerMaterial, declared once
+// here and so identical in every pass; per-item values (the start day, the bake's time axis) are
+// set on the item's own material, never in a MaterialPropertyBlock. _RipeSceneDay is a global
+// (Shader.SetGlobalFloat once a frame), not a material property.
 
 #ifndef RIPE_AGEING_INCLUDED
 #define RIPE_AGEING_INCLUDED
 
 #define RIPE_MAX_LAYERS 4
+#define RIPE_NEVER_DAY 65000.0
 
+RIPE_TEX2D(_RipeAlbedo);
+RIPE_TEX2D(_RipeHeight);
 RIPE_TEX2D(_RipeArrival);
 RIPE_TEX2D(_RipeDeparture);
 RIPE_TEX2D(_RipeRamps);
 
-float4 _RipeArrival_TexelSize;
-float4 _RipeRamps_TexelSize;
+CBUFFER_START(UnityPerMaterial)
+    float4 _RipeArrival_TexelSize;
+    float4 _RipeRamps_TexelSize;
+    float4 _RipeTime;      // baked: start day, 1 when a departure map is bound, end day, layer count
+    float4 _RipeRampDays;  // baked: ramp length per layer in days
+    float _RipeHeightScaleMm;
+    float _RipeBumpStrength;
+    float _RipeStartDay;
+CBUFFER_END
 
-#define RIPE_NEVER_DAY 65000.0
+float _RipeSceneDay; // global, set once a frame by AgeingClock
 
 // Composites one texel at day t. base: 0..1 sRGB colour of the base texture. Returns rgb in 0..255
 // (sRGB) and the height in height-map units (-32767..32767) in w.
@@ -66,10 +91,11 @@ float4 RipeBakedTexel(float2 uv, float3 base, float t, float4 time, float4 rampD
     return float4(c, h);
 }
 
-// The live height map (R16 UNorm, 32768 = no displacement) in height-map units.
-float RipeDecodeHeight(float unorm)
+// The live height map's texel value (R16 UNorm, or the same [0, 1] value in RHalf / RFloat) in
+// height-map units.
+float RipeDecodeHeight(float encoded)
 {
-    return unorm * 65535.0 - 32768.0;
+    return encoded * 65535.0 - 32768.0;
 }
 
 // Perturbs the unit world normal n by a height field h (metres) over the surface at positionWS.
@@ -83,13 +109,46 @@ float3 RipeBumpNormal(float3 n, float3 positionWS, float h)
     float3 r2 = cross(n, dpdx);
     float det = dot(dpdx, r1);
     float3 grad = sign(det) * (dhdx * r1 + dhdy * r2);
-    return normalize(abs(det) * n - grad);
+    float3 bumped = abs(det) * n - grad;
+    // A degenerate screen footprint (det 0, no gradient) keeps the geometric normal.
+    return dot(bumped, bumped) > 1.0e-30 ? normalize(bumped) : n;
 }
 
 // Height-map units to metres: full scale (32767 units) is _RipeHeightScaleMm millimetres.
 float RipeHeightMetres(float units, float heightScaleMm, float strength)
 {
     return units / 32767.0 * heightScaleMm * 0.001 * strength;
+}
+
+// The item's surface at one fragment: albedo (0..1, in the colour space lighting uses) and the
+// bumped unit world normal. RIPE_BAKED: composite the bake at the scene's day plus the item's
+// start day; otherwise read the live albedo and height maps.
+struct RipeSurface
+{
+    float3 albedo;
+    float3 normalWS;
+};
+
+RipeSurface RipeSurfaceAt(float2 uv, float3 normalWS, float3 positionWS)
+{
+    RipeSurface s;
+    float heightUnits;
+#if defined(RIPE_BAKED)
+    // The base map is linear (raw sRGB bytes); blend as the CPU does, then linearise where the
+    // project lights in linear space.
+    float4 baked = RipeBakedTexel(uv, RIPE_SAMPLE(_RipeAlbedo, uv).rgb, _RipeSceneDay + _RipeStartDay, _RipeTime, _RipeRampDays);
+    s.albedo = baked.rgb / 255.0;
+    #if !defined(UNITY_COLORSPACE_GAMMA)
+    s.albedo = RIPE_SRGB_TO_LINEAR(s.albedo);
+    #endif
+    heightUnits = baked.w;
+#else
+    // The live albedo is an sRGB texture: the sampler linearises it in linear projects.
+    s.albedo = RIPE_SAMPLE(_RipeAlbedo, uv).rgb;
+    heightUnits = RipeDecodeHeight(RIPE_SAMPLE(_RipeHeight, uv).r);
+#endif
+    s.normalWS = RipeBumpNormal(normalize(normalWS), positionWS, RipeHeightMetres(heightUnits, _RipeHeightScaleMm, _RipeBumpStrength));
+    return s;
 }
 
 #endif
