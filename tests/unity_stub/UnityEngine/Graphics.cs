@@ -235,6 +235,8 @@ namespace UnityEngine
             properties.Clear();
             if (m_Block != null) foreach (var kv in m_Block.m_Values) properties.m_Values[kv.Key] = kv.Value;
         }
+        // ref: Runtime/Export/Graphics/GraphicsRenderers.bindings.cs (public bool HasPropertyBlock())
+        public bool HasPropertyBlock() { return m_Block != null; }
     }
 
     // ref: Runtime/Export/Graphics/GraphicsRenderers.bindings.cs (public partial class MeshRenderer : Renderer)
@@ -253,6 +255,20 @@ namespace UnityEngine
         public Shader shader { get; set; }
         // ref: Runtime/Export/Shaders/Material.bindings.cs (public Texture mainTexture { get; set; })
         public Texture mainTexture { get; set; }
+        // The material's property values (shaders: MaterialBinding sets the item's ageing inputs here).
+        internal readonly Dictionary<int, object> m_Values = new Dictionary<int, object>();
+        // ref: Runtime/Export/Shaders/Material.cs (public void SetFloat(int nameID, float value))
+        public void SetFloat(int nameID, float value) { StandIn.Alive(this); m_Values[nameID] = value; }
+        // ref: Runtime/Export/Shaders/Material.cs (public void SetVector(int nameID, Vector4 value))
+        public void SetVector(int nameID, Vector4 value) { StandIn.Alive(this); m_Values[nameID] = value; }
+        // ref: Runtime/Export/Shaders/Material.cs (public void SetTexture(int nameID, Texture value))
+        public void SetTexture(int nameID, Texture value) { StandIn.Alive(this); m_Values[nameID] = value; }
+        // ref: Runtime/Export/Shaders/Material.cs (public float GetFloat(int nameID))
+        public float GetFloat(int nameID) { object v; return m_Values.TryGetValue(nameID, out v) && v is float ? (float)v : 0f; }
+        // ref: Runtime/Export/Shaders/Material.cs (public Vector4 GetVector(int nameID))
+        public Vector4 GetVector(int nameID) { object v; return m_Values.TryGetValue(nameID, out v) && v is Vector4 ? (Vector4)v : new Vector4(0f, 0f, 0f, 0f); }
+        // ref: Runtime/Export/Shaders/Material.cs (public Texture GetTexture(int nameID))
+        public Texture GetTexture(int nameID) { object v; return m_Values.TryGetValue(nameID, out v) ? v as Texture : null; }
     }
 
     // ref: Runtime/Export/Shaders/Shader.bindings.cs (public sealed partial class Shader : Object)

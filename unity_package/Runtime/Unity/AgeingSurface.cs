@@ -5,10 +5,10 @@
 // tiles that changed go to the GPU (TileUpload: staging tiles and Graphics.CopyTexture). The
 // scheduler of the AgeingClock decides when, within its per-frame budget.
 // Baked: the bake's arrival-time maps and ramps become textures once; the item's start day goes
-// into a MaterialPropertyBlock once; the shader reads the scene's day from a global property the
-// clock sets once a frame. No CPU work per item per frame, no native call per frame.
+// on the item's material once (MaterialBinding: no property block, so URP's SRP Batcher keeps
+// working); the shader reads the scene's day from a global property the clock sets once a frame. No CPU work per item per frame, no native call per frame.
 // Baked from assets: a layout's bake (BakedVariant) supplies those textures and values, made in
-// the editor by the same native calls; the property block is the same and nothing is native.
+// the editor by the same native calls; the material values are the same and nothing is native.
 
 using Unity.Collections;
 using Unity.Collections.LowLevel.Unsafe;
@@ -37,7 +37,7 @@ namespace Ripe
         public static readonly int RampProperty = Shader.PropertyToID("_RipeRamps");
         /// <summary>Baked per-layer ramp lengths in days (vector).</summary>
         public static readonly int RampDaysProperty = Shader.PropertyToID("_RipeRampDays");
-        /// <summary>The item's start day, per renderer, in a MaterialPropertyBlock.</summary>
+        /// <summary>The item's start day, on the item's material (MaterialBinding).</summary>
         public static readonly int StartDayProperty = Shader.PropertyToID("_RipeStartDay");
 
         AgeingMode _mode;
@@ -90,27 +90,16 @@ namespace Ripe
                 _bake.CopyRampsTexture((float*)ramps.GetUnsafePtr(), ramps.Length);
                 _ramps.filterMode = FilterMode.Point;
                 _ramps.Apply(false);
-                var block = new MaterialPropertyBlock();
-                block.SetTexture(AlbedoProperty, _albedo);
-                block.SetTexture(ArrivalProperty, _arrival);
-                block.SetTexture(DepartureProperty, _departure);
-                block.SetTexture(RampProperty, _ramps);
-                block.SetVector(TimeProperty, new Vector4(_bake.StartDay, 1f, _bake.EndDay, System.Math.Min(_bake.LayerCount, AgeingBake.MaxShaderLayers)));
-                block.SetVector(RampDaysProperty, RampDays(_bake));
-                block.SetFloat(HeightScaleProperty, _bake.HeightScaleMm);
-                block.SetFloat(StartDayProperty, startDay);
-                foreach (Renderer r in renderers) r.SetPropertyBlock(block);
+                MaterialBinding.Baked(renderers, _albedo, _arrival, _departure, _ramps,
+                    new Vector4(_bake.StartDay, 1f, _bake.EndDay, System.Math.Min(_bake.LayerCount, AgeingBake.MaxShaderLayers)),
+                    RampDays(_bake), _bake.HeightScaleMm, startDay);
                 return;
             }
             _manager = new AgeingManager(RipeSession.Preparation(preset, size), seed);
             _tracker = new LiveAgeingTracker(startDay, _manager.StartDay, _manager.EndDay, _manager.TimeStep);
             _albedo = NewTexture(size, size, TextureFormat.RGBA32, false, "albedo");
             _height = NewTexture(size, size, TileUpload.HeightFormat(), true, "height");
-            var live = new MaterialPropertyBlock();
-            live.SetTexture(AlbedoProperty, _albedo);
-            live.SetTexture(HeightProperty, _height);
-            live.SetFloat(HeightScaleProperty, _manager.HeightScaleMm);
-            foreach (Renderer r in renderers) r.SetPropertyBlock(live);
+            MaterialBinding.Live(renderers, _albedo, _height, _manager.HeightScaleMm, startDay);
             // The first upload is the whole texture at the item's day (its start day when frozen).
             if (mode == AgeingMode.Live) Register();
             AgeingClock clock = _clock != null ? _clock : AgeingClock.Active;
@@ -118,7 +107,7 @@ namespace Ripe
         }
 
         /// <summary>Sets up baked-mode ageing from a layout's baked textures (see
-        /// <c>BakedVariant</c>): the same property block as <see cref="Initialise"/> makes in baked
+        /// <c>BakedVariant</c>): the same material values as <see cref="Initialise"/> sets in baked
         /// mode, with no native call. The textures are assets shared by every item of that
         /// stimulus; <see cref="Release"/> leaves them alone.</summary>
         public void InitialiseFromBake(BakedVariant bake, float startDay, Renderer[] renderers)
@@ -135,16 +124,7 @@ namespace Ripe
             _arrival = bake.Arrival;
             _departure = bake.Departure;
             _ramps = bake.Ramps;
-            var block = new MaterialPropertyBlock();
-            block.SetTexture(AlbedoProperty, _albedo);
-            block.SetTexture(ArrivalProperty, _arrival);
-            block.SetTexture(DepartureProperty, _departure);
-            block.SetTexture(RampProperty, _ramps);
-            block.SetVector(TimeProperty, bake.Time);
-            block.SetVector(RampDaysProperty, bake.RampDays);
-            block.SetFloat(HeightScaleProperty, bake.HeightScaleMm);
-            block.SetFloat(StartDayProperty, startDay);
-            foreach (Renderer r in renderers) r.SetPropertyBlock(block);
+            MaterialBinding.Baked(renderers, _albedo, _arrival, _departure, _ramps, bake.Time, bake.RampDays, bake.HeightScaleMm, startDay);
         }
 
         /// <summary>Seeds the preset's bruise p-system at (u, v) with a radius in metres on the
