@@ -24,6 +24,9 @@ static class SpawnBench
         target.GetType().GetField(field, BindingFlags.Instance | BindingFlags.NonPublic).SetValue(target, value);
     }
 
+    // The scene's day at spawn: ageing shows by then (the first days change little).
+    const float StartDay = 8f;
+
     static double Median(List<double> v) { v.Sort(); return v[v.Count / 2]; }
 
     static ShelfSpawner Spawner(int columns, int rows, AgeingMode mode, int size, string id, ShelfLayout layout)
@@ -67,22 +70,26 @@ static class SpawnBench
         clockGo.SetActive(false);
         AgeingClock clock = clockGo.AddComponent<AgeingClock>();
         Set(clock, "daysPerSecond", 1f);
+        Set(clock, "startDay", StartDay);
         Set(clock, "frameBudgetMilliseconds", 2f);
         clockGo.SetActive(true);
         var generated = new List<double>();
+        var generatedCpu = new List<double>();
         ShelfSpawner live = null;
         for (int r = 0; r < runs; r++)
         {
             if (live != null) { UnityEngine.Object.Destroy(live.gameObject); StandIn.FlushDestroyed(); }
             live = Spawner(columns, rows, AgeingMode.Live, size, id, null);
+            double cpu0 = Cpu();
             var sw = Stopwatch.StartNew();
             live.Spawn();
             generated.Add(sw.Elapsed.TotalSeconds);
+            generatedCpu.Add(Cpu() - cpu0);
         }
         {
             // Where the time goes: the native parts alone, on the same seeds.
             Preset p = RipeSession.Builtin(id);
-            var s = new ulong[columns * rows];
+            var s = new ulong[Math.Min(columns * rows, 50)]; // a sample keeps the suite short
             var d = new float[s.Length];
             for (int i = 0; i < s.Length; i++) { s[i] = 7 + (ulong)i; d[i] = 0.25f; }
             var sw = Stopwatch.StartNew();
@@ -98,10 +105,12 @@ static class SpawnBench
             double first = sw.Elapsed.TotalSeconds;
             foreach (ProduceMesh[] l in meshes) foreach (ProduceMesh m in l) m.Dispose();
             foreach (AgeingManager m in managers) m.Dispose();
-            Console.WriteLine("spawn bench: of which native: meshes (one batch, every LOD) {0:F3} s, live managers from the shared preparation {1:F3} s, first textures {2:F3} s", gen, age, first);
+            Console.WriteLine("spawn bench: of which native, per item (a {0}-item sample): meshes (one batch, every LOD) {1:F1} ms wall, live managers from the shared preparation {2:F2} ms, first textures {3:F2} ms",
+                s.Length, 1e3 * gen / s.Length, 1e3 * age / s.Length, 1e3 * first / s.Length);
         }
-        Console.WriteLine("spawn bench: generated (live, first upload included): median {0:F3} s, runs {1} (goal ≤ 2 s on 2 cores)",
-            Median(new List<double>(generated)), string.Join(" ", generated.ConvertAll(x => x.ToString("F3"))));
+        Console.WriteLine("spawn bench: generated (live, first upload included): median {0:F3} s wall, runs {1} (goal ≤ 2 s on 2 cores); CPU time median {2:F3} s over all threads, so ≥ {3:F3} s wall on 2 free cores; machine load average {4}",
+            Median(new List<double>(generated)), string.Join(" ", generated.ConvertAll(x => x.ToString("F3"))),
+            Median(new List<double>(generatedCpu)), Median(new List<double>(generatedCpu)) / 2, LoadAverage());
 
         // 3. Live frames: bytes to the GPU per frame at 1 day/s, then with a bruise per frame.
         StandIn.DeltaTime = 1f / 90f;
@@ -117,7 +126,7 @@ static class SpawnBench
         }
         double total = 0; foreach (double b in perFrame) total += b;
         long whole = (long)live.Items.Count * size * size * (4 + TileUpload.HeightBytes(TileUpload.HeightFormat()));
-        Console.WriteLine("spawn bench: live upload at 1 day/s: {0:F0} bytes a frame on average, median {1:F0}, max {2:F0} (the whole textures of every item: {3} bytes); frame median {4:F2} ms",
+        Console.WriteLine("spawn bench: live upload at 1 day/s from day 8: {0:F0} bytes a frame on average, median {1:F0}, max {2:F0} (the whole textures of every item: {3} bytes); frame median {4:F2} ms",
             total / frames, Median(new List<double>(perFrame)), Max(perFrame), whole, Median(frameMs));
         var bruise = new List<double>();
         for (int f = 0; f < Math.Min(frames, 60); f++)
@@ -168,6 +177,13 @@ static class SpawnBench
         Console.WriteLine("spawn bench: from a bake (baked mode, no native call): median {0:F4} s, runs {1} (goal ≤ 0.2 s)",
             Median(new List<double>(baked)), string.Join(" ", baked.ConvertAll(x => x.ToString("F4"))));
         return 0;
+    }
+
+    static double Cpu() { return Process.GetCurrentProcess().TotalProcessorTime.TotalSeconds; }
+
+    static string LoadAverage()
+    {
+        try { return System.IO.File.ReadAllText("/proc/loadavg").Split(' ')[0]; } catch (Exception) { return "?"; }
     }
 
     static double Max(List<double> v) { double m = 0; foreach (double x in v) m = Math.Max(m, x); return m; }
