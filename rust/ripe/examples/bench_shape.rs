@@ -38,12 +38,14 @@ fn ms(d: Duration) -> f64 {
     d.as_secs_f64() * 1e3
 }
 
-/// CPU time this thread has run, from Linux's `/proc/thread-self/schedstat` (nanoseconds);
-/// `None` elsewhere. On a loaded machine it excludes the time spent waiting for a core.
+/// CPU time this thread has run (`clock_gettime(CLOCK_THREAD_CPUTIME_ID)` or the platform's
+/// equivalent, through the `cpu-time` crate); `None` where the platform has none. On a loaded
+/// machine it excludes the time spent waiting for a core. (`/proc/thread-self/schedstat`, used
+/// before, lags the running thread by up to a scheduler tick and can read 0 for short stages.)
 fn thread_cpu() -> Option<Duration> {
-    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    let ns: u64 = text.split_whitespace().next()?.parse().ok()?;
-    Some(Duration::from_nanos(ns))
+    cpu_time::ThreadTime::try_now()
+        .ok()
+        .map(|t| t.as_duration())
 }
 
 /// Preset to decimated LOD 0 only (the speed goal): every stage up to the first LOD target.

@@ -10,8 +10,9 @@
 //!    `samples/bench/blender_metaballs.py`. Prints the median of field + polygonize (both sides
 //!    of the shell, as Blender does) and the triangle count.
 //! 2. **Apple**: an apple-sized mesh-a (UV sphere 80 mm across, edges ≈ 3 mm, ≈ 3.5k balls)
-//!    through every stage of `build_surface` (solid field, marching cubes, Taubin, UVs) and a LOD chain (a quarter, a sixteenth, 500
-//!    triangles): CPU-time medians per stage, and the wall-time median of the whole.
+//!    through the same calls as `build_surface` (the solid field `evaluate_solid`, marching
+//!    cubes and the outer shell, Taubin, UVs) and a LOD chain (a quarter, a sixteenth, 500
+//!    triangles): this thread's CPU-time mean per stage, and the wall-time median of the whole.
 //!
 //! Single thread, `N` runs (default 15): wall-time medians, CPU-time means.
 
@@ -32,14 +33,15 @@ const PEER_GRID: f32 = 128.0;
 const STIFFNESS: f32 = 2.0;
 const THRESHOLD: f32 = 0.6;
 
-/// CPU time of this thread (Linux `/proc/thread-self/schedstat`), to see through a busy machine;
-/// zero where unavailable. The kernel updates it at scheduler ticks, so single readings are
-/// coarse: CPU times are reported as means over the runs, which averages the tick phase out.
+/// CPU time of this thread (`clock_gettime(CLOCK_THREAD_CPUTIME_ID)` or the platform's
+/// equivalent, through the `cpu-time` crate), to see through a busy machine. `/proc`'s
+/// schedstat, used before, lags the running thread by up to a scheduler tick and printed
+/// "field CPU mean 0.00 ms". Panics where the platform has no thread clock: a benchmark that
+/// printed zeros would be worse.
 fn cpu_time() -> Duration {
-    std::fs::read_to_string("/proc/thread-self/schedstat")
-        .ok()
-        .and_then(|s| s.split_whitespace().next()?.parse::<u64>().ok())
-        .map_or(Duration::ZERO, Duration::from_nanos)
+    cpu_time::ThreadTime::try_now()
+        .expect("this platform has a per-thread CPU clock")
+        .as_duration()
 }
 
 fn median(mut v: Vec<Duration>) -> Duration {
@@ -157,8 +159,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         smoothing_iterations: 4,
         smoothing: SmoothingMode::Taubin,
     };
-    // Each stage by hand (the same calls as `build_surface`), timed by this thread's CPU time,
-    // so a busy machine does not blur the split; then `build_surface` as a whole, wall time.
+    // Each stage by hand (the same calls as `build_surface`: the solid field of balls and
+    // mesh-a's inside, the outer shell, Taubin, UVs), timed by this thread's CPU time, so a busy
+    // machine does not blur the split; then `build_surface` as a whole, wall time.
     let names = ["field", "polygonize", "smooth", "uv", "decimate"];
     let mut per_stage: Vec<Vec<Duration>> = vec![Vec::new(); names.len()];
     let mut total = Vec::new();
@@ -167,11 +170,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for _ in 0..runs {
         let mut stamps = vec![cpu_time()];
         let weights = field::ball_weights(&apple, settings.metaball_radius);
-        let f = field::evaluate(
+        let normals = field::ball_normals(&apple);
+        let f = field::evaluate_solid(
             &apple.positions,
             &weights,
+            &normals,
             settings.metaball_radius,
             settings.cell_size,
+            field::ISO_LEVEL,
             &limits,
         )?;
         stamps.push(cpu_time());

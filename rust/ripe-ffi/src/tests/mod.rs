@@ -4,6 +4,7 @@
 mod ageing;
 mod bindings;
 mod boundary;
+mod fuzz;
 mod generation;
 mod handles;
 mod meshes;

@@ -1,7 +1,9 @@
 //! # Decimation for VR with meshoptimizer (Kapoulkine, `meshopt` crate)
 //!
 //! Each LOD is simplified from the previous one with meshoptimizer's edge-collapse simplifier
-//! (quadric error metrics, Garland & Heckbert 1997) weighing the normals as attributes.
+//! (quadric error metrics, Garland & Heckbert 1997) on positions alone: `WEIGH_NORMALS` is
+//! off, because mesh-b's normals are smooth and positions alone keep them well, at less cost
+//! (switching it on weighs the normals as attributes, `NORMAL_WEIGHT` each).
 //! meshoptimizer treats vertices with equal positions and different attributes as seams and
 //! only collapses along them, so UV seams stay closed and the welded mesh stays watertight.
 //! Collapses can close a UV seam into a "fin" (two triangles on the same three welded

@@ -282,27 +282,19 @@ pub fn generate_batch(
         }
         worker();
     });
+    // A worker that panicked has made `scope` panic already, and none panics while holding the
+    // lock, so the slots are never poisoned.
     let slots = results
         .into_inner()
-        .map_err(|_| Error::Geometry("batch: a worker thread panicked".into()))?;
+        .unwrap_or_else(std::sync::PoisonError::into_inner);
     if caller_cancelled.load(Ordering::SeqCst) {
         return Err(Error::Cancelled);
     }
-    let mut out = Vec::with_capacity(total);
-    let mut first_missing = false;
-    for slot in slots {
-        match slot {
-            Some(Ok(v)) if !first_missing => out.push(v),
-            Some(Err(e)) if !first_missing => return Err(e),
-            Some(_) => {}
-            None => first_missing = true,
-        }
-    }
-    if first_missing || out.len() < total {
-        // Unreachable in practice: items are taken in order and finished before a worker
-        // stops, so every item before a failing one has a result.
-        return Err(Error::Geometry("batch: an item was left unfinished".into()));
-    }
+    // Items are taken in input order and each is finished before its worker looks at
+    // `cancelled`, so every item before the first failure has a result and empty slots come only
+    // after it: the first error met here is the first in input order.
+    let out = slots.into_iter().flatten().collect::<Result<Vec<_>>>()?;
+    debug_assert_eq!(out.len(), total, "every item has a result when none failed");
     Ok(out)
 }
 
