@@ -177,3 +177,76 @@ fn a_front_from_a_point_is_round_in_mm() {
         "arrival off the Euclidean distance by {worst:.3}"
     );
 }
+
+#[test]
+fn every_species_body_changes_over_its_ageing() {
+    // Over its whole run, at least 10 % of the body's texels change by more than 10/255 in some
+    // channel (the carrot's drying once changed only an unused strip of the atlas).
+    let size = 128u32;
+    let s = size as usize;
+    let body_rows = (ripe::stages::atlas::BODY_V_MAX * size as f32) as usize;
+    for id in presets::ids() {
+        let sp = presets::builtin(id).unwrap();
+        let bake = Bake::new(&sp, 5, size).unwrap();
+        let base = bake.base_albedo().to_vec();
+        let n = s * s;
+        let mut changed = vec![false; n];
+        let (mut al, mut h) = (vec![0u8; n * 4], vec![0u16; n]);
+        let (t0, t1) = (bake.start_time(), bake.end_time());
+        for q in 1..=4 {
+            bake.composite(t0 + (t1 - t0) * q as f32 / 4.0, &mut al, &mut h)
+                .unwrap();
+            for (i, c) in changed.iter_mut().enumerate().take(body_rows * s) {
+                *c |= (0..3).any(|ch| al[i * 4 + ch].abs_diff(base[i * 4 + ch]) > 10);
+            }
+        }
+        let share =
+            changed[..body_rows * s].iter().filter(|&&c| c).count() as f32 / (body_rows * s) as f32;
+        assert!(
+            share >= 0.10,
+            "{id}: only {share:.3} of the body changes over its ageing"
+        );
+    }
+}
+
+/// Hue in degrees of an sRGB colour (0–255 channels).
+fn hue(c: [f32; 3]) -> f32 {
+    let (r, g, b) = (c[0], c[1], c[2]);
+    let max = r.max(g).max(b);
+    let min = r.min(g).min(b);
+    if max - min < 1e-6 {
+        return 0.0;
+    }
+    let h = if max == r {
+        (g - b) / (max - min)
+    } else if max == g {
+        2.0 + (b - r) / (max - min)
+    } else {
+        4.0 + (r - g) / (max - min)
+    };
+    (h * 60.0).rem_euclid(360.0)
+}
+
+#[test]
+fn the_orange_is_orange_at_day_zero() {
+    let sp = presets::builtin("orange").unwrap();
+    let size = 64u32;
+    let bake = Bake::new(&sp, 1, size).unwrap();
+    let n = (size * size) as usize;
+    let (mut al, mut h) = (vec![0u8; n * 4], vec![0u16; n]);
+    bake.composite(bake.start_time(), &mut al, &mut h).unwrap();
+    let rows = (ripe::stages::atlas::BODY_V_MAX * size as f32) as usize * size as usize;
+    let mut sum = [0.0f32; 3];
+    for i in 0..rows {
+        for (c, s) in sum.iter_mut().enumerate() {
+            *s += f32::from(al[i * 4 + c]);
+        }
+    }
+    let mean = sum.map(|s| s / rows as f32);
+    let hue = hue(mean);
+    // Orange lies between red-orange (15°) and amber (45°); a lime is near 80°.
+    assert!(
+        (15.0..45.0).contains(&hue),
+        "day-0 orange has hue {hue:.1}° ({mean:?})"
+    );
+}
