@@ -34,7 +34,8 @@ fn main() {
         for seed in 0..seeds {
             match generate(&species, seed, deformity) {
                 Ok(v) => {
-                    let o = outline(&v.lods[0], [0.0, 0.0]);
+                    let lod = &v.lods[0];
+                    let o = outline(&lod.sub_mesh(0, lod.skin_index_count()), [0.0, 0.0]);
                     println!(
                         "{:<28} seed {seed:>2}  H {:6.1} mm  W {:6.1} mm  H/W {:.3}  widest at {:.2}  \
                          waist {:.2} mm at {:.2}",

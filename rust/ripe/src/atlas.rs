@@ -17,6 +17,22 @@ pub const BODY_V_MAX: f32 = 0.78;
 pub const BRANCH_V_MIN: f32 = 0.80;
 /// Gap left on each side of a branch slot in atlas `u`.
 pub const SLOT_GUTTER: f32 = 0.01;
+/// Right edge of the branch strip in atlas `u`; the part regions lie right of it.
+pub const BRANCH_U_MAX: f32 = 0.72;
+/// Chart id of the stalk region (outside the branch ids a sweep can give).
+pub const STALK_CHART: u16 = 0xFFF0;
+/// Chart id of the calyx region.
+pub const CALYX_CHART: u16 = 0xFFF1;
+
+/// The atlas region of a part kind: stalks `[0.74, 0.86] × [0.80, 1]`, sepals
+/// `[0.88, 1] × [0.80, 1]`. Local `u` runs around the part's section, `v` from its base (0) to
+/// its tip (1); every instance of a kind shares the region.
+pub fn part_rect(kind: crate::PartKind) -> ChartRect {
+    chart_rect(match kind {
+        crate::PartKind::Stalk => STALK_CHART,
+        crate::PartKind::Calyx => CALYX_CHART,
+    })
+}
 
 /// A chart's rectangle in the atlas, `[u0, u1] × [v0, v1]`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -54,8 +70,28 @@ impl ChartRect {
     }
 }
 
-/// Chart id 0 is the body; chart `1 + i` is branch slot `i`. Ids past the last slot wrap.
+/// Chart id 0 is the body; chart `1 + i` is branch slot `i`. Ids past the last slot wrap, except
+/// [`STALK_CHART`] and [`CALYX_CHART`], the part regions.
 pub fn chart_rect(chart: u16) -> ChartRect {
+    match chart {
+        STALK_CHART => {
+            return ChartRect {
+                u0: 0.74,
+                v0: BRANCH_V_MIN,
+                u1: 0.86,
+                v1: 1.0,
+            };
+        }
+        CALYX_CHART => {
+            return ChartRect {
+                u0: 0.88,
+                v0: BRANCH_V_MIN,
+                u1: 1.0,
+                v1: 1.0,
+            };
+        }
+        _ => {}
+    }
     if chart == 0 {
         return ChartRect {
             u0: 0.0,
@@ -65,7 +101,7 @@ pub fn chart_rect(chart: u16) -> ChartRect {
         };
     }
     let slot = (chart - 1) % BRANCH_SLOTS;
-    let w = 1.0 / f32::from(BRANCH_SLOTS);
+    let w = BRANCH_U_MAX / f32::from(BRANCH_SLOTS);
     ChartRect {
         u0: f32::from(slot) * w + SLOT_GUTTER,
         v0: BRANCH_V_MIN,
@@ -74,9 +110,12 @@ pub fn chart_rect(chart: u16) -> ChartRect {
     }
 }
 
-/// The chart (0 body, 1.. branch slots) whose rectangle holds this atlas point, if any.
+/// The chart (0 body, 1.. branch slots, then [`STALK_CHART`], [`CALYX_CHART`]) whose rectangle
+/// holds this atlas point, if any.
 pub fn chart_at(uv: [f32; 2]) -> Option<u16> {
-    (0..=BRANCH_SLOTS).find(|&c| chart_rect(c).contains(uv))
+    (0..=BRANCH_SLOTS)
+        .chain([STALK_CHART, CALYX_CHART])
+        .find(|&c| chart_rect(c).contains(uv))
 }
 
 /// Physical size of each texel of a square atlas texture, for spreading at the same speed in
@@ -111,13 +150,16 @@ mod tests {
 
     #[test]
     fn charts_do_not_overlap_and_round_trip() {
-        for a in 0..=BRANCH_SLOTS {
+        let all: Vec<u16> = (0..=BRANCH_SLOTS)
+            .chain([STALK_CHART, CALYX_CHART])
+            .collect();
+        for &a in &all {
             let ra = chart_rect(a);
             let c = ra.to_atlas(0.5, 0.5);
             assert_eq!(chart_at(c), Some(a));
             let l = ra.to_local(c);
             assert!((l[0] - 0.5).abs() < 1e-6 && (l[1] - 0.5).abs() < 1e-6);
-            for b in 0..=BRANCH_SLOTS {
+            for &b in &all {
                 if a != b {
                     let rb = chart_rect(b);
                     let overlap = ra.u0 < rb.u1 && rb.u0 < ra.u1 && ra.v0 < rb.v1 && rb.v0 < ra.v1;

@@ -41,7 +41,7 @@ use stages::{ageing, atlas, rng, shape, validate};
 
 pub use error::{Error, Result};
 pub use limits::Limits;
-pub use mesh::{Aabb, Mesh, Variant};
+pub use mesh::{Aabb, Mesh, PartKind, PartRange, Variant};
 pub use species::{MAX_PRESET_BYTES, Species};
 #[doc(inline)]
 pub use stages::ageing::{

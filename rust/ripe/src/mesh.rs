@@ -36,6 +36,41 @@ pub struct Mesh {
     pub uvs: Vec<[f32; 2]>,
     /// Triangle list, counter-clockwise seen from outside.
     pub indices: Vec<u32>,
+    /// The parts after the skin (stalks, sepals), each a closed surface of its own: the skin is
+    /// `indices[..skin_index_count()]`, part `k` is `indices[first_index..first_index +
+    /// index_count]`. Vertices of a part follow the skin's and are used by that part only.
+    pub parts: Vec<PartRange>,
+}
+
+/// What kind of part an index range is, which also names its atlas region
+/// ([`crate::stages::atlas::part_rect`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum PartKind {
+    /// A stalk-like tube (stalk, banana neck and blossom tip, carrot crown stub).
+    Stalk,
+    /// One sepal of a calyx.
+    Calyx,
+}
+
+impl PartKind {
+    /// The kind's name as exported (`"stalk"`, `"calyx"`).
+    pub fn name(self) -> &'static str {
+        match self {
+            PartKind::Stalk => "stalk",
+            PartKind::Calyx => "calyx",
+        }
+    }
+}
+
+/// A part's triangles within a [`Mesh`]'s index list.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PartRange {
+    /// What it is.
+    pub kind: PartKind,
+    /// First index of the part in `indices` (a multiple of 3).
+    pub first_index: u32,
+    /// Number of indices (a multiple of 3).
+    pub index_count: u32,
 }
 
 impl Mesh {
@@ -64,6 +99,40 @@ impl Mesh {
             max = [0.0; 3];
         }
         Aabb { min, max }
+    }
+
+    /// Number of indices of the skin (the indices before the first part).
+    pub fn skin_index_count(&self) -> usize {
+        self.parts
+            .first()
+            .map_or(self.indices.len(), |p| p.first_index as usize)
+    }
+
+    /// A copy of the triangles `indices[first..first + count]` with only the vertices they use
+    /// (in first-use order), for checking one part or the skin alone. Out-of-range bounds are
+    /// clamped.
+    pub fn sub_mesh(&self, first: usize, count: usize) -> Mesh {
+        let end = (first + count).min(self.indices.len());
+        let first = first.min(end);
+        let mut map = std::collections::BTreeMap::new();
+        let mut out = Mesh::default();
+        for &i in &self.indices[first..end] {
+            let next = map.len() as u32;
+            let k = *map.entry(i).or_insert_with(|| {
+                let v = i as usize;
+                if v < self.positions.len() {
+                    out.positions.push(self.positions[v]);
+                    out.normals
+                        .push(self.normals.get(v).copied().unwrap_or([0.0; 3]));
+                    out.tangents
+                        .push(self.tangents.get(v).copied().unwrap_or([0.0; 4]));
+                    out.uvs.push(self.uvs.get(v).copied().unwrap_or([0.0; 2]));
+                }
+                next
+            });
+            out.indices.push(k);
+        }
+        out
     }
 
     /// Whether 16-bit indices can address every vertex.

@@ -40,6 +40,11 @@ fn shipped_settings_pass_the_guard() {
     let species = granny_with(|_| {});
     let variant = shape::generate(&species, 1, 1.0).expect("shipped preset generates");
     for lod in &variant.lods {
-        assert!(shape::check::check_mesh(lod).is_watertight_sphere());
+        let skin = lod.sub_mesh(0, lod.skin_index_count());
+        assert!(shape::check::check_mesh(&skin).is_watertight_sphere());
+        for p in &lod.parts {
+            let part = lod.sub_mesh(p.first_index as usize, p.index_count as usize);
+            assert!(shape::check::check_mesh(&part).is_watertight_sphere());
+        }
     }
 }

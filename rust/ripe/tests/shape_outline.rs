@@ -31,7 +31,9 @@ fn round_species_have_no_waist() {
         for deformity in [0.0] {
             for seed in 0..8 {
                 let v = generate(&species, seed, deformity).expect("generates");
-                let o = outline(&v.lods[0], [POLE_ZONE_M; 2]);
+                let lod = &v.lods[0];
+                let skin = lod.sub_mesh(0, lod.skin_index_count());
+                let o = outline(&skin, [POLE_ZONE_M; 2]);
                 if o.waist_m > MAX_WAIST_M {
                     failures.push(format!(
                         "{id} seed {seed} deformity {deformity}: waist {:.2} mm at {:.2} of the height",
@@ -61,7 +63,8 @@ fn proportions_match_the_cited_outlines() {
         let n = 4;
         for seed in 0..n {
             let v = generate(&species, seed, 0.0).expect("generates");
-            let o = outline(&v.lods[0], [0.0; 2]);
+            let lod = &v.lods[0];
+            let o = outline(&lod.sub_mesh(0, lod.skin_index_count()), [0.0; 2]);
             sum_hw += o.height_m / o.width_m;
             sum_at += o.widest_at;
         }

@@ -30,8 +30,13 @@ fn all_presets() -> Vec<Species> {
         .collect()
 }
 
+/// The skin of a LOD (its indices before the first part).
+fn skin(m: &Mesh) -> Mesh {
+    m.sub_mesh(0, m.skin_index_count())
+}
+
 fn extent_mm(m: &Mesh) -> f32 {
-    let s = m.bounds().size();
+    let s = skin(m).bounds().size();
     s[0].max(s[1]).max(s[2]) * 1e3
 }
 
@@ -66,11 +71,20 @@ fn every_preset_seed_and_deformity_is_a_valid_mesh() {
             assert_eq!(v.preset_hash, species.content_hash());
             assert_eq!(v.lods.len(), targets.len(), "{what}");
             for (k, (lod, &target)) in v.lods.iter().zip(targets).enumerate() {
-                let r = check_mesh(lod);
+                // The skin with its cavities, then every part, each a closed sphere.
+                let skin = skin(lod);
+                let r = check_mesh(&skin);
                 if !r.is_watertight_sphere() {
                     failures.push(format!("{what} LOD{k}: {r:?}"));
                 }
-                let t = lod.triangle_count() as f64;
+                for (i, p) in lod.parts.iter().enumerate() {
+                    let part = lod.sub_mesh(p.first_index as usize, p.index_count as usize);
+                    let r = check_mesh(&part);
+                    if !r.is_watertight_sphere() {
+                        failures.push(format!("{what} LOD{k} part {i} {:?}: {r:?}", p.kind));
+                    }
+                }
+                let t = skin.triangle_count() as f64;
                 if (t - f64::from(target)).abs() > 0.1 * f64::from(target) {
                     failures.push(format!("{what} LOD{k}: {t} triangles for target {target}"));
                 }

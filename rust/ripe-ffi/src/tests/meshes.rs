@@ -12,6 +12,7 @@ fn synthetic(n: usize) -> ripe::Mesh {
         tangents: (0..n).map(|i| [f(i, 6), f(i, 7), f(i, 8), -1.0]).collect(),
         uvs: (0..n).map(|i| [f(i, 9), 0.25]).collect(),
         indices: (0..n as u32).collect(),
+        parts: Vec::new(),
     }
 }
 

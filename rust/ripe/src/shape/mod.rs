@@ -22,6 +22,8 @@ pub mod decimate;
 pub mod deviation;
 pub mod field;
 pub mod outline;
+pub mod parts;
+pub mod partspec;
 pub mod pipeline;
 pub mod polygonize;
 pub mod sample;

@@ -26,7 +26,7 @@ use super::deviation::{self, Reference, SurfaceDeviation};
 use super::sample::{self, Skeleton};
 use super::subdivide::subdivide;
 use super::sweep::{self, Tube};
-use super::{ShapeSpec, StageTimings, SurfaceSettings, SweepMesh, check, decimate, surface};
+use super::{ShapeSpec, StageTimings, SurfaceSettings, SweepMesh, check, decimate, parts, surface};
 use crate::atlas::{self, SurfaceMetric};
 use crate::{Error, Limits, Result, Species, Variant};
 use std::sync::Arc;
@@ -65,9 +65,10 @@ pub fn generate_timed(
     let settings = surface_settings(spec);
     let mesh_b = surface::build_surface(&mesh_a, &settings, &limits, timings)?;
     let measure = timings.time("deviation", || measure_skin(spec, &mesh_b))?;
-    let lods = timings.time("decimate", || {
+    let mut lods = timings.time("decimate", || {
         decimate::lod_chain(&mesh_b, &spec.mesh.lod_triangles)
     })?;
+    timings.time("parts", || add_parts(&mut lods, spec, &skel))?;
     timings.time("verify", || verify_lods(&lods, spec))?;
     Ok(Variant {
         species_id: species.id.clone(),
@@ -82,9 +83,48 @@ pub fn generate_timed(
     })
 }
 
-/// Fails when a LOD is not a watertight surface of sphere topology (see [`generate_timed`]).
+/// Appends the skeleton's stalks and sepals to every LOD that keeps them ([`parts`]).
+fn add_parts(lods: &mut [crate::Mesh], spec: &ShapeSpec, skel: &Skeleton) -> Result<()> {
+    if skel.parts.is_empty() {
+        return Ok(());
+    }
+    let body = Tube::new(skel, 0)?;
+    for (k, lod) in lods.iter_mut().enumerate() {
+        let target = spec.mesh.lod_triangles.get(k).copied().unwrap_or(0);
+        let meshes = parts::build_parts(skel, &body, parts::Detail::for_lod(k, target))?;
+        parts::append_parts(lod, &meshes);
+    }
+    Ok(())
+}
+
+/// Fails when the skin of a LOD, or one of its parts, is not a watertight surface of sphere
+/// topology (see [`generate_timed`]).
 fn verify_lods(lods: &[crate::Mesh], spec: &ShapeSpec) -> Result<()> {
     for (k, lod) in lods.iter().enumerate() {
+        for (i, p) in lod.parts.iter().enumerate() {
+            let r =
+                check::check_mesh(&lod.sub_mesh(p.first_index as usize, p.index_count as usize));
+            if !r.is_watertight_sphere() {
+                return Err(Error::Geometry(format!(
+                    "LOD{k} part {i} ({}) is not a closed 2-manifold of sphere topology ({}                      boundary edges, {} non-manifold edges, {} inconsistent edges, {} degenerate                      triangles, Euler characteristic {}, volume {:.3e} m³, {} UVs out of range):                      check the sizes in shape.parts",
+                    p.kind.name(),
+                    r.boundary_edges,
+                    r.non_manifold_edges,
+                    r.inconsistent_edges,
+                    r.degenerate_triangles,
+                    r.euler_characteristic,
+                    r.signed_volume,
+                    r.uvs_out_of_range,
+                )));
+            }
+        }
+        let skin;
+        let lod = if lod.parts.is_empty() {
+            lod
+        } else {
+            skin = lod.sub_mesh(0, lod.skin_index_count());
+            &skin
+        };
         let r = check::check_mesh(lod);
         if !r.is_watertight_sphere() {
             return Err(Error::Geometry(format!(
@@ -349,7 +389,8 @@ pub fn surface_metric(shape: &ShapeSpec, size: u32) -> Result<SurfaceMetric> {
         for x in 0..size as usize {
             let uv = [(x as f32 + 0.5) * texel, (y as f32 + 0.5) * texel];
             let k = y * size as usize + x;
-            let Some(chart) = atlas::chart_at(uv) else {
+            let Some(chart) = atlas::chart_at(uv).filter(|&c| c <= atlas::BRANCH_SLOTS) else {
+                // Outside every chart, or in a part region (parts do not age).
                 mm_u[k] = median * texel * 1e3;
                 mm_v[k] = median * texel * 1e3;
                 continue;

@@ -22,6 +22,7 @@
 
 use glam::{EulerRot, Quat, Vec2, Vec3};
 
+use super::partspec::{CountRange, PartSpec, body_chain};
 use super::spec::{Interval, Node, ShapeSpec, Spawn, Variation};
 use crate::rng::{self, ChaCha8Rng};
 use crate::{Error, Limits, Result};
@@ -60,6 +61,134 @@ pub struct Skeleton {
     pub spawned_nodes: usize,
     /// End-cap length as a multiple of the end radius ([`ShapeSpec::end_cap`]).
     pub end_cap: f32,
+    /// The preset's parts with their intervals drawn, in preset order.
+    pub parts: Vec<SampledPart>,
+}
+
+/// A part of the preset with its intervals drawn (lengths in metres, angles in radians). `end`
+/// is 0 for the body tube's start (the root) and 1 for its end.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SampledPart {
+    /// A bowl in the end cap.
+    Cavity {
+        /// Which end.
+        end: usize,
+        /// Depth from the rim's highest point to the bottom in mesh-a: the preset's depth plus
+        /// [`CAVITY_FILL`] metaball radii.
+        depth: f32,
+        /// Rim radius.
+        radius: f32,
+    },
+    /// Thin tubes out of the end.
+    Stalk {
+        /// Which end.
+        end: usize,
+        /// How many.
+        count: u32,
+        /// Length outside the skin.
+        length: f32,
+        /// Radius.
+        radius: f32,
+        /// Total bend.
+        bend: f32,
+        /// Lean from the end's axis.
+        tilt: f32,
+        /// Tip radius relative to the tube.
+        tip_scale: f32,
+        /// Distance from the pole (several tubes stand on a ring).
+        spread: f32,
+        /// Reach into the skin below the pole.
+        embed: f32,
+        /// Azimuth of the lean (and of the first tube on the ring).
+        azimuth: f32,
+    },
+    /// Sepals on the skin around the end.
+    Calyx {
+        /// Which end.
+        end: usize,
+        /// Number of sepals.
+        count: u32,
+        /// Length along the skin.
+        length: f32,
+        /// Widest width.
+        width: f32,
+        /// Thickness.
+        thickness: f32,
+        /// Tip curl away from the skin.
+        curl: f32,
+        /// Distance along the skin from the pole to the bases.
+        start: f32,
+        /// Azimuth of the first sepal.
+        phase: f32,
+    },
+}
+
+/// How much of a metaball radius the metaball stage fills of a bowl in mesh-a (measured on the
+/// shipped presets: 1.5 to 2.5 mm of 5.6 mm balls), added to a cavity's depth in mesh-a so the
+/// skin's cavity keeps the preset's depth.
+pub const CAVITY_FILL: f32 = 0.35;
+
+/// Uniform draws taken per part, whatever its kind (so parts never shift each other's numbers).
+const PART_DRAWS: usize = 10;
+
+/// Draws the preset's parts for `seed` (`nominal`: mid values, no random azimuth). Cavities
+/// scale with the natural size factor `size`; stalks and sepals do not.
+fn sample_parts(spec: &ShapeSpec, seed: u64, nominal: bool, size: f32) -> Vec<SampledPart> {
+    let chain = body_chain(&spec.nodes);
+    let last = chain[chain.len() - 1];
+    spec.parts
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            let mut r = rng::stream(seed, "shape.part", i as u64);
+            let mut u = [0.5f32; PART_DRAWS];
+            for x in &mut u {
+                let d = rng::unit_f32(&mut r);
+                if !nominal {
+                    *x = d;
+                }
+            }
+            if nominal {
+                u[PART_DRAWS - 1] = 0.0;
+            }
+            let end = usize::from(p.node() == last && p.node() != chain[0]);
+            let mm = |i: &Interval, t: f32| lerp_in(i, t) * 1e-3;
+            let deg = |i: &Interval, t: f32| lerp_in(i, t).to_radians();
+            let count = |c: &CountRange, t: f32| {
+                (c.min + ((c.max - c.min + 1) as f32 * t) as u32).min(c.max)
+            };
+            let azimuth = u[PART_DRAWS - 1] * std::f32::consts::TAU;
+            match p {
+                PartSpec::Cavity(c) => SampledPart::Cavity {
+                    end,
+                    depth: mm(&c.depth_mm, u[0]) * size + CAVITY_FILL * spec.mesh.metaball_radius,
+                    radius: mm(&c.radius_mm, u[1]) * size,
+                },
+                PartSpec::Stalk(s) => SampledPart::Stalk {
+                    end,
+                    count: count(&s.count, u[0]),
+                    length: mm(&s.length_mm, u[1]),
+                    radius: mm(&s.radius_mm, u[2]),
+                    bend: deg(&s.bend_deg, u[3]),
+                    tilt: deg(&s.tilt_deg, u[4]),
+                    tip_scale: lerp_in(&s.tip_scale, u[5]),
+                    spread: mm(&s.spread_mm, u[6]) * size,
+                    embed: s.embed_mm * 1e-3,
+                    azimuth,
+                },
+                PartSpec::Calyx(c) => SampledPart::Calyx {
+                    end,
+                    count: count(&c.count, u[0]),
+                    length: mm(&c.length_mm, u[1]),
+                    width: mm(&c.width_mm, u[2]),
+                    thickness: mm(&c.thickness_mm, u[3]),
+                    curl: deg(&c.curl_deg, u[4]),
+                    start: mm(&c.start_mm, u[5]),
+                    phase: azimuth,
+                },
+            }
+        })
+        .collect()
 }
 
 impl Skeleton {
@@ -213,6 +342,7 @@ fn sample_mode(spec: &ShapeSpec, seed: u64, mode: Mode, limits: &Limits) -> Resu
         branches: Vec::new(),
         spawned_nodes: 0,
         end_cap: spec.end_cap,
+        parts: Vec::new(),
     };
     let mut i = 0;
     while i < skel.nodes.len() {
@@ -252,6 +382,7 @@ fn sample_mode(spec: &ShapeSpec, seed: u64, mode: Mode, limits: &Limits) -> Resu
             }
         }
     }
+    skel.parts = sample_parts(spec, seed, !mode.natural_size, size);
     skel.branches = chains(&skel.nodes);
     Ok(skel)
 }

@@ -20,6 +20,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::SmoothingMode;
+use super::partspec::{BodyEnds, PartSpec, body_chain, validate_parts};
 use crate::Limits;
 use crate::validate::Validator;
 
@@ -302,7 +303,8 @@ fn default_smoothing() -> SmoothingMode {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct ShapeSpec {
-    /// The stated real size of the result: the largest bounding-box extent of a generated mesh,
+    /// The stated real size of the result: the largest bounding-box extent of a generated skin
+    /// (its parts, such as a stalk, left out),
     /// in millimetres, at any seed and deformity (the tests check it). `min > 0`, `max >= min`.
     /// Required.
     pub size_mm: Interval,
@@ -325,6 +327,10 @@ pub struct ShapeSpec {
     /// The skeleton: node 0 is the root, then every node after its parent. Required, 1 to
     /// `Limits::max_nodes` nodes.
     pub nodes: Vec<Node>,
+    /// Cavities, stalks and calyxes attached to the body's ends, at most 8 (see
+    /// `shape::partspec`). Default `[]`.
+    #[serde(default)]
+    pub parts: Vec<PartSpec>,
 }
 
 impl ShapeSpec {
@@ -345,7 +351,29 @@ impl ShapeSpec {
         });
         let mesh_ok = v.field("mesh", |v| self.validate_mesh(v, limits));
         let nodes_ok = v.field("nodes", |v| self.validate_nodes(v, limits));
+        let ends = nodes_ok.then(|| self.body_ends());
+        v.field("parts", |v| validate_parts(&self.parts, ends, v));
         mesh_ok && nodes_ok
+    }
+
+    /// The body's end nodes, their nominal radii and the body's length, for the part checks.
+    fn body_ends(&self) -> BodyEnds {
+        let chain = body_chain(&self.nodes);
+        let (first, last) = (chain[0], chain[chain.len() - 1]);
+        let length: f64 = chain[1..]
+            .iter()
+            .map(|&i| {
+                let p = self.nodes[i].position;
+                f64::from((p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt())
+            })
+            .sum();
+        let r = |i: usize| f64::from(self.nodes[i].cross_section.radius) * 1e3;
+        let cap = f64::from(self.end_cap);
+        BodyEnds {
+            node: [first, last],
+            radius_mm: [r(first), r(last)],
+            length_mm: length * 1e3 + cap * (r(first) + r(last)),
+        }
     }
 
     /// Mesh settings; returns whether the numbers are usable for the resource estimate.

@@ -28,7 +28,7 @@
 use glam::{Vec2, Vec3};
 
 use super::SweepCoord;
-use super::sample::{SECTION_POINTS, Section, Skeleton, catmull_rom};
+use super::sample::{SECTION_POINTS, SampledPart, Section, Skeleton, catmull_rom};
 use crate::{Error, Limits, Result};
 
 /// Mesh-a before subdivision: closed quad tubes (one per chain) with triangle fans at the poles.
@@ -82,6 +82,21 @@ pub struct Tube {
     meridian: [f32; 2],
     /// The caps' ellipse arcs at the start and end.
     caps: [CapArc; 2],
+    /// Cavities pressed into the caps at the start and end.
+    dips: [Dip; 2],
+    /// Mean radius of the end sections.
+    end_radius: [f32; 2],
+}
+
+/// A cavity in an end cap: the cap's lift loses `depth × (1 − (ρ/radius)²)²` at distance `ρ`
+/// from the axis (a bowl with zero slope at its bottom and rim, so the outline stays C¹).
+#[derive(Debug, Clone, Copy, Default)]
+struct Dip {
+    /// The bowl's depth below the undented cap (more than the measured rim-to-bottom depth,
+    /// since the cap itself falls away towards the rim).
+    depth: f32,
+    /// Rim radius, metres (0: no cavity).
+    radius: f32,
 }
 
 /// An end cap's outline: the ellipse `((h − centre) / a)² + (r / b)² = 1` in (outward distance
@@ -135,18 +150,6 @@ impl CapArc {
     /// Length of the cap along the axis.
     fn length(&self) -> f32 {
         (self.centre + self.a).max(1e-6)
-    }
-
-    /// Meridian length of the cap for end radius `r0` (polyline of 32 steps).
-    fn meridian(&self, r0: f32) -> f32 {
-        let mut prev = self.at(0.0);
-        let mut len = 0.0;
-        for i in 1..=32 {
-            let p = self.at(i as f32 / 32.0);
-            len += ((p.0 - prev.0).powi(2) + ((p.1 - prev.1) * r0).powi(2)).sqrt();
-            prev = p;
-        }
-        len.max(1e-6)
     }
 }
 
@@ -236,6 +239,8 @@ impl Tube {
             cap: [0.0; 2],
             meridian: [0.0; 2],
             caps: [CapArc::default(); 2],
+            dips: [Dip::default(); 2],
+            end_radius: [0.0; 2],
         };
         tube.build_arc_table();
         tube.build_slopes();
@@ -248,9 +253,86 @@ impl Tube {
             let arc = CapArc::new(r, k, skel.end_cap);
             tube.caps[end] = arc;
             tube.cap[end] = arc.length();
-            tube.meridian[end] = arc.meridian(r.max(1e-6));
+            tube.end_radius[end] = r.max(1e-6);
+            if branch == 0 {
+                for part in &skel.parts {
+                    if let SampledPart::Cavity {
+                        end: e,
+                        depth,
+                        radius,
+                    } = *part
+                    {
+                        if e == end && depth > 0.0 && radius > 0.0 {
+                            tube.dips[end] = tube.fit_dip(end, depth, radius);
+                        }
+                    }
+                }
+            }
+            tube.meridian[end] = tube.cap_meridian(end);
         }
         Ok(tube)
+    }
+
+    /// `(lift along the axis, section shrink)` at fraction `f` of cap `end` (0 at the tube, 1 at
+    /// the pole), the cavity included.
+    fn cap_at(&self, end: usize, f: f32) -> (f32, f32) {
+        let (lift, shrink) = self.caps[end].at(f);
+        let dip = self.dips[end];
+        if dip.radius <= 0.0 {
+            return (lift, shrink);
+        }
+        let x = (shrink * self.end_radius[end] / dip.radius).min(1.0);
+        let bowl = (1.0 - x * x) * (1.0 - x * x);
+        (lift - dip.depth * bowl, shrink)
+    }
+
+    /// Meridian length of cap `end` (polyline of 64 steps).
+    fn cap_meridian(&self, end: usize) -> f32 {
+        let r0 = self.end_radius[end];
+        let mut prev = self.cap_at(end, 0.0);
+        let mut len = 0.0;
+        for i in 1..=64 {
+            let p = self.cap_at(end, i as f32 / 64.0);
+            len += ((p.0 - prev.0).powi(2) + ((p.1 - prev.1) * r0).powi(2)).sqrt();
+            prev = p;
+        }
+        len.max(1e-6)
+    }
+
+    /// The bowl whose rim-to-bottom depth (highest point of the dented cap down to its pole) is
+    /// `depth`, by bisection on the bowl's own depth.
+    fn fit_dip(&mut self, end: usize, depth: f32, radius: f32) -> Dip {
+        let rim_to_bottom = |tube: &mut Tube, d: f32| {
+            tube.dips[end] = Dip { depth: d, radius };
+            let top = (0..=64)
+                .map(|i| tube.cap_at(end, i as f32 / 64.0).0)
+                .fold(f32::NEG_INFINITY, f32::max);
+            top - tube.cap_at(end, 1.0).0
+        };
+        let (mut lo, mut hi) = (depth, 2.0 * depth + self.cap[end]);
+        for _ in 0..24 {
+            let mid = 0.5 * (lo + hi);
+            if rim_to_bottom(self, mid) < depth {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        Dip {
+            depth: 0.5 * (lo + hi),
+            radius,
+        }
+    }
+
+    /// The pole of end `end` (0 start, 1 end: the cavity's bottom when it has one) and the
+    /// end's outward axis.
+    pub fn end_pole(&self, end: usize) -> (Vec3, Vec3) {
+        let (v, s, sign) = if end == 0 {
+            (0.0, 0.0, -1.0)
+        } else {
+            (1.0, self.length, 1.0)
+        };
+        (self.point(0.0, v), self.tangent_at(s) * sign)
     }
 
     /// Hermite tangents of every section point: central differences over the neighbouring
@@ -516,10 +598,10 @@ impl Tube {
     fn meridian_place(&self, w: f32) -> (f32, f32, f32) {
         let [m0, m1] = self.meridian;
         if w < m0 {
-            let (lift, shrink) = self.caps[0].at(1.0 - w / m0);
+            let (lift, shrink) = self.cap_at(0, 1.0 - w / m0);
             (0.0, -lift, shrink)
         } else if w > m0 + self.length {
-            let (lift, shrink) = self.caps[1].at((w - m0 - self.length) / m1);
+            let (lift, shrink) = self.cap_at(1, (w - m0 - self.length) / m1);
             (self.length, lift, shrink)
         } else {
             (w - m0, 0.0, 1.0)

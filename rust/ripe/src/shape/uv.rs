@@ -637,6 +637,7 @@ impl Builder {
             tangents: self.src.iter().map(|&s| frames[s as usize]).collect(),
             uvs: self.uvs,
             indices: self.indices,
+            parts: Vec::new(),
         }
     }
 }

@@ -1,0 +1,354 @@
+//! # Parts: stalks and sepals as closed swept tubes beside the skin
+//!
+//! ```text
+//! sampled parts + body tube ──► centre lines and sections per part instance
+//!                           ──► closed tubes (rings, seam column, end fans) in the part's atlas region
+//!                           ──► appended to every LOD that keeps them, one index range each
+//! ```
+//!
+//! * **Stalks** are generalized cylinders (Bloomenthal's swept tubes, as the body) along a
+//!   circular arc: they start `embed` below the end's pole (inside the flesh, so they look
+//!   attached), leave along the end's axis leaned by `tilt`, bend by `bend` in the lean's plane,
+//!   and flare (or narrow) to `tip_scale` over the last fifth. Several stalks (a carrot's crown)
+//!   stand on a ring of radius `spread`, each leaning outward.
+//! * **Sepals** follow the skin: the centre line walks the body tube's meridian from the pole at
+//!   the sepal's azimuth (through the cavity when there is one), lifted off the surface by half a
+//!   thickness plus a margin, and curls away from it by `curl` towards the tip. The section is a
+//!   flat ellipse, widest at a third of the length and closing to a point.
+//! * Every instance is one closed, outward, 2-manifold tube of sphere topology: `m` vertices a
+//!   ring plus a duplicated seam column, a fan at each end. UVs: `u` around the section, `v` from
+//!   base (0) to tip (1), inside the kind's atlas region ([`crate::atlas::part_rect`]).
+//! * LODs keep the parts that matter at their size: stalks on every LOD (fewer vertices a ring
+//!   further down the chain), sepals while the LOD's triangle target is at least
+//!   [`CALYX_MIN_LOD_TRIANGLES`].
+
+use glam::Vec3;
+
+use super::sample::{SampledPart, Skeleton};
+use super::sweep::Tube;
+use crate::atlas::{ChartRect, part_rect};
+use crate::mesh::{Mesh, PartKind, PartRange};
+use crate::{Error, Result};
+
+/// Smallest LOD triangle target that still gets sepals.
+pub const CALYX_MIN_LOD_TRIANGLES: u32 = 1000;
+
+/// One part instance ready to append: vertex attributes and local triangle indices.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct PartMesh {
+    /// What it is (its atlas region).
+    pub kind: Option<PartKind>,
+    /// Positions in metres.
+    pub positions: Vec<[f32; 3]>,
+    /// Unit outward normals.
+    pub normals: Vec<[f32; 3]>,
+    /// Tangents along `+u`, bitangent sign in `w`.
+    pub tangents: Vec<[f32; 4]>,
+    /// Atlas UVs.
+    pub uvs: Vec<[f32; 2]>,
+    /// Triangles (indices into this part's vertices), counter-clockwise seen from outside.
+    pub indices: Vec<u32>,
+}
+
+/// One ring of a part's tube.
+#[derive(Debug, Clone, Copy)]
+struct Ring {
+    centre: Vec3,
+    t: Vec3,
+    n: Vec3,
+    b: Vec3,
+    rx: f32,
+    ry: f32,
+}
+
+/// Tessellation of a part at one LOD.
+#[derive(Debug, Clone, Copy)]
+pub struct Detail {
+    /// Vertices around a stalk.
+    pub stalk_ring: usize,
+    /// Rings along a stalk.
+    pub stalk_rings: usize,
+    /// Whether sepals are kept.
+    pub sepals: bool,
+}
+
+impl Detail {
+    /// The detail for LOD `level` whose triangle target is `target`.
+    pub fn for_lod(level: usize, target: u32) -> Detail {
+        let (stalk_ring, stalk_rings) = match level {
+            0 => (10, 10),
+            1 => (8, 6),
+            _ => (6, 4),
+        };
+        Detail {
+            stalk_ring,
+            stalk_rings,
+            sepals: target >= CALYX_MIN_LOD_TRIANGLES,
+        }
+    }
+}
+
+/// Builds every part instance of the skeleton at `detail`, in preset order (a part with `count`
+/// instances gives `count` meshes).
+pub fn build_parts(skel: &Skeleton, body: &Tube, detail: Detail) -> Result<Vec<PartMesh>> {
+    let mut out = Vec::new();
+    for part in &skel.parts {
+        match *part {
+            SampledPart::Cavity { .. } => {}
+            SampledPart::Stalk {
+                end,
+                count,
+                length,
+                radius,
+                bend,
+                tilt,
+                tip_scale,
+                spread,
+                embed,
+                azimuth,
+            } => {
+                let (pole, axis) = body.end_pole(end);
+                let (e1, e2) = axis.any_orthonormal_pair();
+                for k in 0..count {
+                    let az = azimuth + k as f32 * std::f32::consts::TAU / count as f32;
+                    let side = e1 * az.cos() + e2 * az.sin();
+                    let base = if count > 1 {
+                        pole + side * spread
+                    } else {
+                        pole
+                    };
+                    let rings = stalk_rings(
+                        base, axis, side, length, radius, bend, tilt, tip_scale, embed, detail,
+                    );
+                    out.push(tube_mesh(&rings, detail.stalk_ring, PartKind::Stalk)?);
+                }
+            }
+            SampledPart::Calyx {
+                end,
+                count,
+                length,
+                width,
+                thickness,
+                curl,
+                start,
+                phase,
+            } => {
+                if !detail.sepals {
+                    continue;
+                }
+                for k in 0..count {
+                    let u = (phase / std::f32::consts::TAU + k as f32 / count as f32).fract();
+                    let rings = sepal_rings(body, end, u, length, width, thickness, curl, start);
+                    out.push(tube_mesh(&rings, 6, PartKind::Calyx)?);
+                }
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Rings of a stalk along its arc (see the module doc).
+#[allow(clippy::too_many_arguments)]
+fn stalk_rings(
+    base: Vec3,
+    axis: Vec3,
+    side: Vec3,
+    length: f32,
+    radius: f32,
+    bend: f32,
+    tilt: f32,
+    tip_scale: f32,
+    embed: f32,
+    detail: Detail,
+) -> Vec<Ring> {
+    // The lean and the bend turn the direction from `axis` towards `side`.
+    let dir_at = |angle: f32| axis * angle.cos() + side * angle.sin();
+    let binormal = axis.cross(side).normalize_or(axis.any_orthonormal_vector());
+    let total = embed + length;
+    let n = detail.stalk_rings.max(3);
+    let mut rings = Vec::with_capacity(n + 1);
+    let mut p = base - axis * embed;
+    let steps = 8 * n;
+    let ds = total / steps as f32;
+    let mut s = 0.0f32;
+    for i in 0..=steps {
+        // Straight along the axis inside the flesh, then the lean eases in and the bend grows.
+        let out = ((s - embed) / length.max(1e-9)).clamp(0.0, 1.0);
+        let t = dir_at(tilt * smoothstep(0.0, 0.2, out) + bend * out);
+        if i % 8 == 0 {
+            let f = s / total;
+            let flare = smoothstep(0.8, 1.0, f);
+            let r = radius * (1.0 + (tip_scale - 1.0) * flare);
+            let nrm = binormal.cross(t).normalize_or(side);
+            rings.push(Ring {
+                centre: p,
+                t,
+                n: nrm,
+                b: t.cross(nrm),
+                rx: r,
+                ry: r,
+            });
+        }
+        p += t * ds;
+        s += ds;
+    }
+    rings
+}
+
+/// Rings of one sepal on the skin at azimuth `u` (see the module doc).
+#[allow(clippy::too_many_arguments)]
+fn sepal_rings(
+    body: &Tube,
+    end: usize,
+    u: f32,
+    length: f32,
+    width: f32,
+    thickness: f32,
+    curl: f32,
+    start: f32,
+) -> Vec<Ring> {
+    let total = body.meridian_length().max(1e-6);
+    let v_at = |d: f32| {
+        let f = (d / total).clamp(0.0, 0.49);
+        if end == 0 { f } else { 1.0 - f }
+    };
+    let n = 8usize;
+    let du = 1e-3f32;
+    (0..=n)
+        .map(|i| {
+            let f = i as f32 / n as f32;
+            let d = start + length * f;
+            let v = v_at(d);
+            let p = body.point(u, v);
+            let along = (body.point(u, v_at(d + 5e-4)) - body.point(u, v_at((d - 5e-4).max(0.0))))
+                .normalize_or(Vec3::Y);
+            let around = body.point(u + du, v) - body.point(u - du, v);
+            // The sweep's e_u × e_v points outwards; `along` runs with v at the start, against it
+            // at the end.
+            let e_v = if end == 0 { along } else { -along };
+            let normal = around.cross(e_v).normalize_or(Vec3::Y);
+            let lift = 0.5 * thickness + 3e-4 + 0.5 * length * curl.sin() * f * f * f;
+            // Widest at a third, closing to a narrow tip.
+            let w = width
+                * 0.5
+                * (0.35 + 0.65 * (std::f32::consts::PI * (0.25 + 0.75 * f)).sin().max(0.0));
+            let w = w.max(0.12 * width);
+            let t = (along + normal * (1.5 * curl.sin() * f * f)).normalize_or(along);
+            let side = normal.cross(t).normalize_or(around.normalize_or(Vec3::X));
+            Ring {
+                centre: p + normal * lift,
+                t,
+                n: side,
+                b: t.cross(side),
+                rx: w,
+                ry: 0.5 * thickness,
+            }
+        })
+        .collect()
+}
+
+fn smoothstep(a: f32, b: f32, x: f32) -> f32 {
+    let t = ((x - a) / (b - a)).clamp(0.0, 1.0);
+    t * t * (3.0 - 2.0 * t)
+}
+
+/// A closed tube through `rings` with `m` vertices a ring, a seam column and end fans.
+fn tube_mesh(rings: &[Ring], m: usize, kind: PartKind) -> Result<PartMesh> {
+    if rings.len() < 2 || m < 3 {
+        return Err(Error::Geometry(
+            "parts: a part needs 2 rings of 3 vertices".into(),
+        ));
+    }
+    let rect: ChartRect = part_rect(kind);
+    let mut out = PartMesh {
+        kind: Some(kind),
+        ..PartMesh::default()
+    };
+    let last = rings.len() - 1;
+    let v_of = |i: usize| 0.05 + 0.9 * i as f32 / last as f32;
+    let first = rings[0];
+    let tip = rings[last];
+    // Start fan centre, slightly domed.
+    push(
+        &mut out,
+        first.centre - first.t * 0.3 * first.rx.min(first.ry),
+        -first.t,
+        first.n,
+        rect.to_atlas(0.5, 0.0),
+    );
+    for (i, r) in rings.iter().enumerate() {
+        let mut seam = Vec3::ZERO;
+        for j in 0..=m {
+            let th = (j % m) as f32 * std::f32::consts::TAU / m as f32;
+            let (c, s) = (th.cos(), th.sin());
+            let p = if j == m {
+                seam
+            } else {
+                r.centre + r.n * (r.rx * c) + r.b * (r.ry * s)
+            };
+            if j == 0 {
+                seam = p;
+            }
+            let normal =
+                (r.n * (c / r.rx.max(1e-9)) + r.b * (s / r.ry.max(1e-9))).normalize_or(r.n);
+            let tangent = (r.b * (r.ry * c) - r.n * (r.rx * s)).normalize_or(r.b);
+            out.positions.push(p.to_array());
+            out.normals.push(normal.to_array());
+            out.tangents.push([tangent.x, tangent.y, tangent.z, 1.0]);
+            out.uvs.push(rect.to_atlas(j as f32 / m as f32, v_of(i)));
+        }
+    }
+    push(
+        &mut out,
+        tip.centre + tip.t * 0.3 * tip.rx.min(tip.ry),
+        tip.t,
+        tip.n,
+        rect.to_atlas(0.5, 1.0),
+    );
+    let cols = (m + 1) as u32;
+    let at = |i: usize, j: usize| 1 + i as u32 * cols + j as u32;
+    let end = out.positions.len() as u32 - 1;
+    for j in 0..m {
+        out.indices.extend([0, at(0, j + 1), at(0, j)]);
+    }
+    for i in 0..last {
+        for j in 0..m {
+            let (a, b, c, d) = (at(i, j), at(i, j + 1), at(i + 1, j + 1), at(i + 1, j));
+            out.indices.extend([a, b, c, a, c, d]);
+        }
+    }
+    for j in 0..m {
+        out.indices.extend([at(last, j), at(last, j + 1), end]);
+    }
+    if out.positions.iter().flatten().any(|x| !x.is_finite()) {
+        return Err(Error::Geometry(
+            "parts: a part has a non-finite vertex".into(),
+        ));
+    }
+    Ok(out)
+}
+
+fn push(out: &mut PartMesh, p: Vec3, n: Vec3, t: Vec3, uv: [f32; 2]) {
+    out.positions.push(p.to_array());
+    out.normals.push(n.normalize_or(Vec3::Y).to_array());
+    out.tangents.push([t.x, t.y, t.z, 1.0]);
+    out.uvs.push(uv);
+}
+
+/// Appends `parts` to `mesh` after its skin, one [`PartRange`] each.
+pub fn append_parts(mesh: &mut Mesh, parts: &[PartMesh]) {
+    for p in parts {
+        let base = mesh.positions.len() as u32;
+        let first = mesh.indices.len() as u32;
+        mesh.positions.extend_from_slice(&p.positions);
+        mesh.normals.extend_from_slice(&p.normals);
+        mesh.tangents.extend_from_slice(&p.tangents);
+        mesh.uvs.extend_from_slice(&p.uvs);
+        mesh.indices.extend(p.indices.iter().map(|i| base + i));
+        mesh.parts.push(PartRange {
+            kind: p.kind.unwrap_or(PartKind::Stalk),
+            first_index: first,
+            index_count: p.indices.len() as u32,
+        });
+    }
+}

@@ -1,0 +1,281 @@
+//! Parts measured on the generated meshes: stalk length, cavity depth and sepal count lie in the
+//! preset's ranges; parts are one closed sphere each, in their atlas regions, kept or dropped per
+//! LOD as documented; bad parts get validation errors at their JSON paths.
+//!
+//! Measurements use the skeleton only for the end's axis line; the figures come from the mesh:
+//! * cavity depth: the highest skin point within 1.5 rim radii of the axis, down to where the
+//!   axis line meets the skin (its outermost crossing);
+//! * stalk length: the farthest stalk vertex from that crossing (a chord, so a bent stalk measures
+//!   a little short; the tolerance says how much);
+//! * sepal count: connected components of the calyx ranges.
+
+use glam::Vec3;
+use ripe::stages::atlas;
+use ripe::stages::shape::check::check_mesh;
+use ripe::stages::shape::partspec::PartSpec;
+use ripe::stages::shape::sample::sample;
+use ripe::stages::shape::sweep::Tube;
+use ripe::{Error, Limits, Mesh, PartKind, Species, generate, presets};
+
+fn v3(p: [f32; 3]) -> Vec3 {
+    Vec3::from(p)
+}
+
+/// Outermost crossing of the line `o + t·axis` with the triangles of `m`, as `t`.
+fn axis_crossing(m: &Mesh, o: Vec3, axis: Vec3) -> Option<f32> {
+    let mut best: Option<f32> = None;
+    for t in m.indices.chunks_exact(3) {
+        let (a, b, c) = (
+            v3(m.positions[t[0] as usize]),
+            v3(m.positions[t[1] as usize]),
+            v3(m.positions[t[2] as usize]),
+        );
+        // Möller–Trumbore, line (both directions).
+        let (e1, e2) = (b - a, c - a);
+        let p = axis.cross(e2);
+        let det = e1.dot(p);
+        if det.abs() < 1e-14 {
+            continue;
+        }
+        let s = o - a;
+        let u = s.dot(p) / det;
+        let q = s.cross(e1);
+        let v = axis.dot(q) / det;
+        if u < 0.0 || v < 0.0 || u + v > 1.0 {
+            continue;
+        }
+        let tt = e2.dot(q) / det;
+        best = Some(best.map_or(tt, |x: f32| x.max(tt)));
+    }
+    best
+}
+
+struct Measured {
+    cavity_depth_mm: Vec<(usize, f32)>,
+    stalk_length_mm: Vec<f32>,
+    sepals: usize,
+}
+
+fn measure(species: &Species, seed: u64, deformity: f32) -> (Measured, ripe::Variant) {
+    let v = generate(species, seed, deformity).expect("generates");
+    let skel = sample(&species.shape, seed, deformity, &Limits::default()).expect("samples");
+    let body = Tube::new(&skel, 0).expect("body tube");
+    let lod = &v.lods[0];
+    let skin = lod.sub_mesh(0, lod.skin_index_count());
+    let mut out = Measured {
+        cavity_depth_mm: Vec::new(),
+        stalk_length_mm: Vec::new(),
+        sepals: 0,
+    };
+    let ends = |node: usize| usize::from(node != 0);
+    let mut bottoms = [None; 2];
+    for (i, p) in species.shape.parts.iter().enumerate() {
+        let end = ends(p.node());
+        let (pole, axis) = body.end_pole(end);
+        let o = pole - axis * 0.05;
+        let bottom = axis_crossing(&skin, o, axis).map(|t| o + axis * t);
+        bottoms[end] = bottom;
+        if let PartSpec::Cavity(c) = p {
+            let bottom = bottom.expect("the axis meets the skin");
+            let reach = 1.5 * c.radius_mm.max * 1e-3;
+            let rim = skin
+                .positions
+                .iter()
+                .map(|&q| v3(q) - bottom)
+                .filter(|d| (*d - axis * d.dot(axis)).length() < reach)
+                .map(|d| d.dot(axis))
+                .fold(f32::NEG_INFINITY, f32::max);
+            out.cavity_depth_mm.push((i, rim * 1e3));
+        }
+    }
+    for r in &lod.parts {
+        let part = lod.sub_mesh(r.first_index as usize, r.index_count as usize);
+        match r.kind {
+            PartKind::Stalk => {
+                // Which end: the nearer crossing.
+                let c = part.positions.iter().map(|&q| v3(q)).sum::<Vec3>()
+                    / part.positions.len() as f32;
+                let base = bottoms
+                    .iter()
+                    .flatten()
+                    .min_by(|a, b| a.distance(c).total_cmp(&b.distance(c)))
+                    .copied()
+                    .expect("a stalk at a measured end");
+                let far = part
+                    .positions
+                    .iter()
+                    .map(|&q| v3(q).distance(base))
+                    .fold(0.0f32, f32::max);
+                out.stalk_length_mm.push(far * 1e3);
+            }
+            PartKind::Calyx => {}
+        }
+    }
+    let calyx: Vec<_> = lod
+        .parts
+        .iter()
+        .filter(|r| r.kind == PartKind::Calyx)
+        .collect();
+    if let (Some(first), Some(last)) = (calyx.first(), calyx.last()) {
+        let all = lod.sub_mesh(
+            first.first_index as usize,
+            (last.first_index + last.index_count - first.first_index) as usize,
+        );
+        out.sepals = check_mesh(&all).components;
+    }
+    (out, v)
+}
+
+#[test]
+fn parts_measure_within_their_ranges() {
+    let mut failures = Vec::new();
+    for id in presets::ids() {
+        let species = presets::builtin(id).expect("built-in preset");
+        if species.shape.parts.is_empty() {
+            continue;
+        }
+        for (seed, deformity) in [(0, 0.0), (1, 0.0), (2, 0.5), (3, 1.0)] {
+            let (m, v) = measure(&species, seed, deformity);
+            let what = format!("{id} seed {seed} deformity {deformity}");
+            for (i, d) in &m.cavity_depth_mm {
+                let PartSpec::Cavity(c) = species.shape.parts[*i] else {
+                    unreachable!()
+                };
+                // The metaballs round the bowl: allow 1.5 mm shallower, 1 mm deeper.
+                if *d < c.depth_mm.min - 1.5 || *d > c.depth_mm.max + 1.0 {
+                    failures.push(format!(
+                        "{what}: cavity {i} {d:.2} mm deep, preset {:?}",
+                        c.depth_mm
+                    ));
+                }
+            }
+            let stalks: Vec<_> = species
+                .shape
+                .parts
+                .iter()
+                .filter_map(|p| match p {
+                    PartSpec::Stalk(s) => Some(*s),
+                    _ => None,
+                })
+                .collect();
+            let (lo, hi) = stalks.iter().fold((f32::INFINITY, 0.0f32), |(lo, hi), s| {
+                (
+                    lo.min(s.length_mm.min),
+                    hi.max(s.length_mm.max + s.radius_mm.max * s.tip_scale.max + 1.0),
+                )
+            });
+            // At deformity 1 the end's nodes turn far enough that the axis line can meet the
+            // cavity's wall instead of its bottom; lengths are judged below that.
+            for l in m.stalk_length_mm.iter().filter(|_| deformity < 1.0) {
+                // A chord of the bent stalk from where the axis meets the skin, which a deformed
+                // end tilts: up to 15% short.
+                if *l < 0.85 * lo || *l > hi {
+                    failures.push(format!("{what}: stalk {l:.1} mm long, preset {lo}..{hi}"));
+                }
+            }
+            let sepals: Option<(u32, u32)> = species.shape.parts.iter().find_map(|p| match p {
+                PartSpec::Calyx(c) => Some((c.count.min, c.count.max)),
+                _ => None,
+            });
+            if let Some((lo, hi)) = sepals {
+                if !(lo as usize..=hi as usize).contains(&m.sepals) {
+                    failures.push(format!("{what}: {} sepals, preset {lo}..{hi}", m.sepals));
+                }
+            }
+            // Parts in their own atlas regions.
+            let lod = &v.lods[0];
+            for r in &lod.parts {
+                let rect = atlas::part_rect(r.kind);
+                let idx =
+                    &lod.indices[r.first_index as usize..(r.first_index + r.index_count) as usize];
+                if idx.iter().any(|&i| !rect.contains(lod.uvs[i as usize])) {
+                    failures.push(format!("{what}: a {:?} UV outside its region", r.kind));
+                }
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+#[test]
+fn lods_keep_the_parts_that_matter() {
+    let species = presets::builtin("beefsteak_tomato").expect("preset");
+    let v = generate(&species, 4, 0.0).expect("generates");
+    let targets = &species.shape.mesh.lod_triangles;
+    for (lod, &target) in v.lods.iter().zip(targets) {
+        let stalks = lod
+            .parts
+            .iter()
+            .filter(|p| p.kind == PartKind::Stalk)
+            .count();
+        let sepals = lod
+            .parts
+            .iter()
+            .filter(|p| p.kind == PartKind::Calyx)
+            .count();
+        assert_eq!(stalks, 1, "every LOD keeps the stalk");
+        if target >= ripe::stages::shape::parts::CALYX_MIN_LOD_TRIANGLES {
+            assert!(sepals >= 5, "LOD for {target} keeps the sepals");
+        } else {
+            assert_eq!(sepals, 0, "LOD for {target} drops the sepals");
+        }
+    }
+    // Ranges tile the index list after the skin, in order.
+    let lod = &v.lods[0];
+    let mut next = lod.skin_index_count() as u32;
+    for p in &lod.parts {
+        assert_eq!(p.first_index, next);
+        next += p.index_count;
+    }
+    assert_eq!(next as usize, lod.indices.len());
+}
+
+fn with_parts(id: &str, edit: impl FnOnce(&mut serde_json::Value)) -> Result<Species, Error> {
+    let text = presets::BUILTIN
+        .iter()
+        .find(|(i, _)| *i == id)
+        .map(|(_, t)| *t)
+        .expect("preset");
+    let mut json: serde_json::Value = serde_json::from_str(text).expect("json");
+    edit(&mut json["shape"]["parts"]);
+    Species::from_json(&json.to_string())
+}
+
+fn error_paths(r: Result<Species, Error>) -> String {
+    match r {
+        Err(e) => e.to_string(),
+        Ok(_) => panic!("a bad part was accepted"),
+    }
+}
+
+#[test]
+fn bad_parts_are_rejected_at_their_paths() {
+    // Cavity deeper than the body.
+    let msg = error_paths(with_parts("granny_smith", |p| {
+        p[0]["depth_mm"] = serde_json::json!({"min": 30, "max": 40});
+    }));
+    assert!(msg.contains("shape.parts[0].depth_mm.max"), "{msg}");
+    assert!(msg.contains("deeper than the body"), "{msg}");
+    // Stalk turning back into the skin.
+    let msg = error_paths(with_parts("granny_smith", |p| {
+        p[1]["bend_deg"] = serde_json::json!({"min": 60, "max": 80});
+    }));
+    assert!(msg.contains("shape.parts[1].bend_deg.max"), "{msg}");
+    // Stalk that never leaves its cavity.
+    let msg = error_paths(with_parts("granny_smith", |p| {
+        p[1]["length_mm"] = serde_json::json!({"min": 3, "max": 4});
+    }));
+    assert!(msg.contains("shape.parts[1].length_mm.min"), "{msg}");
+    // Counts past the limit, and a part on a middle node.
+    let msg = error_paths(with_parts("granny_smith", |p| {
+        p[3]["count"] = serde_json::json!({"min": 5, "max": 40});
+        p[3]["node"] = serde_json::json!(1);
+    }));
+    assert!(msg.contains("shape.parts[3].count.max"), "{msg}");
+    assert!(msg.contains("shape.parts[3].node"), "{msg}");
+    // A rim wider than the end.
+    let msg = error_paths(with_parts("granny_smith", |p| {
+        p[0]["radius_mm"] = serde_json::json!({"min": 20, "max": 60});
+    }));
+    assert!(msg.contains("shape.parts[0].radius_mm.max"), "{msg}");
+}
