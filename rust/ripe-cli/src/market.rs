@@ -191,7 +191,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     let footprint = |i: usize| {
         let s = variants[i].lods[0].bounds().size();
         let yaw = yaw_of(i);
-        yaw.cos().abs() * s[0] + yaw.sin().abs() * s[2]
+        libm::cosf(yaw).abs() * s[0] + libm::sinf(yaw).abs() * s[2]
     };
     let board_w = idx_of
         .iter()
@@ -217,9 +217,9 @@ pub fn run(a: &Args) -> Result<(), Failure> {
             let b = mesh.bounds();
             let centre = [(b.min[0] + b.max[0]) / 2.0, (b.min[2] + b.max[2]) / 2.0];
             let yaw = yaw_of(i);
-            let rotation = [0.0, (yaw / 2.0).sin(), 0.0, (yaw / 2.0).cos()];
+            let rotation = [0.0, libm::sinf(yaw / 2.0), 0.0, libm::cosf(yaw / 2.0)];
             // Turning about +Y moves the box centre; rotate it back under the slot centre.
-            let (s, c) = (yaw.sin(), yaw.cos());
+            let (s, c) = (libm::sinf(yaw), libm::cosf(yaw));
             let rc = [
                 c * centre[0] + s * centre[1],
                 -s * centre[0] + c * centre[1],

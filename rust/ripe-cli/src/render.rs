@@ -57,7 +57,7 @@ fn srgb_to_linear(c: u8) -> f32 {
     if c <= 0.04045 {
         c / 12.92
     } else {
-        ((c + 0.055) / 1.055).powf(2.4)
+        libm::powf((c + 0.055) / 1.055, 2.4)
     }
 }
 
@@ -66,7 +66,7 @@ fn linear_to_srgb(c: f32) -> u8 {
     let s = if c <= 0.003_130_8 {
         c * 12.92
     } else {
-        1.055 * c.powf(1.0 / 2.4) - 0.055
+        1.055 * libm::powf(c, 1.0 / 2.4) - 0.055
     };
     (s * 255.0).round() as u8
 }
@@ -563,8 +563,12 @@ impl Camera {
         let radius = (dot(sub(hi, lo), sub(hi, lo)).sqrt() / 2.0).max(1e-6);
         // From the side and above, far enough that the bounding sphere fits a 30° field of view.
         let (az, el) = (azimuth_deg.to_radians(), elevation_deg.to_radians());
-        let dist = radius / 15f32.to_radians().sin();
-        let back = [az.sin() * el.cos(), el.sin(), az.cos() * el.cos()];
+        let dist = radius / libm::sinf(15f32.to_radians());
+        let back = [
+            libm::sinf(az) * libm::cosf(el),
+            libm::sinf(el),
+            libm::cosf(az) * libm::cosf(el),
+        ];
         let eye: [f32; 3] = std::array::from_fn(|k| centre[k] + dist * back[k]);
         let fwd = normalize(sub(centre, eye));
         let right = normalize(cross(fwd, [0.0, 1.0, 0.0]));
@@ -755,7 +759,7 @@ fn draw(
                 };
                 let diffuse = dot(nrm, light).max(0.0);
                 let half = normalize(std::array::from_fn(|i| light[i] + to_eye[i]));
-                let spec = 0.06 * dot(nrm, half).max(0.0).powf(48.0);
+                let spec = 0.06 * libm::powf(dot(nrm, half).max(0.0), 48.0);
                 let sky = 0.22 + 0.12 * nrm[1];
                 color[k] = std::array::from_fn(|i| albedo[i] * (sky + 0.9 * diffuse) + spec);
             }

@@ -104,7 +104,11 @@ fn sphere_glb(path: &std::path::Path, n: usize) {
         let th = std::f32::consts::PI * j as f32 / rings as f32;
         for i in 0..=seg {
             let ph = std::f32::consts::TAU * i as f32 / seg as f32;
-            let nrm = [th.sin() * ph.cos(), -th.cos(), -th.sin() * ph.sin()];
+            let nrm = [
+                libm::sinf(th) * libm::cosf(ph),
+                -libm::cosf(th),
+                -libm::sinf(th) * libm::sinf(ph),
+            ];
             m.positions.push(nrm.map(|x| x * 0.04));
             m.normals.push(nrm);
             m.uvs.push([i as f32 / seg as f32, j as f32 / rings as f32]);

@@ -435,8 +435,8 @@ fn x_extent(j: &serde_json::Value, node: &serde_json::Value) -> (f64, f64, f64) 
     // glTF omits an identity rotation and a zero translation.
     let identity = serde_json::json!([0.0, 0.0, 0.0, 1.0]);
     let q = node.get("rotation").unwrap_or(&identity);
-    let yaw = 2.0 * f(q, 1).atan2(f(q, 3));
-    let (sn, cs) = yaw.sin_cos();
+    let yaw = 2.0 * libm::atan2(f(q, 1), f(q, 3));
+    let (sn, cs) = libm::sincos(yaw);
     let zero = serde_json::json!([0.0, 0.0, 0.0]);
     let t = node.get("translation").unwrap_or(&zero);
     let mut lo = f64::INFINITY;

@@ -66,7 +66,7 @@ fn peer_balls() -> (Vec<Vec3>, f32, f32) {
             let z = 1.0 - 2.0 * (i as f32 + 0.5) / PEER_BALLS as f32;
             let r = (1.0 - z * z).sqrt();
             let phi = golden * i as f32;
-            Vec3::new(r * phi.cos(), r * phi.sin(), z) * sphere
+            Vec3::new(r * libm::cosf(phi), r * libm::sinf(phi), z) * sphere
         })
         .collect();
     (balls, radius, 1.0 / PEER_GRID)
@@ -129,7 +129,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     println!(
         "peer: touched corners {touched} of {} dense ({:.1} %)",
         (PEER_GRID as u64 + 1).pow(3),
-        100.0 * touched as f64 / (PEER_GRID as f64 + 1.0).powi(3)
+        100.0 * touched as f64 / (PEER_GRID as u64 + 1).pow(3) as f64
     );
     println!(
         "peer: field median {:.2} ms, polygonize median {:.2} ms",

@@ -123,7 +123,7 @@ fn emission_from_parents_grows_at_its_rate_within_its_distance() {
     assert_eq!(m.particle_count(0), 100, "initial particles at the start");
     m.seek(2.0).unwrap();
     let n = m.particle_count(0) as f32;
-    let expected = 100.0 * (0.5f32 * 2.0).exp();
+    let expected = 100.0 * libm::expf(0.5f32 * 2.0);
     assert!(
         (n - expected).abs() < 0.25 * expected,
         "{n} particles, expected about {expected}"
@@ -139,7 +139,7 @@ fn emission_from_parents_grows_at_its_rate_within_its_distance() {
             let pb = pos(b);
             let dx = (pa.0 - pb.0).abs();
             let dx = dx.min(s as f32 * 0.5 - dx);
-            b != a && (dx * dx + (pa.1 - pb.1).powi(2)).sqrt() <= 4.0 + 0.75
+            b != a && (dx * dx + (pa.1 - pb.1) * (pa.1 - pb.1)).sqrt() <= 4.0 + 0.75
         });
         if !near {
             isolated += 1;

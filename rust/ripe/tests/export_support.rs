@@ -15,19 +15,19 @@ pub fn uv_sphere(radius: f32, segments: u32, rings: u32) -> Mesh {
             let u = i as f32 / segments as f32;
             let phi = 2.0 * pi * u;
             let n = [
-                theta.sin() * phi.cos(),
-                -theta.cos(),
-                -theta.sin() * phi.sin(),
+                libm::sinf(theta) * libm::cosf(phi),
+                -libm::cosf(theta),
+                -libm::sinf(theta) * libm::sinf(phi),
             ];
             m.positions
                 .push([radius * n[0], radius * n[1], radius * n[2]]);
             m.normals.push(n);
-            let t = [-phi.sin(), 0.0, -phi.cos()];
+            let t = [-libm::sinf(phi), 0.0, -libm::cosf(phi)];
             // d position / d v points along [cosθ cosφ, sinθ, -cosθ sinφ].
             let dv = [
-                theta.cos() * phi.cos(),
-                theta.sin(),
-                -theta.cos() * phi.sin(),
+                libm::cosf(theta) * libm::cosf(phi),
+                libm::sinf(theta),
+                -libm::cosf(theta) * libm::sinf(phi),
             ];
             let b = cross(n, t);
             let w = if dot(b, dv) >= 0.0 { 1.0 } else { -1.0 };

@@ -112,8 +112,8 @@ fn variation_is_real() {
         // Sizes spread across seeds.
         let sizes: Vec<f32> = at(0.5).map(|v| extent_mm(&v.lods[0])).collect();
         let mean = sizes.iter().sum::<f32>() / sizes.len() as f32;
-        let sd =
-            (sizes.iter().map(|s| (s - mean).powi(2)).sum::<f32>() / sizes.len() as f32).sqrt();
+        let sd = (sizes.iter().map(|s| (s - mean) * (s - mean)).sum::<f32>() / sizes.len() as f32)
+            .sqrt();
         assert!(
             sd > 0.005 * mean,
             "{}: sizes barely vary (sd {sd} mm)",
@@ -203,7 +203,7 @@ fn pieces_at(m: &Mesh, level: f32, tol: f32) -> usize {
         }
         x
     }
-    let near = |a: [f32; 2], b: [f32; 2]| (a[0] - b[0]).hypot(a[1] - b[1]) < tol;
+    let near = |a: [f32; 2], b: [f32; 2]| libm::hypotf(a[0] - b[0], a[1] - b[1]) < tol;
     for i in 0..segs.len() {
         for j in i + 1..segs.len() {
             let close = segs[i].iter().any(|&a| segs[j].iter().any(|&b| near(a, b)));

@@ -180,7 +180,8 @@ fn sizes_spread_across_seeds_within_the_size_variation() {
             })
             .collect();
         let mean = extents.iter().sum::<f32>() / extents.len() as f32;
-        let var = extents.iter().map(|e| (e - mean).powi(2)).sum::<f32>() / extents.len() as f32;
+        let var =
+            extents.iter().map(|e| (e - mean) * (e - mean)).sum::<f32>() / extents.len() as f32;
         let rel = var.sqrt() / mean;
         let sv = s.shape.size_variation;
         // A uniform factor on [a, b] has relative spread about (b - a) / (√12 × mid).

@@ -180,7 +180,7 @@ fn frames_do_not_twist_along_a_straight_chain() {
         (lo.x - hi.x).abs() < 1e-5 && (lo.z - hi.z).abs() < 1e-5,
         "{lo} {hi}"
     );
-    assert!((lo.x.hypot(lo.z) - 0.01).abs() < 1e-4);
+    assert!((libm::hypotf(lo.x, lo.z) - 0.01).abs() < 1e-4);
 }
 
 #[test]

@@ -31,10 +31,10 @@ pub fn poisson(rng: &mut impl RngCore, lambda: f32) -> u32 {
         // Box–Muller.
         let u1 = unit_f32(rng).max(1e-7);
         let u2 = unit_f32(rng);
-        let z = (-2.0 * u1.ln()).sqrt() * (std::f32::consts::TAU * u2).cos();
+        let z = (-2.0 * libm::logf(u1)).sqrt() * libm::cosf(std::f32::consts::TAU * u2);
         return (lambda + lambda.sqrt() * z).round().max(0.0) as u32;
     }
-    let l = (-lambda).exp();
+    let l = libm::expf(-lambda);
     let mut k = 0u32;
     let mut p = 1.0f32;
     loop {
@@ -109,8 +109,8 @@ impl PSystem {
         let r = self.emit_distance * unit_f32(&mut self.rng).sqrt();
         let th = std::f32::consts::TAU * unit_f32(&mut self.rng);
         let keep = unit_f32(&mut self.rng);
-        let dx = (r * th.cos() / grid.mm_u(parent)).round() as i64;
-        let dy = (r * th.sin() / grid.mm_v(parent)).round() as i64;
+        let dx = (r * libm::cosf(th) / grid.mm_u(parent)).round() as i64;
+        let dy = (r * libm::sinf(th) / grid.mm_v(parent)).round() as i64;
         let Some(i) = grid.offset(parent, dx, dy) else {
             return;
         };

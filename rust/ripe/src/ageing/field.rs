@@ -349,7 +349,8 @@ fn eval(node: &Node, u: f32, v: f32) -> f32 {
                     let px = (cx + dx) as f32 + 0.1 + 0.8 * hash01(key ^ 1, gx, gy);
                     let py = gy as f32 + 0.1 + 0.8 * hash01(key ^ 2, gx, gy);
                     let r = radius * (0.6 + 0.8 * hash01(key ^ 3, gx, gy));
-                    let d = ((x - px).powi(2) + (y - py).powi(2)).sqrt();
+                    let (ex, ey) = (x - px, y - py);
+                    let d = (ex * ex + ey * ey).sqrt();
                     // Soft edge over the outer third of the dot.
                     let s = ((r - d) / (r * 0.33)).clamp(0.0, 1.0);
                     best = best.max(s);

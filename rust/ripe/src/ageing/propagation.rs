@@ -130,7 +130,8 @@ impl PSystem {
         }
         for dy in -ry..=ry {
             for dx in -rx..=rx {
-                let d = ((dx as f32 * mu).powi(2) + (dy as f32 * mv).powi(2)).sqrt();
+                let (eu, ev) = (dx as f32 * mu, dy as f32 * mv);
+                let d = (eu * eu + ev * ev).sqrt();
                 if d > radius_mm {
                     continue;
                 }

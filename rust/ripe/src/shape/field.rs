@@ -122,7 +122,7 @@ impl SparseField {
 /// Curvature and smoothing move it a little (convex parts sit slightly closer, the running
 /// average shrinks it). The shape front end uses it to make the sweep that much smaller.
 pub fn surface_offset(settings: &SurfaceSettings) -> f32 {
-    settings.metaball_radius * (1.0 - ISO_LEVEL.powf(0.25)).sqrt()
+    settings.metaball_radius * (1.0 - libm::powf(ISO_LEVEL, 0.25)).sqrt()
 }
 
 /// Ball weights for mesh-a: each vertex's share of the area (a third of each adjacent triangle)

@@ -584,7 +584,7 @@ mod tests {
             let z = 1.0 - 2.0 * (i as f32 + 0.5) / n as f32;
             let r = (1.0 - z * z).sqrt();
             let phi = i as f32 * 2.399_963;
-            centres.push(Vec3::new(r * phi.cos(), r * phi.sin(), z));
+            centres.push(Vec3::new(r * libm::cosf(phi), r * libm::sinf(phi), z));
         }
         let w = vec![1.0; n];
         let f = field::evaluate(&centres, &w, 0.3, 0.05, &Limits::default()).unwrap();

@@ -306,7 +306,8 @@ fn spawn_child(
     let azimuth = t.azimuth * std::f32::consts::TAU;
     let axis = skel.direction_at(i);
     let (e1, e2) = axis.any_orthonormal_pair();
-    let dir = axis * polar.cos() + (e1 * azimuth.cos() + e2 * azimuth.sin()) * polar.sin();
+    let dir = axis * libm::cosf(polar)
+        + (e1 * libm::cosf(azimuth) + e2 * libm::sinf(azimuth)) * libm::sinf(polar);
 
     // Inherited attributes, scaled by the weight (intervals shrink towards their neutral value).
     let v = &a.variation;
@@ -432,7 +433,10 @@ fn base_section(node: &Node) -> Section {
             let rel = catmull_rom(at(-1), at(0), at(1), at(2), t).max(0.05 * mean);
             let th = k as f32 * std::f32::consts::TAU / SECTION_POINTS as f32;
             let r = cs.radius * rel;
-            Vec2::new(r * cs.aspect * th.cos(), r / cs.aspect * th.sin())
+            Vec2::new(
+                r * cs.aspect * libm::cosf(th),
+                r / cs.aspect * libm::sinf(th),
+            )
         })
         .collect()
 }
@@ -466,7 +470,7 @@ fn modify_section(
             let wobble: f32 = harmonics
                 .iter()
                 .enumerate()
-                .map(|(h, (c, phase))| c * ((h as f32 + 2.0) * th + phase).cos())
+                .map(|(h, (c, phase))| c * libm::cosf((h as f32 + 2.0) * th + phase))
                 .sum::<f32>()
                 * (amp / 3.0);
             let s = scale * (1.0 + wobble).max(0.05);

@@ -135,7 +135,8 @@ mod tests {
         let centres = [Vec3::ZERO];
         let f = field::evaluate(&centres, &[1.0], 1.6, 0.08, &Limits::default()).unwrap();
         // (1 − r²/R²)³ = t at r = 1.
-        let t = (1.0f32 - 1.0 / (1.6 * 1.6)).powi(3);
+        let b = 1.0f32 - 1.0 / (1.6 * 1.6);
+        let t = b * b * b;
         polygonize::marching_cubes(&f, t, &Limits::default()).unwrap()
     }
 

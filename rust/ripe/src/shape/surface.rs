@@ -165,9 +165,9 @@ pub mod synthetic {
                 m.positions.push(
                     centre
                         + Vec3::new(
-                            radii.x * theta.sin() * phi.cos(),
-                            -radii.y * theta.cos(),
-                            -radii.z * theta.sin() * phi.sin(),
+                            radii.x * libm::sinf(theta) * libm::cosf(phi),
+                            -radii.y * libm::cosf(theta),
+                            -radii.z * libm::sinf(theta) * libm::sinf(phi),
                         ),
                 );
                 m.sweep.push(SweepCoord { chart, u, v });
@@ -294,13 +294,13 @@ mod tests {
             let v = uv[1] / crate::atlas::BODY_V_MAX;
             if (0.1..0.9).contains(&v) {
                 let phi = std::f32::consts::TAU * uv[0];
-                let along = Vec3::new(-phi.sin(), 0.0, -phi.cos());
+                let along = Vec3::new(-libm::sinf(phi), 0.0, -libm::cosf(phi));
                 assert!(
                     Vec3::new(t[0], t[1], t[2]).dot(along) > 0.8,
                     "tangent {t:?} at {p} uv {uv:?}"
                 );
                 // And v runs up the skeleton (+Y) here.
-                assert!((p.y / expected - (2.0 * v - 1.0).sin_cos().0).abs() < 2.0);
+                assert!((p.y / expected - libm::sincosf(2.0 * v - 1.0).0).abs() < 2.0);
             }
         }
     }

@@ -416,10 +416,10 @@ impl Tube {
         let [m0, m1] = self.meridian;
         if w < m0 {
             let phi = (1.0 - w / m0) * std::f32::consts::FRAC_PI_2;
-            (0.0, -self.cap[0] * phi.sin(), phi.cos())
+            (0.0, -self.cap[0] * libm::sinf(phi), libm::cosf(phi))
         } else if w > m0 + self.length {
             let phi = ((w - m0 - self.length) / m1).min(1.0) * std::f32::consts::FRAC_PI_2;
-            (self.length, self.cap[1] * phi.sin(), phi.cos())
+            (self.length, self.cap[1] * libm::sinf(phi), libm::cosf(phi))
         } else {
             (w - m0, 0.0, 1.0)
         }

@@ -655,9 +655,9 @@ mod tests {
             let phi = i as f32 * 0.0087;
             let theta = 0.3 + (i as f32 * 0.00051) % 2.5;
             let p = Vec3::new(
-                theta.sin() * phi.cos(),
-                -theta.cos(),
-                -theta.sin() * phi.sin(),
+                libm::sinf(theta) * libm::cosf(phi),
+                -libm::cosf(theta),
+                -libm::sinf(theta) * libm::sinf(phi),
             ) * 0.0416;
             let c = l.coord_at(p);
             let u = (phi / std::f32::consts::TAU).rem_euclid(1.0);
@@ -671,8 +671,13 @@ mod tests {
             assert!((0.0..1.0).contains(&c.u));
         }
         // Above a pole, u follows the direction around it.
-        let near =
-            |phi: f32| l.coord_at(Vec3::new(0.0005 * phi.cos(), -0.042, -0.0005 * phi.sin()));
+        let near = |phi: f32| {
+            l.coord_at(Vec3::new(
+                0.0005 * libm::cosf(phi),
+                -0.042,
+                -0.0005 * libm::sinf(phi),
+            ))
+        };
         for k in 0..8 {
             let phi = 0.1 + k as f32 * 0.7;
             let u = near(phi).u;
