@@ -21,8 +21,7 @@ use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use ripe::ageing::{Bake, Manager};
-use ripe::{Species, presets};
+use ripe::{AgeingManager as Manager, Bake, Species, presets};
 use sha2::{Digest, Sha256};
 
 /// `(seed, deformity)` of each variant in the table: standard, middling, most misshapen.
@@ -62,7 +61,7 @@ fn middle_day(m: &Manager) -> f32 {
 /// Every row of the table for one preset: key (`preset seed deformity day item`) → sha256.
 fn rows(id: &str, species: &Species, out: &mut BTreeMap<String, String>) {
     for &(seed, deformity) in CASES {
-        let v = ripe::shape::generate(species, seed, deformity)
+        let v = ripe::generate(species, seed, deformity)
             .unwrap_or_else(|e| panic!("{id} seed {seed} deformity {deformity}: {e}"));
         for (k, lod) in v.lods.iter().enumerate() {
             let key = |item: &str| format!("{id} {seed} {deformity:.2} - lod{k}.{item}");
