@@ -83,7 +83,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for id in ids {
         let species = presets::builtin(id)?;
         for seed in 0..2 {
-            generate_timed(&species, 10_000 + seed, 0.5, &mut StageTimings::default())?;
+            generate_timed(
+                &species,
+                10_000 + seed,
+                0.5,
+                &Limits::default(),
+                &mut StageTimings::default(),
+            )?;
         }
         let mut stages: BTreeMap<&'static str, Vec<Duration>> = BTreeMap::new();
         let mut order: Vec<&'static str> = Vec::new();
@@ -97,7 +103,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             lod0_cpu.extend(cpu);
             let mut t = StageTimings::default();
             let start = Instant::now();
-            let v = generate_timed(&species, seed, 0.5, &mut t)?;
+            let v = generate_timed(&species, seed, 0.5, &Limits::default(), &mut t)?;
             totals.push(start.elapsed());
             tris = (v.lods[0].triangle_count(), v.lods[0].vertex_count());
             for (name, d) in t.stages {

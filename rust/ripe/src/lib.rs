@@ -48,7 +48,9 @@ pub use stages::ageing::{
     AgeingSpec, Bake, Manager as AgeingManager, Prepared as PreparedAgeing, Rect,
 };
 #[doc(inline)]
-pub use stages::shape::{ShapeSpec, generate, generate_batch};
+pub use stages::shape::{
+    ShapeSpec, generate, generate_batch, generate_batch_with_limits, generate_with_limits,
+};
 #[doc(inline)]
 pub use stages::validate::SpecError;
 

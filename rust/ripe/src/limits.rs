@@ -27,6 +27,37 @@ impl Limits {
     pub const DEFAULT_MAX_TRIANGLES: u64 = 4_000_000;
     /// Default for [`Limits::max_texture_size`].
     pub const DEFAULT_MAX_TEXTURE_SIZE: u32 = 4096;
+
+    /// These limits with [`Limits::max_nodes`] set to `n` (lyon-style: the struct is
+    /// `#[non_exhaustive]`, so callers build it from [`Limits::default`] with these).
+    pub const fn with_max_nodes(mut self, n: usize) -> Self {
+        self.max_nodes = n;
+        self
+    }
+
+    /// These limits with [`Limits::max_spawn_depth`] set to `n`.
+    pub const fn with_max_spawn_depth(mut self, n: usize) -> Self {
+        self.max_spawn_depth = n;
+        self
+    }
+
+    /// These limits with [`Limits::max_grid_cells`] set to `n`.
+    pub const fn with_max_grid_cells(mut self, n: u64) -> Self {
+        self.max_grid_cells = n;
+        self
+    }
+
+    /// These limits with [`Limits::max_triangles`] set to `n`.
+    pub const fn with_max_triangles(mut self, n: u64) -> Self {
+        self.max_triangles = n;
+        self
+    }
+
+    /// These limits with [`Limits::max_texture_size`] set to `n` texels.
+    pub const fn with_max_texture_size(mut self, n: u32) -> Self {
+        self.max_texture_size = n;
+        self
+    }
 }
 
 impl Default for Limits {

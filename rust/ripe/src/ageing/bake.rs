@@ -15,7 +15,7 @@
 use std::sync::Arc;
 
 use crate::atlas::SurfaceMetric;
-use crate::{Error, Result, Species};
+use crate::{Error, Limits, Result, Species};
 
 use super::composite::{self, LayerView};
 use super::manager::{Manager, Prepared, species_metric};
@@ -36,7 +36,18 @@ pub struct Bake {
 impl Bake {
     /// Bakes `species` for item `seed` at `size × size` texels on its base shape's metric.
     pub fn new(species: &Species, seed: u64, size: u32) -> Result<Bake> {
-        Self::with_metric(species, seed, size, species_metric(species, size)?)
+        Self::new_with_limits(species, seed, size, &Limits::default())
+    }
+
+    /// [`Bake::new`] under the caller's `limits` (see [`super::Manager::new_with_limits`]).
+    pub fn new_with_limits(
+        species: &Species,
+        seed: u64,
+        size: u32,
+        limits: &Limits,
+    ) -> Result<Bake> {
+        let metric = species_metric(species, size, limits)?;
+        Self::from_prepared(&Prepared::new(&species.ageing, &metric, limits)?, seed)
     }
 
     /// As [`Bake::new`] with a given metric (whose `size` must equal `size`).
@@ -49,7 +60,7 @@ impl Bake {
         Self::from_spec(&species.ageing, seed, size, &metric)
     }
 
-    /// As [`Bake::with_metric`] from an ageing spec alone.
+    /// As [`Bake::with_metric`] from an ageing spec alone, under the default limits.
     pub fn from_spec(
         spec: &super::AgeingSpec,
         seed: u64,

@@ -156,11 +156,16 @@ impl Prepared {
     }
 }
 
-/// The surface metric of `species`' base shape at `size` texels, `size` checked against the
-/// default limits first: the shared step of [`Manager::new`] and [`super::Bake::new`].
-pub(crate) fn species_metric(species: &Species, size: u32) -> Result<SurfaceMetric> {
-    check_size(size, &Limits::default())?;
-    crate::shape::surface_metric(&species.shape, size)
+/// The surface metric of `species`' base shape at `size` texels, `size` checked against
+/// `limits` first: the shared step of [`Manager::new_with_limits`] and
+/// [`super::Bake::new_with_limits`].
+pub(crate) fn species_metric(
+    species: &Species,
+    size: u32,
+    limits: &Limits,
+) -> Result<SurfaceMetric> {
+    check_size(size, limits)?;
+    crate::shape::surface_metric_with_limits(&species.shape, size, limits)
 }
 
 pub(crate) fn check_size(size: u32, limits: &Limits) -> Result<()> {
@@ -248,7 +253,21 @@ impl Manager {
     /// Errors: `size` out of range ([`Error::Argument`]), an invalid ageing spec, or the metric's
     /// own errors.
     pub fn new(species: &Species, seed: u64, size: u32) -> Result<Manager> {
-        Self::with_metric(species, seed, size, species_metric(species, size)?)
+        Self::new_with_limits(species, seed, size, &Limits::default())
+    }
+
+    /// [`Manager::new`] under the caller's `limits`: `size` is bounded by
+    /// `limits.max_texture_size`, and the spec is validated and its fields and images compiled
+    /// under them. (With a metric of your own, [`Prepared::new`] takes limits, then
+    /// [`Manager::from_prepared`].)
+    pub fn new_with_limits(
+        species: &Species,
+        seed: u64,
+        size: u32,
+        limits: &Limits,
+    ) -> Result<Manager> {
+        let metric = species_metric(species, size, limits)?;
+        Self::from_prepared(&Prepared::new(&species.ageing, &metric, limits)?, seed)
     }
 
     /// As [`Manager::new`] with a given surface metric (whose `size` must equal `size`).
@@ -261,7 +280,8 @@ impl Manager {
         Self::from_spec(&species.ageing, seed, size, &metric)
     }
 
-    /// As [`Manager::with_metric`] from an ageing spec alone (validated here).
+    /// As [`Manager::with_metric`] from an ageing spec alone (validated here), under the default
+    /// limits.
     pub fn from_spec(
         spec: &AgeingSpec,
         seed: u64,

@@ -29,7 +29,10 @@ pub mod surface;
 pub mod sweep;
 pub mod uv;
 
-pub use pipeline::{generate, generate_batch, generate_timed, surface_metric};
+pub use pipeline::{
+    generate, generate_batch, generate_batch_with_limits, generate_timed, generate_with_limits,
+    surface_metric, surface_metric_with_limits,
+};
 pub use spec::ShapeSpec;
 
 /// Where a mesh-a vertex sits in sweep space.

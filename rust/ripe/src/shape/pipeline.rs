@@ -34,13 +34,32 @@ pub const DEVIATION_GRID_U: usize = 32;
 /// Points along the body in the deviation grid.
 pub const DEVIATION_GRID_V: usize = 31;
 
-/// Generates the variant `(species, seed, deformity)`. Deterministic: the same inputs give the
-/// same bytes on every run and thread count.
+/// Generates the variant `(species, seed, deformity)` under the default [`Limits`].
+/// Deterministic: the same inputs give the same bytes on every run, thread count and machine.
 pub fn generate(species: &Species, seed: u64, deformity: f32) -> Result<Variant> {
-    generate_timed(species, seed, deformity, &mut StageTimings::default())
+    generate_with_limits(species, seed, deformity, &Limits::default())
 }
 
-/// [`generate`], recording each stage's duration in `timings` (stages `sample`, `sweep`,
+/// [`generate`] under the caller's `limits`, which bound every stage: spawned nodes and spawn
+/// depth (the sampler stops spawning there, deterministically), marching-cubes cells and
+/// triangles ([`Error::Limit`] when the shape would need more). Pass the limits the preset was
+/// parsed with ([`Species::from_json_with_limits`]) so that parsing and generating agree.
+pub fn generate_with_limits(
+    species: &Species,
+    seed: u64,
+    deformity: f32,
+    limits: &Limits,
+) -> Result<Variant> {
+    generate_timed(
+        species,
+        seed,
+        deformity,
+        limits,
+        &mut StageTimings::default(),
+    )
+}
+
+/// [`generate_with_limits`], recording each stage's duration in `timings` (stages `sample`, `sweep`,
 /// `subdivide`, then those of [`surface::build_surface`], then `decimate`, `verify` and
 /// `deviation`).
 ///
@@ -53,15 +72,15 @@ pub fn generate_timed(
     species: &Species,
     seed: u64,
     deformity: f32,
+    limits: &Limits,
     timings: &mut StageTimings,
 ) -> Result<Variant> {
     check_deformity(deformity)?;
-    let limits = Limits::default();
     let spec = &species.shape;
-    let skel = timings.time("sample", || sample::sample(spec, seed, deformity, &limits))?;
-    let mesh_a = build_mesh_a(spec, &skel, &limits, timings)?;
+    let skel = timings.time("sample", || sample::sample(spec, seed, deformity, limits))?;
+    let mesh_a = build_mesh_a(spec, &skel, limits, timings)?;
     let settings = surface_settings(spec);
-    let mesh_b = surface::build_surface(&mesh_a, &settings, &limits, timings)?;
+    let mesh_b = surface::build_surface(&mesh_a, &settings, limits, timings)?;
     let lods = timings.time("decimate", || {
         decimate::lod_chain(&mesh_b, &spec.mesh.lod_triangles)
     })?;
@@ -196,6 +215,17 @@ pub fn generate_batch(
     threads: usize,
     progress: &(dyn Fn(usize, usize) -> bool + Sync),
 ) -> Result<Vec<Variant>> {
+    generate_batch_with_limits(species, items, threads, &Limits::default(), progress)
+}
+
+/// [`generate_batch`] under the caller's `limits` (see [`generate_with_limits`]).
+pub fn generate_batch_with_limits(
+    species: &Species,
+    items: &[(u64, f32)],
+    threads: usize,
+    limits: &Limits,
+    progress: &(dyn Fn(usize, usize) -> bool + Sync),
+) -> Result<Vec<Variant>> {
     if threads == 0 {
         return Err(Error::argument("threads", "must be at least 1"));
     }
@@ -218,7 +248,7 @@ pub fn generate_batch(
                 return;
             }
             let (seed, deformity) = items[i];
-            let r = generate(species, seed, deformity);
+            let r = generate_with_limits(species, seed, deformity, limits);
             let failed = r.is_err();
             if let Ok(mut slots) = results.lock() {
                 slots[i] = Some(r);
@@ -274,7 +304,15 @@ const METRIC_GRID: usize = 48;
 /// else the body's median. Texels outside every chart get the body's median. Values are at least
 /// 0.001 mm (the poles' `u` step would be 0).
 pub fn surface_metric(shape: &ShapeSpec, size: u32) -> Result<SurfaceMetric> {
-    let limits = Limits::default();
+    surface_metric_with_limits(shape, size, &Limits::default())
+}
+
+/// [`surface_metric`] with `size` bounded by the caller's `limits.max_texture_size`.
+pub fn surface_metric_with_limits(
+    shape: &ShapeSpec,
+    size: u32,
+    limits: &Limits,
+) -> Result<SurfaceMetric> {
     if size == 0 || size > limits.max_texture_size {
         return Err(Error::argument(
             "size",
