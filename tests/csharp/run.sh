@@ -7,7 +7,10 @@
 #   3. compile the UnityEngine stand-in (tests/unity_stub) and the whole Unity layer against it.
 #   4. compile the NUnit tests (unity_package/Tests/Runtime) and run them with nunit-console,
 #      LD_LIBRARY_PATH pointing at ${CARGO_TARGET_DIR:-target}/release/libripe.so.
-#   5. compile and run the budget benchmark (tests/csharp/bench): printed, not timed.
+#   4b. lifecycle tests (tests/csharp/lifecycle) against the behaving stand-in and the library;
+#   4c. pack the UPM tarball (Tools~/pack.py), check it, load the library from it on Mono;
+#   5. compile and run the budget benchmark (tests/csharp/bench): printed, not timed;
+#   6. the spawn / live-upload benchmark (tests/csharp/bench-unity): printed, not timed.
 # Last line: `N passed, N failed` (each NUnit test counts, and each step above).
 set -u -o pipefail
 cd "$(dirname "$0")/../.."
@@ -73,6 +76,11 @@ if [ -n "$header_ramp" ] && grep -q "RampEntries = $header_ramp;" "$pkg/Runtime/
 else
   bad "AgeingBake.RampEntries differs from RIPE_RAMP_LEN of bindings/ripe.h (${header_ramp:-missing})"
 fi
+if grep -q "AllLods = 0x$(printf '%X' "$(sed -nE 's/^#define RIPE_ALL_LODS ([0-9]+).*/\1/p' bindings/ripe.h)")" "$pkg/Runtime/Native/ProduceMesh.cs"; then
+  ok "ProduceMesh.AllLods equals RIPE_ALL_LODS of bindings/ripe.h"
+else
+  bad "ProduceMesh.AllLods differs from RIPE_ALL_LODS of bindings/ripe.h"
+fi
 mapfile -t dotnet_src < <(find "$pkg/Runtime/Native" -name '*.cs' ! -path '*/Generated/*' | sort)
 
 # 2. The .NET layer.
@@ -85,11 +93,12 @@ else
 fi
 
 # 3. UnityEngine stand-in, then the Unity layer against it.
-mapfile -t stub_src < <(find tests/unity_stub -name '*.cs' ! -path '*/UnityEditor/*' | sort)
+mapfile -t stub_src < <(find tests/unity_stub -name '*.cs' ! -path '*/UnityEditor/*' ! -path '*/XRI/*' | sort)
 if mcs -langversion:7.2 -nologo -unsafe -target:library -out:"$build/UnityEngine.dll" "${stub_src[@]}"; then
   ok "compile UnityEngine stand-in"
   mapfile -t unity_src < <(find "$pkg/Runtime" -name '*.cs' ! -path '*/Generated/*' | sort)
-  if mcs -langversion:7.2 -nologo -unsafe -target:library -nowarn:414,649,1691 -r:"$build/UnityEngine.dll" -out:"$build/Ripe.Runtime.Unity.dll" \
+  # RIPE_PHYSICS: the physics module is present (Ripe.Runtime.asmdef versionDefines).
+  if mcs -langversion:7.2 -nologo -unsafe -target:library -define:RIPE_PHYSICS -nowarn:414,649,1691 -r:"$build/UnityEngine.dll" -out:"$build/Ripe.Runtime.Unity.dll" \
       "${unity_src[@]}" "$build/NativeMethods.mono.cs"; then
     ok "compile Unity layer against the stand-in"
   else
@@ -139,6 +148,65 @@ else
   bad "compile tests"
 fi
 
+# 4b. The Unity layer through Unity's lifecycle: the behaving stand-in (tests/unity_stub) and the
+#     real library (tests/csharp/lifecycle: spawning, baking, live ageing and tile upload).
+if [ -f "$build/Ripe.Runtime.Unity.dll" ] && [ -f "$libdir/libripe.so" ]; then
+  mapfile -t life_src < <(find tests/csharp/lifecycle -name '*.cs' | sort)
+  if mcs -langversion:7.2 -nologo -unsafe -target:library -r:"$build/UnityEngine.dll" -r:"$build/Ripe.Runtime.Unity.dll" -r:"$build/nunit.framework.dll" \
+      -out:"$build/Ripe.Tests.Lifecycle.dll" "${life_src[@]}"; then
+    ok "compile lifecycle tests"
+    (cd "$build" && LD_LIBRARY_PATH="$libdir${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" \
+      timeout 600 nunit-console -nologo -labels -noshadow -xml=Lifecycle.xml Ripe.Tests.Lifecycle.dll) | grep -vE '^\s*$' | tail -n 40
+    if [ -f "$build/Lifecycle.xml" ]; then
+      read -r total bad_count < <(python3 - "$build/Lifecycle.xml" <<'PY'
+import sys, xml.etree.ElementTree as ET
+r = ET.parse(sys.argv[1]).getroot()
+total = failed = 0
+for c in r.iter("test-case"):
+    if c.get("executed") != "True":
+        continue
+    total += 1
+    if c.get("success") != "True":
+        failed += 1
+print(total, failed)
+PY
+)
+      passed=$((passed + total - bad_count))
+      failed=$((failed + bad_count))
+      [ "$total" -gt 0 ] || bad "no lifecycle test ran"
+    else
+      bad "nunit-console wrote no lifecycle result"
+    fi
+  else
+    bad "compile lifecycle tests"
+  fi
+else
+  bad "lifecycle tests need the Unity layer and $libdir/libripe.so"
+fi
+
+# 4c. The installable package: Tools~/pack.py makes the UPM tarball with the library built here;
+#     it is unpacked and checked (.meta ↔ asset, npm-pack layout), and the library is loaded from it.
+pkgdir="$build/tarball"
+rm -rf "$pkgdir"
+mkdir -p "$pkgdir"
+if [ -f "$libdir/libripe.so" ] && python3 "$pkg/Tools~/pack.py" --out "$pkgdir" --lib "Runtime/Plugins/Linux/x86_64/libripe.so=$libdir/libripe.so"; then
+  ok "pack the UPM tarball"
+  tgz=$(ls "$pkgdir"/com.ripe.produce-*.tgz)
+  if python3 tests/csharp/package/check_tarball.py "$tgz" "$pkgdir/unpacked"; then ok "tarball: every .meta has its asset and every asset its .meta"; else bad "tarball contents"; fi
+  plug="$root/$pkgdir/unpacked/package/Runtime/Plugins/Linux/x86_64"
+  if mcs -langversion:7.2 -nologo -r:"$build/Ripe.Runtime.dll" -out:"$build/LoadFromPackage.exe" tests/csharp/package/LoadFromPackage.cs \
+      && (cd "$build" && LD_LIBRARY_PATH="$plug" timeout 60 mono LoadFromPackage.exe "$plug"); then
+    ok "the library loads from the unpacked package on Mono"
+  else
+    bad "the library loads from the unpacked package on Mono"
+  fi
+else
+  bad "pack the UPM tarball (Tools~/pack.py)"
+fi
+# No .meta in git without its asset in git.
+orphans=$(git ls-files "$pkg" | python3 -c 'import sys; s=set(l.strip() for l in sys.stdin); d=set(); [d.update("/".join(p.split("/")[:i]) for i in range(1, len(p.split("/")))) for p in s]; print("\n".join(sorted(m for m in s if m.endswith(".meta") and m[:-5] not in s and m[:-5] not in d)))')
+if [ -z "$orphans" ]; then ok "git holds no .meta without its asset"; else echo "$orphans"; bad "orphan .meta files in git"; fi
+
 # 5. The budget benchmark (printed, never a pass/fail on time).
 if mcs -langversion:7.2 -nologo -unsafe -optimize+ -r:"$build/Ripe.Runtime.dll" -out:"$build/RipeBench.exe" tests/csharp/bench/*.cs "$pkg/Tests/Runtime/TestPresetData.cs"; then
   if (cd "$build" && LD_LIBRARY_PATH="$libdir${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" timeout 300 mono RipeBench.exe ${RIPE_BENCH_ARGS:-}); then
@@ -148,6 +216,41 @@ if mcs -langversion:7.2 -nologo -unsafe -optimize+ -r:"$build/Ripe.Runtime.dll" 
   fi
 else
   bad "compile budget benchmark"
+fi
+
+# 4d. The optional XR Interaction Toolkit hook (Runtime/XR, compiled in Unity only with XRI 2.x/3.x):
+#     against a stand-in of the XRI members it uses, in both namespace layouts; then a grab seeds a bruise.
+xri_ok=1
+for flavour in 2 3; do
+  defs="-define:RIPE_XRI"; [ "$flavour" = 3 ] && defs="-define:RIPE_XRI -define:RIPE_XRI3 -define:XRI3_NAMESPACES"
+  mkdir -p "$build/xri$flavour"
+  if mcs -langversion:7.2 -nologo -target:library $defs -r:"$build/UnityEngine.dll" -out:"$build/xri$flavour/Unity.XR.Interaction.Toolkit.dll" tests/unity_stub/XRI/*.cs; then
+    mcs -langversion:7.2 -nologo -target:library $defs -r:"$build/UnityEngine.dll" -r:"$build/Ripe.Runtime.Unity.dll" -r:"$build/xri$flavour/Unity.XR.Interaction.Toolkit.dll" \
+      -out:"$build/xri$flavour/Ripe.XR.dll" "$pkg/Runtime/XR/GrabBruise.cs" || xri_ok=0
+  else
+    xri_ok=0
+  fi
+done
+if [ "$xri_ok" -eq 1 ]; then ok "Ripe.XR compiles against XRI 2.x and 3.x layouts"; else bad "Ripe.XR compiles against XRI 2.x and 3.x layouts"; fi
+if [ "$xri_ok" -eq 1 ] && cp "$build/UnityEngine.dll" "$build/Ripe.Runtime.Unity.dll" "$build/xri2/" && \
+   mcs -langversion:7.2 -nologo -r:"$build/xri2/UnityEngine.dll" -r:"$build/xri2/Ripe.Runtime.Unity.dll" -r:"$build/xri2/Unity.XR.Interaction.Toolkit.dll" -r:"$build/xri2/Ripe.XR.dll" \
+     -out:"$build/xri2/GrabBruiseCheck.exe" tests/csharp/xri/GrabBruiseCheck.cs && \
+   (cd "$build/xri2" && LD_LIBRARY_PATH="$libdir${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" timeout 60 mono GrabBruiseCheck.exe); then
+  ok "an XRI grab seeds a bruise where the hand is"
+else
+  bad "an XRI grab seeds a bruise where the hand is"
+fi
+
+# 6. The spawning and live-upload benchmark through the stand-in (printed, never a pass/fail on time).
+if [ -f "$build/Ripe.Runtime.Unity.dll" ] && mcs -langversion:7.2 -nologo -unsafe -optimize+ -r:"$build/UnityEngine.dll" -r:"$build/Ripe.Runtime.Unity.dll" \
+    -out:"$build/RipeSpawnBench.exe" tests/csharp/bench-unity/*.cs; then
+  if (cd "$build" && LD_LIBRARY_PATH="$libdir${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" timeout 600 mono RipeSpawnBench.exe ${RIPE_SPAWN_BENCH_ARGS:-200 256 90 1}); then
+    ok "spawn benchmark ran"
+  else
+    bad "spawn benchmark"
+  fi
+else
+  bad "compile spawn benchmark"
 fi
 
 finish

@@ -16,9 +16,12 @@
 
 use glam::Vec3;
 
+pub mod budget;
 pub mod check;
 pub mod decimate;
+pub mod deviation;
 pub mod field;
+pub mod outline;
 pub mod pipeline;
 pub mod polygonize;
 pub mod sample;
