@@ -28,6 +28,9 @@
  *    a time (BUSY otherwise); its own worker threads step and composite the items' session
  *    layers and publish finished tiles under a lock the calls take briefly, so no call ever
  *    races them. Each function says its rule.
+ *  - Linking: libripe.so (ripe.dll, libripe.dylib) needs nothing more. The static libripe.a
+ *    also holds meshoptimizer's C++ objects, so a C program links the C++ runtime too:
+ *    cc app.c libripe.a -lstdc++ -lm -lpthread -ldl (macOS: -lc++ instead of -lstdc++).
  */
 
 #ifndef RIPE_H

@@ -49,6 +49,13 @@ enum Node {
         radius: f32,
         key: u64,
     },
+    Streaks {
+        count: u32,
+        width: f32,
+        jitter: f32,
+        breaks: f32,
+        key: u64,
+    },
     Image {
         image: Image,
         channel: usize,
@@ -128,6 +135,19 @@ fn compile(field: &Field, seed: u64, limits: &Limits) -> Result<Node, String> {
             radius: *radius,
             key: mix64(seed ^ mix64(u64::from(*salt) ^ 0x0073_7065_636b)),
         },
+        Field::Streaks {
+            count,
+            width,
+            jitter,
+            breaks,
+            salt,
+        } => Node::Streaks {
+            count: *count,
+            width: *width,
+            jitter: *jitter,
+            breaks: *breaks,
+            key: mix64(seed ^ mix64(u64::from(*salt) ^ 0x0073_7472_6561)),
+        },
         Field::Image {
             png_base64,
             channel,
@@ -186,6 +206,45 @@ fn value_noise(key: u64, cu: u32, cv: u32, u: f32, v: f32) -> f32 {
     let top = a + (b - a) * fx;
     let bot = c + (d - c) * fx;
     top + (bot - top) * fy
+}
+
+fn hash3(key: u64, x: i32, y: i32, z: i32) -> f32 {
+    let h = mix64(
+        key ^ mix64((x as u32 as u64) << 32 | u64::from(y as u32)) ^ u64::from(z as u32) << 17,
+    );
+    (h >> 40) as f32 * (1.0 / 16_777_216.0)
+}
+
+/// 3D lattice value noise (unit cells, smoothstep interpolant) at `p`, in `[0, 1)`: a pure
+/// function of `(key, p)`, for fields on texel positions ([`super::grid::Grid::pos`]).
+pub fn value_noise3(key: u64, p: [f32; 3]) -> f32 {
+    let f = p.map(f32::floor);
+    let c = [f[0] as i32, f[1] as i32, f[2] as i32];
+    let w = [
+        smooth(p[0] - f[0]),
+        smooth(p[1] - f[1]),
+        smooth(p[2] - f[2]),
+    ];
+    let mut plane = [0.0f32; 2];
+    for (dz, pl) in plane.iter_mut().enumerate() {
+        let z = c[2] + dz as i32;
+        let a = hash3(key, c[0], c[1], z);
+        let b = hash3(key, c[0] + 1, c[1], z);
+        let cc = hash3(key, c[0], c[1] + 1, z);
+        let d = hash3(key, c[0] + 1, c[1] + 1, z);
+        let lo = a + (b - a) * w[0];
+        let hi = cc + (d - cc) * w[0];
+        *pl = lo + (hi - lo) * w[1];
+    }
+    plane[0] + (plane[1] - plane[0]) * w[2]
+}
+
+/// Two octaves of [`value_noise3`] with cells of `cell_mm` (and half that), in `[0, 1)`.
+pub fn fractal3(key: u64, p: [f32; 3], cell_mm: f32) -> f32 {
+    let inv = 1.0 / cell_mm;
+    let a = value_noise3(key, p.map(|x| x * inv));
+    let b = value_noise3(key ^ 0x5bd1_e995, p.map(|x| x * 2.0 * inv + 17.0));
+    (a * 2.0 + b) * (1.0 / 3.0)
 }
 
 fn eval(node: &Node, u: f32, v: f32) -> f32 {
@@ -284,11 +343,51 @@ fn eval(node: &Node, u: f32, v: f32) -> f32 {
             }
             best
         }
+        Node::Streaks {
+            count,
+            width,
+            jitter,
+            breaks,
+            key,
+        } => streaks(*count, *width, *jitter, *breaks, *key, u, v),
         Node::Image { image, channel } => f32::from(image.sample(u, v)[*channel]) / 255.0,
         Node::Product(of) => of.iter().map(|n| eval(n, u, v)).product(),
         Node::Max(of) => of.iter().map(|n| eval(n, u, v)).fold(0.0, f32::max),
         Node::Invert(of) => 1.0 - eval(of, u, v).clamp(0.0, 1.0),
     }
+}
+
+/// Jittered streaks along `v` (see [`Field::Streaks`]): streak `k` has its own centre, width,
+/// waviness (a 1D value noise along `v`) and breaks (another, thresholded smoothly).
+fn streaks(count: u32, width: f32, jitter: f32, breaks: f32, key: u64, u: f32, v: f32) -> f32 {
+    let n = count.max(1);
+    let x = u.rem_euclid(1.0) * n as f32;
+    let k0 = x.floor() as i64;
+    let noise1 = |salt: u64, k: u32, t: f32| {
+        let i = t.floor();
+        let f = smooth(t - i);
+        let a = hash01(key ^ salt, k, i as u32);
+        let b = hash01(key ^ salt, k, i as u32 + 1);
+        a + (b - a) * f
+    };
+    let mut best = 0.0f32;
+    for dk in -1..=1i64 {
+        let kk = k0 + dk;
+        let k = kk.rem_euclid(i64::from(n)) as u32;
+        let h = |s: u64| hash01(key ^ s, k, 0x5eed);
+        let wave = (noise1(11, k, v * (3.0 + 4.0 * h(4))) - 0.5) * jitter;
+        let centre = kk as f32 + 0.5 + (h(1) - 0.5) * jitter + wave;
+        let w = width * (1.0 + (h(2) - 0.5) * 1.6 * jitter) * 0.5;
+        let d = (x - centre).abs();
+        let across = smooth((1.0 - d / w.max(1e-4)).clamp(0.0, 1.0));
+        if across <= 0.0 {
+            continue;
+        }
+        let gap = noise1(13, k, v * (4.0 + 6.0 * h(3)) + 7.0 * h(5));
+        let along = smooth(((gap - breaks) / 0.15 + 0.5).clamp(0.0, 1.0));
+        best = best.max(across * along * (0.6 + 0.4 * h(6)));
+    }
+    best
 }
 
 /// Piecewise-linear interpolation of sorted `(position, value)` keys, held at the ends.

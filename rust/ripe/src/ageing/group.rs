@@ -182,6 +182,7 @@ impl Group {
                 departure: &p.departure,
                 ramp: r,
                 defect: k as u8 + 1,
+                coverage: &p.cov,
             })
     }
 }

@@ -163,7 +163,7 @@ impl Prepared {
             let names: Vec<&str> = self.spec.psystems.iter().map(|p| p.name.as_str()).collect();
             return Err(Error::Unknown {
                 kind: "p-system",
-                name: psystem.to_owned(),
+                name: crate::validate::clip(psystem, crate::validate::MAX_TEXT_BYTES),
                 hint: format!("known: {}", names.join(", ")),
             });
         };
@@ -545,12 +545,13 @@ impl Manager {
         self.time = f64::from(self.prep.spec.end_days);
     }
 
-    /// The `(arrival, departure)` maps per layer (scheduled, then session ones), consumed.
-    pub(crate) fn into_maps(self) -> Vec<(Vec<f32>, Vec<f32>)> {
+    /// The `(arrival, departure, coverage)` maps per layer (scheduled, then session ones),
+    /// consumed.
+    pub(crate) fn into_maps(self) -> Vec<(Vec<f32>, Vec<f32>, Vec<u8>)> {
         std::iter::once(self.sched)
             .chain(self.session)
             .flat_map(|g| g.ps)
-            .map(|p| (p.arrival, p.departure))
+            .map(|p| (p.arrival, p.departure, p.cov))
             .collect()
     }
 

@@ -27,6 +27,9 @@ pub const MAX_STEPS: u64 = 1_000_000;
 pub const MAX_KEYS: usize = 64;
 /// Most particles a p-system may place at its start.
 pub const MAX_INITIAL_PARTICLES: u32 = 100_000;
+/// Largest `emission.spontaneous_per_day`: ten thousand new particles a day (the built-in presets
+/// use at most 350). Beyond it every step would be spent on particles that find no free texel.
+pub const MAX_SPONTANEOUS_PER_DAY: f64 = 10_000.0;
 
 fn default_end() -> f32 {
     10.0
@@ -48,6 +51,12 @@ fn default_octaves() -> u32 {
 }
 fn default_roughness() -> f32 {
     0.5
+}
+fn default_jitter() -> f32 {
+    0.6
+}
+fn default_breaks() -> f32 {
+    0.3
 }
 fn field_one() -> Field {
     Field::Constant { value: 1.0 }
@@ -223,6 +232,24 @@ pub enum Field {
         #[serde(default)]
         salt: u32,
     },
+    /// Streaks running along `v` around `u` (apple blush streaks): each streak's position,
+    /// width and waviness jittered, broken along its length by noise, so no two are alike.
+    Streaks {
+        /// Number of streaks around, 1 to the texture-size limit.
+        count: u32,
+        /// Mean lit fraction of each streak's share of `u`, `(0, 1]`.
+        width: f32,
+        /// How far a streak's centre, width and waviness vary, `[0, 1]`. Default value: 0.6.
+        #[serde(default = "default_jitter")]
+        jitter: f32,
+        /// Share of each streak's length missing (broken by noise along `v`), `[0, 1)`.
+        /// Default value: 0.3.
+        #[serde(default = "default_breaks")]
+        breaks: f32,
+        /// Distinguishes streak fields of one preset. Default value: 0.
+        #[serde(default)]
+        salt: u32,
+    },
     /// One channel of an embedded PNG over the chart, sampled nearest.
     Image {
         /// The PNG file, base64 (standard alphabet, padding optional).
@@ -294,7 +321,7 @@ pub struct PSystemSpec {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
 pub struct EmissionSpec {
-    /// New particles per day appearing anywhere the mask allows (≥ 0). Default value: 0.
+    /// New particles per day appearing anywhere the mask allows, in `[0, 10000]`. Default value: 0.
     #[serde(default)]
     pub spontaneous_per_day: f32,
     /// New particles per day emitted by each existing particle (≥ 0). Default value: 0.
@@ -331,7 +358,8 @@ pub struct PropagationSpec {
     /// only their own texel). Default value: 0.
     #[serde(default)]
     pub rate_mm_per_day: f32,
-    /// Farthest a particle covers from where it started, in mm along the surface (≥ 0).
+    /// Farthest a particle covers from where it started, in mm along the surface (≥ 0); the
+    /// roughness slow-down counts as distance, so a stopped spot keeps its lobed outline.
     /// Default value: 0.
     #[serde(default)]
     pub distance_mm: f32,
@@ -342,7 +370,8 @@ pub struct PropagationSpec {
     /// Where particles may spread (0 never). Default value: everywhere.
     #[serde(default = "field_one")]
     pub mask: Field,
-    /// Random slow-down per texel in `[0, 0.95]` that roughens the front. Default value: 0.5.
+    /// Slow-down of the front by smooth noise over the surface (cells of half `distance_mm`,
+    /// held to 0.4–8 mm), in `[0, 0.95]`: lobed, irregular outlines. Default value: 0.5.
     #[serde(default = "default_roughness")]
     pub roughness: f32,
 }
@@ -424,7 +453,9 @@ impl AgeingSpec {
         });
         v.field("base", |v| self.base.validate(v, limits));
         v.field("psystems", |v| {
-            v.count_in(self.psystems.len() as u64, 0, MAX_PSYSTEMS as u64);
+            if !v.length_in(self.psystems.len(), 0, MAX_PSYSTEMS) {
+                return;
+            }
             let mut names: BTreeMap<&str, usize> = BTreeMap::new();
             for (i, p) in self.psystems.iter().enumerate() {
                 v.index(i, |v| {
@@ -496,7 +527,9 @@ impl BaseTexture {
         match self {
             BaseTexture::Procedural { gradient, layers } => {
                 v.field("gradient", |v| {
-                    v.count_in(gradient.len() as u64, 0, MAX_KEYS as u64);
+                    if !v.length_in(gradient.len(), 0, MAX_KEYS) {
+                        return;
+                    }
                     let mut last = 0.0f32;
                     for (i, k) in gradient.iter().enumerate() {
                         v.index(i, |v| {
@@ -512,7 +545,9 @@ impl BaseTexture {
                     }
                 });
                 v.field("layers", |v| {
-                    v.count_in(layers.len() as u64, 0, MAX_KEYS as u64);
+                    if !v.length_in(layers.len(), 0, MAX_KEYS) {
+                        return;
+                    }
                     for (i, l) in layers.iter().enumerate() {
                         v.index(i, |v| {
                             v.field("rgb", |v| rgb(v, &l.rgb));
@@ -564,7 +599,9 @@ impl Field {
                 v.field("feather", |v| v.in_range(f64::from(*feather), 0.0, 0.5));
             }
             Field::Gradient { keys, .. } => v.field("keys", |v| {
-                v.count_in(keys.len() as u64, 1, MAX_KEYS as u64);
+                if !v.length_in(keys.len(), 1, MAX_KEYS) {
+                    return;
+                }
                 let mut last = 0.0f32;
                 for (i, k) in keys.iter().enumerate() {
                     v.index(i, |v| {
@@ -611,6 +648,26 @@ impl Field {
                     }
                 });
             }
+            Field::Streaks {
+                count,
+                width,
+                jitter,
+                breaks,
+                ..
+            } => {
+                v.field("count", |v| lattice(v, *count, limits));
+                v.field("width", |v| {
+                    if v.finite(f64::from(*width)) && !(*width > 0.0 && *width <= 1.0) {
+                        v.error(format!("must be in (0, 1] (got {width})"));
+                    }
+                });
+                v.field("jitter", |v| unit(v, *jitter));
+                v.field("breaks", |v| {
+                    if v.finite(f64::from(*breaks)) && !(*breaks >= 0.0 && *breaks < 1.0) {
+                        v.error(format!("must be in [0, 1) (got {breaks})"));
+                    }
+                });
+            }
             Field::Image {
                 png_base64,
                 channel,
@@ -623,7 +680,9 @@ impl Field {
                 v.field("channel", |v| v.count_in(u64::from(*channel), 0, 3));
             }
             Field::Product { of } | Field::Max { of } => v.field("of", |v| {
-                v.count_in(of.len() as u64, 1, MAX_KEYS as u64);
+                if !v.length_in(of.len(), 1, MAX_KEYS) {
+                    return;
+                }
                 for (i, f) in of.iter().enumerate() {
                     v.index(i, |v| f.validate(v, limits, depth + 1));
                 }
@@ -669,7 +728,11 @@ impl PSystemSpec {
         v.field("emission", |v| {
             let e = &self.emission;
             v.field("spontaneous_per_day", |v| {
-                v.non_negative(f64::from(e.spontaneous_per_day))
+                v.in_range(
+                    f64::from(e.spontaneous_per_day),
+                    0.0,
+                    MAX_SPONTANEOUS_PER_DAY,
+                )
             });
             v.field("rate_per_day", |v| {
                 v.non_negative(f64::from(e.rate_per_day))
@@ -693,7 +756,9 @@ impl PSystemSpec {
         v.field("maturation", |v| {
             v.field("keys", |v| {
                 let keys = &self.maturation.keys;
-                v.count_in(keys.len() as u64, 0, MAX_KEYS as u64);
+                if !v.length_in(keys.len(), 0, MAX_KEYS) {
+                    return;
+                }
                 let mut last = 0.0f32;
                 for (i, k) in keys.iter().enumerate() {
                     v.index(i, |v| {
