@@ -61,7 +61,16 @@ namespace Ripe
         public Texture2D Albedo { get { return _albedo; } }
 
         /// <summary>Sets up textures for an item; called by ProduceItem.Build.</summary>
-        public unsafe void Initialise(Preset preset, ulong seed, int size, float startDay, AgeingMode mode, Renderer[] renderers)
+        public void Initialise(Preset preset, ulong seed, int size, float startDay, AgeingMode mode, Renderer[] renderers)
+        {
+            Initialise(preset, seed, size, startDay, mode, renderers, null);
+        }
+
+        /// <summary>As <see cref="Initialise(Preset, ulong, int, float, AgeingMode, Renderer[])"/>,
+        /// with the item's native ageing object made beforehand (a spawner makes a shelf's on worker
+        /// threads): an <see cref="AgeingManager"/> in live and frozen mode, an <see cref="AgeingBake"/>
+        /// in baked mode, of this seed and size; the surface takes ownership. Null: made here.</summary>
+        public unsafe void Initialise(Preset preset, ulong seed, int size, float startDay, AgeingMode mode, Renderer[] renderers, System.IDisposable premade)
         {
             Release();
             _mode = mode;
@@ -69,7 +78,7 @@ namespace Ripe
             _renderers = renderers;
             if (mode == AgeingMode.Baked)
             {
-                _bake = AgeingBake.Create(RipeSession.Preparation(preset, size), seed);
+                _bake = premade as AgeingBake ?? AgeingBake.Create(RipeSession.Preparation(preset, size), seed);
                 // The base is kept as raw sRGB bytes (linear texture): the shader blends as the CPU does.
                 _albedo = NewTexture(size, size, TextureFormat.RGBA32, true, "base");
                 NativeArray<byte> basePixels = _albedo.GetPixelData<byte>(0);
@@ -105,7 +114,9 @@ namespace Ripe
                 foreach (Renderer r in renderers) r.SetPropertyBlock(block);
                 return;
             }
-            _manager = new AgeingManager(RipeSession.Preparation(preset, size), seed);
+            _manager = premade as AgeingManager ?? new AgeingManager(RipeSession.Preparation(preset, size), seed);
+            if (_manager.Size != size)
+                throw new System.ArgumentException("the premade manager is " + _manager.Size + "² texels, the item's texture " + size + "²", "premade");
             _tracker = new LiveAgeingTracker(startDay, _manager.StartDay, _manager.EndDay, _manager.TimeStep);
             _albedo = NewTexture(size, size, TextureFormat.RGBA32, false, "albedo");
             _height = NewTexture(size, size, TileUpload.HeightFormat(), true, "height");

@@ -144,6 +144,14 @@ namespace Ripe
         /// seed and deformity. The caller keeps ownership of both.</summary>
         public void Build(Preset preset, IList<ProduceMesh> lods)
         {
+            Build(preset, lods, null);
+        }
+
+        /// <summary>As <see cref="Build(Preset, IList{ProduceMesh})"/>, with the item's ageing
+        /// object made beforehand (see <see cref="AgeingSurface.Initialise(Preset, ulong, int, float, AgeingMode, Renderer[], System.IDisposable)"/>);
+        /// the item takes ownership of <paramref name="premadeAgeing"/>.</summary>
+        public void Build(Preset preset, IList<ProduceMesh> lods, System.IDisposable premadeAgeing)
+        {
             if (preset == null) throw new System.ArgumentNullException("preset");
             if (lods == null || lods.Count == 0) throw new System.ArgumentException("give at least LOD 0", "lods");
             ProduceMeshInfo info = lods[0].Info;
@@ -152,7 +160,7 @@ namespace Ripe
             Clear();
             _preset = preset;
             _ownsPreset = false;
-            BuildFrom(lods);
+            BuildFrom(lods, premadeAgeing);
         }
 
         /// <summary>Builds from a layout's bake of this item's stimulus: the baked mesh asset (one
@@ -225,7 +233,7 @@ namespace Ripe
         // Domain reload off: the list of enabled items starts empty in each play session.
         internal static void ResetStatics() { s_Active.Clear(); }
 
-        void BuildFrom(IList<ProduceMesh> sources)
+        void BuildFrom(IList<ProduceMesh> sources, System.IDisposable premadeAgeing = null)
         {
             Material material = MakeMaterial();
             _material = material;
@@ -264,7 +272,7 @@ namespace Ripe
             }
             _surface = GetComponent<AgeingSurface>();
             if (_surface == null) _surface = gameObject.AddComponent<AgeingSurface>();
-            _surface.Initialise(_preset, seed, textureSize, startDay, ageing, renderers.ToArray());
+            _surface.Initialise(_preset, seed, textureSize, startDay, ageing, renderers.ToArray(), premadeAgeing);
             MeshArrays lod0 = sources[0].ToArrays(false);
             AddPhysics(_meshes[_meshes.Count - 1], MeshVolume.Of(lod0.Positions, lod0.Indices));
         }

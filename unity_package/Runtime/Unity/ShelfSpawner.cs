@@ -99,14 +99,18 @@ namespace Ripe
                 var defs = new float[group.Count];
                 for (int i = 0; i < group.Count; i++) { seeds[i] = group[i].Seed; defs[i] = group[i].Deformity; }
                 ProduceMesh[][] lods = null;
+                System.IDisposable[] ageingOf = null;
                 try
                 {
                     lods = ProduceMesh.GenerateBatchLods(preset, seeds, defs, 0);
+                    ageingOf = MakeAgeing(preset, seeds);
                     for (int i = 0; i < group.Count; i++)
                     {
                         SlotPlan slot = group[i];
                         ProduceItem item = NewItem(slot, startDays[slot.Slot]);
-                        item.Build(preset, lods[i]);
+                        System.IDisposable mine = ageingOf[i];
+                        ageingOf[i] = null; // the item owns it now
+                        item.Build(preset, lods[i], mine);
                         item.gameObject.SetActive(true);
                         string expected = hashes[slot.Slot];
                         if (!string.IsNullOrEmpty(expected) && expected != item.PresetHash)
@@ -120,6 +124,9 @@ namespace Ripe
                     if (lods != null)
                         foreach (ProduceMesh[] item in lods)
                             foreach (ProduceMesh m in item) m.Dispose();
+                    if (ageingOf != null)
+                        foreach (System.IDisposable a in ageingOf)
+                            if (a != null) a.Dispose();
                 }
             }
 
@@ -163,6 +170,29 @@ namespace Ripe
             item.gameObject.SetActive(true);
             itemOfSlot[slot.Slot] = item;
             return true;
+        }
+
+        // Every item's native ageing object from the species' shared preparation, made on worker
+        // threads (the C ABI allows any number of threads on one preparation): live managers, or
+        // whole bakes in baked mode (a bake runs the item's whole ageing once: the costly part).
+        System.IDisposable[] MakeAgeing(Preset preset, ulong[] seeds)
+        {
+            var made = new System.IDisposable[seeds.Length];
+            AgeingPreparation prep = RipeSession.Preparation(preset, textureSize);
+            bool baked = ageing == AgeingMode.Baked;
+            try
+            {
+                System.Threading.Tasks.Parallel.For(0, seeds.Length, i =>
+                {
+                    made[i] = baked ? (System.IDisposable)AgeingBake.Create(prep, seeds[i]) : new AgeingManager(prep, seeds[i]);
+                });
+            }
+            catch
+            {
+                foreach (System.IDisposable d in made) if (d != null) d.Dispose();
+                throw;
+            }
+            return made;
         }
 
         // A slot's item, configured while its GameObject is inactive: AddComponent on an active
