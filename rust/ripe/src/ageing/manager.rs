@@ -163,7 +163,7 @@ impl Prepared {
             let names: Vec<&str> = self.spec.psystems.iter().map(|p| p.name.as_str()).collect();
             return Err(Error::Unknown {
                 kind: "p-system",
-                name: psystem.to_owned(),
+                name: crate::validate::clip(psystem, crate::validate::MAX_TEXT_BYTES),
                 hint: format!("known: {}", names.join(", ")),
             });
         };
