@@ -139,6 +139,14 @@ fn main() -> ripe::Result<()> {
     let mut seeded = vec![0u32; ITEMS];
     let mut latency = Vec::new();
     let mut next = 0;
+    // What one schedstat read adds to an on-CPU difference (subtracted below).
+    let read_cost = {
+        let mut v: Vec<u64> = (0..201)
+            .filter_map(|_| Some(cpu_ns()?.wrapping_neg().wrapping_add(cpu_ns()?)))
+            .collect();
+        v.sort_unstable();
+        v.get(v.len() / 2).copied().unwrap_or(0)
+    };
     let mut worker_before = shelf.worker_ns();
     let cpu_before = cpu_ns();
     let start = Instant::now();
@@ -183,7 +191,7 @@ fn main() -> ripe::Result<()> {
         });
         main_ms.push(a.elapsed().as_secs_f64() * 1e3);
         if let (Some(c0), Some(c1)) = (c, cpu_ns()) {
-            main_cpu_ms.push((c1 - c0) as f64 / 1e6);
+            main_cpu_ms.push(c1.saturating_sub(c0 + read_cost) as f64 / 1e6);
         }
         let w = shelf.worker_ns();
         worker_ms.push((w - worker_before) as f64 / 1e6);
@@ -204,8 +212,9 @@ fn main() -> ripe::Result<()> {
         Stats(main_ms).line("ms", 1.0)
     );
     println!(
-        "  of which on-CPU:        {} (the rest: preempted)",
-        Stats(main_cpu_ms).line("ms", 1.0)
+        "  of which on-CPU:        {} (schedstat, one read's {:.3} ms taken off; the rest: preempted)",
+        Stats(main_cpu_ms).line("ms", 1.0),
+        read_cost as f64 / 1e6
     );
     println!(
         "  worker time per frame:  {}",

@@ -12,9 +12,11 @@
 //! One step of a group over `(t0, t1]`, each p-system in transition order (sources first):
 //! emission (where and how many, then emit), propagation, departures handed to the transition's
 //! target in the same group; then the maturing bands drop texels older than their ramp.
-//! A session group that holds no particle draws nothing and covers nothing, so it may be made
-//! late and brought up to the current step ([`Group::catch_up`]) with the same result as one made
-//! at the start.
+//! A session p-system that holds no particle draws nothing and covers nothing, so the session
+//! group makes each of its p-systems only when a seed first needs it (with the p-systems its
+//! transitions lead to), brought up to the current step alone ([`Group::ensure`]), with the same
+//! result as one made at the start: a bruise costs one p-system's memory and steps, not all of
+//! them. An absent p-system is a layer that covers nothing.
 
 use std::sync::Arc;
 
@@ -44,7 +46,8 @@ pub(crate) struct SeedEvent {
 /// The p-systems of one group and the scratch their transitions use.
 #[derive(Debug)]
 pub(crate) struct Group {
-    pub ps: Vec<PSystem>,
+    ps: Vec<Option<PSystem>>,
+    seed: u64,
     session: bool,
     departures: Vec<Departure>,
 }
@@ -57,44 +60,74 @@ impl Group {
         Ok(g)
     }
 
-    /// An empty session group of item `seed` brought up to the end of step `steps`.
-    pub fn session(prep: &Arc<Prepared>, seed: u64, steps: u64) -> Result<Group> {
-        let mut g = Self::build(prep, seed, true)?;
-        g.init_phase(prep);
-        g.catch_up(prep, steps);
-        Ok(g)
+    /// An empty session group of item `seed` (its p-systems are made by [`Group::ensure`]).
+    pub fn session(prep: &Arc<Prepared>, seed: u64) -> Group {
+        Group {
+            ps: (0..prep.spec.psystems.len()).map(|_| None).collect(),
+            seed,
+            session: true,
+            departures: Vec::new(),
+        }
     }
 
     fn build(prep: &Arc<Prepared>, seed: u64, session: bool) -> Result<Group> {
         let ps = (0..prep.spec.psystems.len())
-            .map(|k| {
-                PSystem::new(&prep.spec, k, seed, &prep.grid, &prep.limits).map(|mut p| {
-                    if session {
-                        p.initial = 0;
-                        p.spontaneous = 0.0;
-                        p.transition_key = mix64(p.transition_key ^ SESSION_SALT);
-                        p.rng = session_stream(seed, k);
-                    }
-                    p
-                })
-            })
-            .collect::<std::result::Result<Vec<_>, String>>()
-            .map_err(|m| {
-                Error::Invalid(vec![crate::SpecError {
-                    path: "ageing.psystems".into(),
-                    message: m,
-                }])
-            })?;
+            .map(|k| make(prep, seed, k, session).map(Some))
+            .collect::<Result<Vec<_>>>()?;
         Ok(Group {
             ps,
+            seed,
             session,
             departures: Vec::new(),
+        })
+    }
+
+    /// P-system `k` of the group, if made.
+    pub fn get(&self, k: usize) -> Option<&PSystem> {
+        self.ps.get(k).and_then(Option::as_ref)
+    }
+
+    /// Makes session p-system `k` and those its transitions lead to, if not made yet, each
+    /// brought alone to the end of step `steps` (it holds nothing, so nothing else sees it).
+    pub fn ensure(&mut self, prep: &Prepared, k: usize, steps: u64) -> Result<()> {
+        let mut next = Some(k);
+        while let Some(k) = next {
+            if self.ps[k].is_some() {
+                break;
+            }
+            let mut p = make(prep, self.seed, k, self.session)?;
+            let mut sink = Vec::new();
+            let t = prep.step_time(0);
+            step_alone(&mut p, prep, t, t, &mut sink);
+            for s in 0..steps {
+                step_alone(
+                    &mut p,
+                    prep,
+                    prep.step_time(s),
+                    prep.step_time(s + 1),
+                    &mut sink,
+                );
+                sink.clear();
+            }
+            next = p.transition.map(|t| t.to);
+            self.ps[k] = Some(p);
+        }
+        Ok(())
+    }
+
+    /// The `(arrival, departure)` maps of every p-system, consumed (an absent one: never
+    /// covered, nothing departs).
+    pub fn into_maps(self, n: usize) -> impl Iterator<Item = (Vec<f32>, Vec<f32>)> {
+        self.ps.into_iter().map(move |p| match p {
+            Some(p) => (p.arrival, p.departure),
+            None => (vec![f32::INFINITY; n], Vec::new()),
         })
     }
 
     /// Back to the state before the first step (the initial phase run again).
     pub fn reset(&mut self, prep: &Arc<Prepared>, seed: u64) {
         for (k, p) in self.ps.iter_mut().enumerate() {
+            let Some(p) = p else { continue };
             p.reset(seed, k);
             if self.session {
                 // `reset` keeps the counts and keys, but restarts the scheduled stream.
@@ -102,17 +135,6 @@ impl Group {
             }
         }
         self.init_phase(prep);
-    }
-
-    /// Runs steps `0..steps` without rendering (a group that holds nothing covers nothing).
-    fn catch_up(&mut self, prep: &Arc<Prepared>, steps: u64) {
-        let mut sink = Vec::new();
-        for s in 0..steps {
-            let (t0, t1) = (prep.step_time(s), prep.step_time(s + 1));
-            self.run_phase(prep, t0, t1, &mut sink);
-            self.end_step(t1, None);
-            sink.clear();
-        }
     }
 
     /// The initial phase at the start time: p-systems starting then place their particles.
@@ -126,7 +148,7 @@ impl Group {
     /// p-system are pushed to `touched`.
     pub fn run_phase(&mut self, prep: &Prepared, t0: f32, t1: f32, touched: &mut Vec<u32>) {
         for &k in &prep.order {
-            let p = &mut self.ps[k];
+            let Some(p) = &mut self.ps[k] else { continue };
             // 1–3: where and how many, then emit.
             p.emit(&prep.grid, t0, t1);
             // 4: propagate.
@@ -137,8 +159,11 @@ impl Group {
             if let Some(tr) = p.transition {
                 touched.extend(self.departures.iter().map(|d| d.texel as u32));
                 let deps = std::mem::take(&mut self.departures);
-                for d in &deps {
-                    self.ps[tr.to].arrive_from(k, d);
+                // `ensure` made the target with its source.
+                if let Some(to) = &mut self.ps[tr.to] {
+                    for d in &deps {
+                        to.arrive_from(k, d);
+                    }
                 }
                 self.departures = deps;
             }
@@ -148,7 +173,7 @@ impl Group {
     /// After a step ending at `t1`: texels still maturing (they change colour) go to `touched`
     /// when given; those past their ramp leave the band.
     pub fn end_step(&mut self, t1: f32, mut touched: Option<&mut Vec<u32>>) {
-        for p in &mut self.ps {
+        for p in self.ps.iter_mut().flatten() {
             if let Some(t) = touched.as_deref_mut() {
                 t.extend(p.maturing.iter().map(|&(_, i)| i));
             }
@@ -162,9 +187,10 @@ impl Group {
         }
     }
 
-    /// Applies a runtime seed at time `t`; the texels it covered at once go to `touched`.
+    /// Applies a runtime seed at time `t` (p-system `ev.k` made: [`Group::ensure`]); the texels
+    /// it covered at once go to `touched`.
     pub fn apply_seed(&mut self, prep: &Prepared, ev: SeedEvent, t: f32, touched: &mut Vec<u32>) {
-        let p = &mut self.ps[ev.k];
+        let Some(p) = &mut self.ps[ev.k] else { return };
         let before = p.maturing.len();
         p.seed_disc(&prep.grid, ev.texel, ev.radius_mm, t);
         p.propagate(&prep.grid, t);
@@ -177,12 +203,45 @@ impl Group {
             .iter()
             .zip(&prep.ramps)
             .enumerate()
-            .map(|(k, (p, r))| LayerView {
+            .filter_map(|(k, (p, r))| p.as_ref().map(|p| (k, p, r)))
+            .map(|(k, p, r)| LayerView {
                 arrival: &p.arrival,
                 departure: &p.departure,
                 ramp: r,
                 defect: k as u8 + 1,
             })
+    }
+}
+
+/// P-system `k` of item `seed`, scheduled or session flavour.
+fn make(prep: &Prepared, seed: u64, k: usize, session: bool) -> Result<PSystem> {
+    let mut p = PSystem::new(&prep.spec, k, seed, &prep.grid, &prep.limits).map_err(|m| {
+        Error::Invalid(vec![crate::SpecError {
+            path: "ageing.psystems".into(),
+            message: m,
+        }])
+    })?;
+    if session {
+        p.initial = 0;
+        p.spontaneous = 0.0;
+        p.transition_key = mix64(p.transition_key ^ SESSION_SALT);
+        p.rng = session_stream(seed, k);
+    }
+    Ok(p)
+}
+
+/// One p-system's pass over `(t0, t1]` on its own (a session p-system being brought up to date:
+/// nothing arrives from or departs to others), then its maturing band pruned.
+fn step_alone(p: &mut PSystem, prep: &Prepared, t0: f32, t1: f32, sink: &mut Vec<Departure>) {
+    p.emit(&prep.grid, t0, t1);
+    p.propagate(&prep.grid, t1);
+    p.depart(t1, sink);
+    while let Some(&(a, _)) = p.maturing.front() {
+        if t1 - a >= p.ramp_duration {
+            p.maturing.pop_front();
+        } else {
+            break;
+        }
     }
 }
 

@@ -462,7 +462,7 @@ impl Manager {
     /// (including ones that passed on).
     pub fn covered_texels(&self, k: usize) -> u64 {
         self.groups()
-            .map(|g| g.ps.get(k).map_or(0, |p| p.covered))
+            .map(|g| g.get(k).map_or(0, |p| p.covered))
             .sum()
     }
 
@@ -470,19 +470,19 @@ impl Manager {
     /// session layers together.
     pub fn particle_count(&self, k: usize) -> usize {
         self.groups()
-            .map(|g| g.ps.get(k).map_or(0, |p| p.particles.len()))
+            .map(|g| g.get(k).map_or(0, |p| p.particles.len()))
             .sum()
     }
 
     /// Arrival time per texel of scheduled p-system `k` (`f32::INFINITY`: not covered yet).
     pub fn arrival_map(&self, k: usize) -> Option<&[f32]> {
-        self.sched.ps.get(k).map(|p| p.arrival.as_slice())
+        self.sched.get(k).map(|p| p.arrival.as_slice())
     }
 
     /// Departure (transition) time per texel of scheduled p-system `k` (`f32::INFINITY`: none
     /// yet); empty when the p-system has no transition.
     pub fn departure_map(&self, k: usize) -> Option<&[f32]> {
-        self.sched.ps.get(k).map(|p| p.departure.as_slice())
+        self.sched.get(k).map(|p| p.departure.as_slice())
     }
 
     /// Arrival time per texel of p-system `k`'s session layer (what runtime seeds started);
@@ -490,7 +490,7 @@ impl Manager {
     pub fn session_arrival_map(&self, k: usize) -> Option<&[f32]> {
         self.session
             .as_ref()
-            .and_then(|g| g.ps.get(k))
+            .and_then(|g| g.get(k))
             .map(|p| p.arrival.as_slice())
     }
 
@@ -527,10 +527,10 @@ impl Manager {
 
     /// The `(arrival, departure)` maps per layer (scheduled, then session ones), consumed.
     pub(crate) fn into_maps(self) -> Vec<(Vec<f32>, Vec<f32>)> {
+        let n = self.prep.grid.len();
         std::iter::once(self.sched)
             .chain(self.session)
-            .flat_map(|g| g.ps)
-            .map(|p| (p.arrival, p.departure))
+            .flat_map(|g| g.into_maps(n))
             .collect()
     }
 
@@ -605,12 +605,10 @@ impl Manager {
 
     fn apply_seed(&mut self, ev: SeedEvent, render: bool) -> Result<()> {
         let t = self.prep.step_time(ev.step);
-        let g = match &mut self.session {
-            Some(g) => g,
-            None => self
-                .session
-                .insert(Group::session(&self.prep, self.seed, self.steps_done)?),
-        };
+        let g = self
+            .session
+            .get_or_insert_with(|| Group::session(&self.prep, self.seed));
+        g.ensure(&self.prep, ev.k, self.steps_done)?;
         g.apply_seed(&self.prep, ev, t, &mut self.touched);
         if render {
             self.composite_touched(t);

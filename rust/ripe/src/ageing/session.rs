@@ -198,10 +198,12 @@ impl Session {
             texel,
             radius_mm,
         };
-        if self.group.is_none() {
-            let g = Group::session(self.bake.prepared(), self.bake.seed(), self.steps_done)?;
-            self.group = Some(g);
-        }
+        let prep = Arc::clone(self.bake.prepared());
+        let seed = self.bake.seed();
+        let g = self
+            .group
+            .get_or_insert_with(|| Group::session(&prep, seed));
+        g.ensure(&prep, k, self.steps_done)?;
         self.events.push(ev);
         self.apply(ev);
         self.refresh();
