@@ -39,6 +39,7 @@ pub struct Bake {
     ramps: Vec<Ramp>,
     arrival: Vec<Vec<f32>>,
     departure: Vec<Vec<f32>>,
+    coverage: Vec<Vec<u8>>,
     tiles: Vec<Vec<f32>>,
 }
 
@@ -84,7 +85,12 @@ impl Bake {
         let prep = Arc::clone(m.prepared());
         let seed = m.seed();
         let s = prep.grid.size as usize;
-        let (arrival, departure): (Vec<_>, Vec<_>) = m.into_maps().into_iter().unzip();
+        let (mut arrival, mut departure, mut coverage) = (Vec::new(), Vec::new(), Vec::new());
+        for (a, d, c) in m.into_maps() {
+            arrival.push(a);
+            departure.push(d);
+            coverage.push(c);
+        }
         let tiles = arrival.iter().map(|a| composite::tile_min(a, s)).collect();
         let n = prep.spec.psystems.len().max(1);
         let layer_psystem: Vec<usize> = (0..arrival.len()).map(|l| l % n).collect();
@@ -99,6 +105,7 @@ impl Bake {
             ramps,
             arrival,
             departure,
+            coverage,
             tiles,
         }
     }
@@ -173,6 +180,12 @@ impl Bake {
     /// empty when the p-system has no transition.
     pub fn departure_map(&self, k: usize) -> Option<&[f32]> {
         self.departure.get(k).map(Vec::as_slice)
+    }
+
+    /// Coverage per texel of p-system `k`, 0–255 (the share of the texel its region takes up,
+    /// multiplying the ramp's opacity: anti-aliased outlines); `None` for an unknown `k`.
+    pub fn coverage_map(&self, k: usize) -> Option<&[u8]> {
+        self.coverage.get(k).map(Vec::as_slice)
     }
 
     /// [`Bake::arrival_map`] quantised to `u16` (see the module doc for the scale).
@@ -266,11 +279,13 @@ impl Bake {
             .zip(&self.departure)
             .zip(&self.ramps)
             .zip(&self.layer_psystem)
-            .map(|(((a, d), r), &k)| LayerView {
+            .zip(&self.coverage)
+            .map(|((((a, d), r), &k), c)| LayerView {
                 arrival: a,
                 departure: d,
                 ramp: r,
                 defect: k as u8 + 1,
+                coverage: c,
             })
             .collect()
     }

@@ -115,12 +115,12 @@ impl Group {
         Ok(())
     }
 
-    /// The `(arrival, departure)` maps of every p-system, consumed (an absent one: never
-    /// covered, nothing departs).
-    pub fn into_maps(self, n: usize) -> impl Iterator<Item = (Vec<f32>, Vec<f32>)> {
+    /// The `(arrival, departure, coverage)` maps of every p-system, consumed (an absent one:
+    /// never covered, nothing departs, coverage 0).
+    pub fn into_maps(self, n: usize) -> impl Iterator<Item = (Vec<f32>, Vec<f32>, Vec<u8>)> {
         self.ps.into_iter().map(move |p| match p {
-            Some(p) => (p.arrival, p.departure),
-            None => (vec![f32::INFINITY; n], Vec::new()),
+            Some(p) => (p.arrival, p.departure, p.cov),
+            None => (vec![f32::INFINITY; n], Vec::new(), vec![0; n]),
         })
     }
 
@@ -209,6 +209,7 @@ impl Group {
                 departure: &p.departure,
                 ramp: r,
                 defect: k as u8 + 1,
+                coverage: &p.cov,
             })
     }
 }

@@ -525,8 +525,9 @@ impl Manager {
         self.time = f64::from(self.prep.spec.end_days);
     }
 
-    /// The `(arrival, departure)` maps per layer (scheduled, then session ones), consumed.
-    pub(crate) fn into_maps(self) -> Vec<(Vec<f32>, Vec<f32>)> {
+    /// The `(arrival, departure, coverage)` maps per layer (scheduled, then session ones),
+    /// consumed.
+    pub(crate) fn into_maps(self) -> Vec<(Vec<f32>, Vec<f32>, Vec<u8>)> {
         let n = self.prep.grid.len();
         std::iter::once(self.sched)
             .chain(self.session)
