@@ -518,18 +518,28 @@ def flat_integer_varyings(path, stage):
 
 
 def disassemble(runner, spv):
-    rc, out = runner.run(["spirv-dis", "--raw-id", spv])
+    rc, out = runner.run(["spirv-dis", spv])
     return out if rc == 0 else ""
 
 
 def check_compiled(runner, program, target, version, keywords, stage, spv, what):
-    if stage != "vertex":
-        return
     stereo_i = "STEREO_INSTANCING_ON" in keywords and stereo_instancing_enabled(target, version)
     stereo_m = "STEREO_MULTIVIEW_ON" in keywords and multiview_enabled(target)
     if not (stereo_i or stereo_m):
         return
     dis = disassemble(runner, spv)
+    # The eye index is a static the stage must set (UnitySetupInstanceID in the vertex stage,
+    # UNITY_SETUP_STEREO_EYE_INDEX_POST_VERTEX in the fragment); HLSL zero-initialises statics,
+    # so unset it is 0 and the compiler folds it away: the right eye then reads the left eye's
+    # slice of eye-indexed screen textures (screen-space shadows, SSAO) and camera position.
+    if stage == "fragment":
+        # An eye-indexed texture array that survived dead-code removal is sampled. (The per-eye
+        # camera position cannot be told apart this way: glslang keeps every loose uniform.)
+        per_eye = re.search(r"OpTypeImage %\S+ 2D \d 1 ", dis)
+        if per_eye and not re.search(r"OpStore %unity_StereoEyeIndex\b", dis):
+            runner.fail(what + " [stereo]", "the fragment stage samples an eye-indexed texture array (screen-space shadows, SSAO) but never sets the eye index (UNITY_SETUP_STEREO_EYE_INDEX_POST_VERTEX missing): both eyes read eye 0")
+    if stage != "vertex":
+        return
     if "unity_StereoMatrixVP" not in dis:
         runner.fail(what + " [stereo]", "the vertex stage does not read unity_StereoMatrixVP: it draws both eyes from one eye's view")
     if stereo_i:
@@ -664,6 +674,8 @@ def main():
     ap.add_argument("--shader", action="append", help="check only these .shader files")
     ap.add_argument("--jobs", type=int, default=int(os.environ.get("RIPE_SHADER_JOBS", "2")))
     ap.add_argument("--quick", action="store_true", help="per target and version: no keywords, then each stereo mode alone (harness self-tests)")
+    ap.add_argument("--with", dest="with_keywords", default="", help="--quick: add these keywords (comma-separated) where the pass declares them")
+    ap.add_argument("--pass", dest="pass_name", help="only passes with this Name")
     ap.add_argument("--shard", help="I/N: only every N-th variant starting at I (split --full across machines)")
     ap.add_argument("--no-slang", action="store_true")
     ap.add_argument("--keep", help="keep the compiled files in this directory")
@@ -693,6 +705,8 @@ def main():
                 runner.fail(p.label, "no #pragma vertex / fragment")
                 continue
             programs.append(p)
+    if args.pass_name:
+        programs = [p for p in programs if p.pass_name == args.pass_name]
     programs = merge_families(programs)
     tasks = []
     counts = {}
@@ -702,7 +716,9 @@ def main():
             f.write(source_for(program))
         chosen = variants(program, args.full)
         if args.quick:
-            chosen = [(t, v, k) for t in TARGETS for v in program.versions()
+            declared = set(w for _, vals in program.sets for v in vals for w in v.split())
+            extra = tuple(k for k in args.with_keywords.split(",") if k and k in declared)
+            chosen = [(t, v, k + extra) for t in TARGETS for v in program.versions()
                       for k in [()] + [(st,) for st in TARGETS[t]["stereo"]]]
         if args.shard:
             i, n = (int(x) for x in args.shard.split("/"))

@@ -69,6 +69,27 @@ else
   echo "$out" | tail -20; bad "known bad: the shaders without stereo support were not caught by the stereo checks"
 fi
 
+# The eye index must be set up in the fragment before eye-indexed screen textures are read: the
+# package's URP shader with UNITY_SETUP_STEREO_EYE_INDEX_POST_VERTEX taken out of its forward
+# fragment must fail (screen-space shadows and SSAO in stereo variants).
+tmp=$(mktemp -d)
+cp unity_package/Runtime/Shaders/*.hlsl unity_package/Runtime/Shaders/*.cginc unity_package/Runtime/Shaders/RipeProduceURP.shader "$tmp/"
+python3 - "$tmp/RipeProduceURP.hlsl" <<'PY'
+import sys
+p = sys.argv[1]
+s = open(p).read()
+i = s.index("half4 RipeForwardFragment")
+j = s.index("UNITY_SETUP_STEREO_EYE_INDEX_POST_VERTEX(input);", i)
+open(p, "w").write(s[:j] + s[j + len("UNITY_SETUP_STEREO_EYE_INDEX_POST_VERTEX(input);"):])
+PY
+out=$(python3 "$py" --quick --no-slang --pass ForwardLit --with _MAIN_LIGHT_SHADOWS_SCREEN,_SCREEN_SPACE_OCCLUSION --shader "$tmp/RipeProduceURP.shader" 2>&1)
+if [ $? -ne 0 ] && grep -q "never sets the eye index" <<<"$out" && ! grep -q "\[glslang HLSL\]" <<<"$out"; then
+  ok "known bad: a forward fragment without UNITY_SETUP_STEREO_EYE_INDEX_POST_VERTEX fails the stereo check ($(grep -c 'never sets the eye index' <<<"$out") variants)"
+else
+  echo "$out" | tail -20; bad "known bad: the missing fragment eye-index setup was not caught"
+fi
+rm -rf "$tmp"
+
 # 3. The package's shaders, the covering subset, per pipeline (the live and baked shader of a
 # pipeline differ only by RIPE_BAKED, which the covering array treats as one more keyword).
 jobs=$(nproc 2>/dev/null || echo 2)
@@ -79,14 +100,14 @@ for pair in "RipeProduce.shader RipeProduceBaked.shader" "RipeProduceURP.shader 
   if out=$(python3 "$py" --jobs "$jobs" --shader "$sd/$1" --shader "$sd/$2" 2>&1); then
     ok "$name: $(grep -aE '^[0-9]+ variants' <<<"$out")"
   else
-    grep -av '^  ' <<<"$out" | head -60
+    grep -av '^  Ripe' <<<"$out" | head -80
     bad "$name: $(grep -aE '^[0-9]+ failures' <<<"$out")"
   fi
   grep -aE '^  Ripe|^note' <<<"$out" | sed 's/^/    /'
 done
 others=$(ls "$sd"/*.shader | grep -vE '/(RipeProduce|RipeProduceBaked|RipeProduceURP|RipeProduceBakedURP)\.shader$' || true)
 for shader in $others; do
-  if out=$(python3 "$py" --jobs "$jobs" --shader "$shader" 2>&1); then ok "$(basename "$shader"): $(grep -aE '^[0-9]+ variants' <<<"$out")"; else grep -av '^  ' <<<"$out" | head -60; bad "$(basename "$shader")"; fi
+  if out=$(python3 "$py" --jobs "$jobs" --shader "$shader" 2>&1); then ok "$(basename "$shader"): $(grep -aE '^[0-9]+ variants' <<<"$out")"; else grep -av '^  Ripe' <<<"$out" | head -80; bad "$(basename "$shader")"; fi
 done
 echo "shader suite: $(( $(date +%s) - start )) s"
 finish
