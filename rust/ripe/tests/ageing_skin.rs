@@ -54,7 +54,9 @@ fn grid_share(img: &[f32], metric: &SurfaceMetric, rows: std::ops::Range<usize>)
             if e <= 0.0 {
                 continue;
             }
-            let deg = f64::from(gy.atan2(gx)).to_degrees().rem_euclid(45.0);
+            let deg = f64::from(libm::atan2f(gy, gx))
+                .to_degrees()
+                .rem_euclid(45.0);
             if !(5.0..=40.0).contains(&deg) {
                 near += e;
             }
@@ -166,9 +168,9 @@ fn a_front_from_a_point_is_round_in_mm() {
     for deg in (0..360).step_by(5) {
         let th = (deg as f32).to_radians();
         let r = 15.0; // mm
-        let x = (cx as f32 + r * th.cos() / mu).round() as usize;
-        let y = (cy as f32 + r * th.sin() / mv).round() as usize;
-        let d = ((x as f32 - cx as f32) * mu).hypot((y as f32 - cy as f32) * mv);
+        let x = (cx as f32 + r * libm::cosf(th) / mu).round() as usize;
+        let y = (cy as f32 + r * libm::sinf(th) / mv).round() as usize;
+        let d = libm::hypotf((x as f32 - cx as f32) * mu, (y as f32 - cy as f32) * mv);
         let t = arr[y * size as usize + x] - t0;
         worst = worst.max((t - d).abs() / d);
     }
