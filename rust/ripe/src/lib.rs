@@ -41,14 +41,16 @@ use stages::{ageing, atlas, rng, shape, validate};
 
 pub use error::{Error, Result};
 pub use limits::Limits;
-pub use mesh::{Aabb, Mesh, Variant};
+pub use mesh::{Aabb, Mesh, PartKind, PartRange, Variant};
 pub use species::{MAX_PRESET_BYTES, Species};
 #[doc(inline)]
 pub use stages::ageing::{
     AgeingSpec, Bake, Manager as AgeingManager, Prepared as PreparedAgeing, Rect,
 };
 #[doc(inline)]
-pub use stages::shape::{ShapeSpec, generate, generate_batch};
+pub use stages::shape::{
+    ShapeSpec, generate, generate_batch, generate_batch_with_limits, generate_with_limits,
+};
 #[doc(inline)]
 pub use stages::validate::SpecError;
 

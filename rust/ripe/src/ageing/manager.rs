@@ -201,11 +201,16 @@ impl Prepared {
     }
 }
 
-/// The surface metric of `species`' base shape at `size` texels, `size` checked against the
-/// default limits first: the shared step of [`Manager::new`] and [`super::Bake::new`].
-pub(crate) fn species_metric(species: &Species, size: u32) -> Result<SurfaceMetric> {
-    check_size(size, &Limits::default())?;
-    crate::shape::surface_metric(&species.shape, size)
+/// The surface metric of `species`' base shape at `size` texels, `size` checked against
+/// `limits` first: the shared step of [`Manager::new_with_limits`] and
+/// [`super::Bake::new_with_limits`].
+pub(crate) fn species_metric(
+    species: &Species,
+    size: u32,
+    limits: &Limits,
+) -> Result<SurfaceMetric> {
+    check_size(size, limits)?;
+    crate::shape::surface_metric_with_limits(&species.shape, size, limits)
 }
 
 pub(crate) fn check_size(size: u32, limits: &Limits) -> Result<()> {
@@ -288,7 +293,21 @@ impl Manager {
     /// Errors: `size` out of range ([`Error::Argument`]), an invalid ageing spec, or the metric's
     /// own errors.
     pub fn new(species: &Species, seed: u64, size: u32) -> Result<Manager> {
-        Self::with_metric(species, seed, size, species_metric(species, size)?)
+        Self::new_with_limits(species, seed, size, &Limits::default())
+    }
+
+    /// [`Manager::new`] under the caller's `limits`: `size` is bounded by
+    /// `limits.max_texture_size`, and the spec is validated and its fields and images compiled
+    /// under them. (With a metric of your own, [`Prepared::new`] takes limits, then
+    /// [`Manager::from_prepared`].)
+    pub fn new_with_limits(
+        species: &Species,
+        seed: u64,
+        size: u32,
+        limits: &Limits,
+    ) -> Result<Manager> {
+        let metric = species_metric(species, size, limits)?;
+        Self::from_prepared(&Prepared::new(&species.ageing, &metric, limits)?, seed)
     }
 
     /// As [`Manager::new`] with a given surface metric (whose `size` must equal `size`).
@@ -301,7 +320,8 @@ impl Manager {
         Self::from_spec(&species.ageing, seed, size, &metric)
     }
 
-    /// As [`Manager::with_metric`] from an ageing spec alone (validated here).
+    /// As [`Manager::with_metric`] from an ageing spec alone (validated here), under the default
+    /// limits.
     pub fn from_spec(
         spec: &AgeingSpec,
         seed: u64,
@@ -462,7 +482,7 @@ impl Manager {
     /// (including ones that passed on).
     pub fn covered_texels(&self, k: usize) -> u64 {
         self.groups()
-            .map(|g| g.ps.get(k).map_or(0, |p| p.covered))
+            .map(|g| g.get(k).map_or(0, |p| p.covered))
             .sum()
     }
 
@@ -470,19 +490,19 @@ impl Manager {
     /// session layers together.
     pub fn particle_count(&self, k: usize) -> usize {
         self.groups()
-            .map(|g| g.ps.get(k).map_or(0, |p| p.particles.len()))
+            .map(|g| g.get(k).map_or(0, |p| p.particles.len()))
             .sum()
     }
 
     /// Arrival time per texel of scheduled p-system `k` (`f32::INFINITY`: not covered yet).
     pub fn arrival_map(&self, k: usize) -> Option<&[f32]> {
-        self.sched.ps.get(k).map(|p| p.arrival.as_slice())
+        self.sched.get(k).map(|p| p.arrival.as_slice())
     }
 
     /// Departure (transition) time per texel of scheduled p-system `k` (`f32::INFINITY`: none
     /// yet); empty when the p-system has no transition.
     pub fn departure_map(&self, k: usize) -> Option<&[f32]> {
-        self.sched.ps.get(k).map(|p| p.departure.as_slice())
+        self.sched.get(k).map(|p| p.departure.as_slice())
     }
 
     /// Arrival time per texel of p-system `k`'s session layer (what runtime seeds started);
@@ -490,7 +510,7 @@ impl Manager {
     pub fn session_arrival_map(&self, k: usize) -> Option<&[f32]> {
         self.session
             .as_ref()
-            .and_then(|g| g.ps.get(k))
+            .and_then(|g| g.get(k))
             .map(|p| p.arrival.as_slice())
     }
 
@@ -528,10 +548,10 @@ impl Manager {
     /// The `(arrival, departure, coverage)` maps per layer (scheduled, then session ones),
     /// consumed.
     pub(crate) fn into_maps(self) -> Vec<(Vec<f32>, Vec<f32>, Vec<u8>)> {
+        let n = self.prep.grid.len();
         std::iter::once(self.sched)
             .chain(self.session)
-            .flat_map(|g| g.ps)
-            .map(|p| (p.arrival, p.departure, p.cov))
+            .flat_map(|g| g.into_maps(n))
             .collect()
     }
 
@@ -606,12 +626,10 @@ impl Manager {
 
     fn apply_seed(&mut self, ev: SeedEvent, render: bool) -> Result<()> {
         let t = self.prep.step_time(ev.step);
-        let g = match &mut self.session {
-            Some(g) => g,
-            None => self
-                .session
-                .insert(Group::session(&self.prep, self.seed, self.steps_done)?),
-        };
+        let g = self
+            .session
+            .get_or_insert_with(|| Group::session(&self.prep, self.seed));
+        g.ensure(&self.prep, ev.k, self.steps_done)?;
         g.apply_seed(&self.prep, ev, t, &mut self.touched);
         if render {
             self.composite_touched(t);

@@ -88,7 +88,7 @@ pub fn surface_deviation(
     let item = Prepared::new(positions, triangles, "item")?;
     let base = &reference.surface;
     // 1–2. Volume scale and centroids.
-    let s = (base.volume / item.volume).cbrt();
+    let s = libm::cbrt(base.volume / item.volume);
     let mut rot = DQuat::IDENTITY;
     let mut t = base.centroid;
     let place = |rot: DQuat, t: DVec3, p: Vec3| -> Vec3 {

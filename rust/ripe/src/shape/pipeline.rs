@@ -26,7 +26,7 @@ use super::deviation::{self, Reference, SurfaceDeviation};
 use super::sample::{self, Skeleton};
 use super::subdivide::subdivide;
 use super::sweep::{self, Tube};
-use super::{ShapeSpec, StageTimings, SurfaceSettings, SweepMesh, check, decimate, surface};
+use super::{ShapeSpec, StageTimings, SurfaceSettings, SweepMesh, check, decimate, parts, surface};
 use crate::atlas::{self, SurfaceMetric};
 use crate::{Error, Limits, Result, Species, Variant};
 use std::sync::Arc;
@@ -36,13 +36,32 @@ pub const DEVIATION_GRID_U: usize = 32;
 /// Points along the body in the deviation grid.
 pub const DEVIATION_GRID_V: usize = 31;
 
-/// Generates the variant `(species, seed, deformity)`. Deterministic: the same inputs give the
-/// same bytes on every run and thread count.
+/// Generates the variant `(species, seed, deformity)` under the default [`Limits`].
+/// Deterministic: the same inputs give the same bytes on every run, thread count and machine.
 pub fn generate(species: &Species, seed: u64, deformity: f32) -> Result<Variant> {
-    generate_timed(species, seed, deformity, &mut StageTimings::default())
+    generate_with_limits(species, seed, deformity, &Limits::default())
 }
 
-/// [`generate`], recording each stage's duration in `timings` (stages `sample`, `sweep`,
+/// [`generate`] under the caller's `limits`, which bound every stage: spawned nodes and spawn
+/// depth (the sampler stops spawning there, deterministically), marching-cubes cells and
+/// triangles ([`Error::Limit`] when the shape would need more). Pass the limits the preset was
+/// parsed with ([`Species::from_json_with_limits`]) so that parsing and generating agree.
+pub fn generate_with_limits(
+    species: &Species,
+    seed: u64,
+    deformity: f32,
+    limits: &Limits,
+) -> Result<Variant> {
+    generate_timed(
+        species,
+        seed,
+        deformity,
+        limits,
+        &mut StageTimings::default(),
+    )
+}
+
+/// [`generate_with_limits`], recording each stage's duration in `timings` (stages `sample`, `sweep`,
 /// `subdivide`, then those of [`surface::build_surface`], then `decimate`, `verify` and
 /// `deviation`).
 ///
@@ -55,19 +74,20 @@ pub fn generate_timed(
     species: &Species,
     seed: u64,
     deformity: f32,
+    limits: &Limits,
     timings: &mut StageTimings,
 ) -> Result<Variant> {
     check_deformity(deformity)?;
-    let limits = Limits::default();
     let spec = &species.shape;
-    let skel = timings.time("sample", || sample::sample(spec, seed, deformity, &limits))?;
-    let mesh_a = build_mesh_a(spec, &skel, &limits, timings)?;
+    let skel = timings.time("sample", || sample::sample(spec, seed, deformity, limits))?;
+    let mesh_a = build_mesh_a(spec, &skel, limits, timings)?;
     let settings = surface_settings(spec);
-    let mesh_b = surface::build_surface(&mesh_a, &settings, &limits, timings)?;
+    let mesh_b = surface::build_surface(&mesh_a, &settings, limits, timings)?;
     let measure = timings.time("deviation", || measure_skin(spec, &mesh_b))?;
-    let lods = timings.time("decimate", || {
+    let mut lods = timings.time("decimate", || {
         decimate::lod_chain(&mesh_b, &spec.mesh.lod_triangles)
     })?;
+    timings.time("parts", || add_parts(&mut lods, spec, &skel))?;
     timings.time("verify", || verify_lods(&lods, spec))?;
     Ok(Variant {
         species_id: species.id.clone(),
@@ -82,9 +102,48 @@ pub fn generate_timed(
     })
 }
 
-/// Fails when a LOD is not a watertight surface of sphere topology (see [`generate_timed`]).
+/// Appends the skeleton's stalks and sepals to every LOD that keeps them ([`parts`]).
+fn add_parts(lods: &mut [crate::Mesh], spec: &ShapeSpec, skel: &Skeleton) -> Result<()> {
+    if skel.parts.is_empty() {
+        return Ok(());
+    }
+    let body = Tube::new(skel, 0)?;
+    for (k, lod) in lods.iter_mut().enumerate() {
+        let target = spec.mesh.lod_triangles.get(k).copied().unwrap_or(0);
+        let meshes = parts::build_parts(skel, &body, parts::Detail::for_lod(k, target))?;
+        parts::append_parts(lod, &meshes);
+    }
+    Ok(())
+}
+
+/// Fails when the skin of a LOD, or one of its parts, is not a watertight surface of sphere
+/// topology (see [`generate_timed`]).
 fn verify_lods(lods: &[crate::Mesh], spec: &ShapeSpec) -> Result<()> {
     for (k, lod) in lods.iter().enumerate() {
+        for (i, p) in lod.parts.iter().enumerate() {
+            let r =
+                check::check_mesh(&lod.sub_mesh(p.first_index as usize, p.index_count as usize));
+            if !r.is_watertight_sphere() {
+                return Err(Error::Geometry(format!(
+                    "LOD{k} part {i} ({}) is not a closed 2-manifold of sphere topology ({}                      boundary edges, {} non-manifold edges, {} inconsistent edges, {} degenerate                      triangles, Euler characteristic {}, volume {:.3e} m³, {} UVs out of range):                      check the sizes in shape.parts",
+                    p.kind.name(),
+                    r.boundary_edges,
+                    r.non_manifold_edges,
+                    r.inconsistent_edges,
+                    r.degenerate_triangles,
+                    r.euler_characteristic,
+                    r.signed_volume,
+                    r.uvs_out_of_range,
+                )));
+            }
+        }
+        let skin;
+        let lod = if lod.parts.is_empty() {
+            lod
+        } else {
+            skin = lod.sub_mesh(0, lod.skin_index_count());
+            &skin
+        };
         let r = check::check_mesh(lod);
         if !r.is_watertight_sphere() {
             return Err(Error::Geometry(format!(
@@ -239,6 +298,17 @@ pub fn generate_batch(
     threads: usize,
     progress: &(dyn Fn(usize, usize) -> bool + Sync),
 ) -> Result<Vec<Variant>> {
+    generate_batch_with_limits(species, items, threads, &Limits::default(), progress)
+}
+
+/// [`generate_batch`] under the caller's `limits` (see [`generate_with_limits`]).
+pub fn generate_batch_with_limits(
+    species: &Species,
+    items: &[(u64, f32)],
+    threads: usize,
+    limits: &Limits,
+    progress: &(dyn Fn(usize, usize) -> bool + Sync),
+) -> Result<Vec<Variant>> {
     if threads == 0 {
         return Err(Error::argument("threads", "must be at least 1"));
     }
@@ -261,7 +331,7 @@ pub fn generate_batch(
                 return;
             }
             let (seed, deformity) = items[i];
-            let r = generate(species, seed, deformity);
+            let r = generate_with_limits(species, seed, deformity, limits);
             let failed = r.is_err();
             if let Ok(mut slots) = results.lock() {
                 slots[i] = Some(r);
@@ -309,7 +379,15 @@ const METRIC_GRID: usize = 48;
 /// else the body's median. Texels outside every chart get the body's median. Values are at least
 /// 0.001 mm (the poles' `u` step would be 0).
 pub fn surface_metric(shape: &ShapeSpec, size: u32) -> Result<SurfaceMetric> {
-    let limits = Limits::default();
+    surface_metric_with_limits(shape, size, &Limits::default())
+}
+
+/// [`surface_metric`] with `size` bounded by the caller's `limits.max_texture_size`.
+pub fn surface_metric_with_limits(
+    shape: &ShapeSpec,
+    size: u32,
+    limits: &Limits,
+) -> Result<SurfaceMetric> {
     if size == 0 || size > limits.max_texture_size {
         return Err(Error::argument(
             "size",
@@ -341,7 +419,8 @@ pub fn surface_metric(shape: &ShapeSpec, size: u32) -> Result<SurfaceMetric> {
         for x in 0..size as usize {
             let uv = [(x as f32 + 0.5) * texel, (y as f32 + 0.5) * texel];
             let k = y * size as usize + x;
-            let Some(chart) = atlas::chart_at(uv) else {
+            let Some(chart) = atlas::chart_at(uv).filter(|&c| c <= atlas::BRANCH_SLOTS) else {
+                // Outside every chart, or in a part region (parts do not age).
                 mm_u[k] = median * texel * 1e3;
                 mm_v[k] = median * texel * 1e3;
                 continue;
