@@ -308,7 +308,9 @@ namespace Ripe.Tests.Lifecycle
             clock.JumpToDay(bruiseDay + 0.1);
             StandIn.Frame();
             AssertShown(item, size, bruiseDay, uv);
-            Assert.IsTrue(item.StartBruiseAt(item.transform.position), "a squeeze at the item's centre finds its surface");
+            Bounds lb = item.LocalBounds;
+            Vector3 side = item.transform.TransformPoint(new Vector3(lb.max.x + 0.01f, lb.center.y, lb.center.z));
+            Assert.IsTrue(item.StartBruiseAt(side), "a squeeze beside the item's side finds its skin");
         }
 
         [Test] public void TilesReachTheGpuAsTheNativeTextureShowsThem() { Run(96, true, true); }

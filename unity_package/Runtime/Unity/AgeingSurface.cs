@@ -142,11 +142,20 @@ namespace Ripe
         }
 
         /// <summary>Seeds the preset's bruise p-system at (u, v) with a radius in metres on the
-        /// surface; false in baked or frozen mode (a bake is a fixed recording).</summary>
+        /// surface; false in baked or frozen mode (a bake is a fixed recording) and where (u, v) lies on no ageing chart (a stalk or sepal).</summary>
         public bool StartBruise(float u, float v, float radius)
         {
             if (_mode != AgeingMode.Live || _manager == null) return false;
-            _manager.SeedParticles(AgeingManager.BruisePSystem, u, v, radius);
+            try
+            {
+                _manager.SeedParticles(AgeingManager.BruisePSystem, u, v, radius);
+            }
+            catch (RipeException e)
+            {
+                // (u, v) on no ageing chart: a part (stalk, sepal) was squeezed, not the skin.
+                if (e.Error != RipeError.InvalidArgument) throw;
+                return false;
+            }
             _tracker.Invalidate(); // show it at the next update
             return true;
         }
