@@ -111,7 +111,7 @@ pub fn build_parts(skel: &Skeleton, body: &Tube, detail: Detail) -> Result<Vec<P
                 let (e1, e2) = axis.any_orthonormal_pair();
                 for k in 0..count {
                     let az = azimuth + k as f32 * std::f32::consts::TAU / count as f32;
-                    let side = e1 * az.cos() + e2 * az.sin();
+                    let side = e1 * libm::cosf(az) + e2 * libm::sinf(az);
                     let base = if count > 1 {
                         pole + side * spread
                     } else {
@@ -162,7 +162,7 @@ fn stalk_rings(
     detail: Detail,
 ) -> Vec<Ring> {
     // The lean and the bend turn the direction from `axis` towards `side`.
-    let dir_at = |angle: f32| axis * angle.cos() + side * angle.sin();
+    let dir_at = |angle: f32| axis * libm::cosf(angle) + side * libm::sinf(angle);
     let binormal = axis.cross(side).normalize_or(axis.any_orthonormal_vector());
     let total = embed + length;
     let n = detail.stalk_rings.max(3);
@@ -227,13 +227,13 @@ fn sepal_rings(
             // at the end.
             let e_v = if end == 0 { along } else { -along };
             let normal = around.cross(e_v).normalize_or(Vec3::Y);
-            let lift = 0.5 * thickness + 3e-4 + 0.5 * length * curl.sin() * f * f * f;
+            let lift = 0.5 * thickness + 3e-4 + 0.5 * length * libm::sinf(curl) * f * f * f;
             // Widest at a third, closing to a narrow tip.
             let w = width
                 * 0.5
-                * (0.35 + 0.65 * (std::f32::consts::PI * (0.25 + 0.75 * f)).sin().max(0.0));
+                * (0.35 + 0.65 * libm::sinf(std::f32::consts::PI * (0.25 + 0.75 * f)).max(0.0));
             let w = w.max(0.12 * width);
-            let t = (along + normal * (1.5 * curl.sin() * f * f)).normalize_or(along);
+            let t = (along + normal * (1.5 * libm::sinf(curl) * f * f)).normalize_or(along);
             let side = normal.cross(t).normalize_or(around.normalize_or(Vec3::X));
             Ring {
                 centre: p + normal * lift,
@@ -280,7 +280,7 @@ fn tube_mesh(rings: &[Ring], m: usize, kind: PartKind) -> Result<PartMesh> {
         let mut seam = Vec3::ZERO;
         for j in 0..=m {
             let th = (j % m) as f32 * std::f32::consts::TAU / m as f32;
-            let (c, s) = (th.cos(), th.sin());
+            let (c, s) = (libm::cosf(th), libm::sinf(th));
             let p = if j == m {
                 seam
             } else {
