@@ -111,6 +111,17 @@ for shader in "Ripe/Produce" "Ripe/Produce Baked" "Ripe/URP/Produce" "Ripe/URP/P
   if grep -rqF "Shader \"$shader\"" "$pkg/Runtime/Shaders"; then ok "shader \"$shader\" exists"; else bad "shader \"$shader\" is missing from Runtime/Shaders"; fi
 done
 
+# The Resources materials (what keeps the shaders in a player) reference shaders of the package by GUID.
+mat_bad=$(for m in "$pkg"/Runtime/Resources/Ripe/*.mat; do
+  g=$(sed -n 's/.*m_Shader: {fileID: 4800000, guid: \([0-9a-f]\{32\}\), type: 3}.*/\1/p' "$m")
+  grep -lq "^guid: ${g:-none}$" "$pkg"/Runtime/Shaders/*.shader.meta 2>/dev/null || echo "$m"
+done)
+if [ -z "$mat_bad" ] && ls "$pkg"/Runtime/Resources/Ripe/*.mat >/dev/null 2>&1; then
+  ok "every Resources material references a shader of the package"
+else
+  echo "$mat_bad"; bad "Resources materials whose shader GUID is no shader's .meta (files above)"
+fi
+
 # 4. NUnit tests on Mono against the real library.
 mapfile -t test_src < <(find "$pkg/Tests/Runtime" -name '*.cs' | sort)
 cp "$nunit_dll" "$build/"
