@@ -65,6 +65,16 @@
 #define RIPE_MAX_LIVE_HANDLES 16777216
 
 /**
+ * Kind of a part range: a stalk-like tube (stalk, banana neck and tip, carrot crown stub).
+ */
+#define RIPE_PART_STALK 1
+
+/**
+ * Kind of a part range: one sepal of a calyx.
+ */
+#define RIPE_PART_CALYX 2
+
+/**
  * In `ripe_mesh_generate_batch`, asks for every LOD of each item instead of one.
  */
 #define RIPE_ALL_LODS 4294967295
@@ -385,6 +395,27 @@ typedef struct RipeVertexLayout {
      */
     int32_t uv_offset;
 } RipeVertexLayout;
+
+/**
+ * One part of a mesh (a stalk, a sepal): its triangles are the `index_count` indices from
+ * `first_index` of the mesh's index list, and its vertices are used by it alone. The skin is the
+ * indices before the first part. Every part is a closed surface, in its own region of the
+ * species' atlas, so the item stays one material and one draw call (or one submesh per part).
+ */
+typedef struct RipeMeshPart {
+    /**
+     * `RIPE_PART_STALK` or `RIPE_PART_CALYX`.
+     */
+    uint32_t kind;
+    /**
+     * First index of the part in the index list (a multiple of 3).
+     */
+    uint32_t first_index;
+    /**
+     * Number of indices (a multiple of 3).
+     */
+    uint32_t index_count;
+} RipeMeshPart;
 
 /**
  * An axis-aligned box in metres.
@@ -1191,6 +1222,31 @@ enum RipeStatus ripe_mesh_copy_indices_u32(struct RipeMesh mesh, uint32_t *out, 
  * to `out_len` writable bytes.
  */
 enum RipeStatus ripe_mesh_copy_interleaved(struct RipeMesh mesh, const struct RipeVertexLayout *layout, uint8_t *out, size_t out_len);
+
+/**
+ * Writes the number of parts of the mesh (stalks, sepals; 0 for a skin alone) to `*out_count`.
+ *
+ * Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`.
+ *
+ * Thread safety: any thread, concurrently with every other mesh read.
+ *
+ * # Safety
+ * `out_count` must be NULL or writable.
+ */
+enum RipeStatus ripe_mesh_part_count(struct RipeMesh mesh, size_t *out_count);
+
+/**
+ * Copies the mesh's parts, in index order, into `out`, which holds `out_len` elements (ask
+ * `ripe_mesh_part_count` first; a mesh with no part accepts NULL with `out_len` 0).
+ *
+ * Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`; `BUFFER_TOO_SMALL` (nothing written).
+ *
+ * Thread safety: any thread, concurrently with every other mesh read.
+ *
+ * # Safety
+ * `out` must be NULL or point to `out_len` writable `RipeMeshPart`s.
+ */
+enum RipeStatus ripe_mesh_copy_parts(struct RipeMesh mesh, struct RipeMeshPart *out, size_t out_len);
 
 /**
  * Writes the bounding box of the positions to `*out_bounds` (a zero box for an empty mesh).

@@ -25,6 +25,8 @@ namespace Ripe.Native
         internal const uint RIPE_MAX_THREADS = 256;
         internal const uint RIPE_MAX_LIVE_HANDLES = 16777216;
         internal const uint RIPE_ABI_VERSION = 1;
+        internal const uint RIPE_PART_STALK = 1;
+        internal const uint RIPE_PART_CALYX = 2;
         internal const uint RIPE_ALL_LODS = 4294967295;
 
 
@@ -842,6 +844,33 @@ namespace Ripe.Native
         internal static extern RipeStatus ripe_mesh_copy_interleaved(RipeMesh mesh, RipeVertexLayout* layout, byte* @out, nuint out_len);
 
         /// <summary>
+        ///  Writes the number of parts of the mesh (stalks, sepals; 0 for a skin alone) to `*out_count`.
+        ///
+        ///  Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`.
+        ///
+        ///  Thread safety: any thread, concurrently with every other mesh read.
+        ///
+        ///  # Safety
+        ///  `out_count` must be NULL or writable.
+        /// </summary>
+        [DllImport(__DllName, EntryPoint = "ripe_mesh_part_count", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        internal static extern RipeStatus ripe_mesh_part_count(RipeMesh mesh, nuint* out_count);
+
+        /// <summary>
+        ///  Copies the mesh's parts, in index order, into `out`, which holds `out_len` elements (ask
+        ///  `ripe_mesh_part_count` first; a mesh with no part accepts NULL with `out_len` 0).
+        ///
+        ///  Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`; `BUFFER_TOO_SMALL` (nothing written).
+        ///
+        ///  Thread safety: any thread, concurrently with every other mesh read.
+        ///
+        ///  # Safety
+        ///  `out` must be NULL or point to `out_len` writable `RipeMeshPart`s.
+        /// </summary>
+        [DllImport(__DllName, EntryPoint = "ripe_mesh_copy_parts", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        internal static extern RipeStatus ripe_mesh_copy_parts(RipeMesh mesh, RipeMeshPart* @out, nuint out_len);
+
+        /// <summary>
         ///  Writes the bounding box of the positions to `*out_bounds` (a zero box for an empty mesh).
         ///
         ///  Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`.
@@ -1130,6 +1159,14 @@ namespace Ripe.Native
         public int normal_offset;
         public int tangent_offset;
         public int uv_offset;
+    }
+
+    [StructLayout(LayoutKind.Sequential)]
+    internal unsafe partial struct RipeMeshPart
+    {
+        public uint kind;
+        public uint first_index;
+        public uint index_count;
     }
 
     [StructLayout(LayoutKind.Sequential)]

@@ -348,6 +348,31 @@ static void test_mesh(RipePreset preset) {
     CHECK(info.deviation == dev);
     EXPECT(ripe_mesh_info(m, NULL), RIPE_STATUS_NULL_POINTER);
 
+    /* Parts: index ranges after the skin, in order, inside the index list. */
+    size_t np = 0;
+    EXPECT(ripe_mesh_part_count(m, &np), RIPE_STATUS_OK);
+    EXPECT(ripe_mesh_part_count(m, NULL), RIPE_STATUS_NULL_POINTER);
+    if (np == 0) {
+        EXPECT(ripe_mesh_copy_parts(m, NULL, 0), RIPE_STATUS_OK);
+    } else {
+        RipeMeshPart *parts = (RipeMeshPart *)calloc(np, sizeof(RipeMeshPart));
+        CHECK(parts != NULL);
+        if (parts != NULL) {
+            EXPECT(ripe_mesh_copy_parts(m, parts, np - 1), RIPE_STATUS_BUFFER_TOO_SMALL);
+            CHECK(parts[0].index_count == 0);
+            EXPECT(ripe_mesh_copy_parts(m, NULL, np), RIPE_STATUS_NULL_POINTER);
+            EXPECT(ripe_mesh_copy_parts(m, parts, np), RIPE_STATUS_OK);
+            uint32_t next = parts[0].first_index;
+            for (size_t k = 0; k < np; k++) {
+                CHECK(parts[k].kind == RIPE_PART_STALK || parts[k].kind == RIPE_PART_CALYX);
+                CHECK(parts[k].first_index == next && parts[k].index_count % 3 == 0);
+                next += parts[k].index_count;
+            }
+            CHECK(next == ni);
+            free(parts);
+        }
+    }
+
     /* Determinism: the same inputs give the same bytes. */
     RipeMesh again = {0};
     EXPECT(ripe_mesh_generate(preset, 42, 0.3f, 0, &again), RIPE_STATUS_OK);
@@ -379,6 +404,8 @@ static void test_mesh(RipePreset preset) {
     EXPECT(ripe_mesh_bounds(m, &box), RIPE_STATUS_INVALID_HANDLE);
     EXPECT(ripe_mesh_deviation(m, &dev), RIPE_STATUS_INVALID_HANDLE);
     EXPECT(ripe_mesh_info(m, &info), RIPE_STATUS_INVALID_HANDLE);
+    EXPECT(ripe_mesh_part_count(m, &np), RIPE_STATUS_INVALID_HANDLE);
+    EXPECT(ripe_mesh_copy_parts(m, NULL, 0), RIPE_STATUS_INVALID_HANDLE);
     EXPECT(ripe_mesh_fits_u16(m, &fits), RIPE_STATUS_INVALID_HANDLE);
     EXPECT(ripe_mesh_free((RipeMesh){0}), RIPE_STATUS_OK);
     /* A preset id is not a mesh. */

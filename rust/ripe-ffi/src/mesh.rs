@@ -72,6 +72,26 @@ pub struct RipeVertexLayout {
     pub uv_offset: i32,
 }
 
+/// Kind of a part range: a stalk-like tube (stalk, banana neck and tip, carrot crown stub).
+pub const RIPE_PART_STALK: u32 = 1;
+/// Kind of a part range: one sepal of a calyx.
+pub const RIPE_PART_CALYX: u32 = 2;
+
+/// One part of a mesh (a stalk, a sepal): its triangles are the `index_count` indices from
+/// `first_index` of the mesh's index list, and its vertices are used by it alone. The skin is the
+/// indices before the first part. Every part is a closed surface, in its own region of the
+/// species' atlas, so the item stays one material and one draw call (or one submesh per part).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct RipeMeshPart {
+    /// `RIPE_PART_STALK` or `RIPE_PART_CALYX`.
+    pub kind: u32,
+    /// First index of the part in the index list (a multiple of 3).
+    pub first_index: u32,
+    /// Number of indices (a multiple of 3).
+    pub index_count: u32,
+}
+
 /// A registered mesh: one LOD and the facts of its variant.
 pub(crate) struct MeshEntry {
     pub mesh: Mesh,
@@ -505,6 +525,52 @@ pub unsafe extern "C" fn ripe_mesh_copy_interleaved(
             }
         }
         Ok(())
+    })
+}
+
+/// Writes the number of parts of the mesh (stalks, sepals; 0 for a skin alone) to `*out_count`.
+///
+/// Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`.
+///
+/// Thread safety: any thread, concurrently with every other mesh read.
+///
+/// # Safety
+/// `out_count` must be NULL or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn ripe_mesh_part_count(mesh: RipeMesh, out_count: *mut usize) -> RipeStatus {
+    guard(|| write_count(mesh, out_count, |m| m.parts.len()))
+}
+
+/// Copies the mesh's parts, in index order, into `out`, which holds `out_len` elements (ask
+/// `ripe_mesh_part_count` first; a mesh with no part accepts NULL with `out_len` 0).
+///
+/// Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`; `BUFFER_TOO_SMALL` (nothing written).
+///
+/// Thread safety: any thread, concurrently with every other mesh read.
+///
+/// # Safety
+/// `out` must be NULL or point to `out_len` writable `RipeMeshPart`s.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn ripe_mesh_copy_parts(
+    mesh: RipeMesh,
+    out: *mut RipeMeshPart,
+    out_len: usize,
+) -> RipeStatus {
+    guard(|| {
+        let parts: Vec<RipeMeshPart> = entry(mesh)?
+            .mesh
+            .parts
+            .iter()
+            .map(|p| RipeMeshPart {
+                kind: match p.kind {
+                    ripe::PartKind::Stalk => RIPE_PART_STALK,
+                    ripe::PartKind::Calyx => RIPE_PART_CALYX,
+                },
+                first_index: p.first_index,
+                index_count: p.index_count,
+            })
+            .collect();
+        args::copy_all(&parts, out, out_len, "out")
     })
 }
 

@@ -217,3 +217,33 @@ fn bad_meshes_and_materials_are_errors() {
     assert!(read_glb(b"glTF\x01\0\0\0").is_err());
     assert!(read_glb(&[0; 40]).is_err());
 }
+
+#[test]
+fn parts_are_named_index_ranges_in_the_mesh_extras() {
+    let species = ripe::presets::builtin("granny_smith").expect("preset");
+    let v = ripe::generate(&species, 2, 0.0).expect("generates");
+    let lod = &v.lods[0];
+    assert!(!lod.parts.is_empty());
+    let scene = Scene {
+        name: "one".into(),
+        nodes: vec![node("apple", lod, 0, 0.0)],
+        materials: vec![textured_material("skin")],
+        extras: None,
+    };
+    let glb = read_glb(&to_glb(&scene).expect("exports")).expect("reads");
+    let mesh = &glb.json["meshes"][0];
+    // One primitive, one material: one draw call for skin and parts.
+    assert_eq!(mesh["primitives"].as_array().map(Vec::len), Some(1));
+    let extras = &mesh["extras"];
+    assert_eq!(
+        extras["ripe_skin_index_count"].as_u64(),
+        Some(lod.skin_index_count() as u64)
+    );
+    let parts = extras["ripe_parts"].as_array().expect("ranges");
+    assert_eq!(parts.len(), lod.parts.len());
+    for (j, r) in parts.iter().zip(&lod.parts) {
+        assert_eq!(j["kind"].as_str(), Some(r.kind.name()));
+        assert_eq!(j["first_index"].as_u64(), Some(u64::from(r.first_index)));
+        assert_eq!(j["index_count"].as_u64(), Some(u64::from(r.index_count)));
+    }
+}

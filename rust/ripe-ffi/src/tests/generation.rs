@@ -524,3 +524,57 @@ fn empty_arrays_may_be_null() {
     assert_eq!(verdict, RipeStatus::Json, "an empty text is not a preset");
     ripe_preset_free(p);
 }
+
+#[test]
+fn parts_come_out_as_the_rust_ranges() {
+    let (p, species) = first_builtin();
+    let variant = ripe::generate(&species, 3, 0.0).expect("generates");
+    let rust = &variant.lods[0];
+    assert!(!rust.parts.is_empty(), "the first preset has parts");
+    let mut m = RipeMesh::default();
+    // SAFETY: writable output.
+    let st = unsafe { ripe_mesh_generate(p, 3, 0.0, 0, &mut m) };
+    assert_eq!(st, RipeStatus::Ok, "{}", last_error());
+    let mut n = 0usize;
+    // SAFETY: writable output.
+    assert_eq!(unsafe { ripe_mesh_part_count(m, &mut n) }, RipeStatus::Ok);
+    assert_eq!(n, rust.parts.len());
+    let mut parts = vec![RipeMeshPart::default(); n];
+    // SAFETY: `parts` holds `n` elements.
+    let st = unsafe { ripe_mesh_copy_parts(m, parts.as_mut_ptr(), n) };
+    assert_eq!(st, RipeStatus::Ok, "{}", last_error());
+    for (c, r) in parts.iter().zip(&rust.parts) {
+        let kind = match r.kind {
+            ripe::PartKind::Stalk => RIPE_PART_STALK,
+            ripe::PartKind::Calyx => RIPE_PART_CALYX,
+        };
+        assert_eq!(
+            (c.kind, c.first_index, c.index_count),
+            (kind, r.first_index, r.index_count)
+        );
+    }
+    // Bad input: a short buffer writes nothing, NULL outputs and stale handles are errors.
+    let mut short = vec![RipeMeshPart::default(); n - 1];
+    // SAFETY: `short` holds `n - 1` elements.
+    let st = unsafe { ripe_mesh_copy_parts(m, short.as_mut_ptr(), n - 1) };
+    assert_eq!(st, RipeStatus::BufferTooSmall);
+    assert!(short.iter().all(|p| *p == RipeMeshPart::default()));
+    // SAFETY: NULL is the case under test.
+    unsafe {
+        assert_eq!(
+            ripe_mesh_copy_parts(m, std::ptr::null_mut(), n),
+            RipeStatus::NullPointer
+        );
+        assert_eq!(
+            ripe_mesh_part_count(m, std::ptr::null_mut()),
+            RipeStatus::NullPointer
+        );
+    }
+    ripe_mesh_free(m);
+    // SAFETY: writable output; the handle is stale.
+    assert_eq!(
+        unsafe { ripe_mesh_part_count(m, &mut n) },
+        RipeStatus::InvalidHandle
+    );
+    ripe_preset_free(p);
+}

@@ -115,6 +115,31 @@ impl Bin {
     }
 }
 
+/// The parts of a mesh as the mesh's `extras`: `{"ripe_skin_index_count": n, "ripe_parts":
+/// [{"kind": "stalk", "first_index": i, "index_count": c}, …]}`, index ranges into the one
+/// primitive's indices. The item stays one primitive with one material (one draw call); an
+/// importer that wants a part on its own cuts its range out. `None` for a skin alone.
+fn parts_extras(mesh: &Mesh) -> Option<Value> {
+    if mesh.parts.is_empty() {
+        return None;
+    }
+    let parts: Vec<Value> = mesh
+        .parts
+        .iter()
+        .map(|p| {
+            json!({
+                "kind": p.kind.name(),
+                "first_index": p.first_index,
+                "index_count": p.index_count,
+            })
+        })
+        .collect();
+    Some(json!({
+        "ripe_skin_index_count": mesh.skin_index_count(),
+        "ripe_parts": parts,
+    }))
+}
+
 fn f32_json(x: f32) -> Value {
     json!(f64::from(x))
 }
@@ -350,7 +375,7 @@ pub fn to_glb(scene: &Scene) -> Result<Vec<u8>> {
                     attributes.insert("TEXCOORD_0".into(), json!(a));
                 }
                 let indices = index_accessor(&mut bin, &mut accessors, node.mesh);
-                meshes.push(json!({
+                let mut mesh_obj = json!({
                     "name": node.name,
                     "primitives": [{
                         "attributes": attributes,
@@ -358,7 +383,11 @@ pub fn to_glb(scene: &Scene) -> Result<Vec<u8>> {
                         "material": node.material,
                         "mode": 4,
                     }],
-                }));
+                });
+                if let Some(parts) = parts_extras(node.mesh) {
+                    mesh_obj["extras"] = parts;
+                }
+                meshes.push(mesh_obj);
                 mesh_keys.push(key);
                 meshes.len() - 1
             }
