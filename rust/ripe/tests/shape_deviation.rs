@@ -17,7 +17,11 @@ fn sphere(radius: impl Fn(Vec3) -> f32) -> (Vec<[f32; 3]>, Vec<u32>) {
         let th = j as f32 * std::f32::consts::PI / LAT as f32;
         for i in 0..LON {
             let ph = i as f32 * std::f32::consts::TAU / LON as f32;
-            let d = Vec3::new(th.sin() * ph.cos(), th.cos(), th.sin() * ph.sin());
+            let d = Vec3::new(
+                libm::sinf(th) * libm::cosf(ph),
+                libm::cosf(th),
+                libm::sinf(th) * libm::sinf(ph),
+            );
             p.push((d * radius(d)).to_array());
         }
     }
@@ -43,7 +47,10 @@ fn bump(axis: Vec3, w: f32) -> impl Fn(Vec3) -> f32 {
     move |d: Vec3| {
         let a = d.angle_between(axis);
         if a < w {
-            (std::f32::consts::FRAC_PI_2 * a / w).cos().powi(2)
+            {
+                let c = libm::cosf(std::f32::consts::FRAC_PI_2 * a / w);
+                c * c
+            }
         } else {
             0.0
         }
@@ -59,8 +66,8 @@ fn expected_rms(h: f32, w: f32) -> f32 {
     let mut num = 0.0f64;
     for k in 0..n {
         let a = (k as f64 + 0.5) / n as f64 * std::f64::consts::PI;
-        let d = Vec3::new(a.cos() as f32, a.sin() as f32, 0.0);
-        num += f64::from(b(d)).powi(2) * a.sin() * (std::f64::consts::PI / n as f64);
+        let d = Vec3::new(libm::cos(a) as f32, libm::sin(a) as f32, 0.0);
+        num += f64::from(b(d)) * f64::from(b(d)) * libm::sin(a) * (std::f64::consts::PI / n as f64);
     }
     // ∫ b² sin α dα / ∫ sin α dα, with ∫ sin α dα = 2.
     (f64::from(h) * (num / 2.0).sqrt()) as f32

@@ -134,7 +134,7 @@ impl CapArc {
             centre: -k * e * e * r0,
             a: e * b * r0,
             b,
-            phi0: (k * e / b).clamp(-1.0, 1.0).asin(),
+            phi0: libm::asinf((k * e / b).clamp(-1.0, 1.0)),
         }
     }
 
@@ -142,8 +142,8 @@ impl CapArc {
     fn at(&self, f: f32) -> (f32, f32) {
         let phi = self.phi0 + (std::f32::consts::FRAC_PI_2 - self.phi0) * f.clamp(0.0, 1.0);
         (
-            (self.centre + self.a * phi.sin()).max(0.0),
-            (self.b * phi.cos()).max(0.0),
+            (self.centre + self.a * libm::sinf(phi)).max(0.0),
+            (self.b * libm::cosf(phi)).max(0.0),
         )
     }
 
@@ -293,7 +293,8 @@ impl Tube {
         let mut len = 0.0;
         for i in 1..=64 {
             let p = self.cap_at(end, i as f32 / 64.0);
-            len += ((p.0 - prev.0).powi(2) + ((p.1 - prev.1) * r0).powi(2)).sqrt();
+            let (dx, dy) = (p.0 - prev.0, (p.1 - prev.1) * r0);
+            len += (dx * dx + dy * dy).sqrt();
             prev = p;
         }
         len.max(1e-6)
