@@ -212,7 +212,7 @@ fn main() -> ripe::Result<()> {
         Stats(main_ms).line("ms", 1.0)
     );
     println!(
-        "  of which on-CPU:        {} (schedstat, one read's {:.3} ms taken off; the rest: preempted)",
+        "  on-CPU (indicative):   {} (schedstat is tick-granular; one read's {:.3} ms taken off)",
         Stats(main_cpu_ms).line("ms", 1.0),
         read_cost as f64 / 1e6
     );
