@@ -296,7 +296,7 @@ fn positions(metric: &SurfaceMetric, charts: &[ChartTexels], chart: &[u8]) -> Ve
         let off = c as f32 * 1000.0;
         for x in t.x0 as usize..t.x1 as usize {
             let th = std::f32::consts::TAU * ((x - t.x0 as usize) as f32 + 0.5) / w as f32;
-            let (sn, cs) = th.sin_cos();
+            let (sn, cs) = libm::sincosf(th);
             let mut z = 0.0f32;
             for y in t.y0 as usize..t.y1 as usize {
                 let i = y * s + x;

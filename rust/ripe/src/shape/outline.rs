@@ -44,7 +44,7 @@ pub fn outline(mesh: &Mesh, exclude_m: [f32; 2]) -> Outline {
     let dirs: Vec<[f32; 2]> = (0..DIRECTIONS)
         .map(|k| {
             let a = k as f32 * std::f32::consts::TAU / DIRECTIONS as f32;
-            [a.cos(), a.sin()]
+            [libm::cosf(a), libm::sinf(a)]
         })
         .collect();
     // reach[slice * DIRECTIONS + k]
