@@ -99,8 +99,10 @@ enum Command {
         /// Worker threads (default: every core); the output is the same for any count.
         #[arg(long, value_parser = clap::value_parser!(u64).range(1..=256))]
         threads: Option<u64>,
-        /// Texture edge in texels.
-        #[arg(long, default_value_t = 256, value_parser = common::parse_size)]
+        /// Texture edge in texels: 512 (about 0.3–0.4 mm per texel on an apple) reads at arm's
+        /// length in a headset; use 1024 for items a participant picks up (4× the memory: 4 MiB
+        /// RGBA8 albedo + 2 MiB height per item at 1024², 1 + 0.5 MiB at 512²).
+        #[arg(long, default_value_t = 512, value_parser = common::parse_size)]
         size: u32,
         /// Overwrite existing files.
         #[arg(long)]
