@@ -114,23 +114,35 @@ impl Mesh {
     pub fn sub_mesh(&self, first: usize, count: usize) -> Mesh {
         let end = (first + count).min(self.indices.len());
         let first = first.min(end);
-        let mut map = std::collections::BTreeMap::new();
+        let range = &self.indices[first..end];
         let mut out = Mesh::default();
-        for &i in &self.indices[first..end] {
-            let next = map.len() as u32;
-            let k = *map.entry(i).or_insert_with(|| {
+        let (Some(&lo), Some(&hi)) = (range.iter().min(), range.iter().max()) else {
+            return out;
+        };
+        // A dense map over the range's vertex span (parts and the skin use contiguous blocks);
+        // an index past the vertices gets a NaN vertex of its own, which a check reports.
+        let valid_hi = hi.min((self.positions.len() as u32).saturating_sub(1));
+        let mut map = vec![u32::MAX; valid_hi.saturating_sub(lo) as usize + 1];
+        let mut stray;
+        for &i in range {
+            let slot = if i <= valid_hi && (i as usize) < self.positions.len() {
+                &mut map[(i - lo) as usize]
+            } else {
+                stray = u32::MAX;
+                &mut stray
+            };
+            if *slot == u32::MAX {
+                *slot = out.positions.len() as u32;
                 let v = i as usize;
-                if v < self.positions.len() {
-                    out.positions.push(self.positions[v]);
-                    out.normals
-                        .push(self.normals.get(v).copied().unwrap_or([0.0; 3]));
-                    out.tangents
-                        .push(self.tangents.get(v).copied().unwrap_or([0.0; 4]));
-                    out.uvs.push(self.uvs.get(v).copied().unwrap_or([0.0; 2]));
-                }
-                next
-            });
-            out.indices.push(k);
+                out.positions
+                    .push(self.positions.get(v).copied().unwrap_or([f32::NAN; 3]));
+                out.normals
+                    .push(self.normals.get(v).copied().unwrap_or([0.0; 3]));
+                out.tangents
+                    .push(self.tangents.get(v).copied().unwrap_or([0.0; 4]));
+                out.uvs.push(self.uvs.get(v).copied().unwrap_or([0.0; 2]));
+            }
+            out.indices.push(*slot);
         }
         out
     }
