@@ -8,20 +8,21 @@
 #
 # Builds (x86-64 Linux; each builds the library and its dependencies from scratch, several
 # minutes on 2 cores, so this is not part of tests/run-all.sh):
-#   x86-64-O3  rustc -C target-cpu=x86-64 (SSE2, no FMA), opt-level 3
+#   x86-64-O3  rustc -C target-cpu=x86-64 (SSE2, no FMA), opt-level 3 (what a plain
+#              `cargo test --release` builds on x86-64 Linux, so it is left out by default)
 #   v3-O3      rustc -C target-cpu=x86-64-v3 and C++ -march=x86-64-v3 (AVX2 + FMA), opt-level 3
 #   native-O1  rustc -C target-cpu=native and C++ -march=native, opt-level 1
 #   x86-64-O0  rustc -C target-cpu=x86-64, opt-level 0 (Rust and C++)
-#   control    as v3-O3 but C++ with -ffp-contract=fast (GCC's default): meshoptimizer may fuse
+#   control    as v3-O3 (and in its target dir) but C++ with -ffp-contract=fast (GCC's default): meshoptimizer may fuse
 #              multiply-adds; this one is EXPECTED to drift, showing that the flag matters
 #              (it passes only if the compiler found nothing to fuse on the path we use)
 # The last line is `N passed, N failed` (the control counts as passed when it drifts).
 set -uo pipefail
 cd "$(dirname "$0")/../.."
 
-all=(x86-64-O3 v3-O3 native-O1 x86-64-O0 control)
+all=(x86-64-O3 v3-O3 control native-O1 x86-64-O0)
 want=("$@")
-[ ${#want[@]} -eq 0 ] && want=("${all[@]}")
+[ ${#want[@]} -eq 0 ] && want=(v3-O3 control native-O1 x86-64-O0)
 
 passed=0
 failed=0
@@ -39,7 +40,9 @@ for name in "${want[@]}"; do
         *) echo "unknown build $name (known: ${all[*]})" >&2; exit 2 ;;
     esac
     dir="target-cross-$name"
-    log="$dir/golden.log"
+    # The control differs from v3-O3 in meshoptimizer's flags alone: share its build.
+    [ "$name" = control ] && dir="target-cross-v3-O3"
+    log="$dir/golden-$name.log"
     mkdir -p "$dir"
     echo "== $name: RUSTFLAGS='$rustflags' opt-level $opt CXXFLAGS='$cxx' HOST_CXXFLAGS='$contract'"
     start=$(date +%s)

@@ -191,7 +191,9 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     }
     write(&out.root().join("strip.png"), &png::rgb8(w, h, &strip)?)?;
     let manifest = json!({
-        "generator": format!("ripe {}", ripe::VERSION),
+        "generator": ripe::GENERATOR,
+        "output_version": ripe::output_version(),
+        "preset_format": ripe::preset_format_version(),
         "species": species.id,
         "preset_hash": species.content_hash(),
         "seed": a.seed,

@@ -106,7 +106,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     let done = std::sync::atomic::AtomicUsize::new(0);
     let mut rows = Vec::new();
     let mut csv = String::from(
-        "file,species,preset_hash,seed,deformity,size_x_m,size_y_m,size_z_m,deviation,spawned_nodes,lod,triangles,vertices,triangles_per_lod\n",
+        "file,species,preset_hash,seed,deformity,size_x_m,size_y_m,size_z_m,deviation,spawned_nodes,lod,triangles,vertices,triangles_per_lod,generator,output_version,preset_format\n",
     );
     for (c, chunk) in items.chunks(CHUNK).enumerate() {
         let base = c * CHUNK;
@@ -182,7 +182,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
             let tris: Vec<usize> = v.lods.iter().map(|m| m.triangle_count()).collect();
             let main = &item_files[0].0;
             csv.push_str(&format!(
-                "{main},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+                "{main},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
                 species.id,
                 v.preset_hash,
                 v.seed,
@@ -199,6 +199,9 @@ pub fn run(a: &Args) -> Result<(), Failure> {
                     .map(|t| t.to_string())
                     .collect::<Vec<_>>()
                     .join(";"),
+                ripe::GENERATOR,
+                ripe::output_version(),
+                ripe::preset_format_version(),
             ));
             rows.push(json!({
                 "name": stem,
@@ -215,7 +218,9 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         }
     }
     let manifest = json!({
-        "generator": format!("ripe {}", ripe::VERSION),
+        "generator": ripe::GENERATOR,
+        "output_version": ripe::output_version(),
+        "preset_format": ripe::preset_format_version(),
         "species": species.id,
         "species_name": species.name,
         "preset_hash": species.content_hash(),
@@ -249,6 +254,9 @@ fn lod_error(lod: usize, species: &str, lods: usize) -> Failure {
 /// The `extras` of an item node: what defines the stimulus.
 pub fn item_extras(species: &ripe::Species, v: &ripe::Variant, lod: usize) -> serde_json::Value {
     json!({
+        "generator": ripe::GENERATOR,
+        "output_version": ripe::output_version(),
+        "preset_format": ripe::preset_format_version(),
         "species": species.id,
         "preset_hash": v.preset_hash,
         "seed": v.seed,

@@ -204,7 +204,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     let mut nodes = Vec::new();
     let mut rows = Vec::new();
     let mut csv = String::from(
-        "node,species,preset_hash,seed,deformity,day,size_x_m,size_y_m,size_z_m,deviation,triangles,x_m,y_m,z_m\n",
+        "node,species,preset_hash,seed,deformity,day,size_x_m,size_y_m,size_z_m,deviation,triangles,x_m,y_m,z_m,generator,output_version,preset_format\n",
     );
     for (si, sp) in species.iter().enumerate() {
         let idx = &idx_of[si];
@@ -231,7 +231,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
             let v = &variants[i];
             let size_m = b.size();
             csv.push_str(&format!(
-                "{name},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+                "{name},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
                 sp.id,
                 v.preset_hash,
                 p.seed,
@@ -244,7 +244,10 @@ pub fn run(a: &Args) -> Result<(), Failure> {
                 mesh.triangle_count(),
                 translation[0],
                 translation[1],
-                translation[2]
+                translation[2],
+                ripe::GENERATOR,
+                ripe::output_version(),
+                ripe::preset_format_version(),
             ));
             rows.push(json!({
                 "node": name, "species": sp.id, "preset_hash": v.preset_hash, "seed": p.seed,
@@ -304,7 +307,12 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         name: "ripe market".into(),
         nodes,
         materials: all_materials,
-        extras: Some(json!({ "generator": format!("ripe {}", ripe::VERSION), "seed": a.seed })),
+        extras: Some(json!({
+            "generator": ripe::GENERATOR,
+            "output_version": ripe::output_version(),
+            "preset_format": ripe::preset_format_version(),
+            "seed": a.seed,
+        })),
     };
     let glb = to_glb(&scene)?;
 
@@ -326,7 +334,9 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     write(&out.root().join("preview.png"), &preview)?;
     write(&out.root().join("shelf.png"), &shelf)?;
     let manifest = json!({
-        "generator": format!("ripe {}", ripe::VERSION),
+        "generator": ripe::GENERATOR,
+        "output_version": ripe::output_version(),
+        "preset_format": ripe::preset_format_version(),
         "seed": a.seed,
         "texture_size": size,
         "units": "metres, +Y up",

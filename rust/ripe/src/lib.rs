@@ -30,6 +30,7 @@
 
 mod error;
 pub mod export;
+mod identity;
 mod limits;
 mod mesh;
 pub mod presets;
@@ -40,6 +41,7 @@ pub mod stages;
 use stages::{ageing, atlas, rng, shape, validate};
 
 pub use error::{Error, Result};
+pub use identity::{GENERATOR, Identity, output_version, preset_format_version};
 pub use limits::Limits;
 pub use mesh::{Aabb, Mesh, PartKind, PartRange, Variant};
 pub use species::{MAX_PRESET_BYTES, Species};

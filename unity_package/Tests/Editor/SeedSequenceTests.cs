@@ -32,7 +32,8 @@ namespace Ripe.Tests.Editor
             for (ulong i = 0; i < 1000; i++)
                 Assert.IsTrue(seen.Add(SeedSequence.Derive(42, "curator", i)));
             Assert.AreEqual(SeedSequence.Derive(42, "curator", 7), SeedSequence.Derive(42, "curator", 7));
-            // Pinned: Mix(Mix(42 ^ Fnv1a64("curator")) + golden * 8), computed outside C#.
+            // Pinned: Mix(Mix(42 ^ Fnv1a64("curator")) + golden * 8), computed outside C#; the Rust
+            // core asserts the same literal from rng::mix64 (rust/ripe/tests/seed_vectors.rs).
             Assert.AreEqual(0x868aea6512b59773UL, SeedSequence.Derive(42, "curator", 7));
             Assert.AreNotEqual(SeedSequence.Derive(42, "curator", 7), SeedSequence.Derive(42, "spawner", 7));
             Assert.AreNotEqual(SeedSequence.Derive(42, "curator", 7), SeedSequence.Derive(43, "curator", 7));

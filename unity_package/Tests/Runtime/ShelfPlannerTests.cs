@@ -97,6 +97,8 @@ namespace Ripe.Tests
             // 0xE220A8397B1DCDAF (Vigna's reference splitmix64.c), which is Mix64(0).
             Assert.AreEqual(0xE220A8397B1DCDAFUL, SeedMix.Mix64(0));
             Assert.AreEqual(SeedMix.Mix64(SeedMix.Mix64(99) ^ 5UL), SeedMix.SlotSeed(99, 5));
+            // The same literal as rust/ripe/tests/seed_vectors.rs asserts from rng::mix64.
+            Assert.AreEqual(0xb2b1a8a6e515938dUL, SeedMix.SlotSeed(99, 5));
             var g = new SplitMix64(0);
             Assert.AreEqual(0xE220A8397B1DCDAFUL, g.NextUInt64());
             Assert.AreEqual(0x6E789E6AA1B965F4UL, g.NextUInt64());
