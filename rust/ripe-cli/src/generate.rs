@@ -8,6 +8,7 @@ use std::path::PathBuf;
 
 use ripe::export::gltf::{Node, Scene, to_glb};
 use ripe::export::{obj, png};
+use ripe::stages::shape::levels::{self, Level, LevelItem};
 use serde_json::json;
 
 use crate::common::{Progress, file_name, json_text, load_species, parallel_map};
@@ -36,6 +37,8 @@ pub struct Args {
     pub count: u32,
     /// Deformity in `[0, 1]`.
     pub deformity: f32,
+    /// Calibrated level `K/N` instead of the deformity.
+    pub level: Option<String>,
     /// Output folder.
     pub out: PathBuf,
     /// Export format.
@@ -81,10 +84,25 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     if a.lod >= lods {
         return Err(lod_error(a.lod, &species.id, lods));
     }
-    let items: Vec<(u64, f32)> = (a.seed..=last).map(|s| (s, a.deformity)).collect();
+    let seeds: Vec<u64> = (a.seed..=last).collect();
+    let found = match &a.level {
+        None => Vec::new(),
+        Some(text) => {
+            let level = Level::parse(text).map_err(|e| Failure::new(format!("--level: {e}")))?;
+            parallel_map(&seeds, a.threads, |_, &s| {
+                levels::find(&species, s, level).map_err(|e| Failure::new(format!("--level: {e}")))
+            })?
+        }
+    };
+    let items: Vec<(u64, f32)> = if found.is_empty() {
+        seeds.iter().map(|&s| (s, a.deformity)).collect()
+    } else {
+        found.iter().map(|i| (i.item_seed, i.deformity)).collect()
+    };
     let stems: Vec<String> = items
         .iter()
-        .map(|(s, _)| format!("{}_s{s}", species.id))
+        .zip(&seeds)
+        .map(|(_, s)| format!("{}_s{s}", species.id))
         .collect();
 
     // Claim every output before any work, so an existing file stops us before anything is written.
@@ -101,7 +119,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     let done = std::sync::atomic::AtomicUsize::new(0);
     let mut rows = Vec::new();
     let mut csv = String::from(
-        "file,species,preset_hash,seed,deformity,size_x_m,size_y_m,size_z_m,deviation,spawned_nodes,lod,triangles,vertices,triangles_per_lod\n",
+        "file,species,preset_hash,seed,deformity,size_x_m,size_y_m,size_z_m,deviation,spawned_nodes,lod,triangles,vertices,triangles_per_lod,deviation_max,scale,size_mm,malformations,level,levels,requested_seed,redraw\n",
     );
     for (c, chunk) in items.chunks(CHUNK).enumerate() {
         let base = c * CHUNK;
@@ -163,7 +181,10 @@ pub fn run(a: &Args) -> Result<(), Failure> {
             );
             Ok(files)
         })?;
-        for ((v, item_files), stem) in variants.iter().zip(&files).zip(&stems[base..]) {
+        for (k, ((v, item_files), stem)) in
+            variants.iter().zip(&files).zip(&stems[base..]).enumerate()
+        {
+            let found = found.get(base + k);
             for (name, bytes) in item_files {
                 write(&out.root().join(name), bytes)?;
             }
@@ -190,6 +211,27 @@ pub fn run(a: &Args) -> Result<(), Failure> {
                     .collect::<Vec<_>>()
                     .join(";"),
             ));
+            let shape = shape_fields(v, found);
+            csv.pop();
+            csv.push_str(&format!(
+                ",{},{},{},{},{},{},{},{}\n",
+                v.deviation_max,
+                v.scale,
+                size_mm(&v.lods[0]),
+                v.malformations
+                    .iter()
+                    .map(|m| format!("{}:{:.3}", m.name, m.strength))
+                    .collect::<Vec<_>>()
+                    .join(";"),
+                found
+                    .and_then(|f| f.level)
+                    .map_or(String::new(), |l| l.k.to_string()),
+                found
+                    .and_then(|f| f.level)
+                    .map_or(String::new(), |l| l.n.to_string()),
+                found.map_or(String::new(), |f| f.seed.to_string()),
+                found.map_or(String::new(), |f| f.redraw.to_string()),
+            ));
             rows.push(json!({
                 "name": stem,
                 "files": item_files.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>(),
@@ -201,6 +243,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
                 "triangles": mesh.triangle_count(),
                 "vertices": mesh.vertex_count(),
                 "triangles_per_lod": tris,
+                "shape": shape,
             }));
         }
     }
@@ -244,5 +287,37 @@ pub fn item_extras(species: &ripe::Species, v: &ripe::Variant, lod: usize) -> se
         "deformity": v.deformity,
         "lod": lod,
         "deviation": v.deviation,
+    })
+}
+
+/// The largest extent of a mesh in millimetres.
+fn size_mm(m: &ripe::Mesh) -> f32 {
+    let s = m.bounds().size();
+    s[0].max(s[1]).max(s[2]) * 1e3
+}
+
+/// The manifest's `shape` object of an item: deviation figures, size, malformations and, for a
+/// calibrated level, what replays it.
+pub fn shape_fields(v: &ripe::Variant, level: Option<&LevelItem>) -> serde_json::Value {
+    json!({
+        "deviation": v.deviation,
+        "deviation_max": v.deviation_max,
+        "scale": v.scale,
+        "size_mm": size_mm(&v.lods[0]),
+        "malformations": v.malformations.iter().map(|m| json!({
+            "name": m.name,
+            "kind": format!("{:?}", m.kind).to_lowercase(),
+            "strength": m.strength,
+            "onset": m.onset,
+        })).collect::<Vec<_>>(),
+        "level": level.map(|l| json!({
+            "level": l.level.map(|x| x.k),
+            "levels": l.level.map(|x| x.n),
+            "requested_seed": l.seed,
+            "redraw": l.redraw,
+            "item_seed": l.item_seed,
+            "deformity": l.deformity,
+            "band": [l.band.lo, if l.band.hi.is_finite() { Some(l.band.hi) } else { None }],
+        })),
     })
 }

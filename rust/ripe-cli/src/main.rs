@@ -14,6 +14,7 @@ mod age;
 mod common;
 mod font;
 mod generate;
+mod grade;
 mod market;
 mod out;
 mod produce;
@@ -78,6 +79,11 @@ enum Command {
         /// Deformity in [0, 1]: 0 standard, 1 very misshapen.
         #[arg(long, default_value_t = 0.0, value_parser = common::parse_unit)]
         deformity: f32,
+        /// Calibrated level K/N (like 2/4, N at most 10) instead of a deformity: each item's
+        /// deviation lies in the species' band for that level (the manifest records the item
+        /// seed and effective deformity that replay it).
+        #[arg(long, conflicts_with = "deformity")]
+        level: Option<String>,
         /// Output folder (created when missing).
         #[arg(long)]
         out: PathBuf,
@@ -136,6 +142,27 @@ enum Command {
         #[arg(long)]
         force: bool,
     },
+    /// Grade one item day by day: its defects in cm² and its class under its species' standard,
+    /// and the first day it reaches each class.
+    Grade {
+        /// Built-in preset id or a preset JSON file.
+        preset: String,
+        /// Seed of the item.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Deformity in [0, 1].
+        #[arg(long, default_value_t = 0.0, value_parser = common::parse_unit)]
+        deformity: f32,
+        /// The standard's id (default: the species' own; see rust/ripe/data/grading.json).
+        #[arg(long)]
+        standard: Option<String>,
+        /// Days between reports.
+        #[arg(long, default_value_t = 1.0)]
+        step: f32,
+        /// Atlas edge in texels the defects are measured at.
+        #[arg(long, default_value_t = 256, value_parser = common::parse_size)]
+        size: u32,
+    },
     /// Render a contact sheet of the items in a .glb file or a folder of them.
     Render {
         /// A .glb file or a folder holding .glb files.
@@ -183,6 +210,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             seed,
             count,
             deformity,
+            level,
             out,
             format,
             lod,
@@ -194,6 +222,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             seed,
             count,
             deformity,
+            level,
             out,
             format,
             lod,
@@ -229,6 +258,14 @@ fn run(cli: Cli) -> Result<(), Failure> {
             threads: common::threads(threads.map(|t| t as usize)),
             force,
         }),
+        Command::Grade {
+            preset,
+            seed,
+            deformity,
+            standard,
+            step,
+            size,
+        } => grade::run(&preset, seed, deformity, standard.as_deref(), step, size),
         Command::Render {
             input,
             out,

@@ -30,6 +30,7 @@
 
 mod error;
 pub mod export;
+pub mod grading;
 mod limits;
 mod mesh;
 pub mod presets;

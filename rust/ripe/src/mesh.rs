@@ -97,4 +97,7 @@ pub struct Variant {
     pub scale: f32,
     /// Number of skeleton nodes that were spawned at random (growths, forks).
     pub spawned_nodes: usize,
+    /// The malformations the item has (kind, label, strength at its deformity), in pick order;
+    /// empty at deformity 0.
+    pub malformations: Vec<crate::stages::shape::malform::Applied>,
 }

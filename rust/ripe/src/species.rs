@@ -6,6 +6,7 @@ use sha2::{Digest, Sha256};
 
 use crate::ageing::AgeingSpec;
 use crate::shape::ShapeSpec;
+use crate::shape::malform::MalformationSpec;
 use crate::validate::Validator;
 use crate::{Error, Limits, Result};
 
@@ -25,6 +26,10 @@ pub struct Species {
     pub description: String,
     /// The skeleton, cross-sections, variation intervals and mesh settings.
     pub shape: ShapeSpec,
+    /// The species' malformations, made as the deformity rises (`stages::shape::malform`).
+    /// Absent: none (only the variation intervals and spawns vary with deformity).
+    #[serde(default, skip_serializing_if = "MalformationSpec::is_empty")]
+    pub malformations: MalformationSpec,
     /// Base texture and p-systems. Absent: a plain base texture that never changes.
     #[serde(default)]
     pub ageing: AgeingSpec,
@@ -82,6 +87,7 @@ impl Species {
             }
         });
         v.field("shape", |v| self.shape.validate(v, limits));
+        v.field("malformations", |v| self.malformations.validate(v));
         v.field("ageing", |v| self.ageing.validate(v, limits));
         v.finish()
     }

@@ -10,10 +10,11 @@
 //! 3. rotate       ICP (Besl & McKay 1992), item vertices → closest points on the base surface,
 //!                 rotation and translation by Horn's unit-quaternion method (Horn 1987),
 //!                 `ICP_ITERATIONS` rounds on at most `ICP_SAMPLES` vertices
-//! 4. measure      every vertex of each surface to the closest point of the other (Ericson 2005,
-//!                 §5.1.5, through a uniform grid of triangles), weighted by the vertex's area
-//!                 (a third of its triangles'): RMS and maximum of both directions together,
-//!                 each divided by the base's largest bounding-box extent
+//! 4. measure      the vertices of each surface (every one up to `MEASURE_SAMPLES`, else an even
+//!                 stride) to the closest point of the other (Ericson 2005, §5.1.5, through a
+//!                 uniform grid of triangles), weighted by the vertex's area (a third of its
+//!                 triangles'): RMS and maximum of both directions together, each divided by
+//!                 the base's largest bounding-box extent
 //! ```
 //!
 //! So a base sphere of diameter `D` with one round bump of height `h` gives `max ≈ h / D` and
@@ -27,9 +28,11 @@ use glam::{DQuat, DVec3, Vec3};
 use crate::{Error, Result};
 
 /// Rounds of ICP rotation and translation refinement.
-pub const ICP_ITERATIONS: usize = 6;
+pub const ICP_ITERATIONS: usize = 4;
 /// Most item vertices used by each ICP round (an even stride through the vertex list).
-pub const ICP_SAMPLES: usize = 1500;
+pub const ICP_SAMPLES: usize = 600;
+/// Most vertices of each surface measured (an even stride through the vertex list).
+pub const MEASURE_SAMPLES: usize = 5000;
 
 /// The figures of [`surface_deviation`].
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -114,13 +117,15 @@ pub fn surface_deviation(
     let item_grid = TriGrid::new(&placed, &item.triangles);
     let (mut sum, mut wsum, mut max) = (0.0f64, 0.0f64, 0.0f64);
     let s2 = s * s;
-    for (p, w) in placed.iter().zip(&item.weights) {
+    let step = |n: usize| n.div_ceil(MEASURE_SAMPLES).max(1);
+    let (si, sb) = (step(placed.len()), step(base.positions.len()));
+    for (p, w) in placed.iter().zip(&item.weights).step_by(si) {
         let (d2, _) = reference.grid.closest(*p, &base.positions, &base.triangles);
         sum += w * s2 * f64::from(d2);
         wsum += w * s2;
         max = max.max(f64::from(d2));
     }
-    for (p, w) in base.positions.iter().zip(&base.weights) {
+    for (p, w) in base.positions.iter().zip(&base.weights).step_by(sb) {
         let (d2, _) = item_grid.closest(*p, &placed, &item.triangles);
         sum += w * f64::from(d2);
         wsum += w;

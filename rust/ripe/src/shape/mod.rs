@@ -20,6 +20,8 @@ pub mod check;
 pub mod decimate;
 pub mod deviation;
 pub mod field;
+pub mod levels;
+pub mod malform;
 pub mod pipeline;
 pub mod polygonize;
 pub mod sample;

@@ -23,6 +23,7 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use glam::Vec3;
 
 use super::deviation::{self, Reference, SurfaceDeviation};
+use super::malform;
 use super::sample::{self, Skeleton};
 use super::subdivide::subdivide;
 use super::sweep::{self, Tube};
@@ -36,13 +37,15 @@ pub const DEVIATION_GRID_U: usize = 32;
 /// Points along the body in the deviation grid.
 pub const DEVIATION_GRID_V: usize = 31;
 
-/// Generates the variant `(species, seed, deformity)`. Deterministic: the same inputs give the
-/// same bytes on every run and thread count.
+/// Generates the variant `(species, seed, deformity)`: the species' malformations for that seed
+/// and deformity are made on the preset skeleton ([`malform::apply`]), then it is sampled,
+/// swept and meshed. Deterministic: the same inputs give the same bytes on every run and
+/// thread count.
 pub fn generate(species: &Species, seed: u64, deformity: f32) -> Result<Variant> {
     generate_timed(species, seed, deformity, &mut StageTimings::default())
 }
 
-/// [`generate`], recording each stage's duration in `timings` (stages `sample`, `sweep`,
+/// [`generate`], recording each stage's duration in `timings` (stages `malform`, `sample`, `sweep`,
 /// `subdivide`, then those of [`surface::build_surface`], then `decimate`, `verify` and
 /// `deviation`).
 ///
@@ -60,10 +63,7 @@ pub fn generate_timed(
     check_deformity(deformity)?;
     let limits = Limits::default();
     let spec = &species.shape;
-    let skel = timings.time("sample", || sample::sample(spec, seed, deformity, &limits))?;
-    let mesh_a = build_mesh_a(spec, &skel, &limits, timings)?;
-    let settings = surface_settings(spec);
-    let mesh_b = surface::build_surface(&mesh_a, &settings, &limits, timings)?;
+    let (mesh_b, skel, malformations) = skin(species, seed, deformity, &limits, timings)?;
     let measure = timings.time("deviation", || measure_skin(spec, &mesh_b))?;
     let lods = timings.time("decimate", || {
         decimate::lod_chain(&mesh_b, &spec.mesh.lod_triangles)
@@ -79,7 +79,45 @@ pub fn generate_timed(
         deviation_max: measure.max,
         scale: measure.scale,
         spawned_nodes: skel.spawned_nodes,
+        malformations,
     })
+}
+
+/// The skin (mesh-b, before decimation) of item `(seed, deformity)`, with its sampled skeleton
+/// and its malformations.
+fn skin(
+    species: &Species,
+    seed: u64,
+    deformity: f32,
+    limits: &Limits,
+    timings: &mut StageTimings,
+) -> Result<(crate::Mesh, Skeleton, Vec<malform::Applied>)> {
+    let (malformed, malformations) = timings.time("malform", || {
+        malform::apply(&species.shape, &species.malformations, seed, deformity)
+    });
+    let skel = timings.time("sample", || {
+        sample::sample(&malformed, seed, deformity, limits)
+    })?;
+    let mesh_a = build_mesh_a(&malformed, &skel, limits, timings)?;
+    let settings = surface_settings(&species.shape);
+    let mesh_b = surface::build_surface(&mesh_a, &settings, limits, timings)?;
+    Ok((mesh_b, skel, malformations))
+}
+
+/// The deviation figures of item `(seed, deformity)` without decimating or checking its LODs:
+/// the same numbers [`generate`] puts in the variant, in about half the time (what the level
+/// search measures).
+pub fn measure(species: &Species, seed: u64, deformity: f32) -> Result<SurfaceDeviation> {
+    check_deformity(deformity)?;
+    let limits = Limits::default();
+    let (mesh_b, _, _) = skin(
+        species,
+        seed,
+        deformity,
+        &limits,
+        &mut StageTimings::default(),
+    )?;
+    measure_skin(&species.shape, &mesh_b)
 }
 
 /// Fails when a LOD is not a watertight surface of sphere topology (see [`generate_timed`]).

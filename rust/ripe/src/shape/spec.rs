@@ -303,7 +303,8 @@ fn default_smoothing() -> SmoothingMode {
 #[serde(deny_unknown_fields)]
 pub struct ShapeSpec {
     /// The stated real size of the result: the largest bounding-box extent of a generated mesh,
-    /// in millimetres, at any seed and deformity (the tests check it). `min > 0`, `max >= min`.
+    /// in millimetres, at any seed and deformity 0 (malformations may exceed the maximum by up
+    /// to half; the tests check both). `min > 0`, `max >= min`.
     /// Required.
     pub size_mm: Interval,
     /// Natural size variation: a factor drawn per variant that scales the whole skeleton

@@ -1,0 +1,543 @@
+//! # Grading: an item's defects in cm² on its surface and its class under its species' standard
+//!
+//! ```text
+//! TexelMetric::from_mesh   each triangle of the item's skin rasterised into the atlas: a texel
+//!                          whose centre it covers gets the triangle's 3D/UV area ratio (the UV
+//!                          Jacobian's determinant) × the texel's UV area, and its 3D point —
+//!                          so areas are at the item's true size, however the UVs stretch
+//! defects(bake, t)         per defect-bearing p-system (the standard maps p-system → defect
+//!                          type), the texels it covers at day t (arrival <= t < departure),
+//!                          split into 8-connected regions: area (cm²), length (cm, extent along
+//!                          the region's principal axis in 3D), elongated when its type is a scar
+//!                          or its length exceeds 3 × its mean width
+//! classify                 the best class (Extra, I, II) whose every limit the item meets —
+//!                          skin defects by type, size, stalk, shape — else out of grade
+//! ```
+//!
+//! The limits are data (`rust/ripe/data/grading.json`), each with its source and whether the
+//! figure was read in that source (`[V]`) or is the usual figure not yet confirmed (`[K]`, see
+//! `shared/reference/produce.md`). The standards grade shape only in words, so the deviation →
+//! shape class mapping is Ripe's own, labelled `ripe` in every report: with `a` the 95th
+//! percentile of the species' deviation at deformity 0 and `b` the 5th at deformity 1 (from the
+//! band table of `stages::shape::levels`), Extra ≤ `a`, Class I ≤ `a + (b − a)/3`, Class II ≤
+//! `a + 2(b − a)/3`, above that out of grade. Parts (stalks) are not modelled yet: the stalk is
+//! reported as assumed intact.
+
+use std::collections::BTreeMap;
+
+use glam::{DVec3, Vec2, Vec3};
+use serde::{Deserialize, Serialize};
+
+use crate::stages::shape::levels;
+use crate::{Bake, Error, Mesh, Result, Species, Variant};
+
+/// The committed standards (see the module doc).
+pub const STANDARDS_JSON: &str = include_str!("../data/grading.json");
+
+/// A grading class, best first.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize)]
+pub enum Class {
+    /// "Extra" Class.
+    Extra,
+    /// Class I.
+    I,
+    /// Class II.
+    II,
+    /// Meets none of the classes.
+    OutOfGrade,
+}
+
+impl Class {
+    /// The classes in order, best first.
+    pub const ALL: [Class; 4] = [Class::Extra, Class::I, Class::II, Class::OutOfGrade];
+
+    /// The class's name as the standards write it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Class::Extra => "Extra",
+            Class::I => "I",
+            Class::II => "II",
+            Class::OutOfGrade => "out of grade",
+        }
+    }
+}
+
+/// What kind of defect a p-system makes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DefectKind {
+    /// A bruise (soft, slightly sunken, brown).
+    Bruise,
+    /// Rot or decay: never allowed (the standards' minimum requirement "sound").
+    Rot,
+    /// A scab-like spot.
+    Spot,
+    /// An elongated scar.
+    Scar,
+    /// Any other skin defect.
+    Other,
+}
+
+/// The limits of one class; `None`: no limit.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ClassLimits {
+    /// Longest single elongated defect in cm.
+    #[serde(default)]
+    pub elongated_cm: Option<f32>,
+    /// Total area of spots in cm².
+    #[serde(default)]
+    pub spot_cm2: Option<f32>,
+    /// Total area of bruises in cm².
+    #[serde(default)]
+    pub bruise_cm2: Option<f32>,
+    /// Total area of all other (non-elongated) skin defects, spots and bruises included, cm².
+    #[serde(default)]
+    pub other_cm2: Option<f32>,
+    /// Smallest size in mm (see [`Standard::size_measure`]).
+    #[serde(default)]
+    pub min_size_mm: Option<f32>,
+    /// Whether the stalk must be intact.
+    #[serde(default)]
+    pub stalk_intact: bool,
+    /// Where each figure comes from, by field name, with `[V]` or `[K]`.
+    pub sources: BTreeMap<String, String>,
+}
+
+/// A marketing standard for some species.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Standard {
+    /// Identifier (`unece_ffv50_apples`).
+    pub id: String,
+    /// Title of the standard.
+    pub title: String,
+    /// The species ids it grades.
+    pub species: Vec<String>,
+    /// `"diameter"` (largest extent across the body axis, +Y) or `"length"` (largest extent).
+    pub size_measure: String,
+    /// Defect type of each defect-bearing p-system (others are colour changes, not graded).
+    pub psystems: BTreeMap<String, DefectKind>,
+    /// Limits of Extra, Class I and Class II, in that order.
+    pub classes: [ClassLimits; 3],
+    /// Anything a reader must know (what was interpreted, what is Ripe's own).
+    #[serde(default)]
+    pub notes: String,
+}
+
+/// Every committed standard.
+pub fn standards() -> Result<Vec<Standard>> {
+    serde_json::from_str(STANDARDS_JSON).map_err(|e| Error::Json {
+        path: format!("grading.json {}", e.line()),
+        message: e.to_string(),
+    })
+}
+
+/// The standard named `id`, or the species' own when `id` is `None`.
+pub fn standard_for(species: &Species, id: Option<&str>) -> Result<Standard> {
+    let all = standards()?;
+    let names = || {
+        all.iter()
+            .map(|s| s.id.as_str())
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    match id {
+        Some(id) => all
+            .iter()
+            .find(|s| s.id == id)
+            .cloned()
+            .ok_or_else(|| Error::Unknown {
+                kind: "standard",
+                name: id.to_string(),
+                hint: format!("known: {}", names()),
+            }),
+        None => all
+            .iter()
+            .find(|s| s.species.contains(&species.id))
+            .cloned()
+            .ok_or_else(|| Error::Unknown {
+                kind: "standard",
+                name: format!("for species {}", species.id),
+                hint: format!("name one of: {}", names()),
+            }),
+    }
+}
+
+/// Per texel of a square atlas: its area on the item's surface and its 3D point.
+#[derive(Debug, Clone)]
+pub struct TexelMetric {
+    size: u32,
+    /// Surface area in mm² (0: no triangle covers the texel's centre).
+    area_mm2: Vec<f32>,
+    /// The surface point at the texel's centre, in mm.
+    point_mm: Vec<Vec3>,
+}
+
+impl TexelMetric {
+    /// Rasterises the triangles `indices` of `mesh` (metres, UVs in the atlas) at `size × size`.
+    /// A texel centre covered by several triangles counts once (the first).
+    pub fn from_mesh(mesh: &Mesh, indices: &[u32], size: u32) -> Result<TexelMetric> {
+        if size == 0 || size > 8192 {
+            return Err(Error::argument(
+                "size",
+                format!("must be in [1, 8192] texels (got {size})"),
+            ));
+        }
+        if let Some(&i) = indices
+            .iter()
+            .find(|&&i| i as usize >= mesh.positions.len().min(mesh.uvs.len()))
+        {
+            return Err(Error::argument(
+                "indices",
+                format!("index {i} is past the mesh's vertices"),
+            ));
+        }
+        let n = size as usize;
+        let mut area = vec![0.0f32; n * n];
+        let mut point = vec![Vec3::ZERO; n * n];
+        for t in indices.chunks_exact(3) {
+            let p = [0, 1, 2].map(|k| Vec3::from(mesh.positions[t[k] as usize]) * 1e3);
+            let uv = [0, 1, 2].map(|k| Vec2::from(mesh.uvs[t[k] as usize]) * size as f32);
+            let a3 = f64::from((p[1] - p[0]).cross(p[2] - p[0]).length());
+            let auv = f64::from((uv[1] - uv[0]).perp_dot(uv[2] - uv[0]));
+            if auv.abs() < 1e-12 {
+                continue;
+            }
+            // mm² of surface per texel: the triangle's 3D area over its area in texels.
+            let per_texel = (a3 / auv.abs()) as f32;
+            let lo = uv[0].min(uv[1]).min(uv[2]).floor().max(Vec2::ZERO);
+            let hi = uv[0]
+                .max(uv[1])
+                .max(uv[2])
+                .ceil()
+                .min(Vec2::splat(size as f32));
+            for y in lo.y as usize..hi.y as usize {
+                for x in lo.x as usize..hi.x as usize {
+                    let c = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
+                    let w1 = (c - uv[0]).perp_dot(uv[2] - uv[0]) / (auv as f32);
+                    let w2 = (uv[1] - uv[0]).perp_dot(c - uv[0]) / (auv as f32);
+                    let w0 = 1.0 - w1 - w2;
+                    if w0 < -1e-6 || w1 < -1e-6 || w2 < -1e-6 {
+                        continue;
+                    }
+                    let k = y * n + x;
+                    if area[k] == 0.0 {
+                        area[k] = per_texel;
+                        point[k] = p[0] * w0 + p[1] * w1 + p[2] * w2;
+                    }
+                }
+            }
+        }
+        Ok(TexelMetric {
+            size,
+            area_mm2: area,
+            point_mm: point,
+        })
+    }
+
+    /// The texture edge in texels.
+    pub fn size(&self) -> u32 {
+        self.size
+    }
+
+    /// Total surface area of the covered texels in cm².
+    pub fn total_cm2(&self) -> f32 {
+        self.area_mm2.iter().sum::<f32>() / 100.0
+    }
+
+    /// The regions of `mask` (8-connected), each measured.
+    pub fn regions(&self, mask: &[bool]) -> Vec<Region> {
+        let n = self.size as usize;
+        let mut seen = vec![false; n * n];
+        let mut out = Vec::new();
+        for start in 0..(n * n).min(mask.len()) {
+            if !mask[start] || seen[start] {
+                continue;
+            }
+            let mut stack = vec![start];
+            seen[start] = true;
+            let mut texels = Vec::new();
+            while let Some(k) = stack.pop() {
+                texels.push(k);
+                let (x, y) = ((k % n) as i64, (k / n) as i64);
+                for dy in -1..=1 {
+                    for dx in -1..=1 {
+                        let (nx, ny) = (x + dx, y + dy);
+                        if nx < 0 || ny < 0 || nx >= n as i64 || ny >= n as i64 {
+                            continue;
+                        }
+                        let j = ny as usize * n + nx as usize;
+                        if mask[j] && !seen[j] {
+                            seen[j] = true;
+                            stack.push(j);
+                        }
+                    }
+                }
+            }
+            let r = self.measure(&texels);
+            if r.area_cm2 > 0.0 {
+                out.push(r);
+            }
+        }
+        out
+    }
+
+    /// Area and principal length of a set of texels.
+    fn measure(&self, texels: &[usize]) -> Region {
+        let (mut w, mut c) = (0.0f64, DVec3::ZERO);
+        for &k in texels {
+            let a = f64::from(self.area_mm2[k]);
+            w += a;
+            c += self.point_mm[k].as_dvec3() * a;
+        }
+        if w <= 0.0 {
+            return Region {
+                area_cm2: 0.0,
+                length_cm: 0.0,
+            };
+        }
+        c /= w;
+        let mut m = [[0.0f64; 3]; 3];
+        for &k in texels {
+            let a = f64::from(self.area_mm2[k]);
+            let d = (self.point_mm[k].as_dvec3() - c).to_array();
+            for i in 0..3 {
+                for j in 0..3 {
+                    m[i][j] += a * d[i] * d[j];
+                }
+            }
+        }
+        // Principal axis by power iteration.
+        let mut v = DVec3::new(1.0, 0.7, 0.3).normalize();
+        for _ in 0..32 {
+            let a = v.to_array();
+            let nv = DVec3::new(
+                m[0][0] * a[0] + m[0][1] * a[1] + m[0][2] * a[2],
+                m[1][0] * a[0] + m[1][1] * a[1] + m[1][2] * a[2],
+                m[2][0] * a[0] + m[2][1] * a[1] + m[2][2] * a[2],
+            );
+            if nv.length() < 1e-30 {
+                break;
+            }
+            v = nv.normalize();
+        }
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for &k in texels {
+            if self.area_mm2[k] > 0.0 {
+                let s = (self.point_mm[k].as_dvec3() - c).dot(v);
+                lo = lo.min(s);
+                hi = hi.max(s);
+            }
+        }
+        // A texel's own width along the axis: add one texel's side.
+        let side = (w / texels.len() as f64).sqrt();
+        Region {
+            area_cm2: (w / 100.0) as f32,
+            length_cm: ((hi - lo + side).max(0.0) / 10.0) as f32,
+        }
+    }
+}
+
+/// One connected region of a mask on the surface.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Region {
+    /// Area on the surface in cm².
+    pub area_cm2: f32,
+    /// Extent along its principal axis in cm.
+    pub length_cm: f32,
+}
+
+/// One defect of an item at a day.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Defect {
+    /// The p-system that makes it.
+    pub psystem: String,
+    /// Its type under the standard.
+    pub kind: DefectKind,
+    /// Area in cm².
+    pub area_cm2: f32,
+    /// Length in cm.
+    pub length_cm: f32,
+    /// Whether it counts as elongated.
+    pub elongated: bool,
+}
+
+/// An item's grade at one day.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Grade {
+    /// The day.
+    pub day: f32,
+    /// Every defect, largest first.
+    pub defects: Vec<Defect>,
+    /// Size in mm (the standard's measure).
+    pub size_mm: f32,
+    /// The class from the skin defects alone.
+    pub skin_class: Class,
+    /// The class from the size alone.
+    pub size_class: Class,
+    /// The class from the shape (Ripe's own mapping, see the module doc).
+    pub shape_class: Class,
+    /// The worst of the three (the stalk is assumed intact: parts are not modelled).
+    pub class: Class,
+}
+
+/// The defects of `bake` at day `t` on `metric`, by the standard's p-system map.
+pub fn defects(
+    bake: &Bake,
+    metric: &TexelMetric,
+    standard: &Standard,
+    t: f32,
+) -> Result<Vec<Defect>> {
+    if bake.size() != metric.size() {
+        return Err(Error::argument(
+            "metric",
+            format!("is {}² texels, the bake {}²", metric.size(), bake.size()),
+        ));
+    }
+    if !(t.is_finite() && t >= bake.start_time() && t <= bake.end_time()) {
+        return Err(Error::argument(
+            "day",
+            format!(
+                "must be in the ageing's [{}, {}] days (got {t})",
+                bake.start_time(),
+                bake.end_time()
+            ),
+        ));
+    }
+    let names: Vec<String> = bake.psystem_names().iter().map(|s| s.to_string()).collect();
+    let mut out = Vec::new();
+    for (k, name) in names.iter().enumerate() {
+        let Some(&kind) = standard.psystems.get(name) else {
+            continue;
+        };
+        let arrival = bake.arrival_map(k).unwrap_or(&[]);
+        let departure = bake.departure_map(k).unwrap_or(&[]);
+        let mask: Vec<bool> = arrival
+            .iter()
+            .enumerate()
+            .map(|(i, &a)| a <= t && departure.get(i).is_none_or(|&d| t < d))
+            .collect();
+        for r in metric.regions(&mask) {
+            let width = r.area_cm2 / r.length_cm.max(1e-6);
+            out.push(Defect {
+                psystem: name.clone(),
+                kind,
+                area_cm2: r.area_cm2,
+                length_cm: r.length_cm,
+                elongated: kind == DefectKind::Scar || r.length_cm > 3.0 * width,
+            });
+        }
+    }
+    out.sort_by(|a, b| {
+        b.area_cm2
+            .total_cmp(&a.area_cm2)
+            .then(a.psystem.cmp(&b.psystem))
+    });
+    Ok(out)
+}
+
+/// The item's size in mm under `measure` (`"diameter"`: across +Y; else the largest extent).
+pub fn size_mm(mesh: &Mesh, measure: &str) -> f32 {
+    let s = mesh.bounds().size();
+    if measure == "diameter" {
+        s[0].max(s[2]) * 1e3
+    } else {
+        s[0].max(s[1]).max(s[2]) * 1e3
+    }
+}
+
+/// The best class whose limits `pass` accepts, else out of grade.
+fn best(standard: &Standard, pass: impl Fn(&ClassLimits) -> bool) -> Class {
+    for (c, limits) in [Class::Extra, Class::I, Class::II]
+        .into_iter()
+        .zip(&standard.classes)
+    {
+        if pass(limits) {
+            return c;
+        }
+    }
+    Class::OutOfGrade
+}
+
+/// The class from skin defects.
+pub fn skin_class(standard: &Standard, defects: &[Defect]) -> Class {
+    if defects.iter().any(|d| d.kind == DefectKind::Rot) {
+        return Class::OutOfGrade;
+    }
+    let total = |f: &dyn Fn(&Defect) -> bool| {
+        defects
+            .iter()
+            .filter(|d| f(d))
+            .map(|d| d.area_cm2)
+            .sum::<f32>()
+    };
+    let longest = defects
+        .iter()
+        .filter(|d| d.elongated)
+        .map(|d| d.length_cm)
+        .fold(0.0, f32::max);
+    let spot = total(&|d| d.kind == DefectKind::Spot && !d.elongated);
+    let bruise = total(&|d| d.kind == DefectKind::Bruise && !d.elongated);
+    let other = total(&|d| !d.elongated);
+    let within = |lim: Option<f32>, x: f32| lim.is_none_or(|l| x <= l);
+    best(standard, |l| {
+        within(l.elongated_cm, longest)
+            && within(l.spot_cm2, spot)
+            && within(l.bruise_cm2, bruise)
+            && within(l.other_cm2, other)
+    })
+}
+
+/// The class from Ripe's own deviation mapping (see the module doc).
+pub fn shape_class(species: &Species, deviation: f32) -> Result<Class> {
+    let row = levels::row(species)?;
+    let (a, b) = (row.standard_p95, row.full_p05.max(row.standard_p95));
+    Ok(if deviation <= a {
+        Class::Extra
+    } else if deviation <= a + (b - a) / 3.0 {
+        Class::I
+    } else if deviation <= a + 2.0 * (b - a) / 3.0 {
+        Class::II
+    } else {
+        Class::OutOfGrade
+    })
+}
+
+/// Grades `variant` at each of `days` with its bake (made at `bake.size()` texels).
+pub fn grade(
+    species: &Species,
+    variant: &Variant,
+    bake: &Bake,
+    standard: &Standard,
+    days: &[f32],
+) -> Result<Vec<Grade>> {
+    let mesh = variant
+        .lods
+        .first()
+        .ok_or_else(|| Error::argument("variant", "has no LOD"))?;
+    let metric = TexelMetric::from_mesh(mesh, &mesh.indices, bake.size())?;
+    let size = size_mm(mesh, &standard.size_measure);
+    let size_class = best(standard, |l| l.min_size_mm.is_none_or(|m| size >= m));
+    let shape = shape_class(species, variant.deviation)?;
+    days.iter()
+        .map(|&t| {
+            let defects = defects(bake, &metric, standard, t)?;
+            let skin = skin_class(standard, &defects);
+            Ok(Grade {
+                day: t,
+                defects,
+                size_mm: size,
+                skin_class: skin,
+                size_class,
+                shape_class: shape,
+                class: skin.max(size_class).max(shape),
+            })
+        })
+        .collect()
+}
+
+/// The first day of `grades` at which each class is reached (`None`: never).
+pub fn first_days(grades: &[Grade]) -> [Option<f32>; 4] {
+    Class::ALL.map(|c| grades.iter().find(|g| g.class == c).map(|g| g.day))
+}

@@ -1,0 +1,127 @@
+//! Grading (`ripe::grading`): a round defect of known radius measures its cm² through the UV
+//! Jacobian on stretched UVs; classes never improve as days pass (banana, Granny Smith); bad
+//! standards and days are named.
+
+use ripe::grading::{self, Class, TexelMetric};
+use ripe::{Bake, Mesh, generate, presets};
+
+/// A 10 cm × 5 cm flat sheet whose u is stretched non-uniformly (x = 0.1 u²).
+fn sheet() -> Mesh {
+    let n = 48;
+    let mut m = Mesh::default();
+    for j in 0..=n {
+        for i in 0..=n {
+            let (u, v) = (i as f32 / n as f32, j as f32 / n as f32);
+            m.positions.push([0.1 * u * u, 0.05 * v, 0.0]);
+            m.uvs.push([u, v]);
+            m.normals.push([0.0, 0.0, 1.0]);
+            m.tangents.push([1.0, 0.0, 0.0, 1.0]);
+        }
+    }
+    let at = |i: usize, j: usize| (j * (n + 1) + i) as u32;
+    for j in 0..n {
+        for i in 0..n {
+            m.indices.extend([at(i, j), at(i + 1, j), at(i + 1, j + 1)]);
+            m.indices.extend([at(i, j), at(i + 1, j + 1), at(i, j + 1)]);
+        }
+    }
+    m
+}
+
+#[test]
+fn a_round_defect_measures_its_area_on_stretched_uvs() {
+    let mesh = sheet();
+    let size = 256;
+    let metric = TexelMetric::from_mesh(&mesh, &mesh.indices, size).expect("metric");
+    assert!(
+        (metric.total_cm2() - 50.0).abs() < 0.5,
+        "{}",
+        metric.total_cm2()
+    );
+    for (cx, r) in [(0.07f32, 0.01f32), (0.03, 0.008)] {
+        // Texels whose surface point lies within r of (cx, 2.5 cm): an ellipse in UV space.
+        let mask: Vec<bool> = (0..size * size)
+            .map(|k| {
+                let (x, y) = ((k % size) as f32, (k / size) as f32);
+                let (u, v) = ((x + 0.5) / size as f32, (y + 0.5) / size as f32);
+                let (px, py) = (0.1 * u * u, 0.05 * v);
+                ((px - cx).powi(2) + (py - 0.025).powi(2)).sqrt() <= r
+            })
+            .collect();
+        let regions = metric.regions(&mask);
+        assert_eq!(regions.len(), 1);
+        let want = std::f32::consts::PI * (r * 100.0).powi(2);
+        let got = regions[0].area_cm2;
+        assert!(
+            (got - want).abs() <= 0.05 * want,
+            "r {r}: {got} cm² for {want}"
+        );
+        let len = regions[0].length_cm;
+        assert!(
+            (len - 200.0 * r).abs() <= 0.1 * 200.0 * r,
+            "r {r}: length {len} cm"
+        );
+    }
+}
+
+#[test]
+fn the_class_never_improves_as_days_pass() {
+    for id in ["banana", "granny_smith"] {
+        let s = presets::builtin(id).expect("preset");
+        let standard = grading::standard_for(&s, None).expect("standard");
+        let v = generate(&s, 3, 0.0).expect("generate");
+        let bake = Bake::new(&s, 3, 128).expect("bake");
+        let days: Vec<f32> = (0..)
+            .map(|d| bake.start_time() + d as f32)
+            .take_while(|&d| d <= bake.end_time())
+            .collect();
+        let grades = grading::grade(&s, &v, &bake, &standard, &days).expect("grade");
+        let classes: Vec<Class> = grades.iter().map(|g| g.class).collect();
+        eprintln!("{id}: {classes:?}");
+        for w in classes.windows(2) {
+            assert!(w[1] >= w[0], "{id}: {classes:?}");
+        }
+        assert!(
+            classes[classes.len() - 1] > classes[0],
+            "{id}: never worsens: {classes:?}"
+        );
+        let first = grading::first_days(&grades);
+        assert_eq!(first[classes[0] as usize], Some(days[0]), "{id}");
+    }
+}
+
+#[test]
+fn deformity_one_is_out_of_grade_by_shape() {
+    for id in ["granny_smith", "pear"] {
+        let s = presets::builtin(id).expect("preset");
+        for seed in 0..2 {
+            let v = generate(&s, seed, 1.0).expect("generate");
+            let c = grading::shape_class(&s, v.deviation).expect("class");
+            assert_eq!(c, Class::OutOfGrade, "{id} seed {seed}: {}", v.deviation);
+            let v0 = generate(&s, seed, 0.0).expect("generate");
+            let c0 = grading::shape_class(&s, v0.deviation).expect("class");
+            assert!(c0 <= Class::I, "{id} seed {seed}: {c0:?} at deformity 0");
+        }
+    }
+}
+
+#[test]
+fn bad_standards_and_days_are_named() {
+    let s = presets::builtin("banana").expect("preset");
+    let e = grading::standard_for(&s, Some("iso_9999"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("standard") && e.contains("iso_9999") && e.contains("codex"),
+        "{e}"
+    );
+    let standard = grading::standard_for(&s, None).expect("standard");
+    let v = generate(&s, 1, 0.0).expect("generate");
+    let bake = Bake::new(&s, 1, 64).expect("bake");
+    for day in [-1.0, bake.end_time() + 1.0, f32::NAN] {
+        let e = grading::grade(&s, &v, &bake, &standard, &[day])
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("`day`"), "{e}");
+    }
+}

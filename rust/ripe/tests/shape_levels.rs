@@ -1,0 +1,95 @@
+//! Calibrated levels (`shape::levels`) on every shipped preset, with few seeds (the 50-seed
+//! table is `cargo run --release -p ripe --example level_table -- check`): 4 levels' items lie
+//! in their bands, adjacent bands are disjoint, every item replays with plain `generate`, and
+//! bad levels and unreachable bands are errors that name the argument and the species.
+
+use ripe::stages::shape::levels::{self, Band, Level};
+use ripe::{Species, generate, presets};
+
+const SEEDS: u64 = 2;
+
+fn all() -> Vec<Species> {
+    presets::ids()
+        .map(|id| presets::builtin(id).expect("preset"))
+        .collect()
+}
+
+#[test]
+fn four_levels_separate_on_every_preset() {
+    for s in all() {
+        let bands: Vec<Band> = (1..=4)
+            .map(|k| levels::band(&s, Level::new(k, 4).unwrap()).expect("band"))
+            .collect();
+        for w in bands.windows(2) {
+            assert!(
+                w[0].hi < w[1].lo,
+                "{}: bands {} and {} touch",
+                s.id,
+                w[0],
+                w[1]
+            );
+        }
+        let mut items = Vec::new();
+        for k in 1..=4 {
+            for seed in 0..SEEDS {
+                let item = levels::find(&s, seed, Level::new(k, 4).unwrap())
+                    .unwrap_or_else(|e| panic!("{} level {k} seed {seed}: {e}", s.id));
+                assert!(bands[k as usize - 1].contains(item.deviation));
+                items.push((k, item));
+            }
+        }
+        // Sorting by deviation puts every item in its own level (the bands are disjoint).
+        let mut sorted = items.clone();
+        sorted.sort_by(|a, b| a.1.deviation.total_cmp(&b.1.deviation));
+        let ks: Vec<u32> = sorted.iter().map(|(k, _)| *k).collect();
+        let mut expect = ks.clone();
+        expect.sort_unstable();
+        assert_eq!(ks, expect, "{}", s.id);
+        // The first item of the top level replays without the level machinery.
+        let (_, top) = items[items.len() - 1];
+        let v = generate(&s, top.item_seed, top.deformity).expect("replay");
+        assert_eq!(v.deviation.to_bits(), top.deviation.to_bits(), "{}", s.id);
+        assert_eq!(top.item_seed, levels::item_seed(top.seed, top.redraw));
+    }
+}
+
+#[test]
+fn the_search_is_deterministic() {
+    let s = presets::builtin("pear").expect("preset");
+    let l = Level::new(3, 4).unwrap();
+    assert_eq!(
+        levels::find(&s, 11, l).expect("find"),
+        levels::find(&s, 11, l).expect("find")
+    );
+}
+
+#[test]
+fn bad_levels_and_unreachable_bands_are_named() {
+    let e = Level::new(0, 4).unwrap_err().to_string();
+    assert!(e.contains("`level`") && e.contains("1..=4"), "{e}");
+    let e = Level::new(5, 4).unwrap_err().to_string();
+    assert!(e.contains("`level`"), "{e}");
+    let e = Level::new(1, 0).unwrap_err().to_string();
+    assert!(e.contains("`levels`") && e.contains("1..=10"), "{e}");
+    let e = Level::new(1, 11).unwrap_err().to_string();
+    assert!(e.contains("`levels`"), "{e}");
+    for bad in ["2", "2/x", "/4", "a/b", "3/2"] {
+        assert!(Level::parse(bad).is_err(), "{bad}");
+    }
+    assert_eq!(Level::parse("2/4").unwrap(), Level { k: 2, n: 4 });
+    let s = presets::builtin("orange").expect("preset");
+    // Far past anything the species makes: an error naming species and band, quickly.
+    let t = std::time::Instant::now();
+    let e = levels::find_in_band(&s, 0, Band { lo: 5.0, hi: 6.0 })
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("`band`") && e.contains("orange") && e.contains("[5.0"),
+        "{e}"
+    );
+    eprintln!("unreachable band refused in {:?}", t.elapsed());
+    let e = levels::find_in_band(&s, 0, Band { lo: 0.2, hi: 0.1 })
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("`band`"), "{e}");
+}

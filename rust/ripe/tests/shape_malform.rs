@@ -1,0 +1,137 @@
+//! Malformations (`shape::malform`) on every shipped preset: none at deformity 0, every
+//! deformity-1 item has its malformations at full strength, a required growth is on every
+//! deformity-1 item (and its branch is in the mesh), the surface deviation rises with deformity,
+//! picks are a deterministic function of (seed, deformity), and bad sections are refused by
+//! JSON path.
+
+use ripe::stages::atlas;
+use ripe::stages::shape::malform::{self, MalformationKind};
+use ripe::{Error, Species, generate, presets};
+
+fn all() -> Vec<Species> {
+    presets::ids()
+        .map(|id| presets::builtin(id).expect("preset"))
+        .collect()
+}
+
+const SEEDS: u64 = 6;
+
+#[test]
+fn deformity_drives_how_many_and_how_strong() {
+    for s in all() {
+        assert!(
+            !s.malformations.kinds.is_empty(),
+            "{}: no malformation vocabulary",
+            s.id
+        );
+        for seed in 0..40 {
+            assert!(malform::choose(&s.malformations, seed, 0.0).is_empty());
+            let full = malform::choose(&s.malformations, seed, 1.0);
+            assert!(!full.is_empty(), "{} seed {seed}: none at 1", s.id);
+            for (_, a, _) in &full {
+                assert_eq!(a.strength, a.full_strength, "{} seed {seed}", s.id);
+            }
+            // Strength never falls as deformity rises, and the picks are deterministic.
+            let half = malform::choose(&s.malformations, seed, 0.5);
+            assert_eq!(half, malform::choose(&s.malformations, seed, 0.5));
+            for (k, a, _) in &half {
+                let f = full.iter().find(|(j, _, _)| j == k).expect("same picks");
+                assert!(a.strength.abs() <= f.1.strength.abs());
+            }
+        }
+    }
+}
+
+#[test]
+fn every_deformity_one_item_of_a_growth_species_has_its_growth() {
+    let mut checked = 0;
+    for s in all() {
+        let required: Vec<&malform::KindSpec> = s
+            .malformations
+            .kinds
+            .iter()
+            .filter(|k| {
+                k.required && matches!(k.kind, MalformationKind::Growth | MalformationKind::Branch)
+            })
+            .collect();
+        if required.is_empty() {
+            continue;
+        }
+        checked += 1;
+        for seed in 0..SEEDS {
+            let v = generate(&s, seed, 1.0).expect("generate");
+            for k in &required {
+                assert!(
+                    v.malformations.iter().any(|m| m.name == k.name),
+                    "{} seed {seed}: no {}",
+                    s.id,
+                    k.name
+                );
+            }
+            // The growth is real geometry: LOD 0 has texels in a branch chart.
+            let in_branch = v.lods[0]
+                .uvs
+                .iter()
+                .filter(|uv| atlas::chart_at(**uv).is_some_and(|c| c >= 1))
+                .count();
+            assert!(
+                in_branch > 20,
+                "{} seed {seed}: {in_branch} branch vertices",
+                s.id
+            );
+        }
+        // The same seed at deformity 0 is a standard item: no growth.
+        let v0 = generate(&s, 0, 0.0).expect("generate");
+        assert!(v0.malformations.is_empty(), "{}", s.id);
+    }
+    assert!(checked >= 2, "growth species found: {checked}");
+}
+
+#[test]
+fn deviation_rises_with_deformity_for_every_preset() {
+    for s in all() {
+        let mean = |d: f32| {
+            (0..SEEDS)
+                .map(|seed| generate(&s, seed, d).expect("generate").deviation)
+                .sum::<f32>()
+                / SEEDS as f32
+        };
+        let (d0, d5, d1) = (mean(0.0), mean(0.5), mean(1.0));
+        eprintln!("{}: mean deviation {d0:.4} / {d5:.4} / {d1:.4}", s.id);
+        assert!(
+            d0 < d5 && d5 < d1 && d1 > 2.0 * d0,
+            "{}: mean deviation {d0} / {d5} / {d1} at deformity 0 / 0.5 / 1",
+            s.id
+        );
+    }
+}
+
+#[test]
+fn bad_sections_are_refused_by_path() {
+    let text = presets::BUILTIN
+        .iter()
+        .find(|(id, _)| *id == "granny_smith")
+        .map(|(_, t)| *t)
+        .expect("json");
+    let mut doc: serde_json::Value = serde_json::from_str(text).expect("parse");
+    doc["malformations"]["kinds"][0]["strength"] = serde_json::json!({"min": 0.5, "max": 0.1});
+    doc["malformations"]["kinds"][1]["name"] = serde_json::json!("Bad Name");
+    doc["malformations"]["onset"] = serde_json::json!({"min": 0, "max": 1.5});
+    let e = Species::from_json(&doc.to_string()).unwrap_err();
+    let Error::Invalid(errs) = e else {
+        panic!("{e}")
+    };
+    let paths: Vec<&str> = errs.iter().map(|e| e.path.as_str()).collect();
+    for p in [
+        "malformations.kinds[0].strength.max",
+        "malformations.kinds[1].name",
+        "malformations.onset.max",
+    ] {
+        assert!(paths.contains(&p), "{p} not in {paths:?}");
+    }
+    doc["malformations"]["kinds"][0]["kind"] = serde_json::json!("wobbly");
+    let e = Species::from_json(&doc.to_string())
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("malformations.kinds[0].kind"), "{e}");
+}
