@@ -69,7 +69,7 @@ compile "layout logic compiles without UnityEngine" "$out/Ripe.Layout.Core.dll" 
   "$pkg/Runtime/Native/SeedMix.cs"
 
 # 2. The stand-in: the runtime's UnityEngine files plus the editor's Editor*.cs additions, then UnityEditor.
-mapfile -t engine < <(cs_under tests/unity_stub -not -path 'tests/unity_stub/UnityEditor/*')
+mapfile -t engine < <(cs_under tests/unity_stub -not -path 'tests/unity_stub/UnityEditor/*' -not -path 'tests/unity_stub/XRI/*')
 engine_ok=0
 compile "UnityEngine stand-in compiles" "$out/UnityEngine.dll" -unsafe "${engine[@]}" && engine_ok=1
 editor_stub_ok=0
@@ -91,7 +91,7 @@ if [ "$engine_ok" -eq 1 ]; then
     runtime+=("$out/NativeMethods.mono.cs")
   fi
   # 649/414: fields Unity serialises are assigned by Unity, not by code.
-  compile "Runtime (with Layout) compiles against the stand-in" "$out/Ripe.Runtime.dll" -unsafe -nowarn:414,649,1691 \
+  compile "Runtime (with Layout) compiles against the stand-in" "$out/Ripe.Runtime.dll" -unsafe -define:RIPE_PHYSICS -nowarn:414,649,1691 \
     -r:"$out/UnityEngine.dll" "${runtime[@]}" && runtime_ok=1
 else
   fail "Runtime compiles (needs UnityEngine stand-in)"

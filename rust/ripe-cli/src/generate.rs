@@ -12,7 +12,8 @@ use ripe::stages::shape::levels::{self, Level, LevelItem};
 use serde_json::json;
 
 use crate::common::{Progress, file_name, json_text, load_species, parallel_map};
-use crate::out::{OutDir, write};
+use crate::console::{check_interrupt, interrupted};
+use crate::out::{OutDir, UNFINISHED, write};
 use crate::{Failure, produce};
 
 /// Output format of `ripe generate`.
@@ -106,11 +107,15 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         .collect();
 
     // Claim every output before any work, so an existing file stops us before anything is written.
-    let out = OutDir::create(&a.out, a.force)?;
+    let mut out = OutDir::create(&a.out, a.force)?;
+    out.adopt_unfinished();
     let mut names: Vec<String> = stems.iter().flat_map(|s| item_files(s, a.format)).collect();
     names.push("manifest.json".into());
     names.push("manifest.csv".into());
     out.claim_all(&names)?;
+    out.claim(UNFINISHED)?;
+    // From here until the manifest is written the folder says that this run is unfinished.
+    out.mark_unfinished("generate", &names)?;
 
     // In chunks, so that memory stays bounded on large batches: shapes over the cores, then
     // textures and file bytes over the cores, then the files, all in input order.
@@ -123,13 +128,17 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     );
     for (c, chunk) in items.chunks(CHUNK).enumerate() {
         let base = c * CHUNK;
-        let variants = produce::variants(&species, chunk, a.threads, &|_, _| true)?;
+        // SIGINT/SIGTERM stop the batch between items (see `console`).
+        let variants = produce::variants(&species, chunk, a.threads, &|_, _| !interrupted());
+        check_interrupt()?;
+        let variants = variants?;
         for v in &variants {
             if a.lod >= v.lods.len() {
                 return Err(lod_error(a.lod, &species.id, v.lods.len()));
             }
         }
         let files = parallel_map(&variants, a.threads, |k, v| {
+            check_interrupt()?;
             let look = prep.start_look(v.seed)?;
             let mesh = &v.lods[a.lod];
             let stem = &stems[base + k];
@@ -186,6 +195,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         {
             let found = found.get(base + k);
             for (name, bytes) in item_files {
+                check_interrupt()?;
                 write(&out.root().join(name), bytes)?;
             }
             let mesh = &v.lods[a.lod];
@@ -261,13 +271,14 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     let mpath = out.root().join("manifest.json");
     write(&mpath, &json_text(&manifest))?;
     write(&out.root().join("manifest.csv"), csv.as_bytes())?;
-    eprintln!(
+    out.mark_finished()?;
+    crate::console::note(&format!(
         "wrote {} variants of {} to {} ({})",
         items.len(),
         species.id,
         out.root().display(),
         file_name(&mpath)
-    );
+    ));
     Ok(())
 }
 

@@ -21,7 +21,7 @@ namespace UnityEngine
     public enum TextureWrapMode { Repeat = 0, Clamp = 1, Mirror = 2, MirrorOnce = 3 }
 
     // ref: Runtime/Export/Graphics/GraphicsEnums.cs (public enum TextureFormat) — the values used
-    public enum TextureFormat { RGBA32 = 4, R16 = 9, RHalf = 15, RGBAHalf = 17, RFloat = 18, RGBAFloat = 20, RGBA64 = 74 }
+    public enum TextureFormat { RGBA32 = 4, R16 = 9, DXT1 = 10, DXT5 = 12, RHalf = 15, RGBAHalf = 17, RFloat = 18, RGBAFloat = 20, BC7 = 25, ETC2_RGBA8 = 47, ASTC_6x6 = 50, RGBA64 = 74 }
 
     internal static class Native
     {
@@ -56,6 +56,7 @@ namespace UnityEngine
                 case TextureFormat.RFloat: return 4;
                 case TextureFormat.RGBAFloat: return 16;
                 case TextureFormat.RGBA64: return 8;
+                case TextureFormat.DXT5: case TextureFormat.BC7: case TextureFormat.ETC2_RGBA8: return 1; // 16 bytes a 4×4 block
             }
             throw new ArgumentException("format " + f + " is not modelled");
         }
@@ -235,6 +236,8 @@ namespace UnityEngine
             properties.Clear();
             if (m_Block != null) foreach (var kv in m_Block.m_Values) properties.m_Values[kv.Key] = kv.Value;
         }
+        // ref: Runtime/Export/Graphics/GraphicsRenderers.bindings.cs (public bool HasPropertyBlock())
+        public bool HasPropertyBlock() { return m_Block != null; }
     }
 
     // ref: Runtime/Export/Graphics/GraphicsRenderers.bindings.cs (public partial class MeshRenderer : Renderer)
@@ -253,6 +256,20 @@ namespace UnityEngine
         public Shader shader { get; set; }
         // ref: Runtime/Export/Shaders/Material.bindings.cs (public Texture mainTexture { get; set; })
         public Texture mainTexture { get; set; }
+        // The material's property values (shaders: MaterialBinding sets the item's ageing inputs here).
+        internal readonly Dictionary<int, object> m_Values = new Dictionary<int, object>();
+        // ref: Runtime/Export/Shaders/Material.cs (public void SetFloat(int nameID, float value))
+        public void SetFloat(int nameID, float value) { StandIn.Alive(this); m_Values[nameID] = value; }
+        // ref: Runtime/Export/Shaders/Material.cs (public void SetVector(int nameID, Vector4 value))
+        public void SetVector(int nameID, Vector4 value) { StandIn.Alive(this); m_Values[nameID] = value; }
+        // ref: Runtime/Export/Shaders/Material.cs (public void SetTexture(int nameID, Texture value))
+        public void SetTexture(int nameID, Texture value) { StandIn.Alive(this); m_Values[nameID] = value; }
+        // ref: Runtime/Export/Shaders/Material.cs (public float GetFloat(int nameID))
+        public float GetFloat(int nameID) { object v; return m_Values.TryGetValue(nameID, out v) && v is float ? (float)v : 0f; }
+        // ref: Runtime/Export/Shaders/Material.cs (public Vector4 GetVector(int nameID))
+        public Vector4 GetVector(int nameID) { object v; return m_Values.TryGetValue(nameID, out v) && v is Vector4 ? (Vector4)v : new Vector4(0f, 0f, 0f, 0f); }
+        // ref: Runtime/Export/Shaders/Material.cs (public Texture GetTexture(int nameID))
+        public Texture GetTexture(int nameID) { object v; return m_Values.TryGetValue(nameID, out v) ? v as Texture : null; }
     }
 
     // ref: Runtime/Export/Shaders/Shader.bindings.cs (public sealed partial class Shader : Object)
@@ -329,7 +346,7 @@ namespace UnityEngine
     public sealed partial class Texture2D : Texture
     {
         readonly int m_Width, m_Height;
-        readonly TextureFormat m_Format;
+        TextureFormat m_Format;
         IntPtr m_Cpu;
         bool m_Readable = true;
         internal byte[] m_Gpu;
@@ -384,6 +401,18 @@ namespace UnityEngine
         }
         // ref: Runtime/Export/Graphics/Texture.cs ([uei.ExcludeFromDocs] public void Apply(bool updateMipmaps))
         public void Apply(bool updateMipmaps) { Apply(updateMipmaps, false); }
+
+        // ref: Runtime/Export/Graphics/Texture.bindings.cs (extern public void Compress(bool highQuality))
+        // Desktop: RGBA32 becomes DXT5 (BC3); the stand-in keeps no compressed texels (the bytes are zero).
+        public void Compress(bool highQuality)
+        {
+            StandIn.Alive(this);
+            if (!m_Readable) throw new UnityException("Texture '" + name + "' is not readable");
+            if (m_Format != TextureFormat.RGBA32) throw new NotImplementedException("stand-in: only RGBA32 compresses");
+            m_Format = TextureFormat.DXT5;
+            Native.Free(ref m_Cpu);
+            m_Cpu = Native.Alloc(Bytes);
+        }
 
         internal override void OnDestroyedByStandIn() { Native.Free(ref m_Cpu); m_Gpu = null; }
     }

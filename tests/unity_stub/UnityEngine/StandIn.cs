@@ -49,7 +49,9 @@ namespace UnityEngine
                         Behaviour b = c as Behaviour;
                         if (b != null && !b.m_Destroyed && b.enabled) behaviours.Add(b);
                     }
-            behaviours.Sort((a, b) => Order(a).CompareTo(Order(b)));
+            var index = new Dictionary<Behaviour, int>();
+            for (int i = 0; i < behaviours.Count; i++) index[behaviours[i]] = i;
+            behaviours.Sort((a, b) => { int c = Order(a).CompareTo(Order(b)); return c != 0 ? c : index[a].CompareTo(index[b]); });
             foreach (Behaviour b in behaviours)
                 if (!b.m_Started && !b.m_Destroyed && b.isActiveAndEnabled) { b.m_Started = true; Call(b, "Start"); }
             foreach (Behaviour b in behaviours)
@@ -129,10 +131,16 @@ namespace UnityEngine
             return l;
         }
 
+        static readonly Dictionary<Type, int> s_Order = new Dictionary<Type, int>();
+
         static int Order(Behaviour b)
         {
+            int o;
+            if (s_Order.TryGetValue(b.GetType(), out o)) return o;
             var a = (DefaultExecutionOrder)Attribute.GetCustomAttribute(b.GetType(), typeof(DefaultExecutionOrder));
-            return a != null ? a.Order : 0;
+            o = a != null ? a.Order : 0;
+            s_Order[b.GetType()] = o;
+            return o;
         }
 
         internal static void AddLog(string kind, object message)
@@ -203,16 +211,21 @@ namespace UnityEngine
             c.m_Destroyed = true;
         }
 
+        static readonly Dictionary<KeyValuePair<Type, string>, MethodInfo> s_Messages = new Dictionary<KeyValuePair<Type, string>, MethodInfo>();
+
         internal static void Call(object target, string message)
         {
-            for (Type t = target.GetType(); t != null && t != typeof(MonoBehaviour) && t != typeof(ScriptableObject); t = t.BaseType)
+            var key = new KeyValuePair<Type, string>(target.GetType(), message);
+            MethodInfo m;
+            if (!s_Messages.TryGetValue(key, out m))
             {
-                MethodInfo m = t.GetMethod(message, BindingFlags.Instance | BindingFlags.Public | BindingFlags.NonPublic | BindingFlags.DeclaredOnly, null, Type.EmptyTypes, null);
-                if (m == null) continue;
-                try { m.Invoke(target, null); }
-                catch (TargetInvocationException e) { throw new Exception(target.GetType().Name + "." + message + " threw: " + e.InnerException.Message, e.InnerException); }
-                return;
+                for (Type t = target.GetType(); m == null && t != null && t != typeof(MonoBehaviour) && t != typeof(ScriptableObject); t = t.BaseType)
+                    m = t.GetMethod(message, BindingFlags.Instance | BindingFlags.Public | BindingFlags.NonPublic | BindingFlags.DeclaredOnly, null, Type.EmptyTypes, null);
+                s_Messages[key] = m;
             }
+            if (m == null) return;
+            try { m.Invoke(target, null); }
+            catch (TargetInvocationException e) { throw new Exception(target.GetType().Name + "." + message + " threw: " + e.InnerException.Message, e.InnerException); }
         }
     }
 

@@ -16,12 +16,14 @@
 
 use glam::Vec3;
 
+pub mod budget;
 pub mod check;
 pub mod decimate;
 pub mod deviation;
 pub mod field;
 pub mod levels;
 pub mod malform;
+pub mod outline;
 pub mod pipeline;
 pub mod polygonize;
 pub mod sample;
