@@ -32,7 +32,7 @@ pub const ICP_ITERATIONS: usize = 4;
 /// Most item vertices used by each ICP round (an even stride through the vertex list).
 pub const ICP_SAMPLES: usize = 600;
 /// Most vertices of each surface measured (an even stride through the vertex list).
-pub const MEASURE_SAMPLES: usize = 5000;
+pub const MEASURE_SAMPLES: usize = 10_000;
 
 /// The figures of [`surface_deviation`].
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
