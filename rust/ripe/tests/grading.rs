@@ -45,12 +45,12 @@ fn a_round_defect_measures_its_area_on_stretched_uvs() {
                 let (x, y) = ((k % size) as f32, (k / size) as f32);
                 let (u, v) = ((x + 0.5) / size as f32, (y + 0.5) / size as f32);
                 let (px, py) = (0.1 * u * u, 0.05 * v);
-                ((px - cx).powi(2) + (py - 0.025).powi(2)).sqrt() <= r
+                libm::hypotf(px - cx, py - 0.025) <= r
             })
             .collect();
         let regions = metric.regions(&mask);
         assert_eq!(regions.len(), 1);
-        let want = std::f32::consts::PI * (r * 100.0).powi(2);
+        let want = std::f32::consts::PI * (r * 100.0) * (r * 100.0);
         let got = regions[0].area_cm2;
         assert!(
             (got - want).abs() <= 0.05 * want,

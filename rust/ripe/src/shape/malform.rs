@@ -453,7 +453,7 @@ fn body_direction(shape: &ShapeSpec, chain: &[usize], j: usize) -> Vec3 {
 fn across(d: Vec3, u: f32) -> Vec3 {
     let (e1, e2) = d.any_orthonormal_pair();
     let az = u * std::f32::consts::TAU;
-    e1 * az.cos() + e2 * az.sin()
+    e1 * libm::cosf(az) + e2 * libm::sinf(az)
 }
 
 fn plain_node(parent: usize, position: Vec3, radius: f32) -> Node {
@@ -476,7 +476,10 @@ fn bump(th: f32, phi: f32, w: f32) -> f32 {
     let d =
         (th - phi + std::f32::consts::PI).rem_euclid(std::f32::consts::TAU) - std::f32::consts::PI;
     if d.abs() < 0.5 * w {
-        (std::f32::consts::PI * d / w).cos().powi(2)
+        {
+            let c = libm::cosf(std::f32::consts::PI * d / w);
+            c * c
+        }
     } else {
         0.0
     }
@@ -492,7 +495,9 @@ fn edit(shape: &mut ShapeSpec, ks: &KindSpec, a: f32, d: &[f32; 8]) {
         MalformationKind::Lopsided => {
             let phi = d[2] * std::f32::consts::TAU;
             for &(j, _) in &sel {
-                reshape(&mut shape.nodes[chain[j]], |th| 1.0 + a * (th - phi).cos());
+                reshape(&mut shape.nodes[chain[j]], |th| {
+                    1.0 + a * libm::cosf(th - phi)
+                });
             }
         }
         MalformationKind::Flattened => {
@@ -519,7 +524,7 @@ fn edit(shape: &mut ShapeSpec, ks: &KindSpec, a: f32, d: &[f32; 8]) {
                 body_direction(shape, &chain, j)
             };
             let polar = lerp(&ks.polar_deg, d[3]).to_radians();
-            let dir = axis * polar.cos() + across(axis, d[4]) * polar.sin();
+            let dir = axis * libm::cosf(polar) + across(axis, d[4]) * libm::sinf(polar);
             let size = lerp(&ks.size, d[5]);
             let dist = r * (0.5 + a * (ks.reach - 0.5));
             let radius = (r * (a * size).max(0.1)).max(min_r);
@@ -540,8 +545,9 @@ fn edit(shape: &mut ShapeSpec, ks: &KindSpec, a: f32, d: &[f32; 8]) {
                     .sum();
                 let angle = lerp(&ks.angle_deg, d[4]).to_radians();
                 let side = across(dir, d[5] + leg as f32 / legs as f32);
-                let first = dir * angle.cos() + side * angle.sin();
-                let later = (dir * (0.5 * angle).cos() + side * (0.5 * angle).sin()).normalize();
+                let first = dir * libm::cosf(angle) + side * libm::sinf(angle);
+                let later =
+                    (dir * libm::cosf(0.5 * angle) + side * libm::sinf(0.5 * angle)).normalize();
                 let seg = a.max(0.0) * ks.reach * rest / 3.0;
                 let r0 = shape.nodes[at].cross_section.radius * lerp(&ks.size, d[6]);
                 let mut parent = at;
@@ -563,7 +569,8 @@ fn edit(shape: &mut ShapeSpec, ks: &KindSpec, a: f32, d: &[f32; 8]) {
                 let side = across(p.try_normalize().unwrap_or(Vec3::Y), 0.0);
                 let (e1, e2) = (side, p.normalize_or_zero().cross(side));
                 let th = phi + k as f32 * std::f32::consts::FRAC_PI_2;
-                n.position = (p + (e1 * th.cos() + e2 * th.sin()) * (a * p.length())).to_array();
+                n.position =
+                    (p + (e1 * libm::cosf(th) + e2 * libm::sinf(th)) * (a * p.length())).to_array();
             }
         }
         MalformationKind::Bend => {
@@ -574,8 +581,8 @@ fn edit(shape: &mut ShapeSpec, ks: &KindSpec, a: f32, d: &[f32; 8]) {
                 }
                 let n = &mut shape.nodes[chain[j]];
                 let b = a * lerp(&ks.angle_deg, d[3]);
-                n.orientation_deg[0] += b * az.cos();
-                n.orientation_deg[2] += b * az.sin();
+                n.orientation_deg[0] += b * libm::cosf(az);
+                n.orientation_deg[2] += b * libm::sinf(az);
             }
         }
         MalformationKind::Curvature => {
@@ -602,7 +609,7 @@ fn edit(shape: &mut ShapeSpec, ks: &KindSpec, a: f32, d: &[f32; 8]) {
                 .collect();
             for &(j, t) in &sel {
                 let fade = if sel.len() > 1 {
-                    (std::f32::consts::PI * t).sin().max(0.35)
+                    libm::sinf(std::f32::consts::PI * t).max(0.35)
                 } else {
                     1.0
                 };
