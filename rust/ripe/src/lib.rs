@@ -30,6 +30,7 @@
 
 mod error;
 pub mod export;
+pub mod grading;
 mod identity;
 mod limits;
 mod mesh;

@@ -21,6 +21,8 @@ pub mod check;
 pub mod decimate;
 pub mod deviation;
 pub mod field;
+pub mod levels;
+pub mod malform;
 pub mod outline;
 pub mod parts;
 pub mod partspec;
