@@ -662,6 +662,15 @@ static void test_ageing(RipePreset preset) {
                    RIPE_STATUS_INVALID_ARGUMENT);
             EXPECT(ripe_bake_copy_arrival_u16(pb, 0, q, n - 1), RIPE_STATUS_BUFFER_TOO_SMALL);
             EXPECT(ripe_bake_copy_departure_f32(pb, 0, NULL, n), RIPE_STATUS_NULL_POINTER);
+            uint8_t *cv = (uint8_t *)malloc(n);
+            if (cv) {
+                EXPECT(ripe_bake_copy_coverage_u8(pb, 0, cv, n), RIPE_STATUS_OK);
+                EXPECT(ripe_bake_copy_coverage_u8(pb, 0, cv, n - 1), RIPE_STATUS_BUFFER_TOO_SMALL);
+                EXPECT(ripe_bake_copy_coverage_u8(pb, bi.psystem_count, cv, n),
+                       RIPE_STATUS_INVALID_ARGUMENT);
+                EXPECT(ripe_bake_copy_coverage_u8(pb, 0, NULL, n), RIPE_STATUS_NULL_POINTER);
+            }
+            free(cv);
         }
         free(q);
         free(f);
@@ -677,6 +686,65 @@ static void test_ageing(RipePreset preset) {
                RIPE_STATUS_NULL_POINTER);
         EXPECT(ripe_bake_copy_base_albedo(pb, alb2, 4 * n), RIPE_STATUS_OK);
         EXPECT(ripe_bake_copy_base_albedo(pb, alb2, 4 * n - 1), RIPE_STATUS_BUFFER_TOO_SMALL);
+        /* A shelf of that one bake: hand over time, seed a bruise, collect its tiles. */
+        RipeShelf sh = {0};
+        EXPECT(ripe_shelf_new(&pb, 1, 2, &sh), RIPE_STATUS_OK);
+        CHECK(sh.id != 0);
+        RipeShelf sh_bad = {0};
+        EXPECT(ripe_shelf_new(NULL, 1, 2, &sh_bad), RIPE_STATUS_NULL_POINTER);
+        EXPECT(ripe_shelf_new(&pb, 0, 2, &sh_bad), RIPE_STATUS_INVALID_ARGUMENT);
+        EXPECT(ripe_shelf_new(&pb, 1, 1000, &sh_bad), RIPE_STATUS_INVALID_ARGUMENT);
+        EXPECT(ripe_shelf_new(&pb, 1, 2, NULL), RIPE_STATUS_NULL_POINTER);
+        CHECK(sh_bad.id == 0);
+        EXPECT(ripe_shelf_set_priority(sh, 0, 1.0f), RIPE_STATUS_OK);
+        EXPECT(ripe_shelf_set_priority(sh, 1, 1.0f), RIPE_STATUS_INVALID_ARGUMENT);
+        EXPECT(ripe_shelf_set_priority(sh, 0, -1.0f), RIPE_STATUS_INVALID_ARGUMENT);
+        EXPECT(ripe_shelf_advance(sh, bi.start_days + 1.0f), RIPE_STATUS_OK);
+        EXPECT(ripe_shelf_advance(sh, NAN), RIPE_STATUS_INVALID_ARGUMENT);
+        EXPECT(ripe_shelf_seed(sh, 0, "bruise", 6, 0.5f, 0.3f, 0.01f), RIPE_STATUS_OK);
+        EXPECT(ripe_shelf_seed(sh, 0, "nope", 4, 0.5f, 0.3f, 0.01f), RIPE_STATUS_UNKNOWN_NAME);
+        EXPECT(ripe_shelf_seed(sh, 7, "bruise", 6, 0.5f, 0.3f, 0.01f), RIPE_STATUS_INVALID_ARGUMENT);
+        EXPECT(ripe_shelf_seed(sh, 0, NULL, 6, 0.5f, 0.3f, 0.01f), RIPE_STATUS_NULL_POINTER);
+        EXPECT(ripe_shelf_seed(sh, 0, "bruise", 6, NAN, 0.3f, 0.01f), RIPE_STATUS_INVALID_ARGUMENT);
+        EXPECT(ripe_shelf_advance(sh, bi.start_days + 2.0f), RIPE_STATUS_OK);
+        EXPECT(ripe_shelf_wait_idle(sh), RIPE_STATUS_OK);
+        uint32_t tiles = 0;
+        EXPECT(ripe_shelf_collect(sh, 1u << 20, &tiles), RIPE_STATUS_OK);
+        CHECK(tiles > 0);
+        EXPECT(ripe_shelf_collect(sh, 1u << 20, NULL), RIPE_STATUS_NULL_POINTER);
+        EXPECT(ripe_shelf_collect(sh, 0, &tiles), RIPE_STATUS_INVALID_ARGUMENT);
+        /* The failed collects above replaced nothing: the handed-out tiles are still readable. */
+        if (tiles > 0) {
+            RipeShelfTile tile;
+            EXPECT(ripe_shelf_tile_info(sh, 0, &tile), RIPE_STATUS_OK);
+            CHECK(tile.item == 0 && tile.rect.w > 0 && tile.rect.w <= 32);
+            EXPECT(ripe_shelf_tile_info(sh, tiles, &tile), RIPE_STATUS_INVALID_ARGUMENT);
+            EXPECT(ripe_shelf_tile_info(sh, 0, NULL), RIPE_STATUS_NULL_POINTER);
+            size_t texels = (size_t)tile.rect.w * tile.rect.h;
+            uint8_t *ta = (uint8_t *)malloc(4 * texels);
+            uint16_t *th = (uint16_t *)malloc(2 * texels);
+            if (ta && th) {
+                EXPECT(ripe_shelf_copy_tile(sh, 0, ta, 4 * texels, th, texels), RIPE_STATUS_OK);
+                EXPECT(ripe_shelf_copy_tile(sh, 0, ta, 4 * texels - 1, th, texels),
+                       RIPE_STATUS_BUFFER_TOO_SMALL);
+                EXPECT(ripe_shelf_copy_tile(sh, 0, NULL, 4 * texels, th, texels),
+                       RIPE_STATUS_NULL_POINTER);
+                EXPECT(ripe_shelf_copy_tile(sh, tiles, ta, 4 * texels, th, texels),
+                       RIPE_STATUS_INVALID_ARGUMENT);
+                EXPECT(ripe_shelf_copy_tile(sh, 0, NULL, 0, th, texels), RIPE_STATUS_OK);
+            }
+            free(ta);
+            free(th);
+        }
+        RipeShelfStats st;
+        EXPECT(ripe_shelf_stats(sh, &st), RIPE_STATUS_OK);
+        CHECK(st.items == 1 && st.threads == 2 && st.frame >= 2);
+        EXPECT(ripe_shelf_stats(sh, NULL), RIPE_STATUS_NULL_POINTER);
+        EXPECT(ripe_shelf_free(sh), RIPE_STATUS_OK);
+        EXPECT(ripe_shelf_free(sh), RIPE_STATUS_OK);
+        EXPECT(ripe_shelf_advance(sh, 1.0f), RIPE_STATUS_INVALID_HANDLE);
+        EXPECT(ripe_shelf_wait_idle(sh), RIPE_STATUS_INVALID_HANDLE);
+        EXPECT(ripe_shelf_stats(sh, &st), RIPE_STATUS_INVALID_HANDLE);
         EXPECT(ripe_bake_free(pb), RIPE_STATUS_OK);
     }
     free(alb);

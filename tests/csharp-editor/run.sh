@@ -15,9 +15,13 @@ source tests/lib/require.sh
 
 passed=0
 failed=0
-pass() { echo "ok: $1"; passed=$((passed + 1)); }
+# `N passed` counts NUnit tests only; a passing step (a compile, a check) is counted on the line
+# before the last ("N checks ok"), a failing one as failed.
+checks=0
+pass() { echo "ok: $1"; checks=$((checks + 1)); }
 fail() { echo "FAILED: $1"; failed=$((failed + 1)); }
 finish() {
+  echo "$checks checks ok (steps, not counted as tests)"
   echo "$passed passed, $failed failed"
   [ "$failed" -eq 0 ]
   exit $?

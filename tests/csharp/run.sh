@@ -11,7 +11,9 @@
 #   4c. pack the UPM tarball (Tools~/pack.py), check it, load the library from it on Mono;
 #   5. compile and run the budget benchmark (tests/csharp/bench): printed, not timed;
 #   6. the spawn / live-upload benchmark (tests/csharp/bench-unity): printed, not timed.
-# Last line: `N passed, N failed` (each NUnit test counts, and each step above).
+# Last line: `N passed, N failed`: N passed counts NUnit tests only; a failed step or check (a
+# compile, a grep, the tarball) counts as failed. Passing steps are listed and counted on the line
+# before ("N checks ok"), not as test passes.
 set -u -o pipefail
 cd "$(dirname "$0")/../.."
 root=$(pwd)
@@ -20,9 +22,10 @@ export RIPE_ROOT="$root"
 
 passed=0
 failed=0
-ok() { echo "ok: $*"; passed=$((passed + 1)); }
+checks=0
+ok() { echo "ok: $*"; checks=$((checks + 1)); }
 bad() { echo "FAILED: $*"; failed=$((failed + 1)); }
-finish() { echo "$passed passed, $failed failed"; [ "$failed" -eq 0 ]; exit $?; }
+finish() { echo "$checks checks ok (steps and greps, not counted as tests)"; echo "$passed passed, $failed failed"; [ "$failed" -eq 0 ]; exit $?; }
 
 require_apt mono-mcs mcs || { bad "mono-mcs (mcs) is not installed"; finish; }
 require_apt nunit-console nunit-console || { bad "nunit-console is not installed"; finish; }
@@ -69,13 +72,6 @@ if [ ! -f "$gen" ]; then
   finish
 fi
 sed -E 's/\bnuint\b/System.UIntPtr/g; s/\bnint\b/System.IntPtr/g; s/delegate\* unmanaged\[Cdecl\]<[^>]*>/System.IntPtr/g' "$gen" > "$build/NativeMethods.mono.cs"
-# The ramp length is a header constant csbindgen does not carry over.
-header_ramp=$(sed -nE 's/^#define RIPE_RAMP_LEN ([0-9]+).*/\1/p' bindings/ripe.h 2>/dev/null)
-if [ -n "$header_ramp" ] && grep -q "RampEntries = $header_ramp;" "$pkg/Runtime/Native/AgeingBake.cs" 2>/dev/null; then
-  ok "AgeingBake.RampEntries equals RIPE_RAMP_LEN ($header_ramp) of bindings/ripe.h"
-else
-  bad "AgeingBake.RampEntries differs from RIPE_RAMP_LEN of bindings/ripe.h (${header_ramp:-missing})"
-fi
 if grep -q "AllLods = 0x$(printf '%X' "$(sed -nE 's/^#define RIPE_ALL_LODS ([0-9]+).*/\1/p' bindings/ripe.h)")" "$pkg/Runtime/Native/ProduceMesh.cs"; then
   ok "ProduceMesh.AllLods equals RIPE_ALL_LODS of bindings/ripe.h"
 else

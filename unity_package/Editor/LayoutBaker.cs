@@ -86,6 +86,7 @@ namespace Ripe.Editing
                 Save(v.Albedo, job.AlbedoPath);
                 if (job.ArrivalPath != null) Save(v.Arrival, job.ArrivalPath);
                 if (job.DeparturePath != null) Save(v.Departure, job.DeparturePath);
+                if (job.CoveragePath != null) Save(v.Coverage, job.CoveragePath);
                 if (job.RampsPath != null) Save(v.Ramps, job.RampsPath);
                 baked.RemoveAll(b => b.PresetHash == v.PresetHash && b.Seed == v.Seed && FloatBits.Of(b.Deformity) == FloatBits.Of(v.Deformity));
                 baked.Add(v);

@@ -93,6 +93,11 @@ namespace Ripe.Editing
                     bake.CopyDepartureHalf((ushort*)departure.GetUnsafePtr(), departure.Length);
                     v.Departure.filterMode = FilterMode.Point;
                     v.Departure.Apply(false);
+                    v.Coverage = NewTexture(size, size, TextureFormat.RGBA32, v.Mesh.name + " coverage");
+                    var coverage = v.Coverage.GetPixelData<byte>(0);
+                    bake.CopyCoverageRgba8((byte*)coverage.GetUnsafePtr(), coverage.Length);
+                    v.Coverage.filterMode = FilterMode.Point;
+                    v.Coverage.Apply(false);
                     v.Ramps = NewTexture(bake.RampLength, 2 * AgeingBake.MaxShaderLayers, TextureFormat.RGBAFloat, v.Mesh.name + " ramps");
                     var ramps = v.Ramps.GetPixelData<float>(0);
                     bake.CopyRampsTexture((float*)ramps.GetUnsafePtr(), ramps.Length);

@@ -838,6 +838,36 @@ pub unsafe extern "C" fn ripe_bake_copy_departure_f32(
     })
 }
 
+/// Copies p-system `psystem`'s coverage (`size * size` bytes, row 0 = atlas `v = 0`): the share
+/// of each texel its region takes up, 0–255, which multiplies the ramp's opacity where the
+/// p-system covers the texel (anti-aliased outlines; `c ← c + (c_k − c)·α·cov/255`). All 255 for
+/// a p-system that keeps no coverage map (every covered texel is covered whole). A shader that
+/// composites the bake must apply it to match `ripe_bake_composite`.
+///
+/// Statuses: as `ripe_bake_copy_arrival_u16`.
+///
+/// Thread safety: any number of threads at once.
+///
+/// # Safety
+/// `out` must be NULL or point to `out_len` writable bytes.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn ripe_bake_copy_coverage_u8(
+    bake: RipeBake,
+    psystem: u32,
+    out: *mut u8,
+    out_len: usize,
+) -> RipeStatus {
+    guard(|| {
+        copy_bake_map(bake, psystem, out, out_len, |b, k| {
+            let n = b.size() as usize * b.size() as usize;
+            b.coverage_map(k).map(|c| match c {
+                [] => Cow::Owned(vec![255u8; n]),
+                c => Cow::Borrowed(c),
+            })
+        })
+    })
+}
+
 /// Copies the base texture (RGBA8, `size * size * 4` bytes) that the p-systems blend over.
 ///
 /// Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`; `BUFFER_TOO_SMALL`.

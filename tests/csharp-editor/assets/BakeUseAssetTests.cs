@@ -25,7 +25,7 @@ namespace Ripe.Tests.Assets
 
             BakeFacts found = BakedVariant.FactsOf(layout.FindBaked(layout.Model.Get(0)));
             Assert.IsTrue(found.Found);
-            Assert.IsFalse(found.HasMesh || found.HasAlbedo || found.HasArrival || found.HasDeparture || found.HasRamps);
+            Assert.IsFalse(found.HasMesh || found.HasAlbedo || found.HasArrival || found.HasDeparture || found.HasCoverage || found.HasRamps);
             BakeDecision d = BakeUsePolicy.Decide(found, true);
             Assert.AreEqual(BakeUse.Generate, d.Use);
             StringAssert.Contains("mesh asset is missing", d.Reason);

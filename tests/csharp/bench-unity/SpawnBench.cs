@@ -156,7 +156,7 @@ static class SpawnBench
             {
                 PresetHash = preset.Hash, Seed = seeds[i], Deformity = defs[i], Mesh = ProduceMeshBuilder.Build(lods[i][0]),
                 Albedo = new Texture2D(8, 8, TextureFormat.RGBA32, false, true), Arrival = new Texture2D(8, 8, TextureFormat.RGBAHalf, false, true),
-                Departure = new Texture2D(8, 8, TextureFormat.RGBAHalf, false, true), Ramps = new Texture2D(8, 8, TextureFormat.RGBAFloat, false, true),
+                Departure = new Texture2D(8, 8, TextureFormat.RGBAHalf, false, true), Coverage = new Texture2D(8, 8, TextureFormat.RGBA32, false, true), Ramps = new Texture2D(8, 8, TextureFormat.RGBAFloat, false, true),
                 Time = new Vector4(0f, 1f, 20f, 2f), RampDays = new Vector4(1f, 1f, 1f, 1f), HeightScaleMm = 1f,
             });
             foreach (ProduceMesh m in lods[i]) m.Dispose();

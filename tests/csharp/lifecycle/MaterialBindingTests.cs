@@ -35,6 +35,7 @@ namespace Ripe.Tests.Lifecycle
                 {
                     Assert.IsNotNull(m.GetTexture(AgeingSurface.ArrivalProperty), "arrival days");
                     Assert.IsNotNull(m.GetTexture(AgeingSurface.DepartureProperty), "departure days");
+                    Assert.IsNotNull(m.GetTexture(AgeingSurface.CoverageProperty), "coverage");
                     Assert.IsNotNull(m.GetTexture(AgeingSurface.RampProperty), "ramps");
                     Vector4 time = m.GetVector(AgeingSurface.TimeProperty);
                     Assert.LessOrEqual(time.x, time.z, "time axis: start day <= end day");

@@ -26,6 +26,8 @@ namespace Ripe
         public Texture2D Arrival;
         /// <summary>Per-texel departure days of the same layers (RGBA half floats); null when ageing is not baked.</summary>
         public Texture2D Departure;
+        /// <summary>Each layer's coverage of the texel (RGBA32, channel k = layer k, 0–255: anti-aliased outlines); null when ageing is not baked.</summary>
+        public Texture2D Coverage;
         /// <summary>The layers' colour ramps (RGBA float); null when ageing is not baked.</summary>
         public Texture2D Ramps;
         /// <summary>The baked time axis for the shader's <c>_RipeTime</c>: start day, 1 when a departure map is bound (always with the baked maps, as AgeingSurface), end day, layer count.</summary>
@@ -47,6 +49,7 @@ namespace Ripe
                 HasAlbedo = bake.Albedo != null,
                 HasArrival = bake.Arrival != null,
                 HasDeparture = bake.Departure != null,
+                HasCoverage = bake.Coverage != null,
                 HasRamps = bake.Ramps != null,
             };
         }

@@ -127,9 +127,9 @@ namespace Ripe
         public int Size { get; private set; }
         /// <summary>P-system layers, bottom first.</summary>
         public int LayerCount { get; private set; }
-        /// <summary>Entries of each maturation ramp: RIPE_RAMP_LEN of bindings/ripe.h (not in the
-        /// generated C#; tests/csharp/run.sh checks the two agree).</summary>
-        public const int RampEntries = 256;
+        /// <summary>Entries of each maturation ramp: RIPE_RAMP_LEN of bindings/ripe.h, as the
+        /// generated NativeMethods carries it.</summary>
+        public const int RampEntries = (int)NativeMethods.RIPE_RAMP_LEN;
 
         /// <summary>Entries of each maturation ramp (RampEntries).</summary>
         public int RampLength { get { return RampEntries; } }
@@ -193,6 +193,32 @@ namespace Ripe
             for (int i = 0; i < n; i++) destination[i] = Never;
             using (var use = Handle.Use("AgeingBake"))
                 NativeCall.Check(NativeMethods.ripe_bake_copy_departure_u16(new RipeBake { id = use.Id }, (uint)layer, destination, NativeCall.Size(capacity)));
+        }
+
+        /// <summary>Copies layer <paramref name="layer"/>'s coverage (Size² bytes, 0–255): the share of
+        /// each texel its region takes up, multiplying the ramp's opacity where the layer covers the
+        /// texel (anti-aliased outlines). 255 everywhere for a layer that keeps no coverage map.</summary>
+        public void CopyCoverage(int layer, byte* destination, int capacity)
+        {
+            using (var use = Handle.Use("AgeingBake"))
+                NativeCall.Check(NativeMethods.ripe_bake_copy_coverage_u8(new RipeBake { id = use.Id }, (uint)layer, destination, NativeCall.Size(capacity)));
+        }
+
+        /// <summary>Coverage for the shaders' RGBA32 (linear, point-sampled) texture: channel k = layer
+        /// k's coverage, 255 for channels past LayerCount (those layers never cover a texel).</summary>
+        public void CopyCoverageRgba8(byte* destination, int capacity)
+        {
+            int texels = Size * Size;
+            if (capacity < 4 * texels) throw new ArgumentException("the destination holds " + capacity + " bytes, " + (4 * texels) + " are needed", "capacity");
+            var layer = new byte[texels];
+            fixed (byte* l = layer)
+            {
+                for (int k = 0; k < MaxShaderLayers; k++)
+                {
+                    if (k < LayerCount) CopyCoverage(k, l, texels);
+                    for (int i = 0; i < texels; i++) destination[4 * i + k] = k < LayerCount ? l[i] : (byte)255;
+                }
+            }
         }
 
         /// <summary>Copies layer <paramref name="layer"/>'s ramp: RampLength entries of r, g, b

@@ -8,7 +8,8 @@
 // and zero height, for each p-system layer k in order, when the texel is covered at day t
 // (arrival_k <= t < departure_k), read its maturation ramp at age t - arrival_k (nearest entry,
 // floor(age / duration * (N - 1) + 0.5), the last entry for a ramp of length 0) and blend colour
-// and height over what is below with the ramp's opacity: c += (c_k - c) * alpha_k. The ramps are
+// and height over what is below with the ramp's opacity times the texel's coverage of layer k
+// (anti-aliased outlines, `Bake::coverage_map`): c += (c_k - c) * alpha_k * cov_k. The ramps are
 // the library's RGBA8 tables, so colours are within 2 steps of 255 of the CPU composite. Blending
 // happens on 0..255 sRGB values as on the CPU; the caller converts the result to linear for
 // lighting in linear-space projects only (in gamma space the sRGB values are what lighting uses).
@@ -16,6 +17,8 @@
 // Maps: _RipeArrival / _RipeDeparture are RGBAHalf (or RGBAFloat), channel k = the day layer k
 // covers / leaves the texel, >= 65000 = never; _RipeRamps is RGBAFloat, RAMP_LEN wide, row 2k =
 // layer k's colour (rgb 0..1) and opacity (a), row 2k + 1 = its height (r, height-map units).
+// _RipeCoverage is RGBA8 UNorm (linear), channel k = layer k's coverage of the texel
+// (ripe_bake_copy_coverage_u8 / 255); unbound it is white: every covered texel covered whole.
 // Without a departure map (time.y = 0) no texel ever leaves its layer.
 //
 // Live height map: R16 UNorm (32768 = no displacement) where the device samples R16; otherwise
@@ -42,6 +45,7 @@ RIPE_TEX2D(_RipeAlbedo);
 RIPE_TEX2D(_RipeHeight);
 RIPE_TEX2D(_RipeArrival);
 RIPE_TEX2D(_RipeDeparture);
+RIPE_TEX2D(_RipeCoverage);
 RIPE_TEX2D(_RipeRamps);
 
 CBUFFER_START(UnityPerMaterial)
@@ -65,6 +69,7 @@ float4 RipeBakedTexel(float2 uv, float3 base, float t, float4 time, float4 rampD
     t = clamp(t, time.x, time.z);
     float4 arrival = RIPE_SAMPLE_POINT(_RipeArrival, uv);
     float4 departure = RIPE_SAMPLE_POINT(_RipeDeparture, uv);
+    float4 coverage = RIPE_SAMPLE_POINT(_RipeCoverage, uv);
     float3 c = base * 255.0;
     float h = 0.0;
     float n = _RipeRamps_TexelSize.z; // ramp entries
@@ -81,10 +86,11 @@ float4 RipeBakedTexel(float2 uv, float3 base, float t, float4 time, float4 rampD
             float u = (index + 0.5) / n;
             float4 e = RIPE_SAMPLE_POINT(_RipeRamps, float2(u, (2.0 * k + 0.5) / rows));
             float eh = RIPE_SAMPLE_POINT(_RipeRamps, float2(u, (2.0 * k + 1.5) / rows)).r;
-            if (e.a > 0.0)
+            float alpha = e.a * coverage[k];
+            if (alpha > 0.0)
             {
-                c += (e.rgb * 255.0 - c) * e.a;
-                h += (eh - h) * e.a;
+                c += (e.rgb * 255.0 - c) * alpha;
+                h += (eh - h) * alpha;
             }
         }
     }

@@ -9,6 +9,7 @@ Shader "Ripe/Produce Baked"
         _RipeHeight ("Height (R16 / RHalf / RFloat, 0.5 = none)", 2D) = "gray" {}
         [HideInInspector] _RipeArrival ("Baked arrival days", 2D) = "white" {}
         [HideInInspector] _RipeDeparture ("Baked departure days", 2D) = "white" {}
+        [HideInInspector] _RipeCoverage ("Baked coverage (RGBA8, layer k in channel k)", 2D) = "white" {}
         [HideInInspector] _RipeRamps ("Baked ramps", 2D) = "black" {}
         [HideInInspector] _RipeTime ("Baked time axis", Vector) = (0, 0, 0, 0)
         [HideInInspector] _RipeRampDays ("Baked ramp lengths", Vector) = (0, 0, 0, 0)

@@ -29,6 +29,8 @@ namespace Ripe
         public static readonly int ArrivalProperty = Shader.PropertyToID("_RipeArrival");
         /// <summary>Baked departure-time texture property.</summary>
         public static readonly int DepartureProperty = Shader.PropertyToID("_RipeDeparture");
+        /// <summary>The baked shaders' coverage map (RGBA32, channel k = layer k's coverage).</summary>
+        public static readonly int CoverageProperty = Shader.PropertyToID("_RipeCoverage");
         /// <summary>Baked time axis (start day, 1 when a departure map is bound else 0, end day, layer count).</summary>
         public static readonly int TimeProperty = Shader.PropertyToID("_RipeTime");
         /// <summary>Height map full scale in millimetres.</summary>
@@ -44,7 +46,7 @@ namespace Ripe
         float _startDay;
         AgeingManager _manager;
         AgeingBake _bake;
-        Texture2D _albedo, _height, _arrival, _departure, _ramps;
+        Texture2D _albedo, _height, _arrival, _departure, _coverage, _ramps;
         Renderer[] _renderers;
         bool _texturesFromAssets; // a layout's baked textures: shared assets, never destroyed here
         double _shownDay = -1;
@@ -97,12 +99,17 @@ namespace Ripe
                 _bake.CopyDepartureHalf((ushort*)departure.GetUnsafePtr(), departure.Length);
                 _departure.filterMode = FilterMode.Point;
                 _departure.Apply(false, true);
+                _coverage = NewTexture(size, size, TextureFormat.RGBA32, true, "coverage");
+                NativeArray<byte> coverage = _coverage.GetPixelData<byte>(0);
+                _bake.CopyCoverageRgba8((byte*)coverage.GetUnsafePtr(), coverage.Length);
+                _coverage.filterMode = FilterMode.Point;
+                _coverage.Apply(false, true);
                 _ramps = NewTexture(_bake.RampLength, 2 * AgeingBake.MaxShaderLayers, TextureFormat.RGBAFloat, true, "ramps");
                 NativeArray<float> ramps = _ramps.GetPixelData<float>(0);
                 _bake.CopyRampsTexture((float*)ramps.GetUnsafePtr(), ramps.Length);
                 _ramps.filterMode = FilterMode.Point;
                 _ramps.Apply(false, true);
-                MaterialBinding.Baked(renderers, _albedo, _arrival, _departure, _ramps,
+                MaterialBinding.Baked(renderers, _albedo, _arrival, _departure, _coverage, _ramps,
                     new Vector4(_bake.StartDay, 1f, _bake.EndDay, System.Math.Min(_bake.LayerCount, AgeingBake.MaxShaderLayers)),
                     RampDays(_bake), _bake.HeightScaleMm, startDay);
                 return;
@@ -127,8 +134,8 @@ namespace Ripe
         public void InitialiseFromBake(BakedVariant bake, float startDay, Renderer[] renderers)
         {
             if (bake == null) throw new System.ArgumentNullException("bake");
-            if (bake.Albedo == null || bake.Arrival == null || bake.Departure == null || bake.Ramps == null)
-                throw new System.ArgumentException("the bake has no ageing maps (base, arrival, departure and ramps are all needed)", "bake");
+            if (bake.Albedo == null || bake.Arrival == null || bake.Departure == null || bake.Coverage == null || bake.Ramps == null)
+                throw new System.ArgumentException("the bake has no ageing maps (base, arrival, departure, coverage and ramps are all needed)", "bake");
             Release();
             _mode = AgeingMode.Baked;
             _startDay = startDay;
@@ -137,8 +144,9 @@ namespace Ripe
             _albedo = bake.Albedo;
             _arrival = bake.Arrival;
             _departure = bake.Departure;
+            _coverage = bake.Coverage;
             _ramps = bake.Ramps;
-            MaterialBinding.Baked(renderers, _albedo, _arrival, _departure, _ramps, bake.Time, bake.RampDays, bake.HeightScaleMm, startDay);
+            MaterialBinding.Baked(renderers, _albedo, _arrival, _departure, _coverage, _ramps, bake.Time, bake.RampDays, bake.HeightScaleMm, startDay);
         }
 
         /// <summary>Seeds the preset's bruise p-system at (u, v) with a radius in metres on the
@@ -188,13 +196,14 @@ namespace Ripe
             if (_bake != null) { _bake.Dispose(); _bake = null; }
             if (_texturesFromAssets)
             {
-                _albedo = _arrival = _departure = _ramps = null;
+                _albedo = _arrival = _departure = _coverage = _ramps = null;
                 _texturesFromAssets = false;
             }
             DestroyTexture(ref _albedo);
             DestroyTexture(ref _height);
             DestroyTexture(ref _arrival);
             DestroyTexture(ref _departure);
+            DestroyTexture(ref _coverage);
             DestroyTexture(ref _ramps);
             _shownDay = -1;
             _tracker = null;

@@ -26,9 +26,9 @@ namespace Ripe
             }
         }
 
-        /// <summary>Baked ageing: base, arrival, departure and ramp maps, the time axis, the ramp
+        /// <summary>Baked ageing: base, arrival, departure, coverage and ramp maps, the time axis, the ramp
         /// lengths and the item's start day.</summary>
-        public static void Baked(Renderer[] renderers, Texture albedo, Texture arrival, Texture departure, Texture ramps,
+        public static void Baked(Renderer[] renderers, Texture albedo, Texture arrival, Texture departure, Texture coverage, Texture ramps,
             Vector4 time, Vector4 rampDays, float heightScaleMm, float startDay)
         {
             foreach (Material m in Materials(renderers))
@@ -36,6 +36,7 @@ namespace Ripe
                 m.SetTexture(AgeingSurface.AlbedoProperty, albedo);
                 m.SetTexture(AgeingSurface.ArrivalProperty, arrival);
                 m.SetTexture(AgeingSurface.DepartureProperty, departure);
+                m.SetTexture(AgeingSurface.CoverageProperty, coverage);
                 m.SetTexture(AgeingSurface.RampProperty, ramps);
                 m.SetVector(AgeingSurface.TimeProperty, time);
                 m.SetVector(AgeingSurface.RampDaysProperty, rampDays);

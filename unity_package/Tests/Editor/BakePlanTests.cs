@@ -53,6 +53,7 @@ namespace Ripe.Tests.Editor
                 Assert.IsTrue(all.Add(job.AlbedoPath));
                 Assert.IsTrue(all.Add(job.ArrivalPath));
                 Assert.IsTrue(all.Add(job.DeparturePath));
+                Assert.IsTrue(all.Add(job.CoveragePath));
                 Assert.IsTrue(all.Add(job.RampsPath));
             }
         }
@@ -79,6 +80,7 @@ namespace Ripe.Tests.Editor
             {
                 Assert.IsNull(j.ArrivalPath);
                 Assert.IsNull(j.DeparturePath);
+                Assert.IsNull(j.CoveragePath);
                 Assert.IsNull(j.RampsPath);
                 Assert.IsNotNull(j.AlbedoPath);
             }

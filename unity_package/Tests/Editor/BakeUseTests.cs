@@ -8,7 +8,7 @@ namespace Ripe.Tests.Editor
     {
         static BakeFacts Full()
         {
-            return new BakeFacts { Found = true, HasMesh = true, HasAlbedo = true, HasArrival = true, HasDeparture = true, HasRamps = true };
+            return new BakeFacts { Found = true, HasMesh = true, HasAlbedo = true, HasArrival = true, HasDeparture = true, HasCoverage = true, HasRamps = true };
         }
 
         [Test]
@@ -44,13 +44,14 @@ namespace Ripe.Tests.Editor
         public void ABakeWithoutMapsKeepsTheMeshAndMakesTheMapsNatively()
         {
             // A bake made without maps (ArrivalPath == null) has a time axis but no textures.
-            foreach (int missing in new[] { 0, 1, 2, 3 })
+            foreach (int missing in new[] { 0, 1, 2, 3, 4 })
             {
                 var f = Full();
                 if (missing == 0) f.HasArrival = false;
                 if (missing == 1) f.HasDeparture = false;
                 if (missing == 2) f.HasRamps = false;
                 if (missing == 3) f.HasAlbedo = false;
+                if (missing == 4) f.HasCoverage = false;
                 var d = BakeUsePolicy.Decide(f, true);
                 Assert.AreEqual(BakeUse.BakedMesh, d.Use, "missing " + missing);
                 Assert.IsNotNull(d.Reason, "missing " + missing);

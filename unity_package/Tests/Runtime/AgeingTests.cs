@@ -210,7 +210,7 @@ namespace Ripe.Tests
         }
 
         // RipeAgeing.hlsl's RipeBakedTexel, in C#, over the packed float textures the shader reads.
-        static void ShaderTexel(float[] baseRgba, float[] arrival, float[] departure, float[] ramps, int rampLen, int layers,
+        static void ShaderTexel(float[] baseRgba, float[] arrival, float[] departure, byte[] coverage, float[] ramps, int rampLen, int layers,
             float[] rampDays, int i, float t, float start, float end, out float r, out float g, out float b, out float h)
         {
             t = Math.Max(start, Math.Min(end, t));
@@ -225,7 +225,8 @@ namespace Ripe.Tests
                     float duration = rampDays[k];
                     int index = duration > 0 ? (int)Math.Min(Math.Floor((t - a) / duration * (rampLen - 1) + 0.5f), rampLen - 1) : rampLen - 1;
                     int c = ((2 * k) * rampLen + index) * 4, hh = ((2 * k + 1) * rampLen + index) * 4;
-                    float al = ramps[c + 3];
+                    // RipeAgeing.hlsl: the ramp's opacity times the layer's coverage (RGBA8 UNorm).
+                    float al = ramps[c + 3] * (coverage[4 * i + k] / 255f);
                     if (al > 0)
                     {
                         cr += (ramps[c] * 255f - cr) * al;
@@ -254,6 +255,8 @@ namespace Ripe.Tests
                 var ramps = new float[bake.RampLength * 2 * AgeingBake.MaxShaderLayers * 4];
                 fixed (float* q = arrival) bake.CopyArrivalDays(q, arrival.Length);
                 fixed (float* q = departure) bake.CopyDepartureDays(q, departure.Length);
+                var coverage = new byte[4 * n];
+                fixed (byte* q = coverage) bake.CopyCoverageRgba8(q, coverage.Length);
                 fixed (float* q = ramps) bake.CopyRampsTexture(q, ramps.Length);
                 var rampDays = new float[AgeingBake.MaxShaderLayers];
                 for (int k = 0; k < bake.LayerCount && k < rampDays.Length; k++) rampDays[k] = bake.RampDays(k);
@@ -269,7 +272,7 @@ namespace Ripe.Tests
                     for (int i = 0; i < n; i++)
                     {
                         float r, g, b, h;
-                        ShaderTexel(baseRgba, arrival, departure, ramps, bake.RampLength, layers, rampDays, i, t, bake.StartDay, bake.EndDay, out r, out g, out b, out h);
+                        ShaderTexel(baseRgba, arrival, departure, coverage, ramps, bake.RampLength, layers, rampDays, i, t, bake.StartDay, bake.EndDay, out r, out g, out b, out h);
                         float d = Math.Max(Math.Abs(r - albedo[4 * i]), Math.Max(Math.Abs(g - albedo[4 * i + 1]), Math.Abs(b - albedo[4 * i + 2])));
                         float dh = Math.Abs(h + 32768 - height[i]);
                         worst = Math.Max(worst, d);

@@ -429,6 +429,34 @@ fn a_bake_composites_what_the_live_manager_shows() {
             ripe_bake_copy_arrival_f32(b, 0, arr32.as_mut_ptr(), n - 1),
             RipeStatus::BufferTooSmall
         );
+        // Coverage: what the shader multiplies the ramp's opacity by; the core's own map.
+        let mut cov = vec![7u8; n];
+        assert_eq!(
+            ripe_bake_copy_coverage_u8(b, 0, cov.as_mut_ptr(), n),
+            RipeStatus::Ok
+        );
+        assert!(
+            arr32.iter().zip(&cov).any(|(t, c)| t.is_finite() && *c > 0),
+            "covered texels have coverage"
+        );
+        let before_cov = cov.clone();
+        assert_eq!(
+            ripe_bake_copy_coverage_u8(b, 0, cov.as_mut_ptr(), n - 1),
+            RipeStatus::BufferTooSmall
+        );
+        assert_eq!(
+            ripe_bake_copy_coverage_u8(b, bi.psystem_count, cov.as_mut_ptr(), n),
+            RipeStatus::InvalidArgument
+        );
+        assert_eq!(
+            ripe_bake_copy_coverage_u8(b, 0, std::ptr::null_mut(), n),
+            RipeStatus::NullPointer
+        );
+        assert_eq!(
+            ripe_bake_copy_coverage_u8(RipeBake { id: 12345 }, 0, cov.as_mut_ptr(), n),
+            RipeStatus::InvalidHandle
+        );
+        assert_eq!(cov, before_cov, "nothing written on failure");
         let mut rgba = vec![0u8; 4 * RIPE_RAMP_LEN as usize];
         let mut hmm = vec![0f32; RIPE_RAMP_LEN as usize];
         let mut dur = -1.0;

@@ -40,6 +40,8 @@ namespace Ripe.Layout
         public string ArrivalPath;
         /// <summary>Asset path of the departure-time map, or null when ageing is not baked.</summary>
         public string DeparturePath;
+        /// <summary>Asset path of the coverage map, or null when ageing is not baked.</summary>
+        public string CoveragePath;
         /// <summary>Asset path of the colour ramps, or null when ageing is not baked.</summary>
         public string RampsPath;
         /// <summary>Side of the textures in texels.</summary>
@@ -129,6 +131,7 @@ namespace Ripe.Layout
                 job.AlbedoPath = unique + "_albedo.asset";
                 job.ArrivalPath = options.BakeAgeing ? unique + "_arrival.asset" : null;
                 job.DeparturePath = options.BakeAgeing ? unique + "_departure.asset" : null;
+                job.CoveragePath = options.BakeAgeing ? unique + "_coverage.asset" : null;
                 job.RampsPath = options.BakeAgeing ? unique + "_ramps.asset" : null;
                 plan.Jobs.Add(job);
             }

@@ -32,6 +32,8 @@ namespace Ripe.Layout
         public bool HasArrival;
         /// <summary>The bake's departure map is present.</summary>
         public bool HasDeparture;
+        /// <summary>The bake's coverage map is present (bakes made before coverage existed lack it).</summary>
+        public bool HasCoverage;
         /// <summary>The bake's ramps texture is present.</summary>
         public bool HasRamps;
     }
@@ -59,7 +61,7 @@ namespace Ripe.Layout
                 return new BakeDecision { Use = BakeUse.BakedMesh, Reason = null };
             if (!facts.HasAlbedo)
                 return new BakeDecision { Use = BakeUse.BakedMesh, Reason = "the baked base albedo is missing, so the ageing maps are made natively" };
-            if (!facts.HasArrival || !facts.HasDeparture || !facts.HasRamps)
+            if (!facts.HasArrival || !facts.HasDeparture || !facts.HasCoverage || !facts.HasRamps)
                 return new BakeDecision { Use = BakeUse.BakedMesh, Reason = "the bake has no ageing maps (baked without them), so they are made natively" };
             return new BakeDecision { Use = BakeUse.BakedMeshAndMaps, Reason = null };
         }
