@@ -715,7 +715,7 @@ static void test_ageing(RipePreset preset) {
         EXPECT(ripe_shelf_collect(sh, 0, &tiles), RIPE_STATUS_INVALID_ARGUMENT);
         /* The failed collects above replaced nothing: the handed-out tiles are still readable. */
         if (tiles > 0) {
-            RipeShelfTile tile;
+            RipeShelfTile tile = {0};
             EXPECT(ripe_shelf_tile_info(sh, 0, &tile), RIPE_STATUS_OK);
             CHECK(tile.item == 0 && tile.rect.w > 0 && tile.rect.w <= 32);
             EXPECT(ripe_shelf_tile_info(sh, tiles, &tile), RIPE_STATUS_INVALID_ARGUMENT);
@@ -723,7 +723,7 @@ static void test_ageing(RipePreset preset) {
             size_t texels = (size_t)tile.rect.w * tile.rect.h;
             uint8_t *ta = (uint8_t *)malloc(4 * texels);
             uint16_t *th = (uint16_t *)malloc(2 * texels);
-            if (ta && th) {
+            if (ta && th && texels > 0) {
                 EXPECT(ripe_shelf_copy_tile(sh, 0, ta, 4 * texels, th, texels), RIPE_STATUS_OK);
                 EXPECT(ripe_shelf_copy_tile(sh, 0, ta, 4 * texels - 1, th, texels),
                        RIPE_STATUS_BUFFER_TOO_SMALL);

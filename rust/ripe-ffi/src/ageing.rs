@@ -1184,8 +1184,10 @@ pub unsafe extern "C" fn ripe_shelf_collect(
     guard(|| {
         let out = args::out_ptr(out_count, "out_count")?;
         self::shelf(shelf)?.with(|s| {
-            s.front.clear();
-            s.shelf.collect(max_bytes, &mut s.front)?;
+            // Collect into a new list so that a failed call leaves the handed-out tiles readable.
+            let mut next = Vec::with_capacity(s.front.capacity());
+            s.shelf.collect(max_bytes, &mut next)?;
+            s.front = next;
             // SAFETY: checked by `out_ptr`.
             unsafe { args::write(out, count_u32(s.front.len())) };
             Ok(())
