@@ -1,6 +1,8 @@
 //! The assembled shape pipeline on every shipped preset.
 //!
-//! `RIPE_TEST_SEEDS` (default 200) seeds per preset × deformity {0, 0.5, 1}, run with
+//! `RIPE_TEST_SEEDS` (default 50, to keep the test command within its budget now that `generate`
+//! measures every item's skin deviation, about 0.1 s of CPU an item; `RIPE_TEST_SEEDS=200` for
+//! the long sweep) seeds per preset × deformity {0, 0.5, 1}, run with
 //! `generate_batch` on two threads: every LOD of every variant is watertight, 2-manifold,
 //! consistently and outwardly wound, finite, of sphere topology with UVs in `[0, 1]`; LOD 0's
 //! largest extent lies in the preset's stated `size_mm`; each LOD is within 10% of its target.
@@ -19,7 +21,7 @@ fn seeds() -> u64 {
     std::env::var("RIPE_TEST_SEEDS")
         .ok()
         .and_then(|s| s.parse().ok())
-        .unwrap_or(200)
+        .unwrap_or(50)
 }
 
 const DEFORMITIES: [f32; 3] = [0.0, 0.5, 1.0];
