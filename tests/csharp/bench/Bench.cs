@@ -158,8 +158,11 @@ static class Bench
                         composite.Add((Stopwatch.GetTimestamp() - t0) * 1000.0 / Stopwatch.Frequency);
                     }
             }
-            Console.WriteLine("baked: bake {0:F1} ms an item (once, at load); per frame median {1:F4} ms for all {2} items (no native call, no per-item work); a CPU composite instead would cost {3:F3} ms an item",
-                bakeMs, Median(bakedCost), items, Median(composite));
+            // The timer above surrounds only AgeingTimeline.Advance: the one scene clock a baked
+            // shelf keeps on the CPU, whatever its item count; the shader's work is on the GPU and
+            // not measured here.
+            Console.WriteLine("baked: bake {0:F1} ms an item (once, at load); CPU per frame: the scene clock's advance, median {1:F4} ms (one clock for the shelf, no per-item CPU work; the GPU composite is not measured here); a CPU composite instead would cost {2:F3} ms an item",
+                bakeMs, Median(bakedCost), Median(composite));
             foreach (AgeingBake b in baked) b.Dispose();
         }
         return 0;
