@@ -47,11 +47,28 @@ fn generate_stops_spawning_at_the_callers_node_limit() {
         .map(|seed| (seed, ripe::generate(&s, seed, 1.0).unwrap()))
         .find(|(_, v)| v.spawned_nodes > 0);
     let (seed, v) = spawning.expect("a misshapen carrot spawns within 40 seeds");
-    let no_room = Limits::default().with_max_nodes(preset_nodes);
-    let cut = ripe::generate_with_limits(&s, seed, 1.0, &no_room).unwrap();
+    // Malformations (a multi-legged carrot) add skeleton nodes before spawning: a limit below
+    // the malformed skeleton is an error naming the nodes; the smallest limit that holds it
+    // leaves no room to spawn.
+    let mut cut = None;
+    for max_nodes in preset_nodes..=256 {
+        let room = Limits::default().with_max_nodes(max_nodes);
+        match ripe::generate_with_limits(&s, seed, 1.0, &room) {
+            Ok(c) => {
+                cut = Some((max_nodes, c));
+                break;
+            }
+            Err(Error::Limit { what, limit, .. }) => {
+                assert_eq!(what, "skeleton nodes");
+                assert_eq!(limit, max_nodes as u64);
+            }
+            Err(e) => panic!("max_nodes {max_nodes}: {e}"),
+        }
+    }
+    let (max_nodes, cut) = cut.expect("a node limit of 256 holds the malformed carrot");
     assert_eq!(
         cut.spawned_nodes, 0,
-        "max_nodes {preset_nodes} (spawned {})",
+        "max_nodes {max_nodes} (spawned {} without the limit)",
         v.spawned_nodes
     );
     assert_ne!(cut.lods[0], v.lods[0]);
