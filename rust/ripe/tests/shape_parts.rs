@@ -137,7 +137,10 @@ fn parts_measure_within_their_ranges() {
         for (seed, deformity) in [(0, 0.0), (1, 0.0), (2, 0.5), (3, 1.0)] {
             let (m, v) = measure(&species, seed, deformity);
             let what = format!("{id} seed {seed} deformity {deformity}");
-            for (i, d) in &m.cavity_depth_mm {
+            // Malformations (issue 11) reshape the ends at deformity > 0 on purpose (an orange's
+            // protruding navel fills its cavity, a pear's bent neck deepens the stem cavity):
+            // depths are judged on standard items.
+            for (i, d) in m.cavity_depth_mm.iter().filter(|_| deformity == 0.0) {
                 let PartSpec::Cavity(c) = species.shape.parts[*i] else {
                     unreachable!()
                 };
