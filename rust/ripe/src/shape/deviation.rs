@@ -12,7 +12,9 @@
 //!                 `ICP_ITERATIONS` rounds on at most `ICP_SAMPLES` vertices
 //! 4. measure      the vertices of each surface (every one up to `MEASURE_SAMPLES`, else an even
 //!                 stride) to the closest point of the other (Ericson 2005, §5.1.5, through a
-//!                 uniform grid of triangles), weighted by the vertex's area (a third of its
+//!                 uniform grid of triangles whose cells and triangles are skipped when their
+//!                 bounding box is farther than the best so far: the exhaustive answer, about
+//!                 ten times faster), weighted by the vertex's area (a third of its
 //!                 triangles'): RMS and maximum of both directions together, each divided by
 //!                 the base's largest bounding-box extent
 //! ```
@@ -266,6 +268,8 @@ struct TriGrid {
     /// Start of each cell's run in `items` (CSR), `cells + 1` entries.
     starts: Vec<u32>,
     items: Vec<u32>,
+    /// Each triangle's bounding box (low and high corners).
+    boxes: Vec<(Vec3, Vec3)>,
 }
 
 /// Most cells along one axis of a [`TriGrid`].
@@ -329,16 +333,30 @@ impl TriGrid {
                 }
             }
         }
+        let boxes = triangles
+            .iter()
+            .map(|t| {
+                let [a, b, c] = t.map(|i| positions[i as usize]);
+                (a.min(b).min(c), a.max(b).max(c))
+            })
+            .collect();
         TriGrid {
             origin: lo,
             cell,
             dims,
             starts: counts,
             items,
+            boxes,
         }
     }
 
     /// The squared distance from `p` to the closest point of the surface, and that point.
+    ///
+    /// Cells are visited in shells of growing Chebyshev distance from `p`'s cell, triangles in
+    /// each cell in list order, keeping the first strictly closer point; a cell or triangle whose
+    /// bounding box is farther than the best distance so far plus [`TriGrid::slack`] cannot hold
+    /// a closer point and is skipped, so the answer is the one an exhaustive visit in that order
+    /// gives.
     fn closest(&self, p: Vec3, positions: &[Vec3], triangles: &[[u32; 3]]) -> (f32, Vec3) {
         let q = ((p - self.origin) / self.cell)
             .floor()
@@ -352,26 +370,72 @@ impl TriGrid {
             .unwrap_or(0);
         let r_end = r0 + d[0].max(d[1]).max(d[2]) + 1;
         let (mut best, mut best_p) = (f32::INFINITY, p);
+        // Squared distance beyond which a box cannot hold a point closer than `best`.
+        let mut reach = f32::INFINITY;
         for r in r0..=r_end {
             self.shell(q, r, |c| {
+                if self.cell_distance2(p, c) > reach {
+                    return;
+                }
                 let (s, e) = (self.starts[c] as usize, self.starts[c + 1] as usize);
                 for &k in &self.items[s..e] {
+                    let (lo, hi) = self.boxes[k as usize];
+                    if box_distance2(p, lo, hi) > reach {
+                        continue;
+                    }
                     let [a, b, cc] = triangles[k as usize].map(|i| positions[i as usize]);
                     let x = closest_on_triangle(p, a, b, cc);
                     let d2 = p.distance_squared(x);
                     if d2 < best {
                         best = d2;
                         best_p = x;
+                        let r = d2.sqrt() + self.slack();
+                        reach = r * r;
                     }
                 }
             });
-            // Cells not yet visited are at least r cells away along some axis.
-            let bound = r as f32 * self.cell;
-            if best <= bound * bound {
+            // Every cell not yet visited lies outside the block of cells within Chebyshev
+            // distance r of q, so it is at least as far from p as the nearest face of that
+            // block (and every triangle whose closest point is nearer is listed in a visited
+            // cell). At r = 0 that is the distance to p's own cell walls.
+            let clear = self.block_clearance(p, q, r);
+            if best <= clear * clear {
                 break;
             }
         }
         (best, best_p)
+    }
+
+    /// The margin added to the best distance before a box is ruled out: a thousandth of a cell,
+    /// far above the rounding of `f32` distances at these sizes, so pruning never drops a
+    /// triangle whose computed distance could have won.
+    fn slack(&self) -> f32 {
+        1e-3 * self.cell
+    }
+
+    /// The squared distance from `p` to grid cell `c` (a flat index).
+    fn cell_distance2(&self, p: Vec3, c: usize) -> f32 {
+        let [nx, ny, _] = self.dims.map(|n| n as usize);
+        let (x, y, z) = (c % nx, (c / nx) % ny, c / (nx * ny));
+        let lo = self.origin + Vec3::new(x as f32, y as f32, z as f32) * self.cell;
+        box_distance2(p, lo, lo + Vec3::splat(self.cell))
+    }
+
+    /// The distance from `p` (in cell `q`) to the nearest face of the block of cells within
+    /// Chebyshev distance `r` of `q` (at least `r` cells: `p` lies inside cell `q`); faces on
+    /// the grid's outside count too, though nothing lies past them, which keeps the bound
+    /// simple and only errs towards visiting more.
+    fn block_clearance(&self, p: Vec3, q: [i32; 3], r: i32) -> f32 {
+        let local = (p - self.origin) / self.cell;
+        let mut clear = f32::INFINITY;
+        for a in 0..3 {
+            let lo = local[a] - (q[a] - r) as f32;
+            let hi = (q[a] + r + 1) as f32 - local[a];
+            clear = clear.min(lo.min(hi));
+        }
+        // A thousandth of a cell less, for the rounding of `local`; never below r whole cells
+        // (the bound this replaces, exact since p lies inside cell q).
+        (clear - 1e-3).max(r as f32) * self.cell
     }
 
     /// Calls `f` with the index of every in-grid cell at Chebyshev distance exactly `r` from `q`.
@@ -401,6 +465,12 @@ impl TriGrid {
             }
         }
     }
+}
+
+/// The squared distance from `p` to the box `[lo, hi]` (0 inside).
+fn box_distance2(p: Vec3, lo: Vec3, hi: Vec3) -> f32 {
+    let d = (lo - p).max(p - hi).max(Vec3::ZERO);
+    d.length_squared()
 }
 
 /// The closest point to `p` on triangle `abc` (Ericson, *Real-Time Collision Detection*,
@@ -439,4 +509,66 @@ pub fn closest_on_triangle(p: Vec3, a: Vec3, b: Vec3, c: Vec3) -> Vec3 {
     }
     let (v, w) = (vb / denom, vc / denom);
     a + ab * v + ac * w
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Limits;
+    use crate::shape::{field, polygonize};
+    use rand::Rng;
+
+    /// A marching-cubes blob of two overlapping balls, with radial noise (an uneven surface
+    /// whose triangles vary in size, like a real skin).
+    fn blob() -> (Vec<Vec3>, Vec<[u32; 3]>) {
+        let centres = [Vec3::ZERO, Vec3::new(0.6, 0.2, 0.0)];
+        let f = field::evaluate(&centres, &[1.0, 0.7], 1.6, 0.09, &Limits::default()).unwrap();
+        let b = 1.0f32 - 1.0 / (1.6 * 1.6);
+        let m = polygonize::marching_cubes(&f, b * b * b, &Limits::default()).unwrap();
+        let mut rng = crate::rng::stream(5, "test.deviation", 0);
+        let positions = m
+            .positions
+            .iter()
+            .map(|p| *p * (1.0 + rng.random_range(-0.02..0.02f32)))
+            .collect();
+        (positions, m.triangles)
+    }
+
+    /// The grid's answer is the exhaustive minimum over every triangle, to the bit, for points
+    /// on, near, inside and far outside the surface and the grid (the pruning may skip work,
+    /// never the closest triangle).
+    #[test]
+    fn grid_query_equals_exhaustive_search() {
+        let (positions, triangles) = blob();
+        let grid = TriGrid::new(&positions, &triangles);
+        let mut rng = crate::rng::stream(6, "test.deviation", 1);
+        let mut far = 0;
+        for i in 0..3000 {
+            let v = positions[rng.random_range(0..positions.len())];
+            // Offsets from a hundredth of a cell to several grid extents.
+            let scale = [0.0, 0.001, 0.02, 0.2, 1.0, 8.0][i % 6];
+            let dir = Vec3::new(
+                rng.random_range(-1.0..1.0f32),
+                rng.random_range(-1.0..1.0f32),
+                rng.random_range(-1.0..1.0f32),
+            );
+            let p = v + dir * scale;
+            let (d2, x) = grid.closest(p, &positions, &triangles);
+            let exhaustive = triangles
+                .iter()
+                .map(|t| {
+                    let [a, b, c] = t.map(|k| positions[k as usize]);
+                    p.distance_squared(closest_on_triangle(p, a, b, c))
+                })
+                .fold(f32::INFINITY, f32::min);
+            assert_eq!(
+                d2.to_bits(),
+                exhaustive.to_bits(),
+                "point {p} (offset {scale})"
+            );
+            assert_eq!(p.distance_squared(x).to_bits(), d2.to_bits(), "point {p}");
+            far += usize::from(d2 > 1.0);
+        }
+        assert!(far > 100, "the far points left the grid ({far})");
+    }
 }
