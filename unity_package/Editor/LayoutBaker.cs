@@ -1,6 +1,7 @@
 // Bake to assets: a layout's distinct stimuli become Mesh and Texture2D assets (base albedo and
 // baked ageing maps) under one folder, recorded on the layout, so a build needs no generation at
-// start-up. Planning and running are plain C# (BakePlanner, BakeRunner); this file only writes
+// start-up. The base albedo is a PNG, block-compressed per platform by its importer
+// (BakedTextureImport); the exact maps are .asset textures in their own formats. Planning and running are plain C# (BakePlanner, BakeRunner); this file only writes
 // assets and shows EditorUtility.DisplayCancelableProgressBar.
 using System.Collections.Generic;
 using Ripe.Layout;
@@ -59,6 +60,8 @@ namespace Ripe.Editing
         {
             readonly ShelfLayout layout;
             readonly List<BakedVariant> baked = new List<BakedVariant>();
+            // Base albedos written as PNG: imported at StopAssetEditing, then loaded back.
+            readonly List<KeyValuePair<BakedVariant, string>> written = new List<KeyValuePair<BakedVariant, string>>();
 
             public AssetBakeBackend(ShelfLayout layout)
             {
@@ -83,7 +86,8 @@ namespace Ripe.Editing
                 var preset = layout.FindPreset(job.Stimulus.PresetHash);
                 var v = RipeEditorServices.VariantSource.Bake(preset, job);
                 Save(v.Mesh, job.MeshPath);
-                Save(v.Albedo, job.AlbedoPath);
+                SaveBase(v.Albedo, job.AlbedoPath, job.TextureSize);
+                written.Add(new KeyValuePair<BakedVariant, string>(v, job.AlbedoPath));
                 if (job.ArrivalPath != null) Save(v.Arrival, job.ArrivalPath);
                 if (job.DeparturePath != null) Save(v.Departure, job.DeparturePath);
                 if (job.CoveragePath != null) Save(v.Coverage, job.CoveragePath);
@@ -95,6 +99,14 @@ namespace Ripe.Editing
             public void End(BakeReport report)
             {
                 AssetDatabase.StopAssetEditing();
+                // The imported (block-compressed) textures replace the in-memory ones.
+                foreach (var w in written)
+                {
+                    var imported = AssetDatabase.LoadAssetAtPath<Texture2D>(w.Value);
+                    if (imported == null) Debug.LogError("Ripe bake: " + w.Value + " did not import as a texture", layout);
+                    UnityEngine.Object.DestroyImmediate(w.Key.Albedo);
+                    w.Key.Albedo = imported;
+                }
                 Undo.RecordObject(layout, "Bake shelf layout");
                 // Only bakes of stimuli still on the shelf stay recorded.
                 baked.RemoveAll(b => !OnShelf(b));
@@ -107,6 +119,18 @@ namespace Ripe.Editing
             {
                 foreach (var a in layout.Slots) if (b.Matches(a)) return true;
                 return false;
+            }
+
+            // The base albedo as a PNG whose importer compresses it per platform (BakedTextureImport);
+            // a bake of an older version left an .asset beside it, which goes.
+            static void SaveBase(Texture2D albedo, string path, int size)
+            {
+                if (albedo == null) throw new System.InvalidOperationException("the generator returned nothing for " + path);
+                foreach (var old in new[] { path, System.IO.Path.ChangeExtension(path, ".asset") })
+                    if (AssetDatabase.LoadAssetAtPath<Object>(old) != null) AssetDatabase.DeleteAsset(old);
+                System.IO.File.WriteAllBytes(path, albedo.EncodeToPNG());
+                BakedTextureImport.Expect(path, size);
+                AssetDatabase.ImportAsset(path);
             }
 
             static void Save(Object obj, string path)

@@ -25,6 +25,8 @@ namespace UnityEditor
         public static T LoadAssetAtPath<T>(string assetPath) where T : UnityEngine.Object { throw new NotImplementedException(); }
         // Modules/AssetDatabase/Editor/ScriptBindings/AssetDatabase.bindings.cs:349
         public static void SaveAssets() { throw new NotImplementedException(); }
+        // Modules/AssetDatabase/Editor/ScriptBindings/AssetDatabase.bindings.cs:185
+        public static void ImportAsset(string path) { throw new NotImplementedException(); }
     }
 
     // Editor/Mono/AssetPipeline/AssetImporter.bindings.cs:20: public partial class AssetImporter : Object

@@ -57,3 +57,13 @@ namespace UnityEngine.SceneManagement
         public static Scene GetActiveScene() { throw new NotImplementedException(); }
     }
 }
+
+namespace UnityEngine
+{
+    // Modules/ImageConversion/ScriptBindings/ImageConversion.bindings.cs:15
+    public static class ImageConversion
+    {
+        // Modules/ImageConversion/ScriptBindings/ImageConversion.bindings.cs:39
+        public static byte[] EncodeToPNG(this Texture2D tex) { throw new NotImplementedException(); }
+    }
+}

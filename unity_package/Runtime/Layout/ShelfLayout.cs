@@ -20,7 +20,7 @@ namespace Ripe
         public float Deformity;
         /// <summary>The mesh (Unity's left-handed space).</summary>
         public Mesh Mesh;
-        /// <summary>The base albedo, before any ageing (raw sRGB bytes in a linear RGBA32 texture, as the baked shader expects).</summary>
+        /// <summary>The base albedo, before any ageing: raw sRGB bytes sampled without conversion, as the baked shader expects (a layout's bake imports it from PNG, block-compressed per platform: <see cref="BakedTextures"/>).</summary>
         public Texture2D Albedo;
         /// <summary>Per-texel arrival days of up to 4 ageing layers (RGBA half floats); null when ageing is not baked.</summary>
         public Texture2D Arrival;

@@ -41,7 +41,7 @@ namespace Ripe.Tests.Editor
             var plan = BakePlanner.Plan(Shelf(), new BakeOptions { OutputFolder = "Assets/Study/Baked/" });
             var j = plan.Jobs[0];
             Assert.AreEqual("Assets/Study/Baked/apple/apple_a1b2c3d4_0000000000000001_d0000_mesh.asset", j.MeshPath);
-            Assert.AreEqual("Assets/Study/Baked/apple/apple_a1b2c3d4_0000000000000001_d0000_albedo.asset", j.AlbedoPath);
+            Assert.AreEqual("Assets/Study/Baked/apple/apple_a1b2c3d4_0000000000000001_d0000_albedo.png", j.AlbedoPath);
             Assert.AreEqual("Assets/Study/Baked/apple/apple_a1b2c3d4_0000000000000001_d0000_arrival.asset", j.ArrivalPath);
             Assert.AreEqual("Assets/Study/Baked/apple/apple_a1b2c3d4_0000000000000001_d0000_departure.asset", j.DeparturePath);
             Assert.AreEqual("Assets/Study/Baked/apple/apple_a1b2c3d4_0000000000000001_d0000_ramps.asset", j.RampsPath);

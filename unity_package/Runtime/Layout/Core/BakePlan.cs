@@ -34,7 +34,7 @@ namespace Ripe.Layout
         public List<int> Slots = new List<int>();
         /// <summary>Asset path of the Mesh.</summary>
         public string MeshPath;
-        /// <summary>Asset path of the base albedo texture.</summary>
+        /// <summary>Asset path of the base albedo texture: a PNG, so that its texture importer block-compresses it per platform (<see cref="BakedTextures"/>).</summary>
         public string AlbedoPath;
         /// <summary>Asset path of the arrival-time map, or null when ageing is not baked.</summary>
         public string ArrivalPath;
@@ -128,7 +128,7 @@ namespace Ripe.Layout
                 string unique = stem;
                 for (int n = 2; !taken.Add(unique); n++) unique = stem + "_" + n.ToString(CultureInfo.InvariantCulture);
                 job.MeshPath = unique + "_mesh.asset";
-                job.AlbedoPath = unique + "_albedo.asset";
+                job.AlbedoPath = unique + "_albedo.png";
                 job.ArrivalPath = options.BakeAgeing ? unique + "_arrival.asset" : null;
                 job.DeparturePath = options.BakeAgeing ? unique + "_departure.asset" : null;
                 job.CoveragePath = options.BakeAgeing ? unique + "_coverage.asset" : null;
