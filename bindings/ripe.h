@@ -200,6 +200,24 @@ typedef struct RipeBake {
 } RipeBake;
 
 /**
+ * Progress of a batch: `done` of `total` variants are finished. Return 1 to go on, 0 to cancel
+ * (the batch then returns `RIPE_STATUS_CANCELLED` soon after and makes no meshes).
+ *
+ * It is called on the thread that called `ripe_mesh_generate_batch`, never on a worker: first
+ * with `done == 0`, then with `done` non-decreasing (reports may be merged when items finish
+ * faster than the callback returns), and last with `done == total` when the batch completes.
+ * A 0 returned at any time, even to that last report, cancels.
+ * It must not unwind or `longjmp` out, and must not call `ripe_mesh_generate_batch`.
+ *
+ * C#: the parameter is declared `IntPtr` (blittable, and C# 7 / Mono compatible). Pass
+ * `Marshal.GetFunctionPointerForDelegate` of a delegate to a static method marked
+ * `[MonoPInvokeCallback]` (IL2CPP needs both), kept alive until the call returns, or a C# 9
+ * `delegate* unmanaged[Cdecl]<void*, uint, uint, byte>` cast to `IntPtr`; pass state through
+ * `user_data` (for example a `GCHandle`), never a closure.
+ */
+typedef uint8_t (*RipeProgressFn)(void *user_data, uint32_t done, uint32_t total);
+
+/**
  * The clock and sizes of a manager or bake.
  */
 typedef struct RipeAgeingInfo {
@@ -335,24 +353,6 @@ typedef struct RipeShelfStats {
 } RipeShelfStats;
 
 /**
- * Progress of a batch: `done` of `total` variants are finished. Return 1 to go on, 0 to cancel
- * (the batch then returns `RIPE_STATUS_CANCELLED` soon after and makes no meshes).
- *
- * It is called on the thread that called `ripe_mesh_generate_batch`, never on a worker: first
- * with `done == 0`, then with `done` non-decreasing (reports may be merged when items finish
- * faster than the callback returns), and last with `done == total` when the batch completes.
- * A 0 returned at any time, even to that last report, cancels.
- * It must not unwind or `longjmp` out, and must not call `ripe_mesh_generate_batch`.
- *
- * C#: the parameter is declared `IntPtr` (blittable, and C# 7 / Mono compatible). Pass
- * `Marshal.GetFunctionPointerForDelegate` of a delegate to a static method marked
- * `[MonoPInvokeCallback]` (IL2CPP needs both), kept alive until the call returns, or a C# 9
- * `delegate* unmanaged[Cdecl]<void*, uint, uint, byte>` cast to `IntPtr`; pass state through
- * `user_data` (for example a `GCHandle`), never a closure.
- */
-typedef uint8_t (*RipeProgressFn)(void *user_data, uint32_t done, uint32_t total);
-
-/**
  * One LOD of a generated variant. Opaque id; zero is the null handle. Made by
  * `ripe_mesh_generate` or `ripe_mesh_generate_batch`, released by `ripe_mesh_free`.
  * Immutable: may be read from any number of threads at once.
@@ -483,6 +483,30 @@ const char *ripe_version(void);
 uint32_t ripe_abi_version(void);
 
 /**
+ * The output version: 16 lowercase hex digits that change whenever the bytes this library makes
+ * for the built-in presets change (a fingerprint of the golden table its tests check; see
+ * `ripe::output_version`). A study saves it with each stimulus (the Unity package's stimulus
+ * log and layouts do) and compares it later: a different value means another Ripe made the
+ * saved item and its bytes may differ.
+ *
+ * Returns a pointer to a static NUL-terminated string, never NULL; the caller must not free it.
+ *
+ * Thread safety: may be called from any thread at any time.
+ */
+const char *ripe_output_version(void);
+
+/**
+ * The preset-format version: 16 lowercase hex digits of the preset JSON Schema without its
+ * prose (see `ripe::preset_format_version`); it changes when a field, type, default or bound
+ * of the preset format does.
+ *
+ * Returns a pointer to a static NUL-terminated string, never NULL; the caller must not free it.
+ *
+ * Thread safety: may be called from any thread at any time.
+ */
+const char *ripe_preset_format_version(void);
+
+/**
  * Creates a live ageing manager for item `seed` of `preset` with `size × size` textures at the
  * preset's start time, and writes its handle to `*out_ageing`. The caller owns the handle and
  * releases it with `ripe_ageing_free`. Costs one surface-metric computation on the species'
@@ -541,6 +565,29 @@ enum RipeStatus ripe_ageing_new_from_prep(struct RipeAgeingPrep prep, uint64_t s
  * `out_bake` must be NULL or writable.
  */
 enum RipeStatus ripe_bake_new_from_prep(struct RipeAgeingPrep prep, uint64_t seed, struct RipeBake *out_bake);
+
+/**
+ * As `ripe_bake_new_from_prep`, with progress and cancellation: the bake runs on a worker
+ * thread while this thread calls `progress(user_data, done, total)` with `done` simulation
+ * steps finished of `total` (first `done == 0`, last `done == total`; reports may be merged),
+ * exactly as `ripe_mesh_generate_batch` calls its `RipeProgressFn`: always on this thread,
+ * never on the worker. Returning 0 stops the bake soon after (within one simulation step) with
+ * `CANCELLED` and no handle. `progress` NULL: the same as `ripe_bake_new_from_prep`. The bake's
+ * bytes do not depend on `progress`.
+ *
+ * Cost: the steps are nearly all of a bake's time (the prep is made before), about 0.3 s for a
+ * 10-day run at 512² and a minute or more at 4096² on one core (`bench_ageing`), so a host can
+ * show a bar or let the user stop a large bake.
+ *
+ * Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE` (`prep`); `CANCELLED`; `LIMIT`.
+ *
+ * Thread safety: may be called from any number of threads at once, on the same prep too.
+ *
+ * # Safety
+ * `out_bake` must be NULL or writable; `progress`, when not NULL, must be a function of that
+ * signature, which must not unwind or `longjmp` out.
+ */
+enum RipeStatus ripe_bake_new_from_prep_with_progress(struct RipeAgeingPrep prep, uint64_t seed, RipeProgressFn progress, void *user_data, struct RipeBake *out_bake);
 
 /**
  * Releases shared ageing data. A null, already freed or stale handle is ignored; managers and

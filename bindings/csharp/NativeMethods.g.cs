@@ -95,6 +95,30 @@ namespace Ripe.Native
         internal static extern RipeStatus ripe_bake_new_from_prep(RipeAgeingPrep prep, ulong seed, RipeBake* out_bake);
 
         /// <summary>
+        ///  As `ripe_bake_new_from_prep`, with progress and cancellation: the bake runs on a worker
+        ///  thread while this thread calls `progress(user_data, done, total)` with `done` simulation
+        ///  steps finished of `total` (first `done == 0`, last `done == total`; reports may be merged),
+        ///  exactly as `ripe_mesh_generate_batch` calls its `RipeProgressFn`: always on this thread,
+        ///  never on the worker. Returning 0 stops the bake soon after (within one simulation step) with
+        ///  `CANCELLED` and no handle. `progress` NULL: the same as `ripe_bake_new_from_prep`. The bake's
+        ///  bytes do not depend on `progress`.
+        ///
+        ///  Cost: the steps are nearly all of a bake's time (the prep is made before), about 0.3 s for a
+        ///  10-day run at 512² and a minute or more at 4096² on one core (`bench_ageing`), so a host can
+        ///  show a bar or let the user stop a large bake.
+        ///
+        ///  Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE` (`prep`); `CANCELLED`; `LIMIT`.
+        ///
+        ///  Thread safety: may be called from any number of threads at once, on the same prep too.
+        ///
+        ///  # Safety
+        ///  `out_bake` must be NULL or writable; `progress`, when not NULL, must be a function of that
+        ///  signature, which must not unwind or `longjmp` out.
+        /// </summary>
+        [DllImport(__DllName, EntryPoint = "ripe_bake_new_from_prep_with_progress", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        internal static extern RipeStatus ripe_bake_new_from_prep_with_progress(RipeAgeingPrep prep, ulong seed, IntPtr progress, void* user_data, RipeBake* out_bake);
+
+        /// <summary>
         ///  Releases shared ageing data. A null, already freed or stale handle is ignored; managers and
         ///  bakes made from it stay valid.
         ///
@@ -676,6 +700,32 @@ namespace Ripe.Native
         /// </summary>
         [DllImport(__DllName, EntryPoint = "ripe_abi_version", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
         internal static extern uint ripe_abi_version();
+
+        /// <summary>
+        ///  The output version: 16 lowercase hex digits that change whenever the bytes this library makes
+        ///  for the built-in presets change (a fingerprint of the golden table its tests check; see
+        ///  `ripe::output_version`). A study saves it with each stimulus (the Unity package's stimulus
+        ///  log and layouts do) and compares it later: a different value means another Ripe made the
+        ///  saved item and its bytes may differ.
+        ///
+        ///  Returns a pointer to a static NUL-terminated string, never NULL; the caller must not free it.
+        ///
+        ///  Thread safety: may be called from any thread at any time.
+        /// </summary>
+        [DllImport(__DllName, EntryPoint = "ripe_output_version", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        internal static extern byte* ripe_output_version();
+
+        /// <summary>
+        ///  The preset-format version: 16 lowercase hex digits of the preset JSON Schema without its
+        ///  prose (see `ripe::preset_format_version`); it changes when a field, type, default or bound
+        ///  of the preset format does.
+        ///
+        ///  Returns a pointer to a static NUL-terminated string, never NULL; the caller must not free it.
+        ///
+        ///  Thread safety: may be called from any thread at any time.
+        /// </summary>
+        [DllImport(__DllName, EntryPoint = "ripe_preset_format_version", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        internal static extern byte* ripe_preset_format_version();
 
         /// <summary>
         ///  Generates the variant `(preset, seed, deformity)` and writes a handle to its LOD `lod` to

@@ -77,6 +77,15 @@ static void test_versions_and_statuses(void) {
     CHECK(sizeof(RipeMeshInfo) == 32 && sizeof(RipeVertexLayout) == 20);
     CHECK(sizeof(RipeAgeingInfo) == 36 && sizeof(RipeStatus) == 4);
     CHECK(strcmp(ripe_version(), RIPE_EXPECTED_VERSION) == 0);
+    /* Identity fingerprints: 16 lowercase hex digits each, static, and not the same text. */
+    const char *fingerprints[2] = {ripe_output_version(), ripe_preset_format_version()};
+    for (int f = 0; f < 2; f++) {
+        CHECK(fingerprints[f] != NULL && strlen(fingerprints[f]) == 16);
+        for (const char *c = fingerprints[f]; *c; c++)
+            CHECK((*c >= '0' && *c <= '9') || (*c >= 'a' && *c <= 'f'));
+    }
+    CHECK(strcmp(fingerprints[0], fingerprints[1]) != 0);
+    CHECK(ripe_output_version() == fingerprints[0]);
     const RipeStatus all[] = {
         RIPE_STATUS_OK, RIPE_STATUS_NULL_POINTER, RIPE_STATUS_INVALID_HANDLE,
         RIPE_STATUS_BUFFER_TOO_SMALL, RIPE_STATUS_INVALID_ARGUMENT, RIPE_STATUS_JSON,
@@ -765,7 +774,27 @@ static void test_ageing(RipePreset preset) {
     EXPECT(ripe_bake_new_from_prep(prep, 9, &sb), RIPE_STATUS_OK);
     EXPECT(ripe_ageing_new_from_prep(prep, 9, NULL), RIPE_STATUS_NULL_POINTER);
     EXPECT(ripe_bake_new_from_prep(prep, 9, NULL), RIPE_STATUS_NULL_POINTER);
+    /* A bake with progress: reports 0 first and `total` last, the same bytes; 0 cancels. */
+    RipeBake pb2 = {0};
+    {
+        ProgressLog log = {0, 0, 0, 1, 0};
+        EXPECT(ripe_bake_new_from_prep_with_progress(prep, 9, on_progress, &log, &pb2),
+               RIPE_STATUS_OK);
+        CHECK(log.monotonic && log.calls >= 2 && log.total > 10 && log.last_done == log.total);
+        ProgressLog stop = {0, 0, 0, 1, 1};
+        RipeBake none = {77};
+        EXPECT(ripe_bake_new_from_prep_with_progress(prep, 9, on_progress, &stop, &none),
+               RIPE_STATUS_CANCELLED);
+        CHECK(none.id == 77 && stop.calls == 1 && stop.last_done == 0);
+        EXPECT(ripe_bake_new_from_prep_with_progress(prep, 9, NULL, NULL, NULL),
+               RIPE_STATUS_NULL_POINTER);
+        EXPECT(ripe_bake_new_from_prep_with_progress((RipeAgeingPrep){12345}, 9, NULL, NULL,
+                                                     &none),
+               RIPE_STATUS_INVALID_HANDLE);
+    }
     EXPECT(ripe_ageing_prep_free(prep), RIPE_STATUS_OK);
+    EXPECT(ripe_bake_new_from_prep_with_progress(prep, 9, NULL, NULL, &pb2),
+           RIPE_STATUS_INVALID_HANDLE);
     EXPECT(ripe_ageing_prep_free(prep), RIPE_STATUS_OK);
     EXPECT(ripe_ageing_new_from_prep(prep, 9, &s2), RIPE_STATUS_INVALID_HANDLE);
     EXPECT(ripe_bake_new_from_prep(prep, 9, &sb), RIPE_STATUS_INVALID_HANDLE);
@@ -784,11 +813,15 @@ static void test_ageing(RipePreset preset) {
             EXPECT(ripe_bake_composite(sb, si.sim_time_days, x, 4 * n, hh, n, NULL, 0),
                    RIPE_STATUS_OK);
             CHECK(memcmp(x, y, 4 * n) == 0);
+            EXPECT(ripe_bake_composite(pb2, si.sim_time_days, x, 4 * n, hh, n, NULL, 0),
+                   RIPE_STATUS_OK);
+            CHECK(memcmp(x, y, 4 * n) == 0);
         }
         free(x);
         free(y);
         free(hh);
     }
+    EXPECT(ripe_bake_free(pb2), RIPE_STATUS_OK);
     EXPECT(ripe_ageing_free(s1), RIPE_STATUS_OK);
     EXPECT(ripe_ageing_free(s2), RIPE_STATUS_OK);
     EXPECT(ripe_bake_free(sb), RIPE_STATUS_OK);

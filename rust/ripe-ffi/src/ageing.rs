@@ -243,6 +243,47 @@ pub unsafe extern "C" fn ripe_bake_new_from_prep(
     })
 }
 
+/// As `ripe_bake_new_from_prep`, with progress and cancellation: the bake runs on a worker
+/// thread while this thread calls `progress(user_data, done, total)` with `done` simulation
+/// steps finished of `total` (first `done == 0`, last `done == total`; reports may be merged),
+/// exactly as `ripe_mesh_generate_batch` calls its `RipeProgressFn`: always on this thread,
+/// never on the worker. Returning 0 stops the bake soon after (within one simulation step) with
+/// `CANCELLED` and no handle. `progress` NULL: the same as `ripe_bake_new_from_prep`. The bake's
+/// bytes do not depend on `progress`.
+///
+/// Cost: the steps are nearly all of a bake's time (the prep is made before), about 0.3 s for a
+/// 10-day run at 512² and a minute or more at 4096² on one core (`bench_ageing`), so a host can
+/// show a bar or let the user stop a large bake.
+///
+/// Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE` (`prep`); `CANCELLED`; `LIMIT`.
+///
+/// Thread safety: may be called from any number of threads at once, on the same prep too.
+///
+/// # Safety
+/// `out_bake` must be NULL or writable; `progress`, when not NULL, must be a function of that
+/// signature, which must not unwind or `longjmp` out.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn ripe_bake_new_from_prep_with_progress(
+    prep: RipeAgeingPrep,
+    seed: u64,
+    progress: crate::batch::RipeProgressFn,
+    user_data: *mut libc::c_void,
+    out_bake: *mut RipeBake,
+) -> RipeStatus {
+    guard(|| {
+        new_bake(out_bake, || {
+            let prep = PREPS.get(prep.id)?;
+            let total = u32::try_from(prep.total_steps()).unwrap_or(u32::MAX);
+            let bake = crate::batch::with_progress(total, progress, user_data, |report| {
+                Bake::from_prepared_with_progress(&prep, seed, &|done, _| {
+                    report(usize::try_from(done).unwrap_or(usize::MAX))
+                })
+            })?;
+            Ok(bake)
+        })
+    })
+}
+
 /// Releases shared ageing data. A null, already freed or stale handle is ignored; managers and
 /// bakes made from it stay valid.
 ///

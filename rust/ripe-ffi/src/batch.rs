@@ -54,16 +54,46 @@ fn run_batch(
     progress: RipeProgressFn,
     user_data: *mut c_void,
 ) -> ripe::Result<Vec<ripe::Variant>> {
-    let Some(callback) = progress else {
+    if progress.is_none() {
         return ripe::generate_batch(species, items, threads, &|_, _| true);
-    };
+    }
     let total = u32::try_from(items.len()).unwrap_or(u32::MAX);
+    #[cfg(test)]
+    let force_panic = crate::tests::PANIC_IN_BATCH_WORKER.with(|p| p.replace(false));
+    with_progress(total, progress, user_data, |report| {
+        #[cfg(test)]
+        if force_panic {
+            panic!("forced in a batch worker by a test");
+        }
+        ripe::generate_batch(species, items, threads, &|done, _| report(done))
+    })
+}
+
+/// Runs `work` on a scoped worker thread while this (the caller's) thread calls `progress`
+/// with `(user_data, done, total)` whenever `work`'s `report(done)` moves `done` forward, first
+/// with `done == 0` and last with the final count; `report` answers `false` once the callback
+/// has returned 0, and then the result is [`ripe::Error::Cancelled`] whatever `work` returns. A
+/// panic in `work` is resumed here after the pump stops. With `progress` NULL, `work` runs on
+/// this thread with a `report` that always goes on.
+pub(crate) fn with_progress<T: Send>(
+    total: u32,
+    progress: RipeProgressFn,
+    user_data: *mut c_void,
+    work: impl FnOnce(&(dyn Fn(usize) -> bool + Sync)) -> ripe::Result<T> + Send,
+) -> ripe::Result<T> {
+    let Some(callback) = progress else {
+        return work(&|_| true);
+    };
+    // The first report, `done == 0`, comes before any work starts (so it is never merged away).
+    // SAFETY: the caller promises a callable function; `user_data` is passed back untouched and
+    // only on this thread.
+    if unsafe { callback(user_data, 0, total) } == 0 {
+        return Err(ripe::Error::Cancelled);
+    }
     let state = Mutex::new(Progress::default());
     let changed = Condvar::new();
     let cancel = AtomicBool::new(false);
     let lock = || state.lock().unwrap_or_else(|e| e.into_inner());
-    #[cfg(test)]
-    let force_panic = crate::tests::PANIC_IN_BATCH_WORKER.with(|p| p.replace(false));
     std::thread::scope(|s| {
         let worker = s.spawn(|| {
             // Wakes the pump when the work ends, by return or by panic (no deadlock).
@@ -71,20 +101,16 @@ fn run_batch(
                 lock().finished = true;
                 changed.notify_one();
             });
-            let report = |done: usize, _total: usize| {
+            let report = |done: usize| {
                 let mut p = lock();
                 p.done = p.done.max(done);
                 changed.notify_one();
                 !cancel.load(Ordering::Relaxed)
             };
-            #[cfg(test)]
-            if force_panic {
-                panic!("forced in a batch worker by a test");
-            }
-            ripe::generate_batch(species, items, threads, &report)
+            work(&report)
         });
-        // Pump: the caller's thread reports progress and relays its answer to the workers.
-        let mut reported = None;
+        // Pump: the caller's thread reports progress and relays its answer to the worker.
+        let mut reported = Some(0);
         loop {
             let (done, finished) = {
                 let mut p = lock();

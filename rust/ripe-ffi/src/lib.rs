@@ -61,5 +61,52 @@ pub extern "C" fn ripe_abi_version() -> u32 {
     boundary::guard_value(RIPE_ABI_VERSION, || RIPE_ABI_VERSION)
 }
 
+/// NUL-terminated copies of the core's identity fingerprints, made once.
+fn identity_c(
+    which: fn() -> &'static str,
+    cell: &'static std::sync::OnceLock<Vec<u8>>,
+) -> *const c_char {
+    cell.get_or_init(|| {
+        let mut v = which().as_bytes().to_vec();
+        v.push(0);
+        v
+    })
+    .as_ptr()
+    .cast()
+}
+
+static OUTPUT_VERSION_C: std::sync::OnceLock<Vec<u8>> = std::sync::OnceLock::new();
+static PRESET_FORMAT_C: std::sync::OnceLock<Vec<u8>> = std::sync::OnceLock::new();
+
+/// The output version: 16 lowercase hex digits that change whenever the bytes this library makes
+/// for the built-in presets change (a fingerprint of the golden table its tests check; see
+/// `ripe::output_version`). A study saves it with each stimulus (the Unity package's stimulus
+/// log and layouts do) and compares it later: a different value means another Ripe made the
+/// saved item and its bytes may differ.
+///
+/// Returns a pointer to a static NUL-terminated string, never NULL; the caller must not free it.
+///
+/// Thread safety: may be called from any thread at any time.
+#[unsafe(no_mangle)]
+pub extern "C" fn ripe_output_version() -> *const c_char {
+    boundary::guard_value(c"".as_ptr(), || {
+        identity_c(ripe::output_version, &OUTPUT_VERSION_C)
+    })
+}
+
+/// The preset-format version: 16 lowercase hex digits of the preset JSON Schema without its
+/// prose (see `ripe::preset_format_version`); it changes when a field, type, default or bound
+/// of the preset format does.
+///
+/// Returns a pointer to a static NUL-terminated string, never NULL; the caller must not free it.
+///
+/// Thread safety: may be called from any thread at any time.
+#[unsafe(no_mangle)]
+pub extern "C" fn ripe_preset_format_version() -> *const c_char {
+    boundary::guard_value(c"".as_ptr(), || {
+        identity_c(ripe::preset_format_version, &PRESET_FORMAT_C)
+    })
+}
+
 #[cfg(test)]
 mod tests;

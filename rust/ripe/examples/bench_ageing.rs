@@ -7,7 +7,7 @@
 //! at a random t, and the peer: a naive full-texture blend of four RGBA8 layers. Then what a
 //! shelf of 200 items costs per frame in each mode. `--png DIR` writes the banana at a few days.
 
-#[path = "../tests/ageing_fixtures.rs"]
+#[path = "../tests/support/ageing_fixtures.rs"]
 mod fixtures;
 
 use std::time::{Duration, Instant};

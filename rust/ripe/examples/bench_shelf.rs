@@ -21,7 +21,7 @@
 //! `seed` call to the first collected tile of that item at or after the bruise's time. Prints the
 //! machine's load average before and after, and the main thread's on-CPU share.
 
-#[path = "../tests/ageing_fixtures.rs"]
+#[path = "../tests/support/ageing_fixtures.rs"]
 mod fixtures;
 
 use std::sync::Arc;

@@ -1,7 +1,7 @@
 //! Live and baked agree at many times for every shipped species; the baked maps and ramps for
 //! a shader; the dirty rectangle bounds every change.
 
-#[path = "ageing_fixtures.rs"]
+#[path = "support/ageing_fixtures.rs"]
 mod fixtures;
 
 use ripe::Error;
@@ -151,4 +151,55 @@ fn dirty_rect_bounds_every_change() {
     }
     assert!(saw_partial, "small changes give small rectangles");
     assert!(m.take_dirty().is_none());
+}
+
+#[test]
+fn a_bake_reports_its_progress_and_can_be_cancelled() {
+    use std::cell::{Cell, RefCell};
+    let spec = fixtures::spec(fixtures::BANANA);
+    let size = 32;
+    let prep = ripe::stages::ageing::Prepared::new(
+        &spec,
+        &fixtures::banana_metric(size),
+        &ripe::Limits::default(),
+    )
+    .unwrap();
+    let total = prep.total_steps();
+    assert!(total > 10, "the banana runs many steps ({total})");
+    let plain = Bake::from_prepared(&prep, 7).unwrap();
+
+    // Every step is reported, in order, with the same total; the result is the plain bake's.
+    let seen = RefCell::new(Vec::new());
+    let reported = Bake::from_prepared_with_progress(&prep, 7, &|done, of| {
+        seen.borrow_mut().push((done, of));
+        true
+    })
+    .unwrap();
+    let seen = seen.into_inner();
+    assert_eq!(seen.len() as u64, total + 1);
+    assert!(
+        seen.iter()
+            .enumerate()
+            .all(|(i, &(d, of))| d == i as u64 && of == total)
+    );
+    let n = (size * size) as usize;
+    let t = plain.end_time() * 0.7;
+    let (mut a, mut h) = (vec![0u8; n * 4], vec![0u16; n]);
+    let (mut b, mut g) = (vec![0u8; n * 4], vec![0u16; n]);
+    plain.composite_threads(t, &mut a, &mut h, None, 1).unwrap();
+    reported
+        .composite_threads(t, &mut b, &mut g, None, 1)
+        .unwrap();
+    assert!(a == b && h == g, "progress reporting changes no byte");
+
+    // A `false` stops it at once with `Cancelled`, before the first step too.
+    let calls = Cell::new(0u64);
+    let r = Bake::from_prepared_with_progress(&prep, 7, &|done, _| {
+        calls.set(calls.get() + 1);
+        done < total / 2
+    });
+    assert!(matches!(r, Err(Error::Cancelled)), "{r:?}");
+    assert_eq!(calls.get(), total / 2 + 1, "no step runs after the cancel");
+    let r = Bake::from_prepared_with_progress(&prep, 7, &|_, _| false);
+    assert!(matches!(r, Err(Error::Cancelled)), "{r:?}");
 }

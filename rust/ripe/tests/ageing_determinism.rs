@@ -1,7 +1,7 @@
 //! Same seed and times give the same bytes whatever the frame dt sequence and thread count;
 //! seek equals stepping, forwards and backwards, runtime seeds included.
 
-#[path = "ageing_fixtures.rs"]
+#[path = "support/ageing_fixtures.rs"]
 mod fixtures;
 
 use ripe::stages::ageing::{AgeingSpec, Manager};

@@ -1,6 +1,6 @@
 //! Bad parameters give errors naming the field (JSON path) or the argument.
 
-#[path = "ageing_fixtures.rs"]
+#[path = "support/ageing_fixtures.rs"]
 mod fixtures;
 
 use ripe::stages::ageing::{AgeingSpec, Bake, Manager};

@@ -1,7 +1,7 @@
 //! Emission, propagation, maturation and transitions each do what their parameters say; the
 //! seam; physical speed on stretched UVs.
 
-#[path = "ageing_fixtures.rs"]
+#[path = "support/ageing_fixtures.rs"]
 mod fixtures;
 
 use ripe::stages::ageing::{AgeingSpec, Manager};

@@ -3,7 +3,7 @@
 //! both sides of the u seam and seeds that emit and transition; seeks either way stay exact; a
 //! seed never changes the scheduled ageing; the session stays inside the tiles it touched.
 
-#[path = "ageing_fixtures.rs"]
+#[path = "support/ageing_fixtures.rs"]
 mod fixtures;
 
 use std::sync::Arc;

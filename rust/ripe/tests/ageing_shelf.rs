@@ -1,7 +1,7 @@
 //! The shelf's worker pool: results independent of the thread count and equal to a session run
 //! on the calling thread; the upload budget is held every frame and never starves a tile.
 
-#[path = "ageing_fixtures.rs"]
+#[path = "support/ageing_fixtures.rs"]
 mod fixtures;
 
 use std::collections::BTreeMap;

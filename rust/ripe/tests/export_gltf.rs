@@ -1,7 +1,7 @@
 //! glTF binary export: structure read back from the JSON chunk, exact accessor bounds, alignment,
 //! embedded PNGs, index widths, determinism and error cases.
 
-#[path = "export_support.rs"]
+#[path = "support/export_support.rs"]
 mod support;
 
 use ripe::Mesh;

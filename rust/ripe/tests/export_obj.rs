@@ -1,7 +1,7 @@
 //! OBJ + MTL export read back by `tobj`: same vertex and triangle counts, positions, normals,
 //! UVs (with OBJ's flipped v undone) and the material's texture names.
 
-#[path = "export_support.rs"]
+#[path = "support/export_support.rs"]
 mod support;
 
 use ripe::export::obj::{mtl_text, obj_text};

@@ -68,6 +68,73 @@ namespace Ripe
             return bake;
         }
 
+        /// <summary>Bakes item <paramref name="seed"/> from its species' shared preparation, as
+        /// <see cref="Create(AgeingPreparation, ulong)"/> (the same bytes), reporting progress:
+        /// <paramref name="progress"/>(done, total) is called on this thread (never on a native
+        /// worker) with the simulation steps finished, first with done = 0 and last with done =
+        /// total; returning false cancels, and the call throws OperationCanceledException soon
+        /// after (within one step). An exception thrown by <paramref name="progress"/> cancels the
+        /// bake and is rethrown here. A bake's time is nearly all in its steps (about 0.3 s for a
+        /// 10-day run at 512², a minute or more at 4096²), so an editor can show a cancellable
+        /// progress bar.</summary>
+        public static AgeingBake Create(AgeingPreparation prep, ulong seed, Func<int, int, bool> progress)
+        {
+            if (prep == null) throw new ArgumentNullException("prep");
+            if (progress == null) throw new ArgumentNullException("progress");
+            var state = new ProgressState { Callback = progress };
+            var pin = System.Runtime.InteropServices.GCHandle.Alloc(state);
+            var bake = new AgeingBake();
+            RipeBake handle;
+            RipeStatus status;
+            try
+            {
+                using (var use = prep.Handle.Use("AgeingPreparation"))
+                    status = NativeMethods.ripe_bake_new_from_prep_with_progress(new RipeAgeingPrep { id = use.Id }, seed,
+                        ProgressPointer, (void*)System.Runtime.InteropServices.GCHandle.ToIntPtr(pin), &handle);
+            }
+            finally
+            {
+                pin.Free();
+            }
+            if (state.Error != null)
+                System.Runtime.ExceptionServices.ExceptionDispatchInfo.Capture(state.Error).Throw();
+            if (status == RipeStatus.Cancelled)
+                throw new OperationCanceledException("the bake of item " + seed + " was cancelled by its progress callback");
+            NativeCall.Check(status);
+            bake.Handle.Adopt(handle.id);
+            bake.ReadInfo();
+            return bake;
+        }
+
+        private sealed class ProgressState
+        {
+            public Func<int, int, bool> Callback;
+            public Exception Error;
+        }
+
+        [System.Runtime.InteropServices.UnmanagedFunctionPointer(System.Runtime.InteropServices.CallingConvention.Cdecl)]
+        private delegate byte NativeProgress(IntPtr userData, uint done, uint total);
+
+        // Kept in a static field so the delegate outlives every native call that holds its pointer.
+        private static readonly NativeProgress ProgressDelegate = OnProgress;
+        private static readonly IntPtr ProgressPointer = System.Runtime.InteropServices.Marshal.GetFunctionPointerForDelegate(ProgressDelegate);
+
+        [MonoPInvokeCallback(typeof(NativeProgress))]
+        private static byte OnProgress(IntPtr userData, uint done, uint total)
+        {
+            var state = (ProgressState)System.Runtime.InteropServices.GCHandle.FromIntPtr(userData).Target;
+            try
+            {
+                return state.Callback(checked((int)done), checked((int)total)) ? (byte)1 : (byte)0;
+            }
+            catch (Exception e)
+            {
+                // Never let an exception unwind into native code: keep it, cancel, rethrow above.
+                state.Error = e;
+                return 0;
+            }
+        }
+
         /// <summary>Bakes the run of a live manager, with the seeds (bruises) it was given so far.</summary>
         public static AgeingBake FromManager(AgeingManager manager)
         {

@@ -26,6 +26,33 @@ namespace Ripe
             }
         }
 
+        private static string _outputVersion;
+        private static string _presetFormatVersion;
+
+        /// <summary>The output version of the loaded library: 16 hex digits that change whenever
+        /// the bytes it makes for the built-in presets change (ripe_output_version). Save it with
+        /// every stimulus (the stimulus log does) and compare it before replaying a study: another
+        /// value means another Ripe made the saved items and their bytes may differ.</summary>
+        public static string OutputVersion
+        {
+            get
+            {
+                if (_outputVersion == null) _outputVersion = NativeCall.Utf8(NativeMethods.ripe_output_version());
+                return _outputVersion;
+            }
+        }
+
+        /// <summary>The preset-format version of the loaded library: 16 hex digits of the preset
+        /// JSON Schema without its prose (ripe_preset_format_version).</summary>
+        public static string PresetFormatVersion
+        {
+            get
+            {
+                if (_presetFormatVersion == null) _presetFormatVersion = NativeCall.Utf8(NativeMethods.ripe_preset_format_version());
+                return _presetFormatVersion;
+            }
+        }
+
         /// <summary>The native library's ABI version.</summary>
         public static uint AbiVersion { get { return NativeMethods.ripe_abi_version(); } }
 

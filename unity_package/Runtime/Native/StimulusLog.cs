@@ -38,22 +38,36 @@ namespace Ripe
         public static readonly string[] Columns =
         {
             "session_seconds", "item", "species", "preset_hash", "seed", "deformity", "simulated_day", "library_version",
+            "output_version", "preset_format",
         };
 
         private readonly TextWriter _out;
         private readonly string _libraryVersion;
+        private readonly string _outputVersion;
+        private readonly string _presetFormat;
         private readonly StringBuilder _line = new StringBuilder(256);
         private bool _disposed;
 
+        /// <summary>A log on <paramref name="output"/> (which it owns and disposes) for the loaded
+        /// native library: its version, output version and preset-format version
+        /// (RipeLibrary.Version, OutputVersion, PresetFormatVersion) go in every row.</summary>
+        public StimulusLogWriter(TextWriter output)
+            : this(output, RipeLibrary.Version, RipeLibrary.OutputVersion, RipeLibrary.PresetFormatVersion) { }
+
         /// <summary>A log on <paramref name="output"/> (which it owns and disposes); writes the
-        /// header row at once. <paramref name="libraryVersion"/> is the native library's version
-        /// (RipeLibrary.Version).</summary>
-        public StimulusLogWriter(TextWriter output, string libraryVersion)
+        /// header row at once. <paramref name="libraryVersion"/>, <paramref name="outputVersion"/>
+        /// and <paramref name="presetFormat"/> are what made the stimuli (RipeLibrary.Version,
+        /// OutputVersion, PresetFormatVersion), written in every row.</summary>
+        public StimulusLogWriter(TextWriter output, string libraryVersion, string outputVersion, string presetFormat)
         {
             if (output == null) throw new ArgumentNullException("output");
             if (libraryVersion == null) throw new ArgumentNullException("libraryVersion");
+            if (outputVersion == null) throw new ArgumentNullException("outputVersion");
+            if (presetFormat == null) throw new ArgumentNullException("presetFormat");
             _out = output;
             _libraryVersion = libraryVersion;
+            _outputVersion = outputVersion;
+            _presetFormat = presetFormat;
             for (int i = 0; i < Columns.Length; i++)
             {
                 if (i > 0) _line.Append(',');
@@ -76,7 +90,9 @@ namespace Ripe
             _line.Append(r.Seed.ToString(CultureInfo.InvariantCulture)).Append(',');
             _line.Append(r.Deformity.ToString("R", CultureInfo.InvariantCulture)).Append(',');
             _line.Append(r.SimulatedDay.ToString("R", CultureInfo.InvariantCulture)).Append(',');
-            AppendField(_line, _libraryVersion);
+            AppendField(_line, _libraryVersion).Append(',');
+            AppendField(_line, _outputVersion).Append(',');
+            AppendField(_line, _presetFormat);
             Flush();
             Rows++;
         }

@@ -57,7 +57,7 @@ namespace Ripe
             string name = string.Format(fileName, DateTime.UtcNow.ToString("yyyyMMdd-HHmmss", System.Globalization.CultureInfo.InvariantCulture));
             if (!string.IsNullOrEmpty(session)) name = session + "-" + name;
             FilePath = Path.Combine(Application.persistentDataPath, name);
-            _writer = new StimulusLogWriter(new StreamWriter(FilePath, false, new System.Text.UTF8Encoding(false)), RipeLibrary.Version);
+            _writer = new StimulusLogWriter(new StreamWriter(FilePath, false, new System.Text.UTF8Encoding(false)));
             Debug.Log("Ripe: stimulus log at " + FilePath, this);
         }
 

@@ -64,6 +64,56 @@ namespace Ripe.Tests
         }
 
         [Test]
+        public void ABakeWithProgressReportsOnThisThreadEqualsThePlainBakeAndCancels()
+        {
+            using (Preset p = First())
+            using (var prep = new AgeingPreparation(p, Size))
+            using (AgeingBake plain = AgeingBake.Create(prep, 6))
+            {
+                int thread = System.Threading.Thread.CurrentThread.ManagedThreadId;
+                var calls = new System.Collections.Generic.List<int[]>();
+                bool offThread = false;
+                using (AgeingBake reported = AgeingBake.Create(prep, 6, (done, total) =>
+                {
+                    offThread |= System.Threading.Thread.CurrentThread.ManagedThreadId != thread;
+                    calls.Add(new[] { done, total });
+                    return true;
+                }))
+                {
+                    Assert.IsFalse(offThread, "progress comes on the caller's thread");
+                    int total = calls[0][1];
+                    Assert.Greater(total, 10);
+                    Assert.AreEqual(0, calls[0][0], "first report: nothing done");
+                    Assert.AreEqual(total, calls[calls.Count - 1][0], "last report: all done");
+                    for (int i = 1; i < calls.Count; i++)
+                    {
+                        Assert.Greater(calls[i][0], calls[i - 1][0], "done rises");
+                        Assert.AreEqual(total, calls[i][1]);
+                    }
+                    foreach (double day in new[] { plain.StartDay, (plain.StartDay + plain.EndDay) / 2, plain.EndDay })
+                    {
+                        byte[] a, b;
+                        ushort[] ha, hb;
+                        plain.Composite(day, out a, out ha);
+                        reported.Composite(day, out b, out hb);
+                        TestPresets.AssertSame(a, b, "albedo at day " + day);
+                        TestPresets.AssertSame(ha, hb, "height at day " + day);
+                    }
+                }
+                int cancelCalls = 0;
+                Assert.Throws<System.OperationCanceledException>(() => AgeingBake.Create(prep, 6, (d, t) => { cancelCalls++; return false; }));
+                Assert.AreEqual(1, cancelCalls, "cancelled at the first report, before any step");
+                var thrown = Assert.Throws<System.InvalidOperationException>(() =>
+                    AgeingBake.Create(prep, 6, (d, t) => { if (d > 0) throw new System.InvalidOperationException("from the callback"); return true; }));
+                Assert.AreEqual("from the callback", thrown.Message, "the callback's own exception comes back");
+                Assert.Throws<System.ArgumentNullException>(() => AgeingBake.Create(prep, 6, (System.Func<int, int, bool>)null));
+                // The pinned state and the native call leave nothing behind: the prep still works.
+                using (AgeingBake again = AgeingBake.Create(prep, 6, (d, t) => true))
+                    Assert.AreEqual(plain.Size, again.Size);
+            }
+        }
+
+        [Test]
         public void LiveEqualsBaked()
         {
             using (Preset p = First())

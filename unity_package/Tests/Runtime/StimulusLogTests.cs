@@ -1,6 +1,7 @@
 // The stimulus log's CSV: header, escaping by RFC 4180, exact numbers, and a parse that gives the
 // fields back.
 
+using System;
 using System.IO;
 using NUnit.Framework;
 
@@ -24,7 +25,7 @@ namespace Ripe.Tests
         public void RowsRoundTrip()
         {
             var sw = new StringWriter();
-            var log = new StimulusLogWriter(sw, "0.1.0");
+            var log = new StimulusLogWriter(sw, "0.1.0", "00112233aabbccdd", "ffeeddcc99887766");
             var r = new StimulusRecord
             {
                 SessionSeconds = 12.5,
@@ -41,9 +42,9 @@ namespace Ripe.Tests
             Assert.AreEqual(3, lines.Length, "header, one row, and the final line end");
             Assert.AreEqual("", lines[2]);
             Assert.AreEqual(string.Join(",", StimulusLogWriter.Columns), lines[0]);
-            Assert.AreEqual("session_seconds,item,species,preset_hash,seed,deformity,simulated_day,library_version", lines[0]);
+            Assert.AreEqual("session_seconds,item,species,preset_hash,seed,deformity,simulated_day,library_version,output_version,preset_format", lines[0]);
             string[] f = StimulusLogWriter.ParseRecord(lines[1]);
-            Assert.AreEqual(8, f.Length);
+            Assert.AreEqual(10, f.Length);
             Assert.AreEqual("12.5", f[0]);
             Assert.AreEqual(r.Item, f[1]);
             Assert.AreEqual("granny_smith", f[2]);
@@ -52,8 +53,30 @@ namespace Ripe.Tests
             Assert.AreEqual(0.1f, float.Parse(f[5], System.Globalization.CultureInfo.InvariantCulture));
             Assert.AreEqual(r.SimulatedDay, double.Parse(f[6], System.Globalization.CultureInfo.InvariantCulture));
             Assert.AreEqual("0.1.0", f[7]);
+            Assert.AreEqual("00112233aabbccdd", f[8]);
+            Assert.AreEqual("ffeeddcc99887766", f[9]);
             log.Dispose();
             Assert.Throws<System.ObjectDisposedException>(() => log.Write(r));
+        }
+
+        [Test]
+        public void TheDefaultLogRecordsWhichRipeMadeTheStimuli()
+        {
+            var sw = new StringWriter();
+            using (var log = new StimulusLogWriter(sw))
+                log.Write(new StimulusRecord { Item = "x", Species = "s", PresetHash = "h" });
+            string[] lines = sw.ToString().Split(new[] { "\r\n" }, System.StringSplitOptions.None);
+            string[] f = StimulusLogWriter.ParseRecord(lines[1]);
+            Assert.AreEqual(RipeLibrary.Version, f[7]);
+            Assert.AreEqual(RipeLibrary.OutputVersion, f[8]);
+            Assert.AreEqual(RipeLibrary.PresetFormatVersion, f[9]);
+            foreach (string v in new[] { f[8], f[9] })
+            {
+                Assert.AreEqual(16, v.Length, v);
+                foreach (char c in v) Assert.IsTrue(Uri.IsHexDigit(c) && !char.IsUpper(c), v);
+            }
+            Assert.AreNotEqual(f[8], f[9]);
+            Assert.Throws<ArgumentNullException>(() => new StimulusLogWriter(new StringWriter(), "1", null, "3"));
         }
 
         [Test]
@@ -64,7 +87,7 @@ namespace Ripe.Tests
             {
                 System.Threading.Thread.CurrentThread.CurrentCulture = new System.Globalization.CultureInfo("fr-FR");
                 var sw = new StringWriter();
-                using (var log = new StimulusLogWriter(sw, "1"))
+                using (var log = new StimulusLogWriter(sw, "1", "2", "3"))
                     log.Write(new StimulusRecord { Item = "x", Species = "s", PresetHash = "h", Deformity = 0.5f, SimulatedDay = 1.25 });
                 StringAssert.Contains(",0.5,1.25,", sw.ToString());
             }

@@ -895,3 +895,147 @@ fn every_shelf_call_reports_bad_input() {
         ripe_bake_free(b);
     }
 }
+
+struct BakeLog {
+    caller: std::thread::ThreadId,
+    calls: Vec<(u32, u32)>,
+    off_thread: bool,
+    /// Answer 0 once `done` reaches this.
+    cancel_at: u32,
+}
+
+unsafe extern "C" fn bake_progress(user_data: *mut libc::c_void, done: u32, total: u32) -> u8 {
+    // SAFETY: the test passes a `*mut BakeLog` that outlives the bake call.
+    let log = unsafe { &mut *user_data.cast::<BakeLog>() };
+    log.off_thread |= std::thread::current().id() != log.caller;
+    log.calls.push((done, total));
+    u8::from(done < log.cancel_at)
+}
+
+fn bake_bytes(b: RipeBake, t: f32) -> Vec<u8> {
+    let n = (SIZE * SIZE) as usize;
+    let (mut alb, mut hei) = (vec![0u8; 4 * n], vec![0u16; n]);
+    // SAFETY: buffers of the lengths passed.
+    let st = unsafe {
+        ripe_bake_composite(
+            b,
+            t,
+            alb.as_mut_ptr(),
+            alb.len(),
+            hei.as_mut_ptr(),
+            n,
+            std::ptr::null_mut(),
+            0,
+        )
+    };
+    assert_eq!(st, RipeStatus::Ok, "{}", last_error());
+    alb.extend(hei.iter().flat_map(|h| h.to_le_bytes()));
+    alb
+}
+
+#[test]
+fn a_bake_with_progress_reports_on_the_callers_thread_and_cancels() {
+    let p = aged_preset();
+    let mut prep = RipeAgeingPrep::default();
+    // SAFETY: writable outputs; `log` outlives each call that gets it.
+    unsafe {
+        assert_eq!(ripe_ageing_prep_new(p, SIZE, &mut prep), RipeStatus::Ok);
+        let mut plain = RipeBake::default();
+        assert_eq!(ripe_bake_new_from_prep(prep, 9, &mut plain), RipeStatus::Ok);
+        let mut log = BakeLog {
+            caller: std::thread::current().id(),
+            calls: Vec::new(),
+            off_thread: false,
+            cancel_at: u32::MAX,
+        };
+        let mut b = RipeBake::default();
+        let st = ripe_bake_new_from_prep_with_progress(
+            prep,
+            9,
+            Some(bake_progress),
+            (&raw mut log).cast(),
+            &mut b,
+        );
+        assert_eq!(st, RipeStatus::Ok, "{}", last_error());
+        assert!(!log.off_thread, "progress must come on the caller's thread");
+        let total = log.calls[0].1;
+        assert!(total > 10, "{:?}", log.calls);
+        assert_eq!(log.calls.first(), Some(&(0, total)));
+        assert_eq!(log.calls.last(), Some(&(total, total)));
+        assert!(
+            log.calls
+                .windows(2)
+                .all(|w| w[0].0 < w[1].0 && w[1].1 == total)
+        );
+        for t in [0.0f32, 2.5, 9.0] {
+            assert_eq!(bake_bytes(b, t), bake_bytes(plain, t), "t = {t}");
+        }
+        // NULL progress: a plain bake.
+        let mut quiet = RipeBake::default();
+        assert_eq!(
+            ripe_bake_new_from_prep_with_progress(prep, 9, None, std::ptr::null_mut(), &mut quiet),
+            RipeStatus::Ok
+        );
+        assert_eq!(bake_bytes(quiet, 4.0), bake_bytes(plain, 4.0));
+        // Cancelled half-way: CANCELLED, no handle written, soon after the answer.
+        let mut log = BakeLog {
+            caller: std::thread::current().id(),
+            calls: Vec::new(),
+            off_thread: false,
+            cancel_at: total / 2,
+        };
+        let mut none = RipeBake { id: 77 };
+        let st = ripe_bake_new_from_prep_with_progress(
+            prep,
+            9,
+            Some(bake_progress),
+            (&raw mut log).cast(),
+            &mut none,
+        );
+        assert_eq!(st, RipeStatus::Cancelled, "{}", last_error());
+        assert_eq!(none.id, 77, "no handle on cancel");
+        // (How far the worker got before the answer is a race here; the core test shows no
+        // step runs after a cancel.) Cancelled at the first report: no work at all.
+        let mut log = BakeLog {
+            caller: std::thread::current().id(),
+            calls: Vec::new(),
+            off_thread: false,
+            cancel_at: 0,
+        };
+        let st = ripe_bake_new_from_prep_with_progress(
+            prep,
+            9,
+            Some(bake_progress),
+            (&raw mut log).cast(),
+            &mut none,
+        );
+        assert_eq!(st, RipeStatus::Cancelled, "{}", last_error());
+        assert_eq!((none.id, log.calls.as_slice()), (77, &[(0, total)][..]));
+        // Bad input.
+        assert_eq!(
+            ripe_bake_new_from_prep_with_progress(
+                RipeAgeingPrep { id: 999_999 },
+                9,
+                None,
+                std::ptr::null_mut(),
+                &mut none
+            ),
+            RipeStatus::InvalidHandle
+        );
+        assert_eq!(
+            ripe_bake_new_from_prep_with_progress(
+                prep,
+                9,
+                None,
+                std::ptr::null_mut(),
+                std::ptr::null_mut()
+            ),
+            RipeStatus::NullPointer
+        );
+        for h in [plain, b, quiet] {
+            ripe_bake_free(h);
+        }
+        ripe_ageing_prep_free(prep);
+    }
+    ripe_preset_free(p);
+}

@@ -143,6 +143,20 @@ fn versions_are_consistent() {
     let v = unsafe { CStr::from_ptr(crate::ripe_version()) };
     assert_eq!(v.to_str().expect("UTF-8"), env!("CARGO_PKG_VERSION"));
     assert_eq!(crate::ripe_abi_version(), crate::RIPE_ABI_VERSION);
+    // SAFETY: static NUL-terminated strings.
+    let (o, f) = unsafe {
+        (
+            CStr::from_ptr(crate::ripe_output_version()),
+            CStr::from_ptr(crate::ripe_preset_format_version()),
+        )
+    };
+    assert_eq!(o.to_str().expect("UTF-8"), ripe::output_version());
+    assert_eq!(f.to_str().expect("UTF-8"), ripe::preset_format_version());
+    assert_eq!(
+        crate::ripe_output_version(),
+        crate::ripe_output_version(),
+        "made once"
+    );
 }
 
 #[test]

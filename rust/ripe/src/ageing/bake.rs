@@ -86,6 +86,25 @@ impl Bake {
         Ok(Self::finish(m))
     }
 
+    /// [`Bake::from_prepared`] with progress and cancellation: `progress(steps_done,
+    /// total_steps)` is called on this thread before the first simulation step and after each
+    /// one (`total_steps` is [`Prepared::total_steps`], the same in every call); returning
+    /// `false` stops the bake with [`Error::Cancelled`]. The result, when not cancelled, is the
+    /// same bytes as [`Bake::from_prepared`] gives.
+    ///
+    /// A bake's cost is almost all in those steps (the shared [`Prepared`] data is made
+    /// beforehand), so the steps are an even measure of the work: at 4096² one step of a
+    /// 10-day run is about a second.
+    pub fn from_prepared_with_progress(
+        prep: &Arc<Prepared>,
+        seed: u64,
+        progress: &dyn Fn(u64, u64) -> bool,
+    ) -> Result<Bake> {
+        let mut m = Manager::unrendered(prep, seed)?;
+        m.run_to_end_with(progress)?;
+        Ok(Self::finish(m))
+    }
+
     /// Bakes the run of a live manager (same data, seed and recorded runtime seeds).
     pub fn from_manager(m: &Manager) -> Result<Bake> {
         Ok(Self::finish(m.replica()?))

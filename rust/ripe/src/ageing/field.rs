@@ -57,7 +57,7 @@ enum Node {
         key: u64,
     },
     Image {
-        image: Image,
+        image: std::sync::Arc<Image>,
         channel: usize,
     },
     Product(Vec<Node>),

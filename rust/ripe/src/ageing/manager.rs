@@ -190,6 +190,12 @@ impl Prepared {
         Ok((k, texel, radius_m * 1000.0))
     }
 
+    /// Simulation steps from the run's start to its end (what a bake runs; see
+    /// [`super::Bake::from_prepared_with_progress`]).
+    pub fn total_steps(&self) -> u64 {
+        self.total_steps
+    }
+
     /// Whole steps completed by time `t` (a step counts as done within 10⁻⁴ of its end, so
     /// that rounding in a sum of frame times does not lose a step; the end time completes all).
     pub(crate) fn steps_for(&self, t: f64) -> u64 {
@@ -539,10 +545,26 @@ impl Manager {
 
     /// Runs every remaining step without compositing (for baking).
     pub(crate) fn run_to_end(&mut self) {
-        while self.steps_done < self.prep.total_steps {
+        // A report that never cancels cannot fail.
+        let _ = self.run_to_end_with(&|_, _| true);
+    }
+
+    /// [`Manager::run_to_end`], calling `progress(steps_done, total_steps)` before the first step
+    /// and after every step; `false` stops the run with [`crate::Error::Cancelled`] (the manager
+    /// is then part-way and must not be used for output).
+    pub(crate) fn run_to_end_with(&mut self, progress: &dyn Fn(u64, u64) -> bool) -> Result<()> {
+        let total = self.prep.total_steps;
+        if !progress(self.steps_done.min(total), total) {
+            return Err(crate::Error::Cancelled);
+        }
+        while self.steps_done < total {
             self.run_step(false);
+            if !progress(self.steps_done, total) {
+                return Err(crate::Error::Cancelled);
+            }
         }
         self.time = f64::from(self.prep.spec.end_days);
+        Ok(())
     }
 
     /// The `(arrival, departure, coverage)` maps per layer (scheduled, then session ones),
