@@ -1,7 +1,8 @@
 //! # C ABI call-sequence fuzzing on stable: a seeded loop with a time budget
 //!
-//! Random sequences of preset and mesh calls over a small pool of handles that are live, freed,
-//! zero or made up; buffers that are right, one short, empty or NULL; seeds, deformities (NaN,
+//! Random sequences of preset, mesh, ageing (live managers, shared preps) and bake calls over a
+//! small pool of handles that are live, freed, zero or made up (a handle of one kind passed as
+//! another too); buffers that are right, one short, empty or NULL; seeds, deformities (NaN,
 //! infinities, out of range) and LODs at random. The oracle, after every call: no panic crossed
 //! the boundary (never `RIPE_STATUS_PANIC`), every status is a known one, a failed call left its
 //! output untouched, and the last error message is set exactly when the call failed.
@@ -17,6 +18,7 @@
 use std::time::{Duration, Instant};
 
 use super::last_error;
+use crate::ageing::*;
 use crate::mesh::*;
 use crate::preset::*;
 use crate::status::RipeStatus;
@@ -39,13 +41,79 @@ impl Rng {
 
 const SENTINEL: u64 = 0x5eed_5eed_5eed_5eed;
 
+#[derive(Default)]
 struct State {
     presets: Vec<RipePreset>,
     meshes: Vec<RipeMesh>,
+    preps: Vec<RipeAgeingPrep>,
+    ageings: Vec<RipeAgeing>,
+    bakes: Vec<RipeBake>,
+    /// Preps made once for the whole run (making one costs a base-shape generation): in `preps`
+    /// of every sequence, never freed by one.
+    warm: Vec<RipeAgeingPrep>,
     log: Vec<String>,
 }
 
+/// A live handle of the pool, zero, made up, or another kind's id (`other`).
+fn pick(r: &mut Rng, pool: &[u64], other: &[u64]) -> u64 {
+    match r.below(7) {
+        0 => 0,
+        1 => r.next(),
+        2 if !other.is_empty() => other[r.below(other.len())],
+        _ if !pool.is_empty() => pool[r.below(pool.len())],
+        _ => 0,
+    }
+}
+
+/// A time or step in days: ordinary, negative, huge, NaN or infinite.
+fn days(r: &mut Rng) -> f32 {
+    match r.below(8) {
+        0 => f32::NAN,
+        1 => -1.5,
+        2 => f32::INFINITY,
+        3 => 1.0e30,
+        _ => (r.below(2000) as f32) / 100.0,
+    }
+}
+
+/// A texture size: valid small ones mostly, below the minimum, zero or huge.
+fn tex_size(r: &mut Rng) -> u32 {
+    match r.below(8) {
+        0 => 0,
+        1 => 7,
+        2 => u32::MAX,
+        3 => 1 << 20,
+        _ => 8 << r.below(2),
+    }
+}
+
+unsafe extern "C" fn cancel_sometimes(user_data: *mut libc::c_void, done: u32, _total: u32) -> u8 {
+    // `user_data` carries the step at which to cancel, by value.
+    u8::from(u64::from(done) < user_data as u64)
+}
+
 impl State {
+    fn prep(&self, r: &mut Rng) -> RipeAgeingPrep {
+        let other: Vec<u64> = self.bakes.iter().map(|h| h.id).collect();
+        let pool: Vec<u64> = self.preps.iter().map(|h| h.id).collect();
+        RipeAgeingPrep {
+            id: pick(r, &pool, &other),
+        }
+    }
+    fn ageing(&self, r: &mut Rng) -> RipeAgeing {
+        let other: Vec<u64> = self.meshes.iter().map(|h| h.id).collect();
+        let pool: Vec<u64> = self.ageings.iter().map(|h| h.id).collect();
+        RipeAgeing {
+            id: pick(r, &pool, &other),
+        }
+    }
+    fn bake(&self, r: &mut Rng) -> RipeBake {
+        let other: Vec<u64> = self.ageings.iter().map(|h| h.id).collect();
+        let pool: Vec<u64> = self.bakes.iter().map(|h| h.id).collect();
+        RipeBake {
+            id: pick(r, &pool, &other),
+        }
+    }
     fn preset(&self, r: &mut Rng) -> RipePreset {
         match r.below(6) {
             0 => RipePreset { id: 0 },
@@ -70,7 +138,7 @@ fn deformity(r: &mut Rng) -> f32 {
 
 /// A length near `need`: exact, one short, zero, or much larger.
 fn len_near(r: &mut Rng, need: usize) -> usize {
-    match r.below(5) {
+    match r.below(8) {
         0 => need.saturating_sub(1),
         1 => 0,
         2 => need + 3,
@@ -106,7 +174,7 @@ fn step(s: &mut State, r: &mut Rng) -> Result<(), String> {
     // SAFETY (every call below): each buffer is a live Vec or local of at least the length
     // passed, NULL only with the lengths the header allows or tests; handles are plain values.
     unsafe {
-        match r.below(12) {
+        match r.below(26) {
             0 => {
                 let ids: Vec<&str> = ripe::presets::ids().collect();
                 let name = match r.below(4) {
@@ -217,6 +285,190 @@ fn step(s: &mut State, r: &mut Rng) -> Result<(), String> {
                 s.log.push(format!("mesh_free({}) -> {st:?}", m.id));
                 check(st, true)
             }
+            12 => {
+                let p = s.preset(r);
+                let size = tex_size(r);
+                let mut out = RipeAgeingPrep { id: SENTINEL };
+                let st = ripe_ageing_prep_new(p, size, &mut out);
+                s.log.push(format!("prep_new({}, {size}) -> {st:?}", p.id));
+                if st == RipeStatus::Ok {
+                    s.preps.push(out);
+                }
+                check(st, out.id == SENTINEL)
+            }
+            13 | 14 => {
+                let prep = s.prep(r);
+                let seed = r.next() % 4;
+                let mut out = RipeAgeing { id: SENTINEL };
+                let st = ripe_ageing_new_from_prep(prep, seed, &mut out);
+                s.log.push(format!(
+                    "ageing_new_from_prep({}, {seed}) -> {st:?}",
+                    prep.id
+                ));
+                if st == RipeStatus::Ok {
+                    s.ageings.push(out);
+                }
+                check(st, out.id == SENTINEL)
+            }
+            15 => {
+                let a = s.ageing(r);
+                let dt = days(r);
+                let st = if r.below(2) == 0 {
+                    ripe_ageing_step(a, dt)
+                } else {
+                    ripe_ageing_seek(a, dt)
+                };
+                s.log.push(format!("step/seek({}, {dt}) -> {st:?}", a.id));
+                check(st, true)
+            }
+            16 | 17 => {
+                let a = s.ageing(r);
+                let mut info = RipeAgeingInfo::default();
+                let _ = ripe_ageing_info(a, &mut info);
+                let size = info.size as usize;
+                let rect = if r.below(4) == 0 {
+                    RipeRect {
+                        x: r.below(20) as u32,
+                        y: r.below(20) as u32,
+                        w: r.below(20) as u32,
+                        h: r.below(20) as u32,
+                    }
+                } else {
+                    let (x, y) = (r.below(size.max(1)), r.below(size.max(1)));
+                    let (w, h) = (
+                        1 + r.below((size - x).max(1)),
+                        1 + r.below((size - y).max(1)),
+                    );
+                    RipeRect {
+                        x: x as u32,
+                        y: y as u32,
+                        w: w as u32,
+                        h: h as u32,
+                    }
+                };
+                let rp = if r.below(2) == 0 {
+                    std::ptr::null()
+                } else {
+                    &raw const rect
+                };
+                let texels = if rp.is_null() {
+                    size * size
+                } else {
+                    (rect.w * rect.h) as usize
+                };
+                let len = len_near(r, 4 * texels);
+                let mut buf = vec![0xa5u8; len];
+                let st = ripe_ageing_copy_albedo(a, rp, buf.as_mut_ptr(), len);
+                s.log.push(format!(
+                    "copy_albedo({}, rect {:?}, len {len}) -> {st:?}",
+                    a.id,
+                    (!rp.is_null()).then_some(rect)
+                ));
+                check(st, buf.iter().all(|&x| x == 0xa5))
+            }
+            18 => {
+                let a = s.ageing(r);
+                let name = ["bruise", "no_such_psystem", ""][r.below(3)];
+                let (u, v, rad) = (days(r) / 20.0, days(r) / 20.0, days(r) / 100.0);
+                let st = ripe_ageing_seed(a, name.as_ptr().cast(), name.len(), u, v, rad);
+                s.log.push(format!(
+                    "seed({}, {name:?}, {u}, {v}, {rad}) -> {st:?}",
+                    a.id
+                ));
+                check(st, true)
+            }
+            19 => {
+                let prep = s.prep(r);
+                let seed = r.next() % 4;
+                let mut out = RipeBake { id: SENTINEL };
+                let st = if r.below(2) == 0 {
+                    ripe_bake_new_from_prep(prep, seed, &mut out)
+                } else {
+                    let at = r.below(40);
+                    ripe_bake_new_from_prep_with_progress(
+                        prep,
+                        seed,
+                        Some(cancel_sometimes),
+                        at as *mut libc::c_void,
+                        &mut out,
+                    )
+                };
+                s.log
+                    .push(format!("bake_new_from_prep({}, {seed}) -> {st:?}", prep.id));
+                if st == RipeStatus::Ok {
+                    s.bakes.push(out);
+                }
+                check(st, out.id == SENTINEL)
+            }
+            20 => {
+                let a = s.ageing(r);
+                let mut out = RipeBake { id: SENTINEL };
+                let st = ripe_bake_from_ageing(a, &mut out);
+                s.log.push(format!("bake_from_ageing({}) -> {st:?}", a.id));
+                if st == RipeStatus::Ok {
+                    s.bakes.push(out);
+                }
+                check(st, out.id == SENTINEL)
+            }
+            21 | 22 => {
+                let b = s.bake(r);
+                let mut info = RipeAgeingInfo::default();
+                let _ = ripe_bake_info(b, &mut info);
+                let n = info.size as usize * info.size as usize;
+                let (la, lh) = (len_near(r, 4 * n), len_near(r, n));
+                let mut alb = vec![0x5au8; la];
+                let mut hei = vec![0x5a5au16; lh];
+                let t = days(r);
+                let st = ripe_bake_composite(
+                    b,
+                    t,
+                    alb.as_mut_ptr(),
+                    la,
+                    hei.as_mut_ptr(),
+                    lh,
+                    std::ptr::null_mut(),
+                    0,
+                );
+                s.log.push(format!(
+                    "bake_composite({}, {t}, {la}, {lh}) -> {st:?}",
+                    b.id
+                ));
+                check(
+                    st,
+                    alb.iter().all(|&x| x == 0x5a) && hei.iter().all(|&x| x == 0x5a5a),
+                )
+            }
+            23 => {
+                let b = s.bake(r);
+                let mut info = RipeAgeingInfo::default();
+                let _ = ripe_bake_info(b, &mut info);
+                let n = info.size as usize * info.size as usize;
+                let k = r.below(6) as u32;
+                let len = len_near(r, n);
+                let mut buf = vec![0x1234u16; len];
+                let st = ripe_bake_copy_arrival_u16(b, k, buf.as_mut_ptr(), len);
+                s.log.push(format!(
+                    "copy_arrival_u16({}, {k}, len {len}) -> {st:?}",
+                    b.id
+                ));
+                check(st, buf.iter().all(|&x| x == 0x1234))
+            }
+            24 => {
+                let (a, b, mut prep) = (s.ageing(r), s.bake(r), s.prep(r));
+                if s.warm.contains(&prep) {
+                    prep.id ^= 1 << 40; // a made-up id in its place
+                }
+                let sts = [
+                    ripe_ageing_free(a),
+                    ripe_bake_free(b),
+                    ripe_ageing_prep_free(prep),
+                ];
+                s.log.push(format!(
+                    "ageing_free({}), bake_free({}), prep_free({}) -> {sts:?}",
+                    a.id, b.id, prep.id
+                ));
+                sts.iter().try_for_each(|&st| check(st, true))
+            }
             _ => {
                 let p = s.preset(r);
                 let st = ripe_preset_free(p);
@@ -242,14 +494,38 @@ fn fuzz_call_sequences_for_a_time_budget() {
     let mut r = Rng(seed);
     let mut calls = 0u64;
     let mut sequences = 0u64;
+    let warm: Vec<RipeAgeingPrep> = ["banana", "orange"]
+        .iter()
+        .map(|name| {
+            let mut p = RipePreset::default();
+            let mut prep = RipeAgeingPrep::default();
+            // SAFETY: live text, writable outputs.
+            unsafe {
+                assert_eq!(
+                    ripe_preset_load_builtin(name.as_ptr().cast(), name.len(), &mut p),
+                    RipeStatus::Ok
+                );
+                assert_eq!(
+                    ripe_ageing_prep_new(p, 8, &mut prep),
+                    RipeStatus::Ok,
+                    "{}",
+                    last_error()
+                );
+            }
+            ripe_preset_free(p);
+            prep
+        })
+        .collect();
+    // Calls that succeeded, by name: the run must reach the live paths, not only the refusals.
+    let mut ok: std::collections::BTreeMap<String, u64> = std::collections::BTreeMap::new();
     while start.elapsed() < Duration::from_secs(secs) {
-        // Sequences of up to 40 calls, each on a fresh pool (whatever is live is freed after).
+        // Sequences of up to 60 calls, each on a fresh pool (whatever is live is freed after).
         let mut s = State {
-            presets: Vec::new(),
-            meshes: Vec::new(),
-            log: Vec::new(),
+            preps: warm.clone(),
+            warm: warm.clone(),
+            ..State::default()
         };
-        for _ in 0..1 + r.below(40) {
+        for _ in 0..1 + r.below(60) {
             if let Err(why) = step(&mut s, &mut r) {
                 panic!(
                     "seed {seed}, sequence {sequences}, call {}: {why}\ncalls:\n{}",
@@ -259,16 +535,52 @@ fn fuzz_call_sequences_for_a_time_budget() {
             }
             calls += 1;
         }
+        for line in &s.log {
+            if line.ends_with("-> Ok") {
+                let name = line.split('(').next().unwrap_or("").to_string();
+                *ok.entry(name).or_default() += 1;
+            }
+        }
         for m in s.meshes {
             let _ = ripe_mesh_free(m);
         }
         for p in s.presets {
             let _ = ripe_preset_free(p);
         }
+        for a in s.ageings {
+            let _ = ripe_ageing_free(a);
+        }
+        for b in s.bakes {
+            let _ = ripe_bake_free(b);
+        }
+        for p in s.preps.into_iter().filter(|p| !warm.contains(p)) {
+            let _ = ripe_ageing_prep_free(p);
+        }
         sequences += 1;
     }
     eprintln!("fuzz_call_sequences: seed {seed}, {calls} calls in {sequences} sequences, {secs} s");
+    eprintln!("fuzz_call_sequences: succeeded {ok:?}");
+    for p in warm {
+        ripe_ageing_prep_free(p);
+    }
     assert!(calls > 0);
+    // With enough calls every kind of work has succeeded at least once (a short run on a loaded
+    // machine may make too few calls to say).
+    if calls >= 1500 {
+        for name in [
+            "prep_new",
+            "ageing_new_from_prep",
+            "copy_albedo",
+            "bake_new_from_prep",
+            "bake_composite",
+            "generate",
+        ] {
+            assert!(
+                ok.contains_key(name),
+                "no successful {name} in {calls} calls: {ok:?}"
+            );
+        }
+    }
 }
 
 // Regression sequences found by the loop above, each with its literal calls. (None has failed
