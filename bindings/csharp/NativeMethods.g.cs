@@ -539,9 +539,13 @@ namespace Ripe.Native
         internal static extern RipeStatus ripe_shelf_seed(RipeShelf shelf, uint item, byte* name, nuint name_len, float u, float v, float radius_m);
 
         /// <summary>
-        ///  Collects the tiles the workers finished and hands out the best-scored ones that fit in
-        ///  `max_bytes` of upload (albedo + height; at least 6144, one full tile): larger items first,
-        ///  waiting raises a tile's score, a tile that waited 36 frames goes first, so none starves.
+        ///  Collects the tiles the workers finished and hands out those that fit in `max_bytes` of upload
+        ///  (albedo + height; at least 6144, one full tile), in this order: the tile that waited longest
+        ///  if it waited 36 frames or more (so none starves); tiles of a seed not shown yet (a bruise
+        ///  shows at once); other tiles that waited 36 frames; the rest larger items first, waiting
+        ///  raising a tile's score. A seed made in an earlier frame that no worker has started yet is
+        ///  applied by this call on the calling thread (one item per call), so it shows by the next
+        ///  frame even when every worker is busy.
         ///  Writes how many were handed out to `*out_count`; read them with `ripe_shelf_tile_info` and
         ///  `ripe_shelf_copy_tile` (indices `0 .. count`) until the next collect replaces them.
         ///

@@ -1204,9 +1204,13 @@ pub unsafe extern "C" fn ripe_shelf_seed(
     })
 }
 
-/// Collects the tiles the workers finished and hands out the best-scored ones that fit in
-/// `max_bytes` of upload (albedo + height; at least 6144, one full tile): larger items first,
-/// waiting raises a tile's score, a tile that waited 36 frames goes first, so none starves.
+/// Collects the tiles the workers finished and hands out those that fit in `max_bytes` of upload
+/// (albedo + height; at least 6144, one full tile), in this order: the tile that waited longest
+/// if it waited 36 frames or more (so none starves); tiles of a seed not shown yet (a bruise
+/// shows at once); other tiles that waited 36 frames; the rest larger items first, waiting
+/// raising a tile's score. A seed made in an earlier frame that no worker has started yet is
+/// applied by this call on the calling thread (one item per call), so it shows by the next
+/// frame even when every worker is busy.
 /// Writes how many were handed out to `*out_count`; read them with `ripe_shelf_tile_info` and
 /// `ripe_shelf_copy_tile` (indices `0 .. count`) until the next collect replaces them.
 ///

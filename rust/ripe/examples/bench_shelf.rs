@@ -1,9 +1,10 @@
 //! Shelf benchmark: live ageing of a whole shelf inside a VR frame (issue 14).
 //!
-//! `cargo run --release -p ripe --example bench_shelf [-- --seconds S --live-items N --bakes B --threads T]`
+//! `cargo run --release -p ripe --example bench_shelf [-- --seconds S --live-items N --bakes B --threads T --bruise-every E --hybrid-only]`
 //!
 //! 200 banana items at 512², 10 days shown in `S` seconds (default 120) at 72 Hz, one bruise
-//! every 12 s on a random item at a random place. Two modes in one run:
+//! every `E` seconds (default 12) on a random item at a random place (`--hybrid-only` skips the
+//! all-live peer, for a quick look at the hybrid side). Two modes in one run:
 //!
 //! * **hybrid** (baked base, live events): a [`Shelf`] with `T` worker threads (default 2); the
 //!   items' scheduled ageing is their bake (evaluated by a shader: no CPU here), `B` distinct
@@ -18,8 +19,10 @@
 //! Timers: "main" surrounds everything the main thread does in a frame (the calls above and the
 //! copies), not the sleep; "worker" is the workers' busy time (stepping, compositing, copying
 //! tiles out) per frame; "bytes" what the upload copied; "bruise → visible" the frames from the
-//! `seed` call to the first collected tile of that item at or after the bruise's time. Prints the
-//! machine's load average before and after, and the main thread's on-CPU share.
+//! `seed` call to the first collected tile of that item at or after the bruise's time (0 = the
+//! same frame's collect), with how many collects ran a late seed's pass on the main thread
+//! (`Shelf::helped`: no worker had started it by the next frame). Prints the machine's load
+//! average before and after, and the main thread's on-CPU share.
 
 #[path = "../tests/support/ageing_fixtures.rs"]
 mod fixtures;
@@ -33,7 +36,6 @@ use ripe::stages::rng::{self, RngCore, unit_f32};
 const ITEMS: usize = 200;
 const SIZE: u32 = 512;
 const HZ: f64 = 72.0;
-const BRUISE_EVERY_S: f64 = 12.0;
 const UPLOAD_BUDGET: usize = 64 * 1024;
 
 fn arg(args: &[String], name: &str, default: f64) -> f64 {
@@ -77,9 +79,9 @@ impl Stats {
 }
 
 /// The bruise schedule: (frame, item, u, v, radius m), the same for both modes.
-fn bruises(frames: usize) -> Vec<(usize, usize, f32, f32, f32)> {
+fn bruises(frames: usize, every_s: f64) -> Vec<(usize, usize, f32, f32, f32)> {
     let mut r = rng::stream(14, "bench.bruise", 0);
-    let every = (BRUISE_EVERY_S * HZ).round() as usize;
+    let every = ((every_s * HZ).round() as usize).max(1);
     (1..)
         .map(|k| k * every)
         .take_while(|&f| f < frames)
@@ -99,14 +101,16 @@ fn main() -> ripe::Result<()> {
     let live_items = (arg(&args, "--live-items", 50.0) as usize).clamp(1, ITEMS);
     let n_bakes = (arg(&args, "--bakes", 8.0) as usize).clamp(1, ITEMS);
     let threads = (arg(&args, "--threads", 2.0) as usize).clamp(1, 16);
+    let bruise_every = arg(&args, "--bruise-every", 12.0).max(1.0 / HZ);
+    let hybrid_only = args.iter().any(|a| a == "--hybrid-only");
     let frames = (seconds * HZ).round() as usize;
     let spec = fixtures::spec(fixtures::BANANA);
     let days = f64::from(spec.end_days - spec.start_days);
     let dt = days / frames as f64;
-    let schedule = bruises(frames);
+    let schedule = bruises(frames, bruise_every);
     println!(
         "shelf: {ITEMS} items at {SIZE}², {days} days in {seconds} s at {HZ} Hz ({frames} frames), \
-         {} bruises (one every {BRUISE_EVERY_S} s); load average before: {}",
+         {} bruises (one every {bruise_every} s); load average before: {}",
         schedule.len(),
         loadavg()
     );
@@ -138,6 +142,7 @@ fn main() -> ripe::Result<()> {
     let mut pending: Vec<(usize, usize, u32)> = Vec::new(); // (item, frame, events on it)
     let mut seeded = vec![0u32; ITEMS];
     let mut latency = Vec::new();
+    let mut off_chart = 0;
     let mut next = 0;
     // What one schedstat read adds to an on-CPU difference (subtracted below).
     let read_cost = {
@@ -166,10 +171,17 @@ fn main() -> ripe::Result<()> {
         shelf.advance(t)?;
         while next < schedule.len() && schedule[next].0 == f {
             let (_, item, u, v, r) = schedule[next];
-            shelf.seed(item, "bruise", u, v, r)?;
+            next += 1;
+            match shelf.seed(item, "bruise", u, v, r) {
+                // A point off the atlas's charts (between them): no bruise, in both modes.
+                Err(ripe::Error::Argument { .. }) => {
+                    off_chart += 1;
+                    continue;
+                }
+                other => other?,
+            }
             seeded[item] += 1;
             pending.push((item, f, seeded[item]));
-            next += 1;
         }
         out.clear();
         let (mut b, mut bh) = (0, 0);
@@ -221,13 +233,24 @@ fn main() -> ripe::Result<()> {
         Stats(worker_ms).line("ms", 1.0)
     );
     println!("  bytes uploaded / frame: {}", Stats(bytes).line("B", 1.0));
+    let mut histogram = std::collections::BTreeMap::new();
+    for &l in &latency {
+        *histogram.entry(l as u64).or_insert(0usize) += 1;
+    }
+    let histogram: Vec<String> = histogram.iter().map(|(k, n)| format!("{k}: {n}")).collect();
     println!(
-        "  bruise → visible:       {} (frames; {} bruises, {} never seen)",
+        "  bruise → visible:       {} (frames; {} bruises ({off_chart} off the charts, skipped), {} never seen; bruises by frames {{{}}}; {} late seeds run by collect on the main thread)",
         Stats(latency.clone()).line("frames", 1.0),
         schedule.len(),
-        schedule.len() - latency.len()
+        schedule.len() - off_chart - latency.len(),
+        histogram.join(", "),
+        shelf.helped()
     );
     drop(shelf);
+    if hybrid_only {
+        println!("load average after: {}", loadavg());
+        return Ok(());
+    }
 
     // ---- all-live (today's mode) ----
     let scale = ITEMS as f64 / live_items as f64;
@@ -248,7 +271,10 @@ fn main() -> ripe::Result<()> {
         let mut b = 0usize;
         while next < schedule.len() && schedule[next].0 == f {
             let (_, item, u, v, r) = schedule[next];
-            managers[item % live_items].seed_particles("bruise", u, v, r)?;
+            match managers[item % live_items].seed_particles("bruise", u, v, r) {
+                Err(ripe::Error::Argument { .. }) => {}
+                other => other?,
+            }
             next += 1;
         }
         for m in &mut managers {

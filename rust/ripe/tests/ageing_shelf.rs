@@ -162,3 +162,37 @@ fn the_budget_holds_and_no_tile_starves() {
     assert!(shelf.advance(f32::NAN).is_err());
     assert!(Shelf::new(bakes(1), 0).is_err() && Shelf::new(Vec::new(), 1).is_err());
 }
+
+#[test]
+fn a_new_seed_goes_before_older_waiting_tiles() {
+    let mut shelf = Shelf::new(bakes(3), 2).unwrap();
+    shelf.set_priority(0, 1.0).unwrap();
+    shelf.set_priority(1, 0.1).unwrap(); // small on screen: its tiles would rank last by score
+    shelf.advance(2.0).unwrap();
+    shelf.seed(0, "bruise", 0.5, 0.5, 0.02).unwrap(); // many tiles
+    let mut out = Vec::new();
+    // Item 0's first tiles go out; the rest wait (and gain rank) for a few frames.
+    for f in 1..6u32 {
+        shelf.wait_idle();
+        out.clear();
+        shelf.collect(TILE_BYTES, &mut out).unwrap();
+        assert_eq!(out.len(), 1);
+        shelf.advance(2.0 + f as f32 * 0.05).unwrap();
+    }
+    shelf.wait_idle();
+    assert!(shelf.backlog_len() > 1, "item 0 has tiles waiting");
+    shelf.seed(1, "bruise", 0.3, 0.4, 0.003).unwrap();
+    shelf.wait_idle();
+    out.clear();
+    shelf.collect(TILE_BYTES, &mut out).unwrap();
+    assert_eq!(out.len(), 1);
+    assert_eq!(
+        (out[0].item, out[0].events),
+        (1, 1),
+        "the bruise's tile goes first, before tiles that waited longer"
+    );
+    // Once shown, item 1's later tiles rank by score again: item 0's waiting tiles come next.
+    out.clear();
+    shelf.collect(TILE_BYTES, &mut out).unwrap();
+    assert_eq!(out[0].item, 0);
+}

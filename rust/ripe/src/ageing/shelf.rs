@@ -20,15 +20,30 @@
 //!
 //! ## The per-frame budget policy
 //! [`Shelf::collect`] hands out at most `max_bytes` of tiles per frame (the upload budget; at
-//! least one full tile, [`TILE_BYTES`], so every frame makes progress). Tiles that have waited
-//! [`MAX_WAIT_FRAMES`] or more go first, longest wait first; the rest by score
-//! `(priority + MIN_PRIORITY) · (1 + frames waited)`, highest first (ties by item, then tile):
-//! `priority` is the item's share of the screen ([`Shelf::set_priority`], 0 = out of view), so
-//! large items upload first and a waiting tile's score grows. A newer version of a waiting tile
-//! keeps the wait of the first, so no tile waits forever: with `n` tiles in the backlog at most,
-//! none waits more than `MAX_WAIT_FRAMES + n` frames (one tile per frame is always served). Items out of
-//! view (priority 0) are also stepped less often: only every [`OUT_OF_VIEW_PERIOD`]-th frame
+//! least one full tile, [`TILE_BYTES`], so every frame makes progress), in this order:
+//!
+//! 1. the tile that has waited longest, if it has waited [`MAX_WAIT_FRAMES`] or more;
+//! 2. *news*: tiles of items with a runtime seed not shown yet (tiles whose bytes include more
+//!    events than any tile of that item handed out so far), so a bruise shows at once;
+//! 3. the other tiles that waited `MAX_WAIT_FRAMES` or more, longest wait first;
+//! 4. the rest by score `(priority + MIN_PRIORITY) · (1 + frames waited)`, highest first.
+//!
+//! Ties go by item, then tile. `priority` is the item's share of the screen
+//! ([`Shelf::set_priority`], 0 = out of view), so large items upload first and a waiting tile's
+//! score grows. A newer version of a waiting tile keeps the wait of the first, so no tile waits
+//! forever: with `n` tiles in the backlog at most, none waits more than `MAX_WAIT_FRAMES + n`
+//! frames (rule 1 serves one overdue tile every frame, whatever the news). Items out of view
+//! (priority 0) are also stepped less often: only every [`OUT_OF_VIEW_PERIOD`]-th frame
 //! (staggered by item) or when [`Shelf::wait_idle`] brings everything to the current time.
+//!
+//! ## Bruise latency
+//! A seed jumps the workers' queue (the item goes to its front), so the next free worker applies
+//! it before routine steps of other items, and its tiles are news at the next collect. If no
+//! worker has started on it by the first [`Shelf::collect`] of a later frame (every worker busy,
+//! or the threads not scheduled), that collect runs the item's pass itself on the calling thread
+//! (at most one item per collect; counted by [`Shelf::helped`]), so a seed made in frame `f` is
+//! handed out by frame `f + 1` unless a worker holds the item then; the main thread pays for it
+//! only in that overload.
 //!
 //! Thread rules: a `Shelf` is used from one thread at a time (its methods take `&mut self`); the
 //! workers share only the locked state below, so there is never a data race.
@@ -90,6 +105,8 @@ impl ShelfTile {
 /// A runtime seed already checked on the main thread, made at time `t`.
 #[derive(Debug, Clone, Copy)]
 struct Op {
+    /// The frame ([`Shelf::frame`]) it was made in.
+    frame: u64,
     t: f32,
     k: usize,
     texel: usize,
@@ -123,9 +140,64 @@ impl State {
             return false;
         }
         s.queued = true;
-        self.queue.push_back(i);
+        if s.ops.is_empty() {
+            self.queue.push_back(i);
+        } else {
+            self.queue.push_front(i);
+        }
         true
     }
+
+    /// Moves queued item `i` to the front of the queue (it has a seed to apply).
+    fn move_to_front(&mut self, i: usize) {
+        if let Some(at) = self.queue.iter().position(|&q| q == i) {
+            self.queue.remove(at);
+            self.queue.push_front(i);
+        }
+    }
+
+    /// Takes item `i`'s work out of the state (the caller then runs it unlocked): its session,
+    /// its events and its target. `None` when a worker holds it.
+    fn take(&mut self, i: usize) -> Option<Job> {
+        let slot = &mut self.slots[i];
+        slot.queued = false;
+        let session = slot.session.take()?;
+        slot.busy = true;
+        let ops: Vec<Op> = slot.ops.drain(..).collect();
+        let target = slot.target;
+        self.running += 1;
+        Some(Job {
+            item: i,
+            session,
+            ops,
+            target,
+        })
+    }
+
+    /// Publishes a finished job's tiles and gives its session back; requeues the item if more
+    /// came meanwhile. True when the shelf went idle.
+    fn finish(&mut self, job: Job, tiles: Vec<ShelfTile>) -> bool {
+        self.ready.extend(tiles);
+        let i = job.item;
+        let slot = &mut self.slots[i];
+        slot.session = Some(job.session);
+        slot.busy = false;
+        let again = !slot.ops.is_empty() || slot.target != job.target;
+        if again {
+            self.enqueue(i);
+        }
+        self.running -= 1;
+        self.running == 0 && self.queue.is_empty()
+    }
+}
+
+/// One item's pass, taken out of the shared state.
+#[derive(Debug)]
+struct Job {
+    item: usize,
+    session: Session,
+    ops: Vec<Op>,
+    target: f32,
 }
 
 #[derive(Debug)]
@@ -155,7 +227,10 @@ pub struct Shelf {
     frame: u64,
     backlog: BTreeMap<(u32, u32), (ShelfTile, u64)>,
     inbox: Vec<ShelfTile>,
-    order: Vec<(u64, f32, (u32, u32))>,
+    order: Vec<(u8, u64, f32, (u32, u32))>,
+    /// Per item: the most events any tile handed out so far included.
+    shown_events: Vec<u32>,
+    helped: u64,
 }
 
 impl Shelf {
@@ -219,6 +294,8 @@ impl Shelf {
             backlog: BTreeMap::new(),
             inbox: Vec::new(),
             order: Vec::new(),
+            shown_events: vec![0; n],
+            helped: 0,
         })
     }
 
@@ -255,6 +332,12 @@ impl Shelf {
     /// Tiles waiting for [`Shelf::collect`] (published ones not yet handed out).
     pub fn backlog_len(&self) -> usize {
         self.backlog.len()
+    }
+
+    /// Passes [`Shelf::collect`] ran on the calling thread because no worker had started a seed
+    /// made in an earlier frame (see the module doc's "Bruise latency").
+    pub fn helped(&self) -> u64 {
+        self.helped
     }
 
     fn check_item(&self, item: usize) -> Result<()> {
@@ -330,13 +413,17 @@ impl Shelf {
         let mut st = self.shared.lock();
         let slot = &mut st.slots[item];
         slot.ops.push_back(Op {
+            frame: self.frame,
             t: self.time,
             k,
             texel,
             radius_mm,
         });
         slot.target = self.time;
-        st.enqueue(item);
+        if !st.enqueue(item) {
+            // Already queued (for a routine step): the seed puts it first.
+            st.move_to_front(item);
+        }
         drop(st);
         self.shared.work.notify_one();
         Ok(())
@@ -352,6 +439,7 @@ impl Shelf {
                 format!("must hold one tile, {TILE_BYTES} bytes (got {max_bytes})"),
             ));
         }
+        self.help();
         {
             let mut st = self.shared.lock();
             std::mem::swap(&mut st.ready, &mut self.inbox);
@@ -365,20 +453,42 @@ impl Shelf {
                 }
             }
         }
+        // Classes of the module doc's order: 0 the longest overdue, 1 news, 2 overdue, 3 the rest.
         self.order.clear();
-        for (&key, (_, since)) in &self.backlog {
+        for (&key, (t, since)) in &self.backlog {
             let waited = frame.saturating_sub(*since);
-            let overdue = if waited >= MAX_WAIT_FRAMES { waited } else { 0 };
+            let class = if t.events > self.shown_events[key.0 as usize] {
+                1
+            } else if waited >= MAX_WAIT_FRAMES {
+                2
+            } else {
+                3
+            };
             let p = self.priority[key.0 as usize] + MIN_PRIORITY;
-            self.order.push((overdue, p * (1.0 + waited as f32), key));
+            self.order
+                .push((class, waited, p * (1.0 + waited as f32), key));
+        }
+        let longest = self
+            .order
+            .iter()
+            .enumerate()
+            .filter(|(_, e)| e.1 >= MAX_WAIT_FRAMES)
+            .max_by(|a, b| a.1.1.cmp(&b.1.1).then_with(|| b.1.3.cmp(&a.1.3)))
+            .map(|(i, _)| i);
+        if let Some(i) = longest {
+            self.order[i].0 = 0;
         }
         self.order.sort_by(|a, b| {
-            b.0.cmp(&a.0)
-                .then_with(|| b.1.total_cmp(&a.1))
-                .then_with(|| a.2.cmp(&b.2))
+            a.0.cmp(&b.0)
+                .then_with(|| match a.0 {
+                    0 | 2 => b.1.cmp(&a.1),
+                    1 => std::cmp::Ordering::Equal,
+                    _ => b.2.total_cmp(&a.2),
+                })
+                .then_with(|| a.3.cmp(&b.3))
         });
         let mut bytes = 0;
-        for &(_, _, key) in &self.order {
+        for &(_, _, _, key) in &self.order {
             let need = self.backlog[&key].0.upload_bytes();
             if bytes + need > max_bytes {
                 continue;
@@ -386,10 +496,38 @@ impl Shelf {
             if let Some((mut t, since)) = self.backlog.remove(&key) {
                 bytes += need;
                 t.waited_frames = frame - since;
+                let shown = &mut self.shown_events[t.item as usize];
+                *shown = (*shown).max(t.events);
                 out.push(t);
             }
         }
         Ok(bytes)
+    }
+
+    /// The fallback of the module doc's "Bruise latency": runs, on this thread, the pass of one
+    /// queued item holding a seed made before this frame that no worker has started.
+    fn help(&mut self) {
+        let frame = self.frame;
+        let mut st = self.shared.lock();
+        let late = st.queue.iter().position(|&i| {
+            st.slots[i]
+                .ops
+                .front()
+                .is_some_and(|op| op.frame < frame && !st.slots[i].busy)
+        });
+        let Some(at) = late else { return };
+        let Some(i) = st.queue.remove(at) else { return };
+        let Some(mut job) = st.take(i) else { return };
+        drop(st);
+        self.helped += 1;
+        let tiles = run(&mut job);
+        let mut st = self.shared.lock();
+        let idle = st.finish(job, tiles);
+        drop(st);
+        if idle {
+            self.shared.idle.notify_all();
+        }
+        self.shared.work.notify_one();
     }
 
     /// Brings every item with events to the time handed over last (out-of-view ones too) and
@@ -452,47 +590,34 @@ fn worker(sh: &Shared) {
             st = sh.work.wait(st).unwrap_or_else(|e| e.into_inner());
             continue;
         };
-        let slot = &mut st.slots[i];
-        slot.queued = false;
-        let Some(mut session) = slot.session.take() else {
+        let Some(mut job) = st.take(i) else {
             continue;
         };
-        slot.busy = true;
-        let ops: Vec<Op> = slot.ops.drain(..).collect();
-        let target = slot.target;
-        st.running += 1;
         drop(st);
 
         let start = Instant::now();
-        let tiles = run(&mut session, i as u32, &ops, target);
+        let tiles = run(&mut job);
         sh.busy_ns
             .fetch_add(start.elapsed().as_nanos() as u64, Ordering::Relaxed);
 
         st = sh.lock();
-        st.ready.extend(tiles);
-        let slot = &mut st.slots[i];
-        slot.session = Some(session);
-        slot.busy = false;
-        let again = !slot.ops.is_empty() || slot.target != target;
-        if again {
-            st.enqueue(i);
-        }
-        st.running -= 1;
-        if st.running == 0 && st.queue.is_empty() {
+        if st.finish(job, tiles) {
             sh.idle.notify_all();
         }
     }
 }
 
-/// One worker pass over an item (the back buffer: tiles copied out before publishing).
-fn run(session: &mut Session, item: u32, ops: &[Op], target: f32) -> Vec<ShelfTile> {
-    for op in ops {
+/// One pass over an item (the back buffer: tiles copied out before publishing).
+fn run(job: &mut Job) -> Vec<ShelfTile> {
+    let session = &mut job.session;
+    for op in &job.ops {
         // Both cannot fail: the times are finite and the seed was checked on the main thread.
         let _ = session.seek(op.t);
         let _ = session.seed_resolved(op.k, op.texel, op.radius_mm);
     }
-    let _ = session.seek(target);
+    let _ = session.seek(job.target);
     let t = session.sim_time();
+    let item = job.item as u32;
     let events = u32::try_from(session.event_count()).unwrap_or(u32::MAX);
     session
         .take_changed()
