@@ -575,9 +575,10 @@ enum RipeStatus ripe_bake_new_from_prep(struct RipeAgeingPrep prep, uint64_t see
  * `CANCELLED` and no handle. `progress` NULL: the same as `ripe_bake_new_from_prep`. The bake's
  * bytes do not depend on `progress`.
  *
- * Cost: the steps are nearly all of a bake's time (the prep is made before), about 0.3 s for a
- * 10-day run at 512² and a minute or more at 4096² on one core (`bench_ageing`), so a host can
- * show a bar or let the user stop a large bake.
+ * Cost: the steps are nearly all of a bake's time (the prep is made before) and cost about the
+ * same each, so `done / total` is an even measure: tens of milliseconds in all at 512², about
+ * 90 s at 4096² for a 10-day run of 100 steps on one core, so a host can show a bar and let the
+ * user stop a large bake.
  *
  * Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE` (`prep`); `CANCELLED`; `LIMIT`.
  *

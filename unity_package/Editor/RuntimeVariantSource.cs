@@ -68,7 +68,7 @@ namespace Ripe.Editing
         {
             var stimulus = job.Stimulus;
             var p = Load(preset, stimulus);
-            var v = new BakedVariant { PresetHash = stimulus.PresetHash, Seed = stimulus.Seed, Deformity = stimulus.Deformity };
+            var v = new BakedVariant { PresetHash = stimulus.PresetHash, Seed = stimulus.Seed, Deformity = stimulus.Deformity, OutputVersion = RipeLibrary.OutputVersion };
             using (var source = ProduceMesh.Generate(p, stimulus.Seed, stimulus.Deformity, 0))
                 v.Mesh = ProduceMeshBuilder.Build(source);
             v.Mesh.name = BakePlanner.BaseName(stimulus);

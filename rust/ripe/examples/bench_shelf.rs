@@ -52,10 +52,15 @@ fn loadavg() -> String {
         .unwrap_or_else(|_| "?".into())
 }
 
-/// Nanoseconds this thread has spent on a CPU (Linux schedstat).
+/// Nanoseconds this thread has spent on a CPU (`clock_gettime(CLOCK_THREAD_CPUTIME_ID)` or the
+/// platform's equivalent, through the `cpu-time` crate, as `bench_shape` and `bench_surface`
+/// read it), to show how much of a wall-clock time went to other processes on a shared machine;
+/// `None` where the platform has no such clock. (`/proc/thread-self/schedstat`, read before, lags
+/// the running thread by up to a scheduler tick and read 0 for short stages.)
 fn cpu_ns() -> Option<u64> {
-    let s = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
-    s.split_whitespace().next()?.parse().ok()
+    cpu_time::ThreadTime::try_now()
+        .ok()
+        .map(|t| u64::try_from(t.as_duration().as_nanos()).unwrap_or(u64::MAX))
 }
 
 struct Stats(Vec<f64>);

@@ -36,6 +36,9 @@ namespace Ripe
         public Vector4 RampDays;
         /// <summary>Height scale in millimetres, for <c>_RipeHeightScaleMm</c>.</summary>
         public float HeightScaleMm;
+        /// <summary>The output version of the Ripe that made this bake (RipeLibrary.OutputVersion;
+        /// empty for bakes made before it was recorded): a spawn notes bakes made by another.</summary>
+        public string OutputVersion = "";
 
         /// <summary>What <paramref name="bake"/> holds, for <see cref="BakeUsePolicy"/>: its assets'
         /// presence (Unity's null test, so a deleted asset counts as missing); nothing when null.</summary>
@@ -51,6 +54,7 @@ namespace Ripe
                 HasDeparture = bake.Departure != null,
                 HasCoverage = bake.Coverage != null,
                 HasRamps = bake.Ramps != null,
+                OutputVersion = bake.OutputVersion ?? "",
             };
         }
 

@@ -74,8 +74,8 @@ namespace Ripe
         /// worker) with the simulation steps finished, first with done = 0 and last with done =
         /// total; returning false cancels, and the call throws OperationCanceledException soon
         /// after (within one step). An exception thrown by <paramref name="progress"/> cancels the
-        /// bake and is rethrown here. A bake's time is nearly all in its steps (about 0.3 s for a
-        /// 10-day run at 512², a minute or more at 4096²), so an editor can show a cancellable
+        /// bake and is rethrown here. A bake's time is nearly all in its steps (tens of milliseconds
+        /// in all at 512², about 90 s at 4096² for 100 steps), so an editor can show a cancellable
         /// progress bar.</summary>
         public static AgeingBake Create(AgeingPreparation prep, ulong seed, Func<int, int, bool> progress)
         {

@@ -157,7 +157,7 @@ namespace Ripe
             {
                 Slot = slot.Slot, PresetId = slot.PresetId, PresetHash = hash ?? "", Seed = slot.Seed, Deformity = slot.Deformity,
             });
-            BakeDecision decision = BakeUsePolicy.Decide(BakedVariant.FactsOf(bake), ageing == AgeingMode.Baked);
+            BakeDecision decision = BakeUsePolicy.Decide(BakedVariant.FactsOf(bake), ageing == AgeingMode.Baked, RipeLibrary.OutputVersion);
             report.Add(slot.Slot, decision);
             if (decision.Use == BakeUse.Generate) return false;
             // Native ageing from a baked mesh still needs the preset (loading it is no generation).

@@ -59,6 +59,28 @@ namespace Ripe.Tests.Editor
         }
 
         [Test]
+        public void ABakeFromAnotherRipeIsUsedWithANote()
+        {
+            var f = Full();
+            f.OutputVersion = "00112233aabbccdd";
+            var same = BakeUsePolicy.Decide(f, true, "00112233aabbccdd");
+            Assert.AreEqual(BakeUse.BakedMeshAndMaps, same.Use);
+            Assert.IsNull(same.Note, "same output version: nothing to say");
+            var other = BakeUsePolicy.Decide(f, true, "ffffffffffffffff");
+            Assert.AreEqual(BakeUse.BakedMeshAndMaps, other.Use, "the saved stimulus is still shown");
+            StringAssert.Contains("output version 00112233aabbccdd (this library's is ffffffffffffffff)", other.Note);
+            f.OutputVersion = "";
+            StringAssert.Contains("did not record its output version", BakeUsePolicy.Decide(f, false, "ffffffffffffffff").Note);
+            Assert.IsNull(BakeUsePolicy.Decide(f, true).Note, "no library version given: no judgement");
+            Assert.IsNull(BakeUsePolicy.Decide(new BakeFacts(), true, "ffffffffffffffff").Note, "generated: no bake to judge");
+            var r = new BakeUseReport();
+            r.Add(4, other);
+            Assert.IsTrue(r.HasFallbacks);
+            Assert.AreEqual(1, r.Baked);
+            StringAssert.Contains("slot 4: baked by a Ripe with output version 00112233aabbccdd", r.Message("shelf"));
+        }
+
+        [Test]
         public void TheReportGroupsSlotsByReasonInOrder()
         {
             var r = new BakeUseReport();

@@ -93,8 +93,8 @@ impl Bake {
     /// same bytes as [`Bake::from_prepared`] gives.
     ///
     /// A bake's cost is almost all in those steps (the shared [`Prepared`] data is made
-    /// beforehand), so the steps are an even measure of the work: at 4096² one step of a
-    /// 10-day run is about a second.
+    /// beforehand), and the steps cost about the same each, so they are an even measure of the
+    /// work: at 4096² one step of a 10-day run (100 steps) is about a second on one core.
     pub fn from_prepared_with_progress(
         prep: &Arc<Prepared>,
         seed: u64,

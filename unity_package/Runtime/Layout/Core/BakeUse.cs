@@ -2,7 +2,8 @@
 // used only when it is of the slot's stimulus (preset content hash, seed, deformity bits: what
 // BakedVariant.Matches compares) and its mesh asset is there; its ageing maps only when the item
 // ages in baked mode and the bake holds all three maps (a bake made without ageing maps has none,
-// though it still records a time axis). Plain C#: ShelfSpawner gathers the facts, this decides.
+// though it still records a time axis). A used bake that another Ripe made (another output
+// version) gets a note, logged with the fallbacks. Plain C#: ShelfSpawner gathers the facts, this decides.
 using System.Collections.Generic;
 using System.Text;
 
@@ -36,6 +37,9 @@ namespace Ripe.Layout
         public bool HasCoverage;
         /// <summary>The bake's ramps texture is present.</summary>
         public bool HasRamps;
+        /// <summary>The output version of the Ripe that made the bake (RipeLibrary.OutputVersion at
+        /// bake time; empty for bakes made before it was recorded).</summary>
+        public string OutputVersion;
     }
 
     /// <summary>The choice for one slot and, when it is not the full bake, why.</summary>
@@ -45,6 +49,10 @@ namespace Ripe.Layout
         public BakeUse Use;
         /// <summary>Why the slot does not use its full bake (null when it does, or when the layout has no bake at all).</summary>
         public string Reason;
+        /// <summary>Set when a bake is used that another Ripe made (another output version, or
+        /// none recorded): the item shows the saved bytes, which a fresh generation by this
+        /// library may not reproduce; null otherwise.</summary>
+        public string Note;
     }
 
     /// <summary>Decides per slot between a layout's bake and native generation.</summary>
@@ -52,6 +60,25 @@ namespace Ripe.Layout
     {
         /// <summary>The choice for a slot whose item ages in baked mode when <paramref name="bakedAgeing"/>.</summary>
         public static BakeDecision Decide(BakeFacts facts, bool bakedAgeing)
+        {
+            return Decide(facts, bakedAgeing, null);
+        }
+
+        /// <summary>As <see cref="Decide(BakeFacts, bool)"/>; when <paramref name="libraryOutputVersion"/>
+        /// (RipeLibrary.OutputVersion) is given and a used bake was made by a Ripe with another
+        /// output version, the decision carries a <see cref="BakeDecision.Note"/> saying so. The
+        /// bake is still used: it is the stimulus the layout saved.</summary>
+        public static BakeDecision Decide(BakeFacts facts, bool bakedAgeing, string libraryOutputVersion)
+        {
+            BakeDecision d = DecideUse(facts, bakedAgeing);
+            if (d.Use != BakeUse.Generate && !string.IsNullOrEmpty(libraryOutputVersion) && facts.OutputVersion != libraryOutputVersion)
+                d.Note = string.IsNullOrEmpty(facts.OutputVersion)
+                    ? "baked by a Ripe that did not record its output version (this library's is " + libraryOutputVersion + "): the saved bytes are shown; bake again to match this library"
+                    : "baked by a Ripe with output version " + facts.OutputVersion + " (this library's is " + libraryOutputVersion + "): the saved bytes are shown; bake again to match this library";
+            return d;
+        }
+
+        static BakeDecision DecideUse(BakeFacts facts, bool bakedAgeing)
         {
             if (!facts.Found)
                 return new BakeDecision { Use = BakeUse.Generate, Reason = "no bake of this stimulus (preset hash, seed and deformity): bake the layout again" };
@@ -79,12 +106,17 @@ namespace Ripe.Layout
             if (decision.Use == BakeUse.BakedMeshAndMaps) baked++;
             else if (decision.Use == BakeUse.BakedMesh) meshOnly++;
             else generated++;
-            if (decision.Reason == null) return;
+            if (decision.Reason != null) Note(slot, decision.Reason);
+            if (decision.Note != null) Note(slot, decision.Note);
+        }
+
+        void Note(int slot, string reason)
+        {
             List<int> slots;
-            if (!byReason.TryGetValue(decision.Reason, out slots))
+            if (!byReason.TryGetValue(reason, out slots))
             {
                 slots = new List<int>();
-                byReason.Add(decision.Reason, slots);
+                byReason.Add(reason, slots);
             }
             slots.Add(slot);
         }
@@ -96,7 +128,7 @@ namespace Ripe.Layout
         /// <summary>Slots generated natively.</summary>
         public int Generated { get { return generated; } }
 
-        /// <summary>True when some slot fell back for a reason worth logging.</summary>
+        /// <summary>True when some slot fell back, or used a bake another Ripe made: worth one log line.</summary>
         public bool HasFallbacks { get { return byReason.Count > 0; } }
 
         /// <summary>One message naming each reason with its slots (sorted), or null when none fell back.</summary>
