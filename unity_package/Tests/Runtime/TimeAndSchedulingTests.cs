@@ -64,26 +64,51 @@ namespace Ripe.Tests
             public long Frequency { get { return 1000000; } } // microseconds
         }
 
-        sealed class Item : ILiveAgeingItem
+        sealed class Item : ILiveAgeingItem, ILiveAgeingPriority
         {
             readonly FakeTime _time;
-            readonly long _cost;
+            long _cost;
+            uint _jitter; // 0: exact costs; else an LCG state varying each cost by up to ±20 %
             public double Shown = -1;
             public int Updates;
-            public Item(FakeTime time, long costMicros) { _time = time; _cost = costMicros; }
-            public bool NeedsUpdate(double day) { return Shown != day; }
-            public void UpdateTo(double day) { _time.T += _cost; Shown = day; Updates++; }
+            public float Share = 1;
+            public bool Always; // needs an update every frame
+            public long LastServed = -1, LongestGap;
+            public long Frame; // set by the test before each Tick
+            public Item(FakeTime time, long costMicros, uint jitterSeed = 0) { _time = time; _cost = costMicros; _jitter = jitterSeed; }
+            public float ScreenShare { get { return Share; } }
+            public long Cost { set { _cost = value; } }
+            public bool NeedsUpdate(double day) { return Always || Shown != day; }
+            public void UpdateTo(double day)
+            {
+                long c = _cost;
+                if (_jitter != 0)
+                {
+                    _jitter = _jitter * 1664525u + 1013904223u;
+                    c = _cost * (80 + (long)(_jitter >> 8) % 41) / 100;
+                }
+                _time.T += c;
+                Shown = day;
+                Updates++;
+                if (LastServed >= 0) LongestGap = Math.Max(LongestGap, Frame - LastServed);
+                LastServed = Frame;
+            }
+        }
+
+        static double P99(List<long> v)
+        {
+            v.Sort();
+            return v[(int)Math.Ceiling(v.Count * 0.99) - 1];
         }
 
         [Test]
-        public void SpendsAtMostTheBudgetAndServesEveryoneInTurn()
+        public void NeverSpendsMoreThanTheCapAndServesEveryoneInTurn()
         {
             var time = new FakeTime();
-            var s = new LiveAgeingScheduler(4, time) { BudgetMilliseconds = 0.5 };
+            var s = new LiveAgeingScheduler(4, time) { BudgetMilliseconds = 0.55 };
             var items = new List<Item>();
             for (int i = 0; i < 200; i++) { var it = new Item(time, 100); items.Add(it); s.Add(it); } // 0.1 ms each
             Assert.AreEqual(200, s.Count);
-            // First frame: no cost estimate yet, so one item measures it; then 0.5 ms → 5 items a frame.
             double day = 0;
             int total = 0;
             for (int frame = 0; frame < 100; frame++)
@@ -91,42 +116,88 @@ namespace Ripe.Tests
                 day += 0.001;
                 long before = time.T;
                 int n = s.Tick(day);
-                Assert.LessOrEqual(time.T - before, 500, "frame " + frame + " stays within 0.5 ms");
+                Assert.LessOrEqual(time.T - before, 550, "frame " + frame + " stays within the 0.55 ms cap");
                 Assert.GreaterOrEqual(n, 1);
                 total += n;
             }
-            Assert.AreEqual(500, total, 1, "about five 0.1 ms updates fit each 0.5 ms frame");
-            // Round-robin: nobody is served twice before everybody was served once.
+            Assert.AreEqual(0, s.Overruns);
+            Assert.Greater(total, 470, "five 0.1 ms updates fit each 0.55 ms frame once the cost is known (the first frames predict it 2× dearer)");
+            Assert.LessOrEqual(total, 500);
+            // In turn: nobody is served twice before everybody was served once.
             int min = int.MaxValue, max = 0;
             foreach (Item it in items) { min = Math.Min(min, it.Updates); max = Math.Max(max, it.Updates); }
             Assert.LessOrEqual(max - min, 1, "updates are spread evenly");
         }
 
         [Test]
-        public void UpdatesDearerThanTheBudgetAreServedAtItsAverageRate()
+        public void TheCapHoldsAtP99WithVaryingCostsAndNoItemStarves()
+        {
+            var time = new FakeTime();
+            var s = new LiveAgeingScheduler(256, time) { BudgetMilliseconds = 0.5 };
+            var items = new List<Item>();
+            for (int i = 0; i < 200; i++)
+            {
+                // 10–60 µs, ±20 % per update (about 12 fit a frame: each item every 16 frames on
+                // average); shares from large (1) to out of view (0).
+                var it = new Item(time, 10 + (i * 37) % 51, (uint)(i + 1)) { Always = true };
+                it.Share = i % 10 == 0 ? 0f : (i % 3 == 0 ? 1f : 0.3f);
+                items.Add(it);
+                s.Add(it);
+            }
+            var ticks = new List<long>();
+            const int Frames = 10000;
+            for (int f = 0; f < Frames; f++)
+            {
+                foreach (Item it in items) it.Frame = f;
+                long before = time.T;
+                s.Tick(f * 0.001);
+                ticks.Add(time.T - before);
+            }
+            Assert.LessOrEqual(P99(ticks), 500, "the 99th percentile of the time per frame is under the 0.5 ms cap");
+            Assert.Less(s.Overruns, Frames / 100, "fewer than 1 % of the frames overrun");
+            // Every item is served, none waits longer than the bound, and rank follows the share.
+            int bound = LiveAgeingScheduler.MaxWaitFrames + items.Count;
+            long inView = 0, small = 0, outOfView = 0;
+            int nIn = 0, nSmall = 0, nOut = 0;
+            for (int i = 0; i < items.Count; i++)
+            {
+                Item it = items[i];
+                Assert.Greater(it.Updates, 0, "item " + i + " was served");
+                Assert.LessOrEqual(it.LongestGap, bound, "item " + i + " waited at most MaxWaitFrames + n frames");
+                if (it.Share == 0) { outOfView += it.Updates; nOut++; }
+                else if (it.Share == 1) { inView += it.Updates; nIn++; }
+                else { small += it.Updates; nSmall++; }
+            }
+            Assert.LessOrEqual(s.LongestWaitFrames, bound);
+            Assert.Greater(inView / (double)nIn, small / (double)nSmall, "large items are updated more often than small ones");
+            Assert.Greater(small / (double)nSmall, outOfView / (double)nOut, "items out of view least often");
+        }
+
+        [Test]
+        public void AnUpdateDearerThanTheCapRunsAloneOnceOverdue()
         {
             var time = new FakeTime();
             var s = new LiveAgeingScheduler(8, time) { BudgetMilliseconds = 0.5 };
-            var a = new Item(time, 2000); // 2 ms each: four frames' budget
-            var b = new Item(time, 2000);
-            s.Add(a);
-            s.Add(b);
-            Assert.AreEqual(1, s.Tick(1), "one item is served even though it costs more than a frame's budget");
-            Assert.AreEqual(1.5, s.DebtMilliseconds, 1e-9, "the overrun is owed");
-            Assert.AreEqual(0, s.Tick(1), "the next frames repay it");
-            Assert.AreEqual(0, s.Tick(1));
-            Assert.AreEqual(0, s.Tick(1));
-            Assert.AreEqual(1, s.Tick(1), "then the other item");
-            Assert.AreEqual(1.0, a.Shown);
-            Assert.AreEqual(1.0, b.Shown);
-            // Over many frames the time spent averages the budget.
-            long start = time.T;
-            for (int f = 0; f < 400; f++) s.Tick(2 + f);
-            double perFrame = (time.T - start) / 400.0 / 1000.0;
-            Assert.LessOrEqual(perFrame, 0.5 + 1e-9, "average per frame within the budget");
-            Assert.Greater(perFrame, 0.45, "and the budget is used");
-            Assert.Greater(a.Updates, 40);
-            Assert.LessOrEqual(Math.Abs(a.Updates - b.Updates), 1, "in turn");
+            var dear = new Item(time, 2000) { Always = true }; // 2 ms: four times the cap
+            var cheap = new Item(time, 100) { Always = true };
+            s.Add(dear);
+            s.Add(cheap);
+            Assert.AreEqual(1, s.Tick(1), "an update of unknown cost runs only as the frame's first");
+            Assert.AreEqual(1, dear.Updates);
+            Assert.AreEqual(1, s.Overruns);
+            Assert.AreEqual(4.0, s.PredictedMilliseconds(0), 1e-9, "its cost × (1 + 2 × 0.5): the first relative error assumed");
+            for (int f = 0; f < 400; f++)
+            {
+                long before = time.T;
+                int n = s.Tick(2 + f);
+                long spent = time.T - before;
+                dear.Frame = cheap.Frame = f + 1;
+                Assert.LessOrEqual(n, spent > 500 ? 1 : 2, "the dear update runs alone");
+            }
+            Assert.Greater(dear.Updates, 400 / (LiveAgeingScheduler.MaxWaitFrames + 2), "it is not starved");
+            Assert.LessOrEqual(dear.Updates, 400 / LiveAgeingScheduler.MaxWaitFrames + 2, "only when overdue");
+            Assert.Greater(cheap.Updates, 350, "the cheap item is served the other frames");
+            Assert.AreEqual(dear.Updates, s.Overruns, "each dear update is an overrun, counted");
         }
 
         [Test]
