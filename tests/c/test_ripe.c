@@ -695,6 +695,27 @@ static void test_ageing(RipePreset preset) {
                RIPE_STATUS_NULL_POINTER);
         EXPECT(ripe_bake_copy_base_albedo(pb, alb2, 4 * n), RIPE_STATUS_OK);
         EXPECT(ripe_bake_copy_base_albedo(pb, alb2, 4 * n - 1), RIPE_STATUS_BUFFER_TOO_SMALL);
+        /* The skin's relief at day 0: not flat (pores, lenticels); bad buffers refused. */
+        EXPECT(ripe_bake_copy_base_height(pb, hei2, n), RIPE_STATUS_OK);
+        {
+            int relief = 0;
+            for (size_t k = 0; k < n; k++) relief |= hei2[k] != 32768;
+            CHECK(relief);
+        }
+        EXPECT(ripe_bake_copy_base_height(pb, hei2, n - 1), RIPE_STATUS_BUFFER_TOO_SMALL);
+        EXPECT(ripe_bake_copy_base_height(pb, NULL, n), RIPE_STATUS_NULL_POINTER);
+        EXPECT(ripe_bake_copy_base_height(pb, (uint16_t *)((uint8_t *)hei2 + 1), n - 1),
+               RIPE_STATUS_INVALID_ARGUMENT);
+        EXPECT(ripe_bake_copy_base_height((RipeBake){0}, hei2, n), RIPE_STATUS_INVALID_HANDLE);
+        {
+            float rough = 2.0f;
+            EXPECT(ripe_bake_ramp_roughness(pb, 0, &rough), RIPE_STATUS_OK);
+            CHECK(rough == -1.0f || (rough >= 0.0f && rough <= 1.0f));
+            EXPECT(ripe_bake_ramp_roughness(pb, bi.psystem_count, &rough),
+                   RIPE_STATUS_INVALID_ARGUMENT);
+            EXPECT(ripe_bake_ramp_roughness(pb, 0, NULL), RIPE_STATUS_NULL_POINTER);
+            EXPECT(ripe_bake_ramp_roughness((RipeBake){0}, 0, &rough), RIPE_STATUS_INVALID_HANDLE);
+        }
         /* A shelf of that one bake: hand over time, seed a bruise, collect its tiles. */
         RipeShelf sh = {0};
         EXPECT(ripe_shelf_new(&pb, 1, 2, &sh), RIPE_STATUS_OK);

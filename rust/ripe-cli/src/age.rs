@@ -130,6 +130,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     for &t in &days {
         names.push(format!("albedo_day{}.png", stamp(t)));
         names.push(format!("height_day{}.png", stamp(t)));
+        names.push(format!("roughness_day{}.png", stamp(t)));
     }
     names.push("strip.png".into());
     names.push("manifest.json".into());
@@ -157,16 +158,20 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         let normals =
             png::normal_map_from_height(&look.height, a.size, produce::relief(&look, mm))?;
         let (albedo, height) = (look.albedo, look.height);
-        let (an, hn) = (
+        let (an, hn, rn) = (
             format!("albedo_day{}.png", stamp(t)),
             format!("height_day{}.png", stamp(t)),
+            format!("roughness_day{}.png", stamp(t)),
         );
-        write(&out.root().join(&an), &png::rgba8(a.size, a.size, &albedo)?)?;
+        let opaque = png::opaque_albedo(&albedo);
+        write(&out.root().join(&an), &png::rgba8(a.size, a.size, &opaque)?)?;
         write(
             &out.root().join(&hn),
             &png::gray16(a.size, a.size, &height)?,
         )?;
-        frames.push(json!({ "day": t, "albedo": an, "height": hn }));
+        let rough = png::roughness_from_albedo(&albedo);
+        write(&out.root().join(&rn), &png::gray8(a.size, a.size, &rough)?)?;
+        frames.push(json!({ "day": t, "albedo": an, "height": hn, "roughness": rn }));
 
         // Strip cell: the rendered item, its label, the atlas below.
         let x0 = k as u32 * thumb;

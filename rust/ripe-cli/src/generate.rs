@@ -62,6 +62,7 @@ fn item_files(stem: &str, format: Format) -> Vec<String> {
             format!("{stem}.mtl"),
             format!("{stem}_albedo.png"),
             format!("{stem}_normal.png"),
+            format!("{stem}_roughness.png"),
         ],
     }
 }
@@ -165,10 +166,11 @@ pub fn run(a: &Args) -> Result<(), Failure> {
                     files.push((format!("{stem}.glb"), to_glb(&scene)?));
                 }
                 Format::Obj => {
-                    let (mtl, albedo, normal) = (
+                    let (mtl, albedo, normal, rough) = (
                         format!("{stem}.mtl"),
                         format!("{stem}_albedo.png"),
                         format!("{stem}_normal.png"),
+                        format!("{stem}_roughness.png"),
                     );
                     files.push((
                         format!("{stem}.obj"),
@@ -176,12 +178,21 @@ pub fn run(a: &Args) -> Result<(), Failure> {
                     ));
                     files.push((
                         mtl,
-                        obj::mtl_text(stem, &albedo, Some(&normal)).into_bytes(),
+                        obj::mtl_text(
+                            stem,
+                            &albedo,
+                            Some(&normal),
+                            Some((produce::mean_roughness(&look), &rough)),
+                        )
+                        .into_bytes(),
                     ));
-                    files.push((albedo, png::rgba8(look.size, look.size, &look.albedo)?));
+                    let opaque = png::opaque_albedo(&look.albedo);
+                    files.push((albedo, png::rgba8(look.size, look.size, &opaque)?));
                     let relief = produce::relief(&look, produce::mm_per_texel(mesh, a.size));
                     let nm = png::normal_map_from_height(&look.height, look.size, relief)?;
                     files.push((normal, png::rgb8(look.size, look.size, &nm)?));
+                    let r = png::roughness_from_albedo(&look.albedo);
+                    files.push((rough, png::gray8(look.size, look.size, &r)?));
                 }
             }
             bar.tick(

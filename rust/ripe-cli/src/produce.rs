@@ -156,18 +156,37 @@ pub fn mm_per_texel(mesh: &Mesh, size: u32) -> f32 {
     ((area * 1e6 / texels).sqrt() as f32).max(1e-3)
 }
 
-/// A glTF material over a look: albedo as the base colour texture, and a normal map from the
-/// height at its physical scale (`mm_per_texel` from [`mm_per_texel`]).
+/// A glTF material over a look: the albedo (opaque) as the base colour texture, a normal map
+/// from the height at its physical scale (`mm_per_texel` from [`mm_per_texel`]), and the
+/// roughness the albedo's alpha carries as the `metallicRoughnessTexture` (factors 1 and 0:
+/// the texture holds the species' gloss and what ageing did to it; no metal).
 pub fn material(name: &str, look: &Look, mm_per_texel: f32) -> Result<Material, Failure> {
     let normal = png::normal_map_from_height(&look.height, look.size, relief(look, mm_per_texel))?;
+    let mr = png::metallic_roughness_from_albedo(&look.albedo)?;
     Ok(Material {
         name: name.to_owned(),
         base_color_factor: [1.0; 4],
-        base_color_png: Some(png::rgba8(look.size, look.size, &look.albedo)?),
+        base_color_png: Some(png::rgba8(
+            look.size,
+            look.size,
+            &png::opaque_albedo(&look.albedo),
+        )?),
         normal_png: Some(png::rgb8(look.size, look.size, &normal)?),
+        metallic_roughness_png: Some(png::rgb8(look.size, look.size, &mr)?),
         metallic: 0.0,
-        roughness: 0.55,
+        roughness: 1.0,
     })
+}
+
+/// Mean perceptual roughness of a look's texels (from the albedo's alpha), for OBJ's `Pr`.
+pub fn mean_roughness(look: &Look) -> f32 {
+    let n = (look.albedo.len() / 4).max(1);
+    let sum: u64 = look
+        .albedo
+        .chunks_exact(4)
+        .map(|p| u64::from(255 - p[3]))
+        .sum();
+    sum as f32 / n as f32 / 255.0
 }
 
 /// The height, in texels, that the full 16-bit range stands for.

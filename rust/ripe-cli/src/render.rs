@@ -50,6 +50,11 @@ pub struct Item {
     /// Tangent-space normal map, texels decoded to `[-1, 1]` (red along the tangent, green
     /// along the bitangent), if any.
     pub normal_map: Option<Texture>,
+    /// Perceptual roughness per texel in channel 0 (glTF's `metallicRoughnessTexture` green
+    /// times its factor, or the ageing albedo's `255 − alpha`), if any.
+    pub roughness_map: Option<Texture>,
+    /// Perceptual roughness where there is no map (glTF's `roughnessFactor`).
+    pub roughness: f32,
 }
 
 fn srgb_to_linear(c: u8) -> f32 {
@@ -167,6 +172,15 @@ impl Item {
             }),
             tangents: mesh.tangents.clone(),
             normal_map: None,
+            roughness_map: (mesh.uvs.len() == mesh.positions.len()).then(|| Texture {
+                width: size,
+                height: size,
+                texels: albedo
+                    .chunks_exact(4)
+                    .map(|p| [f32::from(255 - p[3]) / 255.0, 0.0, 0.0])
+                    .collect(),
+            }),
+            roughness: 1.0,
         }
     }
 
@@ -290,13 +304,25 @@ fn floats_of<const N: usize>(v: &Value, default: [f32; N]) -> [f32; N] {
     }
 }
 
-/// What the rasterizer uses of a glTF material: base colour factor, base colour texture and
-/// normal map.
-type MaterialView = ([f32; 3], Option<Texture>, Option<Texture>);
+/// What the rasterizer uses of a glTF material.
+struct MaterialView {
+    base_color: [f32; 3],
+    texture: Option<Texture>,
+    normal_map: Option<Texture>,
+    /// Roughness (green of the metallic-roughness texture, linear) times the factor.
+    roughness_map: Option<Texture>,
+    roughness: f32,
+}
 
 fn material_of(json: &Value, bin: &[u8], material: Option<usize>) -> Result<MaterialView, String> {
     let Some(m) = material.and_then(|i| json["materials"].get(i)) else {
-        return Ok(([0.8; 3], None, None));
+        return Ok(MaterialView {
+            base_color: [0.8; 3],
+            texture: None,
+            normal_map: None,
+            roughness_map: None,
+            roughness: 1.0,
+        });
     };
     let image = |tex: &Value| -> Result<Option<&[u8]>, String> {
         let Some(t) = tex.get("index").and_then(Value::as_u64) else {
@@ -318,7 +344,31 @@ fn material_of(json: &Value, bin: &[u8], material: Option<usize>) -> Result<Mate
         Some(bytes) => Some(Texture::decode(bytes)?),
         None => None,
     };
-    Ok(([f[0], f[1], f[2]], texture, normal_map))
+    // glTF §3.9.2: roughnessFactor defaults to 1.
+    let roughness = pbr["roughnessFactor"].as_f64().unwrap_or(1.0) as f32;
+    let roughness_map = match image(&pbr["metallicRoughnessTexture"])? {
+        Some(bytes) => {
+            let img = image::load_from_memory(bytes)
+                .map_err(|e| format!("metallic-roughness texture: {e}"))?
+                .to_rgb8();
+            Some(Texture {
+                width: img.width(),
+                height: img.height(),
+                texels: img
+                    .pixels()
+                    .map(|p| [f32::from(p[1]) / 255.0 * roughness, 0.0, 0.0])
+                    .collect(),
+            })
+        }
+        None => None,
+    };
+    Ok(MaterialView {
+        base_color: [f[0], f[1], f[2]],
+        texture,
+        normal_map,
+        roughness_map,
+        roughness,
+    })
 }
 
 /// A node's label: `species` over `seed · deformity · day` when its `extras` say what stimulus
@@ -452,13 +502,14 @@ fn load_glb_nodes(bytes: &[u8], placed: bool) -> Result<Vec<Item>, String> {
             if indices.iter().any(|&i| i as usize >= positions.len()) {
                 return Err(format!("mesh {mi}: an index is out of range"));
             }
-            let (base_color, texture, normal_map) =
-                material_of(json, bin, get_usize(&p, "material"))?;
+            let mv = material_of(json, bin, get_usize(&p, "material"))?;
             let textured = uvs.len() == positions.len();
-            let texture = if textured { texture } else { None };
+            let texture = if textured { mv.texture } else { None };
+            let roughness_map = if textured { mv.roughness_map } else { None };
             let mapped =
                 textured && tangents.len() == positions.len() && normals.len() == positions.len();
-            let normal_map = if mapped { normal_map } else { None };
+            let normal_map = if mapped { mv.normal_map } else { None };
+            let (base_color, roughness) = (mv.base_color, mv.roughness);
             items.push(Item {
                 label: label.clone(),
                 positions,
@@ -469,6 +520,8 @@ fn load_glb_nodes(bytes: &[u8], placed: bool) -> Result<Vec<Item>, String> {
                 texture,
                 tangents,
                 normal_map,
+                roughness_map,
+                roughness,
             });
         }
     }
@@ -757,14 +810,29 @@ fn draw(
                     }
                     _ => item.base_color,
                 };
+                let rough = match (&item.roughness_map, uv) {
+                    (Some(map), Some([u, v])) => map.sample(u, v)[0],
+                    _ => item.roughness,
+                };
                 let diffuse = dot(nrm, light).max(0.0);
                 let half = normalize(std::array::from_fn(|i| light[i] + to_eye[i]));
-                let spec = 0.06 * libm::powf(dot(nrm, half).max(0.0), 48.0);
+                let spec = specular(rough, dot(nrm, half));
                 let sky = 0.22 + 0.12 * nrm[1];
                 color[k] = std::array::from_fn(|i| albedo[i] * (sky + 0.9 * diffuse) + spec);
             }
         }
     }
+}
+
+/// Normalised Blinn–Phong highlight for a perceptual roughness `r` (glTF's): exponent
+/// `2/α² − 2` with `α = r²` (the usual match to a GGX lobe of the same width, Walter et al.
+/// 2007), held to `[4, 2048]`, scaled by `(e + 8) / 8π` and a dielectric's 4 % reflectance:
+/// a glossy tomato gets a small bright highlight, a matt carrot a broad faint one.
+fn specular(r: f32, n_dot_h: f32) -> f32 {
+    let r = r.clamp(0.02, 1.0);
+    let a = r * r;
+    let e = (2.0 / (a * a) - 2.0).clamp(4.0, 2048.0);
+    0.04 * (e + 8.0) / (8.0 * std::f32::consts::PI) * libm::powf(n_dot_h.max(0.0), e)
 }
 
 /// Largest contact sheet, in pixels.
@@ -863,6 +931,8 @@ mod tests {
             texture: None,
             tangents: vec![],
             normal_map: None,
+            roughness_map: None,
+            roughness: 0.5,
         }
     }
 
@@ -900,6 +970,8 @@ mod tests {
             texture: None,
             tangents: vec![[1.0, 0.0, 0.0, 1.0]; 4],
             normal_map: None,
+            roughness_map: None,
+            roughness: 0.5,
         }
     }
 

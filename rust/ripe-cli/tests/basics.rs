@@ -136,6 +136,7 @@ fn sphere_glb(path: &std::path::Path, n: usize) {
         base_color_factor: [1.0; 4],
         base_color_png: Some(png::rgba8(16, 16, &px).unwrap()),
         normal_png: None,
+        metallic_roughness_png: None,
         metallic: 0.0,
         roughness: 0.5,
     };

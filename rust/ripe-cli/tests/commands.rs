@@ -92,7 +92,49 @@ fn generate_glb_is_the_same_on_any_thread_count() {
     assert_eq!(j["nodes"][0]["extras"]["seed"], 5);
     assert!(j["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"].is_object());
     assert!(j["materials"][0]["normalTexture"].is_object());
-    assert_eq!(j["images"].as_array().unwrap().len(), 2);
+    let pbr = &j["materials"][0]["pbrMetallicRoughness"];
+    assert!(pbr["metallicRoughnessTexture"].is_object());
+    assert_eq!(
+        (
+            pbr["metallicFactor"].as_f64(),
+            pbr["roughnessFactor"].as_f64()
+        ),
+        (Some(0.0), Some(1.0))
+    );
+    assert_eq!(j["images"].as_array().unwrap().len(), 3);
+    // The exported textures at day 0: an opaque albedo, a normal map that is not flat (the
+    // skin's relief), roughness in green that varies over the skin and metalness 0 in blue.
+    let glb =
+        ripe::export::gltf::read_glb(&std::fs::read(d1.join(format!("{preset}_s5.glb"))).unwrap())
+            .unwrap();
+    let image = |tex: &serde_json::Value| {
+        let src = j["textures"][tex["index"].as_u64().unwrap() as usize]["source"]
+            .as_u64()
+            .unwrap() as usize;
+        let view = &j["bufferViews"][j["images"][src]["bufferView"].as_u64().unwrap() as usize];
+        let at = view["byteOffset"].as_u64().unwrap() as usize;
+        let len = view["byteLength"].as_u64().unwrap() as usize;
+        image::load_from_memory(&glb.bin[at..at + len])
+            .unwrap()
+            .to_rgba8()
+    };
+    let albedo = image(&pbr["baseColorTexture"]);
+    assert!(albedo.pixels().all(|p| p[3] == 255));
+    let normal = image(&j["materials"][0]["normalTexture"]);
+    let tilted = normal
+        .pixels()
+        .filter(|p| p[0] != 128 || p[1] != 128)
+        .count();
+    assert!(
+        tilted * 10 >= normal.pixels().count(),
+        "day-0 normal map nearly flat: {tilted} texels tilted"
+    );
+    let mr = image(&pbr["metallicRoughnessTexture"]);
+    assert!(mr.pixels().all(|p| p[2] == 0));
+    let (lo, hi) = mr
+        .pixels()
+        .fold((255u8, 0u8), |(a, b), p| (a.min(p[1]), b.max(p[1])));
+    assert!(hi > lo + 20, "roughness {lo}..{hi} is one value");
     let idx = j["meshes"][0]["primitives"][0]["indices"].as_u64().unwrap() as usize;
     assert_eq!(
         j["accessors"][idx]["count"].as_u64().unwrap(),

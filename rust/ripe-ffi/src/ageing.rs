@@ -927,6 +927,54 @@ pub unsafe extern "C" fn ripe_bake_copy_base_albedo(
     guard(|| args::copy_all(self::bake(bake)?.base_albedo(), out, out_len, "out"))
 }
 
+/// Copies the skin's relief before any ageing (`size * size` values, encoded as
+/// `ripe_ageing_copy_height`: pores, lenticels, rings): what the baked shaders start from where
+/// no p-system covers a texel, and the height a composite shows there.
+///
+/// Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`; `INVALID_ARGUMENT` (misaligned `out`);
+/// `BUFFER_TOO_SMALL`. Nothing is written on failure.
+///
+/// Thread safety: any number of threads at once.
+///
+/// # Safety
+/// `out` must be NULL or point to `out_len` writable values.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn ripe_bake_copy_base_height(
+    bake: RipeBake,
+    out: *mut u16,
+    out_len: usize,
+) -> RipeStatus {
+    guard(|| args::copy_all(self::bake(bake)?.base_height(), out, out_len, "out"))
+}
+
+/// Writes p-system `psystem`'s roughness into `*out_roughness`: the perceptual roughness
+/// (`[0, 1]`) it gives a covered texel, blended with the same weight as its colour (the ramp's
+/// opacity times the coverage), or `-1` when the p-system leaves the gloss as it is. The base
+/// roughness is in the base albedo's alpha as smoothness (`255 - alpha` = roughness × 255).
+///
+/// Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`; `INVALID_ARGUMENT` (`psystem`).
+///
+/// Thread safety: any number of threads at once.
+///
+/// # Safety
+/// `out_roughness` must be NULL or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn ripe_bake_ramp_roughness(
+    bake: RipeBake,
+    psystem: u32,
+    out_roughness: *mut f32,
+) -> RipeStatus {
+    guard(|| {
+        let b = self::bake(bake)?;
+        let k = psystem_index(&b, psystem)?;
+        let out = args::out_ptr(out_roughness, "out_roughness")?;
+        let r = b.ramps().get(k).and_then(|r| r.roughness).unwrap_or(-1.0);
+        // SAFETY: checked by `out_ptr`; writable per the caller's contract.
+        unsafe { args::write(out, r) };
+        Ok(())
+    })
+}
+
 /// Copies p-system `psystem`'s maturation ramp for a shader: `RIPE_RAMP_LEN` RGBA8 entries
 /// (`4 * RIPE_RAMP_LEN` bytes into `rgba8`), `RIPE_RAMP_LEN` heights in mm (into `height_mm`),
 /// and the age in days the ramp spans into `*out_duration_days`. A texel of age `a` reads entry

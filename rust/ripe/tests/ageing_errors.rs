@@ -221,17 +221,25 @@ fn embedded_png_base_texture() {
     img.write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
         .unwrap();
     let json = format!(
-        r#"{{ "base": {{ "kind": "png", "png_base64": "{}" }} }}"#,
+        r#"{{ "base": {{ "kind": "png", "png_base64": "{}", "roughness": 0.6 }} }}"#,
         base64(&png)
     );
     let s: AgeingSpec = serde_json::from_str(&json).unwrap();
     assert!(errors(&s).is_empty(), "{:?}", errors(&s));
     let m = Manager::from_spec(&s, 1, 16, &SurfaceMetric::uniform(16, 1.0, 1.0)).unwrap();
     let px = |x: usize, y: usize| &m.albedo()[(y * 16 + x) * 4..(y * 16 + x) * 4 + 4];
-    assert_eq!(px(0, 0), &[255, 0, 0, 255]);
-    assert_eq!(px(15, 0), &[0, 255, 0, 255]);
-    assert_eq!(px(0, 15), &[0, 0, 255, 255]);
-    assert_eq!(px(15, 15), &[255, 255, 255, 255]);
+    // The alpha is the smoothness: round((1 − 0.6) · 255) = 102, whatever the PNG's alpha.
+    assert_eq!(px(0, 0), &[255, 0, 0, 102]);
+    assert_eq!(px(15, 0), &[0, 255, 0, 102]);
+    assert_eq!(px(0, 15), &[0, 0, 255, 102]);
+    assert_eq!(px(15, 15), &[255, 255, 255, 102]);
+    // A roughness outside [0, 1] is an error at its path.
+    let bad: AgeingSpec = serde_json::from_str(&json.replace("0.6", "1.5")).unwrap();
+    let e = errors(&bad);
+    assert!(
+        e.iter().any(|e| e.contains("ageing.base.roughness")),
+        "{e:?}"
+    );
 }
 
 fn base64(bytes: &[u8]) -> String {
@@ -290,4 +298,28 @@ fn absurd_rates_are_held_not_hung() {
     m.seek(0.2).unwrap();
     // Everything reachable is covered at once, and the call returned.
     assert!(m.covered_texels(0) > 32 * 24);
+}
+
+#[test]
+fn material_values_out_of_range_are_errors() {
+    let s: AgeingSpec = serde_json::from_str(
+        r#"{ "base": { "kind": "procedural", "roughness": -0.1,
+               "layers": [ { "rgb": [1, 1, 1], "height_mm": 3, "roughness": 2 } ] },
+             "psystems": [ { "name": "rot", "maturation": { "roughness": 1.2, "keys": [] } } ] }"#,
+    )
+    .unwrap();
+    let e = errors(&s);
+    assert!(has(&e, "ageing.base.roughness", "[0, 1]"), "{e:?}");
+    assert!(
+        has(&e, "ageing.base.layers[0].height_mm", "[-1, 1]"),
+        "{e:?}"
+    );
+    assert!(
+        has(&e, "ageing.base.layers[0].roughness", "[0, 1]"),
+        "{e:?}"
+    );
+    assert!(
+        has(&e, "ageing.psystems[0].maturation.roughness", "[0, 1]"),
+        "{e:?}"
+    );
 }

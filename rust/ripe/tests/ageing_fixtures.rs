@@ -29,15 +29,19 @@ fn every_shipped_species_ages_on_its_own_surface() {
         let species = ripe::presets::builtin(id).unwrap();
         let mut m = ripe::stages::ageing::Manager::new(&species, 5, 32)
             .unwrap_or_else(|e| panic!("{id}: {e}"));
-        m.seek(m.end_time()).unwrap();
         let b = ripe::stages::ageing::Bake::new(&species, 5, 32)
             .unwrap_or_else(|e| panic!("{id}: {e}"));
         let (mut al, mut h) = (vec![0u8; 32 * 32 * 4], vec![0u16; 32 * 32]);
-        b.composite(m.sim_time(), &mut al, &mut h).unwrap();
-        assert!(
-            al == m.albedo(),
-            "{id}: live and baked differ on the real surface"
-        );
+        // Colour, smoothness (alpha) and relief, at the start, midway and at the end.
+        let (t0, t1) = (m.start_time(), m.end_time());
+        for t in [t0, 0.5 * (t0 + t1), t1] {
+            m.seek(t).unwrap();
+            b.composite(m.sim_time(), &mut al, &mut h).unwrap();
+            assert!(
+                al == m.albedo() && h == m.height(),
+                "{id}: live and baked differ on the real surface at day {t}"
+            );
+        }
     }
 }
 

@@ -252,3 +252,136 @@ fn the_orange_is_orange_at_day_zero() {
         "day-0 orange has hue {hue:.1}° ({mean:?})"
     );
 }
+
+/// Species that are a variant of another preset (same skin): left out where species are
+/// compared with each other.
+const VARIANTS: [&str; 2] = ["granny_smith_growth", "beefsteak_tomato_misshapen"];
+
+/// Body texels of a `size²` atlas (the rows of chart 0).
+fn body_texels(size: u32) -> usize {
+    (ripe::stages::atlas::BODY_V_MAX * size as f32) as usize * size as usize
+}
+
+#[test]
+fn day_zero_normal_maps_are_not_flat_for_every_species() {
+    // The normal map exported at day 0 (generate's, from the start of the ageing) shows the
+    // skin's relief: pores, lenticels, ridges, rings. At least a fifth of the body's texels lean
+    // 1° or more away from (128, 128, 255), and the mean tilt is at least 1°; a flat map
+    // fails both. (A day-0 manager or bake shows exactly this relief: `ageing_bake`.)
+    // At generate's default size, 512².
+    let size = 512u32;
+    let mut flat = Vec::new();
+    for id in presets::ids() {
+        let sp = presets::builtin(id).unwrap();
+        let metric = ripe::stages::shape::surface_metric(&sp.shape, size).unwrap();
+        let prep =
+            ripe::PreparedAgeing::new(&sp.ageing, &metric, &ripe::Limits::default()).unwrap();
+        let h = prep.base().height.clone();
+        // Texel size as the exporters take it: the body's median step in mm.
+        let body = body_texels(size);
+        let mut mm: Vec<f32> = (0..body)
+            .map(|i| 0.5 * (metric.mm_per_texel_u[i] + metric.mm_per_texel_v[i]))
+            .collect();
+        mm.sort_by(f32::total_cmp);
+        let relief = 2.0 * sp.ageing.height_scale_mm / mm[mm.len() / 2];
+        let nm = ripe::export::png::normal_map_from_height(&h, size, relief).unwrap();
+        // Tilt of each texel's normal from the red and green channels (the blue one rounds
+        // every tilt under 5° to 255): `asin |(x, y)|`.
+        let tilts: Vec<f64> = nm[..body * 3]
+            .chunks_exact(3)
+            .map(|c| {
+                let (x, y) = (f64::from(c[0]) / 127.5 - 1.0, f64::from(c[1]) / 127.5 - 1.0);
+                libm::asin((x * x + y * y).sqrt().min(1.0)).to_degrees()
+            })
+            .collect();
+        let tilted = tilts.iter().filter(|&&t| t >= 1.0).count();
+        let mean_tilt = tilts.iter().sum::<f64>() / body as f64;
+        let share = tilted as f64 / body as f64;
+        let line = format!("{id}: {share:.3} of the body tilted, mean {mean_tilt:.2}°");
+        println!("{line}");
+        if share < 0.2 || mean_tilt < 1.0 {
+            flat.push(line);
+        }
+    }
+    assert!(flat.is_empty(), "day-0 normal maps nearly flat: {flat:?}");
+}
+
+/// Perceptual roughness per texel of an ageing albedo (alpha is the smoothness).
+fn roughness(albedo: &[u8]) -> Vec<f32> {
+    albedo
+        .chunks_exact(4)
+        .map(|p| f32::from(255 - p[3]) / 255.0)
+        .collect()
+}
+
+#[test]
+fn material_parameters_differ_between_species() {
+    // Each species' day-0 skin has its own gloss: mean roughness at least 0.02 from every other
+    // species' (a tomato is glossier than a pear, a carrot is matt), the spread across species
+    // at least 0.3; and where a species has lenticels, pores or a scar, its roughness varies
+    // over the skin (a roughness map, not one value).
+    let size = 64u32;
+    let body = body_texels(size);
+    let mut means: Vec<(&str, f32)> = Vec::new();
+    for id in presets::ids() {
+        let sp = presets::builtin(id).unwrap();
+        let bake = Bake::new(&sp, 1, size).unwrap();
+        let r = roughness(&bake.base_albedo()[..body * 4]);
+        let mean = r.iter().sum::<f32>() / body as f32;
+        let (lo, hi) = r
+            .iter()
+            .fold((1.0f32, 0.0f32), |(a, b), &x| (a.min(x), b.max(x)));
+        println!("{id}: roughness mean {mean:.3}, {lo:.3}..{hi:.3}");
+        assert!(hi - lo >= 0.1, "{id}: roughness {lo}..{hi} is one value");
+        if !VARIANTS.contains(&id) {
+            means.push((id, mean));
+        }
+    }
+    for (i, a) in means.iter().enumerate() {
+        for b in &means[i + 1..] {
+            assert!(
+                (a.1 - b.1).abs() >= 0.02,
+                "{} and {} have the same gloss ({:.3}, {:.3})",
+                a.0,
+                b.0,
+                a.1,
+                b.1
+            );
+        }
+    }
+    let (lo, hi) = means
+        .iter()
+        .fold((1.0f32, 0.0f32), |(a, b), m| (a.min(m.1), b.max(m.1)));
+    assert!(
+        hi - lo >= 0.3,
+        "species' roughness spans only {lo:.3}..{hi:.3}"
+    );
+}
+
+#[test]
+fn ageing_dulls_the_skin() {
+    // Over its run each species' skin loses gloss where it ages (rot, mould, drying, shrivel):
+    // at the end, at least 5 % of the body is rougher than at day 0 by more than 0.05, and
+    // nowhere is it glossier by more than 0.05 (no p-system polishes a fruit).
+    let size = 96u32;
+    let body = body_texels(size);
+    let mut bad = Vec::new();
+    for id in presets::ids() {
+        let sp = presets::builtin(id).unwrap();
+        let bake = Bake::new(&sp, 5, size).unwrap();
+        let n = (size * size) as usize;
+        let r0 = roughness(&bake.base_albedo()[..body * 4]);
+        let (mut al, mut h) = (vec![0u8; n * 4], vec![0u16; n]);
+        bake.composite(bake.end_time(), &mut al, &mut h).unwrap();
+        let r1 = roughness(&al[..body * 4]);
+        let duller = r0.iter().zip(&r1).filter(|(a, b)| **b > **a + 0.05).count();
+        let glossier = r0.iter().zip(&r1).filter(|(a, b)| **b < **a - 0.05).count();
+        let share = duller as f32 / body as f32;
+        let line = format!("{id}: {share:.3} of the body dulls, {glossier} texels glossier");
+        println!("{line}");
+        if share < 0.05 || glossier > 0 {
+            bad.push(line);
+        }
+    }
+    assert!(bad.is_empty(), "{bad:?}");
+}

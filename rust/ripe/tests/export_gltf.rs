@@ -18,8 +18,16 @@ fn textured_material(name: &str) -> Material {
         base_color_factor: [1.0; 4],
         base_color_png: Some(albedo),
         normal_png: Some(png::rgb8(16, 16, &normal).unwrap()),
+        metallic_roughness_png: Some(
+            png::rgb8(
+                16,
+                16,
+                &png::metallic_roughness_from_albedo(&support::checker(16)).unwrap(),
+            )
+            .unwrap(),
+        ),
         metallic: 0.0,
-        roughness: 0.6,
+        roughness: 1.0,
     }
 }
 

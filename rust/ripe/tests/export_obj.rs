@@ -12,7 +12,12 @@ fn tobj_reads_back_the_same_mesh() {
     let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("export_obj");
     std::fs::create_dir_all(&dir).unwrap();
     let obj = obj_text(&mesh, "granny smith 0", "item.mtl", "item").unwrap();
-    let mtl = mtl_text("item", "item_albedo.png", Some("item_normal.png"));
+    let mtl = mtl_text(
+        "item",
+        "item_albedo.png",
+        Some("item_normal.png"),
+        Some((0.4, "item_roughness.png")),
+    );
     ripe::export::write_file(&dir.join("item.obj"), obj.as_bytes()).unwrap();
     ripe::export::write_file(&dir.join("item.mtl"), mtl.as_bytes()).unwrap();
 
@@ -47,6 +52,13 @@ fn tobj_reads_back_the_same_mesh() {
         materials[0].normal_texture.as_deref(),
         Some("item_normal.png")
     );
+    // The PBR extension's roughness, which tobj keeps as unknown parameters.
+    let unknown = &materials[0].unknown_param;
+    assert_eq!(
+        unknown.get("map_Pr").map(String::as_str),
+        Some("item_roughness.png")
+    );
+    assert_eq!(unknown.get("Pr").map(String::as_str), Some("0.4"));
 }
 
 #[test]

@@ -195,9 +195,15 @@ impl Bake {
             .collect()
     }
 
-    /// The base texture, RGBA8.
+    /// The base texture, RGBA8 (alpha: smoothness, see [`super::base`]).
     pub fn base_albedo(&self) -> &[u8] {
-        &self.prep.base
+        &self.prep.base.albedo
+    }
+
+    /// The skin's relief before any ageing (`size²` values, encoded as [`Manager::height`]):
+    /// what a composite shows where no p-system covers a texel.
+    pub fn base_height(&self) -> &[u16] {
+        &self.prep.base.height
     }
 
     /// Arrival time in days per texel of p-system `k` (`f32::INFINITY`: never). Panics never;

@@ -5,26 +5,67 @@
 //! operator on sRGB values). PNG: the image covers the whole atlas and is sampled nearest at each
 //! texel centre. Noise in base layers is keyed by the field's `salt` only, so every item of a
 //! species shares its base texture (and a shader can share one base map).
+//!
+//! The material rides along: the skin's relief (`Σ height_mm × mask` over the layers: pores,
+//! lenticels, rings) becomes the day-0 height map, and its perceptual roughness (the base
+//! texture's `roughness`, each layer's blended over it with its mask) is stored as smoothness
+//! `round((1 − roughness) · 255)` in the albedo's alpha: the channel Unity's Standard and URP Lit
+//! shaders read with "Smoothness Source: Albedo Alpha", so every path that carries the albedo
+//! (live tiles, bakes, the C ABI) carries the gloss too. Exporters turn it back into glTF's
+//! `metallicRoughnessTexture` ([`smoothness_to_roughness`]) and write the albedo opaque.
 
 use crate::Limits;
 
+use super::composite::encode_height;
 use super::embedded::decode_png;
 use super::field::Compiled;
 use super::grid::Grid;
-use super::spec::BaseTexture;
+use super::spec::{BaseLayer, BaseTexture};
 
 /// Default base colour (sRGB) when a gradient has no keys.
 pub const DEFAULT_RGB: [f32; 3] = [0.5, 0.5, 0.5];
 
-/// Renders the base texture as RGBA8 (alpha 255) for `grid`.
-pub fn render(base: &BaseTexture, grid: &Grid, limits: &Limits) -> Result<Vec<u8>, String> {
+/// The base maps of a species at one size: what every item starts from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BaseMaps {
+    /// RGBA8, sRGB colour, alpha = smoothness `round((1 − roughness) · 255)`.
+    pub albedo: Vec<u8>,
+    /// The skin's relief, encoded as the manager's height map (32768 = undisplaced).
+    pub height: Vec<u16>,
+}
+
+/// Smoothness (albedo alpha) to glTF perceptual roughness, as a byte: `255 − alpha`.
+#[inline]
+pub fn smoothness_to_roughness(alpha: u8) -> u8 {
+    255 - alpha
+}
+
+/// Perceptual roughness in `[0, 1]` to the smoothness byte stored in the albedo's alpha.
+#[inline]
+pub fn roughness_to_smoothness(roughness: f32) -> u8 {
+    ((1.0 - roughness.clamp(0.0, 1.0)) * 255.0 + 0.5) as u8
+}
+
+/// Renders the base maps for `grid`; `height_units_per_mm` converts the layers' relief to
+/// height-map units (`32767 / height_scale_mm`).
+pub fn render(
+    base: &BaseTexture,
+    grid: &Grid,
+    height_units_per_mm: f32,
+    limits: &Limits,
+) -> Result<BaseMaps, String> {
     let n = grid.len();
     let mut out = vec![0u8; n * 4];
+    let mut height = vec![super::composite::HEIGHT_ZERO; n];
     match base {
-        BaseTexture::Procedural { gradient, layers } => {
-            let compiled: Vec<(Compiled, [f32; 3], f32)> = layers
+        BaseTexture::Procedural {
+            gradient,
+            layers,
+            roughness,
+        } => {
+            let compiled: Vec<(Compiled, &BaseLayer)> = layers
                 .iter()
-                .map(|l| Ok((Compiled::new(&l.mask, 0, limits)?, l.rgb, l.opacity)))
+                .map(|l| Ok((Compiled::new(&l.mask, 0, limits)?, l)))
                 .collect::<Result<_, String>>()?;
             let chans: Vec<Vec<[f32; 2]>> = (0..3)
                 .map(|c| gradient.iter().map(|k| [k.at, k.rgb[c]]).collect())
@@ -39,30 +80,48 @@ pub fn render(base: &BaseTexture, grid: &Grid, limits: &Limits) -> Result<Vec<u8
                         super::field::piecewise(&chans[ch], v)
                     };
                 }
-                for (mask, rgb, opacity) in &compiled {
-                    let a = opacity * mask.eval(u, v);
+                let (mut r, mut h) = (*roughness, 0.0f32);
+                for (mask, layer) in &compiled {
+                    let m = mask.eval(u, v);
+                    if m <= 0.0 {
+                        continue;
+                    }
+                    let a = layer.opacity * m;
                     if a > 0.0 {
-                        for ch in 0..3 {
-                            c[ch] += (rgb[ch] - c[ch]) * a;
+                        for (c, l) in c.iter_mut().zip(layer.rgb) {
+                            *c += (l - *c) * a;
                         }
+                    }
+                    h += layer.height_mm * m;
+                    if let Some(lr) = layer.roughness {
+                        r += (lr - r) * m;
                     }
                 }
                 let o = &mut out[i * 4..i * 4 + 4];
                 for ch in 0..3 {
                     o[ch] = (c[ch].clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
                 }
-                o[3] = 255;
+                o[3] = roughness_to_smoothness(r);
+                height[i] = encode_height(h * height_units_per_mm);
             }
         }
-        BaseTexture::Png { png_base64 } => {
+        BaseTexture::Png {
+            png_base64,
+            roughness,
+        } => {
             let img = decode_png(png_base64, limits)?;
             let s = grid.size as usize;
+            let alpha = roughness_to_smoothness(*roughness);
             for i in 0..n {
                 let (x, y) = (i % s, i / s);
                 let p = img.sample((x as f32 + 0.5) / s as f32, (y as f32 + 0.5) / s as f32);
-                out[i * 4..i * 4 + 4].copy_from_slice(&p);
+                out[i * 4..i * 4 + 3].copy_from_slice(&p[..3]);
+                out[i * 4 + 3] = alpha;
             }
         }
     }
-    Ok(out)
+    Ok(BaseMaps {
+        albedo: out,
+        height,
+    })
 }

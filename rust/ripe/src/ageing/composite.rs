@@ -1,14 +1,18 @@
 //! # The manager's blend (paper §III-B, Fig. 6): p-system layers over the base texture
 //!
-//! One texel at time `t`: start from the base colour and zero height; for each p-system in
-//! order, bottom first, if the texel is covered (`arrival ≤ t < departure`) read its maturation
-//! ramp at age `t − arrival` and blend colour and height over what is below with the ramp's
-//! opacity times the texel's coverage (`c ← c + (c_k − c)·α_k·cov_k`). The defect mask is the topmost covering p-system + 1.
+//! One texel at time `t`: start from the base colour, smoothness (the albedo's alpha) and relief
+//! (the base height map); for each p-system in order, bottom first, if the texel is covered
+//! (`arrival ≤ t < departure`) read its maturation ramp at age `t − arrival` and blend colour and
+//! height over what is below with the ramp's opacity times the texel's coverage
+//! (`c ← c + (c_k − c)·α_k·cov_k`), and the smoothness likewise where the p-system sets a
+//! roughness. A lesion's height replaces the pores under it as its opacity grows. The defect
+//! mask is the topmost covering p-system + 1.
 //!
 //! This one function serves the live manager (texels the step touched) and the baked composite
 //! (every texel, rows with no covered texel copied from the base), which is why the two agree
 //! byte for byte.
 
+use super::base::BaseMaps;
 use super::maturation::Ramp;
 
 /// Height value of an undisplaced texel.
@@ -35,15 +39,20 @@ pub struct LayerView<'a> {
 /// Blends texel `i` at time `t`: writes RGBA8 to `rgba`, returns `(height, defect)`.
 #[inline(always)]
 pub fn texel(
-    base: &[u8],
+    base: &BaseMaps,
     layers: &[LayerView<'_>],
     i: usize,
     t: f32,
     rgba: &mut [u8],
 ) -> (u16, u8) {
-    let b = &base[i * 4..i * 4 + 4];
-    let mut c = [f32::from(b[0]), f32::from(b[1]), f32::from(b[2])];
-    let mut h = 0.0f32;
+    let b = &base.albedo[i * 4..i * 4 + 4];
+    let mut c = [
+        f32::from(b[0]),
+        f32::from(b[1]),
+        f32::from(b[2]),
+        f32::from(b[3]),
+    ];
+    let mut h = f32::from(base.height[i]) - f32::from(HEIGHT_ZERO);
     let mut defect = 0u8;
     let mut any = false;
     for l in layers {
@@ -62,6 +71,9 @@ pub fn texel(
                 c[1] += (e[1] - c[1]) * al;
                 c[2] += (e[2] - c[2]) * al;
                 h += (e[4] - h) * al;
+                if let Some(sm) = l.ramp.smoothness() {
+                    c[3] += (sm - c[3]) * al;
+                }
             }
         }
     }
@@ -69,11 +81,12 @@ pub fn texel(
         rgba[0] = (c[0] + 0.5) as u8;
         rgba[1] = (c[1] + 0.5) as u8;
         rgba[2] = (c[2] + 0.5) as u8;
-        rgba[3] = b[3];
+        rgba[3] = (c[3] + 0.5) as u8;
+        (encode_height(h), defect)
     } else {
         rgba.copy_from_slice(b);
+        (base.height[i], defect)
     }
-    (encode_height(h), defect)
 }
 
 /// Height-map units (−32767…32767) to the stored `u16`.
@@ -103,7 +116,7 @@ pub fn tile_min(arrival: &[f32], size: usize) -> Vec<f32> {
 /// tile: tiles where no layer has arrived by `t` are copied from the base.
 #[allow(clippy::too_many_arguments)]
 pub fn rows(
-    base: &[u8],
+    base: &BaseMaps,
     layers: &[LayerView<'_>],
     tiles: Option<&[Vec<f32>]>,
     size: usize,
@@ -129,8 +142,8 @@ pub fn rows(
             let (o0, o1) = (r * size + x0, r * size + x1);
             if active.is_empty() {
                 albedo[o0 * 4..o1 * 4]
-                    .copy_from_slice(&base[(y * size + x0) * 4..(y * size + x1) * 4]);
-                height[o0..o1].fill(HEIGHT_ZERO);
+                    .copy_from_slice(&base.albedo[(y * size + x0) * 4..(y * size + x1) * 4]);
+                height[o0..o1].copy_from_slice(&base.height[y * size + x0..y * size + x1]);
                 if let Some(d) = defect.as_deref_mut() {
                     d[o0..o1].fill(0);
                 }

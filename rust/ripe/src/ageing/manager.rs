@@ -22,7 +22,7 @@ use std::sync::Arc;
 use crate::atlas::SurfaceMetric;
 use crate::{Error, Limits, Result, Species};
 
-use super::composite::{self, HEIGHT_ZERO, LayerView};
+use super::composite::{self, LayerView};
 use super::grid::Grid;
 use super::group::{Group, SeedEvent};
 use super::maturation::Ramp;
@@ -73,7 +73,7 @@ pub struct Prepared {
     pub(crate) spec: AgeingSpec,
     pub(crate) limits: Limits,
     pub(crate) grid: Grid,
-    pub(crate) base: Vec<u8>,
+    pub(crate) base: super::base::BaseMaps,
     pub(crate) ramps: Vec<Ramp>,
     pub(crate) order: Vec<usize>,
     pub(crate) total_steps: u64,
@@ -94,13 +94,13 @@ impl Prepared {
         v.field("ageing", |v| spec.validate(v, limits));
         v.finish()?;
         let grid = Grid::new(metric)?;
-        let base = super::base::render(&spec.base, &grid, limits).map_err(|m| {
+        let units = 32767.0 / spec.height_scale_mm;
+        let base = super::base::render(&spec.base, &grid, units, limits).map_err(|m| {
             Error::Invalid(vec![crate::SpecError {
                 path: "ageing.base".into(),
                 message: m,
             }])
         })?;
-        let units = 32767.0 / spec.height_scale_mm;
         let ramps = spec
             .psystems
             .iter()
@@ -131,6 +131,11 @@ impl Prepared {
     ) -> Result<Arc<Prepared>> {
         check_metric(size, metric)?;
         Prepared::new(spec, metric, &Limits::default())
+    }
+
+    /// The base maps every item starts from: albedo (alpha = smoothness) and relief.
+    pub fn base(&self) -> &super::base::BaseMaps {
+        &self.base
     }
 
     /// The spec this was built from.
@@ -340,8 +345,8 @@ impl Manager {
     /// Live ageing over shared [`Prepared`] data (cheap per item on a shelf).
     pub fn from_prepared(prep: &Arc<Prepared>, seed: u64) -> Result<Manager> {
         let mut m = Self::unrendered(prep, seed)?;
-        m.albedo = prep.base.clone();
-        m.height = vec![HEIGHT_ZERO; prep.grid.len()];
+        m.albedo = prep.base.albedo.clone();
+        m.height = prep.base.height.clone();
         m.defect = vec![0; prep.grid.len()];
         m.composite_all();
         Ok(m)

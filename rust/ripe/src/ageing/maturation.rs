@@ -21,6 +21,10 @@ pub struct Ramp {
     pub rgba8: Vec<[u8; 4]>,
     /// Height in mm per entry.
     pub height_mm: Vec<f32>,
+    /// Perceptual roughness of a covered texel, or `None` where the p-system keeps the gloss.
+    pub roughness: Option<f32>,
+    /// The smoothness it stands for on the albedo alpha's 0–255 scale (unused when `None`).
+    smoothness: f32,
     /// `[r, g, b]` in 0–255, opacity in [0, 1], height in height-map units, per entry.
     table: Vec<[f32; 5]>,
     /// Whether any entry has a non-zero opacity.
@@ -55,6 +59,10 @@ impl Ramp {
             duration_days: duration,
             rgba8,
             height_mm,
+            roughness: spec.roughness,
+            smoothness: spec
+                .roughness
+                .map_or(0.0, |r| (1.0 - r.clamp(0.0, 1.0)) * 255.0),
             table,
             visible,
             scale: if duration > 0.0 {
@@ -79,6 +87,13 @@ impl Ramp {
     #[inline]
     pub fn sample(&self, age_days: f32) -> &[f32; 5] {
         &self.table[self.index(age_days)]
+    }
+
+    /// The covered texels' smoothness on the 0–255 scale of the albedo's alpha, when the
+    /// p-system changes the gloss.
+    #[inline]
+    pub fn smoothness(&self) -> Option<f32> {
+        self.roughness.map(|_| self.smoothness)
     }
 
     /// Whether the p-system ever shows.
@@ -135,6 +150,7 @@ mod tests {
                     height_mm: -1.0,
                 },
             ],
+            roughness: Some(0.8),
         };
         let r = Ramp::new(&spec, 100.0);
         assert_eq!(r.duration_days, 2.0);
@@ -144,6 +160,11 @@ mod tests {
         assert_eq!(r.sample(9.0), &[0.0, 0.0, 255.0, 1.0, -100.0]);
         assert_eq!(r.rgba8[RAMP_LEN - 1], [0, 0, 255, 255]);
         assert!(r.visible());
+        assert!((r.smoothness().unwrap() - 51.0).abs() < 1e-3);
+        assert_eq!(
+            Ramp::new(&MaturationSpec::default(), 1.0).smoothness(),
+            None
+        );
         assert!(!Ramp::new(&MaturationSpec::default(), 1.0).visible());
     }
 }

@@ -23,6 +23,11 @@ pub const MAX_FIELD_DEPTH: usize = 8;
 pub const MAX_PSYSTEMS: usize = 16;
 /// Most simulation steps in one run (`(end − start) / time_step`).
 pub const MAX_STEPS: u64 = 1_000_000;
+/// Perceptual roughness (glTF §3.9.2) of a skin whose preset names none: a satin dielectric.
+pub const DEFAULT_ROUGHNESS: f32 = 0.5;
+/// Largest base-layer relief, in mm either way (a lenticel bump, a pore, a ridge): finer detail
+/// than the lesions' `height_mm`, which the height map's full scale also bounds.
+pub const MAX_RELIEF_MM: f32 = 1.0;
 /// Most keys in a gradient or maturation ramp.
 pub const MAX_KEYS: usize = 64;
 /// Most particles a p-system may place at its start.
@@ -57,6 +62,9 @@ fn default_jitter() -> f32 {
 }
 fn default_breaks() -> f32 {
     0.3
+}
+fn default_skin_roughness() -> f32 {
+    DEFAULT_ROUGHNESS
 }
 fn field_one() -> Field {
     Field::Constant { value: 1.0 }
@@ -115,11 +123,19 @@ pub enum BaseTexture {
         /// Layers blended on top in order. Default value: none.
         #[serde(default)]
         layers: Vec<BaseLayer>,
+        /// Perceptual roughness of the skin under the layers (glTF's `roughness`, `[0, 1]`:
+        /// 0 a mirror, 1 chalk); layers with a `roughness` blend over it. Default value: 0.5.
+        #[serde(default = "default_skin_roughness")]
+        roughness: f32,
     },
-    /// An embedded PNG in the atlas layout, resampled (nearest) to the texture size.
+    /// An embedded PNG in the atlas layout, resampled (nearest) to the texture size. Its alpha
+    /// channel is not used: the albedo's alpha carries the smoothness (see [`super::base`]).
     Png {
         /// The PNG file, base64 (standard alphabet, padding optional).
         png_base64: String,
+        /// Perceptual roughness of the whole skin, `[0, 1]`. Default value: 0.5.
+        #[serde(default = "default_skin_roughness")]
+        roughness: f32,
     },
 }
 
@@ -128,6 +144,7 @@ impl Default for BaseTexture {
         BaseTexture::Procedural {
             gradient: Vec::new(),
             layers: Vec::new(),
+            roughness: DEFAULT_ROUGHNESS,
         }
     }
 }
@@ -154,6 +171,14 @@ pub struct BaseLayer {
     /// Where the layer shows (0 none, 1 full). Default value: everywhere.
     #[serde(default = "field_one")]
     pub mask: Field,
+    /// Relief in mm added where the mask is 1 (times the mask elsewhere; the opacity does not
+    /// scale it): + a bump (lenticel, ridge), − a pit (pore), in `[−1, 1]`. Default value: 0.
+    #[serde(default)]
+    pub height_mm: f32,
+    /// Perceptual roughness blended over the skin's with the mask (not the opacity): dull
+    /// lenticels, a matt scar, a waxy patch; `[0, 1]`. Default value: none (gloss unchanged).
+    #[serde(default)]
+    pub roughness: Option<f32>,
 }
 
 /// A scalar function of chart-local `(u, v)` with values in `[0, 1]`: a mask, a probability map
@@ -396,6 +421,11 @@ pub struct MaturationSpec {
     /// Default value: none (the p-system is invisible).
     #[serde(default)]
     pub keys: Vec<MaturationKey>,
+    /// Perceptual roughness of a covered texel (`[0, 1]`), blended over the skin's with the
+    /// ramp's opacity times the coverage, as the colour: a rotting spot dulls (0.8–0.9), a
+    /// sugar spot barely. Default value: none (the layer leaves the gloss as it is).
+    #[serde(default)]
+    pub roughness: Option<f32>,
 }
 
 /// The look of a covered texel at one age.
@@ -525,7 +555,12 @@ fn lattice(v: &mut Validator, n: u32, limits: &Limits) {
 impl BaseTexture {
     fn validate(&self, v: &mut Validator, limits: &Limits) {
         match self {
-            BaseTexture::Procedural { gradient, layers } => {
+            BaseTexture::Procedural {
+                gradient,
+                layers,
+                roughness,
+            } => {
+                v.field("roughness", |v| unit(v, *roughness));
                 v.field("gradient", |v| {
                     if !v.length_in(gradient.len(), 0, MAX_KEYS) {
                         return;
@@ -553,11 +588,25 @@ impl BaseTexture {
                             v.field("rgb", |v| rgb(v, &l.rgb));
                             v.field("opacity", |v| unit(v, l.opacity));
                             v.field("mask", |v| l.mask.validate(v, limits, 0));
+                            v.field("height_mm", |v| {
+                                v.in_range(
+                                    f64::from(l.height_mm),
+                                    -f64::from(MAX_RELIEF_MM),
+                                    f64::from(MAX_RELIEF_MM),
+                                )
+                            });
+                            if let Some(r) = l.roughness {
+                                v.field("roughness", |v| unit(v, r));
+                            }
                         });
                     }
                 });
             }
-            BaseTexture::Png { png_base64 } => {
+            BaseTexture::Png {
+                png_base64,
+                roughness,
+            } => {
+                v.field("roughness", |v| unit(v, *roughness));
                 v.field("png_base64", |v| {
                     if let Err(e) = super::embedded::decode_png(png_base64, limits) {
                         v.error(e);
@@ -782,7 +831,10 @@ impl PSystemSpec {
                         });
                     });
                 }
-            })
+            });
+            if let Some(r) = self.maturation.roughness {
+                v.field("roughness", |v| unit(v, r));
+            }
         });
         if let Some(t) = &self.transition {
             v.field("transition", |v| {

@@ -40,9 +40,12 @@ pub struct Material {
     pub base_color_png: Option<Vec<u8>>,
     /// PNG bytes of a tangent-space normal map ([`super::png::normal_map_from_height`]), or `None`.
     pub normal_png: Option<Vec<u8>>,
+    /// PNG bytes of the `metallicRoughnessTexture` (roughness in G, metalness in B;
+    /// [`super::png::metallic_roughness_from_albedo`]), multiplied by the factors below, or `None`.
+    pub metallic_roughness_png: Option<Vec<u8>>,
     /// Metalness in `[0, 1]` (produce: 0).
     pub metallic: f32,
-    /// Perceptual roughness in `[0, 1]`.
+    /// Perceptual roughness in `[0, 1]` (the factor over the texture's green when there is one).
     pub roughness: f32,
 }
 
@@ -54,6 +57,7 @@ impl Material {
             base_color_factor: rgba,
             base_color_png: None,
             normal_png: None,
+            metallic_roughness_png: None,
             metallic: 0.0,
             roughness,
         }
@@ -314,6 +318,12 @@ pub fn to_glb(scene: &Scene) -> Result<Vec<u8>> {
         if let Some(png) = &m.base_color_png {
             pbr.insert(
                 "baseColorTexture".into(),
+                json!({ "index": texture(&mut bin, &mut images, png) }),
+            );
+        }
+        if let Some(png) = &m.metallic_roughness_png {
+            pbr.insert(
+                "metallicRoughnessTexture".into(),
                 json!({ "index": texture(&mut bin, &mut images, png) }),
             );
         }

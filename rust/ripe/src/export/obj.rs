@@ -73,8 +73,15 @@ pub fn obj_text(mesh: &Mesh, name: &str, mtl_file: &str, material: &str) -> Resu
 
 /// The MTL text of one material: a rough dielectric whose diffuse colour is the albedo PNG
 /// `albedo_file`, with an optional tangent-space normal map as `map_Bump` (read as a normal map
-/// by Blender's importer and as `normal_texture` by `tobj`).
-pub fn mtl_text(material: &str, albedo_file: &str, normal_file: Option<&str>) -> String {
+/// by Blender's importer and as `normal_texture` by `tobj`) and an optional roughness (mean,
+/// grey map) as the PBR extension's `Pr` / `map_Pr` (read by Blender's OBJ importer since 3.x;
+/// readers without the extension ignore both).
+pub fn mtl_text(
+    material: &str,
+    albedo_file: &str,
+    normal_file: Option<&str>,
+    roughness: Option<(f32, &str)>,
+) -> String {
     let mut s = String::new();
     let _ = writeln!(s, "# ripe {}", crate::VERSION);
     let _ = writeln!(s, "newmtl {}", one_word(material));
@@ -87,6 +94,10 @@ pub fn mtl_text(material: &str, albedo_file: &str, normal_file: Option<&str>) ->
     let _ = writeln!(s, "map_Kd {}", one_word(albedo_file));
     if let Some(n) = normal_file {
         let _ = writeln!(s, "map_Bump {}", one_word(n));
+    }
+    if let Some((r, file)) = roughness {
+        let _ = writeln!(s, "Pr {}", r.clamp(0.0, 1.0));
+        let _ = writeln!(s, "map_Pr {}", one_word(file));
     }
     s
 }

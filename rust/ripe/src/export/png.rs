@@ -64,6 +64,48 @@ pub fn gray16(width: u32, height: u32, values: &[u16]) -> Result<Vec<u8>> {
     encode(width, height, &bytes, ExtendedColorType::L16)
 }
 
+/// The albedo as shown in a file or a glTF base colour: RGBA8 with alpha 255. The ageing
+/// textures keep the skin's smoothness in the alpha channel (see [`crate::stages::ageing::base`]);
+/// [`metallic_roughness_from_albedo`] turns that into its own map.
+pub fn opaque_albedo(rgba: &[u8]) -> Vec<u8> {
+    let mut out = rgba.to_vec();
+    for px in out.chunks_exact_mut(4) {
+        px[3] = 255;
+    }
+    out
+}
+
+/// A glTF `metallicRoughnessTexture` (RGB8, glTF §3.9.2: roughness in green, metalness in blue)
+/// from an ageing albedo whose alpha is the smoothness: G = 255 − alpha, B = 0 (produce is not
+/// metal), R = 255 (the channel glTF leaves to occlusion maps packed alongside: none here).
+/// Errors: [`Error::Argument`] `rgba` not a whole number of texels.
+pub fn metallic_roughness_from_albedo(rgba: &[u8]) -> Result<Vec<u8>> {
+    if rgba.len() % 4 != 0 {
+        return Err(Error::argument(
+            "rgba",
+            format!(
+                "has {} bytes, not a whole number of RGBA8 texels",
+                rgba.len()
+            ),
+        ));
+    }
+    Ok(rgba
+        .chunks_exact(4)
+        .flat_map(|px| [255, 255 - px[3], 0])
+        .collect())
+}
+
+/// The roughness alone as 8-bit grey (`255 − alpha` of an ageing albedo), for OBJ's `map_Pr`.
+pub fn roughness_from_albedo(rgba: &[u8]) -> Vec<u8> {
+    rgba.chunks_exact(4).map(|px| 255 - px[3]).collect()
+}
+
+/// Encodes an 8-bit greyscale image (`width · height` values) as PNG.
+pub fn gray8(width: u32, height: u32, values: &[u8]) -> Result<Vec<u8>> {
+    check_len("values", values.len(), width, height, 1)?;
+    encode(width, height, values, ExtendedColorType::L8)
+}
+
 /// A tangent-space normal map (RGB8, `size²·3` bytes) from a square 16-bit height map.
 ///
 /// `relief` is the height, in texels, that the full 16-bit range stands for: the slope along `u`
@@ -118,6 +160,19 @@ mod tests {
             png,
             "same pixels, same bytes"
         );
+    }
+
+    #[test]
+    fn roughness_comes_from_the_albedo_alpha() {
+        let rgba = [10, 20, 30, 255, 40, 50, 60, 0, 1, 2, 3, 128];
+        assert_eq!(
+            metallic_roughness_from_albedo(&rgba).unwrap(),
+            vec![255, 0, 0, 255, 255, 0, 255, 127, 0]
+        );
+        assert_eq!(roughness_from_albedo(&rgba), vec![0, 255, 127]);
+        let o = opaque_albedo(&rgba);
+        assert!(o.chunks(4).all(|p| p[3] == 255) && o[..3] == rgba[..3]);
+        assert!(metallic_roughness_from_albedo(&rgba[..5]).is_err());
     }
 
     #[test]

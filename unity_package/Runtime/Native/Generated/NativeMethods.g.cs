@@ -435,6 +435,38 @@ namespace Ripe.Native
         internal static extern RipeStatus ripe_bake_copy_base_albedo(RipeBake bake, byte* @out, nuint out_len);
 
         /// <summary>
+        ///  Copies the skin's relief before any ageing (`size * size` values, encoded as
+        ///  `ripe_ageing_copy_height`: pores, lenticels, rings): what the baked shaders start from where
+        ///  no p-system covers a texel, and the height a composite shows there.
+        ///
+        ///  Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`; `INVALID_ARGUMENT` (misaligned `out`);
+        ///  `BUFFER_TOO_SMALL`. Nothing is written on failure.
+        ///
+        ///  Thread safety: any number of threads at once.
+        ///
+        ///  # Safety
+        ///  `out` must be NULL or point to `out_len` writable values.
+        /// </summary>
+        [DllImport(__DllName, EntryPoint = "ripe_bake_copy_base_height", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        internal static extern RipeStatus ripe_bake_copy_base_height(RipeBake bake, ushort* @out, nuint out_len);
+
+        /// <summary>
+        ///  Writes p-system `psystem`'s roughness into `*out_roughness`: the perceptual roughness
+        ///  (`[0, 1]`) it gives a covered texel, blended with the same weight as its colour (the ramp's
+        ///  opacity times the coverage), or `-1` when the p-system leaves the gloss as it is. The base
+        ///  roughness is in the base albedo's alpha as smoothness (`255 - alpha` = roughness × 255).
+        ///
+        ///  Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`; `INVALID_ARGUMENT` (`psystem`).
+        ///
+        ///  Thread safety: any number of threads at once.
+        ///
+        ///  # Safety
+        ///  `out_roughness` must be NULL or writable.
+        /// </summary>
+        [DllImport(__DllName, EntryPoint = "ripe_bake_ramp_roughness", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        internal static extern RipeStatus ripe_bake_ramp_roughness(RipeBake bake, uint psystem, float* out_roughness);
+
+        /// <summary>
         ///  Copies p-system `psystem`'s maturation ramp for a shader: `RIPE_RAMP_LEN` RGBA8 entries
         ///  (`4 * RIPE_RAMP_LEN` bytes into `rgba8`), `RIPE_RAMP_LEN` heights in mm (into `height_mm`),
         ///  and the age in days the ramp spans into `*out_duration_days`. A texel of age `a` reads entry
