@@ -5,6 +5,13 @@
 //
 //   mono RipeBench.exe [items=200] [size=256] [frames=900] [budget_ms=0.5] [preset=<first that ages>]
 //
+// Then the shelf path (AgeingMode.Hybrid, AgeingShelf): the items' bakes on the GPU, bruises on
+// native worker threads; paced at 90 Hz, one bruise a second on a random item at a random place.
+// Its timer surrounds what LiveShelfDriver does on the main thread each frame: Advance, Seed when
+// a bruise is due, Collect within 64 KiB, TileInfo and CopyTile of every collected tile into a
+// staging buffer (the CPU side of TileUpload.UploadPacked). Printed next to the all-live numbers
+// of the same run (unbudgeted, same speed, no bruises).
+//
 // What it cannot measure here: the GPU upload inside Texture2D.Apply and the shader's cost.
 
 using System;
@@ -52,6 +59,123 @@ static class Bench
         return v.Count == 0 ? 0 : v[Math.Min(v.Count - 1, (int)(p * v.Count))];
     }
 
+    static string Line(List<double> v, string unit)
+    {
+        if (v.Count == 0) return "n/a";
+        double mean = 0;
+        foreach (double x in v) mean += x;
+        mean /= v.Count;
+        var sorted = new List<double>(v);
+        sorted.Sort();
+        return string.Format(System.Globalization.CultureInfo.InvariantCulture, "mean {0:F3} {4}, p50 {1:F3}, p99 {2:F3}, max {3:F3}",
+            mean, sorted[sorted.Count / 2], sorted[Math.Min(sorted.Count - 1, (int)Math.Ceiling(0.99 * sorted.Count) - 1)], sorted[sorted.Count - 1], unit);
+    }
+
+    // The shelf path: see the file's header.
+    static unsafe void ShelfPath(Preset preset, int items, int size, int frames, double hz, double daysPerSecond, List<double> allLive)
+    {
+        const int Distinct = 8, BruiseEvery = 90, Budget = AgeingShelf.DefaultBudgetBytes;
+        var sw = Stopwatch.StartNew();
+        var distinct = new AgeingBake[Math.Min(Distinct, items)];
+        for (int i = 0; i < distinct.Length; i++) distinct[i] = AgeingBake.Create(preset, SeedMix.SlotSeed(1, i), size);
+        var bakes = new AgeingBake[items];
+        for (int i = 0; i < items; i++) bakes[i] = distinct[i % distinct.Length];
+        double bakeMs = sw.Elapsed.TotalMilliseconds;
+        double step = distinct[0].TimeStep;
+        using (var shelf = new AgeingShelf(bakes, 2))
+        {
+            foreach (AgeingBake b in distinct) b.Dispose();
+            var albedo = new byte[32 * 32 * 4];
+            var height = new ushort[32 * 32];
+            var staging = new byte[Budget];
+            var main = new List<double>(frames);
+            var quiet = new List<double>(frames); // frames neither seeding nor one after a seed
+            var worker = new List<double>(frames);
+            var bytes = new List<double>(frames);
+            var latency = new List<double>();
+            var pending = new List<KeyValuePair<int, int>>(); // (item, frame seeded)
+            var pendingDay = new List<double>();
+            var rng = new Random(14);
+            int offChart = 0, bruises = 0;
+            double workerBefore = shelf.Stats.WorkerMilliseconds;
+            var clock = new AgeingTimeline(0, daysPerSecond);
+            long frameTicks = (long)(Stopwatch.Frequency / hz);
+            long start = Stopwatch.GetTimestamp();
+            for (int f = 0; f < frames; f++)
+            {
+                long deadline = start + f * frameTicks;
+                while (Stopwatch.GetTimestamp() < deadline)
+                {
+                    long left = (deadline - Stopwatch.GetTimestamp()) * 1000 / Stopwatch.Frequency;
+                    if (left > 1) System.Threading.Thread.Sleep((int)(left - 1)); else System.Threading.Thread.SpinWait(100);
+                }
+                clock.Advance(1.0 / hz);
+                double day = clock.Day;
+                long t0 = Stopwatch.GetTimestamp();
+                shelf.Advance(day);
+                if (f % BruiseEvery == BruiseEvery / 2)
+                {
+                    int item = rng.Next(items);
+                    bruises++;
+                    try
+                    {
+                        shelf.Seed(item, AgeingManager.BruisePSystem, (float)rng.NextDouble(), 0.15f + 0.7f * (float)rng.NextDouble(), 0.006f);
+                        pending.Add(new KeyValuePair<int, int>(item, f));
+                        pendingDay.Add(day);
+                    }
+                    catch (RipeException e)
+                    {
+                        if (e.Error != RipeError.InvalidArgument) throw;
+                        offChart++; // a point between the atlas's charts
+                    }
+                }
+                int n = shelf.Collect(Budget);
+                long sent = 0;
+                for (int k = 0; k < n; k++)
+                {
+                    ShelfTileInfo t = shelf.TileInfo(k);
+                    shelf.CopyTile(k, albedo, height);
+                    int texels = t.Rect.Width * t.Rect.Height;
+                    Buffer.BlockCopy(albedo, 0, staging, 0, texels * 4);
+                    sent += texels * 6;
+                    // Bruise latency: the first tile of a bruised item showing the bruise's step (a
+                    // tile of an earlier bruise on the same item could count: items are drawn from
+                    // 200, so rarely).
+                    for (int p = pending.Count - 1; p >= 0; p--)
+                        if (pending[p].Key == t.Item && t.SimDay > pendingDay[p] - step - 1e-4)
+                        {
+                            latency.Add(f - pending[p].Value);
+                            pending.RemoveAt(p);
+                            pendingDay.RemoveAt(p);
+                        }
+                }
+                main.Add((Stopwatch.GetTimestamp() - t0) * 1000.0 / Stopwatch.Frequency);
+                int phase = f % BruiseEvery - BruiseEvery / 2;
+                if (phase != 0 && phase != 1) quiet.Add(main[main.Count - 1]);
+                double w = shelf.Stats.WorkerMilliseconds;
+                worker.Add(w - workerBefore);
+                workerBefore = w;
+                bytes.Add(sent);
+            }
+            string load = System.IO.File.Exists("/proc/loadavg") ? System.IO.File.ReadAllText("/proc/loadavg").Trim() : "?";
+            Console.WriteLine("shelf path (AgeingShelf, {0} items sharing {1} bakes made in {2:F0} ms, 2 worker threads, {3} KiB upload budget, paced at {4} Hz, {5} bruises, one a second, {6} off the charts; load average after: {7}):",
+                items, distinct.Length, bakeMs, Budget / 1024, hz, bruises, offChart, load);
+            Console.WriteLine("  main thread per frame:  " + Line(main, "ms"));
+            Console.WriteLine("  of which frames without a bruise seeded in them or the frame before (a seed's frame: validation; the next: its tiles, or its pass when no worker has started it): " + Line(quiet, "ms"));
+            Console.WriteLine("  worker time per frame:  " + Line(worker, "ms"));
+            Console.WriteLine("  bytes uploaded / frame: " + Line(bytes, "B"));
+            Console.WriteLine("  bruise → visible:       " + Line(latency, "frames") + " (" + pending.Count + " never seen)");
+            if (allLive != null)
+            {
+                Console.WriteLine("  all-live, same run (unbudgeted, no bruises): " + Line(allLive, "ms"));
+                double a = 0, h = 0;
+                foreach (double x in allLive) a += x;
+                foreach (double x in main) h += x;
+                Console.WriteLine("  main thread, all-live mean / shelf mean: {0:F0}×", (a / allLive.Count) / Math.Max(1e-9, h / main.Count));
+            }
+        }
+    }
+
     static int Main(string[] args)
     {
         int items = args.Length > 0 ? int.Parse(args[0]) : 200;
@@ -79,6 +203,7 @@ static class Bench
             // Live mode: set-up (not per frame), then frames with the budget and without.
             var sw = Stopwatch.StartNew();
             var live = new List<LiveItem>();
+            List<double> allLive = null;
             for (int i = 0; i < items; i++)
             {
                 var m = new AgeingManager(preset, SeedMix.SlotSeed(1, i), size);
@@ -121,6 +246,7 @@ static class Bench
                 double mean = 0;
                 foreach (double c in cost) mean += c;
                 mean /= cost.Count;
+                if (!budgeted && speed == DaysPerSecond) allLive = cost;
                 Console.WriteLine("live at " + speed + " days/s {0}: per frame median {1:F3} ms, p99 {2:F3} ms, mean {3:F3} ms; {4:F1} item updates a frame (an item refreshed every {8:F1} simulated days); {5:F0} changed texels copied a frame; {7} bytes allocated a frame; gen-0 GCs {6}",
                     budgeted ? "with a " + budget + " ms budget" : "unbudgeted (every item whose step changed, every frame)",
                     Median(cost), Percentile(cost, 0.99), mean, updates / (double)frames, rect / (double)frames, GC.CollectionCount(0) - gcBefore,
@@ -128,6 +254,7 @@ static class Bench
                     updates > 0 ? items / (updates / (double)frames) * speed / Hz : double.PositiveInfinity);
             }
             foreach (LiveItem it in live) it.Manager.Dispose();
+            ShelfPath(preset, items, size, frames, Hz, DaysPerSecond, allLive);
 
             // Baked mode: a bake per item once; per frame only the clock (one global shader float).
             sw.Restart();

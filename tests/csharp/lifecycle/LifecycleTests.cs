@@ -359,3 +359,106 @@ namespace Ripe.Tests.Lifecycle
         }
     }
 }
+
+namespace Ripe.Tests.Lifecycle
+{
+    [TestFixture]
+    public class HybridAgeingThroughTheLifecycle
+    {
+        [SetUp] public void Clean() { Fixture.Player(); }
+
+        const float Radius = 0.004f;
+
+        // The overlay's uploaded texels in every masked tile equal a full live manager of the same
+        // item and history (bruise at bruiseDay, shown at day): hybrid == live, through the upload.
+        static int AssertOverlay(ProduceItem item, int size, double bruiseDay, Vector2 uv, double day)
+        {
+            Texture2D albedo = Fixture.Get<Texture2D>(item.Surface, "_sessionAlbedo");
+            Texture2D height = Fixture.Get<Texture2D>(item.Surface, "_sessionHeight");
+            Texture2D mask = Fixture.Get<Texture2D>(item.Surface, "_sessionMask");
+            Assert.IsNotNull(albedo, "the first session tile made the overlay");
+            byte[] a = StandIn.GpuPixels(albedo), h = StandIn.GpuPixels(height), m = StandIn.GpuPixels(mask);
+            int n = mask.width, tiles = 0;
+            using (var live = new AgeingManager(RipeSession.Builtin(item.PresetId), item.Seed, size))
+            {
+                live.Seek(bruiseDay);
+                live.SeedParticles(AgeingManager.BruisePSystem, uv.x, uv.y, Radius);
+                live.Seek(day);
+                byte[] la = live.Albedo();
+                ushort[] lh = live.Height();
+                for (int t = 0; t < n * n; t++)
+                {
+                    if (m[t * 4] != 255) continue;
+                    tiles++;
+                    int x0 = (t % n) * 32, y0 = (t / n) * 32;
+                    for (int y = y0; y < Math.Min(size, y0 + 32); y++)
+                        for (int x = x0; x < Math.Min(size, x0 + 32); x++)
+                        {
+                            int i = y * size + x;
+                            for (int c = 0; c < 4; c++) Assert.AreEqual(la[i * 4 + c], a[i * 4 + c], "albedo texel (" + x + ", " + y + ") of tile " + t);
+                            Assert.AreEqual(lh[i], BitConverter.ToUInt16(h, 2 * i), "height texel (" + x + ", " + y + ")");
+                        }
+                }
+            }
+            return tiles;
+        }
+
+        [Test]
+        public void ABruiseOnAHybridItemUploadsOnlyItsTilesAndEqualsLiveAgeing()
+        {
+            const int Size = 96;
+            var go = new GameObject("Clock");
+            go.SetActive(false);
+            AgeingClock clock = go.AddComponent<AgeingClock>();
+            Fixture.Set(clock, "daysPerSecond", 2f);
+            go.SetActive(true);
+            ShelfSpawner s = Fixture.Spawner(2, 1, AgeingMode.Hybrid, Size);
+            StandIn.Frame();
+            Assert.AreEqual(2, s.Items.Count);
+            ProduceItem item = s.Items[0];
+            Assert.AreEqual(AgeingMode.Hybrid, item.Surface.Mode);
+            Assert.AreEqual(2, clock.Shelves.Count, "both items registered with the clock's shelves");
+            StandIn.DeltaTime = 0.5f;
+            long before = TileUpload.UploadedBytes;
+            for (int f = 0; f < 4; f++) StandIn.Frame();
+            Assert.AreEqual(1, clock.Shelves.ShelfCount, "one native shelf for the spawner's items (one start day)");
+            Assert.AreEqual(before, TileUpload.UploadedBytes, "without session events nothing is uploaded: the shader shows the bake");
+            Assert.AreEqual(0L, clock.Shelves.LastBytes);
+
+            // A bruise, the clock paused so that the tiles show the bruise's own day.
+            clock.Paused = true;
+            double bruiseDay = clock.Day;
+            var uv = new Vector2(0.4f, 0.6f);
+            Assert.IsTrue(item.StartBruise(uv, Radius));
+            clock.Shelves.WaitIdle();
+            StandIn.Frame();
+            Assert.Greater(clock.Shelves.LastTiles, 0, "the bruise's tiles came with the next frame's collect");
+            Assert.Greater(clock.Shelves.LastBytes, 0L);
+            Assert.Less(clock.Shelves.LastBytes, (long)Size * Size * 6, "tiles, not the whole textures");
+            int tiles = AssertOverlay(item, Size, bruiseDay, uv, bruiseDay);
+            Assert.AreEqual(clock.Shelves.LastTiles, tiles, "one mask texel per uploaded tile");
+            Assert.IsNull(Fixture.Get<Texture2D>(s.Items[1].Surface, "_sessionAlbedo"), "an item without events gets no overlay");
+            StandIn.Frame();
+            Assert.AreEqual(0L, clock.Shelves.LastBytes, "nothing changed: nothing uploaded");
+
+            // Later, then back before the bruise: exact either way.
+            clock.JumpToDay(bruiseDay + 1.0);
+            clock.Shelves.Tick(clock.Day); // hand the jump over now; the frame below collects
+            clock.Shelves.WaitIdle();
+            StandIn.Frame();
+            AssertOverlay(item, Size, bruiseDay, uv, bruiseDay + 1.0);
+            clock.JumpToDay(bruiseDay - 0.5);
+            clock.Shelves.Tick(clock.Day);
+            clock.Shelves.WaitIdle();
+            StandIn.Frame();
+            AssertOverlay(item, Size, bruiseDay, uv, bruiseDay - 0.5);
+
+            // Screen share: visible renderers count, hidden ones make the item out of view.
+            Assert.AreEqual(1f, item.Surface.ScreenShare(null), "visible, no camera: share 1");
+            foreach (Renderer r in Fixture.Get<Renderer[]>(item.Surface, "_renderers")) StandIn.Hidden.Add(r);
+            Assert.AreEqual(0f, item.Surface.ScreenShare(null), "no renderer visible: out of view");
+            StandIn.Hidden.Clear();
+            Assert.IsEmpty(StandIn.LogsOf("Error"));
+        }
+    }
+}

@@ -9,7 +9,7 @@ using System.Reflection;
 namespace UnityEngine
 {
     /// <summary>Drives the stand-in like Unity's player loop would.</summary>
-    public static class StandIn
+    public static partial class StandIn
     {
         internal static readonly System.Diagnostics.Stopwatch Clock = System.Diagnostics.Stopwatch.StartNew();
         static readonly List<GameObject> s_Objects = new List<GameObject>();

@@ -3,9 +3,11 @@
 // what they trigger) runs on native worker threads the shelf owns, composited over the bake in
 // 32 × 32 tiles, byte for byte what a live manager of the same history shows. Each frame the main
 // thread calls Advance (the scene day), Seed when a participant bruised an item, and Collect with
-// its upload budget; the tiles Collect hands out (largest items first; a tile that waits gains
-// rank and one that waited 36 frames goes first, so none starves) are read with TileInfo and
-// CopyTile and uploaded over the baked texture. Items out of view (priority 0) upload last and
+// its upload budget; the tiles Collect hands out (the longest-waiting tile first once it waited
+// 36 frames, so none starves; then a new bruise's tiles, so it shows at once; then largest items
+// first, a waiting tile gaining rank) are read with TileInfo and CopyTile and uploaded over the
+// baked texture. A bruise no worker has started by the next frame's Collect is run by that
+// Collect on the calling thread, so it shows by then even when the workers are busy. Items out of view (priority 0) upload last and
 // step every 8th frame. One thread at a time per shelf (the native side reports misuse as Busy).
 
 using System;

@@ -27,6 +27,12 @@
 // serves every format and no variant is needed. RHalf keeps 11 bits near 0.5: steps of 32 units,
 // 2 µm at the default 2 mm full scale.
 //
+// Hybrid items (baked base, live events): where the session mask (one RGBA8 texel per 32 × 32
+// tile, red 1 = the tile holds a session tile) is set, the session overlay's albedo (RGBA8, raw
+// sRGB bytes like the base) and height (the live height map's format) replace the baked composite:
+// those tiles were composited on the CPU over the same bake with the session's bruises, at the
+// simulation's last step. Unbound, the mask is black: no overlay.
+//
 // Bump: Mikkelsen, "Bump Mapping Unparametrized Surfaces on the GPU" (2010): the surface gradient
 // of the height from screen-space derivatives; no tangent frame needed.
 //
@@ -47,6 +53,9 @@ RIPE_TEX2D(_RipeArrival);
 RIPE_TEX2D(_RipeDeparture);
 RIPE_TEX2D(_RipeCoverage);
 RIPE_TEX2D(_RipeRamps);
+RIPE_TEX2D(_RipeSessionAlbedo);
+RIPE_TEX2D(_RipeSessionHeight);
+RIPE_TEX2D(_RipeSessionMask);
 
 CBUFFER_START(UnityPerMaterial)
     float4 _RipeArrival_TexelSize;
@@ -143,6 +152,11 @@ RipeSurface RipeSurfaceAt(float2 uv, float3 normalWS, float3 positionWS)
     // The base map is linear (raw sRGB bytes); blend as the CPU does, then linearise where the
     // project lights in linear space.
     float4 baked = RipeBakedTexel(uv, RIPE_SAMPLE(_RipeAlbedo, uv).rgb, _RipeSceneDay + _RipeStartDay, _RipeTime, _RipeRampDays);
+    if (RIPE_SAMPLE_POINT(_RipeSessionMask, uv).r > 0.5)
+    {
+        baked.rgb = RIPE_SAMPLE_POINT(_RipeSessionAlbedo, uv).rgb * 255.0;
+        baked.w = RipeDecodeHeight(RIPE_SAMPLE_POINT(_RipeSessionHeight, uv).r);
+    }
     s.albedo = baked.rgb / 255.0;
     #if !defined(UNITY_COLORSPACE_GAMMA)
     s.albedo = RIPE_SRGB_TO_LINEAR(s.albedo);

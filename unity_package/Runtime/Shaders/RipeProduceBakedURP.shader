@@ -13,6 +13,9 @@ Shader "Ripe/URP/Produce Baked"
         [HideInInspector] _RipeRamps ("Baked ramps", 2D) = "black" {}
         [HideInInspector] _RipeTime ("Baked time axis", Vector) = (0, 0, 0, 0)
         [HideInInspector] _RipeRampDays ("Baked ramp lengths", Vector) = (0, 0, 0, 0)
+        [HideInInspector] _RipeSessionAlbedo ("Session tiles' albedo (hybrid)", 2D) = "white" {}
+        [HideInInspector] _RipeSessionHeight ("Session tiles' height (hybrid)", 2D) = "gray" {}
+        [HideInInspector] _RipeSessionMask ("Session tile mask (hybrid)", 2D) = "black" {}
         _RipeHeightScaleMm ("Height full scale (mm)", Float) = 2
         _RipeBumpStrength ("Bump strength", Range(0, 4)) = 1
         _RipeStartDay ("Start day", Float) = 0

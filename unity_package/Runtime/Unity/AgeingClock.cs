@@ -24,8 +24,12 @@ namespace Ripe
         [Tooltip("Main-thread time live ageing may spend per frame, in milliseconds, across all items.")]
         [SerializeField] float frameBudgetMilliseconds = (float)LiveAgeingScheduler.DefaultBudgetMilliseconds;
 
+        [Tooltip("Hybrid items: bytes of session tiles uploaded per frame at most, over all items.")]
+        [SerializeField] int uploadBudgetBytes = AgeingShelf.DefaultBudgetBytes;
+
         AgeingTimeline _timeline;
         LiveAgeingScheduler _scheduler;
+        LiveShelfDriver _shelves;
 
         /// <summary>The global shader property holding the scene's day (baked ageing reads it).</summary>
         public static readonly int SceneDayProperty = Shader.PropertyToID("_RipeSceneDay");
@@ -38,6 +42,9 @@ namespace Ripe
 
         /// <summary>The live-ageing scheduler that surfaces register with.</summary>
         public LiveAgeingScheduler Scheduler { get { Init(); return _scheduler; } }
+
+        /// <summary>The native shelves of the hybrid items (AgeingMode.Hybrid) that register with it.</summary>
+        public LiveShelfDriver Shelves { get { Init(); return _shelves; } }
 
         /// <summary>The scene's simulated day.</summary>
         public double Day { get { return Timeline.Day; } }
@@ -70,6 +77,7 @@ namespace Ripe
             if (_timeline != null) return;
             _timeline = new AgeingTimeline(startDay, daysPerSecond) { Paused = startPaused };
             _scheduler = new LiveAgeingScheduler(256) { BudgetMilliseconds = frameBudgetMilliseconds };
+            _shelves = new LiveShelfDriver { BudgetBytes = System.Math.Max(AgeingShelf.TileBytes, uploadBudgetBytes) };
         }
 
         void OnEnable()
@@ -89,6 +97,12 @@ namespace Ripe
             _timeline.Advance(Time.unscaledDeltaTime);
             Shader.SetGlobalFloat(SceneDayProperty, (float)_timeline.Day);
             _scheduler.Tick(_timeline.Day);
+            _shelves.Tick(_timeline.Day);
+        }
+
+        void OnDestroy()
+        {
+            if (_shelves != null) _shelves.Dispose();
         }
     }
 }

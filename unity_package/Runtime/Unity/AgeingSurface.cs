@@ -9,6 +9,10 @@
 // working); the shader reads the scene's day from a global property the clock sets once a frame. No CPU work per item per frame, no native call per frame.
 // Baked from assets: a layout's bake (BakedVariant) supplies those textures and values, made in
 // the editor by the same native calls; the material values are the same and nothing is native.
+// Hybrid: baked as above, plus what the session adds (bruises) on the clock's LiveShelfDriver:
+// native worker threads composite the bruised tiles over the bake, and only those 32 × 32 tiles
+// are uploaded into a session overlay (albedo, height, and a mask of one texel per tile) that the
+// baked shader shows instead of its own composite where the mask is set.
 
 using Unity.Collections;
 using Unity.Collections.LowLevel.Unsafe;
@@ -41,12 +45,23 @@ namespace Ripe
         public static readonly int RampDaysProperty = Shader.PropertyToID("_RipeRampDays");
         /// <summary>The item's start day, on the item's material (MaterialBinding).</summary>
         public static readonly int StartDayProperty = Shader.PropertyToID("_RipeStartDay");
+        /// <summary>Hybrid mode: session tiles' albedo (RGBA32, raw sRGB bytes as the baked base).</summary>
+        public static readonly int SessionAlbedoProperty = Shader.PropertyToID("_RipeSessionAlbedo");
+        /// <summary>Hybrid mode: session tiles' height (the live height map's format and encoding).</summary>
+        public static readonly int SessionHeightProperty = Shader.PropertyToID("_RipeSessionHeight");
+        /// <summary>Hybrid mode: one texel per 32 × 32 tile, red 1 where the overlay holds a session tile.</summary>
+        public static readonly int SessionMaskProperty = Shader.PropertyToID("_RipeSessionMask");
+
+        /// <summary>Edge of a session tile in texels.</summary>
+        public const int SessionTileEdge = 32;
 
         AgeingMode _mode;
         float _startDay;
         AgeingManager _manager;
         AgeingBake _bake;
         Texture2D _albedo, _height, _arrival, _departure, _coverage, _ramps;
+        Texture2D _sessionAlbedo, _sessionHeight, _sessionMask;
+        bool _shelfRegistered;
         Renderer[] _renderers;
         bool _texturesFromAssets; // a layout's baked textures: shared assets, never destroyed here
         double _shownDay = -1;
@@ -78,7 +93,7 @@ namespace Ripe
             _mode = mode;
             _startDay = startDay;
             _renderers = renderers;
-            if (mode == AgeingMode.Baked)
+            if (mode == AgeingMode.Baked || mode == AgeingMode.Hybrid)
             {
                 _bake = premade as AgeingBake ?? AgeingBake.Create(RipeSession.Preparation(preset, size), seed);
                 // The base is kept as raw sRGB bytes (linear texture): the shader blends as the CPU does.
@@ -112,6 +127,7 @@ namespace Ripe
                 MaterialBinding.Baked(renderers, _albedo, _arrival, _departure, _coverage, _ramps,
                     new Vector4(_bake.StartDay, 1f, _bake.EndDay, System.Math.Min(_bake.LayerCount, AgeingBake.MaxShaderLayers)),
                     RampDays(_bake), _bake.HeightScaleMm, startDay);
+                if (mode == AgeingMode.Hybrid) RegisterHybrid();
                 return;
             }
             _manager = premade as AgeingManager ?? new AgeingManager(RipeSession.Preparation(preset, size), seed);
@@ -153,6 +169,8 @@ namespace Ripe
         /// surface; false in baked or frozen mode (a bake is a fixed recording) and where (u, v) lies on no ageing chart (a stalk or sepal).</summary>
         public bool StartBruise(float u, float v, float radius)
         {
+            if (_mode == AgeingMode.Hybrid)
+                return _shelfRegistered && _clock != null && _clock.Shelves.Seed(this, u, v, radius);
             if (_mode != AgeingMode.Live || _manager == null) return false;
             try
             {
@@ -192,6 +210,8 @@ namespace Ripe
         public void Release()
         {
             Unregister();
+            UnregisterHybrid();
+            _clock = null;
             if (_manager != null) { _manager.Dispose(); _manager = null; }
             if (_bake != null) { _bake.Dispose(); _bake = null; }
             if (_texturesFromAssets)
@@ -205,6 +225,9 @@ namespace Ripe
             DestroyTexture(ref _departure);
             DestroyTexture(ref _coverage);
             DestroyTexture(ref _ramps);
+            DestroyTexture(ref _sessionAlbedo);
+            DestroyTexture(ref _sessionHeight);
+            DestroyTexture(ref _sessionMask);
             _shownDay = -1;
             _tracker = null;
         }
@@ -253,6 +276,92 @@ namespace Ripe
             t = null;
         }
 
+        /// <summary>Hybrid mode: the native bake the item's shelf is made from (null otherwise).</summary>
+        internal AgeingBake NativeBake { get { return _mode == AgeingMode.Hybrid ? _bake : null; } }
+
+        /// <summary>The item's start day (its age at scene day 0).</summary>
+        public float StartDay { get { return _startDay; } }
+
+        /// <summary>The item's share of the view of <paramref name="camera"/>, 0 to 1: its
+        /// bounds' angular size squared over the field of view's; 0 when no renderer of it is
+        /// visible, 1 without a camera.</summary>
+        public float ScreenShare(Camera camera)
+        {
+            if (_renderers == null || _renderers.Length == 0) return 0f;
+            bool visible = false;
+            foreach (Renderer r in _renderers)
+                if (r != null && r.isVisible) { visible = true; break; }
+            if (!visible) return 0f;
+            if (camera == null) return 1f;
+            Bounds b = _renderers[0].bounds;
+            float d = (b.center - camera.transform.position).magnitude;
+            float half = (float)System.Math.Tan(camera.fieldOfView * 0.5f * Mathf.Deg2Rad) * System.Math.Max(d, 1e-3f);
+            float share = b.extents.magnitude / half;
+            return System.Math.Min(1f, share * share);
+        }
+
+        /// <summary>Hybrid mode: uploads one session tile (tightly packed RGBA8 albedo and u16
+        /// height, row 0 at v = 0) into the overlay and sets its mask texel; returns the bytes of
+        /// mask sent (the tile's own bytes are counted by TileUpload).</summary>
+        internal unsafe long UploadSessionTile(PixelRect rect, byte[] albedo, ushort[] height)
+        {
+            if (_sessionAlbedo == null) MakeOverlay();
+            long bytes = 0;
+            if (TileUpload.TilesSupported)
+            {
+                fixed (byte* a = albedo)
+                fixed (ushort* h = height)
+                    TileUpload.UploadPacked(rect, a, h, _sessionAlbedo, _sessionHeight);
+            }
+            else
+            {
+                TileUpload.UploadPackedWhole(rect, albedo, height, _sessionAlbedo, _sessionHeight);
+            }
+            int n = _sessionMask.width;
+            int index = (rect.Y / SessionTileEdge) * n + rect.X / SessionTileEdge;
+            NativeArray<byte> mask = _sessionMask.GetPixelData<byte>(0);
+            if (mask[index * 4] != 255)
+            {
+                mask[index * 4] = 255;
+                _sessionMask.Apply(false);
+                bytes += (long)n * n * 4;
+            }
+            return bytes;
+        }
+
+        void MakeOverlay()
+        {
+            int size = _albedo.width;
+            int n = (size + SessionTileEdge - 1) / SessionTileEdge;
+            bool keepCpu = !TileUpload.TilesSupported;
+            _sessionAlbedo = NewTexture(size, size, TextureFormat.RGBA32, true, "session albedo");
+            _sessionAlbedo.filterMode = FilterMode.Point;
+            _sessionHeight = NewTexture(size, size, TileUpload.HeightFormat(), true, "session height");
+            _sessionHeight.filterMode = FilterMode.Point;
+            _sessionMask = NewTexture(n, n, TextureFormat.RGBA32, true, "session tiles");
+            _sessionMask.filterMode = FilterMode.Point;
+            NativeArray<byte> mask = _sessionMask.GetPixelData<byte>(0);
+            for (int i = 0; i < mask.Length; i++) mask[i] = 0;
+            _sessionMask.Apply(false);
+            // The overlay's texels are read only where the mask is set, after their tile came.
+            _sessionAlbedo.Apply(false, !keepCpu);
+            _sessionHeight.Apply(false, !keepCpu);
+            MaterialBinding.SessionOverlay(_renderers, _sessionAlbedo, _sessionHeight, _sessionMask);
+        }
+
+        void RegisterHybrid()
+        {
+            _clock = AgeingClock.Active;
+            if (_clock != null) { _clock.Shelves.Add(this); _shelfRegistered = true; }
+            else Debug.LogWarning("Ripe: no AgeingClock is enabled in the scene, so " + name + " shows its bake without session events (add one, or enable it before the items)", this);
+        }
+
+        void UnregisterHybrid()
+        {
+            if (_shelfRegistered && _clock != null) _clock.Shelves.Remove(this);
+            _shelfRegistered = false;
+        }
+
         void Register()
         {
             _clock = AgeingClock.Active;
@@ -263,7 +372,7 @@ namespace Ripe
         void Unregister()
         {
             if (_clock != null) _clock.Scheduler.Remove(this);
-            _clock = null;
+            if (!_shelfRegistered) _clock = null;
         }
 
         void OnEnable()
@@ -271,6 +380,7 @@ namespace Ripe
             if (_manager != null && _mode == AgeingMode.Live && _clock == null) Register();
         }
 
+        // A hybrid item stays on its shelf while disabled (its session events are kept).
         void OnDisable() { Unregister(); }
 
         void OnDestroy() { Release(); }

@@ -45,6 +45,17 @@ namespace Ripe
             }
         }
 
+        /// <summary>Hybrid ageing: the session overlay over the bake (albedo, height, tile mask).</summary>
+        public static void SessionOverlay(Renderer[] renderers, Texture albedo, Texture height, Texture mask)
+        {
+            foreach (Material m in Materials(renderers))
+            {
+                m.SetTexture(AgeingSurface.SessionAlbedoProperty, albedo);
+                m.SetTexture(AgeingSurface.SessionHeightProperty, height);
+                m.SetTexture(AgeingSurface.SessionMaskProperty, mask);
+            }
+        }
+
         // Each distinct shared material once (an item's LOD renderers share one).
         static System.Collections.Generic.List<Material> Materials(Renderer[] renderers)
         {

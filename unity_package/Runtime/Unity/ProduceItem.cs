@@ -15,6 +15,9 @@ namespace Ripe
         Baked = 1,
         /// <summary>The texture stays at the start day.</summary>
         Frozen = 2,
+        /// <summary>Baked base, live events: the shader evaluates the bake; bruises run on native
+        /// worker threads (the clock's LiveShelfDriver) and only their tiles are uploaded.</summary>
+        Hybrid = 3,
     }
 
     /// <summary>One generated item: builds its meshes (with a LODGroup), material and ageing surface.</summary>

@@ -66,7 +66,7 @@ namespace Ripe
         /// editor a missing asset falls back to Shader.Find.</summary>
         public static Material MaterialFor(AgeingMode mode, bool urp)
         {
-            bool baked = mode == AgeingMode.Baked;
+            bool baked = mode == AgeingMode.Baked || mode == AgeingMode.Hybrid;
             string path = baked ? (urp ? ProduceBakedUrpMaterial : ProduceBakedMaterial) : (urp ? ProduceUrpMaterial : ProduceMaterial);
             Material m = Resources.Load<Material>(path);
             if (m != null) return m;

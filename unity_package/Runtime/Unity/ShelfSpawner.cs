@@ -179,7 +179,7 @@ namespace Ripe
         {
             var made = new System.IDisposable[seeds.Length];
             AgeingPreparation prep = RipeSession.Preparation(preset, textureSize);
-            bool baked = ageing == AgeingMode.Baked;
+            bool baked = ageing == AgeingMode.Baked || ageing == AgeingMode.Hybrid; // hybrid items start from their bake
             try
             {
                 System.Threading.Tasks.Parallel.For(0, seeds.Length, i =>

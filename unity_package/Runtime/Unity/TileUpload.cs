@@ -161,6 +161,35 @@ namespace Ripe
             UploadedTiles++;
         }
 
+        /// <summary>The fall-back of <see cref="UploadPacked"/> where textures cannot be copied:
+        /// writes the tightly packed texels of <paramref name="rect"/> into the readable textures and
+        /// applies them whole (counted whole).</summary>
+        public static void UploadPackedWhole(PixelRect rect, byte[] albedoTexels, ushort[] heightTexels, Texture2D albedo, Texture2D height)
+        {
+            if (rect.IsEmpty) return;
+            int size = albedo.width;
+            if (!rect.Inside(size) || height.width != size)
+                throw new System.ArgumentOutOfRangeException("rect", rect, "the rectangle leaves the " + size + "² textures");
+            NativeArray<byte> a = albedo.GetPixelData<byte>(0);
+            for (int y = 0; y < rect.Height; y++)
+                for (int x = 0; x < rect.Width * 4; x++)
+                    a[((rect.Y + y) * size + rect.X) * 4 + x] = albedoTexels[y * rect.Width * 4 + x];
+            if (height.format == TextureFormat.R16)
+            {
+                NativeArray<ushort> h = height.GetPixelData<ushort>(0);
+                for (int y = 0; y < rect.Height; y++)
+                    for (int x = 0; x < rect.Width; x++)
+                        h[(rect.Y + y) * size + rect.X + x] = heightTexels[y * rect.Width + x];
+            }
+            else
+            {
+                WriteHeightAt(heightTexels, rect, size, height);
+            }
+            albedo.Apply(false);
+            height.Apply(false);
+            UploadedBytes += (long)size * size * (4 + HeightBytes(height.format));
+        }
+
         static ushort[] PackedHeight(AgeingManager manager, PixelRect rect)
         {
             var values = new ushort[rect.Area];
