@@ -59,6 +59,31 @@
 #define RIPE_MAX_THREADS 256
 
 /**
+ * `RipeGrade` class: "Extra" Class.
+ */
+#define RIPE_CLASS_EXTRA 0
+
+/**
+ * `RipeGrade` class: Class I.
+ */
+#define RIPE_CLASS_I 1
+
+/**
+ * `RipeGrade` class: Class II.
+ */
+#define RIPE_CLASS_II 2
+
+/**
+ * `RipeGrade` class: meets none of the classes.
+ */
+#define RIPE_CLASS_OUT_OF_GRADE 3
+
+/**
+ * Most days one `ripe_grade` call grades.
+ */
+#define RIPE_MAX_GRADE_DAYS 4096
+
+/**
  * Most live handles of one type (presets, meshes, managers or bakes) at once; past it a call
  * that makes one returns `RIPE_STATUS_LIMIT`.
  */
@@ -363,6 +388,97 @@ typedef struct RipeMesh {
      */
     uint64_t id;
 } RipeMesh;
+
+/**
+ * The item found for a calibrated level: what replays it without the level machinery
+ * (`ripe_mesh_generate(preset, item_seed, deformity, ...)` gives its meshes).
+ */
+typedef struct RipeLevelItem {
+    /**
+     * The seed asked for.
+     */
+    uint64_t seed;
+    /**
+     * The seed the item is generated with (the asked seed redrawn `redraw` times).
+     */
+    uint64_t item_seed;
+    /**
+     * Which redraw gave the item (0: the seed itself).
+     */
+    uint32_t redraw;
+    /**
+     * The level asked for, `1..=levels` (1 the most standard).
+     */
+    uint32_t level;
+    /**
+     * How many levels.
+     */
+    uint32_t levels;
+    /**
+     * The effective deformity, in `[0, 1]`.
+     */
+    float deformity;
+    /**
+     * The item's shape deviation (as `RipeMeshInfo`'s; scale-free, see `ripe.h` of meshes).
+     */
+    float deviation;
+    /**
+     * The level's deviation band, lowest value.
+     */
+    float band_lo;
+    /**
+     * The level's deviation band, highest value (`INFINITY` for the top level).
+     */
+    float band_hi;
+} RipeLevelItem;
+
+/**
+ * An item's grade at one day under its species' standard.
+ */
+typedef struct RipeGrade {
+    /**
+     * The day graded.
+     */
+    float day;
+    /**
+     * The item's size in mm under the standard's measure (diameter or length).
+     */
+    float size_mm;
+    /**
+     * The class (`RIPE_CLASS_*`): the worst of the skin, size and shape classes (the stalk is
+     * taken as intact).
+     */
+    uint32_t class_;
+    /**
+     * The class from the skin defects alone.
+     */
+    uint32_t skin_class;
+    /**
+     * The class from the size alone.
+     */
+    uint32_t size_class;
+    /**
+     * The class from the shape deviation (Ripe's own mapping; the standards grade shape only in
+     * words).
+     */
+    uint32_t shape_class;
+    /**
+     * Number of separate defects on the skin.
+     */
+    uint32_t defect_count;
+    /**
+     * Area of the largest single defect, cm² on the surface.
+     */
+    float largest_defect_cm2;
+    /**
+     * Total area of every defect, cm².
+     */
+    float total_defect_cm2;
+    /**
+     * Length of the longest elongated defect, cm (0 when none).
+     */
+    float longest_elongated_cm;
+} RipeGrade;
 
 /**
  * Where each attribute goes in one interleaved vertex: every vertex occupies `stride` bytes;
@@ -1149,6 +1265,48 @@ enum RipeStatus ripe_last_error_message(char *buf, size_t len, size_t *out_len);
  * Thread safety: may be called from any thread at any time.
  */
 const char *ripe_status_message(uint32_t status);
+
+/**
+ * Finds the item of calibrated deformity level `level` of `levels` for `seed` and writes what
+ * replays it to `*out_item`: the item seed (the seed, or a redraw of it) and the effective
+ * deformity whose deviation lies in the level's band of the species' committed band table
+ * (bands of neighbouring levels are disjoint). Deterministic: the same arguments give the same
+ * item everywhere. It costs a few generations (each redraw bisects the deformity).
+ *
+ * Statuses: `OK`; `NULL_POINTER` (`out_item`); `INVALID_HANDLE`; `INVALID_ARGUMENT` (`levels`
+ * outside `1..=10`, `level` outside `1..=levels`, or no item within the redraw limit: the
+ * message names the species and band); `LIMIT`; `GEOMETRY`.
+ *
+ * Thread safety: may be called from any number of threads at once.
+ *
+ * # Safety
+ * `out_item` must be NULL or writable.
+ */
+enum RipeStatus ripe_level_find(struct RipePreset preset, uint64_t seed, uint32_t level, uint32_t levels, struct RipeLevelItem *out_item);
+
+/**
+ * Grades item `(seed, deformity)` of `preset` at each of `days[0..count]` and writes one
+ * `RipeGrade` per day, in order, to `out_grades[0..count]`: its defects measured in cm² on the
+ * 3D surface from a `size × size` bake of its ageing, its size, and its class under the
+ * marketing standard `standard` (`standard_len` bytes of UTF-8, for example
+ * `unece_ffv50_apples`), or the species' own standard when `standard` is NULL with
+ * `standard_len` 0. The class never improves as days pass for the shipped species. The same as
+ * `ripe grade PRESET --seed S --deformity D`. It costs one generation and one bake.
+ *
+ * Statuses: `OK`; `NULL_POINTER` (`days` with `count > 0`, `out_grades`); `INVALID_HANDLE`;
+ * `INVALID_ARGUMENT` (deformity NaN or outside `[0, 1]`, `size` outside `[8, 4096]`, `count`
+ * above `RIPE_MAX_GRADE_DAYS`, a day NaN or outside the ageing's start and end: the message
+ * names `days[i]`; `standard` not UTF-8); `UNKNOWN_NAME` (no such standard, or none for this
+ * species when `standard` is NULL; the message lists the known ones); `BUFFER_TOO_SMALL`
+ * (`out_len < count`, checked before any work); `LIMIT`; `GEOMETRY`. With `count` 0 the arguments are checked and nothing is made.
+ *
+ * Thread safety: may be called from any number of threads at once.
+ *
+ * # Safety
+ * `standard` must be NULL or point to `standard_len` readable bytes; `days` to `count` floats;
+ * `out_grades` to `out_len` writable `RipeGrade`.
+ */
+enum RipeStatus ripe_grade(struct RipePreset preset, uint64_t seed, float deformity, uint32_t size, const char *standard, size_t standard_len, const float *days, size_t count, struct RipeGrade *out_grades, size_t out_len);
 
 /**
  * Generates the variant `(preset, seed, deformity)` and writes a handle to its LOD `lod` to

@@ -977,12 +977,63 @@ static void test_lods(RipePreset preset) {
     EXPECT(ripe_mesh_free(single), RIPE_STATUS_OK);
 }
 
+/* Calibrated levels and grades: kept small, since these calls generate (Valgrind runs this). */
+static void test_levels_and_grades(void) {
+    RipePreset p = {0};
+    EXPECT(ripe_preset_load_builtin("banana", 6, &p), RIPE_STATUS_OK);
+    RipeLevelItem item;
+    memset(&item, 0x5a, sizeof item);
+    EXPECT(ripe_level_find(p, 4, 1, 0, &item), RIPE_STATUS_INVALID_ARGUMENT);
+    CHECK(last_error_contains("levels"));
+    EXPECT(ripe_level_find(p, 4, 1, 11, &item), RIPE_STATUS_INVALID_ARGUMENT);
+    EXPECT(ripe_level_find(p, 4, 0, 4, &item), RIPE_STATUS_INVALID_ARGUMENT);
+    CHECK(last_error_contains("level"));
+    EXPECT(ripe_level_find(p, 4, 5, 4, &item), RIPE_STATUS_INVALID_ARGUMENT);
+    EXPECT(ripe_level_find(p, 4, 1, 4, NULL), RIPE_STATUS_NULL_POINTER);
+    EXPECT(ripe_level_find((RipePreset){0}, 4, 1, 4, &item), RIPE_STATUS_INVALID_HANDLE);
+    CHECK(item.seed == 0x5a5a5a5a5a5a5a5aULL); /* untouched by the failures */
+    EXPECT(ripe_level_find(p, 4, 1, 1, &item), RIPE_STATUS_OK);
+    CHECK(item.seed == 4 && item.level == 1 && item.levels == 1);
+    CHECK(item.deformity >= 0.0f && item.deformity <= 1.0f);
+    CHECK(item.band_lo <= item.deviation && item.deviation <= item.band_hi);
+
+    float days[2] = {0.0f, 0.0f};
+    RipeAgeingInfo info;
+    RipeAgeing probe = {0};
+    EXPECT(ripe_ageing_new(p, 1, 8, &probe), RIPE_STATUS_OK);
+    EXPECT(ripe_ageing_info(probe, &info), RIPE_STATUS_OK);
+    EXPECT(ripe_ageing_free(probe), RIPE_STATUS_OK);
+    days[0] = info.start_days;
+    days[1] = info.end_days;
+    RipeGrade g[2];
+    memset(g, 0x5a, sizeof g);
+    EXPECT(ripe_grade(p, 3, 0.2f, 8, NULL, 0, days, 2, g, 1), RIPE_STATUS_BUFFER_TOO_SMALL);
+    EXPECT(ripe_grade(p, 3, NAN, 8, NULL, 0, days, 2, g, 2), RIPE_STATUS_INVALID_ARGUMENT);
+    EXPECT(ripe_grade(p, 3, 0.2f, 7, NULL, 0, days, 2, g, 2), RIPE_STATUS_INVALID_ARGUMENT);
+    EXPECT(ripe_grade(p, 3, 0.2f, 8, "nope", 4, days, 2, g, 2), RIPE_STATUS_UNKNOWN_NAME);
+    EXPECT(ripe_grade(p, 3, 0.2f, 8, NULL, 0, NULL, 2, g, 2), RIPE_STATUS_NULL_POINTER);
+    EXPECT(ripe_grade(p, 3, 0.2f, 8, NULL, 0, days, 2, NULL, 2), RIPE_STATUS_NULL_POINTER);
+    EXPECT(ripe_grade((RipePreset){0}, 3, 0.2f, 8, NULL, 0, days, 2, g, 2),
+           RIPE_STATUS_INVALID_HANDLE);
+    float late[1] = {info.end_days + 1.0f};
+    EXPECT(ripe_grade(p, 3, 0.2f, 8, NULL, 0, late, 1, g, 2), RIPE_STATUS_INVALID_ARGUMENT);
+    CHECK(last_error_contains("days[0]"));
+    CHECK(g[0].class_ == 0x5a5a5a5aU); /* untouched by the failures */
+    EXPECT(ripe_grade(p, 3, 0.2f, 8, NULL, 0, days, 2, g, 2), RIPE_STATUS_OK);
+    CHECK(g[0].day == days[0] && g[1].day == days[1]);
+    CHECK(g[0].class_ <= RIPE_CLASS_OUT_OF_GRADE && g[1].class_ <= RIPE_CLASS_OUT_OF_GRADE);
+    CHECK(g[1].class_ >= g[0].class_); /* never improves */
+    CHECK(g[0].size_mm > 100.0f && g[0].size_mm < 300.0f); /* a banana's length */
+    EXPECT(ripe_preset_free(p), RIPE_STATUS_OK);
+}
+
 int main(int argc, char **argv) {
     RipePreset first = {0};
     test_versions_and_statuses();
     test_last_error();
     test_presets(&first);
     test_preset_json(first);
+    test_levels_and_grades();
     if (first.id != 0) {
         test_mesh(first);
         test_batch(first);

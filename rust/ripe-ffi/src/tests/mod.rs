@@ -6,6 +6,7 @@ mod bindings;
 mod boundary;
 mod fuzz;
 mod generation;
+mod grade;
 mod handles;
 mod meshes;
 mod presets;

@@ -224,7 +224,9 @@ pub(crate) fn species_metric(
     crate::shape::surface_metric_with_limits(&species.shape, size, limits)
 }
 
-pub(crate) fn check_size(size: u32, limits: &Limits) -> Result<()> {
+/// Checks a texture size against `[MIN_TEXTURE_SIZE, limits.max_texture_size]`, naming the
+/// argument `size` otherwise.
+pub fn check_size(size: u32, limits: &Limits) -> Result<()> {
     if size < MIN_TEXTURE_SIZE || size > limits.max_texture_size {
         return Err(Error::argument(
             "size",

@@ -23,6 +23,11 @@ namespace Ripe.Native
 
         internal const uint RIPE_RAMP_LEN = 256;
         internal const uint RIPE_MAX_THREADS = 256;
+        internal const uint RIPE_CLASS_EXTRA = 0;
+        internal const uint RIPE_CLASS_I = 1;
+        internal const uint RIPE_CLASS_II = 2;
+        internal const uint RIPE_CLASS_OUT_OF_GRADE = 3;
+        internal const uint RIPE_MAX_GRADE_DAYS = 4096;
         internal const uint RIPE_MAX_LIVE_HANDLES = 16777216;
         internal const uint RIPE_ABI_VERSION = 1;
         internal const uint RIPE_PART_STALK = 1;
@@ -720,6 +725,50 @@ namespace Ripe.Native
         internal static extern byte* ripe_status_message(uint status);
 
         /// <summary>
+        ///  Finds the item of calibrated deformity level `level` of `levels` for `seed` and writes what
+        ///  replays it to `*out_item`: the item seed (the seed, or a redraw of it) and the effective
+        ///  deformity whose deviation lies in the level's band of the species' committed band table
+        ///  (bands of neighbouring levels are disjoint). Deterministic: the same arguments give the same
+        ///  item everywhere. It costs a few generations (each redraw bisects the deformity).
+        ///
+        ///  Statuses: `OK`; `NULL_POINTER` (`out_item`); `INVALID_HANDLE`; `INVALID_ARGUMENT` (`levels`
+        ///  outside `1..=10`, `level` outside `1..=levels`, or no item within the redraw limit: the
+        ///  message names the species and band); `LIMIT`; `GEOMETRY`.
+        ///
+        ///  Thread safety: may be called from any number of threads at once.
+        ///
+        ///  # Safety
+        ///  `out_item` must be NULL or writable.
+        /// </summary>
+        [DllImport(__DllName, EntryPoint = "ripe_level_find", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        internal static extern RipeStatus ripe_level_find(RipePreset preset, ulong seed, uint level, uint levels, RipeLevelItem* out_item);
+
+        /// <summary>
+        ///  Grades item `(seed, deformity)` of `preset` at each of `days[0..count]` and writes one
+        ///  `RipeGrade` per day, in order, to `out_grades[0..count]`: its defects measured in cm² on the
+        ///  3D surface from a `size × size` bake of its ageing, its size, and its class under the
+        ///  marketing standard `standard` (`standard_len` bytes of UTF-8, for example
+        ///  `unece_ffv50_apples`), or the species' own standard when `standard` is NULL with
+        ///  `standard_len` 0. The class never improves as days pass for the shipped species. The same as
+        ///  `ripe grade PRESET --seed S --deformity D`. It costs one generation and one bake.
+        ///
+        ///  Statuses: `OK`; `NULL_POINTER` (`days` with `count &gt; 0`, `out_grades`); `INVALID_HANDLE`;
+        ///  `INVALID_ARGUMENT` (deformity NaN or outside `[0, 1]`, `size` outside `[8, 4096]`, `count`
+        ///  above `RIPE_MAX_GRADE_DAYS`, a day NaN or outside the ageing's start and end: the message
+        ///  names `days[i]`; `standard` not UTF-8); `UNKNOWN_NAME` (no such standard, or none for this
+        ///  species when `standard` is NULL; the message lists the known ones); `BUFFER_TOO_SMALL`
+        ///  (`out_len &lt; count`, checked before any work); `LIMIT`; `GEOMETRY`. With `count` 0 the arguments are checked and nothing is made.
+        ///
+        ///  Thread safety: may be called from any number of threads at once.
+        ///
+        ///  # Safety
+        ///  `standard` must be NULL or point to `standard_len` readable bytes; `days` to `count` floats;
+        ///  `out_grades` to `out_len` writable `RipeGrade`.
+        /// </summary>
+        [DllImport(__DllName, EntryPoint = "ripe_grade", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        internal static extern RipeStatus ripe_grade(RipePreset preset, ulong seed, float deformity, uint size, byte* standard, nuint standard_len, float* days, nuint count, RipeGrade* out_grades, nuint out_len);
+
+        /// <summary>
         ///  The library version (`"0.1.0"`), as in `Cargo.toml`.
         ///
         ///  Returns a pointer to a static NUL-terminated string, never NULL; the caller must not free it.
@@ -1229,6 +1278,35 @@ namespace Ripe.Native
         public uint backlog;
         public uint collected;
         public ulong worker_ns;
+    }
+
+    [StructLayout(LayoutKind.Sequential)]
+    internal unsafe partial struct RipeLevelItem
+    {
+        public ulong seed;
+        public ulong item_seed;
+        public uint redraw;
+        public uint level;
+        public uint levels;
+        public float deformity;
+        public float deviation;
+        public float band_lo;
+        public float band_hi;
+    }
+
+    [StructLayout(LayoutKind.Sequential)]
+    internal unsafe partial struct RipeGrade
+    {
+        public float day;
+        public float size_mm;
+        public uint class_;
+        public uint skin_class;
+        public uint size_class;
+        public uint shape_class;
+        public uint defect_count;
+        public float largest_defect_cm2;
+        public float total_defect_cm2;
+        public float longest_elongated_cm;
     }
 
     [StructLayout(LayoutKind.Sequential)]
