@@ -340,6 +340,13 @@ impl Shelf {
         self.helped
     }
 
+    /// The simulation step item `i` shows at time `t` (as [`Session::seek`] clamps and rounds).
+    fn step_of(&self, i: usize, t: f32) -> u64 {
+        let b = &self.bakes[i];
+        b.prepared()
+            .steps_for(f64::from(t.clamp(b.start_time(), b.end_time())))
+    }
+
     fn check_item(&self, item: usize) -> Result<()> {
         if item >= self.bakes.len() {
             return Err(Error::argument(
@@ -364,8 +371,8 @@ impl Shelf {
     }
 
     /// One frame: hands over the scene time `t_days` (any time, forwards or backwards).
-    /// Items with session events are queued for the workers (out-of-view ones every
-    /// [`OUT_OF_VIEW_PERIOD`]-th frame); the call does not wait.
+    /// Items with session events whose simulation step changes are queued for the workers
+    /// (out-of-view ones every [`OUT_OF_VIEW_PERIOD`]-th frame); the call does not wait.
     pub fn advance(&mut self, t_days: f32) -> Result<()> {
         if !t_days.is_finite() {
             return Err(Error::argument(
@@ -382,7 +389,8 @@ impl Shelf {
                 continue;
             }
             let due = self.priority[i] > 0.0 || (self.frame + i as u64) % OUT_OF_VIEW_PERIOD == 0;
-            if due && st.slots[i].target != t_days {
+            // Only a new simulation step can change an item's bytes: no wake-up for the others.
+            if due && self.step_of(i, st.slots[i].target) != self.step_of(i, t_days) {
                 st.slots[i].target = t_days;
                 woke |= st.enqueue(i);
             }
@@ -536,7 +544,7 @@ impl Shelf {
         let mut st = self.shared.lock();
         let mut woke = false;
         for i in 0..self.bakes.len() {
-            if self.active[i] && st.slots[i].target != self.time {
+            if self.active[i] && self.step_of(i, st.slots[i].target) != self.step_of(i, self.time) {
                 st.slots[i].target = self.time;
                 woke |= st.enqueue(i);
             }
@@ -635,4 +643,58 @@ fn run(job: &mut Job) -> Vec<ShelfTile> {
             events,
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ageing::{AgeingSpec, Prepared};
+    use crate::atlas::SurfaceMetric;
+
+    /// A shelf whose workers have stopped: only the calling thread runs passes.
+    fn shelf_without_workers() -> Shelf {
+        let species = crate::presets::builtin("banana").expect("banana ships");
+        let spec: &AgeingSpec = &species.ageing;
+        let metric = SurfaceMetric::uniform(64, 1.0, 1.0);
+        let prep = Arc::new(Prepared::new(spec, &metric, &crate::Limits::default()).unwrap());
+        let bake = Arc::new(Bake::from_prepared(&prep, 7).unwrap());
+        let mut shelf = Shelf::new(vec![bake], 1).unwrap();
+        shelf.shared.lock().stop = true;
+        shelf.shared.work.notify_all();
+        for h in shelf.workers.drain(..) {
+            h.join().unwrap();
+        }
+        shelf
+    }
+
+    #[test]
+    fn a_seed_no_worker_started_is_run_by_the_next_frames_collect() {
+        let mut shelf = shelf_without_workers();
+        shelf.advance(3.0).unwrap();
+        shelf.seed(0, "bruise", 0.5, 0.5, 0.004).unwrap();
+        let mut out = Vec::new();
+        shelf.collect(1 << 20, &mut out).unwrap();
+        assert!(
+            out.is_empty() && shelf.helped() == 0,
+            "not in the seed's own frame"
+        );
+        shelf.advance(3.01).unwrap();
+        shelf.collect(1 << 20, &mut out).unwrap();
+        assert_eq!(shelf.helped(), 1);
+        assert!(!out.is_empty() && out.iter().all(|t| t.item == 0 && t.events == 1));
+        // The same bytes as a session given the same history on this thread.
+        let mut s = Session::new(Arc::clone(&shelf.bakes[0])).unwrap();
+        s.seek(3.0).unwrap();
+        s.seed_particles("bruise", 0.5, 0.5, 0.004).unwrap();
+        s.seek(3.01).unwrap();
+        for t in &out {
+            let v = s.tile(t.tile).unwrap();
+            assert!(v.albedo == t.albedo.as_slice() && v.height == t.height.as_slice());
+        }
+        // Routine steps are not run on the calling thread.
+        shelf.advance(4.0).unwrap();
+        out.clear();
+        shelf.collect(1 << 20, &mut out).unwrap();
+        assert!(out.is_empty() && shelf.helped() == 1);
+    }
 }
