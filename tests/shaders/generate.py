@@ -17,11 +17,21 @@ import sys
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 OUT = os.path.join(ROOT, "unity_package", "Runtime", "Shaders")
 
+def material_properties():
+    """The item's material inputs: albedo with the smoothness in its alpha (1 - perceptual roughness,
+    Unity's "Smoothness Source: Albedo Alpha"; live: the manager's albedo, baked: the base texture
+    the composite starts from) and the height map (live: the manager's; baked: the skin's relief
+    before ageing, from ripe_bake_copy_base_height). RipeAgeing.hlsl turns both into a bumped
+    normal and a highlight."""
+    return (
+        '        _RipeAlbedo ("Albedo, smoothness in A (live) / base (baked)", 2D) = "white" {}\n'
+        '        _RipeHeight ("Height (R16 / RHalf / RFloat, 0.5 = none; baked: base relief)", 2D) = "gray" {}\n'
+    )
+
+
 PROPERTIES = """    Properties
     {
-        _RipeAlbedo ("Albedo (live) / base (baked)", 2D) = "white" {}
-        _RipeHeight ("Height (R16 / RHalf / RFloat, 0.5 = none)", 2D) = "gray" {}
-        [HideInInspector] _RipeArrival ("Baked arrival days", 2D) = "white" {}
+""" + material_properties() + """        [HideInInspector] _RipeArrival ("Baked arrival days", 2D) = "white" {}
         [HideInInspector] _RipeDeparture ("Baked departure days", 2D) = "white" {}
         [HideInInspector] _RipeCoverage ("Baked coverage (RGBA8, layer k in channel k)", 2D) = "white" {}
         [HideInInspector] _RipeRamps ("Baked ramps", 2D) = "black" {}

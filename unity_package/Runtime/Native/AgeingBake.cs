@@ -162,6 +162,7 @@ namespace Ripe
             HeightScaleMm = info.height_scale_mm;
             // Each layer's ramp once: RGBA8 colour and opacity, heights in mm, and its length in days.
             _rampDays = new float[LayerCount];
+            _rampRoughness = new float[LayerCount];
             _ramps = new float[LayerCount][];
             var rgba = new byte[4 * RampLength];
             var mm = new float[RampLength];
@@ -173,6 +174,10 @@ namespace Ripe
                 using (var use = Handle.Use("AgeingBake"))
                     NativeCall.Check(NativeMethods.ripe_bake_copy_ramp(new RipeBake { id = use.Id }, (uint)k, c, NativeCall.Size(rgba.Length), h, NativeCall.Size(mm.Length), &d));
                 _rampDays[k] = d;
+                float rough;
+                using (var use = Handle.Use("AgeingBake"))
+                    NativeCall.Check(NativeMethods.ripe_bake_ramp_roughness(new RipeBake { id = use.Id }, (uint)k, &rough));
+                _rampRoughness[k] = rough;
                 var table = new float[5 * RampLength];
                 for (int i = 0; i < RampLength; i++)
                 {
@@ -189,6 +194,25 @@ namespace Ripe
 
         private float[][] _ramps;
         private float[] _rampDays;
+        private float[] _rampRoughness;
+
+        /// <summary>Layer <paramref name="layer"/>'s perceptual roughness (0–1) on the texels it
+        /// covers, blended as its colour; negative when the layer leaves the gloss as it is. The
+        /// base roughness is in the base albedo's alpha, as smoothness (1 − roughness).</summary>
+        public float RampRoughness(int layer)
+        {
+            if (Handle.IsClosed) throw new ObjectDisposedException("AgeingBake");
+            if (layer < 0 || layer >= LayerCount) throw new ArgumentOutOfRangeException("layer", layer, "the bake has " + LayerCount + " layers");
+            return _rampRoughness[layer];
+        }
+
+        /// <summary>Copies the skin's relief before any ageing (Size² values, the height map's
+        /// encoding: 32768 = undisplaced): the baked shaders' _RipeHeight, where composites start.</summary>
+        public void CopyBaseHeight(ushort* destination, int capacity)
+        {
+            using (var use = Handle.Use("AgeingBake"))
+                NativeCall.Check(NativeMethods.ripe_bake_copy_base_height(new RipeBake { id = use.Id }, destination, NativeCall.Size(capacity)));
+        }
 
         /// <summary>Texture edge in texels.</summary>
         public int Size { get; private set; }
@@ -377,7 +401,8 @@ namespace Ripe
         }
 
         /// <summary>The shaders' ramp texture: RGBAFloat, RampLength wide, 2 × MaxShaderLayers rows;
-        /// row 2k = layer k's colour (0–1) and opacity, row 2k + 1 = its height in r.</summary>
+        /// row 2k = layer k's colour (0–1) and opacity, row 2k + 1 = its height in r, the smoothness
+        /// it gives (1 − roughness) in g and 1 in b when it sets one (0: the gloss stays).</summary>
         public void CopyRampsTexture(float* destination, int capacity)
         {
             int width = RampLength;
@@ -398,9 +423,10 @@ namespace Ripe
                         colour[4 * i + 1] = on ? r[5 * i + 1] / 255f : 0f;
                         colour[4 * i + 2] = on ? r[5 * i + 2] / 255f : 0f;
                         colour[4 * i + 3] = on ? r[5 * i + 3] : 0f;
+                        bool gloss = on && _rampRoughness[k] >= 0f;
                         height[4 * i + 0] = on ? r[5 * i + 4] : 0f;
-                        height[4 * i + 1] = 0f;
-                        height[4 * i + 2] = 0f;
+                        height[4 * i + 1] = gloss ? 1f - _rampRoughness[k] : 0f;
+                        height[4 * i + 2] = gloss ? 1f : 0f;
                         height[4 * i + 3] = 0f;
                     }
                 }

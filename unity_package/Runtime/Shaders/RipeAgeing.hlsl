@@ -4,19 +4,27 @@
 // and has CBUFFER_START / CBUFFER_END (HLSLSupport.cginc in the built-in pipeline, the render
 // pipeline core's API headers in URP).
 //
-// Baked composite (the CPU's `ageing::composite::texel`, paper §III-B Fig. 6): from the base colour
-// and zero height, for each p-system layer k in order, when the texel is covered at day t
+// Baked composite (the CPU's `ageing::composite::texel`, paper §III-B Fig. 6): from the base colour,
+// smoothness (the base map's alpha) and relief (the base height map, bound to _RipeHeight in baked
+// mode), for each p-system layer k in order, when the texel is covered at day t
 // (arrival_k <= t < departure_k), read its maturation ramp at age t - arrival_k (nearest entry,
 // floor(age / duration * (N - 1) + 0.5), the last entry for a ramp of length 0) and blend colour
 // and height over what is below with the ramp's opacity times the texel's coverage of layer k
-// (anti-aliased outlines, `Bake::coverage_map`): c += (c_k - c) * alpha_k * cov_k. The ramps are
+// (anti-aliased outlines, `Bake::coverage_map`): c += (c_k - c) * alpha_k * cov_k, and the smoothness
+// likewise where the layer sets a roughness (its ramp row's blue = 1). The ramps are
 // the library's RGBA8 tables, so colours are within 2 steps of 255 of the CPU composite. Blending
 // happens on 0..255 sRGB values as on the CPU; the caller converts the result to linear for
 // lighting in linear-space projects only (in gamma space the sRGB values are what lighting uses).
 //
 // Maps: _RipeArrival / _RipeDeparture are RGBAHalf (or RGBAFloat), channel k = the day layer k
 // covers / leaves the texel, >= 65000 = never; _RipeRamps is RGBAFloat, RAMP_LEN wide, row 2k =
-// layer k's colour (rgb 0..1) and opacity (a), row 2k + 1 = its height (r, height-map units).
+// layer k's colour (rgb 0..1) and opacity (a), row 2k + 1 = its height (r, height-map units), the
+// smoothness it gives a covered texel (g, 0..1 = 1 - roughness) and whether it sets one (b, 0 or 1).
+//
+// Material: the albedo's alpha is the smoothness (1 - perceptual roughness; Unity's "Smoothness
+// Source: Albedo Alpha"), live and baked; RipeSpecular turns it into a highlight (normalised
+// Blinn-Phong, the exponent matched to a GGX lobe of that roughness, dielectric F0 = 0.04), the same
+// lobe `ripe render` draws.
 // _RipeCoverage is RGBA8 UNorm (linear), channel k = layer k's coverage of the texel
 // (ripe_bake_copy_coverage_u8 / 255); unbound it is white: every covered texel covered whole.
 // Without a departure map (time.y = 0) no texel ever leaves its layer.
@@ -69,18 +77,20 @@ CBUFFER_END
 
 float _RipeSceneDay; // global, set once a frame by AgeingClock
 
-// Composites one texel at day t. base: 0..1 sRGB colour of the base texture. Returns rgb in 0..255
-// (sRGB) and the height in height-map units (-32767..32767) in w.
+// Composites one texel at day t. base: the base texture (0..1 sRGB colour, smoothness in a);
+// baseHeight: the base relief in height-map units. Returns rgb in 0..255 (sRGB) and the height in
+// height-map units (-32767..32767) in w; the smoothness (0..255) in smoothness.
 // time: x = start day, y = 1 when a departure map is bound, z = end day, w = layer count.
 // rampDays: each layer's ramp length in days.
-float4 RipeBakedTexel(float2 uv, float3 base, float t, float4 time, float4 rampDays)
+float4 RipeBakedTexel(float2 uv, float4 base, float baseHeight, float t, float4 time, float4 rampDays, out float smoothness)
 {
     t = clamp(t, time.x, time.z);
     float4 arrival = RIPE_SAMPLE_POINT(_RipeArrival, uv);
     float4 departure = RIPE_SAMPLE_POINT(_RipeDeparture, uv);
     float4 coverage = RIPE_SAMPLE_POINT(_RipeCoverage, uv);
-    float3 c = base * 255.0;
-    float h = 0.0;
+    float3 c = base.rgb * 255.0;
+    float s = base.a * 255.0;
+    float h = baseHeight;
     float n = _RipeRamps_TexelSize.z; // ramp entries
     float rows = _RipeRamps_TexelSize.w;
     [unroll]
@@ -94,15 +104,17 @@ float4 RipeBakedTexel(float2 uv, float3 base, float t, float4 time, float4 rampD
             float index = duration > 0.0 ? min(floor((t - a) / duration * (n - 1.0) + 0.5), n - 1.0) : n - 1.0;
             float u = (index + 0.5) / n;
             float4 e = RIPE_SAMPLE_POINT(_RipeRamps, float2(u, (2.0 * k + 0.5) / rows));
-            float eh = RIPE_SAMPLE_POINT(_RipeRamps, float2(u, (2.0 * k + 1.5) / rows)).r;
+            float4 eh = RIPE_SAMPLE_POINT(_RipeRamps, float2(u, (2.0 * k + 1.5) / rows));
             float alpha = e.a * coverage[k];
             if (alpha > 0.0)
             {
                 c += (e.rgb * 255.0 - c) * alpha;
-                h += (eh - h) * alpha;
+                h += (eh.r - h) * alpha;
+                s += (eh.g * 255.0 - s) * alpha * eh.b;
             }
         }
     }
+    smoothness = s;
     return float4(c, h);
 }
 
@@ -135,12 +147,25 @@ float RipeHeightMetres(float units, float heightScaleMm, float strength)
     return units / 32767.0 * heightScaleMm * 0.001 * strength;
 }
 
-// The item's surface at one fragment: albedo (0..1, in the colour space lighting uses) and the
-// bumped unit world normal. RIPE_BAKED: composite the bake at the scene's day plus the item's
+// The highlight of one light (direction l, towards it) seen from v on normal n, for a smoothness
+// (1 - perceptual roughness r): normalised Blinn-Phong (e + 8) / 8pi * (n.h)^e * (n.l), e = 2 / r^4 - 2
+// held to [4, 2048], times a dielectric's 4 % reflectance.
+float RipeSpecular(float3 n, float3 v, float3 l, float smoothness)
+{
+    float r = clamp(1.0 - smoothness, 0.02, 1.0);
+    float a = r * r;
+    float e = clamp(2.0 / (a * a) - 2.0, 4.0, 2048.0);
+    float3 h = normalize(l + v);
+    return 0.04 * (e + 8.0) / (8.0 * 3.14159265) * pow(saturate(dot(n, h)), e) * saturate(dot(n, l));
+}
+
+// The item's surface at one fragment: albedo (0..1, in the colour space lighting uses), the
+// smoothness (0..1) and the bumped unit world normal. RIPE_BAKED: composite the bake at the scene's day plus the item's
 // start day; otherwise read the live albedo and height maps.
 struct RipeSurface
 {
     float3 albedo;
+    float smoothness;
     float3 normalWS;
 };
 
@@ -151,20 +176,29 @@ RipeSurface RipeSurfaceAt(float2 uv, float3 normalWS, float3 positionWS)
 #if defined(RIPE_BAKED)
     // The base map is linear (raw sRGB bytes); blend as the CPU does, then linearise where the
     // project lights in linear space.
-    float4 baked = RipeBakedTexel(uv, RIPE_SAMPLE(_RipeAlbedo, uv).rgb, _RipeSceneDay + _RipeStartDay, _RipeTime, _RipeRampDays);
+    float smoothness;
+    float4 baked = RipeBakedTexel(uv, RIPE_SAMPLE(_RipeAlbedo, uv), RipeDecodeHeight(RIPE_SAMPLE(_RipeHeight, uv).r),
+        _RipeSceneDay + _RipeStartDay, _RipeTime, _RipeRampDays, smoothness);
     if (RIPE_SAMPLE_POINT(_RipeSessionMask, uv).r > 0.5)
     {
-        baked.rgb = RIPE_SAMPLE_POINT(_RipeSessionAlbedo, uv).rgb * 255.0;
+        // A session tile (hybrid): colour, smoothness (alpha) and height as the CPU composited them.
+        float4 tile = RIPE_SAMPLE_POINT(_RipeSessionAlbedo, uv);
+        baked.rgb = tile.rgb * 255.0;
+        smoothness = tile.a * 255.0;
         baked.w = RipeDecodeHeight(RIPE_SAMPLE_POINT(_RipeSessionHeight, uv).r);
     }
     s.albedo = baked.rgb / 255.0;
+    s.smoothness = smoothness / 255.0;
     #if !defined(UNITY_COLORSPACE_GAMMA)
     s.albedo = RIPE_SRGB_TO_LINEAR(s.albedo);
     #endif
     heightUnits = baked.w;
 #else
-    // The live albedo is an sRGB texture: the sampler linearises it in linear projects.
-    s.albedo = RIPE_SAMPLE(_RipeAlbedo, uv).rgb;
+    // The live albedo is an sRGB texture: the sampler linearises it in linear projects (never the
+    // alpha, the smoothness).
+    float4 live = RIPE_SAMPLE(_RipeAlbedo, uv);
+    s.albedo = live.rgb;
+    s.smoothness = live.a;
     heightUnits = RipeDecodeHeight(RIPE_SAMPLE(_RipeHeight, uv).r);
 #endif
     s.normalWS = RipeBumpNormal(normalize(normalWS), positionWS, RipeHeightMetres(heightUnits, _RipeHeightScaleMm, _RipeBumpStrength));

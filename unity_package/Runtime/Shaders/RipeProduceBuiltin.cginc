@@ -123,10 +123,12 @@ fixed4 RipeFragment(RipeV2f i) : SV_Target
     float3 lightDirection = normalize(UnityWorldSpaceLightDir(i.positionWS));
     #endif
     float3 light = _LightColor0.rgb * (saturate(dot(surface.normalWS, lightDirection)) * attenuation);
+    float3 viewDirection = normalize(_WorldSpaceCameraPos.xyz - i.positionWS);
+    float3 highlight = _LightColor0.rgb * (RipeSpecular(surface.normalWS, viewDirection, lightDirection, surface.smoothness) * attenuation);
     #if defined(RIPE_PASS_FORWARDBASE)
     light += ShadeSH9(float4(surface.normalWS, 1.0)) + i.vertexLight;
     #endif
-    fixed4 color = fixed4(surface.albedo * light, 1.0);
+    fixed4 color = fixed4(surface.albedo * light + highlight, 1.0);
     #if defined(RIPE_PASS_FORWARDADD)
     UNITY_APPLY_FOG_COLOR(i.fogCoord, color, fixed4(0, 0, 0, 0)); // added light fogs towards black
     #else

@@ -132,6 +132,12 @@ half3 RipeLambert(Light light, float3 normalWS)
     return light.color * (light.distanceAttenuation * light.shadowAttenuation * saturate(dot(normalWS, light.direction)));
 }
 
+// The light's highlight on the surface (RipeSpecular in RipeAgeing.hlsl), seen along viewWS.
+half3 RipeHighlight(Light light, RipeSurface surface, float3 viewWS)
+{
+    return light.color * (light.distanceAttenuation * light.shadowAttenuation * RipeSpecular(surface.normalWS, viewWS, light.direction, surface.smoothness));
+}
+
 half4 RipeForwardFragment(RipeVaryings input) : SV_Target
 {
     UNITY_SETUP_INSTANCE_ID(input);
@@ -164,6 +170,7 @@ half4 RipeForwardFragment(RipeVaryings input) : SV_Target
 
     Light mainLight = GetMainLight(inputData.shadowCoord, inputData.positionWS, shadowMask);
     half3 lighting = RipeLambert(mainLight, surface.normalWS) * directOcclusion;
+    half3 highlights = RipeHighlight(mainLight, surface, inputData.viewDirectionWS) * directOcclusion;
 
 #if defined(_ADDITIONAL_LIGHTS)
     uint lightsCount = GetAdditionalLightsCount();
@@ -173,11 +180,13 @@ half4 RipeForwardFragment(RipeVaryings input) : SV_Target
     {
         Light light = GetAdditionalLight(lightIndex, inputData.positionWS, shadowMask);
         lighting += RipeLambert(light, surface.normalWS) * directOcclusion;
+        highlights += RipeHighlight(light, surface, inputData.viewDirectionWS) * directOcclusion;
     }
     #endif
     LIGHT_LOOP_BEGIN(lightsCount)
         Light light = GetAdditionalLight(lightIndex, inputData.positionWS, shadowMask);
         lighting += RipeLambert(light, surface.normalWS) * directOcclusion;
+        highlights += RipeHighlight(light, surface, inputData.viewDirectionWS) * directOcclusion;
     LIGHT_LOOP_END
 #endif
 #if defined(_ADDITIONAL_LIGHTS_VERTEX)
@@ -185,7 +194,7 @@ half4 RipeForwardFragment(RipeVaryings input) : SV_Target
 #endif
     lighting += SampleSH(surface.normalWS) * indirectOcclusion;
 
-    half3 color = MixFog(half3(surface.albedo * lighting), inputData.fogCoord);
+    half3 color = MixFog(half3(surface.albedo * lighting + highlights), inputData.fogCoord);
     return half4(color, 1.0);
 }
 #endif

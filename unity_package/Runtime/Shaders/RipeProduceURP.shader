@@ -5,8 +5,8 @@ Shader "Ripe/URP/Produce"
 {
     Properties
     {
-        _RipeAlbedo ("Albedo (live) / base (baked)", 2D) = "white" {}
-        _RipeHeight ("Height (R16 / RHalf / RFloat, 0.5 = none)", 2D) = "gray" {}
+        _RipeAlbedo ("Albedo, smoothness in A (live) / base (baked)", 2D) = "white" {}
+        _RipeHeight ("Height (R16 / RHalf / RFloat, 0.5 = none; baked: base relief)", 2D) = "gray" {}
         [HideInInspector] _RipeArrival ("Baked arrival days", 2D) = "white" {}
         [HideInInspector] _RipeDeparture ("Baked departure days", 2D) = "white" {}
         [HideInInspector] _RipeCoverage ("Baked coverage (RGBA8, layer k in channel k)", 2D) = "white" {}

@@ -127,6 +127,7 @@ namespace Ripe
                 MaterialBinding.Baked(renderers, _albedo, _arrival, _departure, _coverage, _ramps,
                     new Vector4(_bake.StartDay, 1f, _bake.EndDay, System.Math.Min(_bake.LayerCount, AgeingBake.MaxShaderLayers)),
                     RampDays(_bake), _bake.HeightScaleMm, startDay);
+                BindBaseRelief(size, renderers);
                 if (mode == AgeingMode.Hybrid) RegisterHybrid();
                 return;
             }
@@ -249,8 +250,19 @@ namespace Ripe
             TileUpload.UploadRect(_manager, _manager.TakeChanged(), _albedo, _height);
         }
 
-        /// <summary>The height texture (live and frozen modes): R16, or RHalf / RFloat where the
-        /// device lacks R16.</summary>
+        // Baked mode: the skin's relief before any ageing, which the baked composite starts from.
+        unsafe void BindBaseRelief(int size, Renderer[] renderers)
+        {
+            var relief = new ushort[size * size];
+            fixed (ushort* r = relief) _bake.CopyBaseHeight(r, relief.Length);
+            _height = NewTexture(size, size, TileUpload.HeightFormat(), true, "base relief");
+            TileUpload.WriteHeightTexture(relief, _height);
+            _height.Apply(false, true);
+            MaterialBinding.BakedRelief(renderers, _height);
+        }
+
+        /// <summary>The height texture (live and frozen modes; the base relief in baked mode): R16,
+        /// or RHalf / RFloat where the device lacks R16.</summary>
         public Texture2D HeightMap { get { return _height; } }
 
         static Vector4 RampDays(AgeingBake bake)

@@ -56,6 +56,13 @@ namespace Ripe
             }
         }
 
+        /// <summary>Baked ageing: the skin's relief before any ageing (pores, lenticels, rings),
+        /// where the baked composite's height starts (RipeAgeing.hlsl reads _RipeHeight in both modes).</summary>
+        public static void BakedRelief(Renderer[] renderers, Texture height)
+        {
+            foreach (Material m in Materials(renderers)) m.SetTexture(AgeingSurface.HeightProperty, height);
+        }
+
         // Each distinct shared material once (an item's LOD renderers share one).
         static System.Collections.Generic.List<Material> Materials(Renderer[] renderers)
         {

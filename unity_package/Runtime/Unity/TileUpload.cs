@@ -233,6 +233,23 @@ namespace Ripe
             }
         }
 
+        /// <summary>Writes a whole height map (Size² values in the library's encoding) into
+        /// <paramref name="texture"/>'s CPU copy, whatever its height format (R16, RHalf or
+        /// RFloat: the same [0, 1] value); the caller applies it.</summary>
+        public static void WriteHeightTexture(ushort[] values, Texture2D texture)
+        {
+            if (values == null) throw new System.ArgumentNullException("values");
+            if (texture == null) throw new System.ArgumentNullException("texture");
+            if (values.Length != texture.width * texture.height)
+                throw new System.ArgumentException(values.Length + " values for a " + texture.width + "×" + texture.height + " texture", "values");
+            if (texture.format == TextureFormat.R16)
+            {
+                NativeArray<ushort> dst = texture.GetPixelData<ushort>(0);
+                for (int i = 0; i < values.Length; i++) dst[i] = values[i];
+            }
+            else WriteHeight(values, texture.width, texture.height, texture.width, texture);
+        }
+
         /// <summary>Bytes a height texel takes in <paramref name="format"/>.</summary>
         public static int HeightBytes(TextureFormat format)
         {

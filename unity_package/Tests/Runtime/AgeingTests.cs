@@ -260,12 +260,14 @@ namespace Ripe.Tests
         }
 
         // RipeAgeing.hlsl's RipeBakedTexel, in C#, over the packed float textures the shader reads.
-        static void ShaderTexel(float[] baseRgba, float[] arrival, float[] departure, byte[] coverage, float[] ramps, int rampLen, int layers,
-            float[] rampDays, int i, float t, float start, float end, out float r, out float g, out float b, out float h)
+        static void ShaderTexel(float[] baseRgba, ushort[] baseHeight, float[] arrival, float[] departure, byte[] coverage, float[] ramps, int rampLen, int layers,
+            float[] rampDays, int i, float t, float start, float end, out float r, out float g, out float b, out float h, out float s)
         {
             t = Math.Max(start, Math.Min(end, t));
             float cr = baseRgba[4 * i] * 255f, cg = baseRgba[4 * i + 1] * 255f, cb = baseRgba[4 * i + 2] * 255f;
-            h = 0;
+            s = baseRgba[4 * i + 3] * 255f;
+            // _RipeHeight in baked mode: the base relief (R16 UNorm decoded as RipeDecodeHeight).
+            h = baseHeight[i] - 32768f;
             for (int k = 0; k < AgeingBake.MaxShaderLayers; k++)
             {
                 float a = arrival[4 * i + k] >= 65000f ? 3e38f : arrival[4 * i + k];
@@ -283,6 +285,7 @@ namespace Ripe.Tests
                         cg += (ramps[c + 1] * 255f - cg) * al;
                         cb += (ramps[c + 2] * 255f - cb) * al;
                         h += (ramps[hh] - h) * al;
+                        s += (ramps[hh + 1] * 255f - s) * al * ramps[hh + 2];
                     }
                 }
             }
@@ -300,6 +303,8 @@ namespace Ripe.Tests
                 fixed (byte* q = baseBytes) bake.CopyBase(q, baseBytes.Length);
                 var baseRgba = new float[4 * n];
                 for (int i = 0; i < baseRgba.Length; i++) baseRgba[i] = baseBytes[i] / 255f;
+                var baseHeight = new ushort[n];
+                fixed (ushort* q = baseHeight) bake.CopyBaseHeight(q, baseHeight.Length);
                 var arrival = new float[4 * n];
                 var departure = new float[4 * n];
                 var ramps = new float[bake.RampLength * 2 * AgeingBake.MaxShaderLayers * 4];
@@ -321,9 +326,10 @@ namespace Ripe.Tests
                     float worst = 0, worstH = 0;
                     for (int i = 0; i < n; i++)
                     {
-                        float r, g, b, h;
-                        ShaderTexel(baseRgba, arrival, departure, coverage, ramps, bake.RampLength, layers, rampDays, i, t, bake.StartDay, bake.EndDay, out r, out g, out b, out h);
-                        float d = Math.Max(Math.Abs(r - albedo[4 * i]), Math.Max(Math.Abs(g - albedo[4 * i + 1]), Math.Abs(b - albedo[4 * i + 2])));
+                        float r, g, b, h, sm;
+                        ShaderTexel(baseRgba, baseHeight, arrival, departure, coverage, ramps, bake.RampLength, layers, rampDays, i, t, bake.StartDay, bake.EndDay, out r, out g, out b, out h, out sm);
+                        // Colour and smoothness (the albedo's alpha) alike.
+                        float d = Math.Max(Math.Max(Math.Abs(r - albedo[4 * i]), Math.Abs(sm - albedo[4 * i + 3])), Math.Max(Math.Abs(g - albedo[4 * i + 1]), Math.Abs(b - albedo[4 * i + 2])));
                         float dh = Math.Abs(h + 32768 - height[i]);
                         worst = Math.Max(worst, d);
                         worstH = Math.Max(worstH, dh);
