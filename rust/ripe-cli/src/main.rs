@@ -143,6 +143,11 @@ enum Command {
         /// A reduced market (two species, small textures) for tests.
         #[arg(long)]
         small: bool,
+        /// Texture edge in texels of every item (default 512, as `generate`; `--small` uses 64):
+        /// albedo, normal and roughness maps, 1 + 0.75 + 0.75 MiB per item at 512² uncompressed
+        /// (4× that at 1024², for items a participant picks up).
+        #[arg(long, value_parser = common::parse_size)]
+        size: Option<u32>,
         /// First seed.
         #[arg(long, default_value_t = 1)]
         seed: u64,
@@ -259,12 +264,18 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Market {
             out,
             small,
+            size,
             seed,
             threads,
             force,
         } => market::run(&market::Args {
             out,
             small,
+            size: size.unwrap_or(if small {
+                market::SMALL_SIZE
+            } else {
+                market::DEFAULT_SIZE
+            }),
             seed,
             threads: common::threads(threads.map(|t| t as usize)),
             force,

@@ -15,12 +15,20 @@ use crate::common::{Progress, json_text, parallel_map};
 use crate::out::{OutDir, write};
 use crate::{Failure, produce, render};
 
+/// Texture edge of a market's items: 512², as `ripe generate` (0.3–0.4 mm per texel on an
+/// apple: it reads at arm's length in a headset; 256² pixelated, 0.6–0.8 mm).
+pub const DEFAULT_SIZE: u32 = 512;
+/// Texture edge of `--small` markets (the tests').
+pub const SMALL_SIZE: u32 = 64;
+
 /// The arguments of `ripe market`.
 pub struct Args {
     /// Output folder.
     pub out: PathBuf,
     /// A reduced market (for the tests): two species, small textures.
     pub small: bool,
+    /// Texture edge in texels of every item.
+    pub size: u32,
     /// First seed.
     pub seed: u64,
     /// Worker threads.
@@ -110,7 +118,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
             "the library ships no presets to fill a market with",
         ));
     }
-    let size = if a.small { 64 } else { 256 };
+    let size = a.size;
     let species: Vec<ripe::Species> = ids
         .iter()
         .map(|id| ripe::presets::builtin(id))
