@@ -105,6 +105,16 @@
 #define RIPE_ALL_LODS 4294967295
 
 /**
+ * `ripe_mesh_rest_pose` mode: set down upright (stalk end up) and let go.
+ */
+#define RIPE_REST_PLACED 0
+
+/**
+ * `ripe_mesh_rest_pose` mode: the lowest centre of mass over every orientation (tumbled).
+ */
+#define RIPE_REST_DROPPED 1
+
+/**
  * The result of every `ripe_*` call that can fail. The numbers are part of the ABI: they never
  * change and a retired number is never reused.
  */
@@ -576,6 +586,30 @@ typedef struct RipeMeshInfo {
      */
     float deviation;
 } RipeMeshInfo;
+
+/**
+ * How an item rests on a flat shelf (see `ripe_mesh_rest_pose`).
+ */
+typedef struct RipeRestPose {
+    /**
+     * Rotation quaternion (x, y, z, w), in the library's right-handed +Y-up frame, that turns
+     * the item from its generated frame into its rest pose about `centroid`.
+     */
+    float rotation[4];
+    /**
+     * The direction, in the generated frame, that points down at rest.
+     */
+    float down[3];
+    /**
+     * The item's volume centroid in its generated frame, metres.
+     */
+    float centroid[3];
+    /**
+     * Height of the centroid above the shelf at rest, metres: after rotating about the centroid,
+     * put the centroid this high above the shelf.
+     */
+    float com_height_m;
+} RipeRestPose;
 
 #ifdef __cplusplus
 extern "C" {
@@ -1542,6 +1576,26 @@ enum RipeStatus ripe_mesh_deviation(struct RipeMesh mesh, float *out_deviation);
  * `out_info` must be NULL or writable.
  */
 enum RipeStatus ripe_mesh_info(struct RipeMesh mesh, struct RipeMeshInfo *out_info);
+
+/**
+ * Writes how the item of `mesh` rests on a flat, horizontal shelf to `*out_pose`: the rotation
+ * about its centre of mass (uniform density) and the height of that centre above the shelf.
+ * `mode` `RIPE_REST_PLACED`: the item is set down in its generated frame (upright) and let go;
+ * it rolls to the nearest equilibrium, so apples, tomatoes, pears and peppers stand and bananas
+ * and carrots lie on their sides. `RIPE_REST_DROPPED`: the lowest equilibrium over every
+ * orientation (how a tumbled item most often ends). Compute it on LOD 0 and apply the same pose
+ * to every LOD of the item. Deterministic; it costs about a millisecond (`ripe::stages::shape::
+ * rest` samples the support function).
+ *
+ * Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`; `INVALID_ARGUMENT` (`mode` unknown);
+ * `GEOMETRY` (the mesh encloses no volume).
+ *
+ * Thread safety: any thread, concurrently with every other mesh read.
+ *
+ * # Safety
+ * `out_pose` must be NULL or writable.
+ */
+enum RipeStatus ripe_mesh_rest_pose(struct RipeMesh mesh, uint32_t mode, struct RipeRestPose *out_pose);
 
 /**
  * Releases a mesh handle. A null, already freed or stale handle is ignored.

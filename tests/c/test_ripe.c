@@ -1024,6 +1024,30 @@ static void test_levels_and_grades(void) {
     CHECK(g[0].class_ <= RIPE_CLASS_OUT_OF_GRADE && g[1].class_ <= RIPE_CLASS_OUT_OF_GRADE);
     CHECK(g[1].class_ >= g[0].class_); /* never improves */
     CHECK(g[0].size_mm > 100.0f && g[0].size_mm < 300.0f); /* a banana's length */
+
+    /* Rest pose: a banana set down upright falls onto its side. */
+    RipeMesh m = {0};
+    EXPECT(ripe_mesh_generate(p, 3, 0.2f, 0, &m), RIPE_STATUS_OK);
+    RipeRestPose pose;
+    memset(&pose, 0x5a, sizeof pose);
+    EXPECT(ripe_mesh_rest_pose(m, 7, &pose), RIPE_STATUS_INVALID_ARGUMENT);
+    CHECK(last_error_contains("mode"));
+    EXPECT(ripe_mesh_rest_pose(m, RIPE_REST_PLACED, NULL), RIPE_STATUS_NULL_POINTER);
+    EXPECT(ripe_mesh_rest_pose((RipeMesh){0}, RIPE_REST_PLACED, &pose), RIPE_STATUS_INVALID_HANDLE);
+    {
+        RipeRestPose fresh;
+        memset(&fresh, 0x5a, sizeof fresh);
+        CHECK(memcmp(&fresh, &pose, sizeof pose) == 0); /* the failures wrote nothing */
+    }
+    EXPECT(ripe_mesh_rest_pose(m, RIPE_REST_PLACED, &pose), RIPE_STATUS_OK);
+    CHECK(fabsf(pose.down[1]) < 0.3f && pose.com_height_m > 0.005f && pose.com_height_m < 0.05f);
+    float q2 = pose.rotation[0] * pose.rotation[0] + pose.rotation[1] * pose.rotation[1] +
+               pose.rotation[2] * pose.rotation[2] + pose.rotation[3] * pose.rotation[3];
+    CHECK(fabsf(q2 - 1.0f) < 1e-4f); /* a unit quaternion */
+    RipeRestPose dropped;
+    EXPECT(ripe_mesh_rest_pose(m, RIPE_REST_DROPPED, &dropped), RIPE_STATUS_OK);
+    CHECK(dropped.com_height_m <= pose.com_height_m + 1e-6f);
+    EXPECT(ripe_mesh_free(m), RIPE_STATUS_OK);
     EXPECT(ripe_preset_free(p), RIPE_STATUS_OK);
 }
 

@@ -1,6 +1,7 @@
 //! `ripe market`: the main job. A small virtual market with no arguments: several species, each
 //! standard (deformity 0) and misshapen, at the start, middle and end of their ageing, laid out
-//! on a shelf (one shelf board per species, items side by side, each turned by a seeded yaw);
+//! on a shelf (one shelf board per species, items side by side, each in its rest pose, set down
+//! upright and let go, so bananas and carrots lie on their sides, then turned by a seeded yaw);
 //! written as one glTF scene with one node per item and their textures, a manifest (JSON, CSV),
 //! and a contact-sheet preview drawn by `ripe render`'s rasterizer.
 
@@ -194,13 +195,32 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     let yaw_of = |i: usize| {
         rng::unit_f32(&mut rng::stream(plan[i].seed, "market.yaw", 0)) * std::f32::consts::TAU
     };
-    // Width along the board of the item's box once turned by its yaw, so no item reaches into
-    // its neighbour or the uprights.
-    let footprint = |i: usize| {
-        let s = variants[i].lods[0].bounds().size();
-        let yaw = yaw_of(i);
-        libm::cosf(yaw).abs() * s[0] + libm::sinf(yaw).abs() * s[2]
-    };
+    // Each item as it rests: set down upright and let go (bananas and carrots fall onto their
+    // sides, the others stand), then turned by its yaw about +Y; the bounds of its LOD 0 so
+    // placed, so no item reaches into its neighbour or the uprights.
+    let rests = variants
+        .iter()
+        .map(|v| ripe::stages::shape::rest::rest_pose(&v.lods[0]))
+        .collect::<Result<Vec<_>, _>>()?;
+    let placed: Vec<([f32; 4], [f32; 3], [f32; 3])> = (0..plan.len())
+        .map(|i| {
+            let yaw = yaw_of(i);
+            let q = quat_mul(
+                [0.0, libm::sinf(yaw / 2.0), 0.0, libm::cosf(yaw / 2.0)],
+                rests[i].rotation,
+            );
+            let (mut lo, mut hi) = ([f32::MAX; 3], [f32::MIN; 3]);
+            for &p in &variants[i].lods[0].positions {
+                let r = quat_rotate(q, p);
+                for k in 0..3 {
+                    lo[k] = lo[k].min(r[k]);
+                    hi[k] = hi[k].max(r[k]);
+                }
+            }
+            (q, lo, hi)
+        })
+        .collect();
+    let footprint = |i: usize| placed[i].2[0] - placed[i].1[0];
     let board_w = idx_of
         .iter()
         .map(|idx| idx.iter().map(|&i| footprint(i)).sum::<f32>() + GAP * (idx.len() as f32 + 1.0))
@@ -223,16 +243,13 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         for (k, &i) in idx.iter().enumerate() {
             let mesh = &variants[i].lods[0];
             let b = mesh.bounds();
-            let centre = [(b.min[0] + b.max[0]) / 2.0, (b.min[2] + b.max[2]) / 2.0];
-            let yaw = yaw_of(i);
-            let rotation = [0.0, libm::sinf(yaw / 2.0), 0.0, libm::cosf(yaw / 2.0)];
-            // Turning about +Y moves the box centre; rotate it back under the slot centre.
-            let (s, c) = (libm::sinf(yaw), libm::cosf(yaw));
-            let rc = [
-                c * centre[0] + s * centre[1],
-                -s * centre[0] + c * centre[1],
+            let (rotation, lo, hi) = placed[i];
+            // Rested and turned, its lowest point on the board and its box centred in its slot.
+            let translation = [
+                x + widths[k] / 2.0 - (lo[0] + hi[0]) / 2.0,
+                top - lo[1],
+                -(lo[2] + hi[2]) / 2.0,
             ];
-            let translation = [x + widths[k] / 2.0 - rc[0], top - b.min[1], -rc[1]];
             x += widths[k] + GAP;
             let p = &plan[i];
             let name = label(sp, p);
@@ -261,6 +278,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
                 "node": name, "species": sp.id, "preset_hash": v.preset_hash, "seed": p.seed,
                 "deformity": p.deformity, "day": p.day, "size_m": size_m, "deviation": v.deviation,
                 "triangles": mesh.triangle_count(), "translation_m": translation,
+                "rotation_xyzw": rotation, "rest_down": rests[i].down,
             }));
             let mut extras = crate::generate::item_extras(sp, v, 0);
             extras["day"] = json!(p.day);
@@ -372,4 +390,31 @@ fn label(s: &ripe::Species, p: &Planned) -> String {
         p.deformity,
         crate::age::day_text(p.day)
     )
+}
+
+/// Hamilton product `a · b` of quaternions (x, y, z, w): `b` applied first.
+fn quat_mul(a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
+    let [ax, ay, az, aw] = a;
+    let [bx, by, bz, bw] = b;
+    [
+        aw * bx + ax * bw + ay * bz - az * by,
+        aw * by - ax * bz + ay * bw + az * bx,
+        aw * bz + ax * by - ay * bx + az * bw,
+        aw * bw - ax * bx - ay * by - az * bz,
+    ]
+}
+
+/// `q · p · q⁻¹` for a unit quaternion.
+fn quat_rotate(q: [f32; 4], p: [f32; 3]) -> [f32; 3] {
+    let [x, y, z, w] = q;
+    let t = [
+        2.0 * (y * p[2] - z * p[1]),
+        2.0 * (z * p[0] - x * p[2]),
+        2.0 * (x * p[1] - y * p[0]),
+    ];
+    [
+        p[0] + w * t[0] + (y * t[2] - z * t[1]),
+        p[1] + w * t[1] + (z * t[0] - x * t[2]),
+        p[2] + w * t[2] + (x * t[1] - y * t[0]),
+    ]
 }

@@ -645,6 +645,78 @@ pub unsafe extern "C" fn ripe_mesh_info(mesh: RipeMesh, out_info: *mut RipeMeshI
     })
 }
 
+/// `ripe_mesh_rest_pose` mode: set down upright (stalk end up) and let go.
+pub const RIPE_REST_PLACED: u32 = 0;
+/// `ripe_mesh_rest_pose` mode: the lowest centre of mass over every orientation (tumbled).
+pub const RIPE_REST_DROPPED: u32 = 1;
+
+/// How an item rests on a flat shelf (see `ripe_mesh_rest_pose`).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RipeRestPose {
+    /// Rotation quaternion (x, y, z, w), in the library's right-handed +Y-up frame, that turns
+    /// the item from its generated frame into its rest pose about `centroid`.
+    pub rotation: [f32; 4],
+    /// The direction, in the generated frame, that points down at rest.
+    pub down: [f32; 3],
+    /// The item's volume centroid in its generated frame, metres.
+    pub centroid: [f32; 3],
+    /// Height of the centroid above the shelf at rest, metres: after rotating about the centroid,
+    /// put the centroid this high above the shelf.
+    pub com_height_m: f32,
+}
+
+/// Writes how the item of `mesh` rests on a flat, horizontal shelf to `*out_pose`: the rotation
+/// about its centre of mass (uniform density) and the height of that centre above the shelf.
+/// `mode` `RIPE_REST_PLACED`: the item is set down in its generated frame (upright) and let go;
+/// it rolls to the nearest equilibrium, so apples, tomatoes, pears and peppers stand and bananas
+/// and carrots lie on their sides. `RIPE_REST_DROPPED`: the lowest equilibrium over every
+/// orientation (how a tumbled item most often ends). Compute it on LOD 0 and apply the same pose
+/// to every LOD of the item. Deterministic; it costs about a millisecond (`ripe::stages::shape::
+/// rest` samples the support function).
+///
+/// Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`; `INVALID_ARGUMENT` (`mode` unknown);
+/// `GEOMETRY` (the mesh encloses no volume).
+///
+/// Thread safety: any thread, concurrently with every other mesh read.
+///
+/// # Safety
+/// `out_pose` must be NULL or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn ripe_mesh_rest_pose(
+    mesh: RipeMesh,
+    mode: u32,
+    out_pose: *mut RipeRestPose,
+) -> RipeStatus {
+    guard(|| {
+        let out = args::out_ptr(out_pose, "out_pose")?;
+        let e = entry(mesh)?;
+        let r = match mode {
+            RIPE_REST_PLACED => ripe::stages::shape::rest::rest_pose(&e.mesh)?,
+            RIPE_REST_DROPPED => ripe::stages::shape::rest::lowest_rest_pose(&e.mesh)?,
+            m => {
+                return Err(Failure::argument(
+                    "mode",
+                    format!("must be RIPE_REST_PLACED (0) or RIPE_REST_DROPPED (1) (got {m})"),
+                ));
+            }
+        };
+        // SAFETY: checked by `out_ptr`.
+        unsafe {
+            args::write(
+                out,
+                RipeRestPose {
+                    rotation: r.rotation,
+                    down: r.down,
+                    centroid: r.centroid,
+                    com_height_m: r.com_height_m,
+                },
+            )
+        };
+        Ok(())
+    })
+}
+
 /// Releases a mesh handle. A null, already freed or stale handle is ignored.
 ///
 /// Statuses: `OK` always.

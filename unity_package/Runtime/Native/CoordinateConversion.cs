@@ -87,6 +87,15 @@ namespace Ripe
             if (indices != null) FlipWinding(indices);
         }
 
+        /// <summary>A rotation quaternion (x, y, z, w) mirrored to Unity's space: with M the z mirror,
+        /// M·R·M is the rotation about the mirrored axis by the opposite angle, whose quaternion is
+        /// (−x, −y, z, w).</summary>
+        public static void QuaternionToUnity(ref float x, ref float y, ref float z, ref float w)
+        {
+            x = -x;
+            y = -y;
+        }
+
         /// <summary>A bounding box's corners mirrored to Unity's space (min.z and max.z swap and negate).</summary>
         public static void BoundsToUnity(ref Float3 min, ref Float3 max)
         {

@@ -102,6 +102,28 @@ namespace Ripe
             return result;
         }
 
+        /// <summary>How the item rests on a flat shelf, in Unity's space (ripe_mesh_rest_pose):
+        /// <paramref name="dropped"/> false, set down upright and let go (apples, tomatoes, pears and
+        /// peppers stand; bananas and carrots lie on their sides); true, the lowest pose over every
+        /// orientation. Compute it on LOD 0 and apply it to every LOD: rotate the item by
+        /// <see cref="RestPose.Rotation"/> about <see cref="RestPose.Centroid"/> and put the centroid
+        /// <see cref="RestPose.ComHeightM"/> above the shelf.</summary>
+        /// <exception cref="RipeException">Geometry (the mesh encloses no volume).</exception>
+        public RestPose ComputeRestPose(bool dropped = false)
+        {
+            RipeRestPose p;
+            NativeCall.Check(NativeMethods.ripe_mesh_rest_pose(NativeStruct(), dropped ? 1u : 0u, &p));
+            float x = p.rotation[0], y = p.rotation[1], z = p.rotation[2], w = p.rotation[3];
+            CoordinateConversion.QuaternionToUnity(ref x, ref y, ref z, ref w);
+            return new RestPose
+            {
+                Rotation = new[] { x, y, z, w },
+                Down = new Float3(p.down[0], p.down[1], -p.down[2]),
+                Centroid = new Float3(p.centroid[0], p.centroid[1], -p.centroid[2]),
+                ComHeightM = p.com_height_m,
+            };
+        }
+
         /// <summary>The preset's LOD count (how many meshes GenerateLods gives per variant).</summary>
         public static int LodCount(Preset preset)
         {
@@ -342,5 +364,20 @@ namespace Ripe
         {
             Handle.Dispose();
         }
+    }
+
+    /// <summary>How an item rests on a flat shelf, in Unity's left-handed, +Y-up space (see
+    /// ProduceMesh.RestPose).</summary>
+    public struct RestPose
+    {
+        /// <summary>Rotation quaternion as x, y, z, w (the order of Unity's Quaternion) that turns the
+        /// item from its generated frame into its rest pose about <see cref="Centroid"/>.</summary>
+        public float[] Rotation;
+        /// <summary>The direction, in the generated frame, that points down at rest.</summary>
+        public Float3 Down;
+        /// <summary>The volume centroid in the generated frame, metres.</summary>
+        public Float3 Centroid;
+        /// <summary>Height of the centroid above the shelf at rest, metres.</summary>
+        public float ComHeightM;
     }
 }

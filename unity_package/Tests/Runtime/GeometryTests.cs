@@ -44,6 +44,39 @@ namespace Ripe.Tests
             return inward;
         }
 
+        /// <summary>q · v · q⁻¹ for a unit quaternion (x, y, z, w).</summary>
+        static Float3 Rotate(float[] q, Float3 v)
+        {
+            float x = q[0], y = q[1], z = q[2], w = q[3];
+            // t = 2 (q.xyz × v); v' = v + w t + q.xyz × t
+            float tx = 2 * (y * v.Z - z * v.Y), ty = 2 * (z * v.X - x * v.Z), tz = 2 * (x * v.Y - y * v.X);
+            return new Float3(v.X + w * tx + (y * tz - z * ty), v.Y + w * ty + (z * tx - x * tz), v.Z + w * tz + (x * ty - y * tx));
+        }
+
+        [Test]
+        public void RestPosesLayBananasDownAndStandApplesInUnitySpace()
+        {
+            foreach (string id in new[] { "banana", "granny_smith" })
+                using (Preset p = Preset.Builtin(id))
+                using (var m = ProduceMesh.Generate(p, 4, 0.2f, 0))
+                {
+                    RestPose placed = m.ComputeRestPose();
+                    RestPose dropped = m.ComputeRestPose(true);
+                    if (id == "banana") Assert.Less(System.Math.Abs(placed.Down.Y), 0.3f, "a banana lies on its side");
+                    else Assert.Less(placed.Down.Y, -0.99f, "an apple stands");
+                    Assert.LessOrEqual(dropped.ComHeightM, placed.ComHeightM + 1e-6f);
+                    foreach (RestPose r in new[] { placed, dropped })
+                    {
+                        // The rotation, mirrored to Unity's space, still turns Down to -Y.
+                        Float3 d = Rotate(r.Rotation, r.Down);
+                        Assert.AreEqual(0f, d.X, 1e-4f, id);
+                        Assert.AreEqual(-1f, d.Y, 1e-4f, id);
+                        Assert.AreEqual(0f, d.Z, 1e-4f, id);
+                        Assert.That(r.ComHeightM, Is.InRange(0.005f, 0.06f), id);
+                    }
+                }
+        }
+
         [Test]
         public void TheTestMeshIsOutwardBeforeConversion()
         {

@@ -343,3 +343,68 @@ fn generation_checks_its_floats_and_handles() {
     }
     assert_eq!(m.id, 0xbad);
 }
+
+#[test]
+fn rest_poses_equal_the_core_and_bad_input_is_refused() {
+    let species = ripe::presets::builtin("banana").expect("built-in");
+    let v = ripe::generate(&species, 2, 0.2).expect("generates");
+    let m = register(v.lods[0].clone());
+    for (mode, core) in [
+        (
+            RIPE_REST_PLACED,
+            ripe::stages::shape::rest::rest_pose(&v.lods[0]).unwrap(),
+        ),
+        (
+            RIPE_REST_DROPPED,
+            ripe::stages::shape::rest::lowest_rest_pose(&v.lods[0]).unwrap(),
+        ),
+    ] {
+        let mut pose = RipeRestPose::default();
+        // SAFETY: writable output.
+        assert_eq!(
+            unsafe { ripe_mesh_rest_pose(m, mode, &mut pose) },
+            RipeStatus::Ok,
+            "{}",
+            last_error()
+        );
+        assert_eq!(
+            (pose.rotation, pose.down, pose.centroid),
+            (core.rotation, core.down, core.centroid)
+        );
+        assert_eq!(pose.com_height_m, core.com_height_m);
+        assert!(
+            pose.down[1].abs() < 0.3,
+            "a banana lies on its side: {pose:?}"
+        );
+    }
+    let mut pose = RipeRestPose {
+        com_height_m: -5.0,
+        ..RipeRestPose::default()
+    };
+    // SAFETY: writable outputs, or NULL on purpose.
+    unsafe {
+        assert_eq!(
+            ripe_mesh_rest_pose(m, 2, &mut pose),
+            RipeStatus::InvalidArgument
+        );
+        assert!(last_error().contains("mode"), "{}", last_error());
+        assert_eq!(
+            ripe_mesh_rest_pose(m, RIPE_REST_PLACED, std::ptr::null_mut()),
+            RipeStatus::NullPointer
+        );
+        assert_eq!(
+            ripe_mesh_rest_pose(RipeMesh { id: 0 }, 0, &mut pose),
+            RipeStatus::InvalidHandle
+        );
+        // An open strip encloses nothing.
+        let flat = register(synthetic(6));
+        assert_eq!(
+            ripe_mesh_rest_pose(flat, 0, &mut pose),
+            RipeStatus::Geometry
+        );
+        assert!(last_error().contains("rest pose"), "{}", last_error());
+        ripe_mesh_free(flat);
+    }
+    assert_eq!(pose.com_height_m, -5.0, "nothing written on failure");
+    ripe_mesh_free(m);
+}

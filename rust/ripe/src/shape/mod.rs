@@ -28,6 +28,7 @@ pub mod parts;
 pub mod partspec;
 pub mod pipeline;
 pub mod polygonize;
+pub mod rest;
 pub mod sample;
 pub mod smooth;
 pub mod spec;

@@ -33,6 +33,8 @@ namespace Ripe.Native
         internal const uint RIPE_PART_STALK = 1;
         internal const uint RIPE_PART_CALYX = 2;
         internal const uint RIPE_ALL_LODS = 4294967295;
+        internal const uint RIPE_REST_PLACED = 0;
+        internal const uint RIPE_REST_DROPPED = 1;
 
 
         /// <summary>
@@ -1066,6 +1068,27 @@ namespace Ripe.Native
         internal static extern RipeStatus ripe_mesh_info(RipeMesh mesh, RipeMeshInfo* out_info);
 
         /// <summary>
+        ///  Writes how the item of `mesh` rests on a flat, horizontal shelf to `*out_pose`: the rotation
+        ///  about its centre of mass (uniform density) and the height of that centre above the shelf.
+        ///  `mode` `RIPE_REST_PLACED`: the item is set down in its generated frame (upright) and let go;
+        ///  it rolls to the nearest equilibrium, so apples, tomatoes, pears and peppers stand and bananas
+        ///  and carrots lie on their sides. `RIPE_REST_DROPPED`: the lowest equilibrium over every
+        ///  orientation (how a tumbled item most often ends). Compute it on LOD 0 and apply the same pose
+        ///  to every LOD of the item. Deterministic; it costs about a millisecond (`ripe::stages::shape::
+        ///  rest` samples the support function).
+        ///
+        ///  Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`; `INVALID_ARGUMENT` (`mode` unknown);
+        ///  `GEOMETRY` (the mesh encloses no volume).
+        ///
+        ///  Thread safety: any thread, concurrently with every other mesh read.
+        ///
+        ///  # Safety
+        ///  `out_pose` must be NULL or writable.
+        /// </summary>
+        [DllImport(__DllName, EntryPoint = "ripe_mesh_rest_pose", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        internal static extern RipeStatus ripe_mesh_rest_pose(RipeMesh mesh, uint mode, RipeRestPose* out_pose);
+
+        /// <summary>
         ///  Releases a mesh handle. A null, already freed or stale handle is ignored.
         ///
         ///  Statuses: `OK` always.
@@ -1349,6 +1372,15 @@ namespace Ripe.Native
         public uint kind;
         public uint first_index;
         public uint index_count;
+    }
+
+    [StructLayout(LayoutKind.Sequential)]
+    internal unsafe partial struct RipeRestPose
+    {
+        public fixed float rotation[4];
+        public fixed float down[3];
+        public fixed float centroid[3];
+        public float com_height_m;
     }
 
     [StructLayout(LayoutKind.Sequential)]

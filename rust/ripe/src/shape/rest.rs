@@ -1,0 +1,255 @@
+//! # Rest pose: how an item lies on a flat shelf
+//!
+//! A rigid body resting on a horizontal plane under gravity touches it with its convex hull; it
+//! is in equilibrium when its centre of mass lies above the contact, and the pose a shaken or
+//! dropped item ends in is, for a body this simple, the one with the lowest centre of mass (the
+//! global minimum of the potential energy over orientations; see Goldberg, *Orienting polygonal
+//! parts without sensors*, Algorithmica 10, 1993, and the "stable poses" of Kriegman, 1997).
+//!
+//! With `c` the volume centroid (uniform density) and `d` a unit direction, the height of `c`
+//! above the plane when the body rests with `d` pointing down is the support function of the
+//! vertices about `c`:
+//!
+//! ```text
+//!     h(d) = max_v (v − c) · d
+//! ```
+//!
+//! Equilibria are the local minima of `h` on the sphere. Two poses are offered:
+//!
+//! * [`rest_pose`], **placed**: the item is set down upright (its generated frame, stalk end up)
+//!   and let go; it rolls to the local minimum of `h` reached by descent from `d = −Y`. An apple
+//!   that stands on its calyx ring stays upright; a banana or a carrot, whose ends are points,
+//!   falls onto its side. This is what a shelf-stacker's item does, and what the market layout
+//!   and the Unity spawner use before turning items about +Y.
+//! * [`lowest_rest_pose`], **dropped**: the global minimum of `h` (sampled on a Fibonacci sphere
+//!   of [`SAMPLES`] directions, then refined), the pose a tumbled item most often ends in.
+//!
+//! The descent is a shrinking pattern search on the sphere (tilts about two axes normal to `d`).
+//! The result is the rotation (shortest arc, so an item that stays upright keeps its yaw) that
+//! turns `d` to −Y, and the centre-of-mass height. Deterministic: fixed steps, `glam` with
+//! `libm`.
+
+use glam::{DQuat, DVec3};
+
+use crate::{Error, Mesh, Result};
+
+/// Directions sampled before refinement.
+pub const SAMPLES: usize = 1024;
+
+/// How an item rests on a flat shelf.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RestPose {
+    /// Rotation (x, y, z, w) that turns the item from its generated frame to its rest pose,
+    /// about its centre of mass: the resting direction `down` goes to −Y.
+    pub rotation: [f32; 4],
+    /// The direction, in the generated frame, that points down when the item rests.
+    pub down: [f32; 3],
+    /// Height of the centre of mass above the shelf at rest, in metres.
+    pub com_height_m: f32,
+    /// The item's volume centroid in its generated frame, in metres.
+    pub centroid: [f32; 3],
+}
+
+/// The placed rest pose of a closed, outward-wound mesh: set down upright and let go (see the
+/// module doc).
+///
+/// Errors: [`Error::Geometry`] when the mesh encloses no volume.
+pub fn rest_pose(mesh: &Mesh) -> Result<RestPose> {
+    let body = Body::new(mesh)?;
+    let start = (body.h(-DVec3::Y), -DVec3::Y);
+    Ok(body.pose(descend(&body, start, 0.02)))
+}
+
+/// The dropped rest pose: the lowest centre of mass over every orientation (see the module
+/// doc).
+///
+/// Errors: [`Error::Geometry`] when the mesh encloses no volume.
+pub fn lowest_rest_pose(mesh: &Mesh) -> Result<RestPose> {
+    let body = Body::new(mesh)?;
+    // Fibonacci sphere, the upright direction first: an item lowest upright is found exactly.
+    let mut best = (body.h(-DVec3::Y), -DVec3::Y);
+    let golden = std::f64::consts::PI * (3.0 - libm::sqrt(5.0));
+    for i in 0..SAMPLES {
+        let y = 1.0 - 2.0 * (i as f64 + 0.5) / SAMPLES as f64;
+        let r = libm::sqrt((1.0 - y * y).max(0.0));
+        let phi = golden * i as f64;
+        let d = DVec3::new(r * libm::cos(phi), y, r * libm::sin(phi));
+        let hd = body.h(d);
+        if hd < best.0 {
+            best = (hd, d);
+        }
+    }
+    let dropped = descend(&body, best, 0.12);
+    // The placed pose is an equilibrium too: never report one higher than it.
+    let placed = descend(&body, (body.h(-DVec3::Y), -DVec3::Y), 0.02);
+    Ok(body.pose(if placed.0 < dropped.0 {
+        placed
+    } else {
+        dropped
+    }))
+}
+
+/// Vertices about the volume centroid.
+struct Body {
+    centroid: DVec3,
+    rel: Vec<DVec3>,
+}
+
+impl Body {
+    fn new(mesh: &Mesh) -> Result<Body> {
+        let p: Vec<DVec3> = mesh
+            .positions
+            .iter()
+            .map(|&q| DVec3::new(f64::from(q[0]), f64::from(q[1]), f64::from(q[2])))
+            .collect();
+        let (mut volume, mut moment) = (0.0f64, DVec3::ZERO);
+        for t in mesh.indices.chunks_exact(3) {
+            let [a, b, c] =
+                [t[0], t[1], t[2]].map(|i| p.get(i as usize).copied().unwrap_or_default());
+            let v = a.dot(b.cross(c)) / 6.0;
+            volume += v;
+            moment += v * (a + b + c) / 4.0;
+        }
+        // Written so that NaN fails too.
+        if volume.is_nan() || volume <= 1e-12 {
+            return Err(Error::Geometry(format!(
+                "rest pose: the mesh encloses no volume ({volume} m³; closed and outward-wound \
+                 needed)"
+            )));
+        }
+        let centroid = moment / volume;
+        Ok(Body {
+            centroid,
+            rel: p.iter().map(|&v| v - centroid).collect(),
+        })
+    }
+
+    /// Height of the centroid above the plane when `d` points down.
+    fn h(&self, d: DVec3) -> f64 {
+        self.rel
+            .iter()
+            .fold(f64::NEG_INFINITY, |m, &v| m.max(v.dot(d)))
+    }
+
+    fn pose(&self, (height, down): (f64, DVec3)) -> RestPose {
+        let rot = DQuat::from_rotation_arc(down, -DVec3::Y);
+        let c = self.centroid;
+        RestPose {
+            rotation: [rot.x as f32, rot.y as f32, rot.z as f32, rot.w as f32],
+            down: [down.x as f32, down.y as f32, down.z as f32],
+            com_height_m: height as f32,
+            centroid: [c.x as f32, c.y as f32, c.z as f32],
+        }
+    }
+}
+
+/// Pattern search from `start` (height, direction) with a first tilt of `step` radians, halved
+/// until 10⁻⁴ rad whenever no tilt lowers the centroid.
+fn descend(body: &Body, start: (f64, DVec3), mut step: f64) -> (f64, DVec3) {
+    let mut best = start;
+    while step > 1e-4 {
+        let d = best.1;
+        let a = d.any_orthonormal_vector();
+        let b = d.cross(a);
+        let mut moved = false;
+        for axis in [a, b, -a, -b] {
+            let e = (DQuat::from_axis_angle(axis, step) * d).normalize();
+            let he = body.h(e);
+            if he < best.0 - 1e-12 {
+                best = (he, e);
+                moved = true;
+            }
+        }
+        if !moved {
+            step *= 0.5;
+        }
+    }
+    best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A closed box `sx × sy × sz` centred at `o`, outward-wound.
+    fn cuboid(sx: f32, sy: f32, sz: f32, o: [f32; 3]) -> Mesh {
+        let mut m = Mesh::default();
+        for i in 0..8u32 {
+            let s = |bit: u32, e: f32| if i & bit != 0 { e / 2.0 } else { -e / 2.0 };
+            m.positions
+                .push([o[0] + s(1, sx), o[1] + s(2, sy), o[2] + s(4, sz)]);
+        }
+        // Faces as quads of corner indices (outward by the right-hand rule).
+        let quads = [
+            [0, 2, 3, 1],
+            [4, 5, 7, 6],
+            [0, 1, 5, 4],
+            [2, 6, 7, 3],
+            [0, 4, 6, 2],
+            [1, 3, 7, 5],
+        ];
+        for q in quads {
+            m.indices.extend([q[0], q[1], q[2], q[0], q[2], q[3]]);
+        }
+        m
+    }
+
+    #[test]
+    fn a_box_lies_on_its_largest_face_with_its_centre_lowest() {
+        // Tall along Y: it must be laid down, on the face normal to the shortest axis (Z).
+        let m = cuboid(0.04, 0.20, 0.02, [0.3, -1.0, 2.0]);
+        let r = lowest_rest_pose(&m).unwrap();
+        assert!((r.com_height_m - 0.01).abs() < 1e-4, "{r:?}");
+        assert!(r.down[2].abs() > 0.999, "rests on a ±Z face: {r:?}");
+        let c = r.centroid;
+        assert!(
+            (c[0] - 0.3).abs() < 1e-5 && (c[1] + 1.0).abs() < 1e-5 && (c[2] - 2.0).abs() < 1e-5
+        );
+        let q = DQuat::from_xyzw(
+            f64::from(r.rotation[0]),
+            f64::from(r.rotation[1]),
+            f64::from(r.rotation[2]),
+            f64::from(r.rotation[3]),
+        );
+        let d = DVec3::new(
+            f64::from(r.down[0]),
+            f64::from(r.down[1]),
+            f64::from(r.down[2]),
+        );
+        assert!((q * d + DVec3::Y).length() < 1e-5, "down turns to −Y");
+    }
+
+    #[test]
+    fn a_placed_box_stays_on_the_face_it_was_set_on() {
+        // Standing on its small face is an equilibrium (flat face, centre above it): placed, it
+        // stays; dropped, it lies down.
+        let m = cuboid(0.04, 0.20, 0.02, [0.0; 3]);
+        let placed = rest_pose(&m).unwrap();
+        assert_eq!(placed.down, [0.0, -1.0, 0.0]);
+        assert!((placed.com_height_m - 0.10).abs() < 1e-6);
+        assert!(lowest_rest_pose(&m).unwrap().com_height_m < 0.011);
+    }
+
+    #[test]
+    fn an_upright_item_keeps_its_frame() {
+        // Wider than tall: it already rests on its bottom face.
+        let m = cuboid(0.1, 0.05, 0.08, [0.0; 3]);
+        let r = rest_pose(&m).unwrap();
+        assert_eq!(r.down, [0.0, -1.0, 0.0]);
+        assert_eq!(r.rotation, [0.0, 0.0, 0.0, 1.0]);
+        assert!((r.com_height_m - 0.025).abs() < 1e-6);
+    }
+
+    #[test]
+    fn no_volume_is_an_error() {
+        // Wound inward: negative volume.
+        let mut m = cuboid(0.1, 0.1, 0.1, [0.0; 3]);
+        m.indices.reverse();
+        assert!(matches!(rest_pose(&m), Err(Error::Geometry(_))));
+        assert!(matches!(lowest_rest_pose(&m), Err(Error::Geometry(_))));
+        assert!(matches!(
+            rest_pose(&Mesh::default()),
+            Err(Error::Geometry(_))
+        ));
+    }
+}
