@@ -106,8 +106,9 @@ static class Bench
                 long deadline = start + f * frameTicks;
                 while (Stopwatch.GetTimestamp() < deadline)
                 {
+                    // Sleep, never spin: a spinning main thread would take a core from the workers.
                     long left = (deadline - Stopwatch.GetTimestamp()) * 1000 / Stopwatch.Frequency;
-                    if (left > 1) System.Threading.Thread.Sleep((int)(left - 1)); else System.Threading.Thread.SpinWait(100);
+                    System.Threading.Thread.Sleep((int)Math.Max(0, left));
                 }
                 clock.Advance(1.0 / hz);
                 double day = clock.Day;
