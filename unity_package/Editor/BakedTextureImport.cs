@@ -1,42 +1,22 @@
-// Import-time settings of a layout's baked base albedo: the baker writes it as a PNG and announces
-// the path; on its first import this postprocessor sets the TextureImporter so the texture samples
-// as the baked shader expects (raw values, no sRGB conversion, no mip maps, clamped, bilinear, not
-// readable) and is block-compressed per platform: BC7 on desktop, ASTC 6x6 on Android and iOS
-// (Ripe.Layout.BakedTextures). Settings then live in the PNG's .meta, so a reimport keeps them and
-// a user's later changes stand. The exact maps (arrival, departure, coverage, ramps) stay .asset
-// textures in their own formats: they are never compressed.
+// Import-time settings of a layout's baked base albedo: the baker writes it as a PNG, imports it,
+// then sets its TextureImporter here and reimports it, so the texture samples as the baked shader
+// expects (raw values, no sRGB conversion, alpha kept as the smoothness, no mip maps, clamped,
+// bilinear, not readable) and is block-compressed per platform: BC7 on desktop, ASTC 6x6 on
+// Android and iOS (Ripe.Layout.BakedTextures). The settings live in the PNG's .meta, so a reimport keeps them.
+// Not an AssetPostprocessor on purpose: a class with OnPreprocessTexture enters the texture
+// importers' dependency hash (AssetPostprocessor.GetTexturePreProcessorsHashString), so installing
+// or removing the package would reimport every texture of the user's project. The exact maps
+// (arrival, departure, coverage, ramps) stay .asset textures in their own formats, never compressed.
 using System;
-using System.Collections.Generic;
 using Ripe.Layout;
 using UnityEditor;
 using UnityEngine;
 
 namespace Ripe.Editing
 {
-    /// <summary>Applies the baked base albedo's importer settings on its first import.</summary>
-    public sealed class BakedTextureImport : AssetPostprocessor
+    /// <summary>The baked base albedo's importer settings.</summary>
+    public static class BakedTextureImport
     {
-        // Paths the baker wrote and not yet imported, with their texture size.
-        static readonly Dictionary<string, int> s_Pending = new Dictionary<string, int>(StringComparer.Ordinal);
-
-        /// <summary>Announces that <paramref name="assetPath"/> (a PNG the baker just wrote, <paramref name="size"/> texels a side) gets the baked base settings when it is imported.</summary>
-        public static void Expect(string assetPath, int size)
-        {
-            if (assetPath == null) throw new ArgumentNullException(nameof(assetPath));
-            if (size <= 0) throw new ArgumentOutOfRangeException(nameof(size), size, "must be positive");
-            s_Pending[assetPath] = size;
-        }
-
-        void OnPreprocessTexture()
-        {
-            int size;
-            if (!s_Pending.TryGetValue(assetPath, out size)) return;
-            s_Pending.Remove(assetPath);
-            var importer = assetImporter as TextureImporter;
-            if (importer == null) return;
-            Configure(importer, size);
-        }
-
         /// <summary>Sets <paramref name="importer"/> for a baked base albedo of <paramref name="size"/>² texels.</summary>
         public static void Configure(TextureImporter importer, int size)
         {
@@ -44,7 +24,8 @@ namespace Ripe.Editing
             int max = MaxTextureSize(size);
             importer.textureType = TextureImporterType.Default;
             importer.sRGBTexture = false;
-            importer.alphaSource = TextureImporterAlphaSource.None;
+            // The alpha is the skin's smoothness (the shaders read it): kept, never transparency.
+            importer.alphaSource = TextureImporterAlphaSource.FromInput;
             importer.alphaIsTransparency = false;
             importer.mipmapEnabled = false;
             importer.isReadable = false;

@@ -1,6 +1,6 @@
 // Bake to assets: a layout's distinct stimuli become Mesh and Texture2D assets (base albedo and
 // baked ageing maps) under one folder, recorded on the layout, so a build needs no generation at
-// start-up. The base albedo is a PNG, block-compressed per platform by its importer
+// start-up. The base albedo is a PNG, block-compressed per platform by its importer's settings
 // (BakedTextureImport); the exact maps are .asset textures in their own formats. Planning and running are plain C# (BakePlanner, BakeRunner); this file only writes
 // assets and shows EditorUtility.DisplayCancelableProgressBar.
 using System.Collections.Generic;
@@ -60,7 +60,7 @@ namespace Ripe.Editing
         {
             readonly ShelfLayout layout;
             readonly List<BakedVariant> baked = new List<BakedVariant>();
-            // Base albedos written as PNG: imported at StopAssetEditing, then loaded back.
+            // Base albedos written as PNG: imported at StopAssetEditing, configured, reimported, loaded back.
             readonly List<KeyValuePair<BakedVariant, string>> written = new List<KeyValuePair<BakedVariant, string>>();
 
             public AssetBakeBackend(ShelfLayout layout)
@@ -86,7 +86,7 @@ namespace Ripe.Editing
                 var preset = layout.FindPreset(job.Stimulus.PresetHash);
                 var v = RipeEditorServices.VariantSource.Bake(preset, job);
                 Save(v.Mesh, job.MeshPath);
-                SaveBase(v.Albedo, job.AlbedoPath, job.TextureSize);
+                SaveBase(v.Albedo, job.AlbedoPath);
                 written.Add(new KeyValuePair<BakedVariant, string>(v, job.AlbedoPath));
                 if (job.ArrivalPath != null) Save(v.Arrival, job.ArrivalPath);
                 if (job.DeparturePath != null) Save(v.Departure, job.DeparturePath);
@@ -99,7 +99,23 @@ namespace Ripe.Editing
             public void End(BakeReport report)
             {
                 AssetDatabase.StopAssetEditing();
-                // The imported (block-compressed) textures replace the in-memory ones.
+                // The PNGs are imported now (with default settings): set their importers and
+                // reimport them together; the compressed textures replace the in-memory ones.
+                AssetDatabase.StartAssetEditing();
+                try
+                {
+                    foreach (var w in written)
+                    {
+                        var importer = AssetImporter.GetAtPath(w.Value) as TextureImporter;
+                        if (importer == null) continue;
+                        BakedTextureImport.Configure(importer, w.Key.Albedo.width);
+                        importer.SaveAndReimport();
+                    }
+                }
+                finally
+                {
+                    AssetDatabase.StopAssetEditing();
+                }
                 foreach (var w in written)
                 {
                     var imported = AssetDatabase.LoadAssetAtPath<Texture2D>(w.Value);
@@ -121,15 +137,14 @@ namespace Ripe.Editing
                 return false;
             }
 
-            // The base albedo as a PNG whose importer compresses it per platform (BakedTextureImport);
-            // a bake of an older version left an .asset beside it, which goes.
-            static void SaveBase(Texture2D albedo, string path, int size)
+            // The base albedo as a PNG, imported at StopAssetEditing; End() then sets its importer
+            // (BakedTextureImport). A bake of an older version left an .asset beside it, which goes.
+            static void SaveBase(Texture2D albedo, string path)
             {
                 if (albedo == null) throw new System.InvalidOperationException("the generator returned nothing for " + path);
                 foreach (var old in new[] { path, System.IO.Path.ChangeExtension(path, ".asset") })
                     if (AssetDatabase.LoadAssetAtPath<Object>(old) != null) AssetDatabase.DeleteAsset(old);
                 System.IO.File.WriteAllBytes(path, albedo.EncodeToPNG());
-                BakedTextureImport.Expect(path, size);
                 AssetDatabase.ImportAsset(path);
             }
 

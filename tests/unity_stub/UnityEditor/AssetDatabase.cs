@@ -32,6 +32,10 @@ namespace UnityEditor
     // Editor/Mono/AssetPipeline/AssetImporter.bindings.cs:20: public partial class AssetImporter : Object
     public partial class AssetImporter : UnityEngine.Object
     {
+        // Editor/Mono/AssetPipeline/AssetImporter.bindings.cs:99 (same in 2022.3, 6000.0, 6000.3)
+        public static AssetImporter GetAtPath(string path) { throw new NotImplementedException(); }
+        // Editor/Mono/AssetPipeline/AssetImporter.bindings.cs:101 (same in 2022.3, 6000.0, 6000.3)
+        public void SaveAndReimport() { throw new NotImplementedException(); }
     }
 }
 

@@ -1,5 +1,5 @@
 // Stand-in (compile only): TextureImporter, TextureImporterPlatformSettings, the importer enums
-// the baker sets (only the members used, with Unity's values), AssetPostprocessor. Checked against
+// the baker sets (only the members used, with Unity's values). Checked against
 // Unity-Technologies/UnityCsReference branches 2021.3, 2022.3, 6000.0 and 6000.3 (same signatures
 // and enum values in all four); lines are 2021.3's.
 using System;
@@ -79,15 +79,5 @@ namespace UnityEditor
         public bool alphaIsTransparency { get { throw new NotImplementedException(); } set { } }
         // Editor/Mono/AssetPipeline/TextureImporter.bindings.cs:419
         public TextureImporterType textureType { get { throw new NotImplementedException(); } set { } }
-    }
-
-    // Editor/Mono/AssetPostprocessor.cs:20. Unity calls a subclass's OnPreprocessTexture() (any
-    // access) by reflection before each texture import (AssetPostprocessor.cs:182, 744).
-    public partial class AssetPostprocessor
-    {
-        // Editor/Mono/AssetPostprocessor.cs:59
-        public string assetPath { get { throw new NotImplementedException(); } set { } }
-        // Editor/Mono/AssetPostprocessor.cs:88
-        public AssetImporter assetImporter { get { throw new NotImplementedException(); } }
     }
 }

@@ -9,7 +9,7 @@ namespace Ripe.Layout
     /// <summary>The maps a layout's bake writes for one stimulus.</summary>
     public enum BakedMap
     {
-        /// <summary>Base albedo (RGB; alpha unused by the shaders).</summary>
+        /// <summary>Base albedo (RGB colour, alpha the skin's smoothness).</summary>
         Base,
         /// <summary>Per-texel arrival days of the ageing layers (RGBAHalf, exact).</summary>
         Arrival,
