@@ -92,6 +92,7 @@ namespace Ripe.Editing
                 if (job.DeparturePath != null) Save(v.Departure, job.DeparturePath);
                 if (job.CoveragePath != null) Save(v.Coverage, job.CoveragePath);
                 if (job.RampsPath != null) Save(v.Ramps, job.RampsPath);
+                if (job.ReliefPath != null) Save(v.Relief, job.ReliefPath);
                 baked.RemoveAll(b => b.PresetHash == v.PresetHash && b.Seed == v.Seed && FloatBits.Of(b.Deformity) == FloatBits.Of(v.Deformity));
                 baked.Add(v);
             }

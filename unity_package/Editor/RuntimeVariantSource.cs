@@ -103,6 +103,10 @@ namespace Ripe.Editing
                     bake.CopyRampsTexture((float*)ramps.GetUnsafePtr(), ramps.Length);
                     v.Ramps.filterMode = FilterMode.Point;
                     v.Ramps.Apply(false);
+                    v.Relief = NewTexture(size, size, TextureFormat.R16, v.Mesh.name + " relief");
+                    var relief = v.Relief.GetPixelData<ushort>(0);
+                    bake.CopyBaseHeight((ushort*)relief.GetUnsafePtr(), relief.Length);
+                    v.Relief.Apply(false);
                 }
                 int layers = Math.Min(bake.LayerCount, AgeingBake.MaxShaderLayers);
                 // y = 1: a departure map is bound (transitions show), as AgeingSurface's baked mode.

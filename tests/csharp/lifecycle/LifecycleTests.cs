@@ -211,6 +211,53 @@ namespace Ripe.Tests.Lifecycle
     }
 
     [TestFixture]
+    public class LayoutBakeInBakedMode
+    {
+        [SetUp] public void Clean() { Fixture.Player(); }
+
+        [Test]
+        public void ABakesMapsAndReliefReachTheMaterialAndItsAbsenceLeavesTheTemplatesHeight()
+        {
+            string id = Fixture.AgeingPresetId();
+            Preset preset = RipeSession.Builtin(id);
+            var layout = ScriptableObject.CreateInstance<ShelfLayout>();
+            var bakes = new List<BakedVariant>();
+            for (int slot = 0; slot < 2; slot++)
+            {
+                ulong seed = 60 + (ulong)slot;
+                layout.Model.Assign(slot, new StimulusSpec(id, preset.Hash, seed, 0f), 0f);
+                using (ProduceMesh m = ProduceMesh.Generate(preset, seed, 0f, 0))
+                    bakes.Add(new BakedVariant
+                    {
+                        PresetHash = preset.Hash, Seed = seed, Deformity = 0f, Mesh = ProduceMeshBuilder.Build(m),
+                        Albedo = new Texture2D(8, 8, TextureFormat.RGBA32, false, true), Arrival = new Texture2D(8, 8, TextureFormat.RGBAHalf, false, true),
+                        Departure = new Texture2D(8, 8, TextureFormat.RGBAHalf, false, true), Coverage = new Texture2D(8, 8, TextureFormat.RGBA32, false, true),
+                        Ramps = new Texture2D(8, 8, TextureFormat.RGBAFloat, false, true),
+                        // Slot 1's bake predates the relief map.
+                        Relief = slot == 0 ? new Texture2D(8, 8, TextureFormat.R16, false, true) : null,
+                        Time = new Vector4(0f, 1f, 20f, 2f), RampDays = new Vector4(1f, 1f, 1f, 1f), HeightScaleMm = 1f,
+                    });
+            }
+            layout.SetBaked(bakes, layout.ComputeHash());
+            ShelfSpawner s = Fixture.Spawner(2, 1, AgeingMode.Baked, 8);
+            Fixture.Set(s, "layout", layout);
+            StandIn.Frame();
+            Assert.AreEqual(2, s.Items.Count);
+            for (int slot = 0; slot < 2; slot++)
+            {
+                ProduceItem item = s.Items[slot];
+                Assert.IsTrue(item.FromBake);
+                Material m = item.GetComponent<Renderer>().sharedMaterial;
+                Assert.AreSame(bakes[slot].Arrival, m.GetTexture(Shader.PropertyToID("_RipeArrival")));
+                if (slot == 0)
+                    Assert.AreSame(bakes[0].Relief, m.GetTexture(AgeingSurface.HeightProperty), "the bake's relief is where the baked composite's height starts");
+                else
+                    Assert.IsNull(m.GetTexture(AgeingSurface.HeightProperty), "an older bake binds no relief (the template's default: no displacement)");
+            }
+        }
+    }
+
+    [TestFixture]
     public class BakedAgeingThroughTheLifecycle
     {
         [SetUp] public void Clean() { Fixture.Player(); }

@@ -30,6 +30,8 @@ namespace Ripe
         public Texture2D Coverage;
         /// <summary>The layers' colour ramps (RGBA float); null when ageing is not baked.</summary>
         public Texture2D Ramps;
+        /// <summary>The skin's relief before any ageing (R16, 32768 = undisplaced), where the baked composite's height starts; null when ageing is not baked (and in bakes made before it existed: the item then shows no base relief).</summary>
+        public Texture2D Relief;
         /// <summary>The baked time axis for the shader's <c>_RipeTime</c>: start day, 1 when a departure map is bound (always with the baked maps, as AgeingSurface), end day, layer count.</summary>
         public Vector4 Time;
         /// <summary>Each layer's ramp length in days, for <c>_RipeRampDays</c>.</summary>

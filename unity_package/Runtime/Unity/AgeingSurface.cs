@@ -164,6 +164,7 @@ namespace Ripe
             _coverage = bake.Coverage;
             _ramps = bake.Ramps;
             MaterialBinding.Baked(renderers, _albedo, _arrival, _departure, _coverage, _ramps, bake.Time, bake.RampDays, bake.HeightScaleMm, startDay);
+            if (bake.Relief != null) MaterialBinding.BakedRelief(renderers, bake.Relief);
         }
 
         /// <summary>Seeds the preset's bruise p-system at (u, v) with a radius in metres on the

@@ -45,6 +45,7 @@ namespace Ripe.Tests.Editor
             Assert.AreEqual("Assets/Study/Baked/apple/apple_a1b2c3d4_0000000000000001_d0000_arrival.asset", j.ArrivalPath);
             Assert.AreEqual("Assets/Study/Baked/apple/apple_a1b2c3d4_0000000000000001_d0000_departure.asset", j.DeparturePath);
             Assert.AreEqual("Assets/Study/Baked/apple/apple_a1b2c3d4_0000000000000001_d0000_ramps.asset", j.RampsPath);
+            Assert.AreEqual("Assets/Study/Baked/apple/apple_a1b2c3d4_0000000000000001_d0000_relief.asset", j.ReliefPath);
             CollectionAssert.AreEqual(new[] { "Assets/Study", "Assets/Study/Baked", "Assets/Study/Baked/apple", "Assets/Study/Baked/pear" }, plan.Folders);
             var all = new HashSet<string>();
             foreach (var job in plan.Jobs)

@@ -20,6 +20,7 @@ namespace Ripe.Tests.Editor
                 Assert.AreEqual(BakedFormat.RgbaHalf, BakedTextures.FormatOf(BakedMap.Departure, p));
                 Assert.AreEqual(BakedFormat.Rgba8, BakedTextures.FormatOf(BakedMap.Coverage, p));
                 Assert.AreEqual(BakedFormat.RgbaFloat, BakedTextures.FormatOf(BakedMap.Ramps, p));
+                Assert.AreEqual(BakedFormat.R16, BakedTextures.FormatOf(BakedMap.Relief, p));
             }
             foreach (BakedMap m in Enum.GetValues(typeof(BakedMap)))
                 Assert.AreEqual(m == BakedMap.Base, BakedTextures.IsCompressed(m), m.ToString());
@@ -39,6 +40,7 @@ namespace Ripe.Tests.Editor
             Assert.AreEqual(4L * 3 * 5, BakedTextures.GpuBytes(BakedFormat.Rgba8, 3, 5));
             Assert.AreEqual(8L * 3 * 5, BakedTextures.GpuBytes(BakedFormat.RgbaHalf, 3, 5));
             Assert.AreEqual(16L * 3 * 5, BakedTextures.GpuBytes(BakedFormat.RgbaFloat, 3, 5));
+            Assert.AreEqual(2L * 3 * 5, BakedTextures.GpuBytes(BakedFormat.R16, 3, 5));
             Assert.Throws<ArgumentOutOfRangeException>(() => BakedTextures.GpuBytes(BakedFormat.Bc7, 0, 4));
             Assert.Throws<ArgumentOutOfRangeException>(() => BakedTextures.GpuBytes(BakedFormat.Bc7, 4, -1));
         }
@@ -47,7 +49,7 @@ namespace Ripe.Tests.Editor
         public void AStimulusCostsItsBasePlusTheExactMaps()
         {
             const int ramp = 256;
-            long exact512 = 2L * 8 * 512 * 512 + 4L * 512 * 512 + 16L * ramp * BakedTextures.RampRows;
+            long exact512 = 2L * 8 * 512 * 512 + 4L * 512 * 512 + 2L * 512 * 512 + 16L * ramp * BakedTextures.RampRows;
             Assert.AreEqual(512L * 512 + exact512, BakedTextures.GpuBytesPerStimulus(512, true, ramp, BakePlatform.Desktop));
             Assert.AreEqual(86L * 86 * 16 + exact512, BakedTextures.GpuBytesPerStimulus(512, true, ramp, BakePlatform.Android));
             Assert.AreEqual(43L * 43 * 16, BakedTextures.GpuBytesPerStimulus(256, false, ramp, BakePlatform.Android));

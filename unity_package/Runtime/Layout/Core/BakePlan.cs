@@ -44,6 +44,8 @@ namespace Ripe.Layout
         public string CoveragePath;
         /// <summary>Asset path of the colour ramps, or null when ageing is not baked.</summary>
         public string RampsPath;
+        /// <summary>Asset path of the skin's relief before ageing (R16 height, where the baked composite's height starts), or null when ageing is not baked.</summary>
+        public string ReliefPath;
         /// <summary>Side of the textures in texels.</summary>
         public int TextureSize;
     }
@@ -133,6 +135,7 @@ namespace Ripe.Layout
                 job.DeparturePath = options.BakeAgeing ? unique + "_departure.asset" : null;
                 job.CoveragePath = options.BakeAgeing ? unique + "_coverage.asset" : null;
                 job.RampsPath = options.BakeAgeing ? unique + "_ramps.asset" : null;
+                job.ReliefPath = options.BakeAgeing ? unique + "_relief.asset" : null;
                 plan.Jobs.Add(job);
             }
             AddWithParents(folder, plan.Folders);

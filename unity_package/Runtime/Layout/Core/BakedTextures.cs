@@ -19,6 +19,8 @@ namespace Ripe.Layout
         Coverage,
         /// <summary>Colour ramps (RGBAFloat, ramp length × 2 × 4 layers).</summary>
         Ramps,
+        /// <summary>The skin's relief before ageing (R16 height, exact).</summary>
+        Relief,
     }
 
     /// <summary>The build targets whose importer settings differ.</summary>
@@ -41,6 +43,8 @@ namespace Ripe.Layout
         RgbaHalf,
         /// <summary>Float RGBA, 16 bytes a texel.</summary>
         RgbaFloat,
+        /// <summary>16-bit unsigned normalised red, 2 bytes a texel.</summary>
+        R16,
         /// <summary>BC7: 16 bytes per 4 × 4 block (1 byte a texel).</summary>
         Bc7,
         /// <summary>ASTC 6 × 6: 16 bytes per 6 × 6 block (about 0.44 bytes a texel).</summary>
@@ -70,6 +74,7 @@ namespace Ripe.Layout
                 case BakedMap.Departure: return BakedFormat.RgbaHalf;
                 case BakedMap.Coverage: return BakedFormat.Rgba8;
                 case BakedMap.Ramps: return BakedFormat.RgbaFloat;
+                case BakedMap.Relief: return BakedFormat.R16;
                 default: throw new ArgumentOutOfRangeException(nameof(map), map, "not a baked map");
             }
         }
@@ -94,6 +99,7 @@ namespace Ripe.Layout
                 case BakedFormat.Rgba8: return 4L * width * height;
                 case BakedFormat.RgbaHalf: return 8L * width * height;
                 case BakedFormat.RgbaFloat: return 16L * width * height;
+                case BakedFormat.R16: return 2L * width * height;
                 case BakedFormat.Bc7: return 16L * Blocks(width, 4) * Blocks(height, 4);
                 case BakedFormat.Astc6x6: return 16L * Blocks(width, 6) * Blocks(height, 6);
                 default: throw new ArgumentOutOfRangeException(nameof(format), format, "not a baked format");
@@ -103,8 +109,8 @@ namespace Ripe.Layout
         /// <summary>
         /// GPU bytes of one baked stimulus on <paramref name="platform"/>: the base at
         /// <paramref name="size"/>², and with <paramref name="bakeAgeing"/> the arrival, departure
-        /// and coverage maps at the same size plus the ramps (<paramref name="rampLength"/> × 8
-        /// texels). The mesh is not counted.
+        /// coverage and relief maps at the same size plus the ramps (<paramref name="rampLength"/>
+        /// × 8 texels). The mesh is not counted.
         /// </summary>
         public static long GpuBytesPerStimulus(int size, bool bakeAgeing, int rampLength, BakePlatform platform)
         {
@@ -113,6 +119,7 @@ namespace Ripe.Layout
             bytes += GpuBytes(FormatOf(BakedMap.Arrival, platform), size, size);
             bytes += GpuBytes(FormatOf(BakedMap.Departure, platform), size, size);
             bytes += GpuBytes(FormatOf(BakedMap.Coverage, platform), size, size);
+            bytes += GpuBytes(FormatOf(BakedMap.Relief, platform), size, size);
             bytes += GpuBytes(FormatOf(BakedMap.Ramps, platform), rampLength, RampRows);
             return bytes;
         }
