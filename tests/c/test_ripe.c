@@ -729,6 +729,11 @@ static void test_ageing(RipePreset preset) {
         EXPECT(ripe_shelf_set_priority(sh, 0, 1.0f), RIPE_STATUS_OK);
         EXPECT(ripe_shelf_set_priority(sh, 1, 1.0f), RIPE_STATUS_INVALID_ARGUMENT);
         EXPECT(ripe_shelf_set_priority(sh, 0, -1.0f), RIPE_STATUS_INVALID_ARGUMENT);
+        EXPECT(ripe_shelf_set_day_offset(sh, 0, 0.5f), RIPE_STATUS_OK);
+        EXPECT(ripe_shelf_set_day_offset(sh, 1, 0.5f), RIPE_STATUS_INVALID_ARGUMENT);
+        EXPECT(ripe_shelf_set_day_offset(sh, 0, NAN), RIPE_STATUS_INVALID_ARGUMENT);
+        EXPECT(ripe_shelf_set_day_offset(sh, 0, INFINITY), RIPE_STATUS_INVALID_ARGUMENT);
+        EXPECT(ripe_shelf_set_day_offset(sh, 0, 0.0f), RIPE_STATUS_OK);
         EXPECT(ripe_shelf_advance(sh, bi.start_days + 1.0f), RIPE_STATUS_OK);
         EXPECT(ripe_shelf_advance(sh, NAN), RIPE_STATUS_INVALID_ARGUMENT);
         EXPECT(ripe_shelf_seed(sh, 0, "bruise", 6, 0.5f, 0.3f, 0.01f), RIPE_STATUS_OK);
@@ -773,6 +778,7 @@ static void test_ageing(RipePreset preset) {
         EXPECT(ripe_shelf_free(sh), RIPE_STATUS_OK);
         EXPECT(ripe_shelf_free(sh), RIPE_STATUS_OK);
         EXPECT(ripe_shelf_advance(sh, 1.0f), RIPE_STATUS_INVALID_HANDLE);
+        EXPECT(ripe_shelf_set_day_offset(sh, 0, 0.0f), RIPE_STATUS_INVALID_HANDLE);
         EXPECT(ripe_shelf_wait_idle(sh), RIPE_STATUS_INVALID_HANDLE);
         EXPECT(ripe_shelf_stats(sh, &st), RIPE_STATUS_INVALID_HANDLE);
         EXPECT(ripe_bake_free(pb), RIPE_STATUS_OK);

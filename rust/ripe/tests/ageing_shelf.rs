@@ -196,3 +196,25 @@ fn a_new_seed_goes_before_older_waiting_tiles() {
     shelf.collect(TILE_BYTES, &mut out).unwrap();
     assert_eq!(out[0].item, 0);
 }
+
+#[test]
+fn a_day_offset_shows_the_item_at_its_own_age() {
+    let mut shelf = Shelf::new(bakes(2), 2).unwrap();
+    shelf.set_day_offset(1, 1.5).unwrap();
+    shelf.advance(1.0).unwrap();
+    shelf.seed(1, "bruise", 0.4, 0.5, 0.004).unwrap();
+    shelf.advance(2.0).unwrap();
+    let n = (SIZE * SIZE) as usize;
+    let mut got = (vec![0u8; n * 4], vec![0u16; n], vec![0u8; n]);
+    shelf.render(1, &mut got.0, &mut got.1, &mut got.2).unwrap();
+    // The same history on item 1's own clock: seeded at day 2.5, shown at day 3.5.
+    let mut s = Session::new(Arc::clone(&bakes(2)[1])).unwrap();
+    s.seek(2.5).unwrap();
+    s.seed_particles("bruise", 0.4, 0.5, 0.004).unwrap();
+    s.seek(3.5).unwrap();
+    let mut want = (vec![0u8; n * 4], vec![0u16; n], vec![0u8; n]);
+    s.render(&mut want.0, &mut want.1, &mut want.2).unwrap();
+    assert!(got == want, "item 1 is 1.5 days older than the scene");
+    assert!(shelf.set_day_offset(2, 0.0).is_err());
+    assert!(shelf.set_day_offset(0, f32::INFINITY).is_err());
+}

@@ -111,6 +111,18 @@ namespace Ripe
             using (use) NativeCall.Check(NativeMethods.ripe_shelf_set_priority(s, (uint)item, screenShare));
         }
 
+        /// <summary>Sets an item's day offset: it shows day + <paramref name="offsetDays"/> when
+        /// Advance hands over day (its age at scene day 0, e.g. its start day), so items of
+        /// different start days share one shelf. Default value: 0.</summary>
+        /// <exception cref="RipeException">InvalidArgument (item, an offset that is not finite).</exception>
+        public void SetDayOffset(int item, float offsetDays)
+        {
+            if (item < 0) throw new ArgumentOutOfRangeException(nameof(item), item, "an item index is >= 0");
+            NativeHandle.Lease use;
+            RipeShelf s = Use(out use);
+            using (use) NativeCall.Check(NativeMethods.ripe_shelf_set_day_offset(s, (uint)item, offsetDays));
+        }
+
         /// <summary>One frame: hands the scene day to the workers (forwards or backwards; exact
         /// either way) and returns at once.</summary>
         /// <exception cref="RipeException">InvalidArgument (not finite).</exception>

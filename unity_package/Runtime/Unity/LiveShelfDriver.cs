@@ -7,8 +7,8 @@
 // tiles (TileUpload.UploadPacked: a staging tile and Graphics.CopyTexture) into the item's
 // session overlay, which the baked shader shows where the overlay's tile mask is set.
 //
-// Items registered in the same frame form one native shelf (a spawner's shelf: one), split by
-// start day (a native shelf hands one day to all its items). An item's screen share (its bounds
+// Items registered in the same frame form one native shelf (a spawner's shelf: one); each item's
+// start day is its day offset on that shelf (AgeingShelf.SetDayOffset). An item's screen share (its bounds
 // against Camera.main's field of view, 0 when no renderer is visible) is its priority: large
 // items' tiles upload first, items out of view step every 8th frame (AgeingShelf's policy).
 // Counters: bytes and tiles uploaded by the last Tick. No managed allocation per frame.
@@ -23,7 +23,6 @@ namespace Ripe
     {
         sealed class Group
         {
-            public float StartDay;
             public AgeingShelf Shelf;
             public AgeingSurface[] Items;
             public float[] Shares;
@@ -133,7 +132,7 @@ namespace Ripe
                         group.Shares[i] = share;
                     }
                 }
-                group.Shelf.Advance(AgeingTimeline.ItemDay(sceneDay, group.StartDay));
+                group.Shelf.Advance(sceneDay);
                 int n = group.Shelf.Collect(budget);
                 for (int k = 0; k < n; k++)
                 {
@@ -148,35 +147,31 @@ namespace Ripe
             LastBytes += TileUpload.UploadedBytes - before;
         }
 
-        // New shelves for the surfaces registered since the last call, one per start day.
+        // One new shelf for the surfaces registered since the last call, each at its start day.
         void Flush()
         {
             if (_pending.Count == 0) return;
-            var byDay = new SortedDictionary<float, List<AgeingSurface>>();
+            var items = new List<AgeingSurface>(_pending.Count);
             foreach (AgeingSurface s in _pending)
-            {
-                if (s == null || s.NativeBake == null) continue;
-                List<AgeingSurface> list;
-                if (!byDay.TryGetValue(s.StartDay, out list)) byDay.Add(s.StartDay, list = new List<AgeingSurface>());
-                list.Add(s);
-            }
+                if (s != null && s.NativeBake != null) items.Add(s);
             _pending.Clear();
-            foreach (KeyValuePair<float, List<AgeingSurface>> day in byDay)
+            if (items.Count == 0) return;
+            var bakes = new AgeingBake[items.Count];
+            for (int i = 0; i < bakes.Length; i++) bakes[i] = items[i].NativeBake;
+            var group = new Group
             {
-                var bakes = new AgeingBake[day.Value.Count];
-                for (int i = 0; i < bakes.Length; i++) bakes[i] = day.Value[i].NativeBake;
-                var group = new Group
-                {
-                    StartDay = day.Key,
-                    Shelf = new AgeingShelf(bakes, Threads),
-                    Items = day.Value.ToArray(),
-                    Shares = new float[bakes.Length],
-                };
-                for (int i = 0; i < bakes.Length; i++) group.Shares[i] = 1f; // the native default
-                group.Shelf.Advance(AgeingTimeline.ItemDay(_sceneDay, day.Key));
-                _groups.Add(group);
-                for (int i = 0; i < group.Items.Length; i++) _where[group.Items[i]] = new KeyValuePair<Group, int>(group, i);
+                Shelf = new AgeingShelf(bakes, Threads),
+                Items = items.ToArray(),
+                Shares = new float[bakes.Length],
+            };
+            for (int i = 0; i < bakes.Length; i++)
+            {
+                group.Shares[i] = 1f; // the native default
+                if (items[i].StartDay != 0) group.Shelf.SetDayOffset(i, items[i].StartDay);
             }
+            group.Shelf.Advance(_sceneDay);
+            _groups.Add(group);
+            for (int i = 0; i < group.Items.Length; i++) _where[group.Items[i]] = new KeyValuePair<Group, int>(group, i);
         }
 
         /// <summary>Makes the pending shelves, brings every shelf's items to the last Tick's day

@@ -78,6 +78,33 @@ namespace Ripe.Tests
         }
 
         [Test]
+        public void ADayOffsetAgesAnItemOnItsOwnClock()
+        {
+            using (Preset p = TestPresets.LoadAgeing())
+            using (var prep = new AgeingPreparation(p, Size))
+            using (AgeingBake b = AgeingBake.Create(prep, 4))
+            using (var live = new AgeingManager(prep, 4))
+            using (var shelf = new AgeingShelf(new[] { b, b }, 1))
+            {
+                // Item 1 is 1.5 days older than the scene (item 0 stays unbruised).
+                shelf.SetDayOffset(1, 1.5f);
+                double day = live.StartDay + 2.0;
+                shelf.Advance(day - 1.5);
+                shelf.Seed(1, AgeingManager.BruisePSystem, 0.5f, 0.5f, 0.01f);
+                shelf.Advance(day - 0.5);
+                live.Seek(day);
+                live.SeedParticles(AgeingManager.BruisePSystem, 0.5f, 0.5f, 0.01f);
+                live.Seek(day + 1.0);
+                shelf.WaitIdle();
+                byte[] albedo;
+                ushort[] height;
+                b.Composite(live.ShownDay, out albedo, out height);
+                Assert.Greater(Paste(shelf, albedo, height), 0);
+                TestPresets.AssertSame(live.Albedo(), albedo, "seeded and shown at the item's own days");
+            }
+        }
+
+        [Test]
         public void BadInputIsReported()
         {
             using (Preset p = TestPresets.LoadAgeing())
@@ -96,6 +123,9 @@ namespace Ripe.Tests
                 Assert.Throws<RipeException>(() => shelf.Seed(1, AgeingManager.BruisePSystem, 0.5f, 0.5f, 0));
                 Assert.Throws<RipeException>(() => shelf.Seed(0, AgeingManager.BruisePSystem, float.NaN, 0.5f, 0));
                 Assert.Throws<RipeException>(() => shelf.SetPriority(0, -1));
+                Assert.Throws<RipeException>(() => shelf.SetDayOffset(0, float.NaN));
+                Assert.Throws<RipeException>(() => shelf.SetDayOffset(1, 0));
+                Assert.Throws<ArgumentOutOfRangeException>(() => shelf.SetDayOffset(-1, 0));
                 Assert.Throws<RipeException>(() => shelf.Advance(double.PositiveInfinity));
                 shelf.Dispose();
                 Assert.Throws<ObjectDisposedException>(() => shelf.Advance(1));

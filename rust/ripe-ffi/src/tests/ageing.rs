@@ -770,6 +770,17 @@ fn every_shelf_call_reports_bad_input() {
         RipeStatus::InvalidArgument
     );
     assert_eq!(
+        ripe_shelf_set_day_offset(s, 2, 1.0),
+        RipeStatus::InvalidArgument
+    );
+    assert!(last_error().contains("item"), "{}", last_error());
+    assert_eq!(
+        ripe_shelf_set_day_offset(s, 0, f32::NAN),
+        RipeStatus::InvalidArgument
+    );
+    assert!(last_error().contains("offset_days"), "{}", last_error());
+    assert_eq!(ripe_shelf_set_day_offset(s, 0, 0.0), RipeStatus::Ok);
+    assert_eq!(
         ripe_shelf_advance(s, f32::INFINITY),
         RipeStatus::InvalidArgument
     );

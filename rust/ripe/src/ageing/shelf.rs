@@ -13,6 +13,9 @@
 //!   backlog per (item, tile), newest bytes win; served by score within the byte budget
 //! ```
 //!
+//! Each item may have a day offset ([`Shelf::set_day_offset`], its age at scene time 0): item `i`
+//! is brought to `t + offset[i]`, so a shelf of items of different start days is one shelf.
+//!
 //! Results do not depend on the number of threads or on when a worker runs: an item's state is
 //! a function of its events (each applied at the step of the main thread's time when it was
 //! made) and of the target time, and [`Session::seek`] is exact. Only how many intermediate
@@ -222,6 +225,7 @@ pub struct Shelf {
     workers: Vec<JoinHandle<()>>,
     bakes: Vec<Arc<Bake>>,
     priority: Vec<f32>,
+    offset: Vec<f32>,
     active: Vec<bool>,
     time: f32,
     frame: u64,
@@ -288,6 +292,7 @@ impl Shelf {
             workers,
             bakes,
             priority: vec![1.0; n],
+            offset: vec![0.0; n],
             active: vec![false; n],
             time,
             frame: 0,
@@ -370,6 +375,26 @@ impl Shelf {
         Ok(())
     }
 
+    /// Sets item `item`'s day offset: it shows time `t + offset_days` when the scene's time is
+    /// `t` (its age at scene time 0; any finite value, default 0). Takes effect at the next
+    /// [`Shelf::advance`]; seeds keep the item time they were made at.
+    pub fn set_day_offset(&mut self, item: usize, offset_days: f32) -> Result<()> {
+        self.check_item(item)?;
+        if !offset_days.is_finite() {
+            return Err(Error::argument(
+                "offset_days",
+                format!("must be a finite number (got {offset_days})"),
+            ));
+        }
+        self.offset[item] = offset_days;
+        Ok(())
+    }
+
+    /// Item `item`'s time when the scene's is `t`.
+    fn item_time(&self, item: usize, t: f32) -> f32 {
+        t + self.offset[item]
+    }
+
     /// One frame: hands over the scene time `t_days` (any time, forwards or backwards).
     /// Items with session events whose simulation step changes are queued for the workers
     /// (out-of-view ones every [`OUT_OF_VIEW_PERIOD`]-th frame); the call does not wait.
@@ -390,8 +415,9 @@ impl Shelf {
             }
             let due = self.priority[i] > 0.0 || (self.frame + i as u64) % OUT_OF_VIEW_PERIOD == 0;
             // Only a new simulation step can change an item's bytes: no wake-up for the others.
-            if due && self.step_of(i, st.slots[i].target) != self.step_of(i, t_days) {
-                st.slots[i].target = t_days;
+            let t = self.item_time(i, t_days);
+            if due && self.step_of(i, st.slots[i].target) != self.step_of(i, t) {
+                st.slots[i].target = t;
                 woke |= st.enqueue(i);
             }
         }
@@ -403,7 +429,8 @@ impl Shelf {
     }
 
     /// Seeds `psystem` on item `item` at atlas `(u, v)` within `radius_m`, at the time handed
-    /// over last (as [`Session::seed_particles`]); checked here, applied by a worker.
+    /// over last plus the item's day offset (as [`Session::seed_particles`]); checked here,
+    /// applied by a worker.
     /// Errors: `item` out of range, or those of `Session::seed_particles`.
     pub fn seed(
         &mut self,
@@ -418,16 +445,17 @@ impl Shelf {
             .prepared()
             .resolve_seed(psystem, u, v, radius_m)?;
         self.active[item] = true;
+        let t = self.item_time(item, self.time);
         let mut st = self.shared.lock();
         let slot = &mut st.slots[item];
         slot.ops.push_back(Op {
             frame: self.frame,
-            t: self.time,
+            t,
             k,
             texel,
             radius_mm,
         });
-        slot.target = self.time;
+        slot.target = t;
         if !st.enqueue(item) {
             // Already queued (for a routine step): the seed puts it first.
             st.move_to_front(item);
@@ -544,8 +572,9 @@ impl Shelf {
         let mut st = self.shared.lock();
         let mut woke = false;
         for i in 0..self.bakes.len() {
-            if self.active[i] && self.step_of(i, st.slots[i].target) != self.step_of(i, self.time) {
-                st.slots[i].target = self.time;
+            let t = self.item_time(i, self.time);
+            if self.active[i] && self.step_of(i, st.slots[i].target) != self.step_of(i, t) {
+                st.slots[i].target = t;
                 woke |= st.enqueue(i);
             }
         }
@@ -571,7 +600,13 @@ impl Shelf {
         let st = self.shared.lock();
         match &st.slots[item].session {
             Some(s) if self.active[item] => s.render(albedo, height, defect),
-            _ => self.bakes[item].composite_threads(self.time, albedo, height, Some(defect), 1),
+            _ => self.bakes[item].composite_threads(
+                self.item_time(item, self.time),
+                albedo,
+                height,
+                Some(defect),
+                1,
+            ),
         }
     }
 }

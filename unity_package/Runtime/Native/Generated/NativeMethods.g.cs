@@ -551,8 +551,22 @@ namespace Ripe.Native
         internal static extern RipeStatus ripe_shelf_set_priority(RipeShelf shelf, uint item, float priority);
 
         /// <summary>
-        ///  One frame: hands the scene time `t_days` (any finite time, forwards or backwards) to the
-        ///  workers and returns at once; items with session events are brought there on the workers.
+        ///  Sets item `item`'s day offset: it shows `t + offset_days` when the scene's time is `t` (its
+        ///  age at scene time 0), so items of different start days share one shelf. Default value: 0.
+        ///  Takes effect at the next `ripe_shelf_advance`; seeds keep the item time they were made at.
+        ///
+        ///  Statuses: `OK`; `INVALID_HANDLE`; `INVALID_ARGUMENT` (`item`, `offset_days` not finite);
+        ///  `BUSY`.
+        ///
+        ///  Thread safety: one thread at a time per shelf; concurrent use gives `BUSY`.
+        /// </summary>
+        [DllImport(__DllName, EntryPoint = "ripe_shelf_set_day_offset", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        internal static extern RipeStatus ripe_shelf_set_day_offset(RipeShelf shelf, uint item, float offset_days);
+
+        /// <summary>
+        ///  One frame: hands the scene time `t_days` (any finite time, forwards or backwards; each item
+        ///  shows it plus its day offset) to the workers and returns at once; items with session events
+        ///  are brought there on the workers.
         ///
         ///  Statuses: `OK`; `INVALID_HANDLE`; `INVALID_ARGUMENT` (`t_days` not finite); `BUSY`.
         ///
@@ -563,7 +577,8 @@ namespace Ripe.Native
 
         /// <summary>
         ///  Seeds the p-system named by the `name_len` bytes of UTF-8 at `name` on item `item` at atlas
-        ///  `(u, v)` within `radius_m` metres, at the time of the last `ripe_shelf_advance` (as
+        ///  `(u, v)` within `radius_m` metres, at the time of the last `ripe_shelf_advance` plus the
+        ///  item's day offset (as
         ///  `ripe_ageing_seed` does in a live manager; recorded, so seeks replay it). Checked here,
         ///  applied by a worker: its tiles come with a later `ripe_shelf_collect`.
         ///
