@@ -279,8 +279,8 @@ fn maturation_colour_and_height_follow_the_ramp() {
     assert_eq!(&m.albedo()[i * 4..i * 4 + 3], &[0, 0, 255]);
     let h_mm = (f32::from(m.height()[i]) - 32768.0) / 32767.0 * 2.0;
     assert!((h_mm + 1.0).abs() < 0.001);
-    // Untouched texels keep the base.
-    assert_eq!(&m.albedo()[0..4], &[0, 0, 0, 255]);
+    // Untouched texels keep the base: black, alpha the default smoothness (roughness 0.5).
+    assert_eq!(&m.albedo()[0..4], &[0, 0, 0, 128]);
 }
 
 #[test]
