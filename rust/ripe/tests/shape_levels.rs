@@ -93,3 +93,22 @@ fn bad_levels_and_unreachable_bands_are_named() {
         .to_string();
     assert!(e.contains("`band`"), "{e}");
 }
+
+/// The committed band table must match the shipped presets: a stale row is recomputed at every
+/// process's first use (2–4 s a species), and its bands then differ from the ones documented.
+#[test]
+fn the_committed_band_table_is_fresh_for_every_builtin() {
+    use ripe::stages::shape::levels;
+    let table = levels::committed_table().unwrap();
+    for id in ripe::presets::ids() {
+        let s = ripe::presets::builtin(id).unwrap();
+        let hash = levels::sections_hash(&s);
+        let row = table.iter().find(|r| r.species == s.id);
+        assert!(
+            row.is_some_and(|r| r.sections_hash == hash),
+            "{id}: rust/ripe/data/level_bands.json is stale (committed {:?}, now {hash}); \
+             regenerate it: cargo run --release -p ripe --example level_table -- write",
+            row.map(|r| &r.sections_hash)
+        );
+    }
+}
