@@ -177,15 +177,18 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     let bar = Progress::new("textures", plan.len());
     let done = std::sync::atomic::AtomicUsize::new(0);
     let materials = parallel_map(&plan, a.threads, |i, p| {
-        let look = preps[p.species].baked(p.seed)?.at(p.day)?;
+        let baked = preps[p.species].baked(p.seed)?;
+        let look = baked.at(p.day)?;
+        let grade = baked.grade(&species[p.species], &variants[i], p.day)?;
         let mm = produce::mm_per_texel(&variants[i].lods[0], size);
         let m = produce::material(&label(&species[p.species], p), &look, mm)?;
         bar.tick(
             done.fetch_add(1, std::sync::atomic::Ordering::SeqCst) + 1,
             plan.len(),
         );
-        Ok(m)
+        Ok((m, grade))
     })?;
+    let (materials, grades): (Vec<_>, Vec<_>) = materials.into_iter().unzip();
 
     // Layout: bays of LEVELS boards, one board per species (first species top left), items
     // left to right resting on their board, every board as wide as the widest row.
@@ -279,6 +282,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
                 "deformity": p.deformity, "day": p.day, "size_m": size_m, "deviation": v.deviation,
                 "triangles": mesh.triangle_count(), "translation_m": translation,
                 "rotation_xyzw": rotation, "rest_down": rests[i].down,
+                "grade": grade_json(&grades[i]),
             }));
             let mut extras = crate::generate::item_extras(sp, v, 0);
             extras["day"] = json!(p.day);
@@ -417,4 +421,26 @@ fn quat_rotate(q: [f32; 4], p: [f32; 3]) -> [f32; 3] {
         p[1] + w * t[1] + (z * t[0] - x * t[2]),
         p[2] + w * t[2] + (x * t[1] - y * t[0]),
     ]
+}
+
+/// An item's grade for the manifest: the standard, the classes, size and every defect with its
+/// area on the surface (cm²) and length (cm); `null` where no standard grades the species.
+fn grade_json(g: &Option<(String, ripe::grading::Grade)>) -> serde_json::Value {
+    let Some((standard, g)) = g else {
+        return serde_json::Value::Null;
+    };
+    json!({
+        "standard": standard,
+        "class": g.class.name(),
+        "skin_class": g.skin_class.name(),
+        "size_class": g.size_class.name(),
+        "shape_class": g.shape_class.name(),
+        "shape_class_note": "Ripe's own mapping of the deviation: the standards grade shape in words",
+        "size_mm": g.size_mm,
+        "defect_cm2": g.defects.iter().fold(0.0f32, |a, d| a + d.area_cm2),
+        "defects": g.defects.iter().map(|d| json!({
+            "psystem": d.psystem, "kind": d.kind, "area_cm2": d.area_cm2,
+            "length_cm": d.length_cm, "elongated": d.elongated,
+        })).collect::<Vec<_>>(),
+    })
 }

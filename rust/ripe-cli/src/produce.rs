@@ -119,6 +119,23 @@ pub struct Baked {
 }
 
 impl Baked {
+    /// The grade of `variant` (this bake's item) at day `t` under its species' standard, or
+    /// `None` when no committed standard grades the species.
+    pub fn grade(
+        &self,
+        species: &Species,
+        variant: &Variant,
+        t: f32,
+    ) -> Result<Option<(String, ripe::grading::Grade)>, Failure> {
+        let standard = match ripe::grading::standard_for(species, None) {
+            Ok(s) => s,
+            Err(ripe::Error::Unknown { .. }) => return Ok(None),
+            Err(e) => return Err(e.into()),
+        };
+        let mut g = ripe::grading::grade(species, variant, &self.bake, &standard, &[t])?;
+        Ok(g.pop().map(|g| (standard.id, g)))
+    }
+
     /// The textures at time `t` days.
     pub fn at(&self, t: f32) -> Result<Look, Failure> {
         let n = self.size as usize * self.size as usize;

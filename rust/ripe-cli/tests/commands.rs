@@ -411,6 +411,31 @@ fn market_small_end_to_end() {
     let days: std::collections::BTreeSet<String> =
         items.iter().map(|i| i["day"].to_string()).collect();
     assert!(days.len() >= 2, "several ages: {days:?}");
+    // Every item records its rest pose and, where a standard grades its species, its grade.
+    for i in items {
+        let q: Vec<f64> = i["rotation_xyzw"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_f64().unwrap())
+            .collect();
+        assert!(
+            (q.iter().map(|x| x * x).sum::<f64>() - 1.0).abs() < 1e-4,
+            "{i}"
+        );
+        let g = &i["grade"];
+        assert!(
+            g.is_null()
+                || ["Extra", "I", "II", "out of grade"].contains(&g["class"].as_str().unwrap()),
+            "{i}"
+        );
+        if !g.is_null() {
+            assert!(
+                g["defect_cm2"].as_f64().unwrap() >= 0.0 && g["size_mm"].as_f64().unwrap() > 10.0,
+                "{i}"
+            );
+        }
+    }
 
     let j = glb_json(&d.join("market.glb"));
     let nodes = j["nodes"].as_array().unwrap();
@@ -431,7 +456,8 @@ fn market_small_end_to_end() {
     let xs: std::collections::BTreeSet<String> =
         nodes.iter().map(|n| n["translation"].to_string()).collect();
     assert_eq!(xs.len(), nodes.len());
-    assert_items_clear_each_other_and_the_uprights(&j);
+    let glb = ripe::export::gltf::read_glb(&std::fs::read(d.join("market.glb")).unwrap()).unwrap();
+    assert_items_clear_each_other_and_the_uprights(&glb);
     // Every item has its own textured material (identical images are stored once).
     let mats = j["materials"].as_array().unwrap();
     assert_eq!(mats.len(), items.len() + 1, "one per item and the shelf's");
@@ -464,38 +490,53 @@ fn market_small_end_to_end() {
     );
 }
 
-/// The x interval an item node covers on its board (its mesh's box turned by the node's yaw),
-/// and the height of its bottom.
-fn x_extent(j: &serde_json::Value, node: &serde_json::Value) -> (f64, f64, f64) {
+/// The x interval an item node covers on its board (its mesh's vertices turned by the node's
+/// rotation, which is the rest pose and a yaw, and moved by its translation), and the height of
+/// its lowest point.
+fn x_extent(glb: &ripe::export::gltf::Glb, node: &serde_json::Value) -> (f64, f64, f64) {
+    let j = &glb.json;
     let mesh = node["mesh"].as_u64().unwrap() as usize;
-    let acc = j["meshes"][mesh]["primitives"][0]["attributes"]["POSITION"]
+    let acc = &j["accessors"][j["meshes"][mesh]["primitives"][0]["attributes"]["POSITION"]
         .as_u64()
-        .unwrap() as usize;
-    let min = &j["accessors"][acc]["min"];
-    let max = &j["accessors"][acc]["max"];
+        .unwrap() as usize];
+    let view = &j["bufferViews"][acc["bufferView"].as_u64().unwrap() as usize];
+    let start = view["byteOffset"].as_u64().unwrap_or(0) as usize
+        + acc["byteOffset"].as_u64().unwrap_or(0) as usize;
+    let stride = view["byteStride"].as_u64().unwrap_or(12) as usize;
+    let count = acc["count"].as_u64().unwrap() as usize;
     let f = |v: &serde_json::Value, k: usize| v[k].as_f64().unwrap();
     // glTF omits an identity rotation and a zero translation.
     let identity = serde_json::json!([0.0, 0.0, 0.0, 1.0]);
     let q = node.get("rotation").unwrap_or(&identity);
-    let yaw = 2.0 * libm::atan2(f(q, 1), f(q, 3));
-    let (sn, cs) = libm::sincos(yaw);
+    let (x, y, z, w) = (f(q, 0), f(q, 1), f(q, 2), f(q, 3));
     let zero = serde_json::json!([0.0, 0.0, 0.0]);
     let t = node.get("translation").unwrap_or(&zero);
-    let mut lo = f64::INFINITY;
-    let mut hi = f64::NEG_INFINITY;
-    for x in [f(min, 0), f(max, 0)] {
-        for z in [f(min, 2), f(max, 2)] {
-            let rx = cs * x + sn * z + f(t, 0);
-            lo = lo.min(rx);
-            hi = hi.max(rx);
-        }
+    let (mut lo, mut hi, mut bottom) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY);
+    for i in 0..count {
+        let at = start + i * stride;
+        let c = |k: usize| {
+            let b = &glb.bin[at + 4 * k..at + 4 * k + 4];
+            f64::from(f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+        };
+        let p = [c(0), c(1), c(2)];
+        // q · p · q⁻¹
+        let tv = [
+            2.0 * (y * p[2] - z * p[1]),
+            2.0 * (z * p[0] - x * p[2]),
+            2.0 * (x * p[1] - y * p[0]),
+        ];
+        let rx = p[0] + w * tv[0] + (y * tv[2] - z * tv[1]) + f(t, 0);
+        let ry = p[1] + w * tv[1] + (z * tv[0] - x * tv[2]) + f(t, 1);
+        lo = lo.min(rx);
+        hi = hi.max(rx);
+        bottom = bottom.min(ry);
     }
-    (lo, hi, f(t, 1) + f(min, 1))
+    (lo, hi, bottom)
 }
 
 /// On every board the items' turned boxes do not overlap, and stay between the bay's uprights.
-fn assert_items_clear_each_other_and_the_uprights(j: &serde_json::Value) {
-    let nodes = j["nodes"].as_array().unwrap();
+fn assert_items_clear_each_other_and_the_uprights(glb: &ripe::export::gltf::Glb) {
+    let nodes = glb.json["nodes"].as_array().unwrap();
     let uprights: Vec<(f64, f64, f64)> = nodes
         .iter()
         .filter(|n| {
@@ -504,13 +545,13 @@ fn assert_items_clear_each_other_and_the_uprights(j: &serde_json::Value) {
                 .unwrap_or("")
                 .starts_with("shelf upright")
         })
-        .map(|n| x_extent(j, n))
+        .map(|n| x_extent(glb, n))
         .collect();
     assert!(uprights.len() >= 2);
     let mut boards: std::collections::BTreeMap<i64, Vec<(f64, f64, f64)>> = Default::default();
     for n in nodes.iter().filter(|n| n["extras"]["fixture"] != true) {
         // Items of one board rest on it: their bottoms share its height (to the millimetre).
-        let e = x_extent(j, n);
+        let e = x_extent(glb, n);
         boards
             .entry((e.2 * 1000.0).round() as i64)
             .or_default()

@@ -204,7 +204,7 @@ pub unsafe extern "C" fn ripe_grade(
         let rows: FfiResult<Vec<RipeGrade>> = grades
             .iter()
             .map(|g| {
-                let total: f32 = g.defects.iter().map(|d| d.area_cm2).sum();
+                let total = g.defects.iter().fold(0.0f32, |a, d| a + d.area_cm2);
                 Ok(RipeGrade {
                     day: g.day,
                     size_mm: g.size_mm,
