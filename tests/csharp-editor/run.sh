@@ -126,7 +126,7 @@ mapfile -t coherence < <(cs_under tests/csharp-editor -maxdepth 1)
 mapfile -t native_tests < <(cs_under tests/csharp-editor/native)
 run_nunit() { # name, dll
   local name=$1 dll=$2 xml="$out/$1.xml"
-  (cd "$out" && timeout 300 nunit-console -nologo -noshadow -xml="$name.xml" "$(basename "$dll")") >"$out/$name.log" 2>&1
+  (cd "$out" && nunit_bounded 300 "$name.xml" -nologo -noshadow -xml="$name.xml" "$(basename "$dll")") >"$out/$name.log" 2>&1
   if [ ! -f "$xml" ]; then
     sed -n '1,60p' "$out/$name.log"
     fail "$name: nunit-console produced no result"

@@ -126,7 +126,7 @@ if mcs -langversion:7.2 -nologo -unsafe -target:library -r:"$build/Ripe.Runtime.
   ok "compile tests"
   if [ -f "$libdir/libripe.so" ]; then
     (cd "$build" && LD_LIBRARY_PATH="$libdir${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" \
-      timeout 600 nunit-console -nologo -labels -xml=TestResult.xml Ripe.Tests.Runtime.dll) | grep -vE '^\s*$' | tail -n 60
+      nunit_bounded 600 TestResult.xml -nologo -labels -xml=TestResult.xml Ripe.Tests.Runtime.dll) | grep -vE '^\s*$' | tail -n 60
     if [ -f "$build/TestResult.xml" ]; then
       read -r total bad_count < <(python3 - "$build/TestResult.xml" <<'PY'
 import sys, xml.etree.ElementTree as ET
@@ -163,7 +163,7 @@ if [ -f "$build/Ripe.Runtime.Unity.dll" ] && [ -f "$libdir/libripe.so" ]; then
       -out:"$build/Ripe.Tests.Lifecycle.dll" "${life_src[@]}"; then
     ok "compile lifecycle tests"
     (cd "$build" && LD_LIBRARY_PATH="$libdir${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}" \
-      timeout 600 nunit-console -nologo -labels -noshadow -xml=Lifecycle.xml Ripe.Tests.Lifecycle.dll) | grep -vE '^\s*$' | tail -n 40
+      nunit_bounded 600 Lifecycle.xml -nologo -labels -noshadow -xml=Lifecycle.xml Ripe.Tests.Lifecycle.dll) | grep -vE '^\s*$' | tail -n 40
     if [ -f "$build/Lifecycle.xml" ]; then
       read -r total bad_count < <(python3 - "$build/Lifecycle.xml" <<'PY'
 import sys, xml.etree.ElementTree as ET

@@ -29,3 +29,37 @@ require_apt() {
 ripe_lib_dir() {
   echo "${CARGO_TARGET_DIR:-$RIPE_ROOT/target}/release"
 }
+
+# nunit_bounded LIMIT_S XML ARGS...: runs `nunit-console ARGS...` in the current directory with a
+# time limit, and returns its exit status (124 when the limit stopped it). NUnit 2.6 on Mono
+# sometimes hangs at exit after its tests ran and its result was written (seen in a clean-clone CI
+# run: the coherence tests finished in 0.2 s, then the process sat until its 300 s timeout). So
+# once XML holds its closing </test-results>, the process has 10 s to exit and is then stopped
+# with a line saying so; the result stands, since the callers read XML.
+nunit_bounded() {
+  local limit=$1 xml=$2
+  shift 2
+  rm -f "$xml"
+  nunit-console "$@" &
+  local pid=$! ticks=0 written=""
+  while kill -0 "$pid" 2>/dev/null; do
+    if [ -z "$written" ] && [ -f "$xml" ] && grep -q '</test-results>' "$xml" 2>/dev/null; then
+      written=$ticks
+    fi
+    if [ -n "$written" ] && [ $((ticks - written)) -ge 20 ]; then
+      echo "nunit-console wrote $xml but did not exit within 10 s: stopped (the NUnit 2.6 exit hang on Mono)" >&2
+      kill "$pid" 2>/dev/null; sleep 1; kill -9 "$pid" 2>/dev/null
+      wait "$pid" 2>/dev/null
+      return 0
+    fi
+    if [ "$ticks" -ge $((limit * 2)) ]; then
+      echo "nunit-console ran past ${limit} s: stopped" >&2
+      kill "$pid" 2>/dev/null; sleep 1; kill -9 "$pid" 2>/dev/null
+      wait "$pid" 2>/dev/null
+      return 124
+    fi
+    sleep 0.5
+    ticks=$((ticks + 1))
+  done
+  wait "$pid"
+}
