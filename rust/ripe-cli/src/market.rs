@@ -346,8 +346,9 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     };
     let glb = to_glb(&scene)?;
 
-    // Preview: a contact sheet of the items read back from the written scene.
-    let items = render::load_glb(&glb).map_err(Failure::new)?;
+    // Preview: a contact sheet of the items read back from the written scene, each upright in its
+    // generated frame (the shelf view below shows them in their rest pose and yaw).
+    let items = render::load_glb_upright(&glb).map_err(Failure::new)?;
     let (w, h, rgb) = render::contact_sheet(
         &items,
         if a.small { 96 } else { 160 },

@@ -396,16 +396,23 @@ fn label_of(node: &Value, index: usize) -> String {
 /// say `"fixture": true`, such as a shelf, are left out). Node rotation and scale are applied;
 /// the translation is not (each item is framed on its own).
 pub fn load_glb(bytes: &[u8]) -> Result<Vec<Item>, String> {
-    load_glb_nodes(bytes, false)
+    load_glb_nodes(bytes, false, true)
+}
+
+/// As [`load_glb`], each item in its own generated frame (node rotation not applied): upright,
+/// stalk end up, as a contact sheet for telling items apart wants them, whatever pose and yaw a
+/// scene gives them (a carrot lying towards the camera would show only its crown).
+pub fn load_glb_upright(bytes: &[u8]) -> Result<Vec<Item>, String> {
+    load_glb_nodes(bytes, false, false)
 }
 
 /// Loads every mesh node, fixtures included, placed where the scene puts it (for a view of
 /// the whole scene). Only top-level translations are applied, as Ripe's scenes are flat.
 pub fn load_glb_scene(bytes: &[u8]) -> Result<Vec<Item>, String> {
-    load_glb_nodes(bytes, true)
+    load_glb_nodes(bytes, true, true)
 }
 
-fn load_glb_nodes(bytes: &[u8], placed: bool) -> Result<Vec<Item>, String> {
+fn load_glb_nodes(bytes: &[u8], placed: bool, rotated: bool) -> Result<Vec<Item>, String> {
     let glb = read_glb(bytes).map_err(|e| e.to_string())?;
     let (json, bin) = (&glb.json, &glb.bin[..]);
     let scene = get_usize(json, "scene").unwrap_or(0);
@@ -442,7 +449,11 @@ fn load_glb_nodes(bytes: &[u8], placed: bool) -> Result<Vec<Item>, String> {
         let Some(mi) = get_usize(node, "mesh") else {
             continue;
         };
-        let q = floats_of(&node["rotation"], [0.0, 0.0, 0.0, 1.0]);
+        let q = if rotated {
+            floats_of(&node["rotation"], [0.0, 0.0, 0.0, 1.0])
+        } else {
+            [0.0, 0.0, 0.0, 1.0]
+        };
         let s = floats_of(&node["scale"], [1.0; 3]);
         let tr = if placed {
             floats_of(&node["translation"], [0.0; 3])
