@@ -1,7 +1,7 @@
 // Import-time settings of a layout's baked base albedo: the baker writes it as a PNG, imports it,
 // then sets its TextureImporter here and reimports it, so the texture samples as the baked shader
-// expects (raw values, no sRGB conversion, alpha kept as the smoothness, no mip maps, clamped,
-// bilinear, not readable) and is block-compressed per platform: BC7 on desktop, ASTC 6x6 on
+// expects (raw values, no sRGB conversion, alpha kept as the smoothness, a box-filtered mip chain,
+// clamped, trilinear, not readable) and is block-compressed per platform: BC7 on desktop, ASTC 6x6 on
 // Android and iOS (Ripe.Layout.BakedTextures). The settings live in the PNG's .meta, so a reimport keeps them.
 // Not an AssetPostprocessor on purpose: a class with OnPreprocessTexture enters the texture
 // importers' dependency hash (AssetPostprocessor.GetTexturePreProcessorsHashString), so installing
@@ -27,11 +27,16 @@ namespace Ripe.Editing
             // The alpha is the skin's smoothness (the shaders read it): kept, never transparency.
             importer.alphaSource = TextureImporterAlphaSource.FromInput;
             importer.alphaIsTransparency = false;
-            importer.mipmapEnabled = false;
+            // Mips, box-filtered, so a far item neither shimmers nor sparkles. Unity filters the
+            // values as stored: with sRGBTexture off that is the sRGB bytes themselves, not linear
+            // light as the runtime's own chains (MipFilter) do; docs/performance.md gives the
+            // difference measured on the shipped presets.
+            importer.mipmapEnabled = true;
+            importer.mipmapFilter = TextureImporterMipFilter.BoxFilter;
             importer.isReadable = false;
             importer.npotScale = TextureImporterNPOTScale.None;
             importer.wrapMode = TextureWrapMode.Clamp;
-            importer.filterMode = FilterMode.Bilinear;
+            importer.filterMode = FilterMode.Trilinear;
             importer.maxTextureSize = max;
             importer.textureCompression = TextureImporterCompression.Compressed;
             for (int i = 0; i < BakedTextures.ImporterPlatformNames.Length; i++)

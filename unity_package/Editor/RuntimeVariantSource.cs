@@ -107,9 +107,14 @@ namespace Ripe.Editing
                     bake.CopyRampsTexture((float*)ramps.GetUnsafePtr(), ramps.Length);
                     v.Ramps.filterMode = FilterMode.Point;
                     v.Ramps.Apply(false);
-                    v.Relief = NewTexture(size, size, TextureFormat.R16, v.Mesh.name + " relief");
-                    var relief = v.Relief.GetPixelData<ushort>(0);
-                    bake.CopyBaseHeight((ushort*)relief.GetUnsafePtr(), relief.Length);
+                    // The relief with its mip chain at a power-of-two size, made as AgeingSurface's
+                    // baked mode makes it (TileUpload.WriteStaticLevels), trilinear.
+                    bool mips = MipFilter.LevelCount(size) > 1;
+                    v.Relief = NewTexture(size, size, TextureFormat.R16, v.Mesh.name + " relief", mips);
+                    var relief = new ushort[size * size];
+                    fixed (ushort* r = relief) bake.CopyBaseHeight(r, relief.Length);
+                    TileUpload.WriteHeightTexture(relief, v.Relief);
+                    if (mips) TileUpload.WriteStaticLevels(null, relief, v.Relief);
                     v.Relief.Apply(false);
                 }
                 int layers = Math.Min(bake.LayerCount, AgeingBake.MaxShaderLayers);
@@ -144,13 +149,14 @@ namespace Ripe.Editing
             return p;
         }
 
-        // Linear (raw values), clamped, no mip maps: as AgeingSurface makes them.
-        static Texture2D NewTexture(int w, int h, TextureFormat format, string name)
+        // Linear (raw values), clamped; no mip maps (the point-sampled maps; the base gets its
+        // mips at import, BakedTextureImport) unless asked (the relief): as AgeingSurface makes them.
+        static Texture2D NewTexture(int w, int h, TextureFormat format, string name, bool mips = false)
         {
-            var t = new Texture2D(w, h, format, false, true);
+            var t = new Texture2D(w, h, format, mips, true);
             t.name = name;
             t.wrapMode = TextureWrapMode.Clamp;
-            t.filterMode = FilterMode.Bilinear;
+            t.filterMode = mips ? FilterMode.Trilinear : FilterMode.Bilinear;
             return t;
         }
 

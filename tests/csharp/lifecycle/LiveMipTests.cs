@@ -41,14 +41,17 @@ namespace Ripe.Tests.Lifecycle
         // 255, height within half a unit of 65535 per level (each level rounds once).
         static void AssertLevels(AgeingSurface surface, AgeingManager m, int size)
         {
-            byte[] a0 = m.Albedo();
-            ushort[] h0 = m.Height();
             Assert.AreEqual(TextureFormat.R16, surface.HeightMap.format);
-            for (int k = 1; k < surface.MipLevels; k++)
+            AssertLevels(surface.Albedo, m.Albedo(), surface.HeightMap, m.Height(), size, surface.MipLevels);
+        }
+
+        internal static void AssertLevels(Texture2D albedo, byte[] a0, Texture2D height, ushort[] h0, int size, int levels)
+        {
+            for (int k = 1; k < levels; k++)
             {
                 int w = size >> k, b = 1 << k;
-                byte[] ga = StandIn.GpuPixels(surface.Albedo, k);
-                byte[] gh = StandIn.GpuPixels(surface.HeightMap, k);
+                byte[] ga = StandIn.GpuPixels(albedo, k);
+                byte[] gh = StandIn.GpuPixels(height, k);
                 Assert.AreEqual(w * w * 4, ga.Length, "level " + k + " is " + w + "²");
                 double worst = 0, worstHeight = 0;
                 for (int y = 0; y < w; y++)
@@ -158,6 +161,73 @@ namespace Ripe.Tests.Lifecycle
                 UnityEngine.Object.Destroy(a);
                 UnityEngine.Object.Destroy(h);
             }
+        }
+
+        // Baked mode: the base albedo and its relief never change, so their chains are made once
+        // (TileUpload.WriteStaticLevels), the same box filter as the live ones: checked against
+        // level 0 of what went to the "GPU", where no BC compression hides the texels.
+        [Test]
+        public void BakedBaseAndReliefHaveTheBoxFilteredChain()
+        {
+            const int size = 64;
+            StandIn.UnsupportedFormats.Add(TextureFormat.DXT5); // the base stays RGBA32: its texels are checkable
+            ShelfSpawner s = Fixture.Spawner(1, 1, AgeingMode.Baked, size);
+            StandIn.Frame();
+            AgeingSurface surface = s.Items[0].Surface;
+            Texture2D albedo = surface.Albedo, relief = surface.HeightMap;
+            Assert.AreEqual(TextureFormat.RGBA32, albedo.format);
+            Assert.AreEqual(TextureFormat.R16, relief.format);
+            foreach (Texture2D t in new[] { albedo, relief })
+            {
+                Assert.AreEqual(7, t.mipmapCount, t.name + ": 64² down to 1²");
+                Assert.AreEqual(FilterMode.Trilinear, t.filterMode, t.name);
+                Assert.IsFalse(t.isReadable, t.name + ": the CPU copy is freed");
+            }
+            byte[] a0 = StandIn.GpuPixels(albedo, 0);
+            byte[] h0b = StandIn.GpuPixels(relief, 0);
+            var h0 = new ushort[size * size];
+            Buffer.BlockCopy(h0b, 0, h0, 0, h0b.Length);
+            // Level 0 is the bake's base and relief, and they are not flat (else any filter passes).
+            int distinct = new System.Collections.Generic.HashSet<ushort>(h0).Count;
+            Assert.Greater(distinct, 8, "the relief has detail to filter");
+            AssertLevels(albedo, a0, relief, h0, size, albedo.mipmapCount);
+            var m = s.Items[0].GetComponent<MeshRenderer>().sharedMaterial;
+            Assert.AreSame(relief, m.GetTexture(AgeingSurface.HeightProperty), "the relief with its chain is what the material samples");
+        }
+
+        [Test]
+        public void BakedBaseIsCompressedWithEveryLevelOnDesktop()
+        {
+            const int size = 64;
+            ShelfSpawner s = Fixture.Spawner(1, 1, AgeingMode.Baked, size);
+            StandIn.Frame();
+            Texture2D albedo = s.Items[0].Surface.Albedo;
+            Assert.AreEqual(TextureFormat.DXT5, albedo.format);
+            Assert.AreEqual(7, albedo.mipmapCount, "compression keeps the chain");
+            // 16 bytes a 4 × 4 block; the 2², 1² levels take a block each: 64² → 16² … 1 block.
+            long gpu = 0;
+            for (int k = 0; k < albedo.mipmapCount; k++) gpu += StandIn.GpuPixels(albedo, k).Length;
+            Assert.AreEqual(16L * (256 + 64 + 16 + 4 + 1 + 1 + 1), gpu);
+        }
+
+        [Test]
+        public void AStaticChainRefusesTexturesItCannotFill()
+        {
+            var noMips = new Texture2D(64, 64, TextureFormat.RGBA32, false, true) { name = "no mips" };
+            var ex = Assert.Throws<ArgumentException>(() => TileUpload.WriteStaticLevels(noMips, null, null));
+            StringAssert.Contains("no mips has 1 mip levels", ex.Message);
+            var odd = new Texture2D(96, 96, TextureFormat.RGBA32, true, true) { name = "odd" };
+            Assert.Throws<ArgumentException>(() => TileUpload.WriteStaticLevels(odd, null, null), "96² gets no mips (MipFilter.LevelCount)");
+            var h = new Texture2D(64, 64, TextureFormat.R16, true, true) { name = "h" };
+            ex = Assert.Throws<ArgumentException>(() => TileUpload.WriteStaticLevels(null, new ushort[10], h));
+            StringAssert.Contains("10 values for a 64² height map", ex.Message);
+            Assert.Throws<ArgumentException>(() => TileUpload.WriteStaticLevels(null, null, h), "a height texture needs its values");
+            Assert.Throws<ArgumentNullException>(() => TileUpload.WriteStaticLevels(null, null, null));
+            var half = new Texture2D(32, 32, TextureFormat.RGBA32, true, true) { name = "half" };
+            Assert.Throws<ArgumentException>(() => TileUpload.WriteStaticLevels(half, new ushort[64 * 64], h), "both of one size");
+            var r16 = new Texture2D(64, 64, TextureFormat.R16, true, true) { name = "r16" };
+            Assert.Throws<ArgumentException>(() => TileUpload.WriteStaticLevels(r16, null, null), "the albedo is RGBA32");
+            foreach (var t in new[] { noMips, odd, h, half, r16 }) UnityEngine.Object.Destroy(t);
         }
 
         [Test]

@@ -33,6 +33,9 @@ namespace UnityEditor
         SingleChannel = 10, Shadowmask = 11, DirectionalLightmap = 12,
     }
 
+    // Editor/Mono/AssetPipeline/TextureImporterEnums.cs (public enum TextureImporterMipFilter: BoxFilter = 0, KaiserFilter = 1)
+    public enum TextureImporterMipFilter { BoxFilter = 0, KaiserFilter = 1 }
+
     // Editor/Mono/AssetPipeline/TextureImporterEnums.cs:325
     public enum TextureImporterCompression { Uncompressed = 0, Compressed = 1, CompressedHQ = 2, CompressedLQ = 3 }
 
@@ -71,6 +74,8 @@ namespace UnityEditor
         public bool mipmapEnabled { get { throw new NotImplementedException(); } set { } }
         // Editor/Mono/AssetPipeline/TextureImporter.bindings.cs:264
         public bool sRGBTexture { get { throw new NotImplementedException(); } set { } }
+        // Editor/Mono/AssetPipeline/TextureImporter.bindings.cs:273 ([NativeProperty("MipmapMode")] public extern TextureImporterMipFilter mipmapFilter { get; set; })
+        public TextureImporterMipFilter mipmapFilter { get { throw new NotImplementedException(); } set { } }
         // Editor/Mono/AssetPipeline/TextureImporter.bindings.cs:325
         public FilterMode filterMode { get { throw new NotImplementedException(); } set { } }
         // Editor/Mono/AssetPipeline/TextureImporter.bindings.cs:328

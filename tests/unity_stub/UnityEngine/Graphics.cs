@@ -45,6 +45,11 @@ namespace UnityEngine
             public void Clear() { for (long i = 0; i < m_N; i++) m_P[i] = 0; }
         }
 
+        public static bool IsBlockFormat(TextureFormat f)
+        {
+            return f == TextureFormat.DXT5 || f == TextureFormat.BC7 || f == TextureFormat.ETC2_RGBA8;
+        }
+
         public static int TexelBytes(TextureFormat f)
         {
             switch (f)
@@ -369,7 +374,13 @@ namespace UnityEngine
 
         internal int LevelWidth(int mip) { return Math.Max(1, m_Width >> mip); }
         internal int LevelHeight(int mip) { return Math.Max(1, m_Height >> mip); }
-        internal long LevelBytes(int mip) { return (long)LevelWidth(mip) * LevelHeight(mip) * Native.TexelBytes(m_Format); }
+        // Block formats (DXT5, BC7, ETC2: 16 bytes a 4 × 4 block) round each side of a level up
+        // to whole blocks, as GPUs store them: the 2 × 2 and 1 × 1 levels take a block each.
+        internal long LevelBytes(int mip)
+        {
+            if (Native.IsBlockFormat(m_Format)) return 16L * ((LevelWidth(mip) + 3) / 4) * ((LevelHeight(mip) + 3) / 4);
+            return (long)LevelWidth(mip) * LevelHeight(mip) * Native.TexelBytes(m_Format);
+        }
         internal long LevelOffset(int mip)
         {
             long o = 0;
@@ -422,13 +433,16 @@ namespace UnityEngine
         public void Apply(bool updateMipmaps) { Apply(updateMipmaps, false); }
 
         // ref: Runtime/Export/Graphics/Texture.bindings.cs (extern public void Compress(bool highQuality))
-        // Desktop: RGBA32 becomes DXT5 (BC3); the stand-in keeps no compressed texels (the bytes are zero).
+        // Desktop: RGBA32 becomes DXT5 (BC3), every mip level kept and compressed (what the
+        // package assumes of Unity: needs an editor to confirm, Documentation~/verification.md);
+        // the stand-in keeps no compressed texels (the bytes are zero). Stricter than the docs
+        // say: a level-0 side that is not a multiple of 4 throws (the package never asks).
         public void Compress(bool highQuality)
         {
             StandIn.Alive(this);
             if (!m_Readable) throw new UnityException("Texture '" + name + "' is not readable");
             if (m_Format != TextureFormat.RGBA32) throw new NotImplementedException("stand-in: only RGBA32 compresses");
-            if (m_MipCount > 1) throw new NotImplementedException("stand-in: only textures without mips compress");
+            if (m_Width % 4 != 0 || m_Height % 4 != 0) throw new NotImplementedException("stand-in: a " + m_Width + "×" + m_Height + " texture is not whole 4 × 4 blocks");
             m_Format = TextureFormat.DXT5;
             Native.Free(ref m_Cpu);
             m_Cpu = Native.Alloc(Bytes);

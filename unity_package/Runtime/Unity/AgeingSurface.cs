@@ -98,11 +98,16 @@ namespace Ripe
             {
                 _bake = premade as AgeingBake ?? AgeingBake.Create(RipeSession.Preparation(preset, size), seed);
                 // The base is kept as raw sRGB bytes (linear texture): the shader blends as the CPU does.
-                _albedo = NewTexture(size, size, TextureFormat.RGBA32, true, "base");
+                // At a power-of-two size it has its whole mip chain, made as the live chains are
+                // (TileUpload.WriteStaticLevels: the colour averaged in linear light), trilinear.
+                bool mips = MipFilter.LevelCount(size) > 1;
+                _albedo = NewTexture(size, size, TextureFormat.RGBA32, true, "base", mips);
                 NativeArray<byte> basePixels = _albedo.GetPixelData<byte>(0);
                 _bake.CopyBase((byte*)basePixels.GetUnsafePtr(), basePixels.Length);
+                if (mips) TileUpload.WriteStaticLevels(_albedo, null, null);
                 // The base never changes in baked mode: BC-compressed where the device samples BC
-                // (desktop; a quarter of the memory), and the CPU copies of every baked map freed.
+                // (desktop; a quarter of the memory; every mip level), and the CPU copies of every
+                // baked map freed.
                 if (size % 4 == 0 && SystemInfo.SupportsTextureFormat(TextureFormat.DXT5)) _albedo.Compress(true);
                 _albedo.Apply(false, true);
                 _arrival = NewTexture(size, size, TextureFormat.RGBAHalf, true, "arrival days");
@@ -262,8 +267,11 @@ namespace Ripe
         {
             var relief = new ushort[size * size];
             fixed (ushort* r = relief) _bake.CopyBaseHeight(r, relief.Length);
-            _height = NewTexture(size, size, TileUpload.HeightFormat(), true, "base relief");
+            // With its mip chain at a power-of-two size, as the base albedo (trilinear).
+            bool mips = MipFilter.LevelCount(size) > 1;
+            _height = NewTexture(size, size, TileUpload.HeightFormat(), true, "base relief", mips);
             TileUpload.WriteHeightTexture(relief, _height);
+            if (mips) TileUpload.WriteStaticLevels(null, relief, _height);
             _height.Apply(false, true);
             MaterialBinding.BakedRelief(renderers, _height);
         }

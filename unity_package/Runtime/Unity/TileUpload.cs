@@ -123,25 +123,69 @@ namespace Ripe
         static unsafe void WriteAllLevels(AgeingManager manager, Texture2D albedo, Texture2D height, LiveMips mips)
         {
             int size = manager.Size;
-            NativeArray<byte> a0 = albedo.GetPixelData<byte>(0);
-            ushort[] a = null;
             ushort[] h = Scratch(ref s_Height0, size * size);
             fixed (ushort* p = h) manager.CopyHeight(p, size * size);
+            WriteLevels(albedo, h, height, size, mips.Levels, mips);
+        }
+
+        /// <summary>Writes mip levels 1.. of textures that never change after they are made (baked
+        /// mode's base albedo and its relief, a layout bake's relief): each level the box filter of
+        /// level 0 as the live chains make it (MipFilter: colour in linear light, alpha and height as
+        /// stored). <paramref name="albedo"/>: a readable RGBA32 texture whose level 0 is written, or
+        /// null; <paramref name="height"/>: a readable height texture (R16, RHalf or RFloat) and
+        /// <paramref name="height0"/> its level-0 values (the core's u16 encoding), or both null.
+        /// Both square, of one power-of-two size, with their whole mip chain. The caller applies
+        /// them with <c>Apply(false, …)</c> (updateMipmaps would overwrite the levels with Unity's
+        /// own filter, which averages the raw sRGB bytes).</summary>
+        public static void WriteStaticLevels(Texture2D albedo, ushort[] height0, Texture2D height)
+        {
+            if (albedo == null && height == null) throw new System.ArgumentNullException("albedo", "an albedo or a height texture");
+            if ((height == null) != (height0 == null)) throw new System.ArgumentException("a height texture comes with its level-0 values", height == null ? "height" : "height0");
+            Texture2D any = albedo != null ? albedo : height;
+            int size = any.width, levels = MipFilter.LevelCount(size);
+            foreach (Texture2D t in new[] { albedo, height })
+            {
+                if (t == null) continue;
+                if (t.width != size || t.height != size) throw new System.ArgumentException(t.name + " is " + t.width + "×" + t.height + ", not " + size + "²", "height");
+                if (levels < 2 || t.mipmapCount != levels)
+                    throw new System.ArgumentException(t.name + " has " + t.mipmapCount + " mip levels; a " + size + "² texture with mips has " + levels, t == albedo ? "albedo" : "height");
+            }
+            if (albedo != null && albedo.format != TextureFormat.RGBA32) throw new System.ArgumentException(albedo.name + " is " + albedo.format + ", not RGBA32", "albedo");
+            if (height0 != null && height0.Length != size * size) throw new System.ArgumentException(height0.Length + " values for a " + size + "² height map", "height0");
+            WriteLevels(albedo, height0, height, size, levels, null);
+        }
+
+        // Levels 1 .. levels - 1 of the albedo (from its level 0; null: none) and the height (from h,
+        // its level-0 values; null: none); with mips, the tail level is kept there for the tiles.
+        static unsafe void WriteLevels(Texture2D albedo, ushort[] h, Texture2D height, int size, int levels, LiveMips mips)
+        {
+            ushort[] a = null;
             int w = size;
-            for (int k = 1; k < mips.Levels; k++)
+            for (int k = 1; k < levels; k++)
             {
                 int hw = w / 2;
-                ushort[] na = Scratch(ref s_LevelAlbedo[k & 1], 4 * hw * hw), nh = Scratch(ref s_LevelHeight[k & 1], hw * hw);
-                if (k == 1) MipFilter.HalfAlbedo((byte*)a0.GetUnsafeReadOnlyPtr(), a0.Length, size, na);
-                else MipFilter.Half(a, w, w, 4, na);
-                MipFilter.Half(h, w, w, 1, nh);
-                a = na;
-                h = nh;
+                if (albedo != null)
+                {
+                    ushort[] na = Scratch(ref s_LevelAlbedo[k & 1], 4 * hw * hw);
+                    if (k == 1)
+                    {
+                        NativeArray<byte> a0 = albedo.GetPixelData<byte>(0);
+                        MipFilter.HalfAlbedo((byte*)a0.GetUnsafeReadOnlyPtr(), a0.Length, size, na);
+                    }
+                    else MipFilter.Half(a, w, w, 4, na);
+                    a = na;
+                    NativeArray<byte> ak = albedo.GetPixelData<byte>(k);
+                    MipFilter.EncodeAlbedo(a, hw, 0, 0, hw, hw, (byte*)ak.GetUnsafePtr(), ak.Length, hw);
+                }
+                if (height != null)
+                {
+                    ushort[] nh = Scratch(ref s_LevelHeight[k & 1], hw * hw);
+                    MipFilter.Half(h, w, w, 1, nh);
+                    h = nh;
+                    WriteHeightLevel(h, hw, hw, hw, height, k);
+                }
                 w = hw;
-                NativeArray<byte> ak = albedo.GetPixelData<byte>(k);
-                MipFilter.EncodeAlbedo(a, w, 0, 0, w, w, (byte*)ak.GetUnsafePtr(), ak.Length, w);
-                WriteHeightLevel(h, w, w, w, height, k);
-                if (k == mips.TileLevels)
+                if (mips != null && k == mips.TileLevels)
                 {
                     System.Array.Copy(a, mips.TailAlbedo, 4 * w * w);
                     System.Array.Copy(h, mips.TailHeight, w * w);

@@ -79,6 +79,31 @@ namespace Ripe.Layout
             }
         }
 
+        /// <summary>Whether <paramref name="map"/> has a mip chain at a power-of-two size: the base
+        /// (the importer's box filter) and the relief (TileUpload.WriteStaticLevels); never the
+        /// point-sampled exact maps (a mip would blend days and coverages into values no texel holds).</summary>
+        public static bool HasMips(BakedMap map)
+        {
+            return map == BakedMap.Base || map == BakedMap.Relief;
+        }
+
+        /// <summary>
+        /// GPU bytes of a square <paramref name="size"/>² texture in <paramref name="format"/> with
+        /// its whole mip chain when <paramref name="size"/> is a power of two (each level
+        /// max(1, size >> k), block formats rounding each side up), else level 0 alone.
+        /// </summary>
+        public static long GpuBytesWithMips(BakedFormat format, int size)
+        {
+            if (size <= 0) throw new ArgumentOutOfRangeException(nameof(size), size, "must be positive");
+            if ((size & (size - 1)) != 0) return GpuBytes(format, size, size);
+            long bytes = 0;
+            for (int s = size; ; s /= 2)
+            {
+                bytes += GpuBytes(format, s, s);
+                if (s == 1) return bytes;
+            }
+        }
+
         /// <summary>Whether <paramref name="map"/> is block-compressed at import.</summary>
         public static bool IsCompressed(BakedMap map)
         {
@@ -86,9 +111,8 @@ namespace Ripe.Layout
         }
 
         /// <summary>
-        /// GPU bytes of a <paramref name="width"/> × <paramref name="height"/> texture (no mip
-        /// maps, as the bake writes them) in <paramref name="format"/>; block formats round each
-        /// side up to whole blocks.
+        /// GPU bytes of a <paramref name="width"/> × <paramref name="height"/> texture's level 0 in
+        /// <paramref name="format"/>; block formats round each side up to whole blocks.
         /// </summary>
         public static long GpuBytes(BakedFormat format, int width, int height)
         {
@@ -108,18 +132,18 @@ namespace Ripe.Layout
 
         /// <summary>
         /// GPU bytes of one baked stimulus on <paramref name="platform"/>: the base at
-        /// <paramref name="size"/>², and with <paramref name="bakeAgeing"/> the arrival, departure
-        /// coverage and relief maps at the same size plus the ramps (<paramref name="rampLength"/>
-        /// × 8 texels). The mesh is not counted.
+        /// <paramref name="size"/>² with its mips, and with <paramref name="bakeAgeing"/> the arrival,
+        /// departure and coverage maps at the same size, the relief with its mips, plus the ramps
+        /// (<paramref name="rampLength"/> × 8 texels). The mesh is not counted.
         /// </summary>
         public static long GpuBytesPerStimulus(int size, bool bakeAgeing, int rampLength, BakePlatform platform)
         {
-            long bytes = GpuBytes(FormatOf(BakedMap.Base, platform), size, size);
+            long bytes = GpuBytesWithMips(FormatOf(BakedMap.Base, platform), size);
             if (!bakeAgeing) return bytes;
             bytes += GpuBytes(FormatOf(BakedMap.Arrival, platform), size, size);
             bytes += GpuBytes(FormatOf(BakedMap.Departure, platform), size, size);
             bytes += GpuBytes(FormatOf(BakedMap.Coverage, platform), size, size);
-            bytes += GpuBytes(FormatOf(BakedMap.Relief, platform), size, size);
+            bytes += GpuBytesWithMips(FormatOf(BakedMap.Relief, platform), size);
             bytes += GpuBytes(FormatOf(BakedMap.Ramps, platform), rampLength, RampRows);
             return bytes;
         }
