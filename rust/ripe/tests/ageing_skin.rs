@@ -531,3 +531,139 @@ fn part_paints_are_validated_by_json_path() {
         );
     }
 }
+
+/// The atlas texels of a part kind's region (its rectangle, as the base paints it).
+fn part_texels(size: u32, kind: ripe::PartKind) -> Vec<usize> {
+    let rect = ripe::stages::atlas::part_rect(kind);
+    let s = size as usize;
+    (0..s * s)
+        .filter(|&i| {
+            rect.contains([
+                ((i % s) as f32 + 0.5) / s as f32,
+                ((i / s) as f32 + 0.5) / s as f32,
+            ])
+        })
+        .collect()
+}
+
+#[test]
+fn every_part_region_ages_with_its_species() {
+    // Stalks dry and darken, sepals wilt and brown: over its species' run, at least 10 % of each
+    // region an item's parts use changes by more than 10/255 in some channel (before part
+    // p-systems, no p-system reached these regions and a stalk stayed fresh on a rotten fruit).
+    let size = 128u32;
+    let n = (size * size) as usize;
+    for id in presets::ids() {
+        let sp = presets::builtin(id).unwrap();
+        let mut kinds: Vec<ripe::PartKind> = sp
+            .shape
+            .parts
+            .iter()
+            .filter_map(|p| match p {
+                ripe::stages::shape::partspec::PartSpec::Stalk(_) => Some(ripe::PartKind::Stalk),
+                ripe::stages::shape::partspec::PartSpec::Calyx(_) => Some(ripe::PartKind::Calyx),
+                _ => None,
+            })
+            .collect();
+        kinds.dedup();
+        assert!(!kinds.is_empty(), "{id} has parts");
+        let bake = Bake::new(&sp, 3, size).unwrap();
+        let base = bake.base_albedo().to_vec();
+        let (mut al, mut h) = (vec![0u8; n * 4], vec![0u16; n]);
+        let (t0, t1) = (bake.start_time(), bake.end_time());
+        for kind in kinds {
+            let texels = part_texels(size, kind);
+            let mut changed = vec![false; n];
+            for q in 1..=4 {
+                bake.composite(t0 + (t1 - t0) * q as f32 / 4.0, &mut al, &mut h)
+                    .unwrap();
+                for &i in &texels {
+                    changed[i] |= (0..3).any(|ch| al[i * 4 + ch].abs_diff(base[i * 4 + ch]) > 10);
+                }
+            }
+            let share = texels.iter().filter(|&&i| changed[i]).count() as f32 / texels.len() as f32;
+            assert!(
+                share >= 0.10,
+                "{id}: only {share:.3} of the {kind:?} region changes over its ageing"
+            );
+        }
+    }
+}
+
+#[test]
+fn part_ageing_is_validated_by_json_path_and_not_seeded() {
+    let sp = presets::builtin("beefsteak_tomato").unwrap();
+    let k = sp
+        .ageing
+        .psystems
+        .iter()
+        .position(|p| p.part.is_some())
+        .expect("the tomato has a part p-system");
+    let mut spec = sp.ageing.clone();
+    {
+        let p = &mut spec.psystems[k];
+        let part = p.part.as_mut().unwrap();
+        part.spread_days = -1.0;
+        part.jitter_days = f32::NAN;
+        p.initial_particles = 3;
+        p.emission.spontaneous_per_day = 2.0;
+    }
+    let mut v = ripe::stages::validate::Validator::new();
+    v.field("ageing", |v| spec.validate(v, &ripe::Limits::default()));
+    let errs: Vec<String> = v.errors().iter().map(|e| e.to_string()).collect();
+    for path in [
+        format!("ageing.psystems[{k}].part.spread_days:"),
+        format!("ageing.psystems[{k}].part.jitter_days:"),
+        format!("ageing.psystems[{k}].initial_particles:"),
+        format!("ageing.psystems[{k}].emission.spontaneous_per_day:"),
+    ] {
+        assert!(
+            errs.iter().any(|e| e.starts_with(&path)),
+            "{path} in {errs:?}"
+        );
+    }
+    // A part p-system ages its region on its own schedule: a runtime seed of it is refused,
+    // naming the argument, and changes nothing.
+    let mut m = ripe::stages::ageing::Manager::new(&sp, 1, 64).unwrap();
+    let name = sp.ageing.psystems[k].name.clone();
+    let before = m.albedo().to_vec();
+    let err = m.seed_particles(&name, 0.5, 0.3, 0.01).unwrap_err();
+    assert!(
+        matches!(
+            err,
+            ripe::Error::Argument {
+                name: "psystem",
+                ..
+            }
+        ),
+        "{err:?}"
+    );
+    assert_eq!(m.albedo(), &before[..]);
+}
+
+#[test]
+fn parts_age_the_same_live_step_by_step_and_baked() {
+    // Step by step the live manager composites only the texels a step touched: a part region's
+    // texels must be among them while they mature, or live and baked part ways.
+    let size = 48u32;
+    let n = (size * size) as usize;
+    for id in ["beefsteak_tomato", "banana", "carrot", "fuji"] {
+        let sp = presets::builtin(id).unwrap();
+        let bake = Bake::new(&sp, 4, size).unwrap();
+        let mut m = ripe::stages::ageing::Manager::new(&sp, 4, size).unwrap();
+        let (mut al, mut h) = (vec![0u8; n * 4], vec![0u16; n]);
+        let mut checked = 0;
+        let mut step = 0u32;
+        while m.sim_time() < m.end_time() {
+            m.step(m.time_step()).unwrap();
+            step += 1;
+            if step % 23 == 0 || m.sim_time() >= m.end_time() {
+                bake.composite(m.sim_time(), &mut al, &mut h).unwrap();
+                assert!(al == m.albedo(), "{id}: albedo differs at {}", m.sim_time());
+                assert!(h == m.height(), "{id}: height differs at {}", m.sim_time());
+                checked += 1;
+            }
+        }
+        assert!(checked > 5, "{id}: {checked} checks");
+    }
+}

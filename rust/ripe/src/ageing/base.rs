@@ -17,7 +17,9 @@
 //! The parts' regions of the atlas ([`crate::stages::atlas::part_rect`]: stalks, sepals) take
 //! their own paint ([`super::spec::PartPaints`]): a gradient from the part's base to its tip
 //! with fibres along it (a value noise with 24 cells around the part and 3 along it), and the
-//! part's own roughness and relief. Parts do not age (no p-system reaches their regions).
+//! part's own roughness and relief. Parts age through p-systems of their own
+//! ([`super::spec::PSystemSpec::part`]: a stalk drying from its cut, sepals wilting), composited
+//! over this paint like the skin's.
 
 use crate::Limits;
 

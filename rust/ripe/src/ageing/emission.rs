@@ -55,6 +55,12 @@ impl PSystem {
             for _ in 0..self.initial {
                 self.spawn_anywhere(grid, self.start);
             }
+            // A part p-system's region: every texel at its own onset, no particle (nothing
+            // emits from them, and their region has no neighbours to spread to).
+            for k in 0..self.part_onsets.len() {
+                let (t, i) = self.part_onsets[k];
+                self.queue(i as usize, t, 0.0, 0, 255);
+            }
         }
         let a = t0.max(self.start);
         let b = t1.min(self.end);

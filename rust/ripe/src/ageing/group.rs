@@ -227,6 +227,7 @@ fn make(prep: &Prepared, seed: u64, k: usize, session: bool) -> Result<PSystem> 
     if session {
         p.initial = 0;
         p.spontaneous = 0.0;
+        p.part_onsets.clear();
         p.transition_key = mix64(p.transition_key ^ SESSION_SALT);
         p.rng = session_stream(seed, k);
     }

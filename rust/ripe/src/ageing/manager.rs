@@ -186,7 +186,8 @@ impl Prepared {
         (t as f32).min(self.spec.end_days)
     }
 
-    /// Checks a runtime seed's arguments: `psystem` a known name, `u`, `v` in `[0, 1]` and
+    /// Checks a runtime seed's arguments: `psystem` a known name of a skin p-system (not a part
+    /// one, [`super::spec::PSystemSpec::part`]), `u`, `v` in `[0, 1]` and
     /// inside a chart, `radius_m` in `[0, MAX_SEED_RADIUS_M]`. Returns the p-system's index, the
     /// texel and the radius in millimetres.
     pub(crate) fn resolve_seed(
@@ -204,6 +205,12 @@ impl Prepared {
                 hint: format!("known: {}", names.join(", ")),
             });
         };
+        if self.spec.psystems[k].part.is_some() {
+            return Err(Error::argument(
+                "psystem",
+                format!("`{psystem}` ages a part region; only the skin's p-systems can be seeded"),
+            ));
+        }
         for (name, x) in [("u", u), ("v", v)] {
             if !(x.is_finite() && (0.0..=1.0).contains(&x)) {
                 return Err(Error::argument(

@@ -7,8 +7,8 @@
 //! Plus the particles (origin texels that may emit), the front (a radix heap of tentative
 //! arrivals, [`super::propagation`]), the pending transitions (a min-heap of departures) and the
 //! maturing band (texels younger than the ramp, in arrival order) that the live composite must
-//! refresh each step.
-
+//! refresh each step. A part p-system ([`PSystemSpec::part`]) also holds its region's texels
+//! with their onsets ([`part_onsets`]), queued on the front at the initial phase.
 //!
 //! Emission and probability maps are evaluated lazily, once per texel the front or an emission
 //! touches, so a step costs in proportion to the active front rather than to the texture.
@@ -22,7 +22,8 @@ use crate::rng::{self, ChaCha8Rng, mix64};
 use super::field::Compiled;
 use super::grid::Grid;
 use super::queue::{RadixHeap, from_ord_bits, ord_bits};
-use super::spec::{AgeingSpec, PSystemSpec};
+use super::spec::{AgeingSpec, Field, PSystemSpec, PartAgeing, PartEnd};
+use crate::stages::atlas;
 
 /// A transition resolved to an index.
 #[derive(Debug, Clone, Copy)]
@@ -117,6 +118,8 @@ pub(crate) struct PSystem {
     pub end: f32,
     pub initial: u32,
     pub initial_done: bool,
+    /// A part p-system's texels and their onsets, in texel order (empty for a skin p-system).
+    pub part_onsets: Vec<(f32, u32)>,
     pub spontaneous: f32,
     pub emit_rate: f32,
     pub emit_distance: f32,
@@ -178,11 +181,17 @@ impl PSystem {
                 probability: t.probability,
             })
         });
+        let start = p.start_days.unwrap_or(spec.start_days).max(spec.start_days);
+        let part_onsets = match &p.part {
+            Some(part) => part_onsets(part, start, grid, mix64(key ^ 5), limits)?,
+            None => Vec::new(),
+        };
         Ok(PSystem {
-            start: p.start_days.unwrap_or(spec.start_days).max(spec.start_days),
+            start,
             end: p.end_days.unwrap_or(spec.end_days),
             initial: p.initial_particles,
             initial_done: false,
+            part_onsets,
             spontaneous: p.emission.spontaneous_per_day,
             emit_rate: p.emission.rate_per_day,
             emit_distance: p.emission.distance_mm,
@@ -318,6 +327,53 @@ impl PSystem {
         self.next_id = self.next_id.wrapping_add(1);
         id
     }
+}
+
+/// The texels of a part p-system's region (those of the part's atlas rectangle outside every
+/// chart of `grid`, as [`super::base`] paints them) with their onsets: `start` plus
+/// `spread_days` times the distance from the `from` end plus `jitter_days` times a fibre noise
+/// keyed by `key` (see [`PartAgeing`]).
+pub(crate) fn part_onsets(
+    part: &PartAgeing,
+    start: f32,
+    grid: &Grid,
+    key: u64,
+    limits: &Limits,
+) -> Result<Vec<(f32, u32)>, String> {
+    let fibres = Field::Noise {
+        cells_u: 24,
+        cells_v: 3,
+        octaves: 2,
+        low: 0.0,
+        high: 1.0,
+        salt: 0,
+    };
+    let noise = Compiled::new(&fibres, key, limits)?;
+    let rect = atlas::part_rect(part.region.kind());
+    let s = grid.size as usize;
+    let span = |a: f32, b: f32| {
+        let lo = ((a * s as f32 - 0.5).floor().max(0.0)) as usize;
+        let hi = (((b * s as f32 - 0.5).ceil() + 1.0).max(0.0) as usize).min(s);
+        lo..hi
+    };
+    let mut out = Vec::new();
+    for y in span(rect.v0, rect.v1) {
+        for x in span(rect.u0, rect.u1) {
+            let i = y * s + x;
+            let uv = [(x as f32 + 0.5) / s as f32, (y as f32 + 0.5) / s as f32];
+            if grid.chart[i] != super::grid::NO_CHART || !rect.contains(uv) {
+                continue;
+            }
+            let [u, v] = rect.to_local(uv).map(|c| c.clamp(0.0, 1.0));
+            let d = match part.from {
+                PartEnd::Tip => 1.0 - v,
+                PartEnd::Base => v,
+            };
+            let t = start + part.spread_days * d + part.jitter_days * noise.eval(u, v);
+            out.push((t, i as u32));
+        }
+    }
+    Ok(out)
 }
 
 #[cfg(test)]

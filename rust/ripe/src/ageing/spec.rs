@@ -472,6 +472,75 @@ pub struct PSystemSpec {
     /// Passing to another p-system after a while. Default value: none.
     #[serde(default)]
     pub transition: Option<TransitionSpec>,
+    /// Ages a part's atlas region instead of the skin (a stalk drying, sepals wilting): every
+    /// texel of the region is covered at its own onset ([`PartAgeing`]) and matures by
+    /// `maturation` like a lesion's, in the same layers, bakes and sessions as the skin's
+    /// p-systems. Such a p-system takes no particles (`initial_particles` and
+    /// `emission.spontaneous_per_day` must be 0) and cannot be seeded at run time.
+    /// Default value: none (the p-system ages the skin).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub part: Option<PartAgeing>,
+}
+
+/// Longest `spread_days` or `jitter_days` of a [`PartAgeing`].
+pub const MAX_PART_DAYS: f32 = 1000.0;
+
+/// How a part p-system's texels start ([`PSystemSpec::part`]): texel at part-local `(u, v)`
+/// (`v` 0 at the part's base, 1 at its tip) starts at the p-system's start plus
+/// `spread_days × d + jitter_days × n(u, v)`, where `d` is its distance from the `from` end
+/// (`1 − v` from the tip, `v` from the base) and `n` a value noise in `[0, 1]` with 24 cells
+/// around the part and 3 along it, seeded by the item (so the change runs along the fibres,
+/// unevenly, and differs between items).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct PartAgeing {
+    /// The region aged: `stalk` (every stalk of the item) or `calyx` (every sepal).
+    pub region: PartRegion,
+    /// The end the change starts from: `tip` (a cut stalk dries from its cut, sepals from their
+    /// tips) or `base`. Default value: `tip`.
+    #[serde(default)]
+    pub from: PartEnd,
+    /// Days from the onset at the `from` end to the onset at the other end, in
+    /// `[0, 1000]` ([`MAX_PART_DAYS`]). Default value: 0 (the whole region at once).
+    #[serde(default)]
+    pub spread_days: f32,
+    /// Most days by which the fibre noise delays a texel's onset, in `[0, 1000]` ([`MAX_PART_DAYS`]).
+    /// Default value: 0.
+    #[serde(default)]
+    pub jitter_days: f32,
+}
+
+/// A part region of the atlas ([`crate::stages::atlas::part_rect`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum PartRegion {
+    /// The stalks' region.
+    Stalk,
+    /// The sepals' region.
+    Calyx,
+}
+
+impl PartRegion {
+    /// The part kind whose atlas region this is.
+    pub fn kind(self) -> crate::PartKind {
+        match self {
+            PartRegion::Stalk => crate::PartKind::Stalk,
+            PartRegion::Calyx => crate::PartKind::Calyx,
+        }
+    }
+}
+
+/// Which end of a part a [`PartAgeing`] starts from.
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, schemars::JsonSchema,
+)]
+#[serde(rename_all = "snake_case")]
+pub enum PartEnd {
+    /// The tip (part-local `v = 1`).
+    #[default]
+    Tip,
+    /// The base, where the part meets the skin (`v = 0`).
+    Base,
 }
 
 /// Emission: the paper's emission rate, distance and probability map, plus a mask.
@@ -956,6 +1025,30 @@ impl PSystemSpec {
                 v.field("roughness", |v| unit(v, r));
             }
         });
+        if let Some(part) = &self.part {
+            v.field("part", |v| {
+                for (name, x) in [
+                    ("spread_days", part.spread_days),
+                    ("jitter_days", part.jitter_days),
+                ] {
+                    v.field(name, |v| {
+                        v.in_range(f64::from(x), 0.0, f64::from(MAX_PART_DAYS))
+                    });
+                }
+            });
+            if self.initial_particles != 0 {
+                v.field("initial_particles", |v| {
+                    v.error("must be 0 for a part p-system (its texels start by `part`)")
+                });
+            }
+            if self.emission.spontaneous_per_day != 0.0 {
+                v.field("emission", |v| {
+                    v.field("spontaneous_per_day", |v| {
+                        v.error("must be 0 for a part p-system (its texels start by `part`)")
+                    })
+                });
+            }
+        }
         if let Some(t) = &self.transition {
             v.field("transition", |v| {
                 v.field("to", |v| {
