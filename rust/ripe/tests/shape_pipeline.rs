@@ -106,21 +106,19 @@ fn generate_each(s: &Species, items: &[(u64, f32)]) -> (Vec<Variant>, Vec<Refuse
 /// the nodes `1 − a` closer but kept their offset jitter whole, so the centre curve bent tighter
 /// than the (1 + a/2 times wider) tube's radius, its rings crossed and the solidified skin
 /// folded into handles; the jitter now squashes with the offsets (`malform.rs`), which fixed
-/// granny_smith and granny_smith_growth seed 16 and fuji 39 and 41. Left (2026-12-23, the long
-/// sweep of 200 seeds):
+/// granny_smith and granny_smith_growth seed 16 and fuji 39 and 41. Granny_smith_growth 32 and
+/// 95 and fuji 95 (handles, Euler characteristic −2 / 0 / −2, in the long sweep of 200 seeds)
+/// were the same pleat by another road: a flattened body's ordinary node turns of a few degrees
+/// bent its centre curve tighter than its radius (curvature × reach up to 2), so perpendicular
+/// rings crossed on the inner side; the sections now tilt where they would cross (`sweep.rs`,
+/// `Tube::build_frames`). Left (2026-12-23, the long sweep of 200 seeds):
 /// - fuji 44 (conical + flattened): a valid skin 140.2 mm across, past 1.5 × the stated size
 ///   (conical widens the top node 1 + a times on top of flattening's 1 + a/2).
-/// - granny_smith_growth 32 and 95, fuji 95: handles (Euler characteristic −2 / 0 / −2) at
-///   deformity 1; granny_smith_growth 32 is new with the squashed jitter (its rings still cross
-///   where the growth meets the body), causes not yet found.
 /// - banana 59, 111, 127: valid skins 167.5–169.7 mm long, under the stated 170 mm, at
 ///   deformity 1 (over-curved: the chord shortens); the 4 mm balls of the ridged banana swell its
 ///   ends about 1.5 mm less than the 5.6 mm balls did.
 const KNOWN_DEFECTS: &[(&str, u64, f32)] = &[
     ("fuji", 44, 1.0),
-    ("granny_smith_growth", 32, 1.0),
-    ("granny_smith_growth", 95, 1.0),
-    ("fuji", 95, 1.0),
     ("banana", 59, 1.0),
     ("banana", 111, 1.0),
     ("banana", 127, 1.0),

@@ -246,3 +246,81 @@ fn sweep_spacing_follows_catmull_clark() {
     species.shape.mesh.catmull_clark = true;
     assert_eq!(sweep_spacing(&species.shape), 2.0 * d);
 }
+
+/// How many of ring `k + 1`'s points lie on the far side of ring `k`'s plane while others lie
+/// on the near side, over `n` rings of `tube` (rings that cross their neighbour; 0 on a sound
+/// tube). A ring's plane passes through its centroid, normal to its area vector.
+fn crossing_rings(tube: &Tube, n: usize) -> usize {
+    let around = 64;
+    let us: Vec<f32> = (0..around).map(|j| j as f32 / around as f32).collect();
+    let ring = |v: f32| {
+        let mut out = vec![Vec3::ZERO; around];
+        tube.ring_points(v, &us, &mut out);
+        out
+    };
+    let mut crossed = 0;
+    let mut a = ring(1.0 / n as f32);
+    for k in 1..n - 1 {
+        let b = ring((k + 1) as f32 / n as f32);
+        let c = a.iter().copied().sum::<Vec3>() / around as f32;
+        let area: Vec3 = (0..around)
+            .map(|j| (a[j] - c).cross(a[(j + 1) % around] - c))
+            .sum();
+        if let Some(normal) = area.try_normalize() {
+            let (lo, hi) = b.iter().fold((f32::MAX, f32::MIN), |(lo, hi), p| {
+                let d = (*p - c).dot(normal);
+                (lo.min(d), hi.max(d))
+            });
+            if lo < -1e-6 && hi > 1e-6 {
+                crossed += 1;
+            }
+        }
+        a = b;
+    }
+    crossed
+}
+
+/// The short, wide bodies of flattened apples (issue 10's known defects: granny_smith_growth
+/// seeds 32 and 95 and fuji seed 95 at deformity 1, whose skins had Euler characteristic −2, 0
+/// and −2): their nodes' ordinary turns bent the centre curve tighter than the tube's radius, so
+/// perpendicular rings crossed on the bend's inner side and the skin folded into handles. The
+/// sections now tilt so that no ring crosses its neighbour, and the items generate.
+#[test]
+fn rings_of_short_wide_bodies_do_not_cross() {
+    let limits = Limits::default();
+    for (id, seed) in [
+        ("granny_smith_growth", 32u64),
+        ("granny_smith_growth", 95),
+        ("fuji", 95),
+    ] {
+        let species = presets::builtin(id).expect("preset");
+        let (spec, _) =
+            ripe::stages::shape::malform::apply(&species.shape, &species.malformations, seed, 1.0);
+        let skel = sample(&spec, seed, 1.0, &limits).expect("sample");
+        let body = Tube::new(&skel, 0).expect("tube");
+        assert_eq!(crossing_rings(&body, 600), 0, "{id} seed {seed}");
+        ripe::generate(&species, seed, 1.0)
+            .unwrap_or_else(|e| panic!("{id} seed {seed} deformity 1: {e}"));
+    }
+    // And no preset's body crosses its rings at any deformity.
+    for species in all_presets() {
+        for seed in 0..12u64 {
+            for d in [0.0, 0.5, 1.0] {
+                let (spec, _) = ripe::stages::shape::malform::apply(
+                    &species.shape,
+                    &species.malformations,
+                    seed,
+                    d,
+                );
+                let skel = sample(&spec, seed, d, &limits).expect("sample");
+                let body = Tube::new(&skel, 0).expect("tube");
+                assert_eq!(
+                    crossing_rings(&body, 400),
+                    0,
+                    "{} seed {seed} deformity {d}",
+                    species.id
+                );
+            }
+        }
+    }
+}

@@ -7,6 +7,11 @@
 //! * Frames along the curve are rotation-minimizing, computed by the double-reflection method of
 //!   Wang, Jüttler, Zheng and Liu, *Computation of rotation minimizing frames*, ACM TOG 27(1), 2008:
 //!   no twisting and no flips, unlike Frenet frames.
+//! * Sections are normal to the curve unless it bends tighter than the tube is wide (curvature ×
+//!   section reach above [`CROSSING_ONSET`], where perpendicular rings would cross on the inner
+//!   side: short, wide bodies such as flattened apples); then their normals are the curve's
+//!   tangents Gaussian-averaged over arc length, so the rings turn as far, more slowly, and stay
+//!   apart (see `Tube::build_frames`).
 //! * Cross-sections morph from node to node by a cubic Hermite blend of their points in arc
 //!   length, with finite-difference tangents over the neighbouring nodes' arc lengths (the
 //!   non-uniform Catmull–Rom of Fritsch and Carlson's setting, *Monotone piecewise cubic
@@ -50,6 +55,14 @@ const MIN_SEGMENT: f32 = 1e-5;
 const ARC_SUB: usize = 24;
 /// Fewest vertices around a ring.
 const MIN_RING: usize = 8;
+/// Largest curvature × section reach up to which sections stay perpendicular to the centre
+/// curve (1 is where neighbouring rings touch).
+pub const CROSSING_ONSET: f32 = 0.5;
+/// The Gaussian spread of the section normals per unit of excess curvature × reach, in units
+/// of the tube's widest reach ([`Tube::build_frames`]).
+pub const CROSSING_SPREAD: f32 = 0.5;
+/// Most excess curvature × reach the spread grows with.
+const CROSSING_MAX: f32 = 4.0;
 
 /// One generalized cylinder, evaluable anywhere in its sweep coordinates.
 #[derive(Debug, Clone)]
@@ -74,6 +87,10 @@ pub struct Tube {
     /// Rotation-minimizing frame normals at `frame_s`.
     frame_s: Vec<f32>,
     frame_n: Vec<Vec3>,
+    /// The section planes' normals at `frame_s` where the centre curve bends too tightly for
+    /// the tube's width (see [`Tube::build_frames`]); empty where the planes follow the curve's
+    /// own tangent.
+    frame_t: Vec<Vec3>,
     /// Tangent used when the curve has no length.
     fallback_tangent: Vec3,
     /// Cap lengths (along the tangent) at the start and end.
@@ -235,6 +252,7 @@ impl Tube {
             sections,
             frame_s: Vec::new(),
             frame_n: Vec::new(),
+            frame_t: Vec::new(),
             fallback_tangent,
             cap: [0.0; 2],
             meridian: [0.0; 2],
@@ -333,7 +351,7 @@ impl Tube {
         } else {
             (1.0, self.length, 1.0)
         };
-        (self.point(0.0, v), self.tangent_at(s) * sign)
+        (self.point(0.0, v), self.axis_at(s) * sign)
     }
 
     /// Hermite tangents of every section point: central differences over the neighbouring
@@ -446,6 +464,16 @@ impl Tube {
     }
 
     /// Rotation-minimizing frames by double reflection (Wang et al. 2008, Algorithm in §4).
+    ///
+    /// **Section planes that cannot cross.** A section perpendicular to a curve of curvature `κ`
+    /// reaching `r` towards the bend's inner side crosses its neighbour when `κ r ≥ 1` (the inner
+    /// points step backwards); a short, wide body (a flattened apple: nodes `1 − a` closer, radii
+    /// `1 + a/2` wider) meets that at its nodes' ordinary turns of a few degrees, and the swept
+    /// pleat folded the solidified skin into handles. Where the tube's largest `κ r` (sampled on
+    /// the frame table) exceeds [`CROSSING_ONSET`], the planes' normals are the curve's tangents
+    /// averaged by a Gaussian of `σ = CROSSING_SPREAD (κr − CROSSING_ONSET) r` over arc length
+    /// (the window cut at the ends), so they turn as much in all but more slowly than the curve;
+    /// the rings' centres stay on the curve. Below the onset nothing changes.
     fn build_frames(&mut self, ref_x: Vec3, ref_z: Vec3) {
         let count = if self.length <= MIN_SEGMENT {
             1
@@ -464,6 +492,10 @@ impl Tube {
             self.frame_s.push(s);
             xs.push(self.eval(self.param_at(s)));
             ts.push(self.tangent_at(s));
+        }
+        self.frame_t = self.untangled_normals(&ts);
+        if !self.frame_t.is_empty() {
+            ts.clone_from(&self.frame_t);
         }
         let t0 = ts[0];
         let mut r = project_normal(ref_x, t0)
@@ -494,9 +526,68 @@ impl Tube {
         }
     }
 
+    /// The section-plane normals of [`Tube::build_frames`] for the curve tangents `ts` at
+    /// `frame_s`, or nothing when the curve's own tangents keep the rings apart.
+    fn untangled_normals(&self, ts: &[Vec3]) -> Vec<Vec3> {
+        let n = ts.len();
+        if n < 3 {
+            return Vec::new();
+        }
+        let step = self.length / (n - 1) as f32;
+        let reach: Vec<f32> = self
+            .frame_s
+            .iter()
+            .map(|&s| {
+                self.section_at_s(s)
+                    .iter()
+                    .map(|p| p.length())
+                    .fold(0.0f32, f32::max)
+            })
+            .collect();
+        let crossing = |k: usize| {
+            let (a, b) = (k.saturating_sub(1), (k + 1).min(n - 1));
+            let turn = libm::acosf(ts[a].dot(ts[b]).clamp(-1.0, 1.0));
+            turn / ((b - a) as f32 * step) * reach[k]
+        };
+        let worst = (0..n).map(crossing).fold(0.0f32, f32::max);
+        if worst.is_nan() || worst <= CROSSING_ONSET {
+            return Vec::new();
+        }
+        let widest = reach.iter().copied().fold(0.0f32, f32::max);
+        let sigma = CROSSING_SPREAD * (worst - CROSSING_ONSET).min(CROSSING_MAX) * widest;
+        let half = ((3.0 * sigma / step).ceil() as usize).max(1);
+        (0..n)
+            .map(|k| {
+                let (lo, hi) = (k.saturating_sub(half), (k + half).min(n - 1));
+                let sum: Vec3 = (lo..=hi)
+                    .map(|i| {
+                        let d = (i as f32 - k as f32) * step / sigma;
+                        ts[i] * libm::expf(-0.5 * d * d)
+                    })
+                    .sum();
+                sum.try_normalize().unwrap_or(ts[k])
+            })
+            .collect()
+    }
+
+    /// The section plane's normal at arc length `s`: the curve's tangent, or where the curve
+    /// bends too tightly for the tube its averaged tangent ([`Tube::build_frames`]).
+    fn axis_at(&self, s: f32) -> Vec3 {
+        if self.frame_t.len() < 2 {
+            return self.tangent_at(s);
+        }
+        let step = self.length / (self.frame_t.len() - 1) as f32;
+        let x = (s / step).clamp(0.0, (self.frame_t.len() - 1) as f32);
+        let k = (x.floor() as usize).min(self.frame_t.len() - 2);
+        let f = x - k as f32;
+        (self.frame_t[k] * (1.0 - f) + self.frame_t[k + 1] * f)
+            .try_normalize()
+            .unwrap_or_else(|| self.tangent_at(s))
+    }
+
     /// The frame at arc length `s` (normal interpolated from the RMF table, re-orthogonalised).
     fn frame_at(&self, s: f32) -> Frame {
-        let t = self.tangent_at(s);
+        let t = self.axis_at(s);
         let origin = self.eval(self.param_at(s));
         let n = if self.frame_s.len() < 2 {
             self.frame_n[0]
