@@ -13,6 +13,23 @@ pub struct Aabb {
 }
 
 impl Aabb {
+    /// The box around `positions` (all zero when there is none).
+    pub fn of(positions: &[[f32; 3]]) -> Aabb {
+        let mut min = [f32::INFINITY; 3];
+        let mut max = [f32::NEG_INFINITY; 3];
+        for p in positions {
+            for k in 0..3 {
+                min[k] = min[k].min(p[k]);
+                max[k] = max[k].max(p[k]);
+            }
+        }
+        if positions.is_empty() {
+            min = [0.0; 3];
+            max = [0.0; 3];
+        }
+        Aabb { min, max }
+    }
+
     /// The box's extent along each axis.
     pub fn size(&self) -> [f32; 3] {
         [
@@ -86,19 +103,7 @@ impl Mesh {
 
     /// The bounding box of the positions; a zero box at the origin for an empty mesh.
     pub fn bounds(&self) -> Aabb {
-        let mut min = [f32::INFINITY; 3];
-        let mut max = [f32::NEG_INFINITY; 3];
-        for p in &self.positions {
-            for k in 0..3 {
-                min[k] = min[k].min(p[k]);
-                max[k] = max[k].max(p[k]);
-            }
-        }
-        if self.positions.is_empty() {
-            min = [0.0; 3];
-            max = [0.0; 3];
-        }
-        Aabb { min, max }
+        Aabb::of(&self.positions)
     }
 
     /// Number of indices of the skin (the indices before the first part).

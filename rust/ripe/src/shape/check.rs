@@ -92,16 +92,75 @@ fn position_key(p: [f32; 3]) -> [u32; 3] {
 /// Vertices are welded by exact position; a triangle is degenerate when two of its welded
 /// corners coincide or its area is below `1e-14` of the squared bounding-box diagonal.
 pub fn check_mesh(mesh: &Mesh) -> MeshReport {
+    check_view(&View {
+        positions: &mesh.positions,
+        normals: &mesh.normals,
+        tangents: &mesh.tangents,
+        uvs: &mesh.uvs,
+        indices: &mesh.indices,
+        base: 0,
+    })
+}
+
+/// [`check_mesh`] of `mesh.sub_mesh(first, count)` (one part, or the skin alone), the same
+/// report, without copying the vertices when the triangles use a whole block of vertices (the
+/// skin and every part of a generated LOD do): the report does not depend on the order of the
+/// vertices, only on which ones the triangles use, so that block is checked in place.
+pub fn check_sub_mesh(mesh: &Mesh, first: usize, count: usize) -> MeshReport {
+    let end = (first + count).min(mesh.indices.len());
+    let range = &mesh.indices[first.min(end)..end];
+    let n = mesh.positions.len();
+    let full = [mesh.normals.len(), mesh.tangents.len(), mesh.uvs.len()]
+        .iter()
+        .all(|&l| l == n);
+    if let (true, Some(&lo), Some(&hi)) = (full, range.iter().min(), range.iter().max()) {
+        let (lo, hi) = (lo as usize, hi as usize);
+        if hi < n {
+            let mut used = vec![false; hi - lo + 1];
+            range.iter().for_each(|&i| used[i as usize - lo] = true);
+            if used.iter().all(|&u| u) {
+                return check_view(&View {
+                    positions: &mesh.positions[lo..=hi],
+                    normals: &mesh.normals[lo..=hi],
+                    tangents: &mesh.tangents[lo..=hi],
+                    uvs: &mesh.uvs[lo..=hi],
+                    indices: range,
+                    base: lo as u32,
+                });
+            }
+        }
+    }
+    check_mesh(&mesh.sub_mesh(first, count))
+}
+
+/// Vertex arrays and triangles to check; `indices` minus `base` index the arrays.
+struct View<'a> {
+    positions: &'a [[f32; 3]],
+    normals: &'a [[f32; 3]],
+    tangents: &'a [[f32; 4]],
+    uvs: &'a [[f32; 2]],
+    indices: &'a [u32],
+    base: u32,
+}
+
+fn check_view(view: &View) -> MeshReport {
+    let mesh = view;
     let mut report = MeshReport {
         triangles: mesh.indices.len() / 3,
         ..MeshReport::default()
     };
     let n = mesh.positions.len();
+    // Indices below `base` wrap to huge values and count as past the vertices.
+    let local = |i: u32| i.wrapping_sub(view.base);
     report.bad_indices += usize::from(mesh.indices.len() % 3 != 0);
     for len in [mesh.normals.len(), mesh.tangents.len(), mesh.uvs.len()] {
         report.bad_indices += usize::from(len != 0 && len != n);
     }
-    report.bad_indices += mesh.indices.iter().filter(|&&i| i as usize >= n).count();
+    report.bad_indices += mesh
+        .indices
+        .iter()
+        .filter(|&&i| local(i) as usize >= n)
+        .count();
     report.non_finite_values = mesh
         .positions
         .iter()
@@ -131,7 +190,7 @@ pub fn check_mesh(mesh: &Mesh) -> MeshReport {
     let mut weld: FastMap<[u32; 3], u32> = map_with_capacity(n);
     let mut welded = Vec::with_capacity(n);
     let mut welded_pos: Vec<[f64; 3]> = Vec::with_capacity(n);
-    for p in &mesh.positions {
+    for p in mesh.positions {
         let next = welded_pos.len() as u32;
         let id = *weld.entry(position_key(*p)).or_insert(next);
         if id == next {
@@ -141,7 +200,7 @@ pub fn check_mesh(mesh: &Mesh) -> MeshReport {
     }
     report.welded_vertices = welded_pos.len();
 
-    let bounds = mesh.bounds();
+    let bounds = crate::Aabb::of(mesh.positions);
     let diag2: f64 = bounds
         .size()
         .iter()
@@ -155,6 +214,7 @@ pub fn check_mesh(mesh: &Mesh) -> MeshReport {
     let mut used = vec![false; welded_pos.len()];
     let mut volume = 0.0f64;
     for tri in mesh.indices.chunks_exact(3) {
+        let tri = [local(tri[0]), local(tri[1]), local(tri[2])];
         if tri.iter().any(|&i| i as usize >= n) {
             continue;
         }
@@ -335,5 +395,58 @@ pub(crate) mod tests {
         let r = check_mesh(&d);
         assert_eq!(r.degenerate_triangles, 1);
         assert_eq!(r.bad_indices, 1);
+    }
+
+    /// A cube with every attribute, a NaN normal on vertex `nan` and an out-of-range UV on
+    /// vertex `far`, shifted by `o`.
+    fn dressed_cube(o: [f32; 3], nan: usize, far: usize) -> Mesh {
+        let mut m = cube(o);
+        m.normals = vec![[0.0, 0.0, 1.0]; 8];
+        m.tangents = vec![[1.0, 0.0, 0.0, 1.0]; 8];
+        m.uvs = vec![[0.5, 0.5]; 8];
+        m.normals[nan][0] = f32::NAN;
+        m.uvs[far] = [0.5, 1.25];
+        m
+    }
+
+    /// Checking a range in place gives the report of checking its copy (`sub_mesh`): two dressed
+    /// cubes in one mesh (each range a whole vertex block: the in-place path), a range that
+    /// skips a vertex of its block, a range whose triangles are out of first-use order, a range
+    /// with an index past the vertices and one with a degenerate triangle (the copy's path or
+    /// the in-place one, the same answers).
+    #[test]
+    fn sub_mesh_checks_equal_checks_of_the_copy() {
+        let mut m = dressed_cube([0.0; 3], 2, 5);
+        let b = dressed_cube([3.0, 0.0, 0.0], 6, 1);
+        m.indices.extend(b.indices.iter().map(|i| i + 8));
+        m.positions.extend(&b.positions);
+        m.normals.extend(&b.normals);
+        m.tangents.extend(&b.tangents);
+        m.uvs.extend(&b.uvs);
+        // Two triangles of the first cube that leave vertex 7 out, reversed order of use.
+        m.indices.extend_from_slice(&[6, 2, 4, 4, 2, 0]);
+        // A triangle past the vertices, one degenerate.
+        m.indices.extend_from_slice(&[0, 1, 40, 9, 9, 10]);
+        let ranges = [
+            (0, 36),
+            (36, 36),
+            (0, 72),
+            (72, 6),
+            (66, 12),
+            (78, 3),
+            (81, 3),
+            (0, 84),
+            (30, 1000),
+        ];
+        for (first, count) in ranges {
+            // Compared as text: a NaN volume (the stray index's NaN vertex) equals itself there.
+            let copy = format!("{:?}", check_mesh(&m.sub_mesh(first, count)));
+            let here = format!("{:?}", check_sub_mesh(&m, first, count));
+            assert_eq!(here, copy, "range {first}+{count}");
+        }
+        // The ranges do see their own defects.
+        assert_eq!(check_sub_mesh(&m, 36, 36).non_finite_values, 1);
+        assert_eq!(check_sub_mesh(&m, 0, 36).uvs_out_of_range, 1);
+        assert!(check_sub_mesh(&m, 0, 36).components == 1);
     }
 }

@@ -34,19 +34,32 @@ const NORMAL_WEIGHT: f32 = 0.5;
 pub fn lod_chain(mesh: &Mesh, triangle_targets: &[u32]) -> Result<Vec<Mesh>> {
     validate(mesh, triangle_targets)?;
     let mut lods: Vec<Mesh> = Vec::with_capacity(triangle_targets.len());
+    // The Euler characteristic of the welded input mesh, then of the last LOD (reordering and
+    // compacting a LOD keeps its welded topology), so no LOD's is counted twice.
+    let mut mesh_euler = None;
+    let mut current_euler = None;
     for &target in triangle_targets {
         let current = lods.last().unwrap_or(mesh);
         let next = if (target as usize) < current.triangle_count() {
             // From the previous LOD (cheaper); from the full mesh if that cannot stay manifold.
-            let (bad, indices) = simplify_manifold(current, target as usize);
-            if bad > 0 && !std::ptr::eq(current, mesh) {
-                let (bad_full, full) = simplify_manifold(mesh, target as usize);
+            let from_mesh = std::ptr::eq(current, mesh);
+            let (bad, indices, euler) = simplify_manifold(current, target as usize, current_euler);
+            if from_mesh {
+                mesh_euler = Some(euler.0);
+            }
+            if bad > 0 && !from_mesh {
+                let (bad_full, full, euler_full) =
+                    simplify_manifold(mesh, target as usize, mesh_euler);
+                mesh_euler = Some(euler_full.0);
                 if bad_full < bad {
+                    current_euler = Some(euler_full.1);
                     optimise(mesh, &full)
                 } else {
+                    current_euler = Some(euler.1);
                     optimise(current, &indices)
                 }
             } else {
+                current_euler = Some(euler.1);
                 optimise(current, &indices)
             }
         } else {
@@ -111,13 +124,18 @@ const RETRY_FACTORS: [f32; 11] = [
 /// [`simplify`], retried at nearby targets when the result is not a closed 2-manifold of the
 /// input's Euler characteristic (the simplifier does not check the link condition, so rarely a
 /// collapse pinches two sheets).
-/// Keeps the attempt with the fewest defects; returns their number and indices into `mesh`'s
-/// vertices.
-fn simplify_manifold(mesh: &Mesh, target: usize) -> (usize, Vec<u32>) {
+/// Keeps the attempt with the fewest defects; returns their number, indices into `mesh`'s
+/// vertices and the Euler characteristics of the welded `mesh` and of the result. `euler` is
+/// the welded `mesh`'s when the caller knows it (it is counted here otherwise).
+fn simplify_manifold(
+    mesh: &Mesh,
+    target: usize,
+    euler: Option<i64>,
+) -> (usize, Vec<u32>, (i64, i64)) {
     let welded = weld_positions(&mesh.positions);
     let mut edges = Vec::new();
-    let euler = topology(&welded, &mesh.indices, &mut edges).1;
-    let mut best: Option<(usize, Vec<u32>)> = None;
+    let euler = euler.unwrap_or_else(|| topology(&welded, &mesh.indices, &mut edges).1);
+    let mut best: Option<(usize, Vec<u32>, i64)> = None;
     for f in RETRY_FACTORS {
         let t = ((target as f32 * f).round() as usize).max(1);
         let indices = remove_fins(&welded, &simplify(mesh, t));
@@ -125,13 +143,16 @@ fn simplify_manifold(mesh: &Mesh, target: usize) -> (usize, Vec<u32>) {
         let (bad_edges, e) = topology(&welded, &indices, &mut edges);
         let bad = bad_edges + usize::from(e != euler);
         if bad == 0 {
-            return (0, indices);
+            return (0, indices, (euler, e));
         }
-        if best.as_ref().is_none_or(|(b, _)| bad < *b) {
-            best = Some((bad, indices));
+        if best.as_ref().is_none_or(|(b, _, _)| bad < *b) {
+            best = Some((bad, indices, e));
         }
     }
-    best.unwrap_or_else(|| (0, mesh.indices.clone()))
+    match best {
+        Some((bad, indices, e)) => (bad, indices, (euler, e)),
+        None => (0, mesh.indices.clone(), (euler, euler)),
+    }
 }
 
 /// Per vertex, the id of its position (vertices with bit-identical positions share it), ids in

@@ -17,8 +17,8 @@
 //! item depends only on its own `(seed, deformity)`, so the results are byte-identical to a
 //! sequential run.
 
-use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::{Mutex, OnceLock};
 
 use glam::Vec3;
 
@@ -81,7 +81,7 @@ pub fn generate_timed(
     limits: &Limits,
     timings: &mut StageTimings,
 ) -> Result<Variant> {
-    generate_impl(species, seed, deformity, limits, timings, true)
+    generate_impl(species, seed, deformity, limits, timings, true, None)
 }
 
 /// [`generate_with_limits`] without measuring the deviation, which is about a third of the work:
@@ -102,9 +102,12 @@ pub fn generate_unmeasured(
         limits,
         &mut StageTimings::default(),
         false,
+        None,
     )
 }
 
+/// One item; `preset_hash` is `species.content_hash()` when the caller has it already (a batch
+/// hashes its preset once, not once an item).
 fn generate_impl(
     species: &Species,
     seed: u64,
@@ -112,6 +115,7 @@ fn generate_impl(
     limits: &Limits,
     timings: &mut StageTimings,
     measured: bool,
+    preset_hash: Option<&str>,
 ) -> Result<Variant> {
     check_deformity(deformity)?;
     let spec = &species.shape;
@@ -132,7 +136,7 @@ fn generate_impl(
     timings.time("verify", || verify_lods(&lods, spec))?;
     Ok(Variant {
         species_id: species.id.clone(),
-        preset_hash: species.content_hash(),
+        preset_hash: preset_hash.map_or_else(|| species.content_hash(), str::to_owned),
         seed,
         deformity,
         lods,
@@ -202,8 +206,7 @@ fn add_parts(lods: &mut [crate::Mesh], spec: &ShapeSpec, skel: &Skeleton) -> Res
 fn verify_lods(lods: &[crate::Mesh], spec: &ShapeSpec) -> Result<()> {
     for (k, lod) in lods.iter().enumerate() {
         for (i, p) in lod.parts.iter().enumerate() {
-            let r =
-                check::check_mesh(&lod.sub_mesh(p.first_index as usize, p.index_count as usize));
+            let r = check::check_sub_mesh(lod, p.first_index as usize, p.index_count as usize);
             if !r.is_watertight_sphere() {
                 return Err(Error::Geometry(format!(
                     "LOD{k} part {i} ({}) is not a closed 2-manifold of sphere topology ({}                      boundary edges, {} non-manifold edges, {} inconsistent edges, {} degenerate                      triangles, Euler characteristic {}, volume {:.3e} m³, {} UVs out of range):                      check the sizes in shape.parts",
@@ -218,14 +221,11 @@ fn verify_lods(lods: &[crate::Mesh], spec: &ShapeSpec) -> Result<()> {
                 )));
             }
         }
-        let skin;
-        let lod = if lod.parts.is_empty() {
-            lod
+        let r = if lod.parts.is_empty() {
+            check::check_mesh(lod)
         } else {
-            skin = lod.sub_mesh(0, lod.skin_index_count());
-            &skin
+            check::check_sub_mesh(lod, 0, lod.skin_index_count())
         };
-        let r = check::check_mesh(lod);
         if !r.is_watertight_sphere() {
             return Err(Error::Geometry(format!(
                 "LOD{k} is not a closed 2-manifold of sphere topology ({} boundary edges, {} \
@@ -304,19 +304,29 @@ pub fn measure_skin(spec: &ShapeSpec, skin: &crate::Mesh) -> Result<SurfaceDevia
     deviation::surface_deviation(&base, &skin.positions, &skin.indices)
 }
 
-/// Most base shapes kept by [`base_reference`].
+/// Most base shapes kept by [`base_shape`].
 const BASE_CACHE: usize = 32;
 
-/// The base skin of `spec` (nominal skeleton through the surface stages) prepared as a
-/// deviation reference. Built once per distinct shape spec (keyed by its canonical JSON, so two
-/// specs share an entry only when they are equal) and kept in a small process-wide cache; the
-/// result does not depend on the cache.
-pub fn base_reference(spec: &ShapeSpec) -> Result<Arc<Reference>> {
-    static CACHE: Mutex<Vec<(String, Arc<Reference>)>> = Mutex::new(Vec::new());
-    let key = serde_json::to_string(spec).unwrap_or_default();
+/// What every variant of a shape spec measures itself against, built once per distinct spec:
+/// the base skin (nominal skeleton through the surface stages, UVs in the default layout), the
+/// species' atlas layout measured on it, and (on first request) the skin prepared as a deviation
+/// reference.
+struct BaseShape {
+    spec: ShapeSpec,
+    skin: crate::Mesh,
+    layout: atlas::Layout,
+    reference: OnceLock<Arc<Reference>>,
+}
+
+/// The [`BaseShape`] of `spec` from a small process-wide cache (keyed by the spec itself,
+/// compared field by field, so two specs share an entry only when they are equal; a spec that
+/// is not equal to itself, with a NaN, is rebuilt each time). The result does not depend on the
+/// cache.
+fn base_shape(spec: &ShapeSpec) -> Result<Arc<BaseShape>> {
+    static CACHE: Mutex<Vec<Arc<BaseShape>>> = Mutex::new(Vec::new());
     if let Ok(cache) = CACHE.lock() {
-        if let Some((_, r)) = cache.iter().find(|(k, _)| *k == key) {
-            return Ok(Arc::clone(r));
+        if let Some(b) = cache.iter().find(|b| b.spec == *spec) {
+            return Ok(Arc::clone(b));
         }
     }
     let limits = Limits::default();
@@ -324,14 +334,34 @@ pub fn base_reference(spec: &ShapeSpec) -> Result<Arc<Reference>> {
     let skel = sample::nominal_skeleton(spec)?;
     let mesh_a = build_mesh_a(spec, &skel, &limits, &mut timings)?;
     let skin = surface::build_surface(&mesh_a, &surface_settings(spec), &limits, &mut timings)?;
-    let r = Arc::new(Reference::new(&skin.positions, &skin.indices)?);
+    let layout = measure_layout(&skin, &skel);
+    let base = Arc::new(BaseShape {
+        spec: spec.clone(),
+        skin,
+        layout,
+        reference: OnceLock::new(),
+    });
     if let Ok(mut cache) = CACHE.lock() {
         if cache.len() >= BASE_CACHE {
             cache.remove(0);
         }
-        cache.push((key, Arc::clone(&r)));
+        cache.push(Arc::clone(&base));
     }
-    Ok(r)
+    Ok(base)
+}
+
+/// The base skin of `spec` (nominal skeleton through the surface stages) prepared as a
+/// deviation reference. Built once per distinct shape spec and kept in a small process-wide
+/// cache with the spec's [`atlas_layout`] (one base skin serves both); the result does not
+/// depend on the cache.
+pub fn base_reference(spec: &ShapeSpec) -> Result<Arc<Reference>> {
+    let base = base_shape(spec)?;
+    if let Some(r) = base.reference.get() {
+        return Ok(Arc::clone(r));
+    }
+    let r = Arc::new(Reference::new(&base.skin.positions, &base.skin.indices)?);
+    // Another thread may have set it meanwhile: both are built from the same skin.
+    Ok(Arc::clone(base.reference.get_or_init(|| r)))
 }
 
 /// The body tube's points on the fixed deviation grid.
@@ -390,8 +420,10 @@ pub fn generate_batch_with_limits(
     limits: &Limits,
     progress: &(dyn Fn(usize, usize) -> bool + Sync),
 ) -> Result<Vec<Variant>> {
+    let hash = species.content_hash();
     run_batch(items, threads, progress, &|seed, deformity| {
-        generate_with_limits(species, seed, deformity, limits)
+        let timings = &mut StageTimings::default();
+        generate_impl(species, seed, deformity, limits, timings, true, Some(&hash))
     })
 }
 
@@ -404,8 +436,18 @@ pub fn generate_batch_unmeasured(
     limits: &Limits,
     progress: &(dyn Fn(usize, usize) -> bool + Sync),
 ) -> Result<Vec<Variant>> {
+    let hash = species.content_hash();
     run_batch(items, threads, progress, &|seed, deformity| {
-        generate_unmeasured(species, seed, deformity, limits)
+        let timings = &mut StageTimings::default();
+        generate_impl(
+            species,
+            seed,
+            deformity,
+            limits,
+            timings,
+            false,
+            Some(&hash),
+        )
     })
 }
 
@@ -482,39 +524,25 @@ fn run_batch(
 /// The proportions are measured on the base skin (mesh-b) with its UVs in the default layout:
 /// the area-weighted median of `ln(|∂p/∂u| / |∂p/∂v|)` over the body chart's triangles says how
 /// much wider than tall the rectangle must be for that median to be 0 (as many millimetres per
-/// texel around as along). Built once per distinct shape spec and cached like
+/// texel around as along). Built once per distinct shape spec, on the same cached base skin as
 /// [`base_reference`]; the result does not depend on the cache.
 pub fn atlas_layout(shape: &ShapeSpec) -> Result<atlas::Layout> {
-    static CACHE: Mutex<Vec<(String, atlas::Layout)>> = Mutex::new(Vec::new());
-    let key = serde_json::to_string(shape).unwrap_or_default();
-    if let Ok(cache) = CACHE.lock() {
-        if let Some((_, l)) = cache.iter().find(|(k, _)| *k == key) {
-            return Ok(*l);
-        }
-    }
-    let limits = Limits::default();
-    let mut timings = StageTimings::default();
-    let skel = sample::nominal_skeleton(shape)?;
-    let mesh_a = build_mesh_a(shape, &skel, &limits, &mut timings)?;
-    let skin = surface::build_surface(&mesh_a, &surface_settings(shape), &limits, &mut timings)?;
+    Ok(base_shape(shape)?.layout)
+}
+
+/// [`atlas_layout`] measured on a base skin (default-layout UVs) and its skeleton.
+fn measure_layout(skin: &crate::Mesh, skel: &Skeleton) -> atlas::Layout {
     let from = atlas::Layout::default().body;
-    let ratio = super::uv_stats::stretch_ratio(&skin, &skin.indices, &from).unwrap_or_else(|| {
-        let (around, along) = Tube::new(&skel, 0).map_or((1.0, 1.0), |t| t.chart_proportions());
+    let ratio = super::uv_stats::stretch_ratio(skin, &skin.indices, &from).unwrap_or_else(|| {
+        let (around, along) = Tube::new(skel, 0).map_or((1.0, 1.0), |t| t.chart_proportions());
         f64::from(around / along * (from.v1 - from.v0) / (from.u1 - from.u0))
     });
     // In the default rectangle, mm per atlas unit around over along is `ratio`: the body's
     // circumference over its meridian length is `ratio × width / height` of that rectangle.
-    let layout = atlas::Layout::for_body(
+    atlas::Layout::for_body(
         (ratio * f64::from(from.u1 - from.u0)) as f32,
         from.v1 - from.v0,
-    );
-    if let Ok(mut cache) = CACHE.lock() {
-        if cache.len() >= BASE_CACHE {
-            cache.remove(0);
-        }
-        cache.push((key, layout));
-    }
-    Ok(layout)
+    )
 }
 
 /// Coarse grid per chart on which the tube's derivatives are sampled.

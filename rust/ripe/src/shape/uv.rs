@@ -567,6 +567,14 @@ struct Builder {
 impl Builder {
     /// Adds a convex polygon that does not cross the seam, fanned from its first point.
     fn piece(&mut self, pts: &[PolyPoint]) {
+        if pts
+            .iter()
+            .all(|p| p.kind == PointKind::Corner && p.chart == pts[0].chart)
+        {
+            // Most pieces: corners of one chart (what the general case below gives them).
+            self.plain_piece(pts);
+            return;
+        }
         // Majority chart among corners and cuts (ties: the smaller id).
         let mut chart = pts[0].chart;
         let mut best = 0usize;
@@ -629,6 +637,23 @@ impl Builder {
         for (k, p) in pts.iter().enumerate() {
             let l = if known[k] { local[k] } else { mean };
             ids[k] = self.vertex(p.src, rect.to_atlas(l.x, l.y));
+        }
+        let ids = &ids[..pts.len()];
+        for i in 1..ids.len() - 1 {
+            self.indices
+                .extend_from_slice(&[ids[0], ids[i], ids[i + 1]]);
+        }
+    }
+
+    /// [`Self::piece`] of corners all on one chart: the chart is theirs, the first corner's `u`
+    /// the reference, no point takes the mean.
+    fn plain_piece(&mut self, pts: &[PolyPoint]) {
+        let rect = chart_rect(pts[0].chart);
+        let reference = pts[0].u;
+        let mut ids = [0u32; MAX_PIECE];
+        for (id, p) in ids.iter_mut().zip(pts) {
+            let l = Vec2::new(unwrap(p.u, reference).clamp(0.0, 1.0), p.v);
+            *id = self.vertex(p.src, rect.to_atlas(l.x, l.y));
         }
         let ids = &ids[..pts.len()];
         for i in 1..ids.len() - 1 {

@@ -1,0 +1,43 @@
+//! Generated items as a spawn makes them (`generate_unmeasured`, every LOD, no deviation), for an
+//! instruction profile of one item end to end (callgrind counts instructions: repeatable on a
+//! shared machine).
+//!
+//! ```text
+//! valgrind --tool=callgrind --toggle-collect='profile_spawn::items' \
+//!     target/release/examples/profile_spawn [PRESET] [N]
+//! ```
+//!
+//! One warm-up item (seed 6) fills the per-spec caches (atlas layout) outside `items`; then `N`
+//! items (seeds 7.., default 4) at deformity 0.25, as the spawn benchmark's native sample, in one
+//! single-thread batch (`generate_batch_unmeasured`, what the C ABI's batch calls) inside
+//! `items`, so the collected counts divided by `N` are one item's.
+
+use ripe::stages::shape::pipeline::{generate_batch_unmeasured, generate_unmeasured};
+use ripe::{Limits, Species, Variant};
+
+#[inline(never)]
+fn items(species: &Species, seeds: &[(u64, f32)]) -> ripe::Result<Vec<Variant>> {
+    generate_batch_unmeasured(species, seeds, 1, &Limits::default(), &|_, _| true)
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let mut args = std::env::args().skip(1);
+    let id = args.next().unwrap_or_else(|| "granny_smith".to_string());
+    let n: u64 = match args.next() {
+        Some(a) => a
+            .parse()
+            .map_err(|_| format!("N must be a number, got {a:?}"))?,
+        None => 4,
+    };
+    let species = ripe::presets::builtin(&id)?;
+    generate_unmeasured(&species, 6, 0.25, &Limits::default())?;
+    let seeds: Vec<(u64, f32)> = (7..7 + n).map(|s| (s, 0.25)).collect();
+    for (v, (seed, _)) in std::hint::black_box(items(&species, &seeds)?)
+        .iter()
+        .zip(&seeds)
+    {
+        let tris: Vec<usize> = v.lods.iter().map(|l| l.triangle_count()).collect();
+        println!("{id} seed {seed}: LOD triangles {tris:?}");
+    }
+    Ok(())
+}
