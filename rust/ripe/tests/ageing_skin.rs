@@ -102,51 +102,116 @@ fn lesion_signal(bake: &Bake, names: &[&str], t: f32) -> Vec<f32> {
     out
 }
 
+/// The lesions measured by the outline tests: preset, p-systems, seed, texture size, days.
+type Lesions = (&'static str, &'static [&'static str], u64, u32, [f32; 2]);
+
+const LESIONS: [Lesions; 3] = [
+    // The banana's chart is 2.5 times coarser along its length than around: 1024² gives
+    // its sugar spots (1–3 mm) enough texels along `v` to have an outline at all.
+    ("banana", &["dot", "decay"], 1, 1024, [5.0, 7.0]),
+    ("granny_smith", &["blotch", "pit"], 3, 512, [20.0, 40.0]),
+    (
+        "beefsteak_tomato",
+        &["lesion", "sporulation"],
+        2,
+        512,
+        [8.0, 16.0],
+    ),
+];
+
+/// The grid share of the lesions of `lesion` baked on `metric` (the species' own or a square
+/// one), per day; `tag` names the metric in the printed lines and PNG names.
+fn lesion_shares(lesion: &Lesions, metric: &SurfaceMetric, tag: &str) -> Vec<(f32, f64, f64)> {
+    let &(id, names, seed, size, days) = lesion;
+    let sp = presets::builtin(id).unwrap();
+    let bake = Bake::with_metric(&sp, seed, size, metric.clone()).unwrap();
+    // The body's middle band, away from the poles and the atlas edges.
+    let body = metric.layout.body;
+    let row = |v: f32| (v * body.v1 * size as f32) as usize;
+    let rows = row(0.15)..row(0.85);
+    let cols = 0..(body.u1 * size as f32) as usize;
+    let mut out = Vec::new();
+    for t in days {
+        let img = lesion_signal(&bake, names, t);
+        let name = names[0];
+        if let Ok(dir) = std::env::var("RIPE_SKIN_PNG") {
+            let px: Vec<u8> = img.iter().map(|a| (a * 255.0) as u8).collect();
+            image::GrayImage::from_raw(size, size, px)
+                .unwrap()
+                .save(format!("{dir}/{id}_{name}_{tag}_{t}.png"))
+                .unwrap();
+        }
+        let (share, energy) = grid_share(&img, metric, rows.clone(), cols.clone());
+        println!(
+            "{id} {name} ({tag} texels) day {t}: grid share {share:.3} (random {:.3}), energy {energy:.3e}",
+            RANDOM_SHARE
+        );
+        out.push((t, share, energy));
+    }
+    out
+}
+
+/// The share [`grid_share`] gives a random orientation: 8 × 10° of 360°.
+const RANDOM_SHARE: f64 = 80.0 / 360.0;
+
 #[test]
 fn lesion_outlines_have_no_grid_directions() {
-    let random = 80.0 / 360.0;
-    for (id, names, seed, size, days) in [
-        // The banana's chart is 2.5 times coarser along its length than around: 1024² gives
-        // its sugar spots (1–3 mm) enough texels along `v` to have an outline at all.
-        ("banana", &["dot", "decay"][..], 1u64, 1024, [5.0f32, 7.0]),
-        ("granny_smith", &["blotch", "pit"], 3, 512, [20.0, 40.0]),
-        (
-            "beefsteak_tomato",
-            &["lesion", "sporulation"],
-            2,
-            512,
-            [8.0, 16.0],
-        ),
-    ] {
-        let sp = presets::builtin(id).unwrap();
-        let metric = ripe::stages::shape::surface_metric(&sp.shape, size).unwrap();
-        let bake = Bake::with_metric(&sp, seed, size, metric.clone()).unwrap();
-        // The body's middle band, away from the poles and the atlas edges.
-        let body = metric.layout.body;
-        let row = |v: f32| (v * body.v1 * size as f32) as usize;
-        let rows = row(0.15)..row(0.85);
-        let cols = 0..(body.u1 * size as f32) as usize;
-        for t in days {
-            let img = lesion_signal(&bake, names, t);
-            let name = names[0];
-            if let Ok(dir) = std::env::var("RIPE_SKIN_PNG") {
-                let px: Vec<u8> = img.iter().map(|a| (a * 255.0) as u8).collect();
-                image::GrayImage::from_raw(size, size, px)
-                    .unwrap()
-                    .save(format!("{dir}/{id}_{name}_{t}.png"))
-                    .unwrap();
-            }
-            let (share, energy) = grid_share(&img, &metric, rows.clone(), cols.clone());
-            println!(
-                "{id} {name} day {t}: grid share {share:.3} (random {random:.3}), energy {energy:.3e}"
-            );
-            assert!(energy > 0.0, "{id}: lesions at day {t}");
+    for lesion in &LESIONS {
+        let sp = presets::builtin(lesion.0).unwrap();
+        let metric = ripe::stages::shape::surface_metric(&sp.shape, lesion.3).unwrap();
+        for (t, share, energy) in lesion_shares(lesion, &metric, "species") {
+            assert!(energy > 0.0, "{}: lesions at day {t}", lesion.0);
             assert!(
-                share < 1.2 * random,
-                "{id} day {t}: {share:.3} of the outline energy lies along grid directions"
+                share < 1.2 * RANDOM_SHARE,
+                "{} day {t}: {share:.3} of the outline energy lies along grid directions",
+                lesion.0
             );
         }
     }
+}
+
+/// A cylinder of square texels in the species' layout: every texel as wide around as the
+/// median texel of the body's middle band is, and as long. Today's round species have texels
+/// stretched along `v`, which hides a grid bias; the planned pole-cap charts are isotropic.
+fn square_metric(sp: &ripe::Species, size: u32) -> SurfaceMetric {
+    let metric = ripe::stages::shape::surface_metric(&sp.shape, size).unwrap();
+    let body = metric.layout.body;
+    let s = size as usize;
+    let (y0, y1) = (
+        (0.15 * body.v1 * size as f32) as usize,
+        (0.85 * body.v1 * size as f32) as usize,
+    );
+    let x1 = (body.u1 * size as f32) as usize;
+    let mut mu: Vec<f32> = (y0..y1)
+        .flat_map(|y| (0..x1).map(move |x| y * s + x))
+        .map(|i| metric.mm_per_texel_u[i])
+        .collect();
+    mu.sort_by(f32::total_cmp);
+    let m = mu[mu.len() / 2];
+    let mut sq = SurfaceMetric::uniform(size, m, m);
+    sq.layout = metric.layout;
+    sq
+}
+
+#[test]
+fn lesion_outlines_on_square_texels_have_no_grid_directions() {
+    // The same lesions on square texels (mm per texel equal around and along), where a
+    // first-order front's octagonal bias is not hidden by the stretch along `v`.
+    let mut biased = Vec::new();
+    for lesion in &LESIONS {
+        let sp = presets::builtin(lesion.0).unwrap();
+        let metric = square_metric(&sp, lesion.3);
+        for (t, share, energy) in lesion_shares(lesion, &metric, "square") {
+            assert!(energy > 0.0, "{}: lesions at day {t}", lesion.0);
+            if share >= 1.2 * RANDOM_SHARE {
+                biased.push(format!("{} day {t}: {share:.3}", lesion.0));
+            }
+        }
+    }
+    assert!(
+        biased.is_empty(),
+        "outline energy along grid directions on square texels: {biased:?}"
+    );
 }
 
 #[test]
@@ -172,8 +237,10 @@ fn a_front_from_a_point_is_round_in_mm() {
     );
     m.seed_particles("spot", u, v, 0.0).unwrap();
     m.seek(30.0).unwrap();
-    let arr = m.arrival_map(0).unwrap();
+    // A seed is the session's: its front is in the session layer, not the scheduled one.
+    let arr = m.session_arrival_map(0).unwrap();
     let t0 = arr[cy * size as usize + cx];
+    assert_eq!(t0, 0.0, "the seeded texel is reached at once");
     let mut worst = 0.0f32;
     for deg in (0..360).step_by(5) {
         let th = (deg as f32).to_radians();
@@ -182,6 +249,7 @@ fn a_front_from_a_point_is_round_in_mm() {
         let y = (cy as f32 + r * libm::sinf(th) / mv).round() as usize;
         let d = libm::hypotf((x as f32 - cx as f32) * mu, (y as f32 - cy as f32) * mv);
         let t = arr[y * size as usize + x] - t0;
+        assert!(t.is_finite(), "the front reached {deg}°");
         worst = worst.max((t - d).abs() / d);
     }
     assert!(
