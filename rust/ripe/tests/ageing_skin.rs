@@ -119,32 +119,46 @@ const LESIONS: [Lesions; 3] = [
     ),
 ];
 
+/// Items pooled per measurement: one item holds a handful of lesions, whose outline energy
+/// alone swings the share by a few hundredths either way.
+const ITEMS: u64 = 4;
+
 /// The grid share of the lesions of `lesion` baked on `metric` (the species' own or a square
-/// one), per day; `tag` names the metric in the printed lines and PNG names.
+/// one) for [`ITEMS`] items from its seed on, energy pooled, per day; `tag` names the metric in
+/// the printed lines and PNG names.
 fn lesion_shares(lesion: &Lesions, metric: &SurfaceMetric, tag: &str) -> Vec<(f32, f64, f64)> {
     let &(id, names, seed, size, days) = lesion;
     let sp = presets::builtin(id).unwrap();
-    let bake = Bake::with_metric(&sp, seed, size, metric.clone()).unwrap();
     // The body's middle band, away from the poles and the atlas edges.
     let body = metric.layout.body;
     let row = |v: f32| (v * body.v1 * size as f32) as usize;
     let rows = row(0.15)..row(0.85);
     let cols = 0..(body.u1 * size as f32) as usize;
-    let mut out = Vec::new();
-    for t in days {
-        let img = lesion_signal(&bake, names, t);
-        let name = names[0];
-        if let Ok(dir) = std::env::var("RIPE_SKIN_PNG") {
-            let px: Vec<u8> = img.iter().map(|a| (a * 255.0) as u8).collect();
-            image::GrayImage::from_raw(size, size, px)
-                .unwrap()
-                .save(format!("{dir}/{id}_{name}_{tag}_{t}.png"))
-                .unwrap();
+    let mut pooled = [(0.0f64, 0.0f64); 2];
+    for item in seed..seed + ITEMS {
+        let bake = Bake::with_metric(&sp, item, size, metric.clone()).unwrap();
+        for (d, t) in days.into_iter().enumerate() {
+            let img = lesion_signal(&bake, names, t);
+            if let Ok(dir) = std::env::var("RIPE_SKIN_PNG") {
+                let px: Vec<u8> = img.iter().map(|a| (a * 255.0) as u8).collect();
+                image::GrayImage::from_raw(size, size, px)
+                    .unwrap()
+                    .save(format!("{dir}/{id}_{}_{tag}_{item}_{t}.png", names[0]))
+                    .unwrap();
+            }
+            let (share, energy) = grid_share(&img, metric, rows.clone(), cols.clone());
+            pooled[d].0 += share * energy;
+            pooled[d].1 += energy;
         }
-        let (share, energy) = grid_share(&img, metric, rows.clone(), cols.clone());
+    }
+    let mut out = Vec::new();
+    for (d, t) in days.into_iter().enumerate() {
+        let (near, energy) = pooled[d];
+        let share = near / energy.max(1e-30);
         println!(
-            "{id} {name} ({tag} texels) day {t}: grid share {share:.3} (random {:.3}), energy {energy:.3e}",
-            RANDOM_SHARE
+            "{id} {} ({tag} texels, {ITEMS} items) day {t}: grid share {share:.3} (random {:.3}), \
+             energy {energy:.3e}",
+            names[0], RANDOM_SHARE
         );
         out.push((t, share, energy));
     }

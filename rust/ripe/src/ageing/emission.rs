@@ -59,7 +59,7 @@ impl PSystem {
             // emits from them, and their region has no neighbours to spread to).
             for k in 0..self.part_onsets.len() {
                 let (t, i) = self.part_onsets[k];
-                self.queue(i as usize, t, 0.0, 0, 255);
+                self.queue(i as usize, t, 0.0, [0.0; 2], 0, 255);
             }
         }
         let a = t0.max(self.start);
@@ -102,7 +102,8 @@ impl PSystem {
             let area = grid.area(i) / grid.max_area;
             if r < area * self.emit_weight(grid, i) {
                 let id = self.new_id();
-                if self.queue(i, birth, 0.0, id, 255) {
+                let ray = self.landing_ray(grid, i, id);
+                if self.queue(i, birth, 0.0, ray, id, 255) {
                     self.particles.push(i as u32);
                     return;
                 }
@@ -115,14 +116,18 @@ impl PSystem {
         let r = self.emit_distance * unit_f32(&mut self.rng).sqrt();
         let th = std::f32::consts::TAU * unit_f32(&mut self.rng);
         let keep = unit_f32(&mut self.rng);
-        let dx = (r * libm::cosf(th) / grid.mm_u(parent)).round() as i64;
-        let dy = (r * libm::sinf(th) / grid.mm_v(parent)).round() as i64;
+        let (eu, ev) = (r * libm::cosf(th), r * libm::sinf(th));
+        let (mu, mv) = (grid.mm_u(parent), grid.mm_v(parent));
+        let dx = (eu / mu).round() as i64;
+        let dy = (ev / mv).round() as i64;
         let Some(i) = grid.offset(parent, dx, dy) else {
             return;
         };
         if keep < self.emit_weight(grid, i) {
             let id = self.new_id();
-            if self.queue(i, birth, 0.0, id, 255) {
+            // The front starts from the landing point, not the texel's centre.
+            let ray = [dx as f32 * mu - eu, dy as f32 * mv - ev];
+            if self.queue(i, birth, 0.0, ray, id, 255) {
                 self.particles.push(i as u32);
             }
         }

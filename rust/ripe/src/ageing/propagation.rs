@@ -7,7 +7,21 @@
 //! arrival time. A texel's arrival is the least of the edge updates from its frozen neighbours
 //! and the first-order updates over the 8 triangles around it (orthogonal + diagonal neighbour,
 //! Kimmel and Sethian 1998's triangle update on a regular grid), so fronts are round to within
-//! a few per cent in every direction, not the octagons of an 8-neighbour Dijkstra. `p` is the
+//! a few per cent in every direction, not the octagons of an 8-neighbour Dijkstra.
+//!
+//! A first-order scheme is least accurate next to a point source, where the front's curvature
+//! is largest (its error there is `O(h log h)` and depends on the direction; Fomel, Luo and Zhao
+//! 2009, "Fast sweeping method for the factored eikonal equation", J. Comput. Phys. 228); the
+//! usual cure, taken here, starts the front exactly in a neighbourhood of the source. A
+//! particle lands at a point inside its texel ([`PSystem::landing_ray`], or where a parent's
+//! emission fell), not at the texel's centre: within [`NEAR_TEXELS`] texel widths of that point
+//! each texel carries the ray from it ([`super::psystem::Cell::ray`]) and is reached along the
+//! straight ray, each step adding its length times the slowness where it lands, so a young
+//! spot is a disc of the right radius at any sub-texel position (spots centred on texel centres
+//! all share the grid's 8-fold aliasing: banana sugar spots on square texels scored 0.34 of
+//! their outline energy along grid directions, against 0.222 for a random orientation); beyond,
+//! the triangle updates take over from that exact start. A transition starts a front at every
+//! texel it hands over, each with its own exact start. `p` is the
 //! propagation mask × probability map (`p = 0` blocks) and `g = 1 − roughness · n` with `n` smooth
 //! fractal value noise over the texel positions of [`super::grid::Grid::pos`] (cells of
 //! [`roughness_cell_mm`]), which makes fronts lobed and irregular like real lesions. The noise
@@ -44,17 +58,31 @@ pub fn roughness_cell_mm(distance_mm: f32) -> f32 {
     (distance_mm * 0.5).clamp(0.4, 8.0)
 }
 
+/// Width of the anti-aliased rim at a region's edge, in texel widths: a box filter's footprint
+/// across an edge is 1 texel for an edge along the grid and √2 for a diagonal one; a ramp one
+/// texel wide left diagonal outlines stair-stepped (on square texels their share of grid
+/// directions rose from 0.23 to 0.27–0.29 in the skin test), 1.5 serves every orientation.
+pub const RIM_TEXELS: f32 = 1.5;
+
 /// Coverage (0–255) of a texel `texel_mm` wide whose centre lies `d` mm from an origin, by a
-/// region reaching `max_d` mm: the share of the texel inside, linear across it (a box filter
-/// of the edge), so outlines are anti-aliased instead of stair-stepped.
+/// region reaching `max_d` mm: linear across a rim [`RIM_TEXELS`] wide centred on the edge
+/// (about the texel's share inside, a box filter of the edge), so outlines are anti-aliased
+/// instead of stair-stepped.
 #[inline]
 pub fn edge_coverage(max_d: f32, d: f32, texel_mm: f32) -> u8 {
     if d <= 0.0 {
         return 255;
     }
-    let c = ((max_d - d) / texel_mm.max(1e-6) + 0.5).clamp(0.0, 1.0);
+    let c = ((max_d - d) / (RIM_TEXELS * texel_mm).max(1e-6) + 0.5).clamp(0.0, 1.0);
     (c * 255.0 + 0.5) as u8
 }
+
+/// Radius of the exact start around a particle's landing point, in texel widths: texels that
+/// close are reached along straight rays from the point (see the module doc).
+pub const NEAR_TEXELS: f32 = 4.0;
+/// A [`super::psystem::Cell::ray`] that is no longer followed (the texel was reached by the
+/// triangle updates, beyond the exact start).
+pub const FAR: [f32; 2] = [f32::INFINITY, 0.0];
 
 /// The first-order eikonal update of a texel at the origin from a triangle with vertices at
 /// `a` and `b` (mm) reached at `ta` and `tb`, with slowness `slow` (days per mm): the least
@@ -112,7 +140,16 @@ impl PSystem {
     }
 
     fn spread_from(&mut self, grid: &Grid, i: usize, t: f32) {
-        let (d0, origin) = (self.cells[i].dist, self.cells[i].origin);
+        let c = self.cells[i];
+        let (d0, origin, ray) = (c.dist, c.origin, c.ray);
+        // A particle's own texel (walked 0) stands for its landing point: what it reaches is
+        // timed and measured from that point, so a spot's extent does not depend on where in
+        // the texel it landed.
+        let r0 = if d0 == 0.0 {
+            0.0
+        } else {
+            (ray[0] * ray[0] + ray[1] * ray[1]).sqrt()
+        };
         let inv_rate = 1.0 / self.prop_rate;
         let end = self.end;
         let max_d = self.prop_distance;
@@ -128,34 +165,19 @@ impl PSystem {
             let g = self.rough_weight(grid, j);
             let [mu, mv] = grid.edge[j];
             let (ox, oy) = RING[q];
-            // From `j` to `i`, in mm of `j`'s metric.
-            let a = [-f32::from(ox) * mu, -f32::from(oy) * mv];
-            let la = (a[0] * a[0] + a[1] * a[1]).sqrt();
             let slow = inv_rate / (p * g);
-            let mut tj = t + la * slow;
-            let mut dj = d0 + la / g;
-            // The two triangles at `j` that have `i` as a vertex: an orthogonal step pairs with
-            // the diagonals beside it, a diagonal with the orthogonals beside it.
-            let pair = if q % 2 == 0 {
-                [(q + 6) % 8, (q + 2) % 8]
+            // From `i` to `j`, in mm of `j`'s metric.
+            let step = [f32::from(ox) * mu, f32::from(oy) * mv];
+            let to = [ray[0] + step[0], ray[1] + step[1]];
+            let r1 = (to[0] * to[0] + to[1] * to[1]).sqrt();
+            let (tj, dj, to) = if r1 <= NEAR_TEXELS * mu.max(mv) {
+                // The exact start: along the straight ray from the landing point.
+                let run = r1 - r0;
+                (t + run * slow, d0 + run / g, to)
             } else {
-                [(q + 7) % 8, (q + 1) % 8]
+                let (tj, dj) = self.triangle_update(ring, q, t, d0, [mu, mv], slow, g);
+                (tj, dj, FAR)
             };
-            for r in pair {
-                let k = ring[r];
-                if k == NONE || !self.is_done(k) {
-                    continue;
-                }
-                let (kx, ky) = RING[r];
-                let b = [f32::from(kx - ox) * mu, f32::from(ky - oy) * mv];
-                let ck = self.cells[k];
-                if let Some((tt, lam, len)) = triangle(a, b, t, ck.t, slow)
-                    && tt < tj
-                {
-                    tj = tt;
-                    dj = d0 + lam * (ck.dist - d0) + len / g;
-                }
-            }
             // Never earlier than the texel that reached it (the queue is monotone).
             let tj = tj.max(t);
             let cov = edge_coverage(max_d, dj, mu.max(mv));
@@ -168,10 +190,59 @@ impl PSystem {
                 let c = &mut self.cells[j];
                 c.t = pushed;
                 c.dist = dj;
+                c.ray = to;
                 c.origin = origin;
                 self.cov[j] = cov;
             }
         }
+    }
+
+    /// The arrival and walked distance at the texel `ring[q]` from the texel `i` just covered
+    /// at `t` (walked `d0`): the edge update and the two triangles at `ring[q]` that have `i`
+    /// as a vertex, with `edge` the target's mm per step and `slow`, `g` its slowness and
+    /// roughness factor.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    fn triangle_update(
+        &self,
+        ring: [usize; 8],
+        q: usize,
+        t: f32,
+        d0: f32,
+        edge: [f32; 2],
+        slow: f32,
+        g: f32,
+    ) -> (f32, f32) {
+        let [mu, mv] = edge;
+        let (ox, oy) = RING[q];
+        // From the target to `i`.
+        let a = [-f32::from(ox) * mu, -f32::from(oy) * mv];
+        let la = (a[0] * a[0] + a[1] * a[1]).sqrt();
+        let mut tj = t + la * slow;
+        let mut dj = d0 + la / g;
+        // An orthogonal step pairs with the diagonals beside it, a diagonal with the
+        // orthogonals beside it.
+        let pair = if q % 2 == 0 {
+            [(q + 6) % 8, (q + 2) % 8]
+        } else {
+            [(q + 7) % 8, (q + 1) % 8]
+        };
+        for r in pair {
+            let k = ring[r];
+            if k == NONE || !self.is_done(k) {
+                continue;
+            }
+            let (kx, ky) = RING[r];
+            let b = [f32::from(kx - ox) * mu, f32::from(ky - oy) * mv];
+            let ck = self.cells[k];
+            if let Some((tt, lam, len)) = triangle(a, b, t, ck.t, slow)
+                && tt < tj
+            {
+                tj = tt;
+                dj = d0 + lam * (ck.dist - d0) + len / g;
+            }
+        }
+        (tj, dj)
     }
 
     /// Texels whose transition time is `≤ limit` leave this p-system (departure recorded).
@@ -197,7 +268,7 @@ impl PSystem {
     /// the start of a new front (and, if it was a particle's origin, as a particle).
     pub fn arrive_from(&mut self, source: usize, d: &Departure) {
         let id = (mix64((source as u64) << 32 | u64::from(d.origin)) >> 32) as u32;
-        if self.queue(d.texel, d.time, 0.0, id, d.cov) && d.is_origin {
+        if self.queue(d.texel, d.time, 0.0, [0.0; 2], id, d.cov) && d.is_origin {
             self.particles.push(d.texel as u32);
         }
     }
@@ -210,7 +281,7 @@ impl PSystem {
         let rx = ((radius_mm / mu).ceil() as i64).min(i64::from(c.x1 - c.x0) / 2);
         let ry = ((radius_mm / mv).ceil() as i64).min(i64::from(grid.size));
         let id = self.new_id();
-        if self.queue(centre, t, 0.0, id, 255) {
+        if self.queue(centre, t, 0.0, [0.0; 2], id, 255) {
             self.particles.push(centre as u32);
         }
         for dy in -ry..=ry {
@@ -222,7 +293,7 @@ impl PSystem {
                     continue;
                 }
                 if let Some(j) = grid.offset(centre, dx, dy) {
-                    self.queue(j, t, d.min(radius_mm), id, cov);
+                    self.queue(j, t, d.min(radius_mm), [eu, ev], id, cov);
                 }
             }
         }

@@ -82,6 +82,10 @@ pub(crate) struct Cell {
     pub dist: f32,
     /// The particle's id.
     pub origin: u32,
+    /// From the point the front started from (a particle's landing point, the texel a
+    /// transition handed over, a seed's centre) to this texel, in mm of the surface (`u`, `v`),
+    /// within the exact start of [`super::propagation`]; [`super::propagation::FAR`] beyond.
+    pub ray: [f32; 2],
     /// Cached propagation map value.
     pub prop: u16,
     /// Cached emission map value.
@@ -94,6 +98,7 @@ const FRESH: Cell = Cell {
     t: f32::INFINITY,
     dist: 0.0,
     origin: 0,
+    ray: [0.0; 2],
     prop: 0,
     emit: 0,
     rough: 0,
@@ -305,20 +310,31 @@ impl PSystem {
         f32::from(q) / 65535.0
     }
 
-    /// Queues texel `i` to start a particle (or a front) at time `t` with walked distance `d`
-    /// and coverage `cov` (0–255). Returns whether it was queued (not already covered or
-    /// reached earlier).
+    /// Queues texel `i` to start a particle (or a front) at time `t` with walked distance `d`,
+    /// `ray` from its anchor (mm) and coverage `cov` (0–255). Returns whether it was queued
+    /// (not already covered or reached earlier).
     #[inline]
-    pub fn queue(&mut self, i: usize, t: f32, d: f32, origin: u32, cov: u8) -> bool {
+    pub fn queue(&mut self, i: usize, t: f32, d: f32, ray: [f32; 2], origin: u32, cov: u8) -> bool {
         if self.is_done(i) || self.cells[i].t <= t {
             return false;
         }
         let c = &mut self.cells[i];
         c.t = self.front.push(t, i);
         c.dist = d;
+        c.ray = ray;
         c.origin = origin;
         self.cov[i] = cov;
         true
+    }
+
+    /// The ray from a spontaneous particle's landing point to the centre of its texel `i`
+    /// (mm): the point is uniform over the texel, drawn from the particle's id so that fronts
+    /// start anywhere in a texel, not on the texel lattice (a lattice of centres gives every
+    /// spot the grid's 8-fold symmetry).
+    pub fn landing_ray(&self, grid: &Grid, i: usize, id: u32) -> [f32; 2] {
+        let h = mix64(self.transition_key ^ 0x6c61_6e64 ^ (u64::from(id) << 32 | i as u64));
+        let unit = |b: u64| (b & 0xff_ffff) as f32 * (1.0 / 16_777_216.0) - 0.5;
+        [-unit(h) * grid.mm_u(i), -unit(h >> 32) * grid.mm_v(i)]
     }
 
     /// A fresh particle id.
