@@ -10,14 +10,23 @@
 //! One warm-up item (seed 6) fills the per-spec caches (atlas layout) outside `items`; then `N`
 //! items (seeds 7.., default 4) at deformity 0.25, as the spawn benchmark's native sample, in one
 //! single-thread batch (`generate_batch_unmeasured`, what the C ABI's batch calls) inside
-//! `items`, so the collected counts divided by `N` are one item's.
+//! `items`, so the collected counts divided by `N` are one item's; then each item's placed rest
+//! pose from its LOD 0 (`rest_poses`, which the Unity spawner also asks for; collect it with
+//! `--toggle-collect='profile_spawn::rest_poses'`).
 
 use ripe::stages::shape::pipeline::{generate_batch_unmeasured, generate_unmeasured};
+use ripe::stages::shape::rest::{RestPose, rest_pose};
 use ripe::{Limits, Species, Variant};
 
 #[inline(never)]
 fn items(species: &Species, seeds: &[(u64, f32)]) -> ripe::Result<Vec<Variant>> {
     generate_batch_unmeasured(species, seeds, 1, &Limits::default(), &|_, _| true)
+}
+
+/// Each item's placed rest pose from its LOD 0, as the Unity spawner asks for it.
+#[inline(never)]
+fn rest_poses(variants: &[Variant]) -> ripe::Result<Vec<RestPose>> {
+    variants.iter().map(|v| rest_pose(&v.lods[0])).collect()
 }
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -32,10 +41,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let species = ripe::presets::builtin(&id)?;
     generate_unmeasured(&species, 6, 0.25, &Limits::default())?;
     let seeds: Vec<(u64, f32)> = (7..7 + n).map(|s| (s, 0.25)).collect();
-    for (v, (seed, _)) in std::hint::black_box(items(&species, &seeds)?)
-        .iter()
-        .zip(&seeds)
-    {
+    let variants = std::hint::black_box(items(&species, &seeds)?);
+    std::hint::black_box(rest_poses(&variants)?);
+    for (v, (seed, _)) in variants.iter().zip(&seeds) {
         let tris: Vec<usize> = v.lods.iter().map(|l| l.triangle_count()).collect();
         println!("{id} seed {seed}: LOD triangles {tris:?}");
     }
