@@ -196,3 +196,131 @@ fn the_flattened_items_once_refused_generate() {
         }
     }
 }
+
+/// The items' largest skin extent in millimetres (LOD 0, parts left out).
+fn extent_mm(v: &ripe::Variant) -> f32 {
+    let lod = &v.lods[0];
+    let s = lod.sub_mesh(0, lod.skin_index_count()).bounds().size();
+    s[0].max(s[1]).max(s[2]) * 1e3
+}
+
+/// A growth is made on the body as the body's own malformations left it: granny_smith_growth
+/// seed 32 picked its growth first and flattening second, so the lump was placed by the
+/// unflattened radius and then swallowed by the 1 + a/2 wider body (2.8 mm out of 39.6 mm, a
+/// ragged seam in the render). Every deformity-1 item's side growth now stands out of its body
+/// node by at least a fifth of that node's radius.
+#[test]
+fn a_growth_stands_out_of_the_body_it_is_made_on() {
+    let s = presets::builtin("granny_smith_growth").expect("preset");
+    let mut flattened_first = 0;
+    for seed in 0..200u64 {
+        let (out, applied) = malform::apply(&s.shape, &s.malformations, seed, 1.0);
+        flattened_first += usize::from(
+            applied
+                .iter()
+                .any(|m| m.kind == MalformationKind::Flattened),
+        );
+        // The required growth is picked first, so its node is the first one added.
+        let lump = &out.nodes[s.shape.nodes.len()];
+        let body = &out.nodes[lump.parent.expect("growth has a parent")];
+        let reach = glam::Vec3::from(lump.position).length() + lump.cross_section.radius;
+        let out_by = (reach - body.cross_section.radius) / body.cross_section.radius;
+        assert!(
+            out_by >= 0.2,
+            "seed {seed}: the growth stands {out_by:.3} of the body radius out ({applied:?})"
+        );
+    }
+    assert!(flattened_first > 10, "{flattened_first} flattened items");
+}
+
+/// Conical tapers without swelling: the body keeps its widest radius, so fuji seed 44 at
+/// deformity 1 (conical and flattened: its wide end 1 + a and then 1 + a/2 times wider, 140.2 mm
+/// across against the 138 mm allowed) stays inside 1.5 × the stated size.
+#[test]
+fn a_conical_body_tapers_without_swelling() {
+    let widest = |nodes: &[ripe::stages::shape::spec::Node]| {
+        nodes
+            .iter()
+            .map(|n| n.cross_section.radius)
+            .fold(0.0f32, f32::max)
+    };
+    for id in ["fuji", "granny_smith", "bell_pepper"] {
+        let s = presets::builtin(id).expect("preset");
+        let mut spec = s.malformations.clone();
+        spec.kinds.retain(|k| k.kind == MalformationKind::Conical);
+        assert_eq!(spec.kinds.len(), 1, "{id} has one conical kind");
+        spec.onset = ripe::stages::shape::spec::Interval { min: 0.0, max: 0.0 };
+        let (out, applied) = malform::apply(&s.shape, &spec, 5, 1.0);
+        assert!(applied[0].strength > 0.2, "{id}: {applied:?}");
+        let (first, last) = (0, s.shape.nodes.len() - 1);
+        let taper = |n: &[ripe::stages::shape::spec::Node]| {
+            n[first].cross_section.radius / n[last].cross_section.radius
+        };
+        assert!(
+            widest(&out.nodes) <= widest(&s.shape.nodes) * (1.0 + 1e-6),
+            "{id}: widest radius {} -> {}",
+            widest(&s.shape.nodes),
+            widest(&out.nodes)
+        );
+        assert!(
+            taper(&out.nodes) < 0.8 * taper(&s.shape.nodes),
+            "{id}: no taper"
+        );
+    }
+    let fuji = presets::builtin("fuji").expect("fuji");
+    let v = generate(&fuji, 44, 1.0).expect("fuji 44");
+    let e = extent_mm(&v);
+    assert!(
+        e <= 1.5 * fuji.shape.size_mm.max,
+        "fuji 44 at deformity 1: {e:.1} mm across"
+    );
+}
+
+/// Abnormal curvature bends the banana without resizing it: its nominal chord keeps its
+/// length whether over-curved or straightened, and banana seeds 59, 111 and 127 at deformity 1
+/// (over-curved, 167.5-169.7 mm long against the stated 170 mm minimum) are back in range.
+#[test]
+fn abnormal_curvature_keeps_the_banana_long() {
+    use ripe::stages::shape::sample::nominal_skeleton;
+    let banana = presets::builtin("banana").expect("banana");
+    let chord = |spec: &ripe::ShapeSpec| {
+        let skel = nominal_skeleton(spec).expect("skeleton");
+        let body = &skel.branches[0];
+        skel.nodes[body[0]]
+            .position
+            .distance(skel.nodes[body[body.len() - 1]].position)
+    };
+    let base = chord(&banana.shape);
+    let mut spec = banana.malformations.clone();
+    spec.kinds.retain(|k| k.kind == MalformationKind::Curvature);
+    spec.onset = ripe::stages::shape::spec::Interval { min: 0.0, max: 0.0 };
+    let (mut over, mut straight) = (0, 0);
+    for seed in 0..16u64 {
+        let (out, _) = malform::apply(&banana.shape, &spec, seed, 1.0);
+        let (was, now) = (
+            banana.shape.nodes[1].orientation_deg[2].abs(),
+            out.nodes[1].orientation_deg[2].abs(),
+        );
+        over += usize::from(now > was + 1e-3);
+        straight += usize::from(now < was - 1e-3);
+        let c = chord(&out);
+        assert!(
+            (c - base).abs() < 0.002 * base,
+            "seed {seed}: chord {:.1} mm, base {:.1} mm",
+            c * 1e3,
+            base * 1e3
+        );
+    }
+    assert!(
+        over > 2 && straight > 2,
+        "{over} over-curved, {straight} straightened"
+    );
+    for seed in [59u64, 111, 127] {
+        let v = generate(&banana, seed, 1.0).expect("banana");
+        let e = extent_mm(&v);
+        assert!(
+            e >= banana.shape.size_mm.min,
+            "banana {seed} at deformity 1: {e:.1} mm long"
+        );
+    }
+}

@@ -111,18 +111,14 @@ fn generate_each(s: &Species, items: &[(u64, f32)]) -> (Vec<Variant>, Vec<Refuse
 /// were the same pleat by another road: a flattened body's ordinary node turns of a few degrees
 /// bent its centre curve tighter than its radius (curvature × reach up to 2), so perpendicular
 /// rings crossed on the inner side; the sections now tilt where they would cross (`sweep.rs`,
-/// `Tube::build_frames`). Left (2026-12-23, the long sweep of 200 seeds):
-/// - fuji 44 (conical + flattened): a valid skin 140.2 mm across, past 1.5 × the stated size
-///   (conical widens the top node 1 + a times on top of flattening's 1 + a/2).
-/// - banana 59, 111, 127: valid skins 167.5–169.7 mm long, under the stated 170 mm, at
-///   deformity 1 (over-curved: the chord shortens); the 4 mm balls of the ridged banana swell its
-///   ends about 1.5 mm less than the 5.6 mm balls did.
-const KNOWN_DEFECTS: &[(&str, u64, f32)] = &[
-    ("fuji", 44, 1.0),
-    ("banana", 59, 1.0),
-    ("banana", 111, 1.0),
-    ("banana", 127, 1.0),
-];
+/// `Tube::build_frames`). The last four, valid skins out of the stated size at deformity 1, were
+/// malformations that resized the item: fuji 44 (conical + flattened, 140.2 mm across against
+/// 138) widened its wide end 1 + a times, and bananas 59, 111 and 127 (over-curved, 167.5–169.7
+/// mm against the 170 mm minimum) kept their arc length while the chord shortened; conical now
+/// keeps the body's widest radius and abnormal curvature the body's chord (`malform.rs`), and a
+/// growth is placed on the body its own malformations made (granny_smith_growth 32's growth
+/// was swallowed by the flattening made after it). None left (2026-12-23, 200 seeds).
+const KNOWN_DEFECTS: &[(&str, u64, f32)] = &[];
 
 fn known_defect(id: &str, seed: u64, deformity: f32) -> bool {
     KNOWN_DEFECTS

@@ -23,10 +23,13 @@
 //! deformity (which the calibrated levels rely on), and at deformity 1 every item has its `n`
 //! malformations at full strength; a `required` kind (a growth species' growth) is in every item.
 //!
+//! The body's own edits are made first and the growths and legs, which read the body's radii
+//! and directions, after them, whatever the pick order.
+//!
 //! "Body" below is the chain from the root through each node's first child; `at` selects the
 //! body nodes whose fraction along it (0 at the root, 1 at the last body node) lies in the range.
 
-use glam::Vec3;
+use glam::{EulerRot, Quat, Vec3};
 use serde::{Deserialize, Serialize};
 
 use super::sample::{SECTION_POINTS, catmull_rom};
@@ -50,7 +53,8 @@ pub enum MalformationKind {
     /// variation times `1 − a`, their radii times `1 + a / 2` (a negative strength elongates).
     Flattened,
     /// Tapers: radii times `1 + a (2t − 1)` across the `at` range (narrow at its start, wide at
-    /// its end; a negative strength reverses), offsets times `1 + a / 2`.
+    /// its end; a negative strength reverses), then scaled so that the body's widest radius
+    /// does not grow; offsets times `1 + a / 2`.
     Conical,
     /// A rounded lump (growth, twin fruit, navel): a new branch node at a body node in `at`,
     /// at `R (0.5 + a (reach − 0.5))` from it, radius `R max(a size, 0.1)` (`R` the body node's
@@ -68,7 +72,8 @@ pub enum MalformationKind {
     /// so the bends add up.
     Bend,
     /// Abnormal curvature: the `at` nodes' preset orientations times `1 − a` (straightened,
-    /// with probability `chance`) or `1 + a` (over-curved).
+    /// with probability `chance`) or `1 + a` (over-curved), then the body's offsets scaled so
+    /// that its chord (root to last body node, every variation neutral) keeps its length.
     Curvature,
     /// Extra lobes, ridges or wrinkles (extra lobes, a zippering scar, a catfaced blossom end):
     /// `count` bumps of full width `angle_deg` and relative height `a` in the profile of the
@@ -352,12 +357,24 @@ pub fn apply(
 ) -> (ShapeSpec, Vec<Applied>) {
     let chosen = choose(spec, seed, deformity);
     let mut out = shape.clone();
-    let mut applied = Vec::with_capacity(chosen.len());
-    for (k, a, d) in chosen {
-        edit(&mut out, &spec.kinds[k], a.strength, &d);
-        applied.push(a);
+    // The body's own edits first, then the lumps and legs that read its radii and directions:
+    // a growth placed on the unflattened radius was swallowed by the 1 + a/2 wider body that
+    // flattening made after it (granny_smith_growth seed 32: 2.8 mm out of a 39.6 mm body).
+    let (attached, own): (Vec<_>, Vec<_>) = chosen
+        .iter()
+        .partition(|(k, _, _)| spec.kinds[*k].kind.attaches());
+    for (k, a, d) in own.into_iter().chain(attached) {
+        edit(&mut out, &spec.kinds[*k], a.strength, d);
     }
-    (out, applied)
+    (out, chosen.into_iter().map(|(_, a, _)| a).collect())
+}
+
+impl MalformationKind {
+    /// Whether it adds nodes placed by the body's radius and direction (growths and legs),
+    /// which [`apply`] makes after the edits of the body itself.
+    pub fn attaches(self) -> bool {
+        matches!(self, MalformationKind::Growth | MalformationKind::Branch)
+    }
 }
 
 /// The body chain: the root, then each node's first child.
@@ -485,6 +502,21 @@ fn bump(th: f32, phi: f32, w: f32) -> f32 {
     }
 }
 
+/// The distance from the root to the last body node of the nominal skeleton: the nodes'
+/// offsets turned by their orientations composed down the chain, as the sampler composes them
+/// with every variation neutral.
+fn chord(shape: &ShapeSpec, chain: &[usize]) -> f32 {
+    let mut rot = Quat::IDENTITY;
+    let mut pos = Vec3::ZERO;
+    for &i in &chain[1..] {
+        let n = &shape.nodes[i];
+        let e = Vec3::from(n.orientation_deg) * (std::f32::consts::PI / 180.0);
+        rot *= Quat::from_euler(EulerRot::XYZ, e.x, e.y, e.z);
+        pos += rot * Vec3::from(n.position);
+    }
+    pos.length()
+}
+
 /// Makes one malformation of strength `a` with its draws `d` (d[0], d[1] went to onset and
 /// strength).
 fn edit(shape: &mut ShapeSpec, ks: &KindSpec, a: f32, d: &[f32; 8]) {
@@ -519,10 +551,25 @@ fn edit(shape: &mut ShapeSpec, ks: &KindSpec, a: f32, d: &[f32; 8]) {
             }
         }
         MalformationKind::Conical => {
+            let widest = |shape: &ShapeSpec| {
+                chain
+                    .iter()
+                    .map(|&i| shape.nodes[i].cross_section.radius)
+                    .fold(0.0f32, f32::max)
+            };
+            let before = widest(shape);
             for &(j, t) in &sel {
                 let n = &mut shape.nodes[chain[j]];
                 n.cross_section.radius *= (1.0 + a * (2.0 * t - 1.0)).max(0.1);
                 n.position = (Vec3::from(n.position) * (1.0 + 0.5 * a).max(0.1)).to_array();
+            }
+            // A taper, not a swelling: the body keeps its widest radius (the wide end widened
+            // 1 + a times made fuji seed 44, flattened too, 140 mm across).
+            let after = widest(shape);
+            if after > before && before > 0.0 {
+                for &(j, _) in &sel {
+                    shape.nodes[chain[j]].cross_section.radius *= before / after;
+                }
             }
         }
         MalformationKind::Growth => {
@@ -602,9 +649,20 @@ fn edit(shape: &mut ShapeSpec, ks: &KindSpec, a: f32, d: &[f32; 8]) {
             } else {
                 1.0 + a
             };
+            let before = chord(shape, &chain);
             for &(j, _) in &sel {
                 let n = &mut shape.nodes[chain[j]];
                 n.orientation_deg = n.orientation_deg.map(|x| x * f);
+            }
+            // The bend changes, the size does not: the body's offsets scale so that its nominal
+            // chord (root to last body node) keeps its length (over-curved bananas came out up
+            // to 10 % shorter, under the stated size; straightened ones as much longer).
+            let after = chord(shape, &chain);
+            if before > 0.0 && after > 0.0 {
+                for &i in &chain[1..] {
+                    let n = &mut shape.nodes[i];
+                    n.position = (Vec3::from(n.position) * (before / after)).to_array();
+                }
             }
         }
         MalformationKind::Lobes => {
