@@ -102,7 +102,7 @@ namespace Ripe.Editing
                     bake.CopyCoverageRgba8((byte*)coverage.GetUnsafePtr(), coverage.Length);
                     v.Coverage.filterMode = FilterMode.Point;
                     v.Coverage.Apply(false);
-                    v.Ramps = NewTexture(bake.RampLength, 2 * AgeingBake.MaxShaderLayers, TextureFormat.RGBAFloat, v.Mesh.name + " ramps");
+                    v.Ramps = NewTexture(bake.RampLength, AgeingBake.RampRows, TextureFormat.RGBAFloat, v.Mesh.name + " ramps");
                     var ramps = v.Ramps.GetPixelData<float>(0);
                     bake.CopyRampsTexture((float*)ramps.GetUnsafePtr(), ramps.Length);
                     v.Ramps.filterMode = FilterMode.Point;
@@ -117,11 +117,10 @@ namespace Ripe.Editing
                     if (mips) TileUpload.WriteStaticLevels(null, relief, v.Relief);
                     v.Relief.Apply(false);
                 }
-                int layers = Math.Min(bake.LayerCount, AgeingBake.MaxShaderLayers);
+                int layers = bake.ShaderSkinLayers;
                 // y = 1: a departure map is bound (transitions show), as AgeingSurface's baked mode.
                 v.Time = new Vector4(bake.StartDay, 1f, bake.EndDay, layers);
-                var d = new float[AgeingBake.MaxShaderLayers];
-                for (int i = 0; i < d.Length; i++) d[i] = i < bake.LayerCount ? bake.RampDays(i) : 1f;
+                float[] d = bake.ShaderSkinRampDays();
                 v.RampDays = new Vector4(d[0], d[1], d[2], d[3]);
                 v.HeightScaleMm = bake.HeightScaleMm;
             }

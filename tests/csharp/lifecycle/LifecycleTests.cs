@@ -218,6 +218,7 @@ namespace Ripe.Tests.Lifecycle
         [Test]
         public void ABakesMapsAndReliefReachTheMaterialAndItsAbsenceLeavesTheTemplatesHeight()
         {
+            Assert.AreEqual(Ripe.Layout.BakedTextures.RampRows, AgeingBake.RampRows, "the layout's budget and policy use the shaders' ramp rows");
             string id = Fixture.AgeingPresetId();
             Preset preset = RipeSession.Builtin(id);
             var layout = ScriptableObject.CreateInstance<ShelfLayout>();
@@ -232,7 +233,7 @@ namespace Ripe.Tests.Lifecycle
                         PresetHash = preset.Hash, Seed = seed, Deformity = 0f, Mesh = ProduceMeshBuilder.Build(m),
                         Albedo = new Texture2D(8, 8, TextureFormat.RGBA32, false, true), Arrival = new Texture2D(8, 8, TextureFormat.RGBAHalf, false, true),
                         Departure = new Texture2D(8, 8, TextureFormat.RGBAHalf, false, true), Coverage = new Texture2D(8, 8, TextureFormat.RGBA32, false, true),
-                        Ramps = new Texture2D(8, 8, TextureFormat.RGBAFloat, false, true),
+                        Ramps = new Texture2D(8, AgeingBake.RampRows, TextureFormat.RGBAFloat, false, true),
                         // Slot 1's bake predates the relief map.
                         Relief = slot == 0 ? new Texture2D(8, 8, TextureFormat.R16, false, true) : null,
                         Time = new Vector4(0f, 1f, 20f, 2f), RampDays = new Vector4(1f, 1f, 1f, 1f), HeightScaleMm = 1f,

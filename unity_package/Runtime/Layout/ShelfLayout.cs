@@ -99,6 +99,7 @@ namespace Ripe
                 HasDeparture = bake.Departure != null,
                 HasCoverage = bake.Coverage != null,
                 HasRamps = bake.Ramps != null,
+                RampRows = bake.Ramps != null ? bake.Ramps.height : 0,
                 OutputVersion = bake.OutputVersion ?? "",
             };
         }

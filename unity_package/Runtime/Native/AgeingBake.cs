@@ -28,9 +28,119 @@ namespace Ripe
             return Create(preset, seed, width);
         }
 
-        /// <summary>Layers the shaders composite (RIPE_MAX_LAYERS in RipeAgeing.hlsl); a preset with
-        /// more p-systems shows its first four in baked shader mode (the CPU composite shows all).</summary>
+        /// <summary>Channels of the shaders' packed maps (RIPE_MAX_LAYERS in RipeAgeing.hlsl): each
+        /// atlas region (<see cref="ShaderRegions"/>) composites up to four layers, the first four
+        /// p-systems (in preset order) that ever cover a texel of that region; a region where more
+        /// appear shows its first four in baked shader mode (the CPU composite shows all:
+        /// <see cref="ShaderShowsEveryLayer"/>).</summary>
         public const int MaxShaderLayers = 4;
+
+        /// <summary>Atlas regions whose texels carry their own layers in the maps' four channels:
+        /// 0 the skin (body and branch charts), 1 the stalks' region, 2 the sepals' region (the
+        /// part regions of the native atlas, <see cref="RegionOf"/>). The part p-systems (a stalk
+        /// drying, sepals wilting) age only their region, so they ride in the channels the skin's
+        /// layers use elsewhere and every shipped species shows all its layers.</summary>
+        public const int ShaderRegions = 3;
+
+        /// <summary>Rows of the shaders' ramp texture: 2 per channel of each region; channel k of
+        /// region r uses rows 8 r + 2 k (colour, opacity) and 8 r + 2 k + 1 (height, smoothness,
+        /// smoothness flag, ramp length in days).</summary>
+        public const int RampRows = 2 * MaxShaderLayers * ShaderRegions;
+
+        /// <summary>The shader region of texel (x, y) of a size² map: its centre
+        /// ((x + 0.5) / size, (y + 0.5) / size) in the stalks' rectangle [0.74, 0.86] × [0.80, 1]
+        /// (1), the sepals' [0.88, 1] × [0.80, 1] (2), else the skin (0) — the native atlas's
+        /// part_rect, and RipeRegion in RipeAgeing.hlsl, in the same float arithmetic.</summary>
+        public static int RegionOf(int x, int y, int size)
+        {
+            float u = (x + 0.5f) / size, v = (y + 0.5f) / size;
+            if (v >= 0.80f && v <= 1f)
+            {
+                if (u >= 0.74f && u <= 0.86f) return 1;
+                if (u >= 0.88f && u <= 1f) return 2;
+            }
+            return 0;
+        }
+
+        // Channel k of region r shows layer _channels[4 r + k] (-1: none); _dropped: layers that
+        // cover texels of a region whose four channels were taken. Made at first use.
+        int[] _channels;
+        bool _dropped;
+        byte[] _regions; // the region of each texel, row-major
+
+        void AssignChannels()
+        {
+            if (_channels != null) return;
+            int n = Size * Size;
+            var regions = new byte[n];
+            for (int y = 0; y < Size; y++)
+                for (int x = 0; x < Size; x++) regions[y * Size + x] = (byte)RegionOf(x, y, Size);
+            var channels = new int[MaxShaderLayers * ShaderRegions];
+            for (int i = 0; i < channels.Length; i++) channels[i] = -1;
+            var used = new int[ShaderRegions];
+            var layer = new float[n];
+            bool dropped = false;
+            fixed (float* l = layer)
+            {
+                for (int k = 0; k < LayerCount; k++)
+                {
+                    CopyArrivalDays(k, l, n);
+                    var seen = new bool[ShaderRegions];
+                    for (int i = 0; i < n; i++)
+                        if (!float.IsPositiveInfinity(l[i])) seen[regions[i]] = true;
+                    for (int r = 0; r < ShaderRegions; r++)
+                    {
+                        if (!seen[r]) continue;
+                        if (used[r] < MaxShaderLayers) channels[MaxShaderLayers * r + used[r]++] = k;
+                        else dropped = true;
+                    }
+                }
+            }
+            _regions = regions;
+            _dropped = dropped;
+            _channels = channels;
+        }
+
+        /// <summary>The layer (p-system index) channel <paramref name="channel"/> of region
+        /// <paramref name="region"/> shows in the shaders' maps, or -1.</summary>
+        public int ShaderLayer(int region, int channel)
+        {
+            if (region < 0 || region >= ShaderRegions) throw new ArgumentOutOfRangeException("region", region, "regions are 0 to " + (ShaderRegions - 1));
+            if (channel < 0 || channel >= MaxShaderLayers) throw new ArgumentOutOfRangeException("channel", channel, "channels are 0 to " + (MaxShaderLayers - 1));
+            AssignChannels();
+            return _channels[MaxShaderLayers * region + channel];
+        }
+
+        /// <summary>Whether the baked shaders composite every layer this bake ever shows (no region
+        /// has more than four), so their composite equals the CPU's.</summary>
+        public bool ShaderShowsEveryLayer
+        {
+            get { AssignChannels(); return !_dropped; }
+        }
+
+        /// <summary>The skin's channel count (the shaders' time.w).</summary>
+        public int ShaderSkinLayers
+        {
+            get
+            {
+                int c = 0;
+                while (c < MaxShaderLayers && ShaderLayer(0, c) >= 0) c++;
+                return c;
+            }
+        }
+
+        /// <summary>The skin channels' ramp lengths in days (the shaders' _RipeRampDays; 1 for an
+        /// unused channel); the part regions read theirs from the ramp texture.</summary>
+        public float[] ShaderSkinRampDays()
+        {
+            var d = new float[MaxShaderLayers];
+            for (int k = 0; k < MaxShaderLayers; k++)
+            {
+                int layer = ShaderLayer(0, k);
+                d[k] = layer >= 0 ? RampDays(layer) : 1f;
+            }
+            return d;
+        }
 
         /// <summary>Quantised time meaning "never" in the u16 maps.</summary>
         public const ushort Never = 65535;
@@ -295,21 +405,43 @@ namespace Ripe
                 NativeCall.Check(NativeMethods.ripe_bake_copy_coverage_u8(new RipeBake { id = use.Id }, (uint)layer, destination, NativeCall.Size(capacity)));
         }
 
-        /// <summary>Coverage for the shaders' RGBA32 (linear, point-sampled) texture: channel k = layer
-        /// k's coverage, 255 for channels past LayerCount (those layers never cover a texel).</summary>
+        /// <summary>Coverage for the shaders' RGBA32 (linear, point-sampled) texture: channel k of a
+        /// texel = the coverage of the layer that channel shows in the texel's region
+        /// (<see cref="ShaderLayer"/>), 255 for a channel that shows none.</summary>
         public void CopyCoverageRgba8(byte* destination, int capacity)
         {
             int texels = Size * Size;
             if (capacity < 4 * texels) throw new ArgumentException("the destination holds " + capacity + " bytes, " + (4 * texels) + " are needed", "capacity");
+            AssignChannels();
+            for (int i = 0; i < 4 * texels; i++) destination[i] = 255;
             var layer = new byte[texels];
             fixed (byte* l = layer)
             {
-                for (int k = 0; k < MaxShaderLayers; k++)
+                for (int k = 0; k < LayerCount; k++)
                 {
-                    if (k < LayerCount) CopyCoverage(k, l, texels);
-                    for (int i = 0; i < texels; i++) destination[4 * i + k] = k < LayerCount ? l[i] : (byte)255;
+                    if (!ShownInShader(k)) continue;
+                    CopyCoverage(k, l, texels);
+                    for (int i = 0; i < texels; i++)
+                    {
+                        int c = ChannelOf(k, _regions[i]);
+                        if (c >= 0) destination[4 * i + c] = l[i];
+                    }
                 }
             }
+        }
+
+        bool ShownInShader(int layer)
+        {
+            foreach (int l in _channels) if (l == layer) return true;
+            return false;
+        }
+
+        // The channel that shows `layer` in `region`, or -1.
+        int ChannelOf(int layer, int region)
+        {
+            int o = MaxShaderLayers * region;
+            for (int c = 0; c < MaxShaderLayers; c++) if (_channels[o + c] == layer) return c;
+            return -1;
         }
 
         /// <summary>Copies layer <paramref name="layer"/>'s ramp: RampLength entries of r, g, b
@@ -379,46 +511,58 @@ namespace Ripe
         {
             int texels = Size * Size;
             if (capacity < 4 * texels) throw new ArgumentException("the destination holds " + capacity + " values, " + (4 * texels) + " are needed", "capacity");
+            AssignChannels();
+            ushort never = HalfFloat.FromSingle(NeverDay);
+            for (int i = 0; i < 4 * texels; i++)
+            {
+                if (days != null) days[i] = NeverDay;
+                else halves[i] = never;
+            }
             var layer = new float[texels];
             fixed (float* l = layer)
             {
-                for (int k = 0; k < MaxShaderLayers; k++)
+                for (int k = 0; k < LayerCount; k++)
                 {
-                    bool on = k < LayerCount;
-                    if (on)
-                    {
-                        if (departure) CopyDepartureDays(k, l, texels);
-                        else CopyArrivalDays(k, l, texels);
-                    }
+                    if (!ShownInShader(k)) continue;
+                    if (departure) CopyDepartureDays(k, l, texels);
+                    else CopyArrivalDays(k, l, texels);
                     for (int i = 0; i < texels; i++)
                     {
-                        float day = on && l[i] < NeverDay ? l[i] : NeverDay;
-                        if (days != null) days[4 * i + k] = day;
-                        else halves[4 * i + k] = HalfFloat.FromSingle(day);
+                        int c = ChannelOf(k, _regions[i]);
+                        if (c < 0) continue;
+                        float day = l[i] < NeverDay ? l[i] : NeverDay;
+                        if (days != null) days[4 * i + c] = day;
+                        else halves[4 * i + c] = HalfFloat.FromSingle(day);
                     }
                 }
             }
         }
 
-        /// <summary>The shaders' ramp texture: RGBAFloat, RampLength wide, 2 × MaxShaderLayers rows;
-        /// row 2k = layer k's colour (0–1) and opacity, row 2k + 1 = its height in r, the smoothness
-        /// it gives (1 − roughness) in g and 1 in b when it sets one (0: the gloss stays).</summary>
+        /// <summary>The shaders' ramp texture: RGBAFloat, RampLength wide, <see cref="RampRows"/>
+        /// rows; for channel k of region r (the layer <see cref="ShaderLayer"/> names), row 8 r + 2 k
+        /// = the layer's colour (0–1) and opacity, row 8 r + 2 k + 1 = its height in r, the
+        /// smoothness it gives (1 − roughness) in g and 1 in b when it sets one (0: the gloss
+        /// stays), its ramp length in days in a (the part regions' shaders read it there). Rows of
+        /// a channel that shows no layer are 0.</summary>
         public void CopyRampsTexture(float* destination, int capacity)
         {
             int width = RampLength;
-            int needed = width * 2 * MaxShaderLayers * 4;
+            int needed = width * RampRows * 4;
             if (capacity < needed) throw new ArgumentException("the destination holds " + capacity + " floats, " + needed + " are needed", "capacity");
+            AssignChannels();
             var ramp = new float[5 * width];
             fixed (float* r = ramp)
             {
-                for (int k = 0; k < MaxShaderLayers; k++)
+                for (int slot = 0; slot < MaxShaderLayers * ShaderRegions; slot++)
                 {
-                    if (k < LayerCount) CopyRamp(k, r, ramp.Length);
-                    float* colour = destination + (2 * k) * width * 4;
-                    float* height = destination + (2 * k + 1) * width * 4;
+                    int k = _channels[slot];
+                    bool on = k >= 0;
+                    if (on) CopyRamp(k, r, ramp.Length);
+                    float days = on ? RampDays(k) : 1f;
+                    float* colour = destination + (2 * slot) * width * 4;
+                    float* height = destination + (2 * slot + 1) * width * 4;
                     for (int i = 0; i < width; i++)
                     {
-                        bool on = k < LayerCount;
                         colour[4 * i + 0] = on ? r[5 * i + 0] / 255f : 0f;
                         colour[4 * i + 1] = on ? r[5 * i + 1] / 255f : 0f;
                         colour[4 * i + 2] = on ? r[5 * i + 2] / 255f : 0f;
@@ -427,7 +571,7 @@ namespace Ripe
                         height[4 * i + 0] = on ? r[5 * i + 4] : 0f;
                         height[4 * i + 1] = gloss ? 1f - _rampRoughness[k] : 0f;
                         height[4 * i + 2] = gloss ? 1f : 0f;
-                        height[4 * i + 3] = 0f;
+                        height[4 * i + 3] = days;
                     }
                 }
             }

@@ -16,16 +16,25 @@
 // happens on 0..255 sRGB values as on the CPU; the caller converts the result to linear for
 // lighting in linear-space projects only (in gamma space the sRGB values are what lighting uses).
 //
-// Maps: _RipeArrival / _RipeDeparture are RGBAHalf (or RGBAFloat), channel k = the day layer k
-// covers / leaves the texel, >= 65000 = never; _RipeRamps is RGBAFloat, RAMP_LEN wide, row 2k =
-// layer k's colour (rgb 0..1) and opacity (a), row 2k + 1 = its height (r, height-map units), the
-// smoothness it gives a covered texel (g, 0..1 = 1 - roughness) and whether it sets one (b, 0 or 1).
+// Regions: the atlas's part regions age on their own (a stalk drying, sepals wilting), so the
+// maps' four channels carry each region's own layers (AgeingBake.ShaderLayer): region 0 the skin
+// (body and branch charts), 1 the stalks' rectangle [0.74, 0.86] x [0.80, 1], 2 the sepals'
+// [0.88, 1] x [0.80, 1] (atlas.rs part_rect), decided by the centre of the texel the point-sampled
+// maps read (RipeRegion), as AgeingBake.RegionOf decides it. Channel k of region r is the r-th
+// region's k-th layer in preset order; layer order within a region is the CPU's.
+//
+// Maps: _RipeArrival / _RipeDeparture are RGBAHalf (or RGBAFloat), channel k = the day the layer
+// of channel k covers / leaves the texel, >= 65000 = never; _RipeRamps is RGBAFloat, RAMP_LEN wide,
+// 24 rows: row 8r + 2k = the colour (rgb 0..1) and opacity (a) of region r's layer k, row
+// 8r + 2k + 1 = its height (r, height-map units), the smoothness it gives a covered texel (g, 0..1
+// = 1 - roughness), whether it sets one (b, 0 or 1) and its ramp length in days (a: the part
+// regions read it there; the skin's come from _RipeRampDays).
 //
 // Material: the albedo's alpha is the smoothness (1 - perceptual roughness; Unity's "Smoothness
 // Source: Albedo Alpha"), live and baked; RipeSpecular turns it into a highlight (normalised
 // Blinn-Phong, the exponent matched to a GGX lobe of that roughness, dielectric F0 = 0.04), the same
 // lobe `ripe render` draws.
-// _RipeCoverage is RGBA8 UNorm (linear), channel k = layer k's coverage of the texel
+// _RipeCoverage is RGBA8 UNorm (linear), channel k = the coverage of channel k's layer
 // (ripe_bake_copy_coverage_u8 / 255); unbound it is white: every covered texel covered whole.
 // Without a departure map (time.y = 0) no texel ever leaves its layer.
 //
@@ -68,8 +77,8 @@ RIPE_TEX2D(_RipeSessionMask);
 CBUFFER_START(UnityPerMaterial)
     float4 _RipeArrival_TexelSize;
     float4 _RipeRamps_TexelSize;
-    float4 _RipeTime;      // baked: start day, 1 when a departure map is bound, end day, layer count
-    float4 _RipeRampDays;  // baked: ramp length per layer in days
+    float4 _RipeTime;      // baked: start day, 1 when a departure map is bound, end day, the skin's layer count
+    float4 _RipeRampDays;  // baked: ramp length of each skin channel's layer in days
     float _RipeHeightScaleMm;
     float _RipeBumpStrength;
     float _RipeStartDay;
@@ -82,9 +91,25 @@ float _RipeSceneDay; // global, set once a frame by AgeingClock
 // height-map units (-32767..32767) in w; the smoothness (0..255) in smoothness.
 // time: x = start day, y = 1 when a departure map is bound, z = end day, w = layer count.
 // rampDays: each layer's ramp length in days.
+// The region (0 skin, 1 stalks, 2 sepals) of the texel the point-sampled maps read at uv: its
+// centre ((x + 0.5) / size, (y + 0.5) / size) against the part rectangles, as AgeingBake.RegionOf.
+int RipeRegion(float2 uv)
+{
+    float2 size = _RipeArrival_TexelSize.zw;
+    float2 c = (min(floor(uv * size), size - 1.0) + 0.5) / size;
+    if (c.y >= 0.80 && c.y <= 1.0)
+    {
+        if (c.x >= 0.74 && c.x <= 0.86) return 1;
+        if (c.x >= 0.88 && c.x <= 1.0) return 2;
+    }
+    return 0;
+}
+
 float4 RipeBakedTexel(float2 uv, float4 base, float baseHeight, float t, float4 time, float4 rampDays, out float smoothness)
 {
     t = clamp(t, time.x, time.z);
+    int region = RipeRegion(uv);
+    float rowBase = 8.0 * region;
     float4 arrival = RIPE_SAMPLE_POINT(_RipeArrival, uv);
     float4 departure = RIPE_SAMPLE_POINT(_RipeDeparture, uv);
     float4 coverage = RIPE_SAMPLE_POINT(_RipeCoverage, uv);
@@ -98,13 +123,14 @@ float4 RipeBakedTexel(float2 uv, float4 base, float baseHeight, float t, float4 
     {
         float a = arrival[k] >= RIPE_NEVER_DAY ? 3.0e38 : arrival[k];
         float d = (time.y == 0.0 || departure[k] >= RIPE_NEVER_DAY) ? 3.0e38 : departure[k];
-        if (k < (int)time.w && a <= t && t < d)
+        if ((region != 0 || k < (int)time.w) && a <= t && t < d)
         {
-            float duration = rampDays[k];
+            float row = rowBase + 2.0 * k;
+            float duration = region == 0 ? rampDays[k] : RIPE_SAMPLE_POINT(_RipeRamps, float2(0.5 / n, (row + 1.5) / rows)).a;
             float index = duration > 0.0 ? min(floor((t - a) / duration * (n - 1.0) + 0.5), n - 1.0) : n - 1.0;
             float u = (index + 0.5) / n;
-            float4 e = RIPE_SAMPLE_POINT(_RipeRamps, float2(u, (2.0 * k + 0.5) / rows));
-            float4 eh = RIPE_SAMPLE_POINT(_RipeRamps, float2(u, (2.0 * k + 1.5) / rows));
+            float4 e = RIPE_SAMPLE_POINT(_RipeRamps, float2(u, (row + 0.5) / rows));
+            float4 eh = RIPE_SAMPLE_POINT(_RipeRamps, float2(u, (row + 1.5) / rows));
             float alpha = e.a * coverage[k];
             if (alpha > 0.0)
             {

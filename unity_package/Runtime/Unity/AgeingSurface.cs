@@ -125,13 +125,13 @@ namespace Ripe
                 _bake.CopyCoverageRgba8((byte*)coverage.GetUnsafePtr(), coverage.Length);
                 _coverage.filterMode = FilterMode.Point;
                 _coverage.Apply(false, true);
-                _ramps = NewTexture(_bake.RampLength, 2 * AgeingBake.MaxShaderLayers, TextureFormat.RGBAFloat, true, "ramps");
+                _ramps = NewTexture(_bake.RampLength, AgeingBake.RampRows, TextureFormat.RGBAFloat, true, "ramps");
                 NativeArray<float> ramps = _ramps.GetPixelData<float>(0);
                 _bake.CopyRampsTexture((float*)ramps.GetUnsafePtr(), ramps.Length);
                 _ramps.filterMode = FilterMode.Point;
                 _ramps.Apply(false, true);
                 MaterialBinding.Baked(renderers, _albedo, _arrival, _departure, _coverage, _ramps,
-                    new Vector4(_bake.StartDay, 1f, _bake.EndDay, System.Math.Min(_bake.LayerCount, AgeingBake.MaxShaderLayers)),
+                    new Vector4(_bake.StartDay, 1f, _bake.EndDay, _bake.ShaderSkinLayers),
                     RampDays(_bake), _bake.HeightScaleMm, startDay);
                 BindBaseRelief(size, renderers);
                 if (mode == AgeingMode.Hybrid) RegisterHybrid();
@@ -282,8 +282,7 @@ namespace Ripe
 
         static Vector4 RampDays(AgeingBake bake)
         {
-            var d = new float[AgeingBake.MaxShaderLayers];
-            for (int i = 0; i < d.Length; i++) d[i] = i < bake.LayerCount ? bake.RampDays(i) : 1f;
+            float[] d = bake.ShaderSkinRampDays();
             return new Vector4(d[0], d[1], d[2], d[3]);
         }
 

@@ -59,6 +59,21 @@ namespace Ripe.Tests.Editor
         }
 
         [Test]
+        public void ABakeWithTheOldRampLayoutKeepsTheMeshAndMakesTheMapsNatively()
+        {
+            // Bakes made before the part regions' layers have 8 ramp rows; the shaders read 24.
+            var f = Full();
+            f.RampRows = 8;
+            var d = BakeUsePolicy.Decide(f, true);
+            Assert.AreEqual(BakeUse.BakedMesh, d.Use);
+            StringAssert.Contains("8 rows", d.Reason);
+            StringAssert.Contains("bake the layout again", d.Reason);
+            f.RampRows = BakedTextures.RampRows;
+            Assert.AreEqual(BakeUse.BakedMeshAndMaps, BakeUsePolicy.Decide(f, true).Use);
+            Assert.AreEqual(24, BakedTextures.RampRows, "3 regions × 4 channels × 2 rows");
+        }
+
+        [Test]
         public void ABakeFromAnotherRipeIsUsedWithANote()
         {
             var f = Full();

@@ -230,29 +230,46 @@ namespace Ripe.Tests
                 fixed (float* q = days) bake.CopyArrivalDays(q, days.Length);
                 fixed (ushort* q = halves) bake.CopyArrivalHalf(q, halves.Length);
                 int covered = 0;
-                for (int k = 0; k < AgeingBake.MaxShaderLayers; k++)
+                // Channel k of a texel holds the layer that channel shows in the texel's region.
+                var layers = new float[bake.LayerCount][];
+                var quantised = new ushort[bake.LayerCount][];
+                for (int l = 0; l < bake.LayerCount; l++)
                 {
-                    var layer = new float[n];
-                    var quantised = new ushort[n];
-                    if (k < bake.LayerCount)
+                    layers[l] = new float[n];
+                    quantised[l] = new ushort[n];
+                    fixed (float* q = layers[l]) bake.CopyArrivalDays(l, q, n);
+                    fixed (ushort* q = quantised[l]) bake.CopyArrival(l, q, n);
+                }
+                for (int i = 0; i < n; i++)
+                {
+                    int region = AgeingBake.RegionOf(i % Size, i / Size, Size);
+                    for (int k = 0; k < AgeingBake.MaxShaderLayers; k++)
                     {
-                        fixed (float* l = layer) bake.CopyArrivalDays(k, l, n);
-                        fixed (ushort* l = quantised) bake.CopyArrival(k, l, n);
-                    }
-                    for (int i = 0; i < n; i++)
-                    {
-                        bool never = k >= bake.LayerCount || float.IsPositiveInfinity(layer[i]);
-                        Assert.AreEqual(never, k < bake.LayerCount && quantised[i] == AgeingBake.Never || k >= bake.LayerCount, "u16 and f32 maps agree on coverage");
-                        float expected = never ? AgeingBake.NeverDay : layer[i];
-                        Assert.AreEqual(expected, days[4 * i + k], "layer " + k + " texel " + i);
-                        if (!never) Assert.AreEqual(bake.StartDay + quantised[i] * bake.TimeQuantum, layer[i], bake.TimeQuantum, "u16 quantisation");
+                        int l = bake.ShaderLayer(region, k);
+                        bool never = l < 0 || float.IsPositiveInfinity(layers[l][i]);
+                        if (l >= 0) Assert.AreEqual(float.IsPositiveInfinity(layers[l][i]), quantised[l][i] == AgeingBake.Never, "u16 and f32 maps agree on coverage");
+                        float expected = never ? AgeingBake.NeverDay : layers[l][i];
+                        Assert.AreEqual(expected, days[4 * i + k], "channel " + k + " (layer " + l + ") texel " + i);
+                        if (!never) Assert.AreEqual(bake.StartDay + quantised[l][i] * bake.TimeQuantum, layers[l][i], bake.TimeQuantum, "u16 quantisation");
                         float half = HalfFloat.ToSingle(halves[4 * i + k]);
                         if (never) Assert.AreEqual(65504f, half);
                         else { covered++; Assert.AreEqual(expected, half, Math.Abs(expected) / 1024f + 1e-6f, "half precision"); }
                     }
                 }
                 Assert.Greater(covered, 0, "some texel is covered during the run");
-                var ramps = new float[bake.RampLength * 2 * AgeingBake.MaxShaderLayers * 4];
+                // Every layer that covers a texel has a channel in that texel's region (the test preset
+                // has at most four a region).
+                for (int l = 0; l < bake.LayerCount; l++)
+                    for (int i = 0; i < n; i++)
+                    {
+                        if (float.IsPositiveInfinity(layers[l][i])) continue;
+                        int region = AgeingBake.RegionOf(i % Size, i / Size, Size);
+                        bool shown = false;
+                        for (int k = 0; k < AgeingBake.MaxShaderLayers; k++) shown |= bake.ShaderLayer(region, k) == l;
+                        Assert.IsTrue(shown, "layer " + l + " covers texel " + i + " of region " + region + " and has a channel there");
+                    }
+                Assert.IsTrue(bake.ShaderShowsEveryLayer);
+                var ramps = new float[bake.RampLength * AgeingBake.RampRows * 4];
                 fixed (float* r = ramps) bake.CopyRampsTexture(r, ramps.Length);
                 foreach (float f in ramps) Assert.That(!float.IsNaN(f));
                 Assert.Throws<ArgumentException>(() => { fixed (float* q = days) bake.CopyArrivalDays(q, days.Length - 1); });
@@ -261,22 +278,26 @@ namespace Ripe.Tests
 
         // RipeAgeing.hlsl's RipeBakedTexel, in C#, over the packed float textures the shader reads.
         static void ShaderTexel(float[] baseRgba, ushort[] baseHeight, float[] arrival, float[] departure, byte[] coverage, float[] ramps, int rampLen, int layers,
-            float[] rampDays, int i, float t, float start, float end, out float r, out float g, out float b, out float h, out float s)
+            float[] rampDays, int size, int i, float t, float start, float end, out float r, out float g, out float b, out float h, out float s, out float layerHeights)
         {
+            layerHeights = 0;
             t = Math.Max(start, Math.Min(end, t));
             float cr = baseRgba[4 * i] * 255f, cg = baseRgba[4 * i + 1] * 255f, cb = baseRgba[4 * i + 2] * 255f;
             s = baseRgba[4 * i + 3] * 255f;
             // _RipeHeight in baked mode: the base relief (R16 UNorm decoded as RipeDecodeHeight).
             h = baseHeight[i] - 32768f;
+            // RipeRegion: the part regions carry their own layers in the four channels.
+            int region = AgeingBake.RegionOf(i % size, i / size, size);
             for (int k = 0; k < AgeingBake.MaxShaderLayers; k++)
             {
                 float a = arrival[4 * i + k] >= 65000f ? 3e38f : arrival[4 * i + k];
                 float d = departure[4 * i + k] >= 65000f ? 3e38f : departure[4 * i + k];
-                if (k < layers && a <= t && t < d)
+                if ((region != 0 || k < layers) && a <= t && t < d)
                 {
-                    float duration = rampDays[k];
+                    int row = 8 * region + 2 * k;
+                    float duration = region == 0 ? rampDays[k] : ramps[((row + 1) * rampLen) * 4 + 3];
                     int index = duration > 0 ? (int)Math.Min(Math.Floor((t - a) / duration * (rampLen - 1) + 0.5f), rampLen - 1) : rampLen - 1;
-                    int c = ((2 * k) * rampLen + index) * 4, hh = ((2 * k + 1) * rampLen + index) * 4;
+                    int c = (row * rampLen + index) * 4, hh = ((row + 1) * rampLen + index) * 4;
                     // RipeAgeing.hlsl: the ramp's opacity times the layer's coverage (RGBA8 UNorm).
                     float al = ramps[c + 3] * (coverage[4 * i + k] / 255f);
                     if (al > 0)
@@ -284,6 +305,7 @@ namespace Ripe.Tests
                         cr += (ramps[c] * 255f - cr) * al;
                         cg += (ramps[c + 1] * 255f - cg) * al;
                         cb += (ramps[c + 2] * 255f - cb) * al;
+                        layerHeights = Math.Max(layerHeights, Math.Abs(ramps[hh] - h));
                         h += (ramps[hh] - h) * al;
                         s += (ramps[hh + 1] * 255f - s) * al * ramps[hh + 2];
                     }
@@ -292,57 +314,106 @@ namespace Ripe.Tests
             r = cr; g = cg; b = cb;
         }
 
+        // The shader model over a bake's packed maps against the CPU composite at four days; returns
+        // the texels of the part regions whose colour at the last of them differs by more than 10
+        // of 255 from the base (parts that age show it in baked shader mode).
+        static unsafe int AssertShaderMatchesCpu(AgeingBake bake, int size, string what)
+        {
+            int n = size * size;
+            var baseBytes = new byte[4 * n];
+            fixed (byte* q = baseBytes) bake.CopyBase(q, baseBytes.Length);
+            var baseRgba = new float[4 * n];
+            for (int i = 0; i < baseRgba.Length; i++) baseRgba[i] = baseBytes[i] / 255f;
+            var baseHeight = new ushort[n];
+            fixed (ushort* q = baseHeight) bake.CopyBaseHeight(q, baseHeight.Length);
+            var arrival = new float[4 * n];
+            var departure = new float[4 * n];
+            var ramps = new float[bake.RampLength * AgeingBake.RampRows * 4];
+            fixed (float* q = arrival) bake.CopyArrivalDays(q, arrival.Length);
+            fixed (float* q = departure) bake.CopyDepartureDays(q, departure.Length);
+            var coverage = new byte[4 * n];
+            fixed (byte* q = coverage) bake.CopyCoverageRgba8(q, coverage.Length);
+            fixed (float* q = ramps) bake.CopyRampsTexture(q, ramps.Length);
+            float[] rampDays = bake.ShaderSkinRampDays();
+            int layers = bake.ShaderSkinLayers;
+            Assert.IsTrue(bake.ShaderShowsEveryLayer, what + ": no region has more than four layers");
+            int partsChanged = 0;
+            for (int step = 1; step <= 4; step++)
+            {
+                float t = bake.StartDay + (bake.EndDay - bake.StartDay) * step / 4.5f;
+                byte[] albedo;
+                ushort[] height;
+                bake.Composite(t, out albedo, out height);
+                int off = 0;
+                string firstOff = "";
+                float worst = 0, worstH = 0;
+                var shown = new float[3 * n];
+                for (int i = 0; i < n; i++)
+                {
+                    float r, g, b, h, sm, lh;
+                    ShaderTexel(baseRgba, baseHeight, arrival, departure, coverage, ramps, bake.RampLength, layers, rampDays, size, i, t, bake.StartDay, bake.EndDay, out r, out g, out b, out h, out sm, out lh);
+                    shown[3 * i] = r; shown[3 * i + 1] = g; shown[3 * i + 2] = b;
+                    // Colour and smoothness (the albedo's alpha) alike.
+                    float d = Math.Max(Math.Max(Math.Abs(r - albedo[4 * i]), Math.Abs(sm - albedo[4 * i + 3])), Math.Max(Math.Abs(g - albedo[4 * i + 1]), Math.Abs(b - albedo[4 * i + 2])));
+                    float dh = Math.Abs(h + 32768 - height[i]);
+                    worst = Math.Max(worst, d);
+                    worstH = Math.Max(worstH, dh);
+                    // The shader reads the RGBA8 ramps (colour and opacity in 8 bits) where the CPU
+                    // blends their float tables: colour within 2 steps of 255; height within half
+                    // an opacity step (1/510) of each blended layer's height difference, for up to
+                    // four layers, bounded by 4/255 of the final height and the largest difference
+                    // a layer blended over (its ramp height minus the height below it),
+                    // plus a unit for the CPU's rounding (a 0.5 mm pit: within 16 units, 1 µm).
+                    if (d > 2 || dh > 1f + (Math.Abs(height[i] - 32768f) + lh) * AgeingBake.MaxShaderLayers / 255f)
+                    {
+                        if (off == 0) firstOff = "texel " + i + " (region " + AgeingBake.RegionOf(i % size, i / size, size) + "): colour off by " + d + ", height by " + dh;
+                        off++;
+                    }
+                }
+                Console.WriteLine(what + ": shader model at day " + t + ": worst colour difference " + worst + ", worst height difference " + worstH);
+                Assert.AreEqual(0, off, what + ": texels where the shader's composite differs beyond the 8-bit ramps' quantisation, day " + t + "; first: " + firstOff);
+                if (step == 4)
+                    for (int i = 0; i < n; i++)
+                    {
+                        if (AgeingBake.RegionOf(i % size, i / size, size) == 0) continue;
+                        float dc = 0;
+                        for (int c = 0; c < 3; c++) dc = Math.Max(dc, Math.Abs(shown[3 * i + c] - baseBytes[4 * i + c]));
+                        if (dc > 10f) partsChanged++;
+                    }
+            }
+            return partsChanged;
+        }
+
         [Test]
-        public unsafe void TheShadersCompositeEqualsTheCpuComposite()
+        public void TheShadersCompositeEqualsTheCpuComposite()
         {
             using (Preset p = First())
             using (AgeingBake bake = AgeingBake.Create(p, 8, Size))
+                AssertShaderMatchesCpu(bake, Size, "test preset");
+        }
+
+        // Every shipped species' scheduled bake, parts included: each region has at most four
+        // layers (the part p-systems ride in the part regions' channels), so the baked shaders show
+        // what the CPU composite shows, and the parts' ageing shows in them. Before the regional
+        // channels, the shaders showed the first four p-systems and dropped the parts (and the test
+        // asserted nothing for presets of more than four).
+        [Test]
+        public void EveryBuiltinSpeciesBakedShaderShowsEveryLayerPartsIncluded()
+        {
+            const int size = 64;
+            int beyondFour = 0;
+            foreach (string id in Preset.BuiltinIds())
             {
-                int n = Size * Size;
-                var baseBytes = new byte[4 * n];
-                fixed (byte* q = baseBytes) bake.CopyBase(q, baseBytes.Length);
-                var baseRgba = new float[4 * n];
-                for (int i = 0; i < baseRgba.Length; i++) baseRgba[i] = baseBytes[i] / 255f;
-                var baseHeight = new ushort[n];
-                fixed (ushort* q = baseHeight) bake.CopyBaseHeight(q, baseHeight.Length);
-                var arrival = new float[4 * n];
-                var departure = new float[4 * n];
-                var ramps = new float[bake.RampLength * 2 * AgeingBake.MaxShaderLayers * 4];
-                fixed (float* q = arrival) bake.CopyArrivalDays(q, arrival.Length);
-                fixed (float* q = departure) bake.CopyDepartureDays(q, departure.Length);
-                var coverage = new byte[4 * n];
-                fixed (byte* q = coverage) bake.CopyCoverageRgba8(q, coverage.Length);
-                fixed (float* q = ramps) bake.CopyRampsTexture(q, ramps.Length);
-                var rampDays = new float[AgeingBake.MaxShaderLayers];
-                for (int k = 0; k < bake.LayerCount && k < rampDays.Length; k++) rampDays[k] = bake.RampDays(k);
-                int layers = Math.Min(bake.LayerCount, AgeingBake.MaxShaderLayers);
-                for (int step = 1; step <= 4; step++)
+                using (Preset p = Preset.Builtin(id))
+                using (AgeingBake bake = AgeingBake.Create(p, 3, size))
                 {
-                    float t = bake.StartDay + (bake.EndDay - bake.StartDay) * step / 4.5f;
-                    byte[] albedo;
-                    ushort[] height;
-                    bake.Composite(t, out albedo, out height);
-                    int off = 0;
-                    float worst = 0, worstH = 0;
-                    for (int i = 0; i < n; i++)
-                    {
-                        float r, g, b, h, sm;
-                        ShaderTexel(baseRgba, baseHeight, arrival, departure, coverage, ramps, bake.RampLength, layers, rampDays, i, t, bake.StartDay, bake.EndDay, out r, out g, out b, out h, out sm);
-                        // Colour and smoothness (the albedo's alpha) alike.
-                        float d = Math.Max(Math.Max(Math.Abs(r - albedo[4 * i]), Math.Abs(sm - albedo[4 * i + 3])), Math.Max(Math.Abs(g - albedo[4 * i + 1]), Math.Abs(b - albedo[4 * i + 2])));
-                        float dh = Math.Abs(h + 32768 - height[i]);
-                        worst = Math.Max(worst, d);
-                        worstH = Math.Max(worstH, dh);
-                        // The shader reads the RGBA8 ramps (colour and opacity in 8 bits) where the CPU
-                        // blends their float tables: colour within 2 steps of 255, height within
-                        // 1/255 of its value per layer, plus the CPU's rounding.
-                        if (d > 2 || dh > 1f + Math.Abs(height[i] - 32768f) * layers / 255f) off++;
-                    }
-                    Console.WriteLine("shader model at day " + t + ": worst colour difference " + worst + ", worst height difference " + worstH);
-                    if (bake.LayerCount <= AgeingBake.MaxShaderLayers)
-                        Assert.AreEqual(0, off, "texels where the shader's composite differs beyond the 8-bit ramps' quantisation, day " + t);
+                    int changed = AssertShaderMatchesCpu(bake, size, id);
+                    Assert.Greater(changed, 0, id + ": some part-region texel ages visibly in the baked shader; channels " + string.Join(",", new[] { bake.ShaderLayer(0, 0), bake.ShaderLayer(0, 1), bake.ShaderLayer(0, 2), bake.ShaderLayer(0, 3), bake.ShaderLayer(1, 0), bake.ShaderLayer(1, 1), bake.ShaderLayer(2, 0), bake.ShaderLayer(2, 1) }) + " layers " + bake.LayerCount + " days " + bake.StartDay + "-" + bake.EndDay);
+                    Assert.GreaterOrEqual(bake.ShaderLayer(1, 0), 0, id + ": the stalks' region has a layer");
+                    if (bake.LayerCount > AgeingBake.MaxShaderLayers) beyondFour++;
                 }
             }
+            Assert.Greater(beyondFour, 5, "most shipped species have more p-systems than four channels (what this test is about)");
         }
 
         [Test]

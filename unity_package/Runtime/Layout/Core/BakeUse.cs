@@ -37,6 +37,10 @@ namespace Ripe.Layout
         public bool HasCoverage;
         /// <summary>The bake's ramps texture is present.</summary>
         public bool HasRamps;
+        /// <summary>Rows of the bake's ramps texture (0: unknown, taken as current). Bakes made
+        /// before the regional layers have 8; this package's shaders read
+        /// <see cref="BakedTextures.RampRows"/>.</summary>
+        public int RampRows;
         /// <summary>The output version of the Ripe that made the bake (RipeLibrary.OutputVersion at
         /// bake time; empty for bakes made before it was recorded).</summary>
         public string OutputVersion;
@@ -90,6 +94,13 @@ namespace Ripe.Layout
                 return new BakeDecision { Use = BakeUse.BakedMesh, Reason = "the baked base albedo is missing, so the ageing maps are made natively" };
             if (!facts.HasArrival || !facts.HasDeparture || !facts.HasCoverage || !facts.HasRamps)
                 return new BakeDecision { Use = BakeUse.BakedMesh, Reason = "the bake has no ageing maps (baked without them), so they are made natively" };
+            if (facts.RampRows != 0 && facts.RampRows != BakedTextures.RampRows)
+                return new BakeDecision
+                {
+                    Use = BakeUse.BakedMesh,
+                    Reason = "the bake's ramps texture has " + facts.RampRows + " rows, this package's shaders read " + BakedTextures.RampRows
+                        + " (a bake made before the part regions' layers), so the ageing maps are made natively: bake the layout again",
+                };
             return new BakeDecision { Use = BakeUse.BakedMeshAndMaps, Reason = null };
         }
     }

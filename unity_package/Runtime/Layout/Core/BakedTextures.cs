@@ -134,7 +134,7 @@ namespace Ripe.Layout
         /// GPU bytes of one baked stimulus on <paramref name="platform"/>: the base at
         /// <paramref name="size"/>² with its mips, and with <paramref name="bakeAgeing"/> the arrival,
         /// departure and coverage maps at the same size, the relief with its mips, plus the ramps
-        /// (<paramref name="rampLength"/> × 8 texels). The mesh is not counted.
+        /// (<paramref name="rampLength"/> × RampRows texels). The mesh is not counted.
         /// </summary>
         public static long GpuBytesPerStimulus(int size, bool bakeAgeing, int rampLength, BakePlatform platform)
         {
@@ -148,8 +148,9 @@ namespace Ripe.Layout
             return bytes;
         }
 
-        /// <summary>Rows of the ramps texture: 2 per shader layer, 4 layers.</summary>
-        public const int RampRows = 8;
+        /// <summary>Rows of the ramps texture: 2 per channel, 4 channels, for each of the 3 atlas
+        /// regions (skin, stalks, sepals): AgeingBake.RampRows.</summary>
+        public const int RampRows = 24;
 
         static long Blocks(int texels, int block)
         {
