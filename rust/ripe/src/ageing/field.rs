@@ -40,6 +40,10 @@ enum Node {
         cells: [u32; 2],
         /// Per octave: its lattice key.
         keys: Vec<u64>,
+        /// Per octave: its lattice values, row by row (`cells_u · 2^o` columns, `cells_v · 2^o + 2`
+        /// rows), where that many fit in [`NOISE_TABLE_MAX`]; empty for an octave hashed at
+        /// each evaluation.
+        tables: Vec<Vec<f32>>,
         low: f32,
         high: f32,
     },
@@ -116,9 +120,19 @@ fn compile(field: &Field, seed: u64, limits: &Limits) -> Result<Node, String> {
             salt,
         } => {
             let key = mix64(seed ^ mix64(u64::from(*salt) ^ 0x006e_6f69_7365));
+            let keys: Vec<u64> = (0..*octaves).map(|o| mix64(key ^ u64::from(o))).collect();
+            let tables = keys
+                .iter()
+                .enumerate()
+                .map(|(o, &k)| {
+                    let m = 1u32 << o;
+                    noise_table(k, cells_u.saturating_mul(m), cells_v.saturating_mul(m))
+                })
+                .collect();
             Node::Noise {
                 cells: [*cells_u, *cells_v],
-                keys: (0..*octaves).map(|o| mix64(key ^ u64::from(o))).collect(),
+                keys,
+                tables,
                 low: *low,
                 high: *high,
             }
@@ -189,7 +203,25 @@ fn hash01(key: u64, x: u32, y: u32) -> f32 {
     unit24(mix64(key ^ (u64::from(x) << 32 | u64::from(y))))
 }
 
-fn value_noise(key: u64, cu: u32, cv: u32, u: f32, v: f32) -> f32 {
+/// Most lattice values one noise octave keeps in a table (64 KiB of `f32`); a finer octave is
+/// hashed at each evaluation.
+pub const NOISE_TABLE_MAX: usize = 16_384;
+
+/// The lattice values [`value_noise`] reads for `cu × cv` cells (every column, rows `0..=cv + 1`),
+/// or nothing where they are more than [`NOISE_TABLE_MAX`]. A table holds exactly the hashes,
+/// so a field evaluates to the same bits with or without one; it saves the four hashes of each
+/// evaluation where a map is evaluated at many texels.
+fn noise_table(key: u64, cu: u32, cv: u32) -> Vec<f32> {
+    let rows = cv as usize + 2;
+    if cu as usize * rows > NOISE_TABLE_MAX {
+        return Vec::new();
+    }
+    (0..rows as u32)
+        .flat_map(|y| (0..cu).map(move |x| hash01(key, x, y)))
+        .collect()
+}
+
+fn value_noise(key: u64, table: &[f32], cu: u32, cv: u32, u: f32, v: f32) -> f32 {
     let x = wrap01(u) * cu as f32;
     let y = v.clamp(0.0, 1.0) * cv as f32;
     let x0 = (x as u32).min(cu - 1);
@@ -198,10 +230,22 @@ fn value_noise(key: u64, cu: u32, cv: u32, u: f32, v: f32) -> f32 {
     let fy = smooth((y - y0 as f32).clamp(0.0, 1.0));
     let x1 = (x0 + 1) % cu;
     let y1 = y0 + 1;
-    let a = hash01(key, x0, y0);
-    let b = hash01(key, x1, y0);
-    let c = hash01(key, x0, y1);
-    let d = hash01(key, x1, y1);
+    let (a, b, c, d) = if table.is_empty() {
+        (
+            hash01(key, x0, y0),
+            hash01(key, x1, y0),
+            hash01(key, x0, y1),
+            hash01(key, x1, y1),
+        )
+    } else {
+        let (r0, r1) = ((y0 * cu) as usize, (y1 * cu) as usize);
+        (
+            table[r0 + x0 as usize],
+            table[r0 + x1 as usize],
+            table[r1 + x0 as usize],
+            table[r1 + x1 as usize],
+        )
+    };
     let top = a + (b - a) * fx;
     let bot = c + (d - c) * fx;
     top + (bot - top) * fy
@@ -477,17 +521,19 @@ fn eval(node: &Node, u: f32, v: f32) -> f32 {
         Node::Noise {
             cells,
             keys,
+            tables,
             low,
             high,
         } => {
             let mut sum = 0.0;
             let mut amp = 1.0;
             let mut norm = 0.0;
-            for (o, &key) in keys.iter().enumerate() {
+            for (o, (&key, table)) in keys.iter().zip(tables).enumerate() {
                 let m = 1u32 << o;
                 sum += amp
                     * value_noise(
                         key,
+                        table,
                         cells[0].saturating_mul(m),
                         cells[1].saturating_mul(m),
                         u,
@@ -732,6 +778,54 @@ mod tests {
         });
         assert_eq!(b.eval(0.25, 0.5), 1.0);
         assert_eq!(b.eval(0.125, 0.5), 0.0);
+    }
+
+    #[test]
+    fn noise_tables_hold_exactly_the_hashes() {
+        // Every octave of a 5 × 3 noise fits a table; the table's reads are the hashes bit for
+        // bit, at lattice points, cell interiors, the seam and both `v` ends.
+        let Node::Noise {
+            cells,
+            keys,
+            tables,
+            ..
+        } = compile(
+            &Field::Noise {
+                cells_u: 5,
+                cells_v: 3,
+                octaves: 4,
+                low: 0.0,
+                high: 1.0,
+                salt: 9,
+            },
+            7,
+            &Limits::default(),
+        )
+        .unwrap()
+        else {
+            panic!("a noise node");
+        };
+        assert!(tables.iter().all(|t| !t.is_empty()));
+        let mut r = crate::rng::stream(3, "noise-table", 0);
+        let mut pts: Vec<(f32, f32)> = vec![(0.0, 0.0), (1.0, 1.0), (0.999_999, 0.5), (0.2, 1.0)];
+        pts.extend((0..500).map(|_| {
+            let u = crate::rng::unit_f32(&mut r) * 1.2 - 0.1;
+            (u, crate::rng::unit_f32(&mut r) * 1.2 - 0.1)
+        }));
+        for (o, (&key, table)) in keys.iter().zip(&tables).enumerate() {
+            let (cu, cv) = (cells[0] << o, cells[1] << o);
+            for &(u, v) in &pts {
+                let with = value_noise(key, table, cu, cv, u, v);
+                let without = value_noise(key, &[], cu, cv, u, v);
+                assert_eq!(
+                    with.to_bits(),
+                    without.to_bits(),
+                    "octave {o} at ({u}, {v})"
+                );
+            }
+        }
+        // Past the cap an octave is hashed.
+        assert!(noise_table(1, 1024, 1024).is_empty());
     }
 
     #[test]

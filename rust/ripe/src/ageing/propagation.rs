@@ -155,7 +155,8 @@ impl PSystem {
         let max_d = self.prop_distance;
         let ring = grid.ring(i);
         for (q, &j) in ring.iter().enumerate() {
-            if j == NONE || self.is_done(j) {
+            // Nothing reaches `j` before `t`: a texel queued by then cannot be lowered.
+            if j == NONE || self.is_done(j) || self.cells[j].t <= t {
                 continue;
             }
             let p = self.prop_weight(grid, j);
