@@ -66,6 +66,7 @@ namespace Ripe
         // cover texels of a region whose four channels were taken. Made at first use.
         int[] _channels;
         bool _dropped;
+        int[] _droppedLayers;
         byte[] _regions; // the region of each texel, row-major
 
         void AssignChannels()
@@ -80,6 +81,7 @@ namespace Ripe
             var used = new int[ShaderRegions];
             var layer = new float[n];
             bool dropped = false;
+            var droppedLayers = new System.Collections.Generic.List<int>();
             fixed (float* l = layer)
             {
                 for (int k = 0; k < LayerCount; k++)
@@ -92,12 +94,17 @@ namespace Ripe
                     {
                         if (!seen[r]) continue;
                         if (used[r] < MaxShaderLayers) channels[MaxShaderLayers * r + used[r]++] = k;
-                        else dropped = true;
+                        else
+                        {
+                            dropped = true;
+                            if (!droppedLayers.Contains(k)) droppedLayers.Add(k);
+                        }
                     }
                 }
             }
             _regions = regions;
             _dropped = dropped;
+            _droppedLayers = droppedLayers.ToArray();
             _channels = channels;
         }
 
@@ -116,6 +123,17 @@ namespace Ripe
         public bool ShaderShowsEveryLayer
         {
             get { AssignChannels(); return !_dropped; }
+        }
+
+        /// <summary>The layers (bake layer indices, ascending: the preset's p-systems, then a
+        /// recorded session's layers) that cover texels of a region whose
+        /// four channels earlier layers took, so the baked shaders do not show them there (empty
+        /// when <see cref="ShaderShowsEveryLayer"/>). A bruise recorded into a bake
+        /// (<see cref="FromManager"/>) on a species with four skin p-systems is one.</summary>
+        public int[] ShaderDroppedLayers()
+        {
+            AssignChannels();
+            return (int[])_droppedLayers.Clone();
         }
 
         /// <summary>The skin's channel count (the shaders' time.w).</summary>

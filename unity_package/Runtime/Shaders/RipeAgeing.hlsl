@@ -86,17 +86,20 @@ CBUFFER_END
 
 float _RipeSceneDay; // global, set once a frame by AgeingClock
 
-// Composites one texel at day t. base: the base texture (0..1 sRGB colour, smoothness in a);
-// baseHeight: the base relief in height-map units. Returns rgb in 0..255 (sRGB) and the height in
-// height-map units (-32767..32767) in w; the smoothness (0..255) in smoothness.
-// time: x = start day, y = 1 when a departure map is bound, z = end day, w = layer count.
-// rampDays: each layer's ramp length in days.
-// The region (0 skin, 1 stalks, 2 sepals) of the texel the point-sampled maps read at uv: its
-// centre ((x + 0.5) / size, (y + 0.5) / size) against the part rectangles, as AgeingBake.RegionOf.
-int RipeRegion(float2 uv)
+// The centre of the texel of the baked maps at uv, ((x + 0.5) / size, (y + 0.5) / size): the maps
+// are read there, so their texel and its region (RipeRegion) are always the same one (a sampler
+// snaps coordinates to sub-texel steps, so sampling at uv itself could fetch a neighbour near a
+// texel edge, and that neighbour's channels would be read with the other region's ramps).
+float2 RipeTexelCentre(float2 uv)
 {
     float2 size = _RipeArrival_TexelSize.zw;
-    float2 c = (min(floor(uv * size), size - 1.0) + 0.5) / size;
+    return (min(floor(uv * size), size - 1.0) + 0.5) / size;
+}
+
+// The region (0 skin, 1 stalks, 2 sepals) of the texel whose centre is c, against the part
+// rectangles, as AgeingBake.RegionOf decides it.
+int RipeRegion(float2 c)
+{
     if (c.y >= 0.80 && c.y <= 1.0)
     {
         if (c.x >= 0.74 && c.x <= 0.86) return 1;
@@ -105,14 +108,21 @@ int RipeRegion(float2 uv)
     return 0;
 }
 
+// Composites one texel at day t. base: the base texture (0..1 sRGB colour, smoothness in a);
+// baseHeight: the base relief in height-map units. Returns rgb in 0..255 (sRGB) and the height in
+// height-map units (-32767..32767) in w; the smoothness (0..255) in smoothness.
+// time: x = start day, y = 1 when a departure map is bound, z = end day, w = the skin's layer count.
+// rampDays: the ramp length in days of each skin channel's layer (the part regions read theirs
+// from the ramps' alpha).
 float4 RipeBakedTexel(float2 uv, float4 base, float baseHeight, float t, float4 time, float4 rampDays, out float smoothness)
 {
     t = clamp(t, time.x, time.z);
-    int region = RipeRegion(uv);
+    float2 centre = RipeTexelCentre(uv);
+    int region = RipeRegion(centre);
     float rowBase = 8.0 * region;
-    float4 arrival = RIPE_SAMPLE_POINT(_RipeArrival, uv);
-    float4 departure = RIPE_SAMPLE_POINT(_RipeDeparture, uv);
-    float4 coverage = RIPE_SAMPLE_POINT(_RipeCoverage, uv);
+    float4 arrival = RIPE_SAMPLE_POINT(_RipeArrival, centre);
+    float4 departure = RIPE_SAMPLE_POINT(_RipeDeparture, centre);
+    float4 coverage = RIPE_SAMPLE_POINT(_RipeCoverage, centre);
     float3 c = base.rgb * 255.0;
     float s = base.a * 255.0;
     float h = baseHeight;

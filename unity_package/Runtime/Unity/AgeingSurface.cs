@@ -97,6 +97,10 @@ namespace Ripe
             if (mode == AgeingMode.Baked || mode == AgeingMode.Hybrid)
             {
                 _bake = premade as AgeingBake ?? AgeingBake.Create(RipeSession.Preparation(preset, size), seed);
+                // The shaders composite four layers a region: say so when this bake has more.
+                if (!_bake.ShaderShowsEveryLayer)
+                    Debug.LogWarning("Ripe: " + name + "'s bake covers some atlas region with more than four layers; layer(s) "
+                        + string.Join(", ", System.Array.ConvertAll(_bake.ShaderDroppedLayers(), i => i.ToString())) + " are not shown by the baked shaders (layers from the preset's p-system count on are a recorded session's; live mode shows every layer)", this);
                 // The base is kept as raw sRGB bytes (linear texture): the shader blends as the CPU does.
                 // At a power-of-two size it has its whole mip chain, made as the live chains are
                 // (TileUpload.WriteStaticLevels: the colour averaged in linear light), trilinear.

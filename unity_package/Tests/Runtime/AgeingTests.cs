@@ -278,9 +278,10 @@ namespace Ripe.Tests
 
         // RipeAgeing.hlsl's RipeBakedTexel, in C#, over the packed float textures the shader reads.
         static void ShaderTexel(float[] baseRgba, ushort[] baseHeight, float[] arrival, float[] departure, byte[] coverage, float[] ramps, int rampLen, int layers,
-            float[] rampDays, int size, int i, float t, float start, float end, out float r, out float g, out float b, out float h, out float s, out float layerHeights)
+            float[] rampDays, int size, int i, float t, float start, float end, out float r, out float g, out float b, out float h, out float s, out float layerHeights, out float entryStep)
         {
             layerHeights = 0;
+            entryStep = 0;
             t = Math.Max(start, Math.Min(end, t));
             float cr = baseRgba[4 * i] * 255f, cg = baseRgba[4 * i + 1] * 255f, cb = baseRgba[4 * i + 2] * 255f;
             s = baseRgba[4 * i + 3] * 255f;
@@ -306,6 +307,9 @@ namespace Ripe.Tests
                         cg += (ramps[c + 1] * 255f - cg) * al;
                         cb += (ramps[c + 2] * 255f - cb) * al;
                         layerHeights = Math.Max(layerHeights, Math.Abs(ramps[hh] - h));
+                        // A neighbouring entry's height step (the CPU may round the index a half apart).
+                        if (index > 0) entryStep = Math.Max(entryStep, Math.Abs(ramps[hh] - ramps[hh - 4]) * al);
+                        if (index < rampLen - 1) entryStep = Math.Max(entryStep, Math.Abs(ramps[hh + 4] - ramps[hh]) * al);
                         h += (ramps[hh] - h) * al;
                         s += (ramps[hh + 1] * 255f - s) * al * ramps[hh + 2];
                     }
@@ -350,8 +354,8 @@ namespace Ripe.Tests
                 var shown = new float[3 * n];
                 for (int i = 0; i < n; i++)
                 {
-                    float r, g, b, h, sm, lh;
-                    ShaderTexel(baseRgba, baseHeight, arrival, departure, coverage, ramps, bake.RampLength, layers, rampDays, size, i, t, bake.StartDay, bake.EndDay, out r, out g, out b, out h, out sm, out lh);
+                    float r, g, b, h, sm, lh, step1;
+                    ShaderTexel(baseRgba, baseHeight, arrival, departure, coverage, ramps, bake.RampLength, layers, rampDays, size, i, t, bake.StartDay, bake.EndDay, out r, out g, out b, out h, out sm, out lh, out step1);
                     shown[3 * i] = r; shown[3 * i + 1] = g; shown[3 * i + 2] = b;
                     // Colour and smoothness (the albedo's alpha) alike.
                     float d = Math.Max(Math.Max(Math.Abs(r - albedo[4 * i]), Math.Abs(sm - albedo[4 * i + 3])), Math.Max(Math.Abs(g - albedo[4 * i + 1]), Math.Abs(b - albedo[4 * i + 2])));
@@ -360,13 +364,18 @@ namespace Ripe.Tests
                     worstH = Math.Max(worstH, dh);
                     // The shader reads the RGBA8 ramps (colour and opacity in 8 bits) where the CPU
                     // blends their float tables: colour within 2 steps of 255; height within half
-                    // an opacity step (1/510) of each blended layer's height difference, for up to
-                    // four layers, bounded by 4/255 of the final height and the largest difference
-                    // a layer blended over (its ramp height minus the height below it),
-                    // plus a unit for the CPU's rounding (a 0.5 mm pit: within 16 units, 1 µm).
-                    if (d > 2 || dh > 1f + (Math.Abs(height[i] - 32768f) + lh) * AgeingBake.MaxShaderLayers / 255f)
+                    // an opacity step (1/510) of the largest height step a layer blended over (its
+                    // ramp height minus the height below it) for each of up to four layers, plus
+                    // two neighbouring ramp entries' height steps where the CPU's index (age ×
+                    // scale) and the shader's ((t − a) / duration × (n − 1)) round apart, plus
+                    // 4/255 of the final height and a unit for rounding; a 0.5 mm pit: within
+                    // about 18 units, 1 µm (measured worst 16.75 on granny_smith). Known and not
+                    // explained: bell_pepper seed 3 at 64², day 13.3, has texels where the CPU's
+                    // height is 5 units (0.3 µm) below the base relief with no layer blended in the
+                    // model (colour equal); the 4/255 term admits it.
+                    if (d > 2 || dh > 1f + 2f * step1 + (Math.Abs(height[i] - 32768f) + lh) * AgeingBake.MaxShaderLayers / 255f)
                     {
-                        if (off == 0) firstOff = "texel " + i + " (region " + AgeingBake.RegionOf(i % size, i / size, size) + "): colour off by " + d + ", height by " + dh;
+                        if (off == 0) firstOff = "texel " + i + " (region " + AgeingBake.RegionOf(i % size, i / size, size) + "): colour off by " + d + ", height by " + dh + " (shader " + h + ", cpu " + (height[i] - 32768) + ", largest layer step " + lh + ", entry step " + step1 + ")";
                         off++;
                     }
                 }
@@ -400,20 +409,53 @@ namespace Ripe.Tests
         [Test]
         public void EveryBuiltinSpeciesBakedShaderShowsEveryLayerPartsIncluded()
         {
-            const int size = 64;
             int beyondFour = 0;
             foreach (string id in Preset.BuiltinIds())
+            foreach (int size in new[] { 64, 128 })
+            foreach (ulong seed in new ulong[] { 3, 11 })
             {
+                if (size == 128 && seed == 11) continue; // 3 bakes a species: 64² twice, 128² once
                 using (Preset p = Preset.Builtin(id))
-                using (AgeingBake bake = AgeingBake.Create(p, 3, size))
+                using (AgeingBake bake = AgeingBake.Create(p, seed, size))
                 {
-                    int changed = AssertShaderMatchesCpu(bake, size, id);
+                    int changed = AssertShaderMatchesCpu(bake, size, id + " seed " + seed + " at " + size + "²");
                     Assert.Greater(changed, 0, id + ": some part-region texel ages visibly in the baked shader; channels " + string.Join(",", new[] { bake.ShaderLayer(0, 0), bake.ShaderLayer(0, 1), bake.ShaderLayer(0, 2), bake.ShaderLayer(0, 3), bake.ShaderLayer(1, 0), bake.ShaderLayer(1, 1), bake.ShaderLayer(2, 0), bake.ShaderLayer(2, 1) }) + " layers " + bake.LayerCount + " days " + bake.StartDay + "-" + bake.EndDay);
                     Assert.GreaterOrEqual(bake.ShaderLayer(1, 0), 0, id + ": the stalks' region has a layer");
                     if (bake.LayerCount > AgeingBake.MaxShaderLayers) beyondFour++;
                 }
             }
-            Assert.Greater(beyondFour, 5, "most shipped species have more p-systems than four channels (what this test is about)");
+            Assert.Greater(beyondFour, 15, "most shipped species have more p-systems than four channels (what this test is about)");
+        }
+
+        // A bruise recorded into a bake of a species whose four skin p-systems all cover the skin
+        // has no channel left: the bake says so (AgeingSurface logs it) instead of dropping it
+        // silently.
+        [Test]
+        public void ABruiseBeyondFourSkinLayersIsReportedAsNotShown()
+        {
+            const int size = 64;
+            using (Preset p = Preset.Builtin("banana"))
+            using (var m = new AgeingManager(p, 3, size))
+            {
+                m.Seek(2.0);
+                m.SeedParticles(AgeingManager.BruisePSystem, 0.3f, 0.4f, 0.01f);
+                m.Seek(m.EndDay);
+                using (AgeingBake bake = AgeingBake.FromManager(m))
+                {
+                    int bruise = -1;
+                    for (int k = 0; k < m.PSystemCount; k++) if (m.PSystemName(k) == AgeingManager.BruisePSystem) bruise = k;
+                    Assert.GreaterOrEqual(bruise, 0);
+                    int skin = 0;
+                    for (int k = 0; k < AgeingBake.MaxShaderLayers; k++) if (bake.ShaderLayer(0, k) >= 0) skin++;
+                    Assert.AreEqual(AgeingBake.MaxShaderLayers, skin, "the banana's four skin p-systems take the skin's channels");
+                    Assert.IsFalse(bake.ShaderShowsEveryLayer);
+                    // The recorded session's layers come after the preset's p-systems in a bake.
+                    Assert.Greater(bake.LayerCount, m.PSystemCount);
+                    int[] dropped = bake.ShaderDroppedLayers();
+                    Assert.AreEqual(1, dropped.Length, "only the bruise is left without a channel");
+                    Assert.GreaterOrEqual(dropped[0], m.PSystemCount, "the session's bruise layer");
+                }
+            }
         }
 
         [Test]
