@@ -26,8 +26,9 @@
 //! fractal value noise over the texel positions of [`super::grid::Grid::pos`] (cells of
 //! [`roughness_cell_mm`]), which makes fronts lobed and irregular like real lesions. The noise
 //! is keyed by the p-system's index, not the item's seed ([`super::field::SharedNoise`]): the first
-//! item to reach a texel evaluates it and every later item reads it (a banana bake at 512²: 405 M
-//! instructions for the first item of a species, about 385 M for the next ones). The distance
+//! item to reach a texel evaluates it and every later item reads it (the banana fixture's bake
+//! at 512²: 475 M instructions for the first item of a species, about 453 M for the next ones,
+//! callgrind; 232 M before the exact start, the rim and the noise were added). The distance
 //! a front has gone is measured the same way with `g` as its only slow-down, so a spot stopped
 //! by `distance_mm` keeps its irregular outline. The paper's "m pixels per step" is whatever the front reaches in the step: every
 //! queued texel whose arrival falls in `(t0, t1]` is covered, in arrival order, so the covered set
