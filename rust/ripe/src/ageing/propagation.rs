@@ -28,7 +28,7 @@
 //! is keyed by the p-system's index, not the item's seed ([`super::field::SharedNoise`]): the first
 //! item to reach a texel evaluates it and every later item reads it (the banana fixture's bake
 //! at 512²: 475 M instructions for the first item of a species, about 453 M for the next ones,
-//! callgrind; 232 M before the exact start, the rim and the noise were added). The distance
+//! callgrind; 232 M for 4ab69c5's 8-neighbour Dijkstra with a per-texel hash). The distance
 //! a front has gone is measured the same way with `g` as its only slow-down, so a spot stopped
 //! by `distance_mm` keeps its irregular outline. The paper's "m pixels per step" is whatever the front reaches in the step: every
 //! queued texel whose arrival falls in `(t0, t1]` is covered, in arrival order, so the covered set
