@@ -749,3 +749,54 @@ fn parts_age_the_same_live_step_by_step_and_baked() {
         assert!(checked > 5, "{id}: {checked} checks");
     }
 }
+
+#[test]
+fn surface_patterns_are_validated_by_json_path() {
+    use ripe::stages::ageing::spec::{BaseTexture, SurfaceField};
+    let sp = presets::builtin("granny_smith").unwrap();
+    let mut spec = sp.ageing.clone();
+    let BaseTexture::Procedural { layers, .. } = &mut spec.base else {
+        panic!("granny_smith has a procedural base");
+    };
+    layers[0].surface = Some(SurfaceField::Noise {
+        cell_mm: 0.0,
+        octaves: 9,
+        low: 0.6,
+        high: 0.5,
+        salt: 0,
+    });
+    layers[1].surface = Some(SurfaceField::Speckles {
+        spacing_mm: 2.0,
+        density: 0.5,
+        radius_mm: 1.5,
+        salt: 0,
+    });
+    layers[2].surface = Some(SurfaceField::Product {
+        of: vec![SurfaceField::Streaks {
+            count: 0,
+            width_mm: f32::NAN,
+            jitter: 0.5,
+            breaks: 1.0,
+            fade_mm: -1.0,
+            salt: 0,
+        }],
+    });
+    let mut v = ripe::stages::validate::Validator::new();
+    v.field("ageing", |v| spec.validate(v, &ripe::Limits::default()));
+    let errs: Vec<String> = v.errors().iter().map(|e| e.to_string()).collect();
+    for path in [
+        "ageing.base.layers[0].surface.cell_mm:",
+        "ageing.base.layers[0].surface.octaves:",
+        "ageing.base.layers[0].surface.high:",
+        "ageing.base.layers[1].surface.radius_mm:",
+        "ageing.base.layers[2].surface.of[0].count:",
+        "ageing.base.layers[2].surface.of[0].width_mm:",
+        "ageing.base.layers[2].surface.of[0].breaks:",
+        "ageing.base.layers[2].surface.of[0].fade_mm:",
+    ] {
+        assert!(
+            errs.iter().any(|e| e.starts_with(path)),
+            "{path} in {errs:?}"
+        );
+    }
+}

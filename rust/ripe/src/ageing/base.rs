@@ -6,6 +6,12 @@
 //! texel centre. Noise in base layers is keyed by the field's `salt` only, so every item of a
 //! species shares its base texture (and a shader can share one base map).
 //!
+//! A layer's `surface` pattern ([`super::surface`]) multiplies its mask: it is evaluated at the
+//! texel's place on the surface in mm (turn around, distance along, radius), not at `(u, v)`,
+//! so lenticels, pores, streaks and rings keep their real size wherever the chart stretches.
+//! In a base with surface patterns the gutters (texels outside every chart and part region)
+//! copy the body's nearest texel instead of being painted.
+//!
 //! The material rides along: the skin's relief (`Σ height_mm × mask` over the layers: pores,
 //! lenticels, rings) becomes the day-0 height map, and its perceptual roughness (the base
 //! texture's `roughness`, each layer's blended over it with its mask) is stored as smoothness
@@ -28,6 +34,7 @@ use super::embedded::decode_png;
 use super::field::Compiled;
 use super::grid::Grid;
 use super::spec::{BaseLayer, BaseTexture, Field, PartPaint};
+use super::surface::{CompiledSurface, SurfacePoint};
 use crate::stages::atlas;
 
 /// Default base colour (sRGB) when a gradient has no keys.
@@ -76,14 +83,31 @@ pub fn render(
                 PartPainter::new(crate::PartKind::Stalk, &parts.stalk, 11, limits)?,
                 PartPainter::new(crate::PartKind::Calyx, &parts.calyx, 12, limits)?,
             ];
-            let compiled: Vec<(Compiled, &BaseLayer)> = layers
+            // The mean of each chart texel's longer side: which noises a lattice samples.
+            let (sum, count) = (0..n)
+                .filter(|&i| grid.chart[i] != super::grid::NO_CHART)
+                .fold((0.0f64, 0usize), |(s, c), i| {
+                    (s + f64::from(grid.edge[i][0].max(grid.edge[i][1])), c + 1)
+                });
+            let texel_mm = (sum / count.max(1) as f64) as f32;
+            let compiled: Vec<(Compiled, Option<CompiledSurface>, &BaseLayer)> = layers
                 .iter()
-                .map(|l| Ok((Compiled::new(&l.mask, 0, limits)?, l)))
+                .map(|l| {
+                    Ok((
+                        Compiled::new(&l.mask, 0, limits)?,
+                        l.surface
+                            .as_ref()
+                            .map(|f| CompiledSurface::for_grid(f, texel_mm, n)),
+                        l,
+                    ))
+                })
                 .collect::<Result<_, String>>()?;
+            let on_surface = compiled.iter().any(|c| c.1.is_some());
             let chans: Vec<Vec<[f32; 2]>> = (0..3)
                 .map(|c| gradient.iter().map(|k| [k.at, k.rgb[c]]).collect())
                 .collect();
             let s = grid.size as usize;
+            let mut gutters = Vec::new();
             for i in 0..n {
                 if grid.chart[i] == super::grid::NO_CHART {
                     let uv = [
@@ -96,8 +120,18 @@ pub fn render(
                         height[i] = encode_height(h * height_units_per_mm);
                         continue;
                     }
+                    if on_surface {
+                        // A gutter: painted below as a copy of the body's nearest texel.
+                        gutters.push(i);
+                        continue;
+                    }
                 }
                 let (u, v) = grid.local_uv(i);
+                let pt = if on_surface {
+                    SurfacePoint::at_texel(grid, i)
+                } else {
+                    SurfacePoint::new(0.0, 0.0, 0.0, 0)
+                };
                 let mut c = [0.0f32; 3];
                 for (ch, c) in c.iter_mut().enumerate() {
                     *c = if gradient.is_empty() {
@@ -107,10 +141,16 @@ pub fn render(
                     };
                 }
                 let (mut r, mut h) = (*roughness, 0.0f32);
-                for (mask, layer) in &compiled {
-                    let m = mask.eval(u, v);
+                for (mask, surface, layer) in &compiled {
+                    let mut m = mask.eval(u, v);
                     if m <= 0.0 {
                         continue;
+                    }
+                    if let Some(sf) = surface {
+                        m *= sf.eval_texel(grid, i, &pt);
+                        if m <= 0.0 {
+                            continue;
+                        }
                     }
                     let a = layer.opacity * m;
                     if a > 0.0 {
@@ -129,6 +169,15 @@ pub fn render(
                 }
                 o[3] = roughness_to_smoothness(r);
                 height[i] = encode_height(h * height_units_per_mm);
+            }
+            // Gutters repeat the body's edge (what filtering bleeds into them), at no cost.
+            let body = grid.charts[0];
+            for i in gutters {
+                let x = (i % s).clamp(body.x0 as usize, body.x1 as usize - 1);
+                let y = (i / s).clamp(body.y0 as usize, body.y1 as usize - 1);
+                let j = y * s + x;
+                out.copy_within(j * 4..j * 4 + 4, i * 4);
+                height[i] = height[j];
             }
         }
         BaseTexture::Png {

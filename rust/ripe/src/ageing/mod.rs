@@ -13,7 +13,7 @@
 //! ```
 //!
 //! One file per algorithm: [`embedded`] (base64 and PNG decoding), [`field`] (procedural and
-//! image sources), [`base`] (base texture),
+//! image sources), [`base`] (base texture), [`surface`] (base patterns in mm on the surface),
 //! [`grid`] (texel graph over the atlas, seams, metric), [`emission`], [`propagation`],
 //! [`maturation`] (ramps), [`composite`] (the blend), [`manager`], [`bake`].
 
@@ -33,6 +33,7 @@ pub mod queue;
 pub mod session;
 pub mod shelf;
 pub mod spec;
+pub mod surface;
 
 pub use bake::Bake;
 pub use manager::{Manager, Prepared, Rect};

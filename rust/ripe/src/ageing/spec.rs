@@ -311,6 +311,207 @@ pub struct BaseLayer {
     /// lenticels, a matt scar, a waxy patch; `[0, 1]`. Default value: none (gloss unchanged).
     #[serde(default)]
     pub roughness: Option<f32>,
+    /// A pattern painted on the surface in millimetres ([`SurfaceField`]), multiplying `mask`:
+    /// lenticels, pores, streaks and rings keep their real size and shape wherever the chart
+    /// stretches, and do not follow the chart's seams. Default value: none (the mask alone).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub surface: Option<SurfaceField>,
+}
+
+/// Largest length of a [`SurfaceField`] (a cell, a spacing, a width), in mm.
+pub const MAX_SURFACE_MM: f32 = 1000.0;
+
+/// A scalar pattern on the skin in millimetres, values in `[0, 1]`, for base layers
+/// ([`BaseLayer::surface`]). Each texel is placed on the surface of revolution recovered from
+/// the metric ([`super::grid::Grid::pos`]): its angle `θ` around the body, its distance `z` in
+/// mm along it from the chart's start (pole) and its radius `r` in mm, so a pattern has the same
+/// size in mm everywhere and closes around the body. Keyed by `salt` only (every item of a
+/// species shares its base texture).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum SurfaceField {
+    /// Fractal value noise over the surface (blush patches, mottling, fine relief), remapped by
+    /// a smooth step from `low` to `high`.
+    Noise {
+        /// Cell of the first octave in mm, `(0, MAX_SURFACE_MM]`.
+        cell_mm: f32,
+        /// Octaves, each twice as fine and half as strong, 1 to 4. Default value: 2.
+        #[serde(default = "two_octaves")]
+        octaves: u32,
+        /// Noise value mapped to 0, `[0, 1]`. Default value: 0.
+        #[serde(default)]
+        low: f32,
+        /// Noise value mapped to 1, `[0, 1]`, > `low`. Default value: 1.
+        #[serde(default = "one")]
+        high: f32,
+        /// Distinguishes surface fields of one preset. Default value: 0.
+        #[serde(default)]
+        salt: u32,
+    },
+    /// Round dots scattered over the surface (lenticels, oil-gland pores, rootlet scars): balls
+    /// on a jittered cubic lattice of `spacing_mm`, seen where the skin cuts them, with a soft
+    /// edge over their outer third.
+    Speckles {
+        /// Lattice spacing in mm, `(0, MAX_SURFACE_MM]`.
+        spacing_mm: f32,
+        /// Share of lattice cells holding a dot, `[0, 1]`.
+        density: f32,
+        /// Mean dot radius in mm (each dot 0.7–1.3 times it), `(0, spacing_mm / 2]`.
+        radius_mm: f32,
+        /// Distinguishes surface fields of one preset. Default value: 0.
+        #[serde(default)]
+        salt: u32,
+    },
+    /// Streaks running from pole to pole around the body (apple blush streaks): `count` of them
+    /// around, each `width_mm` wide on average, its position, width and waviness jittered and
+    /// its length broken by noise along `z`; they converge at the poles and fade there over
+    /// `fade_mm` of radius.
+    Streaks {
+        /// Number of streaks around, 1 to the texture-size limit.
+        count: u32,
+        /// Mean width in mm, `(0, MAX_SURFACE_MM]`.
+        width_mm: f32,
+        /// How far a streak's centre, width and waviness vary, `[0, 1]`. Default value: 0.6.
+        #[serde(default = "default_jitter")]
+        jitter: f32,
+        /// Share of each streak's length missing, `[0, 1)`. Default value: 0.3.
+        #[serde(default = "default_breaks")]
+        breaks: f32,
+        /// Radius in mm below which the streaks fade to nothing at the poles,
+        /// `[0, MAX_SURFACE_MM]` (0: no fade). Default value: 0.
+        #[serde(default)]
+        fade_mm: f32,
+        /// Distinguishes surface fields of one preset. Default value: 0.
+        #[serde(default)]
+        salt: u32,
+    },
+    /// Rings running around the body along its length (a carrot's annular rings), about
+    /// `spacing_mm` apart, each `width_mm` wide on average, jittered and wavy, broken around
+    /// by noise.
+    Rings {
+        /// Mean distance between rings in mm, `(0, MAX_SURFACE_MM]`.
+        spacing_mm: f32,
+        /// Mean width in mm, `(0, MAX_SURFACE_MM]`.
+        width_mm: f32,
+        /// How far a ring's position, width and waviness vary, `[0, 1]`. Default value: 0.6.
+        #[serde(default = "default_jitter")]
+        jitter: f32,
+        /// Share of each ring's circumference missing, `[0, 1)`. Default value: 0.3.
+        #[serde(default = "default_breaks")]
+        breaks: f32,
+        /// Distinguishes surface fields of one preset. Default value: 0.
+        #[serde(default)]
+        salt: u32,
+    },
+    /// The product of surface fields (a mask intersection).
+    Product {
+        /// The factors (at least one).
+        of: Vec<SurfaceField>,
+    },
+    /// The maximum of surface fields (a mask union).
+    Max {
+        /// The operands (at least one).
+        of: Vec<SurfaceField>,
+    },
+    /// `1 − field`.
+    Invert {
+        /// The field inverted.
+        of: Box<SurfaceField>,
+    },
+}
+
+fn two_octaves() -> u32 {
+    2
+}
+
+impl SurfaceField {
+    /// Checks the field's rules at the current path; `depth` is its nesting level.
+    pub fn validate(&self, v: &mut Validator, limits: &Limits, depth: usize) {
+        if depth > MAX_FIELD_DEPTH {
+            v.error(format!("fields nest deeper than {MAX_FIELD_DEPTH}"));
+            return;
+        }
+        let mm = |v: &mut Validator, x: f32| {
+            if v.finite(f64::from(x)) && !(x > 0.0 && x <= MAX_SURFACE_MM) {
+                v.error(format!("must be in (0, {MAX_SURFACE_MM}] mm (got {x})"));
+            }
+        };
+        match self {
+            SurfaceField::Noise {
+                cell_mm,
+                octaves,
+                low,
+                high,
+                ..
+            } => {
+                v.field("cell_mm", |v| mm(v, *cell_mm));
+                v.field("octaves", |v| v.count_in(u64::from(*octaves), 1, 4));
+                v.field("low", |v| unit(v, *low));
+                v.field("high", |v| {
+                    unit(v, *high);
+                    if high <= low {
+                        v.error(format!("must be > low ({low}) (got {high})"));
+                    }
+                });
+            }
+            SurfaceField::Speckles {
+                spacing_mm,
+                density,
+                radius_mm,
+                ..
+            } => {
+                v.field("spacing_mm", |v| mm(v, *spacing_mm));
+                v.field("density", |v| unit(v, *density));
+                v.field("radius_mm", |v| {
+                    if v.finite(f64::from(*radius_mm))
+                        && !(*radius_mm > 0.0 && *radius_mm <= spacing_mm * 0.5)
+                    {
+                        v.error(format!(
+                            "must be in (0, spacing_mm / 2 = {}] mm (got {radius_mm})",
+                            spacing_mm * 0.5
+                        ));
+                    }
+                });
+            }
+            SurfaceField::Streaks {
+                count,
+                width_mm,
+                jitter,
+                breaks,
+                fade_mm,
+                ..
+            } => {
+                v.field("count", |v| lattice(v, *count, limits));
+                v.field("width_mm", |v| mm(v, *width_mm));
+                v.field("jitter", |v| unit(v, *jitter));
+                v.field("breaks", |v| v.in_range(f64::from(*breaks), 0.0, 0.999));
+                v.field("fade_mm", |v| {
+                    v.in_range(f64::from(*fade_mm), 0.0, f64::from(MAX_SURFACE_MM))
+                });
+            }
+            SurfaceField::Rings {
+                spacing_mm,
+                width_mm,
+                jitter,
+                breaks,
+                ..
+            } => {
+                v.field("spacing_mm", |v| mm(v, *spacing_mm));
+                v.field("width_mm", |v| mm(v, *width_mm));
+                v.field("jitter", |v| unit(v, *jitter));
+                v.field("breaks", |v| v.in_range(f64::from(*breaks), 0.0, 0.999));
+            }
+            SurfaceField::Product { of } | SurfaceField::Max { of } => v.field("of", |v| {
+                if !v.length_in(of.len(), 1, MAX_KEYS) {
+                    return;
+                }
+                for (i, f) in of.iter().enumerate() {
+                    v.index(i, |v| f.validate(v, limits, depth + 1));
+                }
+            }),
+            SurfaceField::Invert { of } => v.field("of", |v| of.validate(v, limits, depth + 1)),
+        }
+    }
 }
 
 /// A scalar function of chart-local `(u, v)` with values in `[0, 1]`: a mask, a probability map
@@ -786,6 +987,9 @@ impl BaseTexture {
                             });
                             if let Some(r) = l.roughness {
                                 v.field("roughness", |v| unit(v, r));
+                            }
+                            if let Some(f) = &l.surface {
+                                v.field("surface", |v| f.validate(v, limits, 0));
                             }
                         });
                     }

@@ -1,0 +1,620 @@
+//! # Patterns painted on the surface in millimetres (base layers' [`SurfaceField`]s)
+//!
+//! Each texel of a chart stands for a point of the surface of revolution recovered from the
+//! metric ([`super::grid::Grid::pos`]): its angle `θ = 2π · local u` around the body, its
+//! distance `z` in mm from the chart's start along `v`, and its radius `r` in mm (the chart's
+//! width in texels times the texel's size around, over 2π). Patterns are functions of that
+//! point, so they keep their size in mm wherever the chart stretches and close around the body:
+//!
+//! * **noise**: fractal 3D lattice value noise (Perlin 1985, smoothstep interpolant) at
+//!   `(r cos θ, r sin θ, z) / cell`;
+//! * **speckles**: balls on a jittered cubic lattice (Worley 1996's cell scattering, one ball a
+//!   cell at most), seen where the skin cuts them; a ball's centre lies in the middle 60 % of its
+//!   cell and its radius is at most 0.65 cells, so only the 8 cells on the point's side can reach
+//!   it;
+//! * **streaks**: meridians at jittered angles, wavy and broken along `z` by 1D value noise,
+//!   `width_mm` wide across (their angular width grows as `r` shrinks, so they merge and fade at
+//!   the poles, as an apple's do);
+//! * **rings**: parallels at jittered `z`, wavy by 3D noise, broken around by noise.
+//!
+//! Every lattice value is a fixed integer hash ([`crate::rng::mix64`]) of the key and the cell.
+
+use crate::rng::mix64;
+
+use super::field::value_noise3;
+use super::grid::Grid;
+use super::spec::SurfaceField;
+
+/// A texel's place on the surface: its point in mm (charts set 1 m apart along `x`), its angle
+/// around the body, its distance along it and its radius, in mm.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SurfacePoint {
+    /// `(r cos θ + chart offset, r sin θ, z)` in mm.
+    pub p: [f32; 3],
+    /// Angle around the body in turns, `[0, 1)`.
+    pub turn: f32,
+    /// Distance along the body from the chart's start, in mm.
+    pub z: f32,
+    /// Radius of the body at the texel, in mm.
+    pub r: f32,
+}
+
+impl SurfacePoint {
+    /// Where texel `i` of `grid` lies on the surface of revolution recovered from the metric
+    /// ([`Grid::pos`]): its turn (chart-local `u`) around the body, its radius (the chart's width
+    /// in texels times the texel's size around, over 2π) and its distance along the body. A
+    /// texel outside every chart (a gutter) takes the body chart's width.
+    pub fn at_texel(grid: &Grid, i: usize) -> SurfacePoint {
+        let (u, _) = grid.local_uv(i);
+        let c = grid.chart[i];
+        let chart = if c == super::grid::NO_CHART { 0 } else { c };
+        let t = grid.charts[usize::from(chart)];
+        let w = (t.x1 - t.x0) as f32;
+        let r = w * grid.mm_u(i) / std::f32::consts::TAU;
+        SurfacePoint::new(u, r, grid.pos[i][2], chart)
+    }
+
+    /// The point at `turn` (local `u`) with radius `r` and distance `z` on chart `chart`.
+    pub fn new(turn: f32, r: f32, z: f32, chart: u8) -> SurfacePoint {
+        let (s, c) = libm::sincosf(std::f32::consts::TAU * turn);
+        SurfacePoint {
+            p: [r * c + f32::from(chart) * 1000.0, r * s, z],
+            turn,
+            z,
+            r,
+        }
+    }
+}
+
+/// A surface field ready to evaluate: keyed by its salts.
+#[derive(Debug, Clone)]
+pub struct CompiledSurface {
+    node: Node,
+}
+
+#[derive(Debug, Clone)]
+enum Node {
+    Noise {
+        inv_cell: f32,
+        keys: Vec<u64>,
+        low: f32,
+        high: f32,
+        /// Where the noise is smooth over many texels: sampled on a lattice (see [`Lattice`]).
+        lattice: Option<Lattice>,
+    },
+    Speckles {
+        inv_spacing: f32,
+        density: f32,
+        radius: f32,
+        key: u64,
+    },
+    Streaks {
+        count: u32,
+        width_mm: f32,
+        jitter: f32,
+        breaks: f32,
+        fade_mm: f32,
+        key: u64,
+    },
+    Rings {
+        spacing_mm: f32,
+        width_mm: f32,
+        jitter: f32,
+        breaks: f32,
+        key: u64,
+    },
+    Product(Vec<Node>),
+    Max(Vec<Node>),
+    Invert(Box<Node>),
+}
+
+/// A noise of cells at least [`LATTICE_MIN_CELLS`] texels wide, evaluated exactly at the texels
+/// of a lattice `step` texels apart within each chart (the last block of a row closes on the
+/// chart's first column, as `u` wraps) and bilinearly interpolated between them, as the fronts'
+/// roughness noise is ([`super::field::SharedNoise`]): a blush 45 mm across costs a 64th of its
+/// noise evaluations. The lattice values are filled on first use.
+#[derive(Debug, Clone)]
+struct Lattice {
+    step: u32,
+    values: std::cell::RefCell<Vec<f32>>,
+}
+
+/// A noise cell at least this many texels wide is sampled on a [`Lattice`].
+pub const LATTICE_MIN_CELLS: f32 = 24.0;
+
+impl CompiledSurface {
+    /// Compiles a validated surface field, evaluated exactly everywhere.
+    pub fn new(field: &SurfaceField) -> CompiledSurface {
+        CompiledSurface {
+            node: compile(field, None),
+        }
+    }
+
+    /// Compiles a validated surface field for the texels of a grid of `texels` texels about
+    /// `texel_mm` wide: noise cells of at least [`LATTICE_MIN_CELLS`] texels are sampled on a
+    /// lattice of about 8 samples a cell (at most 8 texels apart) when evaluated with
+    /// [`CompiledSurface::eval_texel`].
+    pub fn for_grid(field: &SurfaceField, texel_mm: f32, texels: usize) -> CompiledSurface {
+        CompiledSurface {
+            node: compile(field, Some((texel_mm, texels))),
+        }
+    }
+
+    /// The value at `pt`, in `[0, 1]`.
+    pub fn eval(&self, pt: &SurfacePoint) -> f32 {
+        eval(&self.node, pt, None).clamp(0.0, 1.0)
+    }
+
+    /// The value at texel `i` of `grid`, whose point is `pt` ([`SurfacePoint::at_texel`]), in
+    /// `[0, 1]`: lattice noises interpolated, everything else exact.
+    pub fn eval_texel(&self, grid: &Grid, i: usize, pt: &SurfacePoint) -> f32 {
+        eval(&self.node, pt, Some((grid, i))).clamp(0.0, 1.0)
+    }
+}
+
+fn key_of(salt: u32, purpose: u64) -> u64 {
+    mix64(mix64(u64::from(salt) ^ purpose) ^ 0x7375_7266)
+}
+
+fn compile(f: &SurfaceField, grid: Option<(f32, usize)>) -> Node {
+    match f {
+        SurfaceField::Noise {
+            cell_mm,
+            octaves,
+            low,
+            high,
+            salt,
+        } => {
+            let key = key_of(*salt, 1);
+            let lattice = grid.and_then(|(texel_mm, texels)| {
+                let cells = cell_mm / texel_mm.max(1e-6);
+                (cells >= LATTICE_MIN_CELLS).then(|| Lattice {
+                    step: ((cells / 8.0) as u32).clamp(1, 8),
+                    values: std::cell::RefCell::new(vec![f32::NAN; texels]),
+                })
+            });
+            Node::Noise {
+                inv_cell: 1.0 / cell_mm,
+                keys: (0..*octaves).map(|o| mix64(key ^ u64::from(o))).collect(),
+                low: *low,
+                high: *high,
+                lattice,
+            }
+        }
+        SurfaceField::Speckles {
+            spacing_mm,
+            density,
+            radius_mm,
+            salt,
+        } => Node::Speckles {
+            inv_spacing: 1.0 / spacing_mm,
+            density: *density,
+            radius: radius_mm / spacing_mm,
+            key: key_of(*salt, 2),
+        },
+        SurfaceField::Streaks {
+            count,
+            width_mm,
+            jitter,
+            breaks,
+            fade_mm,
+            salt,
+        } => Node::Streaks {
+            count: (*count).max(1),
+            width_mm: *width_mm,
+            jitter: *jitter,
+            breaks: *breaks,
+            fade_mm: *fade_mm,
+            key: key_of(*salt, 3),
+        },
+        SurfaceField::Rings {
+            spacing_mm,
+            width_mm,
+            jitter,
+            breaks,
+            salt,
+        } => Node::Rings {
+            spacing_mm: *spacing_mm,
+            width_mm: *width_mm,
+            jitter: *jitter,
+            breaks: *breaks,
+            key: key_of(*salt, 4),
+        },
+        SurfaceField::Product { of } => {
+            Node::Product(of.iter().map(|f| compile(f, grid)).collect())
+        }
+        SurfaceField::Max { of } => Node::Max(of.iter().map(|f| compile(f, grid)).collect()),
+        SurfaceField::Invert { of } => Node::Invert(Box::new(compile(of, grid))),
+    }
+}
+
+fn smooth(t: f32) -> f32 {
+    let t = t.clamp(0.0, 1.0);
+    t * t * (3.0 - 2.0 * t)
+}
+
+/// The top 24 bits of a hash as a value in `[0, 1)`.
+fn unit24(h: u64) -> f32 {
+    ((h >> 40) as i32) as f32 * (1.0 / 16_777_216.0)
+}
+
+/// A lattice value in `[0, 1)` for 1D cell `(k, i)` (`k` a streak or ring, `i` along it).
+fn hash2(key: u64, k: i64, i: i64) -> f32 {
+    unit24(mix64(key ^ mix64((k as u64) << 32 ^ i as u64)))
+}
+
+/// 1D value noise along `t` of lattice `(key, k)`, in `[0, 1)`.
+fn noise1(key: u64, k: i64, t: f32) -> f32 {
+    let i = t.floor();
+    let f = smooth(t - i);
+    let a = hash2(key, k, i as i64);
+    let b = hash2(key, k, i as i64 + 1);
+    a + (b - a) * f
+}
+
+/// The fractal noise at `p`, remapped.
+fn noise(inv_cell: f32, keys: &[u64], low: f32, high: f32, p: [f32; 3]) -> f32 {
+    let (mut sum, mut amp, mut norm, mut scale) = (0.0f32, 1.0f32, 0.0f32, inv_cell);
+    for (o, &key) in keys.iter().enumerate() {
+        let off = 17.0 * o as f32;
+        let q = p.map(|x| x * scale + off);
+        sum += amp * value_noise3(key, q);
+        norm += amp;
+        amp *= 0.5;
+        scale *= 2.0;
+    }
+    smooth((sum / norm - low) / (high - low))
+}
+
+/// A lattice noise at texel `i`: exact at lattice texels, bilinear between (see [`Lattice`]).
+fn lattice_noise(l: &Lattice, grid: &Grid, i: usize, exact: impl Fn(&SurfacePoint) -> f32) -> f32 {
+    let c = grid.chart[i];
+    let b = l.step;
+    let mut values = l.values.borrow_mut();
+    let mut at = |k: usize| {
+        let v = values[k];
+        if v.is_nan() {
+            let v = exact(&SurfacePoint::at_texel(grid, k));
+            values[k] = v;
+            v
+        } else {
+            v
+        }
+    };
+    if b == 1 || c == super::grid::NO_CHART {
+        return at(i);
+    }
+    let t = grid.charts[usize::from(c)];
+    let s = grid.size as usize;
+    let (x, y) = ((i % s) as u32, (i / s) as u32);
+    let (x0, y0) = (x - (x - t.x0) % b, y - (y - t.y0) % b);
+    let bw = b.min(t.x1 - x0);
+    let bh = b.min(t.y1 - 1 - y0);
+    let x1 = if x0 + bw >= t.x1 { t.x0 } else { x0 + bw };
+    let i00 = y0 as usize * s + x0 as usize;
+    let i10 = y0 as usize * s + x1 as usize;
+    let fx = (x - x0) as f32 / bw as f32;
+    let lo = {
+        let a = at(i00);
+        a + (at(i10) - a) * fx
+    };
+    if bh == 0 || y == y0 {
+        return lo;
+    }
+    let fy = (y - y0) as f32 / bh as f32;
+    let (i01, i11) = (i00 + bh as usize * s, i10 + bh as usize * s);
+    let a = at(i01);
+    let hi = a + (at(i11) - a) * fx;
+    lo + (hi - lo) * fy
+}
+
+fn eval(node: &Node, pt: &SurfacePoint, texel: Option<(&Grid, usize)>) -> f32 {
+    match node {
+        Node::Noise {
+            inv_cell,
+            keys,
+            low,
+            high,
+            lattice,
+        } => match (lattice, texel) {
+            (Some(l), Some((grid, i))) => {
+                lattice_noise(l, grid, i, |q| noise(*inv_cell, keys, *low, *high, q.p))
+            }
+            _ => noise(*inv_cell, keys, *low, *high, pt.p),
+        },
+        Node::Speckles {
+            inv_spacing,
+            density,
+            radius,
+            key,
+        } => speckles(pt, *inv_spacing, *density, *radius, *key),
+        Node::Streaks {
+            count,
+            width_mm,
+            jitter,
+            breaks,
+            fade_mm,
+            key,
+        } => {
+            let s = streaks(pt, *count, *width_mm, *jitter, *breaks, *key);
+            if *fade_mm > 0.0 {
+                s * smooth(pt.r / fade_mm)
+            } else {
+                s
+            }
+        }
+        Node::Rings {
+            spacing_mm,
+            width_mm,
+            jitter,
+            breaks,
+            key,
+        } => rings(pt, *spacing_mm, *width_mm, *jitter, *breaks, *key),
+        Node::Product(of) => {
+            // Factors after a zero cannot change the product (they are in `[0, 1]`): skipping
+            // them saves the noise under a streak pattern's gaps.
+            let mut x = 1.0f32;
+            for n in of {
+                x *= eval(n, pt, texel);
+                if x <= 0.0 {
+                    return 0.0;
+                }
+            }
+            x
+        }
+        Node::Max(of) => of.iter().map(|n| eval(n, pt, texel)).fold(0.0, f32::max),
+        Node::Invert(of) => 1.0 - eval(of, pt, texel).clamp(0.0, 1.0),
+    }
+}
+
+/// The ball of lattice cell `g`, if it has one: its centre and radius in cells (`radius` is the
+/// mean). One hash a cell: 12 bits for the draw against `density`, 12 for each coordinate of
+/// the centre (in the middle 60 % of the cell) and 12 for the radius (0.7–1.3 times the mean).
+#[inline]
+fn cell_dot(key: u64, g: [i32; 3], density: f32, radius: f32) -> Option<([f32; 3], f32)> {
+    let h = mix64(
+        key ^ mix64((g[0] as u32 as u64) << 32 | u64::from(g[1] as u32))
+            ^ u64::from(g[2] as u32) << 17,
+    );
+    let part = |k: u32| ((h >> (52 - 12 * k)) & 0xfff) as f32 * (1.0 / 4096.0);
+    if part(0) >= density {
+        return None;
+    }
+    let centre = [0, 1, 2].map(|a| g[a] as f32 + 0.2 + 0.6 * part(a as u32 + 1));
+    Some((centre, radius * (0.7 + 0.6 * part(4))))
+}
+
+/// Balls on a jittered lattice of unit cells (`radius` in cells), at `pt.p · inv_spacing`.
+fn speckles(pt: &SurfacePoint, inv_spacing: f32, density: f32, radius: f32, key: u64) -> f32 {
+    let q = pt.p.map(|x| x * inv_spacing);
+    let c = q.map(|x| x.floor());
+    // The neighbour on the point's side along each axis (the other side is out of reach).
+    let side = [0, 1, 2].map(|a| if q[a] - c[a] < 0.5 { -1 } else { 1 });
+    let c = c.map(|x| x as i32);
+    let mut best = 0.0f32;
+    for m in 0..8u32 {
+        let g = [0, 1, 2].map(|a| c[a] + if m >> a & 1 == 1 { side[a] } else { 0 });
+        let Some((centre, r)) = cell_dot(key, g, density, radius) else {
+            continue;
+        };
+        let d2: f32 = (0..3)
+            .map(|a| (q[a] - centre[a]) * (q[a] - centre[a]))
+            .sum();
+        if d2 >= r * r {
+            continue;
+        }
+        best = best.max(((r - d2.sqrt()) / (r * 0.33)).clamp(0.0, 1.0));
+    }
+    best
+}
+
+/// Meridional streaks (see the module doc).
+fn streaks(
+    pt: &SurfacePoint,
+    count: u32,
+    width_mm: f32,
+    jitter: f32,
+    breaks: f32,
+    key: u64,
+) -> f32 {
+    let n = i64::from(count);
+    let x = pt.turn * count as f32;
+    let k0 = x.floor() as i64;
+    // Millimetres per period around at this radius.
+    let period_mm = std::f32::consts::TAU * pt.r.max(1e-3) / count as f32;
+    let mut best = 0.0f32;
+    for dk in -1..=1i64 {
+        let kk = k0 + dk;
+        let k = kk.rem_euclid(n);
+        let h = |s: u64| hash2(key ^ s, k, 0x5eed);
+        let w = width_mm * (1.0 + (h(2) - 0.5) * 1.6 * jitter) * 0.5;
+        let straight = kk as f32 + 0.5 + (h(1) - 0.5) * jitter;
+        // The wave moves a streak by at most half the jitter: farther, it cannot reach.
+        if ((x - straight).abs() - 0.5 * jitter) * period_mm >= w {
+            continue;
+        }
+        // Waviness over 15–40 mm of length, in periods (so streaks still meet at the poles).
+        let wave = (noise1(key ^ 11, k, pt.z / (15.0 + 25.0 * h(4))) - 0.5) * jitter;
+        let centre = straight + wave;
+        let d = (x - centre).abs() * period_mm;
+        let across = smooth(1.0 - d / w.max(1e-4));
+        if across <= 0.0 {
+            continue;
+        }
+        // Breaks every 8–20 mm of length.
+        let gap = noise1(key ^ 13, k, pt.z / (8.0 + 12.0 * h(3)) + 7.0 * h(5));
+        let along = smooth((gap - breaks) / 0.15 + 0.5);
+        best = best.max(across * along * (0.6 + 0.4 * h(6)));
+    }
+    best
+}
+
+/// Rings around the body along its length (see the module doc).
+fn rings(
+    pt: &SurfacePoint,
+    spacing_mm: f32,
+    width_mm: f32,
+    jitter: f32,
+    breaks: f32,
+    key: u64,
+) -> f32 {
+    let wob_cell = 1.0 / (3.0 * spacing_mm);
+    let wobble = (value_noise3(key ^ 7, pt.p.map(|x| x * wob_cell)) - 0.5) * jitter * spacing_mm;
+    let y = (pt.z + wobble) / spacing_mm;
+    let k0 = y.floor() as i64;
+    let around = pt.p.map(|x| x / (2.0 * spacing_mm).max(2.0));
+    let mut best = 0.0f32;
+    for dk in -1..=1i64 {
+        let k = k0 + dk;
+        let h = |s: u64| hash2(key ^ s, k, 0x7269);
+        let centre = k as f32 + 0.5 + (h(1) - 0.5) * jitter * 0.8;
+        let w = width_mm * (1.0 + (h(2) - 0.5) * jitter) * 0.5 / spacing_mm;
+        let across = smooth(1.0 - (y - centre).abs() / w.max(1e-4));
+        if across <= 0.0 {
+            continue;
+        }
+        let gap = value_noise3(key ^ (k as u64).wrapping_mul(0x9e37_79b9), around);
+        let along = smooth((gap - breaks) / 0.15 + 0.5);
+        best = best.max(across * along * (0.6 + 0.4 * h(3)));
+    }
+    best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn speck(spacing: f32, radius: f32) -> CompiledSurface {
+        CompiledSurface::new(&SurfaceField::Speckles {
+            spacing_mm: spacing,
+            density: 1.0,
+            radius_mm: radius,
+            salt: 3,
+        })
+    }
+
+    #[test]
+    fn speckles_keep_their_size_in_mm_whatever_the_radius_of_the_body() {
+        // Dots 0.4 mm across on a 2 mm lattice: the lit share of a band of skin is the same on
+        // a body of radius 10 mm and of 40 mm (a chart pattern would shrink or grow with it).
+        let f = speck(2.0, 0.4);
+        let share = |r: f32| {
+            let (mut lit, mut n) = (0, 0);
+            for i in 0..400 {
+                for j in 0..400 {
+                    let pt = SurfacePoint::new(i as f32 / 400.0, r, j as f32 * 0.05, 0);
+                    lit += usize::from(f.eval(&pt) > 0.5);
+                    n += 1;
+                }
+            }
+            lit as f32 / n as f32
+        };
+        let (a, b) = (share(10.0), share(40.0));
+        assert!(a > 0.01 && b > 0.01, "{a} {b}");
+        assert!(
+            (a / b - 1.0).abs() < 0.25,
+            "share {a} at r 10 mm, {b} at r 40 mm"
+        );
+    }
+
+    #[test]
+    fn the_8_cell_search_finds_every_dot() {
+        // Against a search of all 27 cells around the point.
+        let (spacing, radius) = (1.0, 0.5);
+        let f = speck(spacing, radius);
+        let key = match &f.node {
+            Node::Speckles { key, .. } => *key,
+            _ => unreachable!(),
+        };
+        for i in 0..5000 {
+            let t = i as f32 * 0.618_034;
+            let pt = SurfacePoint::new(t.fract(), 5.0 + (t * 0.37).fract(), t * 0.011, 0);
+            let q = pt.p;
+            let c = q.map(|x| x.floor() as i32);
+            let mut best = 0.0f32;
+            for dz in -1..=1 {
+                for dy in -1..=1 {
+                    for dx in -1..=1 {
+                        let g = [c[0] + dx, c[1] + dy, c[2] + dz];
+                        if let Some((centre, r)) = cell_dot(key, g, 1.0, radius) {
+                            let d2: f32 = (0..3)
+                                .map(|a| (q[a] - centre[a]) * (q[a] - centre[a]))
+                                .sum();
+                            best = best.max(((r - d2.sqrt()) / (r * 0.33)).clamp(0.0, 1.0));
+                        }
+                    }
+                }
+            }
+            assert_eq!(f.eval(&pt), best, "at {q:?}");
+        }
+    }
+
+    #[test]
+    fn streaks_run_along_the_body_and_fade_at_the_poles() {
+        let f = CompiledSurface::new(&SurfaceField::Streaks {
+            count: 40,
+            width_mm: 1.5,
+            jitter: 0.6,
+            breaks: 0.0,
+            fade_mm: 10.0,
+            salt: 1,
+        });
+        // Along a meridian the value changes slowly; around a parallel it alternates.
+        let around: Vec<f32> = (0..2000)
+            .map(|i| f.eval(&SurfacePoint::new(i as f32 / 2000.0, 35.0, 40.0, 0)))
+            .collect();
+        let crossings = around
+            .windows(2)
+            .filter(|w| (w[0] > 0.5) != (w[1] > 0.5))
+            .count();
+        assert!(crossings >= 40, "{crossings} edges around");
+        let pole = (0..2000)
+            .map(|i| f.eval(&SurfacePoint::new(i as f32 / 2000.0, 0.5, 1.0, 0)))
+            .fold(0.0f32, f32::max);
+        assert!(pole < 0.01, "streaks fade at the pole: {pole}");
+    }
+
+    #[test]
+    fn a_lattice_noise_stays_close_to_the_exact_one() {
+        // A 40 mm noise on 0.5 mm texels: 80 texels a cell, sampled every 8 and interpolated,
+        // across the u seam and to the charts' last rows.
+        let grid = Grid::new(&crate::atlas::SurfaceMetric::uniform(128, 0.5, 0.5)).unwrap();
+        let field = SurfaceField::Noise {
+            cell_mm: 40.0,
+            octaves: 2,
+            low: 0.0,
+            high: 1.0,
+            salt: 9,
+        };
+        let exact = CompiledSurface::new(&field);
+        let fast = CompiledSurface::for_grid(&field, 0.5, grid.len());
+        assert!(matches!(&fast.node, Node::Noise { lattice: Some(l), .. } if l.step == 8));
+        let mut worst = 0.0f32;
+        for i in (0..grid.len()).filter(|&i| grid.chart[i] != crate::stages::ageing::grid::NO_CHART)
+        {
+            let pt = SurfacePoint::at_texel(&grid, i);
+            worst = worst.max((fast.eval_texel(&grid, i, &pt) - exact.eval(&pt)).abs());
+        }
+        assert!(worst < 0.03, "lattice error {worst}");
+    }
+
+    #[test]
+    fn rings_run_around_the_body() {
+        let f = CompiledSurface::new(&SurfaceField::Rings {
+            spacing_mm: 3.0,
+            width_mm: 0.8,
+            jitter: 0.3,
+            breaks: 0.0,
+            salt: 2,
+        });
+        let along: Vec<f32> = (0..3000)
+            .map(|i| f.eval(&SurfacePoint::new(0.3, 12.0, i as f32 * 0.05, 0)))
+            .collect();
+        let crossings = along
+            .windows(2)
+            .filter(|w| (w[0] > 0.5) != (w[1] > 0.5))
+            .count();
+        // 150 mm at about 3 mm: some 50 rings, two edges each.
+        assert!((60..=140).contains(&crossings), "{crossings} edges along");
+    }
+}
