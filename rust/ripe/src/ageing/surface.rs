@@ -11,7 +11,7 @@
 //! * **speckles**: balls on a jittered cubic lattice (Worley 1996's cell scattering, one ball a
 //!   cell at most), seen where the skin cuts them; a ball's centre lies in the middle 60 % of its
 //!   cell and its radius is at most 0.65 cells, so only the 8 cells on the point's side can reach
-//!   it;
+//!   it; a neighbour whose shared face lies farther than the largest ball can reach is skipped unhashed;
 //! * **streaks**: meridians at jittered angles, wavy and broken along `z` by 1D value noise,
 //!   `width_mm` wide across (their angular width grows as `r` shrinks, so they merge and fade at
 //!   the poles, as an apple's do);
@@ -390,9 +390,23 @@ fn speckles(pt: &SurfacePoint, inv_spacing: f32, density: f32, radius: f32, key:
     let c = q.map(|x| x.floor());
     // The neighbour on the point's side along each axis (the other side is out of reach).
     let side = [0, 1, 2].map(|a| if q[a] - c[a] < 0.5 { -1 } else { 1 });
+    // How near a ball of the neighbour along each axis can come: the shared face's distance
+    // plus the 0.2 cell its centre keeps from the face.
+    let gap = [0, 1, 2].map(|a| {
+        let f = q[a] - c[a];
+        (if side[a] < 0 { f } else { 1.0 - f }) + 0.2
+    });
+    let reach = radius * 1.3;
     let c = c.map(|x| x as i32);
     let mut best = 0.0f32;
     for m in 0..8u32 {
+        let near: f32 = (0..3)
+            .filter(|&a| m >> a & 1 == 1)
+            .map(|a| gap[a] * gap[a])
+            .sum();
+        if near >= reach * reach {
+            continue;
+        }
         let g = [0, 1, 2].map(|a| c[a] + if m >> a & 1 == 1 { side[a] } else { 0 });
         let Some((centre, r)) = cell_dot(key, g, density, radius) else {
             continue;
