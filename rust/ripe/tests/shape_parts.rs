@@ -282,3 +282,66 @@ fn bad_parts_are_rejected_at_their_paths() {
     }));
     assert!(msg.contains("shape.parts[0].radius_mm.max"), "{msg}");
 }
+
+/// Signed height of `p` above the skin of `lod`: along the normal of the nearest skin vertex.
+fn height_above_skin(lod: &Mesh, skin_vertices: &[usize], p: Vec3) -> f32 {
+    let nearest = skin_vertices
+        .iter()
+        .copied()
+        .min_by(|&a, &b| {
+            p.distance_squared(v3(lod.positions[a]))
+                .total_cmp(&p.distance_squared(v3(lod.positions[b])))
+        })
+        .expect("a skin");
+    (p - v3(lod.positions[nearest])).dot(v3(lod.normals[nearest]))
+}
+
+/// Sepals lie on the skin, not on the swept tube under it: the metaball skin stands 2-4 mm off
+/// the tube (most at the bottom of a basin), which buried the apples' and the pear's 3-5 mm
+/// sepals whole (issue 10: invisible in the pole close-ups). On LOD 0 of every species with a
+/// calyx, at least 60 % of each sepal's vertices (its underside lies on the curved skin) are
+/// above the skin and each sepal's tip
+/// stands at least 1 mm out of it.
+#[test]
+fn sepals_stand_on_the_skin() {
+    for id in presets::ids() {
+        let species = presets::builtin(id).expect("preset");
+        if !species
+            .shape
+            .parts
+            .iter()
+            .any(|p| matches!(p, PartSpec::Calyx(_)))
+        {
+            continue;
+        }
+        for seed in [0u64, 1] {
+            let v = generate(&species, seed, 0.0).expect("generate");
+            let lod = &v.lods[0];
+            let mut skin: Vec<usize> = lod.indices[..lod.skin_index_count()]
+                .iter()
+                .map(|&i| i as usize)
+                .collect();
+            skin.sort_unstable();
+            skin.dedup();
+            for p in lod.parts.iter().filter(|p| p.kind == PartKind::Calyx) {
+                let range =
+                    &lod.indices[p.first_index as usize..(p.first_index + p.index_count) as usize];
+                let mut verts: Vec<usize> = range.iter().map(|&i| i as usize).collect();
+                verts.sort_unstable();
+                verts.dedup();
+                let h: Vec<f32> = verts
+                    .iter()
+                    .map(|&i| height_above_skin(lod, &skin, v3(lod.positions[i])))
+                    .collect();
+                let above = h.iter().filter(|&&x| x > 0.0).count();
+                let top = h.iter().copied().fold(f32::MIN, f32::max);
+                assert!(
+                    above * 5 >= verts.len() * 3 && top >= 1e-3,
+                    "{id} seed {seed}: {above} of {} sepal vertices above the skin, tip {:.2} mm",
+                    verts.len(),
+                    top * 1e3
+                );
+            }
+        }
+    }
+}

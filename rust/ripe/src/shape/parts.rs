@@ -12,9 +12,12 @@
 //!   and flare (or narrow) to `tip_scale` over the last fifth. Several stalks (a carrot's crown)
 //!   stand on a ring of radius `spread`, each leaning outward.
 //! * **Sepals** follow the skin: the centre line walks the body tube's meridian from the pole at
-//!   the sepal's azimuth (through the cavity when there is one), lifted off the surface by half a
-//!   thickness plus a margin, and curls away from it by `curl` towards the tip. The section is a
-//!   flat ellipse, widest at a third of the length and closing to a point.
+//!   the sepal's azimuth (through the cavity when there is one), is shifted along the end's axis
+//!   onto the skin itself (the median over its rings of the first crossing of that axis with the
+//!   LOD's skin triangles, Möller and Trumbore's ray–triangle test, 1997: the metaball skin
+//!   stands 2–4 mm off the tube, most at the bottom of a basin, which buried an apple's 3–5 mm
+//!   sepals whole), lies half a thickness above it and curls away from it by `curl` towards the tip. The section is a flat
+//!   ellipse, widest at a third of the length and closing to a point.
 //! * Every instance is one closed, outward, 2-manifold tube of sphere topology: `m` vertices a
 //!   ring plus a duplicated seam column, a fan at each end. UVs: `u` around the section, `v` from
 //!   base (0) to tip (1), inside the kind's atlas region ([`crate::atlas::part_rect`]).
@@ -90,7 +93,15 @@ impl Detail {
 
 /// Builds every part instance of the skeleton at `detail`, in preset order (a part with `count`
 /// instances gives `count` meshes).
-pub fn build_parts(skel: &Skeleton, body: &Tube, detail: Detail) -> Result<Vec<PartMesh>> {
+///
+/// `skin` is the LOD's skin (positions and triangle indices) that sepals lie on; an empty one
+/// leaves them on the body tube.
+pub fn build_parts(
+    skel: &Skeleton,
+    body: &Tube,
+    detail: Detail,
+    skin: (&[[f32; 3]], &[u32]),
+) -> Result<Vec<PartMesh>> {
     let mut out = Vec::new();
     for part in &skel.parts {
         match *part {
@@ -136,9 +147,11 @@ pub fn build_parts(skel: &Skeleton, body: &Tube, detail: Detail) -> Result<Vec<P
                 if !detail.sepals {
                     continue;
                 }
+                let near = SkinPatch::around(skin, body.end_pole(end).0, start + length + 0.02);
                 for k in 0..count {
                     let u = (phase / std::f32::consts::TAU + k as f32 / count as f32).fract();
-                    let rings = sepal_rings(body, end, u, length, width, thickness, curl, start);
+                    let rings =
+                        sepal_rings(body, &near, end, u, length, width, thickness, curl, start);
                     out.push(tube_mesh(&rings, 6, PartKind::Calyx)?);
                 }
             }
@@ -199,6 +212,7 @@ fn stalk_rings(
 #[allow(clippy::too_many_arguments)]
 fn sepal_rings(
     body: &Tube,
+    skin: &SkinPatch,
     end: usize,
     u: f32,
     length: f32,
@@ -214,20 +228,37 @@ fn sepal_rings(
     };
     let n = 8usize;
     let du = 1e-3f32;
+    // The point on the tube, the meridian direction and the outward normal at fraction `f`.
+    let place = |f: f32| {
+        let d = start + length * f;
+        let v = v_at(d);
+        let p = body.point(u, v);
+        let along = (body.point(u, v_at(d + 5e-4)) - body.point(u, v_at((d - 5e-4).max(0.0))))
+            .normalize_or(Vec3::Y);
+        let around = body.point(u + du, v) - body.point(u - du, v);
+        // The sweep's e_u × e_v points outwards; `along` runs with v at the start, against it
+        // at the end.
+        let e_v = if end == 0 { along } else { -along };
+        (p, along, around, around.cross(e_v).normalize_or(Vec3::Y))
+    };
+    // One shift for the whole sepal, along the end's axis: the median over its rings of how far
+    // the skin lies above the tube that way. A rigid shift keeps the sepal's tube as regular as
+    // on the tube; offsets along the normals of a basin narrower than the offset crossed and
+    // turned sepals inside out.
+    let axis = body.end_pole(end).1;
+    let mut heights: Vec<f32> = (0..=n)
+        .map(|i| {
+            let (p, _, _, _) = place(i as f32 / n as f32);
+            skin.height(p, axis)
+        })
+        .collect();
+    heights.sort_by(f32::total_cmp);
+    let shift = axis * heights[n / 2];
     (0..=n)
         .map(|i| {
             let f = i as f32 / n as f32;
-            let d = start + length * f;
-            let v = v_at(d);
-            let p = body.point(u, v);
-            let along = (body.point(u, v_at(d + 5e-4)) - body.point(u, v_at((d - 5e-4).max(0.0))))
-                .normalize_or(Vec3::Y);
-            let around = body.point(u + du, v) - body.point(u - du, v);
-            // The sweep's e_u × e_v points outwards; `along` runs with v at the start, against it
-            // at the end.
-            let e_v = if end == 0 { along } else { -along };
-            let normal = around.cross(e_v).normalize_or(Vec3::Y);
-            let lift = 0.5 * thickness + 3e-4 + 0.5 * length * libm::sinf(curl) * f * f * f;
+            let (p, along, around, normal) = place(f);
+            let lift = 0.5 * thickness + 1e-4 + 0.5 * length * libm::sinf(curl) * f * f * f;
             // Widest at a third, closing to a narrow tip.
             let w = width
                 * 0.5
@@ -236,7 +267,7 @@ fn sepal_rings(
             let t = (along + normal * (1.5 * libm::sinf(curl) * f * f)).normalize_or(along);
             let side = normal.cross(t).normalize_or(around.normalize_or(Vec3::X));
             Ring {
-                centre: p + normal * lift,
+                centre: p + shift + normal * lift,
                 t,
                 n: side,
                 b: t.cross(side),
@@ -245,6 +276,74 @@ fn sepal_rings(
             }
         })
         .collect()
+}
+
+/// The skin triangles near a part, for finding where the skin lies above the body tube.
+struct SkinPatch {
+    triangles: Vec<[Vec3; 3]>,
+}
+
+impl SkinPatch {
+    /// The triangles of `skin` with a corner within `radius` of `centre`.
+    fn around(skin: (&[[f32; 3]], &[u32]), centre: Vec3, radius: f32) -> SkinPatch {
+        let (positions, indices) = skin;
+        let at = |i: u32| {
+            positions
+                .get(i as usize)
+                .map_or(Vec3::splat(f32::INFINITY), |p| Vec3::from(*p))
+        };
+        let triangles = indices
+            .chunks_exact(3)
+            .map(|t| [at(t[0]), at(t[1]), at(t[2])])
+            .filter(|t| t.iter().any(|p| p.distance(centre) <= radius))
+            .collect();
+        SkinPatch { triangles }
+    }
+
+    /// How far along the unit `normal` from `p` the skin lies: the nearest crossing of the ray
+    /// with a patch triangle, in either direction, preferring the outward one (0 when there is
+    /// none).
+    fn height(&self, p: Vec3, normal: Vec3) -> f32 {
+        let (mut out, mut back) = (f32::INFINITY, f32::NEG_INFINITY);
+        for t in &self.triangles {
+            if let Some(h) = ray_triangle(p, normal, t) {
+                if h >= 0.0 {
+                    out = out.min(h);
+                } else {
+                    back = back.max(h);
+                }
+            }
+        }
+        if out.is_finite() {
+            out
+        } else if back.is_finite() {
+            back
+        } else {
+            0.0
+        }
+    }
+}
+
+/// Möller–Trumbore: the signed distance along `d` from `o` to triangle `t`, if the line meets it.
+fn ray_triangle(o: Vec3, d: Vec3, t: &[Vec3; 3]) -> Option<f32> {
+    let (e1, e2) = (t[1] - t[0], t[2] - t[0]);
+    let q = d.cross(e2);
+    let det = e1.dot(q);
+    if det.abs() < 1e-14 {
+        return None;
+    }
+    let inv = 1.0 / det;
+    let s = o - t[0];
+    let u = s.dot(q) * inv;
+    if !(0.0..=1.0).contains(&u) {
+        return None;
+    }
+    let r = s.cross(e1);
+    let v = d.dot(r) * inv;
+    if v < 0.0 || u + v > 1.0 {
+        return None;
+    }
+    Some(e2.dot(r) * inv)
 }
 
 fn smoothstep(a: f32, b: f32, x: f32) -> f32 {

@@ -195,7 +195,8 @@ fn add_parts(lods: &mut [crate::Mesh], spec: &ShapeSpec, skel: &Skeleton) -> Res
     let body = Tube::new(skel, 0)?;
     for (k, lod) in lods.iter_mut().enumerate() {
         let target = spec.mesh.lod_triangles.get(k).copied().unwrap_or(0);
-        let meshes = parts::build_parts(skel, &body, parts::Detail::for_lod(k, target))?;
+        let skin = (lod.positions.as_slice(), lod.indices.as_slice());
+        let meshes = parts::build_parts(skel, &body, parts::Detail::for_lod(k, target), skin)?;
         parts::append_parts(lod, &meshes);
     }
     Ok(())
