@@ -800,3 +800,50 @@ fn surface_patterns_are_validated_by_json_path() {
         );
     }
 }
+
+#[test]
+fn a_part_p_system_covers_nothing_after_its_end() {
+    // Part texels are queued at their own onsets; one whose onset falls at or after the
+    // p-system's end is never covered, as a front stops at the end (before: every onset was
+    // covered, however late).
+    let mut sp = presets::builtin("beefsteak_tomato").unwrap();
+    let k = sp
+        .ageing
+        .psystems
+        .iter()
+        .position(|p| p.part.is_some())
+        .expect("the tomato has a part p-system");
+    let start = sp.ageing.psystems[k]
+        .start_days
+        .unwrap_or(sp.ageing.start_days);
+    {
+        let p = &mut sp.ageing.psystems[k];
+        let part = p.part.as_mut().unwrap();
+        part.spread_days = 10.0;
+        part.jitter_days = 0.0;
+        p.end_days = Some(start + 5.0);
+    }
+    let size = 64u32;
+    let bake = Bake::new(&sp, 3, size).unwrap();
+    let arrival = bake
+        .arrival_map(k)
+        .expect("the part layer has an arrival map");
+    let covered: Vec<f32> = arrival.iter().copied().filter(|a| a.is_finite()).collect();
+    assert!(!covered.is_empty(), "the region's first half is covered");
+    let end = start + 5.0;
+    assert!(
+        covered.iter().all(|&a| a < end),
+        "a part texel covered at {} after the end {end}",
+        covered.iter().cloned().fold(f32::MIN, f32::max)
+    );
+    let region = part_texels(
+        size,
+        sp.ageing.psystems[k].part.as_ref().unwrap().region.kind(),
+    );
+    assert!(
+        covered.len() < region.len() * 3 / 4,
+        "about half the region's onsets fall before the end: {} of {}",
+        covered.len(),
+        region.len()
+    );
+}

@@ -187,13 +187,20 @@ impl PSystem {
             })
         });
         let start = p.start_days.unwrap_or(spec.start_days).max(spec.start_days);
+        let end = p.end_days.unwrap_or(spec.end_days);
+        // A part texel whose onset falls at or after the p-system's end is never covered, as a
+        // front stops at the end (propagation's `spread_from`).
         let part_onsets = match &p.part {
-            Some(part) => part_onsets(part, start, grid, mix64(key ^ 5), limits)?,
+            Some(part) => {
+                let mut o = part_onsets(part, start, grid, mix64(key ^ 5), limits)?;
+                o.retain(|&(t, _)| t < end);
+                o
+            }
             None => Vec::new(),
         };
         Ok(PSystem {
             start,
-            end: p.end_days.unwrap_or(spec.end_days),
+            end,
             initial: p.initial_particles,
             initial_done: false,
             part_onsets,
