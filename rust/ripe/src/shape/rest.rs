@@ -14,6 +14,10 @@
 //!     h(d) = max_v (v − c) · d
 //! ```
 //!
+//! The vertices of calyx parts (sepals) are left out of the maximum: they bend under the fruit's
+//! weight, so a fruit rests on its skin and stalks (an apple whose dried sepals stand a little
+//! out of its eye still stands on its calyx ring).
+//!
 //! Equilibria are the local minima of `h` on the sphere. Two poses are offered:
 //!
 //! * [`rest_pose`], **placed**: the item is set down upright (its generated frame, stalk end up)
@@ -118,9 +122,29 @@ impl Body {
             )));
         }
         let centroid = moment / volume;
+        // Sepals (dried in an apple's eye, leafy on a tomato) bend under the fruit's weight: the
+        // fruit rests on its skin and stalks, so calyx vertices are no support points.
+        let mut soft = vec![false; p.len()];
+        for part in mesh
+            .parts
+            .iter()
+            .filter(|q| q.kind == crate::PartKind::Calyx)
+        {
+            let (a, n) = (part.first_index as usize, part.index_count as usize);
+            for &i in mesh.indices.get(a..a + n).unwrap_or(&[]) {
+                if let Some(s) = soft.get_mut(i as usize) {
+                    *s = true;
+                }
+            }
+        }
         Ok(Body {
             centroid,
-            rel: p.iter().map(|&v| v - centroid).collect(),
+            rel: p
+                .iter()
+                .zip(&soft)
+                .filter(|(_, s)| !**s)
+                .map(|(&v, _)| v - centroid)
+                .collect(),
         })
     }
 
