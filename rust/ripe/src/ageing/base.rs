@@ -202,6 +202,20 @@ pub fn render(
 }
 
 /// Paints one part kind's atlas region.
+/// The fibre noise of a part region (24 cells around the part, 3 along): what its paint streaks
+/// along ([`PartPainter`]) and what staggers its ageing onsets
+/// ([`super::psystem::part_onsets`]), each with its own key.
+pub(crate) fn part_fibres(salt: u32) -> Field {
+    Field::Noise {
+        cells_u: 24,
+        cells_v: 3,
+        octaves: 2,
+        low: 0.0,
+        high: 1.0,
+        salt,
+    }
+}
+
 struct PartPainter<'a> {
     rect: atlas::ChartRect,
     paint: &'a PartPaint,
@@ -216,14 +230,7 @@ impl<'a> PartPainter<'a> {
         salt: u32,
         limits: &Limits,
     ) -> Result<Self, String> {
-        let fibres = Field::Noise {
-            cells_u: 24,
-            cells_v: 3,
-            octaves: 2,
-            low: 0.0,
-            high: 1.0,
-            salt,
-        };
+        let fibres = part_fibres(salt);
         Ok(PartPainter {
             rect: atlas::part_rect(kind),
             paint,

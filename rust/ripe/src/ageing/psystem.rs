@@ -22,7 +22,7 @@ use crate::rng::{self, ChaCha8Rng, mix64};
 use super::field::Compiled;
 use super::grid::Grid;
 use super::queue::{RadixHeap, from_ord_bits, ord_bits};
-use super::spec::{AgeingSpec, Field, PSystemSpec, PartAgeing, PartEnd};
+use super::spec::{AgeingSpec, PSystemSpec, PartAgeing, PartEnd};
 use crate::stages::atlas;
 
 /// A transition resolved to an index.
@@ -363,15 +363,7 @@ pub(crate) fn part_onsets(
     key: u64,
     limits: &Limits,
 ) -> Result<Vec<(f32, u32)>, String> {
-    let fibres = Field::Noise {
-        cells_u: 24,
-        cells_v: 3,
-        octaves: 2,
-        low: 0.0,
-        high: 1.0,
-        salt: 0,
-    };
-    let noise = Compiled::new(&fibres, key, limits)?;
+    let noise = Compiled::new(&super::base::part_fibres(0), key, limits)?;
     let rect = atlas::part_rect(part.region.kind());
     let s = grid.size as usize;
     let span = |a: f32, b: f32| {
