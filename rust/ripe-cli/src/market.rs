@@ -1,8 +1,8 @@
 //! `ripe market`: the main job. A small virtual market with no arguments: several species, each
 //! standard (deformity 0) and misshapen, at the start, middle and end of their ageing, laid out
 //! on a shelf (one shelf board per species, items side by side, each in its rest pose, set down
-//! upright and let go, so bananas and carrots lie on their sides, then turned by a seeded yaw);
-//! written as one glTF scene with one node per item and their textures, a manifest (JSON, CSV),
+//! upright and let go, so bananas and carrots lie on their sides, then turned about +Y: a lying
+//! item along the board, the others by a seeded yaw); written as one glTF scene with one node per item and their textures, a manifest (JSON, CSV),
 //! and a contact-sheet preview drawn by `ripe render`'s rasterizer.
 
 use std::path::PathBuf;
@@ -195,23 +195,17 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     let idx_of: Vec<Vec<usize>> = (0..species.len())
         .map(|si| (0..plan.len()).filter(|&i| plan[i].species == si).collect())
         .collect();
-    let yaw_of = |i: usize| {
-        rng::unit_f32(&mut rng::stream(plan[i].seed, "market.yaw", 0)) * std::f32::consts::TAU
-    };
     // Each item as it rests: set down upright and let go (bananas and carrots fall onto their
-    // sides, the others stand), then turned by its yaw about +Y; the bounds of its LOD 0 so
-    // placed, so no item reaches into its neighbour or the uprights.
+    // sides, the others stand), then turned about +Y (`shelf_rotation`: a lying item along the
+    // board); the bounds of its LOD 0 so placed, so no item reaches into its neighbour or the
+    // uprights.
     let rests = variants
         .iter()
         .map(|v| ripe::stages::shape::rest::rest_pose(&v.lods[0]))
         .collect::<Result<Vec<_>, _>>()?;
     let placed: Vec<([f32; 4], [f32; 3], [f32; 3])> = (0..plan.len())
         .map(|i| {
-            let yaw = yaw_of(i);
-            let q = quat_mul(
-                [0.0, libm::sinf(yaw / 2.0), 0.0, libm::cosf(yaw / 2.0)],
-                rests[i].rotation,
-            );
+            let q = shelf_rotation(&variants[i].lods[0], rests[i].rotation, plan[i].seed);
             let (mut lo, mut hi) = ([f32::MAX; 3], [f32::MIN; 3]);
             for &p in &variants[i].lods[0].positions {
                 let r = quat_rotate(q, p);
@@ -398,6 +392,57 @@ fn label(s: &ripe::Species, p: &Planned) -> String {
     )
 }
 
+/// Footprint elongation (ratio of the principal axes' RMS spreads) from which a rested item
+/// counts as lying along its length: laid along the board rather than at a random yaw.
+pub const LYING_ELONGATION: f32 = 1.5;
+/// Largest turn, in degrees, of a lying item away from the board's length.
+pub const LYING_JITTER_DEG: f32 = 12.0;
+
+/// The rotation of an item on the shelf: its rest pose `rest`, then a turn about +Y drawn from
+/// the stream `market.yaw` of its seed. A round or upright item (its rested footprint less than
+/// [`LYING_ELONGATION`] times longer than wide) gets any yaw; a lying one (a banana, a carrot, a
+/// pear that fell over) is laid along the board, its long axis within [`LYING_JITTER_DEG`] of
+/// +X and its ends either way round, as a shelf-stacker lays them side by side. (A random yaw
+/// left carrot seed 50 and a fallen pear, seed 42, pointing at the shopper: seen end-on, a
+/// carrot was a disc and the pear a round apple.)
+fn shelf_rotation(mesh: &Mesh, rest: [f32; 4], seed: u64) -> [f32; 4] {
+    let u = rng::unit_f32(&mut rng::stream(seed, "market.yaw", 0));
+    // Second moments of the rested vertices across +Y.
+    let pts: Vec<[f32; 3]> = mesh
+        .positions
+        .iter()
+        .map(|&p| quat_rotate(rest, p))
+        .collect();
+    let n = pts.len().max(1) as f64;
+    let (mx, mz) = pts.iter().fold((0.0f64, 0.0f64), |(a, b), p| {
+        (a + f64::from(p[0]) / n, b + f64::from(p[2]) / n)
+    });
+    let (mut sxx, mut szz, mut sxz) = (0.0f64, 0.0f64, 0.0f64);
+    for p in &pts {
+        let (x, z) = (f64::from(p[0]) - mx, f64::from(p[2]) - mz);
+        sxx += x * x / n;
+        szz += z * z / n;
+        sxz += x * z / n;
+    }
+    let half_tr = 0.5 * (sxx + szz);
+    let disc = libm::sqrt((0.25 * (sxx - szz) * (sxx - szz) + sxz * sxz).max(0.0));
+    let (l1, l2) = (half_tr + disc, (half_tr - disc).max(0.0));
+    let e = f64::from(LYING_ELONGATION);
+    let yaw = if l1 > 0.0 && l1 >= e * e * l2 {
+        // The long axis at angle α = atan2(z, x); a turn by α about +Y takes it onto +X.
+        let alpha = 0.5 * libm::atan2(2.0 * sxz, sxx - szz) as f32;
+        let flip = if u < 0.5 { 0.0 } else { std::f32::consts::PI };
+        let jitter = ((2.0 * u).fract() - 0.5) * 2.0 * LYING_JITTER_DEG.to_radians();
+        alpha + flip + jitter
+    } else {
+        u * std::f32::consts::TAU
+    };
+    quat_mul(
+        [0.0, libm::sinf(yaw / 2.0), 0.0, libm::cosf(yaw / 2.0)],
+        rest,
+    )
+}
+
 /// Hamilton product `a · b` of quaternions (x, y, z, w): `b` applied first.
 fn quat_mul(a: [f32; 4], b: [f32; 4]) -> [f32; 4] {
     let [ax, ay, az, aw] = a;
@@ -423,4 +468,80 @@ fn quat_rotate(q: [f32; 4], p: [f32; 3]) -> [f32; 3] {
         p[1] + w * t[1] + (z * t[0] - x * t[2]),
         p[2] + w * t[2] + (x * t[1] - y * t[0]),
     ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// How much of a placed item's longest horizontal extent a shopper in front of the board
+    /// (looking along −Z) sees: its extent along +X over its longest extent across +Y.
+    fn seen_length(mesh: &Mesh, q: [f32; 4]) -> f32 {
+        let pts: Vec<[f32; 3]> = mesh.positions.iter().map(|&p| quat_rotate(q, p)).collect();
+        let extent = |a: f32| {
+            let (c, s) = (libm::cosf(a), libm::sinf(a));
+            let proj = |p: &[f32; 3]| p[0] * c + p[2] * s;
+            let lo = pts.iter().map(proj).fold(f32::MAX, f32::min);
+            let hi = pts.iter().map(proj).fold(f32::MIN, f32::max);
+            hi - lo
+        };
+        let longest = (0..360)
+            .map(|k| extent((k as f32 * 0.5).to_radians()))
+            .fold(0.0f32, f32::max);
+        extent(0.0) / longest
+    }
+
+    #[test]
+    fn lying_items_are_laid_along_the_board() {
+        // The market's own items that lay end-on to the shopper (carrot seed 50 at deformity 0,
+        // banana seed 46 and pear seed 42 at 0.8), and more lying carrots and bananas.
+        let mut cases = vec![("carrot", 50, 0.0), ("banana", 46, 0.8), ("pear", 42, 0.8)];
+        for seed in 0..6 {
+            cases.push(("carrot", seed, 0.8));
+            cases.push(("banana", seed, 0.0));
+        }
+        for (id, seed, deformity) in cases {
+            let s = ripe::presets::builtin(id).unwrap();
+            let v = ripe::generate(&s, seed, deformity).unwrap();
+            let m = &v.lods[0];
+            let rest = ripe::stages::shape::rest::rest_pose(m).unwrap();
+            assert!(rest.down[1] > -0.9, "{id} {seed} lies: {rest:?}");
+            let seen = seen_length(m, shelf_rotation(m, rest.rotation, seed));
+            assert!(
+                seen >= 0.9,
+                "{id} seed {seed} d {deformity}: the shopper sees {:.0} % of its length",
+                seen * 100.0
+            );
+        }
+    }
+
+    #[test]
+    fn upright_items_keep_a_seeded_yaw() {
+        // Round items keep any yaw: over seeds the turn is spread, not all along +X.
+        let s = ripe::presets::builtin("granny_smith").unwrap();
+        let mut yaws = Vec::new();
+        for seed in 0..6u64 {
+            let v = ripe::generate(&s, seed, 0.0).unwrap();
+            let m = &v.lods[0];
+            let rest = ripe::stages::shape::rest::rest_pose(m).unwrap();
+            let q = shelf_rotation(m, rest.rotation, seed);
+            let expect =
+                rng::unit_f32(&mut rng::stream(seed, "market.yaw", 0)) * std::f32::consts::TAU;
+            let turn = quat_mul(
+                q,
+                [
+                    -rest.rotation[0],
+                    -rest.rotation[1],
+                    -rest.rotation[2],
+                    rest.rotation[3],
+                ],
+            );
+            yaws.push(2.0 * libm::atan2f(turn[1], turn[3]));
+            let got = yaws[yaws.len() - 1].rem_euclid(std::f32::consts::TAU);
+            assert!(
+                (got - expect).abs() < 1e-3,
+                "seed {seed}: yaw {got} != {expect}"
+            );
+        }
+    }
 }
