@@ -221,7 +221,7 @@ static class SpawnBench
                 PresetHash = preset.Hash, Seed = seeds[i], Deformity = defs[i], Mesh = bakedMesh,
                 RestRotation = rest, RestedBounds = ProduceItem.RotatedBounds(bakedMesh, rest),
                 Albedo = new Texture2D(8, 8, TextureFormat.RGBA32, false, true), Arrival = new Texture2D(8, 8, TextureFormat.RGBAHalf, false, true),
-                Departure = new Texture2D(8, 8, TextureFormat.RGBAHalf, false, true), Coverage = new Texture2D(8, 8, TextureFormat.RGBA32, false, true), Ramps = new Texture2D(8, 8, TextureFormat.RGBAFloat, false, true),
+                Departure = new Texture2D(8, 8, TextureFormat.RGBAHalf, false, true), Coverage = new Texture2D(8, 8, TextureFormat.RGBA32, false, true), Ramps = new Texture2D(8, BakedTextures.RampRows, TextureFormat.RGBAFloat, false, true),
                 Time = new Vector4(0f, 1f, 20f, 2f), RampDays = new Vector4(1f, 1f, 1f, 1f), HeightScaleMm = 1f,
             });
             foreach (ProduceMesh m in lods[i]) m.Dispose();
@@ -238,6 +238,11 @@ static class SpawnBench
             fromBake.Spawn();
             baked.Add(sw.Elapsed.TotalSeconds);
             if (StandIn.MeshesCreated != meshes) { Console.WriteLine("spawn bench: the baked spawn made meshes"); return 1; }
+            // Every item shows its bake's maps: a bake the policy refuses (BakeUsePolicy) falls back
+            // to native maps, which is a generated spawn, not this measure.
+            for (int i = 0; i < fromBake.Items.Count; i++)
+                if (!fromBake.Items[i].FromBake || fromBake.Items[i].Surface.Albedo != bakes[i].Albedo)
+                { Console.WriteLine("spawn bench: slot {0} of the baked spawn did not use its bake's maps", i); return 1; }
         }
         Console.WriteLine("spawn bench: from a bake (baked mode, no native call): median {0:F4} s, runs {1} (goal ≤ 0.2 s)",
             Median(new List<double>(baked)), string.Join(" ", baked.ConvertAll(x => x.ToString("F4"))));
