@@ -1,7 +1,9 @@
 // Spawning and live-upload benchmark of the Unity layer on Mono (printed, never a timed test),
 // through the behaving stand-in (tests/unity_stub) and the real native library:
-//   1. a 200-item shelf spawned generated (ShelfSpawner.Spawn: one native batch per species with
-//      every LOD, shared ageing preparation, live managers, first whole upload);
+//   1. a 200-item shelf spawned generated (ShelfSpawner.Spawn: every LOD of an item from one
+//      native generation, live managers from the species' shared preparation, both on worker
+//      threads while the main thread builds the Unity objects and uploads the first textures),
+//      with where the time went (ShelfSpawner.LastSpawnTimes);
 //   2. the same shelf spawned from a layout's bake (baked mesh and maps: no native call);
 //   3. live ageing frames: bytes sent to the GPU per frame by the tile upload (TileUpload).
 //
@@ -76,6 +78,7 @@ static class SpawnBench
         var generated = new List<double>();
         var generatedCpu = new List<double>();
         ShelfSpawner live = null;
+        var phases = new List<SpawnTimes>();
         for (int r = 0; r < runs; r++)
         {
             if (live != null) { UnityEngine.Object.Destroy(live.gameObject); StandIn.FlushDestroyed(); }
@@ -85,6 +88,7 @@ static class SpawnBench
             live.Spawn();
             generated.Add(sw.Elapsed.TotalSeconds);
             generatedCpu.Add(Cpu() - cpu0);
+            phases.Add(live.LastSpawnTimes);
         }
         {
             // Where the time goes: the native parts alone, on the same seeds.
@@ -111,6 +115,11 @@ static class SpawnBench
         Console.WriteLine("spawn bench: generated (live, first upload included): median {0:F3} s wall, runs {1} (goal ≤ 2 s on 2 cores); CPU time median {2:F3} s over all threads, so ≥ {3:F3} s wall on 2 free cores; machine load average {4}",
             Median(new List<double>(generated)), string.Join(" ", generated.ConvertAll(x => x.ToString("F3"))),
             Median(new List<double>(generatedCpu)), Median(new List<double>(generatedCpu)) / 2, LoadAverage());
+        // Where the spawn's time went (ShelfSpawner.LastSpawnTimes), per item, medians over the runs:
+        // thread clocks, so a thread waiting for a core counts.
+        Func<Func<SpawnTimes, double>, double> per = get => 1e3 * Median(phases.ConvertAll(t => get(t) / Math.Max(1, t.Generated)));
+        Console.WriteLine("spawn bench: generated, per item (thread clocks, medians): workers ({0} threads) meshes {1:F1} ms, ageing (manager made and sought to day {2}) {3:F1} ms, rest pose, bounds and volume {4:F2} ms; main thread Unity objects, textures and first upload {5:F2} ms, waiting for the workers {6:F2} ms",
+            phases[0].Workers, per(t => t.WorkerMeshes), StartDay, per(t => t.WorkerAgeing), per(t => t.WorkerFacts), per(t => t.MainBuild), per(t => t.MainWait));
 
         // What a live item's mip chain adds to its first upload: TileUpload.UploadAll with every
         // level minus UploadAll of level 0 only (main-thread CPU: the box filter and the writes of

@@ -249,6 +249,27 @@ namespace Ripe
             _mips = null;
         }
 
+        // The scene day a new surface first shows (Initialise): the active clock's day in live
+        // mode, else 0 (a frozen item shows its start day).
+        internal static double FirstSceneDay(AgeingMode mode)
+        {
+            AgeingClock clock = AgeingClock.Active;
+            return mode == AgeingMode.Live && clock != null ? clock.Day : 0;
+        }
+
+        // Seeks a new manager to the day that a surface of this start day first shows at sceneDay,
+        // as SeekAndUploadAll does (the same tracker arithmetic). A spawner's worker threads run it,
+        // so the surface's own seek finds the manager there and runs no step on the main thread.
+        // No Unity object is touched: any thread, for a manager no other thread uses.
+        internal static void SeekToFirstDay(AgeingManager manager, float startDay, double sceneDay)
+        {
+            var tracker = new LiveAgeingTracker(startDay, manager.StartDay, manager.EndDay, manager.TimeStep);
+            bool seek;
+            double argument;
+            tracker.Plan(sceneDay, 0, out seek, out argument);
+            manager.Seek(tracker.Day);
+        }
+
         unsafe void SeekAndUploadAll(double sceneDay)
         {
             bool seek;

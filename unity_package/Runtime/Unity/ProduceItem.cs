@@ -173,9 +173,10 @@ namespace Ripe
             Build(preset, lods, premadeAgeing, null);
         }
 
-        // As Build(preset, lods, premadeAgeing), with LOD 0's rest rotation computed beforehand (a
-        // spawner computes every item's on worker threads); null computes it here.
-        internal void Build(Preset preset, IList<ProduceMesh> lods, System.IDisposable premadeAgeing, Quaternion? rest)
+        // As Build(preset, lods, premadeAgeing), with LOD 0's facts (rest rotation, rested bounds,
+        // volume) computed beforehand by FactsOf (a spawner computes them on its worker threads);
+        // null computes them here.
+        internal void Build(Preset preset, IList<ProduceMesh> lods, System.IDisposable premadeAgeing, MeshFacts facts)
         {
             if (preset == null) throw new System.ArgumentNullException("preset");
             if (lods == null || lods.Count == 0) throw new System.ArgumentException("give at least LOD 0", "lods");
@@ -185,7 +186,7 @@ namespace Ripe
             Clear();
             _preset = preset;
             _ownsPreset = false;
-            BuildFrom(lods, premadeAgeing, rest);
+            BuildFrom(lods, premadeAgeing, facts);
         }
 
         /// <summary>Builds from a layout's bake of this item's stimulus: the baked mesh asset (one
@@ -305,26 +306,13 @@ namespace Ripe
         public static unsafe Bounds RotatedBounds(Mesh mesh, Quaternion rotation)
         {
             if (mesh == null) throw new System.ArgumentNullException("mesh");
-            if (rotation.x == 0f && rotation.y == 0f && rotation.z == 0f && rotation.w == 1f) return mesh.bounds;
-            Quaternion rest = rotation;
+            if (IsIdentity(rotation)) return mesh.bounds;
             Mesh.MeshDataArray data = Mesh.AcquireReadOnlyMeshData(mesh);
             try
             {
                 Mesh.MeshData md = data[0];
                 var positions = md.GetVertexData<float>(ProduceMeshBuilder.PositionStream);
-                float* p = (float*)Unity.Collections.LowLevel.Unsafe.NativeArrayUnsafeUtility.GetUnsafeReadOnlyPtr(positions);
-                int n = md.vertexCount;
-                var lo = new Vector3(float.PositiveInfinity, float.PositiveInfinity, float.PositiveInfinity);
-                var hi = new Vector3(float.NegativeInfinity, float.NegativeInfinity, float.NegativeInfinity);
-                for (int i = 0; i < n; i++)
-                {
-                    Vector3 v = rest * new Vector3(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
-                    lo = new Vector3(System.Math.Min(lo.x, v.x), System.Math.Min(lo.y, v.y), System.Math.Min(lo.z, v.z));
-                    hi = new Vector3(System.Math.Max(hi.x, v.x), System.Math.Max(hi.y, v.y), System.Math.Max(hi.z, v.z));
-                }
-                var b = new Bounds();
-                if (n > 0) b.SetMinMax(lo, hi);
-                return b;
+                return RotatedBounds((float*)Unity.Collections.LowLevel.Unsafe.NativeArrayUnsafeUtility.GetUnsafeReadOnlyPtr(positions), md.vertexCount, rotation, false);
             }
             finally
             {
@@ -332,7 +320,53 @@ namespace Ripe
             }
         }
 
-        void BuildFrom(IList<ProduceMesh> sources, System.IDisposable premadeAgeing = null, Quaternion? rest = null)
+        static bool IsIdentity(Quaternion q) { return q.x == 0f && q.y == 0f && q.z == 0f && q.w == 1f; }
+
+        // The bounds of n float3 positions turned by rest: Unity-space positions, or the core's
+        // when flipZ (mirrored in z as they are read, the conversion ProduceMeshBuilder makes).
+        static unsafe Bounds RotatedBounds(float* p, int n, Quaternion rest, bool flipZ)
+        {
+            var lo = new Vector3(float.PositiveInfinity, float.PositiveInfinity, float.PositiveInfinity);
+            var hi = new Vector3(float.NegativeInfinity, float.NegativeInfinity, float.NegativeInfinity);
+            for (int i = 0; i < n; i++)
+            {
+                float z = p[3 * i + 2];
+                Vector3 v = rest * new Vector3(p[3 * i], p[3 * i + 1], flipZ ? -z : z);
+                lo = new Vector3(System.Math.Min(lo.x, v.x), System.Math.Min(lo.y, v.y), System.Math.Min(lo.z, v.z));
+                hi = new Vector3(System.Math.Max(hi.x, v.x), System.Math.Max(hi.y, v.y), System.Math.Max(hi.z, v.z));
+            }
+            var b = new Bounds();
+            if (n > 0) b.SetMinMax(lo, hi);
+            return b;
+        }
+
+        // What an item needs of its LOD 0 beside the Unity meshes: the rest rotation, LOD 0's
+        // bounds turned by it (what RotatedBounds gives for the built mesh) and the enclosed volume.
+        internal sealed class MeshFacts
+        {
+            internal Quaternion Rest;
+            internal Bounds RestedBounds;
+            internal double Volume;
+        }
+
+        // LOD 0's facts from the native mesh alone (no Unity object: thread-safe, so a spawner's
+        // workers compute them while the main thread builds other items); rest null computes the
+        // rest rotation too. The same values BuildFrom computed from the Unity mesh before.
+        internal static unsafe MeshFacts FactsOf(ProduceMesh lod0, Quaternion? rest)
+        {
+            if (lod0 == null) throw new System.ArgumentNullException("lod0");
+            var positions = new float[3 * lod0.VertexCount];
+            var indices = new uint[lod0.IndexCount];
+            fixed (float* p = positions) lod0.CopyPositions(p, positions.Length);
+            fixed (uint* ix = indices) lod0.CopyIndices(ix, indices.Length);
+            Quaternion r = rest ?? RestRotationOf(lod0);
+            var facts = new MeshFacts { Rest = r, Volume = MeshVolume.Of(positions, indices) };
+            if (IsIdentity(r)) facts.RestedBounds = ProduceMeshBuilder.UnityBounds(lod0);
+            else fixed (float* p = positions) facts.RestedBounds = RotatedBounds(p, lod0.VertexCount, r, true);
+            return facts;
+        }
+
+        void BuildFrom(IList<ProduceMesh> sources, System.IDisposable premadeAgeing = null, MeshFacts facts = null)
         {
             Material material = MakeMaterial();
             _material = material;
@@ -372,9 +406,10 @@ namespace Ripe
             _surface = GetComponent<AgeingSurface>();
             if (_surface == null) _surface = gameObject.AddComponent<AgeingSurface>();
             _surface.Initialise(_preset, seed, textureSize, startDay, ageing, renderers.ToArray(), premadeAgeing);
-            MeshArrays lod0 = sources[0].ToArrays(false);
-            AddPhysics(_meshes[_meshes.Count - 1], MeshVolume.Of(lod0.Positions, lod0.Indices));
-            SetRest(rest ?? RestRotationOf(sources[0]), _meshes[0]);
+            if (facts == null) facts = FactsOf(sources[0], null);
+            AddPhysics(_meshes[_meshes.Count - 1], facts.Volume);
+            _restRotation = facts.Rest;
+            _restedBounds = facts.RestedBounds;
         }
 
         /// <summary>Mass in kilograms: LOD 0's enclosed volume × the species' density (after Build).</summary>

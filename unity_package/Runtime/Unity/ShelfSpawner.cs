@@ -60,9 +60,14 @@ namespace Ripe
             };
         }
 
+        /// <summary>Where the last <see cref="Spawn"/> spent its time (the spawn benchmark prints it).</summary>
+        public SpawnTimes LastSpawnTimes { get; private set; }
+
         /// <summary>Removes the spawned items and spawns the shelf again.</summary>
         public void Spawn()
         {
+            long start = System.Diagnostics.Stopwatch.GetTimestamp();
+            _times = new SpawnTimes();
             Despawn();
             ShelfPlanSettings settings = Settings();
             SlotPlan[] plan;
@@ -73,9 +78,10 @@ namespace Ripe
             var itemOfSlot = new Dictionary<int, ProduceItem>();
             BakeUseReport bakeReport = layout != null ? new BakeUseReport() : null;
 
-            // One native batch per species (every LOD of each item from one generation), over every
-            // core; the items are built from it.
-            // Slots of the same preset (id and, from a layout, content hash) form one group.
+            // Per species, the native work (every LOD of an item from one generation, its ageing
+            // object from the species' shared preparation, its rest pose) runs on worker threads,
+            // one per core, while this thread builds the Unity objects of the items already made
+            // (SpawnPipeline). Slots of the same preset (id and, from a layout, content hash) form one group.
             var bySpecies = new Dictionary<string, List<SlotPlan>>();
             var order = new List<string>();
             foreach (SlotPlan slot in plan)
@@ -93,44 +99,17 @@ namespace Ripe
             }
             if (bakeReport != null && bakeReport.HasFallbacks)
                 Debug.Log(bakeReport.Message(layout.name), this);
-            foreach (string key in order)
+            double sceneDay = AgeingSurface.FirstSceneDay(ageing);
+            try
             {
-                List<SlotPlan> group = bySpecies[key];
-                Preset preset = ResolvePreset(group[0].PresetId, hashes[group[0].Slot]);
-                var seeds = new ulong[group.Count];
-                var defs = new float[group.Count];
-                for (int i = 0; i < group.Count; i++) { seeds[i] = group[i].Seed; defs[i] = group[i].Deformity; }
-                ProduceMesh[][] lods = null;
-                System.IDisposable[] ageingOf = null;
-                try
-                {
-                    lods = ProduceMesh.GenerateBatchLods(preset, seeds, defs, 0);
-                    ageingOf = MakeAgeing(preset, seeds);
-                    Quaternion?[] rests = RestRotations(lods);
-                    for (int i = 0; i < group.Count; i++)
-                    {
-                        SlotPlan slot = group[i];
-                        ProduceItem item = NewItem(slot, startDays[slot.Slot]);
-                        System.IDisposable mine = ageingOf[i];
-                        ageingOf[i] = null; // the item owns it now
-                        item.Build(preset, lods[i], mine, rests[i]);
-                        item.gameObject.SetActive(true);
-                        string expected = hashes[slot.Slot];
-                        if (!string.IsNullOrEmpty(expected) && expected != item.PresetHash)
-                            Debug.LogError(string.Format("Ripe: slot {0} of layout '{1}' was curated with preset {2} hash {3}, the loaded preset's hash is {4}: the stimulus differs from the curated one",
-                                slot.Slot, layout != null ? layout.name : "", slot.PresetId, expected, item.PresetHash), this);
-                        itemOfSlot[slot.Slot] = item;
-                    }
-                }
-                finally
-                {
-                    if (lods != null)
-                        foreach (ProduceMesh[] item in lods)
-                            foreach (ProduceMesh m in item) m.Dispose();
-                    if (ageingOf != null)
-                        foreach (System.IDisposable a in ageingOf)
-                            if (a != null) a.Dispose();
-                }
+                SpawnGenerated(order, bySpecies, startDays, hashes, sceneDay, itemOfSlot);
+            }
+            catch
+            {
+                // No half-built shelf: the items made before the failure go too.
+                foreach (ProduceItem made in itemOfSlot.Values)
+                    if (made != null) Destroy(made.gameObject);
+                throw;
             }
 
             var bounds = new List<ItemBounds>(plan.Length);
@@ -152,6 +131,63 @@ namespace Ripe
                 // planner stood the rested bounds on the floor and turned them by that yaw.
                 Quaternion yaw = Quaternion.Euler(0f, placed[i].YawDegrees, 0f);
                 t.localRotation = restPose ? yaw * _items[i].RestRotation : yaw;
+            }
+            _times.Total = (System.Diagnostics.Stopwatch.GetTimestamp() - start) / (double)System.Diagnostics.Stopwatch.Frequency;
+            LastSpawnTimes = _times;
+        }
+
+        SpawnTimes _times;
+
+        // The generated slots, one species group at a time through a SpawnPipeline: the native
+        // work on worker threads, each item's Unity objects here, in slot order within the group.
+        void SpawnGenerated(List<string> order, Dictionary<string, List<SlotPlan>> bySpecies, float[] startDays, string[] hashes, double sceneDay, Dictionary<int, ProduceItem> itemOfSlot)
+        {
+            foreach (string key in order)
+            {
+                List<SlotPlan> group = bySpecies[key];
+                Preset preset = ResolvePreset(group[0].PresetId, hashes[group[0].Slot]);
+                var seeds = new ulong[group.Count];
+                var defs = new float[group.Count];
+                var days = new float[group.Count];
+                for (int i = 0; i < group.Count; i++) { seeds[i] = group[i].Seed; defs[i] = group[i].Deformity; days[i] = startDays[group[i].Slot]; }
+                AgeingPreparation prep = RipeSession.Preparation(preset, textureSize);
+                var work = new SpawnPipeline(preset, seeds, defs, days, prep, ageing, sceneDay, System.Environment.ProcessorCount);
+                try
+                {
+                    double f = 1.0 / System.Diagnostics.Stopwatch.Frequency;
+                    for (int i = 0; i < group.Count; i++)
+                    {
+                        long t0 = System.Diagnostics.Stopwatch.GetTimestamp();
+                        SpawnPipeline.Item made = work.Take(i);
+                        long t1 = System.Diagnostics.Stopwatch.GetTimestamp();
+                        _times.MainWait += (t1 - t0) * f;
+                        _times.Generated++;
+                        try
+                        {
+                            SlotPlan slot = group[i];
+                            ProduceItem item = NewItem(slot, startDays[slot.Slot]);
+                            itemOfSlot[slot.Slot] = item; // from here a failure destroys it with the rest
+                            System.IDisposable mine = made.Ageing;
+                            made.Ageing = null; // the item owns it now
+                            item.Build(preset, made.Lods, mine, made.Facts);
+                            item.gameObject.SetActive(true);
+                            string expected = hashes[slot.Slot];
+                            if (!string.IsNullOrEmpty(expected) && expected != item.PresetHash)
+                                Debug.LogError(string.Format("Ripe: slot {0} of layout '{1}' was curated with preset {2} hash {3}, the loaded preset's hash is {4}: the stimulus differs from the curated one",
+                                    slot.Slot, layout != null ? layout.name : "", slot.PresetId, expected, item.PresetHash), this);
+                        }
+                        finally
+                        {
+                            made.Dispose(); // the LODs (copied into the Unity meshes) and an ageing object no item took
+                            _times.MainBuild += (System.Diagnostics.Stopwatch.GetTimestamp() - t1) * f;
+                        }
+                    }
+                }
+                finally
+                {
+                    work.Dispose();
+                    work.AddTimes(ref _times);
+                }
             }
         }
 
@@ -176,39 +212,6 @@ namespace Ripe
             item.gameObject.SetActive(true);
             itemOfSlot[slot.Slot] = item;
             return true;
-        }
-
-        // Every item's native ageing object from the species' shared preparation, made on worker
-        // threads (the C ABI allows any number of threads on one preparation): live managers, or
-        // whole bakes in baked mode (a bake runs the item's whole ageing once: the costly part).
-        System.IDisposable[] MakeAgeing(Preset preset, ulong[] seeds)
-        {
-            var made = new System.IDisposable[seeds.Length];
-            AgeingPreparation prep = RipeSession.Preparation(preset, textureSize);
-            bool baked = ageing == AgeingMode.Baked || ageing == AgeingMode.Hybrid; // hybrid items start from their bake
-            try
-            {
-                System.Threading.Tasks.Parallel.For(0, seeds.Length, i =>
-                {
-                    made[i] = baked ? (System.IDisposable)AgeingBake.Create(prep, seeds[i]) : new AgeingManager(prep, seeds[i]);
-                });
-            }
-            catch
-            {
-                foreach (System.IDisposable d in made) if (d != null) d.Dispose();
-                throw;
-            }
-            return made;
-        }
-
-        // Every item's rest rotation from its LOD 0 on worker threads (about a millisecond each,
-        // natively; meshes are immutable and readable from any thread). Items know theirs even when
-        // this spawner stands them upright (restPose off).
-        static Quaternion?[] RestRotations(ProduceMesh[][] lods)
-        {
-            var rests = new Quaternion?[lods.Length];
-            System.Threading.Tasks.Parallel.For(0, lods.Length, i => { rests[i] = ProduceItem.RestRotationOf(lods[i][0]); });
-            return rests;
         }
 
         // A slot's item, configured while its GameObject is inactive: AddComponent on an active
