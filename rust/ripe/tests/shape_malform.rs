@@ -324,3 +324,170 @@ fn abnormal_curvature_keeps_the_banana_long() {
         );
     }
 }
+
+/// Quantile `p` of `v` (nearest rank).
+fn quantile(v: &mut [f32], p: f32) -> f32 {
+    v.sort_by(f32::total_cmp);
+    v[((v.len() - 1) as f32 * p).round() as usize]
+}
+
+/// The deformity levels a study shows must look apart (issue 10: the bell pepper at 0 and 0.5
+/// was hard to tell apart). Over 16 seeds of every preset, the least deformed tenth of the
+/// deformity-0.5 items deviates at least 1.4 times as much as the most deformed tenth of the
+/// standard ones, and the median deformity-1 item at least 1.4 times as much as the median
+/// deformity-0.5 one. (Before: pepper 1.29, granny_smith_growth 1.32, beefsteak tomato 1.38,
+/// carrot 1.39 for the first figure: a lopsided body only moved its sections sideways, and
+/// malformations starting as late as deformity 0.4 had a sixth of their strength at 0.5.)
+#[test]
+fn deformity_levels_are_visibly_apart_on_every_preset() {
+    const N: u64 = 16;
+    let mut failures = Vec::new();
+    for s in all() {
+        let devs = |d: f32| -> Vec<f32> {
+            (0..N)
+                .map(|seed| generate(&s, seed, d).expect("generate").deviation)
+                .collect()
+        };
+        let (mut d0, mut d5, mut d1) = (devs(0.0), devs(0.5), devs(1.0));
+        let floor = quantile(&mut d5, 0.1) / quantile(&mut d0, 0.9);
+        let step = quantile(&mut d1, 0.5) / quantile(&mut d5, 0.5);
+        eprintln!(
+            "{}: p10(0.5) / p90(0) {floor:.2}, median(1) / median(0.5) {step:.2}",
+            s.id
+        );
+        if floor < 1.4 || step < 1.4 {
+            failures.push(format!(
+                "{}: p10(0.5) / p90(0) = {floor:.2}, median(1) / median(0.5) = {step:.2} (both >= 1.4)",
+                s.id
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// A lopsided body swells on one side between its ends, which keep their sections: the same
+/// factor on every node only moved the sections sideways (by about `a R`), and the lopsided
+/// pepper looked like the standard one.
+#[test]
+fn a_lopsided_body_keeps_its_ends_and_swells_between() {
+    let s = presets::builtin("bell_pepper").expect("preset");
+    let only = malform::MalformationSpec {
+        count: ripe::stages::shape::spec::Interval::point(1.0),
+        kinds: s
+            .malformations
+            .kinds
+            .iter()
+            .filter(|k| k.kind == MalformationKind::Lopsided)
+            .cloned()
+            .collect(),
+        ..s.malformations.clone()
+    };
+    assert_eq!(only.kinds.len(), 1);
+    let (out, applied) = malform::apply(&s.shape, &only, 3, 1.0);
+    assert_eq!(applied.len(), 1);
+    let n = s.shape.nodes.len();
+    let (first, last) = (0, n - 1);
+    for end in [first, last] {
+        let before = &s.shape.nodes[end].cross_section;
+        let after = &out.nodes[end].cross_section;
+        let spread = |p: &[f32]| {
+            let (lo, hi) = p
+                .iter()
+                .fold((f32::MAX, f32::MIN), |(a, b), &x| (a.min(x), b.max(x)));
+            hi / lo
+        };
+        // Resampled, not reshaped: the same extremes of the profile.
+        assert!(
+            (spread(&after.profile) - spread(&before.profile)).abs() < 0.02,
+            "end node {end} reshaped: {:?} -> {:?}",
+            before.profile,
+            after.profile
+        );
+    }
+    // A middle node: one side at least 1 + a/2 times the other, relative to its old profile.
+    let mid = &out.nodes[n / 2].cross_section.profile;
+    let k = mid.len();
+    let old = &s.shape.nodes[n / 2].cross_section;
+    // At the old profile's own sample angles (the resampled profile passes through them).
+    let m = old.profile.len();
+    let ratio: Vec<f32> = (0..k)
+        .filter(|i| (i * m) % k == 0)
+        .map(|i| mid[i] / old.profile[i * m / k])
+        .collect();
+    assert_eq!(ratio.len(), m);
+    let (lo, hi) = ratio
+        .iter()
+        .fold((f32::MAX, f32::MIN), |(a, b), &x| (a.min(x), b.max(x)));
+    let a = applied[0].strength;
+    assert!(
+        hi / lo >= 1.0 + a,
+        "middle swells {:.3} (a {a:.3})",
+        hi / lo
+    );
+}
+
+/// Widths of a mesh's horizontal slice at `frac` of its height: the smallest and largest over
+/// 16 directions (reach one way plus the other), in metres.
+fn slice_widths(mesh: &ripe::Mesh, frac: f32) -> (f32, f32) {
+    let b = mesh.bounds();
+    let y = b.min[1] + frac * (b.max[1] - b.min[1]);
+    let dirs: Vec<[f32; 2]> = (0..16)
+        .map(|k| {
+            let a = k as f32 * std::f32::consts::TAU / 16.0;
+            [libm::cosf(a), libm::sinf(a)]
+        })
+        .collect();
+    let mut reach = [f32::NEG_INFINITY; 16];
+    for t in mesh.indices.chunks_exact(3) {
+        let p = [0, 1, 2].map(|k| mesh.positions[t[k] as usize]);
+        for e in 0..3 {
+            let (a, c) = (p[e], p[(e + 1) % 3]);
+            if (a[1] - y) * (c[1] - y) > 0.0 || a[1] == c[1] {
+                continue;
+            }
+            let s = (y - a[1]) / (c[1] - a[1]);
+            let (x, z) = (a[0] + (c[0] - a[0]) * s, a[2] + (c[2] - a[2]) * s);
+            for (r, d) in reach.iter_mut().zip(&dirs) {
+                *r = r.max(x * d[0] + z * d[1]);
+            }
+        }
+    }
+    let w: Vec<f32> = (0..8).map(|k| reach[k] + reach[k + 8]).collect();
+    (
+        w.iter().copied().fold(f32::MAX, f32::min),
+        w.iter().copied().fold(0.0, f32::max),
+    )
+}
+
+/// Deformity makes an ugly pear, never an apple (issue 10): at every deformity the pear keeps its
+/// neck, a slice at three quarters of its height at most 0.6 of its widest slice across (about
+/// 0.5 at deformity 0; a round apple's is about 0.85), and its height at least 1.35 times its
+/// width, over 24 seeds.
+#[test]
+fn a_pear_keeps_its_neck_at_every_deformity() {
+    let s = presets::builtin("pear").expect("preset");
+    let mut worst = (0.0f32, f32::MAX);
+    for d in [0.0, 0.5, 0.8, 1.0] {
+        for seed in 0..24u64 {
+            let v = generate(&s, seed, d).expect("generate");
+            let lod = &v.lods[0];
+            let skin = lod.sub_mesh(0, lod.skin_index_count());
+            let widest = (1..40)
+                .map(|i| slice_widths(&skin, i as f32 / 40.0).1)
+                .fold(0.0, f32::max);
+            let neck = slice_widths(&skin, 0.75).0 / widest;
+            let b = skin.bounds();
+            let hw = (b.max[1] - b.min[1]) / widest;
+            worst = (worst.0.max(neck), worst.1.min(hw));
+            assert!(
+                neck <= 0.6 && hw >= 1.35,
+                "pear seed {seed} deformity {d}: neck {neck:.3} of the widest slice, H/W {hw:.3} ({:?})",
+                v.malformations
+            );
+        }
+    }
+    eprintln!(
+        "pear: widest neck {:.3} of the body, lowest H/W {:.3}",
+        worst.0, worst.1
+    );
+}

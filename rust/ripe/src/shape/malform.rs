@@ -47,7 +47,10 @@ pub const MAX_KINDS: usize = 16;
 #[serde(rename_all = "snake_case")]
 pub enum MalformationKind {
     /// One side swells, the other shrinks: the profile of the `at` nodes times
-    /// `1 + a cos(θ − φ)` (φ drawn).
+    /// `1 + a sin(π t) cos(θ − φ)` (φ drawn, `t` the node's fraction across the range), so the
+    /// ends of the range keep their sections. (The same factor on every node moved each
+    /// section sideways by about `a R` and left the body's shape nearly as it was: a lopsided
+    /// pepper at deformity 0.5 looked like the standard one.)
     Lopsided,
     /// Squashed along the body: the `at` nodes' offsets and the ranges of their offset
     /// variation times `1 − a`, their radii times `1 + a / 2` (a negative strength elongates).
@@ -526,9 +529,14 @@ fn edit(shape: &mut ShapeSpec, ks: &KindSpec, a: f32, d: &[f32; 8]) {
     match ks.kind {
         MalformationKind::Lopsided => {
             let phi = d[2] * std::f32::consts::TAU;
-            for &(j, _) in &sel {
+            for &(j, t) in &sel {
+                let fade = if sel.len() > 1 {
+                    libm::sinf(std::f32::consts::PI * t)
+                } else {
+                    1.0
+                };
                 reshape(&mut shape.nodes[chain[j]], |th| {
-                    1.0 + a * libm::cosf(th - phi)
+                    1.0 + a * fade * libm::cosf(th - phi)
                 });
             }
         }
