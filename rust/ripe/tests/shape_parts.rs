@@ -345,3 +345,71 @@ fn sepals_stand_on_the_skin() {
         }
     }
 }
+
+/// An apple's eye is closed (issue 10): its dried sepals, rooted on the basin's rim, converge
+/// over the eye, while a tomato's green star spreads outward. Measured on LOD 0 at deformity 0:
+/// per sepal, its tip (the vertices in the last sixth of its length, by the part chart's `v`,
+/// which runs from base 0 to tip 1) lies nearer the end's axis than its base (the first sixth)
+/// for the converging calyxes (apples), farther for the spreading ones (tomatoes; the apples'
+/// tips stood outward too before).
+#[test]
+fn apple_sepals_converge_over_the_eye() {
+    let rect = atlas::part_rect(PartKind::Calyx);
+    let local_v = |uv: [f32; 2]| (uv[1] - rect.v0) / (rect.v1 - rect.v0);
+    for id in [
+        "granny_smith",
+        "fuji",
+        "granny_smith_growth",
+        "beefsteak_tomato",
+    ] {
+        let species = presets::builtin(id).expect("preset");
+        let calyx = species
+            .shape
+            .parts
+            .iter()
+            .find_map(|p| match p {
+                PartSpec::Calyx(c) => Some(*c),
+                _ => None,
+            })
+            .expect("calyx");
+        assert_eq!(calyx.converge, id != "beefsteak_tomato", "{id}");
+        for seed in [0u64, 1, 2] {
+            let v = generate(&species, seed, 0.0).expect("generate");
+            let lod = &v.lods[0];
+            let sk = sample(&species.shape, seed, 0.0, &Limits::default()).expect("sample");
+            let tube = Tube::new(&sk, 0).expect("tube");
+            let (pole, axis) = tube.end_pole(usize::from(calyx.node != 0));
+            let radial = |q: Vec3| {
+                let d = q - pole;
+                (d - axis * d.dot(axis)).length()
+            };
+            for p in lod.parts.iter().filter(|p| p.kind == PartKind::Calyx) {
+                let range =
+                    &lod.indices[p.first_index as usize..(p.first_index + p.index_count) as usize];
+                let mut verts: Vec<usize> = range.iter().map(|&i| i as usize).collect();
+                verts.sort_unstable();
+                verts.dedup();
+                let mean_r = |keep: &dyn Fn(f32) -> bool| {
+                    let r: Vec<f32> = verts
+                        .iter()
+                        .filter(|&&i| keep(local_v(lod.uvs[i])))
+                        .map(|&i| radial(v3(lod.positions[i])))
+                        .collect();
+                    assert!(
+                        !r.is_empty(),
+                        "{id} seed {seed}: a sepal end has no vertices"
+                    );
+                    r.iter().sum::<f32>() / r.len() as f32
+                };
+                let base = mean_r(&|t| t <= 1.0 / 6.0);
+                let tip = mean_r(&|t| t >= 5.0 / 6.0);
+                assert!(
+                    (tip < base) == calyx.converge,
+                    "{id} seed {seed}: tip {:.2} mm from the axis, base {:.2} mm",
+                    tip * 1e3,
+                    base * 1e3
+                );
+            }
+        }
+    }
+}

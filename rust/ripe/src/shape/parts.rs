@@ -16,7 +16,9 @@
 //!   onto the skin itself (the median over its rings of the first crossing of that axis with the
 //!   LOD's skin triangles, Möller and Trumbore's ray–triangle test, 1997: the metaball skin
 //!   stands 2–4 mm off the tube, most at the bottom of a basin, which buried an apple's 3–5 mm
-//!   sepals whole), lies half a thickness above it and curls away from it by `curl` towards the tip. The section is a flat
+//!   sepals whole), lies half a thickness above it and curls away from it by `curl` towards the tip. A
+//!   converging calyx (an apple's closed eye) runs the other way: rooted on the basin's rim, its
+//!   tips point to the pole, so the curl raises them over the eye's centre. The section is a flat
 //!   ellipse, widest at a third of the length and closing to a point.
 //! * Every instance is one closed, outward, 2-manifold tube of sphere topology: `m` vertices a
 //!   ring plus a duplicated seam column, a fan at each end. UVs: `u` around the section, `v` from
@@ -143,6 +145,7 @@ pub fn build_parts(
                 curl,
                 start,
                 phase,
+                converge,
             } => {
                 if !detail.sepals {
                     continue;
@@ -150,8 +153,15 @@ pub fn build_parts(
                 let near = SkinPatch::around(skin, body.end_pole(end).0, start + length + 0.02);
                 for k in 0..count {
                     let u = (phase / std::f32::consts::TAU + k as f32 / count as f32).fract();
-                    let rings =
-                        sepal_rings(body, &near, end, u, length, width, thickness, curl, start);
+                    let shape = SepalShape {
+                        length,
+                        width,
+                        thickness,
+                        curl,
+                        start,
+                        converge,
+                    };
+                    let rings = sepal_rings(body, &near, end, u, &shape);
                     out.push(tube_mesh(&rings, 6, PartKind::Calyx)?);
                 }
             }
@@ -208,19 +218,26 @@ fn stalk_rings(
     rings
 }
 
-/// Rings of one sepal on the skin at azimuth `u` (see the module doc).
-#[allow(clippy::too_many_arguments)]
-fn sepal_rings(
-    body: &Tube,
-    skin: &SkinPatch,
-    end: usize,
-    u: f32,
+/// The sampled sizes of a calyx's sepals.
+struct SepalShape {
     length: f32,
     width: f32,
     thickness: f32,
     curl: f32,
     start: f32,
-) -> Vec<Ring> {
+    converge: bool,
+}
+
+/// Rings of one sepal on the skin at azimuth `u` (see the module doc).
+fn sepal_rings(body: &Tube, skin: &SkinPatch, end: usize, u: f32, s: &SepalShape) -> Vec<Ring> {
+    let SepalShape {
+        length,
+        width,
+        thickness,
+        curl,
+        start,
+        converge,
+    } = *s;
     let total = body.meridian_length().max(1e-6);
     let v_at = |d: f32| {
         let f = (d / total).clamp(0.0, 0.49);
@@ -230,15 +247,21 @@ fn sepal_rings(
     let du = 1e-3f32;
     // The point on the tube, the meridian direction and the outward normal at fraction `f`.
     let place = |f: f32| {
-        let d = start + length * f;
+        // Base to tip: away from the pole, or (converging) from the rim towards it.
+        let d = if converge {
+            start + length * (1.0 - f)
+        } else {
+            start + length * f
+        };
         let v = v_at(d);
         let p = body.point(u, v);
-        let along = (body.point(u, v_at(d + 5e-4)) - body.point(u, v_at((d - 5e-4).max(0.0))))
+        let outward = (body.point(u, v_at(d + 5e-4)) - body.point(u, v_at((d - 5e-4).max(0.0))))
             .normalize_or(Vec3::Y);
         let around = body.point(u + du, v) - body.point(u - du, v);
-        // The sweep's e_u × e_v points outwards; `along` runs with v at the start, against it
-        // at the end.
-        let e_v = if end == 0 { along } else { -along };
+        // The sweep's e_u × e_v points outwards; `outward` (away from the pole) runs with v at
+        // the start, against it at the end.
+        let e_v = if end == 0 { outward } else { -outward };
+        let along = if converge { -outward } else { outward };
         (p, along, around, around.cross(e_v).normalize_or(Vec3::Y))
     };
     // One shift for the whole sepal, along the end's axis: the median over its rings of how far

@@ -124,6 +124,12 @@ pub struct CalyxSpec {
     /// (around the stalk). Default 0.
     #[serde(default = "zero")]
     pub start_mm: Interval,
+    /// Whether the sepals converge over the pole (an apple's closed eye: dried sepals rooted on
+    /// the basin's rim, `start + length` from the pole, their tips pointing inward and stopping
+    /// `start` short of it) instead of spreading outward from `start` (a tomato's star).
+    /// Default false.
+    #[serde(default)]
+    pub converge: bool,
 }
 
 /// One part of a preset (`"kind"` names which).

@@ -120,6 +120,8 @@ pub enum SampledPart {
         start: f32,
         /// Azimuth of the first sepal.
         phase: f32,
+        /// Tips towards the pole (a closed eye) rather than away from it.
+        converge: bool,
     },
 }
 
@@ -185,6 +187,7 @@ fn sample_parts(spec: &ShapeSpec, seed: u64, nominal: bool, size: f32) -> Vec<Sa
                     curl: deg(&c.curl_deg, u[4]),
                     start: mm(&c.start_mm, u[5]),
                     phase: azimuth,
+                    converge: c.converge,
                 },
             }
         })
