@@ -752,7 +752,7 @@ fn parts_age_the_same_live_step_by_step_and_baked() {
 
 #[test]
 fn surface_patterns_are_validated_by_json_path() {
-    use ripe::stages::ageing::spec::{BaseTexture, SurfaceField};
+    use ripe::stages::ageing::spec::{BaseTexture, PoleEnd, SurfaceField};
     let sp = presets::builtin("granny_smith").unwrap();
     let mut spec = sp.ageing.clone();
     let BaseTexture::Procedural { layers, .. } = &mut spec.base else {
@@ -781,10 +781,32 @@ fn surface_patterns_are_validated_by_json_path() {
             salt: 0,
         }],
     });
+    layers[3].surface = Some(SurfaceField::Max {
+        of: vec![
+            SurfaceField::Ribs {
+                count: 4,
+                phase: 1.5,
+                width_mm: 0.0,
+                vary: 0.5,
+                cell_mm: -2.0,
+                fade_mm: 0.0,
+                salt: 0,
+            },
+            SurfaceField::Pole {
+                end: PoleEnd::Tip,
+                keys: vec![[3.0, 1.0], [2.0, 0.5], [4.0, 1.5]],
+            },
+        ],
+    });
     let mut v = ripe::stages::validate::Validator::new();
     v.field("ageing", |v| spec.validate(v, &ripe::Limits::default()));
     let errs: Vec<String> = v.errors().iter().map(|e| e.to_string()).collect();
     for path in [
+        "ageing.base.layers[3].surface.of[0].phase:",
+        "ageing.base.layers[3].surface.of[0].width_mm:",
+        "ageing.base.layers[3].surface.of[0].cell_mm:",
+        "ageing.base.layers[3].surface.of[1].keys[1]:",
+        "ageing.base.layers[3].surface.of[1].keys[2][1]:",
         "ageing.base.layers[0].surface.cell_mm:",
         "ageing.base.layers[0].surface.octaves:",
         "ageing.base.layers[0].surface.high:",
@@ -845,5 +867,204 @@ fn a_part_p_system_covers_nothing_after_its_end() {
         "about half the region's onsets fall before the end: {} of {}",
         covered.len(),
         region.len()
+    );
+}
+
+/// A species' day-0 base albedo at `size`² with each body texel's place on the surface: its
+/// point ([`SurfacePoint::at_texel`], radius from the axis and turn around in mm) and its
+/// body-local `v` ([`Grid::local_uv`]). Only those two accessors place a texel, so the measure
+/// holds for any chart layout (band and caps alike); branch slots are left out.
+struct SkinSample {
+    albedo: Vec<u8>,
+    /// Per body texel: its index, turn, radius in mm, local `v`.
+    texels: Vec<(usize, f32, f32, f32)>,
+}
+
+fn skin_sample(id: &str, size: u32) -> SkinSample {
+    use ripe::stages::ageing::grid::{Grid, NO_CHART};
+    use ripe::stages::ageing::surface::SurfacePoint;
+    let sp = presets::builtin(id).unwrap();
+    let metric = ripe::stages::shape::surface_metric(&sp.shape, size).unwrap();
+    let prep = ripe::PreparedAgeing::new(&sp.ageing, &metric, &ripe::Limits::default()).unwrap();
+    let grid = Grid::new(&metric).unwrap();
+    let body =
+        |c: u8| c == 0 || (c != NO_CHART && u16::from(c) > ripe::stages::atlas::BRANCH_SLOTS);
+    let texels = (0..grid.len())
+        .filter(|&i| body(grid.chart[i]))
+        .map(|i| {
+            let p = SurfacePoint::at_texel(&grid, i);
+            (i, p.turn, p.r, grid.local_uv(i).1)
+        })
+        .collect();
+    SkinSample {
+        albedo: prep.base().albedo.clone(),
+        texels,
+    }
+}
+
+impl SkinSample {
+    fn rgb(&self, i: usize) -> [f32; 3] {
+        [0, 1, 2].map(|c| f32::from(self.albedo[i * 4 + c]) / 255.0)
+    }
+
+    fn luma(&self, i: usize) -> f32 {
+        let [r, g, b] = self.rgb(i);
+        0.2126 * r + 0.7152 * g + 0.0722 * b
+    }
+
+    /// Mean of `f` over the body texels that `keep(turn, r, v)` selects, and their count.
+    fn mean(&self, keep: impl Fn(f32, f32, f32) -> bool, f: impl Fn(usize) -> f32) -> (f32, usize) {
+        let (mut sum, mut n) = (0.0f64, 0usize);
+        for &(i, t, r, v) in &self.texels {
+            if keep(t, r, v) {
+                sum += f64::from(f(i));
+                n += 1;
+            }
+        }
+        ((sum / n.max(1) as f64) as f32, n)
+    }
+}
+
+/// Distance in mm around the body from turn `t` at radius `r` to the nearest of `count` meridians
+/// at turns `(k + phase) / count`.
+fn to_meridian_mm(t: f32, r: f32, count: f32, phase: f32) -> f32 {
+    let x = t * count - phase;
+    (x - x.round()).abs() * std::f32::consts::TAU * r / count
+}
+
+#[test]
+fn banana_ridges_are_faint_lighter_and_darker_bands_and_both_tips_are_dark() {
+    // A Cavendish's ridges (its section's 5 angles, at turns k / 5) show as faint bands that are
+    // lighter in places and darker in others along their length, not one continuous dark line
+    // (the chart paint drew them darker everywhere): on the mid body, texels within 0.5 mm of a
+    // ridge are lighter than the faces' median by more than 4/255 for at least 10 % of them and
+    // darker for at least 10 %. Both ends are green-brown or dark within 4 mm of the axis
+    // (measured on the surface), the middle yellow.
+    let s = skin_sample("banana", 512);
+    let mid = |v: f32| (0.25..0.75).contains(&v);
+    let mut faces: Vec<f32> = s
+        .texels
+        .iter()
+        .filter(|&&(_, t, r, v)| mid(v) && to_meridian_mm(t, r, 5.0, 0.5) < 3.0)
+        .map(|&(i, ..)| s.luma(i))
+        .collect();
+    faces.sort_by(f32::total_cmp);
+    let face = faces[faces.len() / 2];
+    let ridge: Vec<f32> = s
+        .texels
+        .iter()
+        .filter(|&&(_, t, r, v)| mid(v) && to_meridian_mm(t, r, 5.0, 0.0) < 0.5)
+        .map(|&(i, ..)| s.luma(i) - face)
+        .collect();
+    let share = |f: &dyn Fn(f32) -> bool| {
+        ridge.iter().filter(|&&d| f(d)).count() as f32 / ridge.len() as f32
+    };
+    let (lighter, darker) = (share(&|d| d > 4.0 / 255.0), share(&|d| d < -4.0 / 255.0));
+    println!(
+        "banana ridges: {} texels, {lighter:.2} lighter, {darker:.2} darker than the faces",
+        ridge.len()
+    );
+    assert!(ridge.len() > 500 && faces.len() > 500);
+    assert!(
+        lighter >= 0.1,
+        "ridges lighter on only {lighter:.2} of their length"
+    );
+    assert!(
+        darker >= 0.1,
+        "ridges darker on only {darker:.2} of their length"
+    );
+    let (body, _) = s.mean(|_, _, v| mid(v), |i| s.luma(i));
+    for (end, root) in [("stem end", true), ("flower end", false)] {
+        let (tip, n) = s.mean(|_, r, v| r < 4.0 && (v < 0.5) == root, |i| s.luma(i));
+        println!("banana {end}: luma {tip:.3} over {n} texels (body {body:.3})");
+        assert!(
+            n > 0 && tip < body - 0.15,
+            "{end}: luma {tip} against the body's {body}"
+        );
+    }
+}
+
+#[test]
+fn tomato_shoulders_are_tinted_only_around_the_stem_scar() {
+    // A beefsteak tomato's stem end (local v = 1) keeps a darker, greener tint around the scar,
+    // strongest in the grooves between the lobes (8 lobes at turns k / 8), fading out by about
+    // 35 mm from the axis; the blossom end at the same radii is evenly red. Measured on the
+    // surface: the green-to-red ratio 12-25 mm from the axis is higher at the stem end than at
+    // the blossom end, and there the grooves are greener than the lobes (the chart paint had
+    // no groove tint at all); the scar itself (within 3 mm of the axis) is tan, not red.
+    for id in ["beefsteak_tomato", "beefsteak_tomato_misshapen"] {
+        let s = skin_sample(id, 512);
+        let gr = |i: usize| {
+            let c = s.rgb(i);
+            c[1] / c[0].max(1e-3)
+        };
+        let ring = |r: f32| (12.0..25.0).contains(&r);
+        let (stem, _) = s.mean(|_, r, v| ring(r) && v >= 0.5, gr);
+        let (blossom, _) = s.mean(|_, r, v| ring(r) && v < 0.5, gr);
+        let groove = |t: f32, r: f32| to_meridian_mm(t, r, 8.0, 0.5) < 1.5;
+        let lobe = |t: f32, r: f32| to_meridian_mm(t, r, 8.0, 0.0) < 1.5;
+        let (stem_groove, n) = s.mean(|t, r, v| ring(r) && v >= 0.5 && groove(t, r), gr);
+        let (stem_lobe, _) = s.mean(|t, r, v| ring(r) && v >= 0.5 && lobe(t, r), gr);
+        let (blossom_groove, _) = s.mean(|t, r, v| ring(r) && v < 0.5 && groove(t, r), gr);
+        let (blossom_lobe, _) = s.mean(|t, r, v| ring(r) && v < 0.5 && lobe(t, r), gr);
+        println!(
+            "{id}: g/r stem ring {stem:.3}, blossom ring {blossom:.3}; grooves {stem_groove:.3} \
+             lobes {stem_lobe:.3} at the stem ({n} texels), {blossom_groove:.3} {blossom_lobe:.3} at the blossom end"
+        );
+        assert!(
+            stem > blossom + 0.04,
+            "{id}: shoulders {stem} against {blossom}"
+        );
+        assert!(
+            stem_groove > stem_lobe + 0.03,
+            "{id}: stem-end grooves {stem_groove} against lobes {stem_lobe}"
+        );
+        assert!(
+            (blossom_groove - blossom_lobe).abs() < 0.015,
+            "{id}: blossom-end grooves {blossom_groove} against lobes {blossom_lobe}"
+        );
+        let (scar, n) = s.mean(|_, r, v| r < 3.0 && v >= 0.5, gr);
+        assert!(n > 0 && scar > 0.6, "{id}: scar g/r {scar} over {n} texels");
+    }
+}
+
+#[test]
+fn pepper_grooves_keep_their_width_in_mm_from_pole_to_pole() {
+    // A bell pepper's grooves (between its 4 lobes, at turns (k + ½) / 4) are darker, and the
+    // darkening is as wide in mm where the body is narrow as where it is widest: the half-depth
+    // width of the luminance dip on the shoulders (local v 0.14-0.2 and 0.83-0.87, about 22-25
+    // mm from the axis) is within 25 % of that at the widest (v 0.5-0.6, about 40 mm); a band
+    // of chart `u` is proportionally narrower in mm where the radius is smaller.
+    let s = skin_sample("bell_pepper", 512);
+    let width = |band: &dyn Fn(f32) -> bool| {
+        // Mean luma in 0.5 mm bins of distance from the nearest groove, out to 12 mm.
+        let bins: Vec<f32> = (0..24)
+            .map(|b| {
+                let (lo, hi) = (b as f32 * 0.5, b as f32 * 0.5 + 0.5);
+                s.mean(
+                    |t, r, v| band(v) && (lo..hi).contains(&to_meridian_mm(t, r, 4.0, 0.5)),
+                    |i| s.luma(i),
+                )
+                .0
+            })
+            .collect();
+        let far = bins[18..].iter().sum::<f32>() / 6.0;
+        let depth = far - bins[0];
+        let half = bins
+            .iter()
+            .position(|&l| far - l < depth * 0.5)
+            .unwrap_or(24);
+        (half as f32 * 0.5, depth)
+    };
+    let (narrow, d0) = width(&|v| (0.14..0.2).contains(&v) || (0.83..0.87).contains(&v));
+    let (wide, d1) = width(&|v| (0.5..0.6).contains(&v));
+    println!(
+        "pepper grooves: half-depth at {narrow} mm near the poles (dip {d0:.3}), {wide} mm at \
+         the widest (dip {d1:.3})"
+    );
+    assert!(d0 > 0.01 && d1 > 0.01, "grooves are not darker: {d0} {d1}");
+    assert!(
+        (narrow / wide - 1.0).abs() <= 0.25,
+        "groove half-width {narrow} mm near the poles, {wide} mm at the widest"
     );
 }

@@ -1,16 +1,22 @@
 //! # The base texture: a gradient along `v` with masked colour layers, or an embedded PNG
 //!
-//! Procedural: per texel, the gradient's colour at chart-local `v` (piecewise linear between
-//! keys), then each layer blended over it with `opacity × mask(u, v)` (the usual "over"
-//! operator on sRGB values). PNG: the image covers the whole atlas and is sampled nearest at each
+//! Procedural: per texel, the gradient's colour at body-local `v` ([`Grid::local_uv`]: from the
+//! root, 0, to the tip, 1, wherever the texel lies in the atlas; piecewise linear between keys),
+//! then each layer blended over it with `opacity × mask(u, v)` (the usual "over" operator on
+//! sRGB values). PNG: the image covers the whole atlas and is sampled nearest at each
 //! texel centre. Noise in base layers is keyed by the field's `salt` only, so every item of a
 //! species shares its base texture (and a shader can share one base map).
 //!
 //! A layer's `surface` pattern ([`super::surface`]) multiplies its mask: it is evaluated at the
 //! texel's place on the surface in mm (turn around, distance along, radius), not at `(u, v)`,
-//! so lenticels, pores, streaks and rings keep their real size wherever the chart stretches.
-//! In a base with surface patterns the gutters (texels outside every chart and part region)
-//! copy the body's nearest texel instead of being painted.
+//! so lenticels, pores, streaks and rings keep their real size wherever the chart stretches;
+//! pole masks (stem scars, shoulders, russet, a banana's tips) are caps measured in mm from the
+//! body's axis ([`super::spec::SurfaceField::Pole`]). No paint reads a body texel's atlas
+//! position or a chart's rectangle, so it holds for any chart layout.
+//!
+//! The gutters (texels outside every chart and part region) are not painted: each copies the
+//! painted texel nearest to it in the atlas (a breadth-first flood from the painted texels, 4
+//! neighbours, in index order), which is what filtering and mipmaps bleed into them.
 //!
 //! The material rides along: the skin's relief (`Σ height_mm × mask` over the layers: pores,
 //! lenticels, rings) becomes the day-0 height map, and its perceptual roughness (the base
@@ -107,7 +113,7 @@ pub fn render(
                 .map(|c| gradient.iter().map(|k| [k.at, k.rgb[c]]).collect())
                 .collect();
             let s = grid.size as usize;
-            let mut gutters = Vec::new();
+            let mut gutter = vec![false; n];
             for i in 0..n {
                 if grid.chart[i] == super::grid::NO_CHART {
                     let uv = [
@@ -120,11 +126,9 @@ pub fn render(
                         height[i] = encode_height(h * height_units_per_mm);
                         continue;
                     }
-                    if on_surface {
-                        // A gutter: painted below as a copy of the body's nearest texel.
-                        gutters.push(i);
-                        continue;
-                    }
+                    // A gutter: filled below with a copy of its nearest painted texel.
+                    gutter[i] = true;
+                    continue;
                 }
                 let (u, v) = grid.local_uv(i);
                 let pt = if on_surface {
@@ -147,7 +151,7 @@ pub fn render(
                         continue;
                     }
                     if let Some(sf) = surface {
-                        m *= sf.eval_texel(grid, i, &pt);
+                        m *= sf.eval_texel(grid, i, &pt, v);
                         if m <= 0.0 {
                             continue;
                         }
@@ -170,15 +174,7 @@ pub fn render(
                 o[3] = roughness_to_smoothness(r);
                 height[i] = encode_height(h * height_units_per_mm);
             }
-            // Gutters repeat the body's edge (what filtering bleeds into them), at no cost.
-            let body = grid.charts[0];
-            for i in gutters {
-                let x = (i % s).clamp(body.x0 as usize, body.x1 as usize - 1);
-                let y = (i / s).clamp(body.y0 as usize, body.y1 as usize - 1);
-                let j = y * s + x;
-                out.copy_within(j * 4..j * 4 + 4, i * 4);
-                height[i] = height[j];
-            }
+            fill_gutters(&mut out, &mut height, s, &gutter);
         }
         BaseTexture::Png {
             png_base64,
@@ -201,7 +197,53 @@ pub fn render(
     })
 }
 
-/// Paints one part kind's atlas region.
+/// Gives every gutter texel (`gutter[i]`) the albedo and height of the painted texel nearest to
+/// it: a breadth-first flood over the atlas (`size`² texels, 4 neighbours) from the painted
+/// texels that touch a gutter, in index order, so the result is deterministic. It needs no
+/// chart rectangle: whatever lies beside a gutter is what it repeats.
+fn fill_gutters(out: &mut [u8], height: &mut [u16], size: usize, gutter: &[bool]) {
+    let n = gutter.len();
+    let mut from = vec![u32::MAX; n];
+    let near = |i: usize, f: &mut dyn FnMut(usize)| {
+        let (x, y) = (i % size, i / size);
+        if x > 0 {
+            f(i - 1);
+        }
+        if x + 1 < size {
+            f(i + 1);
+        }
+        if y > 0 {
+            f(i - size);
+        }
+        if y + 1 < size {
+            f(i + size);
+        }
+    };
+    let mut queue = std::collections::VecDeque::new();
+    for i in (0..n).filter(|&i| !gutter[i]) {
+        let mut touches = false;
+        near(i, &mut |j| touches |= gutter[j]);
+        if touches {
+            from[i] = i as u32;
+            queue.push_back(i);
+        }
+    }
+    while let Some(i) = queue.pop_front() {
+        let src = from[i];
+        near(i, &mut |j| {
+            if gutter[j] && from[j] == u32::MAX {
+                from[j] = src;
+                queue.push_back(j);
+            }
+        });
+    }
+    for i in (0..n).filter(|&i| gutter[i] && from[i] != u32::MAX) {
+        let j = from[i] as usize;
+        out.copy_within(j * 4..j * 4 + 4, i * 4);
+        height[i] = height[j];
+    }
+}
+
 /// The fibre noise of a part region (24 cells around the part, 3 along): what its paint streaks
 /// along ([`PartPainter`]) and what staggers its ageing onsets
 /// ([`super::psystem::part_onsets`]), each with its own key.
@@ -216,6 +258,7 @@ pub(crate) fn part_fibres(salt: u32) -> Field {
     }
 }
 
+/// Paints one part kind's atlas region.
 struct PartPainter<'a> {
     rect: atlas::ChartRect,
     paint: &'a PartPaint,
@@ -255,5 +298,37 @@ impl<'a> PartPainter<'a> {
         }
         o[3] = roughness_to_smoothness(self.paint.roughness);
         (o, self.paint.height_mm * 2.0 * f)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gutters_copy_their_nearest_painted_texel() {
+        // A 6 × 3 atlas: painted columns 0 and 5 (values 10 + y and 50 + y), gutters between.
+        let (size, n) = (6usize, 36usize);
+        let mut gutter = vec![false; n];
+        let (mut out, mut height) = (vec![0u8; n * 4], vec![0u16; n]);
+        for i in 0..n {
+            let (x, y) = (i % size, i / size);
+            match x {
+                0 => height[i] = 10 + y as u16,
+                5 => height[i] = 50 + y as u16,
+                _ => gutter[i] = true,
+            }
+            out[i * 4] = height[i] as u8;
+        }
+        fill_gutters(&mut out, &mut height, size, &gutter);
+        for i in 0..n {
+            let (x, y) = (i % size, i / size);
+            let want = if x <= 2 { 10 + y } else { 50 + y } as u16;
+            assert_eq!(
+                (height[i], u16::from(out[i * 4])),
+                (want, want),
+                "texel ({x}, {y})"
+            );
+        }
     }
 }

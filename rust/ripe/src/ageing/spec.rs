@@ -403,6 +403,47 @@ pub enum SurfaceField {
         #[serde(default)]
         salt: u32,
     },
+    /// Ribs running from pole to pole at fixed turns around the body, where the shape has its
+    /// angles or grooves (a banana's ridges, a pepper's grooves): `count` of them, centred at
+    /// turns `(k + phase) / count`, each a smooth bump `width_mm` wide across at its fullest,
+    /// its strength varying along its length between `1 − vary` and 1 by a 1D noise of
+    /// `cell_mm` of its own (so no rib is one continuous line); they converge at the poles and
+    /// fade there over `fade_mm` of radius.
+    Ribs {
+        /// Number of ribs around, 1 to the texture-size limit.
+        count: u32,
+        /// Turn of the first rib's centre as a fraction of a period, `[0, 1]`. Default value: 0.
+        #[serde(default)]
+        phase: f32,
+        /// Width across in mm, `(0, MAX_SURFACE_MM]`.
+        width_mm: f32,
+        /// How much a rib's strength varies along its length, `[0, 1]` (0: the same
+        /// everywhere). Default value: 0.
+        #[serde(default)]
+        vary: f32,
+        /// Length in mm over which a rib's strength varies, `(0, MAX_SURFACE_MM]`. Default
+        /// value: 20.
+        #[serde(default = "default_rib_cell")]
+        cell_mm: f32,
+        /// Radius in mm below which the ribs fade to nothing at the poles,
+        /// `[0, MAX_SURFACE_MM]` (0: no fade). Default value: 0.
+        #[serde(default)]
+        fade_mm: f32,
+        /// Distinguishes surface fields of one preset. Default value: 0.
+        #[serde(default)]
+        salt: u32,
+    },
+    /// A cap around one pole, by the texel's radius from the body's axis in mm (its distance
+    /// from the pole on a rounded end: a stem scar, tinted shoulders, russet around a stalk, a
+    /// banana's tips): piecewise-linear `(radius_mm, value)` keys on the half of the body at
+    /// `end` (local `v` below ½ for the root, from ½ for the tip), 0 on the other half.
+    Pole {
+        /// Which pole: `root` (local `v` = 0, where the skeleton starts) or `tip` (`v` = 1).
+        end: PoleEnd,
+        /// `(radius_mm, value)` keys, radii in `[0, MAX_SURFACE_MM]` ascending, values in
+        /// `[0, 1]`; the first key's value holds nearer the axis, the last one's farther out.
+        keys: Vec<[f32; 2]>,
+    },
     /// The product of surface fields (a mask intersection).
     Product {
         /// The factors (at least one).
@@ -422,6 +463,20 @@ pub enum SurfaceField {
 
 fn two_octaves() -> u32 {
     2
+}
+
+fn default_rib_cell() -> f32 {
+    20.0
+}
+
+/// One end of the body: where a [`SurfaceField::Pole`] cap lies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum PoleEnd {
+    /// The skeleton's start (local `v` = 0).
+    Root,
+    /// The skeleton's end (local `v` = 1).
+    Tip,
 }
 
 impl SurfaceField {
@@ -501,6 +556,42 @@ impl SurfaceField {
                 v.field("jitter", |v| unit(v, *jitter));
                 v.field("breaks", |v| v.in_range(f64::from(*breaks), 0.0, 0.999));
             }
+            SurfaceField::Ribs {
+                count,
+                phase,
+                width_mm,
+                vary,
+                cell_mm,
+                fade_mm,
+                ..
+            } => {
+                v.field("count", |v| lattice(v, *count, limits));
+                v.field("phase", |v| unit(v, *phase));
+                v.field("width_mm", |v| mm(v, *width_mm));
+                v.field("vary", |v| unit(v, *vary));
+                v.field("cell_mm", |v| mm(v, *cell_mm));
+                v.field("fade_mm", |v| {
+                    v.in_range(f64::from(*fade_mm), 0.0, f64::from(MAX_SURFACE_MM))
+                });
+            }
+            SurfaceField::Pole { keys, .. } => v.field("keys", |v| {
+                if !v.length_in(keys.len(), 1, MAX_KEYS) {
+                    return;
+                }
+                let mut last = 0.0f32;
+                for (i, k) in keys.iter().enumerate() {
+                    v.index(i, |v| {
+                        v.index(0, |v| {
+                            v.in_range(f64::from(k[0]), 0.0, f64::from(MAX_SURFACE_MM))
+                        });
+                        v.index(1, |v| unit(v, k[1]));
+                        if k[0] < last {
+                            v.error("keys must be sorted by radius");
+                        }
+                        last = k[0];
+                    });
+                }
+            }),
             SurfaceField::Product { of } | SurfaceField::Max { of } => v.field("of", |v| {
                 if !v.length_in(of.len(), 1, MAX_KEYS) {
                     return;

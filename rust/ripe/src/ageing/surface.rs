@@ -15,15 +15,22 @@
 //! * **streaks**: meridians at jittered angles, wavy and broken along `z` by 1D value noise,
 //!   `width_mm` wide across (their angular width grows as `r` shrinks, so they merge and fade at
 //!   the poles, as an apple's do);
-//! * **rings**: parallels at jittered `z`, wavy by 3D noise, broken around by noise.
+//! * **rings**: parallels at jittered `z`, wavy by 3D noise, broken around by noise;
+//! * **ribs**: meridians at fixed turns (where the shape has its angles or grooves), a smooth
+//!   bump `width_mm` wide across, each rib's strength varying along `z` by 1D value noise of its
+//!   own, fading at the poles like the streaks;
+//! * **pole**: a cap around one end, piecewise linear in the radius `r` from the body's axis
+//!   (on a rounded end, the distance from the pole), on the half of the body at that end (body-
+//!   local `v` below or above ½, from [`Grid::local_uv`]), on body charts only (a branch's end
+//!   is no pole); no chart edge is involved.
 //!
 //! Every lattice value is a fixed integer hash ([`crate::rng::mix64`]) of the key and the cell.
 
 use crate::rng::mix64;
 
-use super::field::value_noise3;
+use super::field::{piecewise, value_noise3};
 use super::grid::Grid;
-use super::spec::SurfaceField;
+use super::spec::{PoleEnd, SurfaceField};
 
 /// A texel's place on the surface: its point in mm (charts set 1 m apart along `x`), its angle
 /// around the body, its distance along it and its radius, in mm.
@@ -103,6 +110,19 @@ enum Node {
         breaks: f32,
         key: u64,
     },
+    Ribs {
+        count: u32,
+        phase: f32,
+        half_width_mm: f32,
+        vary: f32,
+        inv_cell: f32,
+        fade_mm: f32,
+        key: u64,
+    },
+    Pole {
+        tip: bool,
+        keys: Vec<[f32; 2]>,
+    },
     Product(Vec<Node>),
     Max(Vec<Node>),
     Invert(Box<Node>),
@@ -140,15 +160,17 @@ impl CompiledSurface {
         }
     }
 
-    /// The value at `pt`, in `[0, 1]`.
-    pub fn eval(&self, pt: &SurfacePoint) -> f32 {
-        eval(&self.node, pt, None).clamp(0.0, 1.0)
+    /// The value at `pt`, whose body-local `v` is `v` (which end a pole cap is on), in
+    /// `[0, 1]`.
+    pub fn eval(&self, pt: &SurfacePoint, v: f32) -> f32 {
+        eval(&self.node, pt, v, None).clamp(0.0, 1.0)
     }
 
-    /// The value at texel `i` of `grid`, whose point is `pt` ([`SurfacePoint::at_texel`]), in
-    /// `[0, 1]`: lattice noises interpolated, everything else exact.
-    pub fn eval_texel(&self, grid: &Grid, i: usize, pt: &SurfacePoint) -> f32 {
-        eval(&self.node, pt, Some((grid, i))).clamp(0.0, 1.0)
+    /// The value at texel `i` of `grid`, whose point is `pt` ([`SurfacePoint::at_texel`]) and
+    /// body-local `v` is `v` ([`Grid::local_uv`]), in `[0, 1]`: lattice noises interpolated,
+    /// everything else exact.
+    pub fn eval_texel(&self, grid: &Grid, i: usize, pt: &SurfacePoint, v: f32) -> f32 {
+        eval(&self.node, pt, v, Some((grid, i))).clamp(0.0, 1.0)
     }
 }
 
@@ -219,6 +241,27 @@ fn compile(f: &SurfaceField, grid: Option<(f32, usize)>) -> Node {
             jitter: *jitter,
             breaks: *breaks,
             key: key_of(*salt, 4),
+        },
+        SurfaceField::Ribs {
+            count,
+            phase,
+            width_mm,
+            vary,
+            cell_mm,
+            fade_mm,
+            salt,
+        } => Node::Ribs {
+            count: (*count).max(1),
+            phase: *phase,
+            half_width_mm: width_mm * 0.5,
+            vary: *vary,
+            inv_cell: 1.0 / cell_mm,
+            fade_mm: *fade_mm,
+            key: key_of(*salt, 5),
+        },
+        SurfaceField::Pole { end, keys } => Node::Pole {
+            tip: *end == PoleEnd::Tip,
+            keys: keys.clone(),
         },
         SurfaceField::Product { of } => {
             Node::Product(of.iter().map(|f| compile(f, grid)).collect())
@@ -308,7 +351,7 @@ fn lattice_noise(l: &Lattice, grid: &Grid, i: usize, exact: impl Fn(&SurfacePoin
     lo + (hi - lo) * fy
 }
 
-fn eval(node: &Node, pt: &SurfacePoint, texel: Option<(&Grid, usize)>) -> f32 {
+fn eval(node: &Node, pt: &SurfacePoint, v: f32, texel: Option<(&Grid, usize)>) -> f32 {
     match node {
         Node::Noise {
             inv_cell,
@@ -350,20 +393,45 @@ fn eval(node: &Node, pt: &SurfacePoint, texel: Option<(&Grid, usize)>) -> f32 {
             breaks,
             key,
         } => rings(pt, *spacing_mm, *width_mm, *jitter, *breaks, *key),
+        Node::Ribs {
+            count,
+            phase,
+            half_width_mm,
+            vary,
+            inv_cell,
+            fade_mm,
+            key,
+        } => {
+            let s = ribs(pt, *count, *phase, *half_width_mm, *vary, *inv_cell, *key);
+            if *fade_mm > 0.0 && s > 0.0 {
+                s * smooth(pt.r / fade_mm)
+            } else {
+                s
+            }
+        }
+        Node::Pole { tip, keys } => {
+            // Only the body has poles: a branch's (a lobe's) end is no stem end.
+            let on_body = !matches!(texel, Some((g, i)) if !is_body(g, i));
+            if on_body && (v >= 0.5) == *tip {
+                piecewise(keys, pt.r)
+            } else {
+                0.0
+            }
+        }
         Node::Product(of) => {
             // Factors after a zero cannot change the product (they are in `[0, 1]`): skipping
             // them saves the noise under a streak pattern's gaps.
             let mut x = 1.0f32;
             for n in of {
-                x *= eval(n, pt, texel);
+                x *= eval(n, pt, v, texel);
                 if x <= 0.0 {
                     return 0.0;
                 }
             }
             x
         }
-        Node::Max(of) => of.iter().map(|n| eval(n, pt, texel)).fold(0.0, f32::max),
-        Node::Invert(of) => 1.0 - eval(of, pt, texel).clamp(0.0, 1.0),
+        Node::Max(of) => of.iter().map(|n| eval(n, pt, v, texel)).fold(0.0, f32::max),
+        Node::Invert(of) => 1.0 - eval(of, pt, v, texel).clamp(0.0, 1.0),
     }
 }
 
@@ -463,6 +531,39 @@ fn streaks(
     best
 }
 
+/// Whether texel `i` lies on the body (its band chart or a cap chart, not a branch slot): by its
+/// chart's kind, never by its place in the atlas.
+fn is_body(grid: &Grid, i: usize) -> bool {
+    let c = grid.chart[i];
+    c == 0 || (c != super::grid::NO_CHART && u16::from(c) > crate::atlas::BRANCH_SLOTS)
+}
+
+/// Ribs at fixed turns around the body (see the module doc): the nearest rib's bump, `half_width_mm`
+/// to each side of its centre, times its strength along it.
+fn ribs(
+    pt: &SurfacePoint,
+    count: u32,
+    phase: f32,
+    half_width_mm: f32,
+    vary: f32,
+    inv_cell: f32,
+    key: u64,
+) -> f32 {
+    let x = pt.turn * count as f32 - phase;
+    let k = x.round();
+    let d = (x - k).abs() * std::f32::consts::TAU * pt.r / count as f32;
+    if d >= half_width_mm {
+        return 0.0;
+    }
+    let across = smooth(1.0 - d / half_width_mm.max(1e-4));
+    if vary <= 0.0 {
+        return across;
+    }
+    let k = (k as i64).rem_euclid(i64::from(count));
+    let along = noise1(key, k, pt.z * inv_cell + 3.0 * hash2(key ^ 1, k, 0x7269));
+    across * (1.0 - vary * along)
+}
+
 /// Rings around the body along its length (see the module doc).
 fn rings(
     pt: &SurfacePoint,
@@ -517,7 +618,7 @@ mod tests {
             for i in 0..400 {
                 for j in 0..400 {
                     let pt = SurfacePoint::new(i as f32 / 400.0, r, j as f32 * 0.05, 0);
-                    lit += usize::from(f.eval(&pt) > 0.5);
+                    lit += usize::from(f.eval(&pt, 0.5) > 0.5);
                     n += 1;
                 }
             }
@@ -559,7 +660,7 @@ mod tests {
                     }
                 }
             }
-            assert_eq!(f.eval(&pt), best, "at {q:?}");
+            assert_eq!(f.eval(&pt, 0.5), best, "at {q:?}");
         }
     }
 
@@ -575,7 +676,7 @@ mod tests {
         });
         // Along a meridian the value changes slowly; around a parallel it alternates.
         let around: Vec<f32> = (0..2000)
-            .map(|i| f.eval(&SurfacePoint::new(i as f32 / 2000.0, 35.0, 40.0, 0)))
+            .map(|i| f.eval(&SurfacePoint::new(i as f32 / 2000.0, 35.0, 40.0, 0), 0.5))
             .collect();
         let crossings = around
             .windows(2)
@@ -583,7 +684,7 @@ mod tests {
             .count();
         assert!(crossings >= 40, "{crossings} edges around");
         let pole = (0..2000)
-            .map(|i| f.eval(&SurfacePoint::new(i as f32 / 2000.0, 0.5, 1.0, 0)))
+            .map(|i| f.eval(&SurfacePoint::new(i as f32 / 2000.0, 0.5, 1.0, 0), 0.5))
             .fold(0.0f32, f32::max);
         assert!(pole < 0.01, "streaks fade at the pole: {pole}");
     }
@@ -607,9 +708,56 @@ mod tests {
         for i in (0..grid.len()).filter(|&i| grid.chart[i] != crate::stages::ageing::grid::NO_CHART)
         {
             let pt = SurfacePoint::at_texel(&grid, i);
-            worst = worst.max((fast.eval_texel(&grid, i, &pt) - exact.eval(&pt)).abs());
+            worst = worst.max((fast.eval_texel(&grid, i, &pt, 0.5) - exact.eval(&pt, 0.5)).abs());
         }
         assert!(worst < 0.03, "lattice error {worst}");
+    }
+
+    #[test]
+    fn ribs_keep_their_width_in_mm_and_pole_caps_keep_to_their_end() {
+        // 4 ribs 6 mm wide: at radius 20 mm and at 40 mm the lit arc around is 4 × 6 mm
+        // (a band of chart u would be twice as wide in mm at 40 mm as at 20 mm).
+        let f = CompiledSurface::new(&SurfaceField::Ribs {
+            count: 4,
+            phase: 0.5,
+            width_mm: 6.0,
+            vary: 0.0,
+            cell_mm: 20.0,
+            fade_mm: 0.0,
+            salt: 1,
+        });
+        let lit_mm = |r: f32| {
+            let n = 20_000;
+            let lit = (0..n)
+                .filter(|&i| f.eval(&SurfacePoint::new(i as f32 / n as f32, r, 50.0, 0), 0.5) > 0.5)
+                .count();
+            lit as f32 / n as f32 * std::f32::consts::TAU * r
+        };
+        let (a, b) = (lit_mm(20.0), lit_mm(40.0));
+        assert!(
+            (a / b - 1.0).abs() < 0.03,
+            "{a} mm lit at r 20, {b} mm at r 40"
+        );
+        // The smooth bump is lit over about half its width.
+        assert!((a / (4.0 * 6.0) - 0.5).abs() < 0.1, "{a} mm");
+        // A rib's centre is at turn (k + phase) / count.
+        let at = |t: f32| f.eval(&SurfacePoint::new(t, 30.0, 50.0, 0), 0.5);
+        assert!(
+            at(0.125) > 0.99 && at(0.0) < 0.01,
+            "{} {}",
+            at(0.125),
+            at(0.0)
+        );
+        let cap = CompiledSurface::new(&SurfaceField::Pole {
+            end: PoleEnd::Tip,
+            keys: vec![[0.0, 1.0], [4.0, 1.0], [6.0, 0.0]],
+        });
+        let pole = |r: f32, v: f32| cap.eval(&SurfacePoint::new(0.3, r, 0.0, 0), v);
+        assert_eq!(
+            (pole(3.0, 0.9), pole(5.0, 0.9), pole(8.0, 0.9)),
+            (1.0, 0.5, 0.0)
+        );
+        assert_eq!(pole(3.0, 0.1), 0.0, "the root end has no tip cap");
     }
 
     #[test]
@@ -622,7 +770,7 @@ mod tests {
             salt: 2,
         });
         let along: Vec<f32> = (0..3000)
-            .map(|i| f.eval(&SurfacePoint::new(0.3, 12.0, i as f32 * 0.05, 0)))
+            .map(|i| f.eval(&SurfacePoint::new(0.3, 12.0, i as f32 * 0.05, 0), 0.5))
             .collect();
         let crossings = along
             .windows(2)
