@@ -77,6 +77,10 @@ impl SurfacePoint {
 #[derive(Debug, Clone)]
 pub struct CompiledSurface {
     node: Node,
+    /// Where the field can be non-zero, when a pole cap bounds it ([`support`]): the cap's end
+    /// (`true` for the tip) and the radius in mm from which it is 0. Texels outside skip the
+    /// evaluation.
+    support: Option<(bool, f32)>,
 }
 
 #[derive(Debug, Clone)]
@@ -145,8 +149,10 @@ pub const LATTICE_MIN_CELLS: f32 = 24.0;
 impl CompiledSurface {
     /// Compiles a validated surface field, evaluated exactly everywhere.
     pub fn new(field: &SurfaceField) -> CompiledSurface {
+        let node = compile(field, None);
         CompiledSurface {
-            node: compile(field, None),
+            support: support(&node),
+            node,
         }
     }
 
@@ -155,8 +161,10 @@ impl CompiledSurface {
     /// lattice of about 8 samples a cell (at most 8 texels apart) when evaluated with
     /// [`CompiledSurface::eval_texel`].
     pub fn for_grid(field: &SurfaceField, texel_mm: f32, texels: usize) -> CompiledSurface {
+        let node = compile(field, Some((texel_mm, texels)));
         CompiledSurface {
-            node: compile(field, Some((texel_mm, texels))),
+            support: support(&node),
+            node,
         }
     }
 
@@ -170,7 +178,28 @@ impl CompiledSurface {
     /// body-local `v` is `v` ([`Grid::local_uv`]), in `[0, 1]`: lattice noises interpolated,
     /// everything else exact.
     pub fn eval_texel(&self, grid: &Grid, i: usize, pt: &SurfacePoint, v: f32) -> f32 {
+        if let Some((tip, r)) = self.support {
+            if (v >= 0.5) != tip || pt.r >= r {
+                return 0.0;
+            }
+        }
         eval(&self.node, pt, v, Some((grid, i))).clamp(0.0, 1.0)
+    }
+}
+
+/// The support of a field bounded by a pole cap: a [`Node::Pole`] whose last key is 0 (0 from the
+/// first radius after which every key is 0), or a product with such a factor.
+fn support(node: &Node) -> Option<(bool, f32)> {
+    match node {
+        Node::Pole { tip, keys } => {
+            let last = keys.iter().rposition(|k| k[1] > 0.0);
+            match last {
+                None => Some((*tip, 0.0)),
+                Some(j) => keys.get(j + 1).map(|k| (*tip, k[0])),
+            }
+        }
+        Node::Product(of) => of.iter().find_map(support),
+        _ => None,
     }
 }
 
@@ -758,6 +787,13 @@ mod tests {
             (1.0, 0.5, 0.0)
         );
         assert_eq!(pole(3.0, 0.1), 0.0, "the root end has no tip cap");
+        // Texels beyond a cap skip it: where it is non-zero is known from its keys alone.
+        assert_eq!(cap.support, Some((true, 6.0)));
+        let open = CompiledSurface::new(&SurfaceField::Pole {
+            end: PoleEnd::Root,
+            keys: vec![[0.0, 0.0], [4.0, 1.0]],
+        });
+        assert_eq!(open.support, None, "a cap whose last key is not 0 reaches everywhere");
     }
 
     #[test]
