@@ -82,6 +82,16 @@ impl Group {
         })
     }
 
+    /// Bytes the group's p-systems hold on the heap ([`PSystem::heap_bytes`]).
+    pub fn heap_bytes(&self) -> usize {
+        self.ps
+            .iter()
+            .flatten()
+            .map(PSystem::heap_bytes)
+            .sum::<usize>()
+            + self.departures.capacity() * std::mem::size_of::<Departure>()
+    }
+
     /// P-system `k` of the group, if made.
     pub fn get(&self, k: usize) -> Option<&PSystem> {
         self.ps.get(k).and_then(Option::as_ref)

@@ -511,6 +511,20 @@ impl Manager {
         self.dirty.take()
     }
 
+    /// Bytes this manager holds on the heap (its own, not the shared [`Prepared`]): the
+    /// capacities of its outputs (albedo, height, defect mask), its p-systems' per-texel state
+    /// and queues, scheduled and session, and its scratch. What a shelf of live items costs in
+    /// CPU memory is about this times the items (plus one [`Prepared`] a species).
+    pub fn heap_bytes(&self) -> usize {
+        use std::mem::size_of;
+        self.groups().map(Group::heap_bytes).sum::<usize>()
+            + self.seeds.capacity() * size_of::<SeedEvent>()
+            + self.albedo.capacity()
+            + self.height.capacity() * size_of::<u16>()
+            + self.defect.capacity()
+            + self.touched.capacity() * size_of::<u32>()
+    }
+
     /// The p-systems' names, in layer order (bottom first).
     pub fn psystem_names(&self) -> Vec<&str> {
         self.prep

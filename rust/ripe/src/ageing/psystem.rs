@@ -52,24 +52,24 @@ impl LazyMap {
         }
     }
 
-    /// The map's value at texel `i`, in `[0, 1]` (0 outside every chart), through `slot`.
+    /// The map's value at texel `i`, in `[0, 1]` (0 outside every chart), from the texel's
+    /// cached `slot`; with the value to cache in the slot when it was evaluated now (the slot
+    /// is only written then, so a texel whose map is constant or cached stays unwritten).
     #[inline]
-    pub fn get(&self, grid: &Grid, i: usize, slot: &mut u16) -> f32 {
+    pub fn get(&self, grid: &Grid, i: usize, slot: u16) -> (f32, Option<u16>) {
         if grid.chart[i] == super::grid::NO_CHART {
-            return 0.0;
+            return (0.0, None);
         }
         if self.constant {
-            return 1.0;
+            return (1.0, None);
         }
-        let c = *slot;
-        if c != 0 {
-            return f32::from(c - 1) / 65534.0;
+        if slot != 0 {
+            return (f32::from(slot - 1) / 65534.0, None);
         }
         let (u, v) = grid.local_uv(i);
         let w = self.mask.eval(u, v) * self.prob.eval(u, v);
         let q = (w * 65534.0 + 0.5) as u16;
-        *slot = q + 1;
-        f32::from(q) / 65534.0
+        (f32::from(q) / 65534.0, Some(q + 1))
     }
 }
 
@@ -94,6 +94,7 @@ pub(crate) struct Cell {
     pub rough: u16,
 }
 
+/// A texel no front reached yet and no map evaluated at.
 const FRESH: Cell = Cell {
     t: f32::INFINITY,
     dist: 0.0,
@@ -103,6 +104,87 @@ const FRESH: Cell = Cell {
     emit: 0,
     rough: 0,
 };
+
+/// Texels a [`Cells`] chunk holds: `2^CHUNK_SHIFT` consecutive texels (4 rows at 256², 2 at
+/// 512²), 28 KiB.
+const CHUNK_SHIFT: u32 = 10;
+const CHUNK: usize = 1 << CHUNK_SHIFT;
+
+/// The front's per-texel [`Cell`]s, made on first write: texels in runs of [`CHUNK`], a run
+/// allocated (all [`FRESH`]) when one of its texels is first written, an unallocated run reading
+/// as [`FRESH`]. A front, an emission or a map evaluation touches a few runs around its texels,
+/// so a p-system that has not started, or covers a few spots, holds almost nothing; what it reads
+/// and writes is the same as a full array's, so the ageing's bytes are unchanged.
+#[derive(Debug, Clone)]
+pub(crate) struct Cells {
+    /// Per run: its cells, or nothing (an empty slice, which allocates nothing) while fresh.
+    chunks: Vec<Box<[Cell]>>,
+    len: usize,
+}
+
+impl Cells {
+    /// `len` fresh cells, none allocated.
+    fn new(len: usize) -> Cells {
+        Cells {
+            chunks: (0..len.div_ceil(CHUNK)).map(|_| Box::default()).collect(),
+            len,
+        }
+    }
+
+    /// Allocates run `k` (all fresh).
+    #[cold]
+    #[inline(never)]
+    fn allocate(&mut self, k: usize) {
+        let n = CHUNK.min(self.len - (k << CHUNK_SHIFT));
+        self.chunks[k] = vec![FRESH; n].into_boxed_slice();
+    }
+
+    /// Back to fresh, keeping every allocated texel's map caches (they depend only on the texel
+    /// and the seed).
+    fn reset(&mut self) {
+        for c in self.chunks.iter_mut().flat_map(|c| c.iter_mut()) {
+            *c = Cell {
+                prop: c.prop,
+                emit: c.emit,
+                rough: c.rough,
+                ..FRESH
+            };
+        }
+    }
+
+    /// Bytes held: the run table and the allocated runs.
+    fn heap_bytes(&self) -> usize {
+        self.chunks.capacity() * std::mem::size_of::<Box<[Cell]>>()
+            + self
+                .chunks
+                .iter()
+                .map(|c| std::mem::size_of_val::<[Cell]>(c))
+                .sum::<usize>()
+    }
+}
+
+impl std::ops::Index<usize> for Cells {
+    type Output = Cell;
+
+    #[inline]
+    fn index(&self, i: usize) -> &Cell {
+        debug_assert!(i < self.len, "texel {i} of {}", self.len);
+        self.chunks[i >> CHUNK_SHIFT]
+            .get(i & (CHUNK - 1))
+            .unwrap_or(&FRESH)
+    }
+}
+
+impl std::ops::IndexMut<usize> for Cells {
+    #[inline]
+    fn index_mut(&mut self, i: usize) -> &mut Cell {
+        let k = i >> CHUNK_SHIFT;
+        if self.chunks[k].is_empty() {
+            self.allocate(k);
+        }
+        &mut self.chunks[k][i & (CHUNK - 1)]
+    }
+}
 
 /// Orders `f32` keys (any sign) with a texel as a `u64` for the transition heap.
 #[inline]
@@ -143,8 +225,8 @@ pub(crate) struct PSystem {
     /// front stopped inside a texel; tentative until the texel is covered).
     pub cov: Vec<u8>,
     pub done: Vec<u64>,
-    /// The front's state per texel.
-    pub cells: Vec<Cell>,
+    /// The front's state per texel, allocated in runs as the front first reaches them.
+    pub cells: Cells,
     pub front: RadixHeap,
     pub pending: BinaryHeap<Reverse<u64>>,
     pub particles: Vec<u32>,
@@ -222,7 +304,7 @@ impl PSystem {
             },
             cov: vec![255; n],
             done: vec![0; n.div_ceil(64)],
-            cells: vec![FRESH; n],
+            cells: Cells::new(n),
             front: RadixHeap::default(),
             pending: BinaryHeap::new(),
             particles: Vec::new(),
@@ -242,15 +324,7 @@ impl PSystem {
         self.departure.fill(f32::INFINITY);
         self.cov.fill(255);
         self.done.fill(0);
-        for c in &mut self.cells {
-            // The map caches depend only on the texel and the seed: they stay.
-            *c = Cell {
-                prop: c.prop,
-                emit: c.emit,
-                rough: c.rough,
-                ..FRESH
-            };
-        }
+        self.cells.reset();
         self.front.clear();
         self.pending.clear();
         self.particles.clear();
@@ -294,13 +368,21 @@ impl PSystem {
     /// The emission map at texel `i`.
     #[inline]
     pub fn emit_weight(&mut self, grid: &Grid, i: usize) -> f32 {
-        self.emit_map.get(grid, i, &mut self.cells[i].emit)
+        let (w, slot) = self.emit_map.get(grid, i, self.cells[i].emit);
+        if let Some(q) = slot {
+            self.cells[i].emit = q;
+        }
+        w
     }
 
     /// The propagation map at texel `i`.
     #[inline]
     pub fn prop_weight(&mut self, grid: &Grid, i: usize) -> f32 {
-        self.prop_map.get(grid, i, &mut self.cells[i].prop)
+        let (w, slot) = self.prop_map.get(grid, i, self.cells[i].prop);
+        if let Some(q) = slot {
+            self.cells[i].prop = q;
+        }
+        w
     }
 
     /// The front's speed factor at texel `i` from the roughness noise, in `(0, 1]`.
@@ -342,6 +424,22 @@ impl PSystem {
         let h = mix64(self.transition_key ^ 0x6c61_6e64 ^ (u64::from(id) << 32 | i as u64));
         let unit = |b: u64| (b & 0xff_ffff) as f32 * (1.0 / 16_777_216.0) - 0.5;
         [-unit(h) * grid.mm_u(i), -unit(h >> 32) * grid.mm_v(i)]
+    }
+
+    /// Bytes this p-system holds on the heap: the capacities of its vectors and heaps (the
+    /// shared roughness noise and the compiled maps not counted).
+    pub fn heap_bytes(&self) -> usize {
+        use std::mem::size_of;
+        self.part_onsets.capacity() * size_of::<(f32, u32)>()
+            + self.arrival.capacity() * size_of::<f32>()
+            + self.departure.capacity() * size_of::<f32>()
+            + self.cov.capacity()
+            + self.done.capacity() * size_of::<u64>()
+            + self.cells.heap_bytes()
+            + self.front.heap_bytes()
+            + self.pending.capacity() * size_of::<u64>()
+            + self.particles.capacity() * size_of::<u32>()
+            + self.maturing.capacity() * size_of::<(f32, u32)>()
     }
 
     /// A fresh particle id.
@@ -406,5 +504,72 @@ mod tests {
             assert_eq!((b.to_bits(), i), (t.to_bits(), 12345));
         }
         assert!(ord_key(1.0, 1) < ord_key(1.0, 2));
+    }
+
+    /// Lazy cells read and write as a full vector would, over runs of every kind (the last one
+    /// short), and a reset keeps exactly the map caches.
+    #[test]
+    fn lazy_cells_behave_like_a_vector() {
+        let n = 3 * CHUNK + 37;
+        let mut lazy = Cells::new(n);
+        let mut full = vec![FRESH; n];
+        let mut r = rng::stream(5, "cells", 0);
+        for step in 0..5000u32 {
+            let i = (crate::rng::RngCore::next_u32(&mut r) as usize) % n;
+            if step % 3 == 0 {
+                let (a, b) = (lazy[i], full[i]);
+                assert_eq!(format!("{a:?}"), format!("{b:?}"), "texel {i}");
+            } else {
+                let v = step as f32 * 0.25;
+                for c in [&mut lazy[i], &mut full[i]] {
+                    c.t = v;
+                    c.origin = step;
+                    c.emit = (step % 7) as u16;
+                    c.rough = (step % 5) as u16;
+                }
+            }
+        }
+        lazy.reset();
+        for c in &mut full {
+            *c = Cell {
+                prop: c.prop,
+                emit: c.emit,
+                rough: c.rough,
+                ..FRESH
+            };
+        }
+        for (i, b) in full.iter().enumerate() {
+            assert_eq!(format!("{:?}", lazy[i]), format!("{b:?}"), "texel {i}");
+        }
+        // Reading never allocates; a run holds at most `CHUNK` cells, the last one the rest.
+        let mut fresh = Cells::new(n);
+        let _ = fresh[n - 1];
+        assert!(fresh.chunks.iter().all(|c| c.is_empty()));
+        fresh[n - 1].t = 1.0;
+        assert_eq!(fresh.chunks[3].len(), 37);
+    }
+
+    /// A live manager made from a shared preparation holds the fronts' cells only where its
+    /// p-systems have touched texels, far less than every texel of every p-system (what it held
+    /// before the cells were lazy: `n · p-systems · size_of::<Cell>()` alone).
+    #[test]
+    fn a_fresh_manager_holds_few_cells() {
+        let species = crate::presets::builtin("granny_smith").unwrap();
+        let size = 128;
+        let metric = crate::shape::surface_metric(&species.shape, size).unwrap();
+        let prep =
+            super::super::Prepared::new(&species.ageing, &metric, &Limits::default()).unwrap();
+        let mut m = super::super::Manager::from_prepared(&prep, 3).unwrap();
+        let n = (size * size) as usize;
+        let eager_cells = n * species.ageing.psystems.len() * std::mem::size_of::<Cell>();
+        let fresh = m.heap_bytes();
+        assert!(
+            fresh * 2 < eager_cells,
+            "fresh manager {fresh} B, eager cells {eager_cells} B"
+        );
+        // The outputs alone: albedo, height, defect mask.
+        assert!(fresh >= n * 7, "heap_bytes {fresh} B misses the outputs");
+        m.seek(m.end_time()).unwrap();
+        assert!(m.heap_bytes() > fresh, "the run allocated no cells");
     }
 }

@@ -48,6 +48,16 @@ impl Default for RadixHeap {
 }
 
 impl RadixHeap {
+    /// Bytes the heap holds: its buckets' capacities.
+    pub fn heap_bytes(&self) -> usize {
+        self.buckets.capacity() * std::mem::size_of::<Vec<(u32, u32)>>()
+            + self
+                .buckets
+                .iter()
+                .map(|b| b.capacity() * std::mem::size_of::<(u32, u32)>())
+                .sum::<usize>()
+    }
+
     /// Number of queued entries (stale ones included).
     pub fn len(&self) -> usize {
         self.len
