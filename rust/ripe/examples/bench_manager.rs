@@ -10,7 +10,7 @@
 //! memory per manager (`/proc/self/statm`, Linux; pages the kernel really handed out, which is
 //! less than the capacities where a vector is zeroed memory nobody wrote yet). Then every manager
 //! is sought to day 8 (the spawn benchmark's day) and the same is printed again, with the median
-//! CPU of the seek; then the median CPU of a make-and-drop loop (memory reused, no fresh pages).
+//! CPU of the seek, and the median heap bytes at the run's end; then the median CPU of a make-and-drop loop (memory reused, no fresh pages).
 
 use std::sync::Arc;
 
@@ -82,6 +82,15 @@ fn bench(species: &Species, size: u32) -> ripe::Result<()> {
         median(seek) as f64 / 1e6,
         mib(heap as f64),
         mib(rss2.saturating_sub(rss0) as f64 / n as f64)
+    );
+    for m in &mut made {
+        m.seek(m.end_time())?;
+    }
+    let heap = median(made.iter().map(Manager::heap_bytes).collect());
+    println!(
+        "{size}²: sought to the end (day {}): heap_bytes median {:.2} MiB",
+        made[0].end_time(),
+        mib(heap as f64)
     );
     drop(made);
     let mut cpu = Vec::with_capacity(n);

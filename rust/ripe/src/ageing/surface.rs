@@ -793,7 +793,10 @@ mod tests {
             end: PoleEnd::Root,
             keys: vec![[0.0, 0.0], [4.0, 1.0]],
         });
-        assert_eq!(open.support, None, "a cap whose last key is not 0 reaches everywhere");
+        assert_eq!(
+            open.support, None,
+            "a cap whose last key is not 0 reaches everywhere"
+        );
     }
 
     #[test]
