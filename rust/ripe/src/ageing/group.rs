@@ -129,7 +129,7 @@ impl Group {
     /// never covered, nothing departs, coverage 0).
     pub fn into_maps(self, n: usize) -> impl Iterator<Item = (Vec<f32>, Vec<f32>, Vec<u8>)> {
         self.ps.into_iter().map(move |p| match p {
-            Some(p) => (p.arrival, p.departure, p.cov),
+            Some(p) => p.into_maps(),
             None => (vec![f32::INFINITY; n], Vec::new(), vec![0; n]),
         })
     }
@@ -215,7 +215,10 @@ impl Group {
             .enumerate()
             .filter_map(|(k, (p, r))| p.as_ref().map(|p| (k, p, r)))
             .map(|(k, p, r)| LayerView {
-                arrival: &p.arrival,
+                // Nothing covered: every texel's arrival infinite. Nothing departed: an empty
+                // departure reads as never (the coverage is read only where covered, so its
+                // map exists there).
+                arrival: p.arrival_map(&prep.fresh_times),
                 departure: &p.departure,
                 ramp: r,
                 defect: k as u8 + 1,

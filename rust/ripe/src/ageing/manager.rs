@@ -86,6 +86,9 @@ pub struct Prepared {
     pub(crate) total_steps: u64,
     /// Per p-system: the front-roughness noise its items share (see [`super::field::SharedNoise`]).
     pub(crate) rough_noise: Vec<Arc<super::field::SharedNoise>>,
+    /// `f32::INFINITY` for every texel: the arrival (or departure) map of a p-system that has
+    /// covered (or passed on) nothing yet, shared so that such a p-system holds none.
+    pub(crate) fresh_times: Vec<f32>,
 }
 
 impl Prepared {
@@ -144,6 +147,7 @@ impl Prepared {
             .collect();
         Ok(Arc::new(Prepared {
             rough_noise,
+            fresh_times: vec![f32::INFINITY; grid.len()],
             spec: spec.clone(),
             limits: *limits,
             grid,
@@ -327,7 +331,7 @@ fn transition_order(spec: &AgeingSpec) -> Vec<usize> {
 pub struct Manager {
     prep: Arc<Prepared>,
     seed: u64,
-    sched: Group,
+    pub(super) sched: Group,
     session: Option<Group>,
     steps_done: u64,
     time: f64,
@@ -562,13 +566,17 @@ impl Manager {
 
     /// Arrival time per texel of scheduled p-system `k` (`f32::INFINITY`: not covered yet).
     pub fn arrival_map(&self, k: usize) -> Option<&[f32]> {
-        self.sched.get(k).map(|p| p.arrival.as_slice())
+        self.sched
+            .get(k)
+            .map(|p| p.arrival_map(&self.prep.fresh_times))
     }
 
     /// Departure (transition) time per texel of scheduled p-system `k` (`f32::INFINITY`: none
     /// yet); empty when the p-system has no transition.
     pub fn departure_map(&self, k: usize) -> Option<&[f32]> {
-        self.sched.get(k).map(|p| p.departure.as_slice())
+        self.sched
+            .get(k)
+            .map(|p| p.departure_map(&self.prep.fresh_times))
     }
 
     /// Arrival time per texel of p-system `k`'s session layer (what runtime seeds started);
@@ -577,7 +585,7 @@ impl Manager {
         self.session
             .as_ref()
             .and_then(|g| g.get(k))
-            .map(|p| p.arrival.as_slice())
+            .map(|p| p.arrival_map(&self.prep.fresh_times))
     }
 
     /// Departure time per texel of p-system `k`'s session layer (empty when the p-system has no
@@ -586,7 +594,7 @@ impl Manager {
         self.session
             .as_ref()
             .and_then(|g| g.get(k))
-            .map(|p| p.departure.as_slice())
+            .map(|p| p.departure_map(&self.prep.fresh_times))
     }
 
     /// Starts particles of `psystem` at atlas point `(u, v)` now (at [`Manager::sim_time`]):

@@ -130,7 +130,7 @@ impl PSystem {
 
     fn cover(&mut self, i: usize, t: f32) {
         self.set_done(i);
-        self.arrival[i] = t;
+        self.set_arrival(i, t);
         self.covered += 1;
         self.maturing.push_back((t, i as u32));
         if let Some(tr) = self.transition
@@ -194,7 +194,7 @@ impl PSystem {
                 c.dist = dj;
                 c.ray = to;
                 c.origin = origin;
-                self.cov[j] = cov;
+                self.set_cov(j, cov);
             }
         }
     }
@@ -255,7 +255,7 @@ impl PSystem {
                 break;
             }
             self.pending.pop();
-            self.departure[i] = t;
+            self.set_departure(i, t);
             out.push(Departure {
                 texel: i,
                 time: t,

@@ -217,12 +217,17 @@ pub(crate) struct PSystem {
     pub transition: Option<Transition>,
     pub emit_map: LazyMap,
     pub prop_map: LazyMap,
-    /// Final arrival per texel (`f32::INFINITY` until covered).
+    /// Texels of the texture.
+    pub texels: usize,
+    /// Final arrival per texel (`f32::INFINITY` until covered); empty until the first texel is
+    /// covered ([`PSystem::set_arrival`], read through [`PSystem::arrival_map`]).
     pub arrival: Vec<f32>,
-    /// Empty when the p-system has no transition (nothing ever departs).
+    /// Departure per texel (`f32::INFINITY` until it passes on); empty until the first texel
+    /// departs, and always when the p-system has no transition (nothing ever departs).
     pub departure: Vec<f32>,
     /// How much of each texel the covered region takes up, 0–255 (anti-aliased edges where a
-    /// front stopped inside a texel; tentative until the texel is covered).
+    /// front stopped inside a texel; tentative until the texel is covered); empty (255
+    /// everywhere) until the first texel is queued.
     pub cov: Vec<u8>,
     pub done: Vec<u64>,
     /// The front's state per texel, allocated in runs as the front first reaches them.
@@ -296,13 +301,10 @@ impl PSystem {
             transition,
             emit_map,
             prop_map,
-            arrival: vec![f32::INFINITY; n],
-            departure: if transition.is_some() {
-                vec![f32::INFINITY; n]
-            } else {
-                Vec::new()
-            },
-            cov: vec![255; n],
+            texels: n,
+            arrival: Vec::new(),
+            departure: Vec::new(),
+            cov: Vec::new(),
             done: vec![0; n.div_ceil(64)],
             cells: Cells::new(n),
             front: RadixHeap::default(),
@@ -412,8 +414,81 @@ impl PSystem {
         c.dist = d;
         c.ray = ray;
         c.origin = origin;
-        self.cov[i] = cov;
+        self.set_cov(i, cov);
         true
+    }
+
+    /// Records texel `i`'s coverage (the map is made at the first).
+    #[inline]
+    pub fn set_cov(&mut self, i: usize, cov: u8) {
+        if self.cov.is_empty() {
+            self.cov = vec![255; self.texels];
+        }
+        self.cov[i] = cov;
+    }
+
+    /// Records texel `i`'s arrival (the map is made at the first).
+    #[inline]
+    pub fn set_arrival(&mut self, i: usize, t: f32) {
+        if self.arrival.is_empty() {
+            self.arrival = vec![f32::INFINITY; self.texels];
+        }
+        self.arrival[i] = t;
+    }
+
+    /// Records texel `i`'s departure (the map is made at the first).
+    #[inline]
+    pub fn set_departure(&mut self, i: usize, t: f32) {
+        if self.departure.is_empty() {
+            self.departure = vec![f32::INFINITY; self.texels];
+        }
+        self.departure[i] = t;
+    }
+
+    /// The arrival per texel, `fresh` (every texel `f32::INFINITY`, [`Prepared`]'s) while
+    /// nothing is covered.
+    ///
+    /// [`Prepared`]: super::Prepared
+    pub fn arrival_map<'a>(&'a self, fresh: &'a [f32]) -> &'a [f32] {
+        if self.arrival.is_empty() {
+            fresh
+        } else {
+            &self.arrival
+        }
+    }
+
+    /// The departure per texel: empty when the p-system has no transition, `fresh` (every
+    /// texel `f32::INFINITY`) while nothing departed.
+    pub fn departure_map<'a>(&'a self, fresh: &'a [f32]) -> &'a [f32] {
+        if self.departure.is_empty() && self.transition.is_some() {
+            fresh
+        } else {
+            &self.departure
+        }
+    }
+
+    /// The `(arrival, departure, coverage)` maps, consumed, made full-size where they were not
+    /// yet (departure stays empty without a transition).
+    pub fn into_maps(self) -> (Vec<f32>, Vec<f32>, Vec<u8>) {
+        let n = self.texels;
+        let full = |v: Vec<f32>| {
+            if v.is_empty() {
+                vec![f32::INFINITY; n]
+            } else {
+                v
+            }
+        };
+        let departure = if self.transition.is_some() {
+            full(self.departure)
+        } else {
+            self.departure
+        };
+        let cov = if self.cov.is_empty() {
+            vec![255; n]
+        } else {
+            self.cov
+        };
+        (full(self.arrival), departure, cov)
     }
 
     /// The ray from a spontaneous particle's landing point to the centre of its texel `i`
@@ -569,6 +644,20 @@ mod tests {
         );
         // The outputs alone: albedo, height, defect mask.
         assert!(fresh >= n * 7, "heap_bytes {fresh} B misses the outputs");
+        // Maps not made yet still read as full ones: every texel uncovered, none departed.
+        for (k, p) in species.ageing.psystems.iter().enumerate() {
+            let a = m.arrival_map(k).unwrap();
+            assert_eq!(a.len(), n, "{}", p.name);
+            let d = m.departure_map(k).unwrap();
+            assert_eq!(d.len(), if p.transition.is_some() { n } else { 0 });
+            if m.sched.get(k).is_some_and(|p| p.arrival.is_empty()) {
+                assert!(a.iter().all(|&t| t == f32::INFINITY), "{}", p.name);
+            }
+        }
+        let unmade = (0..species.ageing.psystems.len())
+            .filter(|&k| m.sched.get(k).is_some_and(|p| p.cov.is_empty()))
+            .count();
+        assert!(unmade > 0, "every p-system made its maps at the start");
         m.seek(m.end_time()).unwrap();
         assert!(m.heap_bytes() > fresh, "the run allocated no cells");
     }
