@@ -8,7 +8,6 @@
 //! cargo run --release -p ripe --example uv_stats -- [--seeds N] [--charts] [PRESET_ID...]
 //! ```
 
-use ripe::stages::atlas;
 use ripe::stages::shape::uv_stats::{UvStats, uv_stats};
 
 fn main() {
@@ -44,6 +43,7 @@ fn main() {
     );
     for id in ripe::presets::ids().filter(|id| only.is_empty() || only.iter().any(|o| o == id)) {
         let species = ripe::presets::builtin(id).expect("built-in preset");
+        let layout = ripe::stages::shape::atlas_layout(&species.shape).expect("layout");
         for deformity in [0.0f32, 0.5, 1.0] {
             let mut worst: Option<UvStats> = None;
             let mut per_chart: Vec<(u16, UvStats)> = Vec::new();
@@ -66,7 +66,7 @@ fn main() {
                             .iter()
                             .map(|&i| lod.uvs[i as usize])
                             .fold([0.0f32; 2], |a, b| [a[0] + b[0] / 3.0, a[1] + b[1] / 3.0]);
-                        let chart = atlas::chart_at(c).unwrap_or(u16::MAX);
+                        let chart = layout.chart_at(c).unwrap_or(u16::MAX);
                         by.entry(chart).or_default().extend_from_slice(t);
                     }
                     for (c, idx) in by {

@@ -14,6 +14,16 @@
 //! fits them all. [`Layout::default`] is the full-width body of a species-free metric
 //! ([`SurfaceMetric::uniform`]) and of every round species.
 //!
+//! **Cap charts** (issue 10 item 4). A measured species layout ([`Layout::for_profile`]) cuts
+//! the body into a *band* and two *caps*: the band keeps `u` around and, along the body, the
+//! meridian's arc length (not the sweep's `v`, so a texel covers as many mm along as around
+//! where the band is at its reference girth); each cap, cut where the two charts stretch
+//! texels least ([`Layout::for_profile`]), is an azimuthal equidistant projection of that end (the pole at
+//! the cap's centre, the arc length from the pole as the radius, `u` as the angle), so no pole
+//! is a twisted fan of texels. Every chart extends [`GHOST`] atlas units past its cut: the mesh
+//! never samples there, but the ageing grid computes those texels too and ties each to the texel
+//! of the other chart at the same surface point, so fronts and filtering cross the cut.
+//!
 //! Texel `(x, y)` of a `w × h` texture covers the atlas point `((x + 0.5) / w, (y + 0.5) / h)`;
 //! row 0 is the first row in memory. Both glTF (first image row at `v = 0`) and Unity
 //! (`GetPixelData` row 0 at `v = 0`) then agree with no flip.
@@ -80,15 +90,19 @@ impl ChartRect {
 }
 
 /// The atlas layout of one species: where its body chart lies (the branch slots and part regions
-/// are the same for every species).
+/// are the same for every species), and its cap charts when it has them.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Layout {
-    /// The body chart's rectangle, `u0 = v0 = 0`, inside `[0, 1] × [0, BODY_V_MAX]`.
+    /// The body chart's rectangle (the band when there are caps), `u0 = v0 = 0`, inside
+    /// `[0, 1] × [0, BODY_V_MAX]`.
     pub body: ChartRect,
+    /// The cap charts and the band's arc-length map; `None`: the body is one rectangle whose
+    /// `v` is the sweep's `v` (the default layout, and the form the uv stage writes).
+    pub caps: Option<Caps>,
 }
 
 impl Default for Layout {
-    /// The body over the whole lower part, `[0, 1] × [0, BODY_V_MAX]`.
+    /// The body over the whole lower part, `[0, 1] × [0, BODY_V_MAX]`, no caps.
     fn default() -> Self {
         Layout {
             body: ChartRect {
@@ -97,6 +111,7 @@ impl Default for Layout {
                 u1: 1.0,
                 v1: BODY_V_MAX,
             },
+            caps: None,
         }
     }
 }
@@ -105,14 +120,130 @@ impl Default for Layout {
 /// size from 128 up, so the `u` seam of the ageing grid falls on a texel edge).
 pub const LAYOUT_STEP: f32 = 1.0 / 128.0;
 
+/// Samples of a cap layout's arc-length table over the sweep's `v` (`ARC_SAMPLES + 1` values).
+pub const ARC_SAMPLES: usize = 64;
+/// How far every body chart extends past its cut, in atlas units (3 texels at 128²).
+pub const GHOST: f32 = 3.0 / 128.0;
+/// Gap between two body charts in the atlas (2 texels at 128²).
+pub const CHART_GAP: f32 = 2.0 / 128.0;
+/// Chart ids of the root cap (sweep `v = 0`) and the tip cap (`v = 1`).
+pub const CAP_CHARTS: [u16; 2] = [0xFFE0, 0xFFE1];
+
+/// Which body chart a point of the body maps to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BodyChart {
+    /// The band around the body's middle.
+    Band,
+    /// The root cap (0) or the tip cap (1).
+    Cap(usize),
+}
+
+/// The cap charts of a measured layout and the band's arc-length map.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Caps {
+    /// Meridian arc length from the root pole at sweep `v = i / ARC_SAMPLES`, as a share of the
+    /// whole (`arc[0] = 0`, `arc[ARC_SAMPLES] = 1`, strictly increasing).
+    pub arc: [f32; ARC_SAMPLES + 1],
+    /// The meridian's pole-to-pole length in atlas units (atlas units per mm times its mm).
+    pub length: f32,
+    /// Arc shares of the two cuts: the band owns `[cut[0], cut[1]]`, the root cap below, the
+    /// tip cap above.
+    pub cut: [f32; 2],
+    /// Arc shares at the band rectangle's bottom and top edges (the cuts ∓ [`GHOST`]; may fall
+    /// outside `[0, 1]`, where the band's ghost rows repeat the pole).
+    pub band_arc: [f32; 2],
+    /// Cap centres (the poles) in the atlas.
+    pub centre: [[f32; 2]; 2],
+    /// Cap squares in the atlas (the owned disc and the ghosts around it).
+    pub rect: [ChartRect; 2],
+}
+
+impl Caps {
+    /// The arc share at sweep `v` (piecewise linear in the table).
+    pub fn arc_at(&self, v: f32) -> f32 {
+        let x = v.clamp(0.0, 1.0) * ARC_SAMPLES as f32;
+        let i = (x.floor() as usize).min(ARC_SAMPLES - 1);
+        let f = x - i as f32;
+        self.arc[i] + (self.arc[i + 1] - self.arc[i]) * f
+    }
+
+    /// The sweep `v` at arc share `a` (the inverse of [`Caps::arc_at`], clamped to `[0, 1]`).
+    pub fn v_at(&self, a: f32) -> f32 {
+        if a.is_nan() || a <= 0.0 {
+            return 0.0;
+        }
+        if a >= 1.0 {
+            return 1.0;
+        }
+        // First sample above `a` (the table is strictly increasing).
+        let hi = self.arc.partition_point(|&x| x <= a).clamp(1, ARC_SAMPLES);
+        let (a0, a1) = (self.arc[hi - 1], self.arc[hi]);
+        let f = if a1 > a0 { (a - a0) / (a1 - a0) } else { 0.0 };
+        ((hi - 1) as f32 + f) / ARC_SAMPLES as f32
+    }
+
+    /// The chart a point at arc share `a` belongs to.
+    pub fn chart_of(&self, a: f32) -> BodyChart {
+        if a < self.cut[0] {
+            BodyChart::Cap(0)
+        } else if a > self.cut[1] {
+            BodyChart::Cap(1)
+        } else {
+            BodyChart::Band
+        }
+    }
+
+    /// Atlas point of cap `k` at turn `u` and arc share `a`. The root cap is mirrored so both
+    /// caps keep the band's winding (UV triangles counter-clockwise seen from outside).
+    pub fn cap_to_atlas(&self, k: usize, u: f32, a: f32) -> [f32; 2] {
+        let rho = self.length * if k == 0 { a } else { 1.0 - a };
+        let (s, c) = libm::sincosf(std::f32::consts::TAU * u);
+        let sign = if k == 0 { -1.0 } else { 1.0 };
+        [
+            self.centre[k][0] + rho * c,
+            self.centre[k][1] + sign * rho * s,
+        ]
+    }
+
+    /// Turn `u ∈ [0, 1)` and arc share of atlas point `uv` of cap `k` (the inverse of
+    /// [`Caps::cap_to_atlas`]; any point of the plane has one, `u = 0` at the centre).
+    pub fn cap_from_atlas(&self, k: usize, uv: [f32; 2]) -> (f32, f32) {
+        let dx = uv[0] - self.centre[k][0];
+        let dy = uv[1] - self.centre[k][1];
+        let rho = (dx * dx + dy * dy).sqrt();
+        let sign = if k == 0 { -1.0 } else { 1.0 };
+        let u = if rho > 0.0 {
+            (libm::atan2f(sign * dy, dx) / std::f32::consts::TAU).rem_euclid(1.0)
+        } else {
+            0.0
+        };
+        let a = if k == 0 {
+            rho / self.length
+        } else {
+            1.0 - rho / self.length
+        };
+        (u.min(1.0 - f32::EPSILON), a)
+    }
+}
+
+/// Per bin of the sweep's `v` (bin `i` covers `[i, i + 1) / n`), a body's girth and the
+/// meridian's speed, measured on its base skin: what [`Layout::for_profile`] needs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BodyProfile {
+    /// Circumference in metres (`|∂p/∂u|`, median over the bin).
+    pub girth: Vec<f32>,
+    /// Metres of meridian per unit of `v` (`|∂p/∂v|`, median over the bin).
+    pub speed: Vec<f32>,
+}
+
 impl Layout {
     /// The layout whose body rectangle spans `[0, BODY_V_MAX]` in `v` and is `around / along`
     /// times as wide as tall (`around`: a typical circumference of the base body, `along`: its
     /// pole-to-pole meridian length, any unit), at most the atlas's width: a texel covers as many
     /// millimetres around as along on a body longer than `BODY_V_MAX` times its girth (banana,
-    /// carrot, pear). A rounder body keeps the full width (its texels stay longer along `v` than
-    /// around until its poles get charts of their own). The width is rounded down to
+    /// carrot, pear). A rounder body keeps the full width. The width is rounded down to
     /// [`LAYOUT_STEP`] (at least one step). Non-finite or non-positive lengths give the default.
+    /// No caps: [`Layout::for_profile`] is the measured layout with them.
     pub fn for_body(around: f32, along: f32) -> Layout {
         if !(around.is_finite() && along.is_finite() && around > 0.0 && along > 0.0) {
             return Layout::default();
@@ -129,13 +260,201 @@ impl Layout {
                 u1: snap,
                 v1: BODY_V_MAX,
             },
+            caps: None,
         }
     }
 
-    /// The rectangle of `chart` in this layout (see [`chart_rect`] for the ids).
+    /// The band-and-caps layout of a body with this profile, as large as fits the atlas's body
+    /// area `[0, 1] × [0, BODY_V_MAX]` at one scale (atlas units per mm) for every chart:
+    ///
+    /// * the cuts are the pair of profile bin edges that stretch texels least: the area-weighted
+    ///   mean of ln(anisotropy)² over the body, where a cap texel at arc length `s` from its pole
+    ///   is stretched by `girth / 2πs` (an equidistant cap is exact on a flat disc, 1.11 at a
+    ///   sphere's 46° from the pole, `1 / sin α` on a cone of half-angle α) and a band texel by
+    ///   `girth / reference` (each in whichever direction is above 1);
+    /// * the band's reference girth is the area-weighted median over it (so half the band's
+    ///   texels are wider than tall and half narrower); the band is as wide as that and as tall
+    ///   as its meridian length, plus [`GHOST`] at each end; its width is rounded down to
+    ///   [`LAYOUT_STEP`];
+    /// * each cap is a square of twice its pole-to-cut arc length plus [`GHOST`] on each side;
+    /// * two packings are tried, the caps side by side above the band (round bodies) or stacked
+    ///   right of it (long ones), and the one with the larger scale is kept.
+    ///
+    /// A profile that is empty, has mismatched lengths or a non-finite or non-positive value
+    /// anywhere, or leaves no band, gives `None` (the caller keeps a capless layout).
+    pub fn for_profile(profile: &BodyProfile) -> Option<Layout> {
+        let n = profile.girth.len();
+        if n < 4 || profile.speed.len() != n {
+            return None;
+        }
+        let ok = |x: &f32| x.is_finite() && *x >= 0.0;
+        if !profile.girth.iter().all(ok) || !profile.speed.iter().all(ok) {
+            return None;
+        }
+        let mean_speed = profile.speed.iter().sum::<f32>() / n as f32;
+        if mean_speed.is_nan() || mean_speed <= 0.0 {
+            return None;
+        }
+        // Arc length per bin (never 0, so the table is strictly increasing), in metres.
+        let seg: Vec<f64> = profile
+            .speed
+            .iter()
+            .map(|&s| f64::from(s.max(1e-3 * mean_speed)) / n as f64)
+            .collect();
+        let total: f64 = seg.iter().sum();
+        let mut cum = Vec::with_capacity(n + 1);
+        cum.push(0.0f64);
+        for s in &seg {
+            cum.push(cum.last().unwrap() + s);
+        }
+        let mut arc = [0.0f32; ARC_SAMPLES + 1];
+        for (i, a) in arc.iter_mut().enumerate() {
+            let x = i as f64 / ARC_SAMPLES as f64 * n as f64;
+            let b = (x.floor() as usize).min(n - 1);
+            let f = x - b as f64;
+            *a = ((cum[b] + seg[b] * f) / total) as f32;
+        }
+        arc[ARC_SAMPLES] = 1.0;
+        for i in 1..=ARC_SAMPLES {
+            if arc[i] <= arc[i - 1] {
+                return None;
+            }
+        }
+        // The cuts: the pair of bin edges whose charts stretch texels least, scored by the
+        // area-weighted mean of ln(anisotropy)² (a cap's texel at arc length s from its pole
+        // is stretched by girth / 2πs; a band's by girth / its reference girth).
+        let centre_s = |i: usize| cum[i] + 0.5 * seg[i];
+        let area: Vec<f64> = (0..n)
+            .map(|i| f64::from(profile.girth[i]) * seg[i])
+            .collect();
+        let area_sum: f64 = area.iter().sum();
+        if area_sum.is_nan() || area_sum <= 0.0 {
+            return None;
+        }
+        let ln2 = |ratio: f64| {
+            let l = libm::log(ratio.max(1e-9));
+            l * l
+        };
+        let cap_cost: Vec<[f64; 2]> = (0..n)
+            .map(|i| {
+                let g = f64::from(profile.girth[i]);
+                let tau = std::f64::consts::TAU;
+                [
+                    area[i] * ln2(g / (tau * centre_s(i))),
+                    area[i] * ln2(g / (tau * (total - centre_s(i)))),
+                ]
+            })
+            .collect();
+        let median_girth = |lo: usize, hi: usize| -> f64 {
+            let mut b: Vec<(f32, f64)> = (lo..hi).map(|i| (profile.girth[i], area[i])).collect();
+            b.sort_by(|x, y| x.0.total_cmp(&y.0));
+            let half = b.iter().map(|x| x.1).sum::<f64>() * 0.5;
+            let mut acc = 0.0;
+            for &(g, w) in &b {
+                acc += w;
+                if acc >= half {
+                    return f64::from(g);
+                }
+            }
+            f64::from(b.last().map_or(0.0, |x| x.0))
+        };
+        let mut best: Option<(f64, usize, usize, f64)> = None;
+        for c0 in 1..n {
+            let root: f64 = cap_cost[..c0].iter().map(|c| c[0]).sum();
+            for c1 in (c0 + 2)..n {
+                let tip: f64 = cap_cost[c1..].iter().map(|c| c[1]).sum();
+                let reference = median_girth(c0, c1);
+                if reference.is_nan() || reference <= 0.0 {
+                    continue;
+                }
+                let band: f64 = (c0..c1)
+                    .map(|i| area[i] * ln2(f64::from(profile.girth[i]) / reference))
+                    .sum();
+                let score = (root + tip + band) / area_sum;
+                if best.is_none_or(|b| score < b.0) {
+                    best = Some((score, c0, c1, reference));
+                }
+            }
+        }
+        let (_, c0, c1, girth) = best?;
+        let cut = [(cum[c0] / total) as f32, (cum[c1] / total) as f32];
+        let girth = girth as f32;
+        let total = total as f32;
+        let band_len = total * (cut[1] - cut[0]);
+        let cap_len = [total * cut[0], total * (1.0 - cut[1])];
+        let (g, gap) = (GHOST, CHART_GAP);
+        // Largest scale k (atlas units per metre) with every `a·k + b <= c`.
+        let scale = |rules: &[(f32, f32, f32)]| -> f32 {
+            rules
+                .iter()
+                .map(|&(a, b, c)| if a > 0.0 { (c - b) / a } else { f32::INFINITY })
+                .fold(f32::INFINITY, f32::min)
+        };
+        let d = [2.0 * cap_len[0], 2.0 * cap_len[1]];
+        let dmax = d[0].max(d[1]);
+        let above = scale(&[
+            (girth, 0.0, 1.0),
+            (d[0] + d[1], 4.0 * g + gap, 1.0),
+            (band_len + dmax, 4.0 * g + gap, BODY_V_MAX),
+        ]);
+        let beside = scale(&[
+            (girth + dmax, 2.0 * g + gap, 1.0),
+            (band_len, 2.0 * g, BODY_V_MAX),
+            (d[0] + d[1], 4.0 * g + gap, BODY_V_MAX),
+        ]);
+        let k = above.max(beside);
+        if !(k.is_finite() && k > 0.0) {
+            return None;
+        }
+        let width = ((k * girth / LAYOUT_STEP + 1e-3).floor() * LAYOUT_STEP).max(LAYOUT_STEP);
+        let height = k * band_len + 2.0 * g;
+        let side = [k * d[0] + 2.0 * g, k * d[1] + 2.0 * g];
+        let origins = if above >= beside {
+            [[0.0, height + gap], [side[0] + gap, height + gap]]
+        } else {
+            [[width + gap, 0.0], [width + gap, side[0] + gap]]
+        };
+        let rect = [0, 1].map(|c| ChartRect {
+            u0: origins[c][0],
+            v0: origins[c][1],
+            u1: origins[c][0] + side[c],
+            v1: origins[c][1] + side[c],
+        });
+        let length = k * total;
+        let ghost_arc = g / length;
+        Some(Layout {
+            body: ChartRect {
+                u0: 0.0,
+                v0: 0.0,
+                u1: width,
+                v1: height,
+            },
+            caps: Some(Caps {
+                arc,
+                length,
+                cut,
+                band_arc: [cut[0] - ghost_arc, cut[1] + ghost_arc],
+                centre: rect.map(|r| [0.5 * (r.u0 + r.u1), 0.5 * (r.v0 + r.v1)]),
+                rect,
+            }),
+        })
+    }
+
+    /// The rectangle of `chart` in this layout (see [`chart_rect`] for the ids; a cap id is its
+    /// square here, or the default's empty square at the origin without caps).
     pub fn chart_rect(&self, chart: u16) -> ChartRect {
         if chart == 0 {
             self.body
+        } else if let Some(k) = CAP_CHARTS.iter().position(|&c| c == chart) {
+            self.caps.map_or(
+                ChartRect {
+                    u0: 0.0,
+                    v0: 0.0,
+                    u1: 0.0,
+                    v1: 0.0,
+                },
+                |c| c.rect[k],
+            )
         } else {
             chart_rect(chart)
         }
@@ -143,14 +462,61 @@ impl Layout {
 
     /// The chart whose rectangle in this layout holds this atlas point, if any.
     pub fn chart_at(&self, uv: [f32; 2]) -> Option<u16> {
+        let caps = if self.caps.is_some() {
+            &CAP_CHARTS[..]
+        } else {
+            &[]
+        };
         (0..=BRANCH_SLOTS)
+            .chain(caps.iter().copied())
             .chain([STALK_CHART, CALYX_CHART])
             .find(|&c| self.chart_rect(c).contains(uv))
     }
 
+    /// The atlas point of body point `(u, v)` (turn around, sweep `v` along) on `chart`.
+    pub fn body_to_atlas(&self, chart: BodyChart, u: f32, v: f32) -> [f32; 2] {
+        match (self.caps, chart) {
+            (None, _) => self.body.to_atlas(u, v),
+            (Some(c), BodyChart::Band) => {
+                let a = c.arc_at(v);
+                let l = (a - c.band_arc[0]) / (c.band_arc[1] - c.band_arc[0]);
+                [
+                    self.body.u0 + (self.body.u1 - self.body.u0) * u.clamp(0.0, 1.0),
+                    self.body.v0 + (self.body.v1 - self.body.v0) * l,
+                ]
+            }
+            (Some(c), BodyChart::Cap(k)) => c.cap_to_atlas(k, u, c.arc_at(v)),
+        }
+    }
+
+    /// The body point `(u, v)` at atlas point `uv` of a body chart (`0` or a cap id), with
+    /// whether the chart owns it (the mesh maps it there) rather than holding it as a ghost.
+    /// `None` for other charts.
+    pub fn atlas_to_body(&self, chart: u16, uv: [f32; 2]) -> Option<(f32, f32, bool)> {
+        match self.caps {
+            None if chart == 0 => {
+                let l = self.body.to_local(uv);
+                Some((l[0].clamp(0.0, 1.0), l[1].clamp(0.0, 1.0), true))
+            }
+            None => None,
+            Some(c) if chart == 0 => {
+                let l = self.body.to_local(uv);
+                let a = c.band_arc[0] + (c.band_arc[1] - c.band_arc[0]) * l[1];
+                let owned = a >= c.cut[0] && a <= c.cut[1];
+                Some((l[0].clamp(0.0, 1.0), c.v_at(a), owned))
+            }
+            Some(c) => {
+                let k = CAP_CHARTS.iter().position(|&id| id == chart)?;
+                let (u, a) = c.cap_from_atlas(k, uv);
+                let owned = if k == 0 { a < c.cut[0] } else { a > c.cut[1] };
+                Some((u, c.v_at(a), owned))
+            }
+        }
+    }
+
     /// Moves UVs written in the default layout's body rectangle into this layout's (an affine map
-    /// of the body chart; every other chart stays where it is). The uv stage writes the body
-    /// into the default rectangle; the pipeline places it for the species with this.
+    /// of the body chart; every other chart stays where it is). Only for capless layouts: a
+    /// layout with caps cuts the mesh ([`crate::shape::caps::place_body_charts`]).
     pub fn place_body(&self, uvs: &mut [[f32; 2]]) {
         let from = Layout::default().body;
         if self.body == from {
@@ -226,6 +592,11 @@ pub struct SurfaceMetric {
     pub mm_per_texel_u: Vec<f32>,
     /// Millimetres covered by one texel step along `v` (along the skeleton), per texel.
     pub mm_per_texel_v: Vec<f32>,
+    /// Per texel, its place in mm on the body's surface of revolution (radius and meridian
+    /// length from the root pole, as [`crate::ageing::grid::Grid::pos`] describes) where the
+    /// layout has caps, so that the band and both caps agree along their cuts; `None`: the grid
+    /// recovers positions from the texel sizes, chart by chart.
+    pub body_positions: Option<Vec<[f32; 3]>>,
 }
 
 impl SurfaceMetric {
@@ -237,6 +608,7 @@ impl SurfaceMetric {
             layout: Layout::default(),
             mm_per_texel_u: vec![mm_u; n],
             mm_per_texel_v: vec![mm_v; n],
+            body_positions: None,
         }
     }
 }
@@ -307,5 +679,119 @@ mod tests {
         assert!((uvs[2][0] - 0.5 * l.body.u1).abs() < 1e-6);
         assert!((uvs[2][1] - 0.5 * l.body.v1).abs() < 1e-6);
         assert_eq!(uvs[3], branch);
+    }
+
+    /// A sphere's profile (radius 40 mm): girth 2πR sin θ, meridian speed πR per unit `v`.
+    fn sphere() -> BodyProfile {
+        let n = 64;
+        let r = 0.04f32;
+        let th = |b: usize| std::f32::consts::PI * (b as f32 + 0.5) / n as f32;
+        BodyProfile {
+            girth: (0..n)
+                .map(|b| std::f32::consts::TAU * r * libm::sinf(th(b)))
+                .collect(),
+            speed: vec![std::f32::consts::PI * r; n],
+        }
+    }
+
+    #[test]
+    fn a_sphere_gets_a_band_and_two_round_caps_that_fit() {
+        let l = Layout::for_profile(&sphere()).expect("layout");
+        let c = l.caps.expect("caps");
+        // Symmetric cuts between 25° and 65° from each pole.
+        assert!((c.cut[0] - (1.0 - c.cut[1])).abs() < 0.02, "{c:?}");
+        assert!(c.cut[0] > 0.14 && c.cut[0] < 0.36, "{c:?}");
+        // One scale: the band's width over its owned height is its girth over its meridian.
+        let owned_h = l.body.v1 - l.body.v0 - 2.0 * GHOST;
+        let ratio = (l.body.u1 - l.body.u0) / owned_h;
+        let want = 2.0 * std::f32::consts::PI * 0.04 * 0.95
+            / (std::f32::consts::PI * 0.04 * (c.cut[1] - c.cut[0]));
+        assert!((ratio / want - 1.0).abs() < 0.2, "{ratio} vs {want}");
+        // Every chart inside the body area, none overlapping another or the branch strip.
+        let rects = [l.body, c.rect[0], c.rect[1]];
+        for (k, a) in rects.iter().enumerate() {
+            assert!(
+                a.u0 >= 0.0 && a.u1 <= 1.0 && a.v0 >= 0.0 && a.v1 <= BODY_V_MAX + 1e-6,
+                "{a:?}"
+            );
+            for b in &rects[k + 1..] {
+                assert!(
+                    a.u1 <= b.u0 || b.u1 <= a.u0 || a.v1 <= b.v0 || b.v1 <= a.v0,
+                    "{a:?} {b:?}"
+                );
+            }
+        }
+        assert_eq!(l.chart_at(c.centre[0]), Some(CAP_CHARTS[0]));
+        assert_eq!(l.chart_at(c.centre[1]), Some(CAP_CHARTS[1]));
+    }
+
+    #[test]
+    fn body_points_round_trip_through_every_chart() {
+        let l = Layout::for_profile(&sphere()).expect("layout");
+        let c = l.caps.unwrap();
+        for &(u, v) in &[
+            (0.1f32, 0.05f32),
+            (0.7, 0.2),
+            (0.3, 0.5),
+            (0.95, 0.8),
+            (0.5, 0.97),
+        ] {
+            let a = c.arc_at(v);
+            assert!((c.v_at(a) - v).abs() < 1e-4, "{v}");
+            let chart = c.chart_of(a);
+            let uv = l.body_to_atlas(chart, u, v);
+            let id = match chart {
+                BodyChart::Band => 0,
+                BodyChart::Cap(k) => CAP_CHARTS[k],
+            };
+            assert_eq!(l.chart_at(uv), Some(id), "({u}, {v}) at {uv:?}");
+            let (u2, v2, owned) = l.atlas_to_body(id, uv).unwrap();
+            assert!(owned, "({u}, {v}) is owned by its chart");
+            assert!(
+                (u2 - u).abs() < 1e-3 && (v2 - v).abs() < 1e-3,
+                "({u}, {v}) -> ({u2}, {v2})"
+            );
+        }
+        // A cap's centre is its pole, whatever the turn.
+        for u in [0.0, 0.4, 0.9] {
+            assert_eq!(l.body_to_atlas(BodyChart::Cap(0), u, 0.0), c.centre[0]);
+        }
+    }
+
+    #[test]
+    fn both_caps_keep_the_band_winding() {
+        // A small counter-clockwise (u, v) triangle stays counter-clockwise in every chart.
+        let l = Layout::for_profile(&sphere()).expect("layout");
+        for (chart, v) in [
+            (BodyChart::Band, 0.5),
+            (BodyChart::Cap(0), 0.1),
+            (BodyChart::Cap(1), 0.9),
+        ] {
+            let p =
+                [(0.3, v), (0.31, v), (0.3, v + 0.01)].map(|(u, v)| l.body_to_atlas(chart, u, v));
+            let area = (p[1][0] - p[0][0]) * (p[2][1] - p[0][1])
+                - (p[2][0] - p[0][0]) * (p[1][1] - p[0][1]);
+            assert!(area > 0.0, "{chart:?}: {area}");
+        }
+    }
+
+    #[test]
+    fn bad_profiles_give_no_caps() {
+        let good = sphere();
+        let mut nan = good.clone();
+        nan.girth[5] = f32::NAN;
+        let mut short = good.clone();
+        short.speed.pop();
+        let zero = BodyProfile {
+            girth: vec![0.0; 64],
+            speed: vec![0.0; 64],
+        };
+        let tiny = BodyProfile {
+            girth: vec![1.0; 2],
+            speed: vec![1.0; 2],
+        };
+        for p in [nan, short, zero, tiny] {
+            assert_eq!(Layout::for_profile(&p), None, "{p:?}");
+        }
     }
 }

@@ -471,9 +471,12 @@ fn surface_metric_measures_the_base_shape() {
             species.id
         );
         let rows = (body.v1 * size as f32) as usize;
-        let along: f32 = (0..rows)
+        let band: f32 = (0..rows)
             .map(|y| m.mm_per_texel_v[y * size as usize + 3])
             .sum();
+        // The band holds its share of the meridian (the caps the rest).
+        let share = m.layout.caps.map_or(1.0, |c| c.band_arc[1] - c.band_arc[0]);
+        let along = band / share;
         let extent = species.shape.size_mm.max;
         assert!(
             along > 0.5 * extent && along < 3.0 * extent,

@@ -103,7 +103,10 @@ namespace Ripe.Tests.Lifecycle
                 // for that frame, else a day of ageing changes every texel of the item).
                 StandIn.DeltaTime = 0f;
                 double day = surface.ShownDay;
-                var uv = new Vector2(0.3f, 0.55f);
+                // In the middle of the body's band, away from its cuts: a bruise near a cut
+                // also covers the twin texels of the cap beside it, and the one dirty rectangle
+                // around both then spans the atlas between them (a known cost).
+                var uv = new Vector2(0.3f, 0.15f);
                 Assert.IsTrue(item.StartBruise(uv, 0.006f));
                 long before = TileUpload.UploadedBytes;
                 StandIn.Frame();

@@ -96,7 +96,8 @@ impl PSystem {
             let y = self.rng.next_u32() % s;
             let i = y as usize * s as usize + x as usize;
             let r = unit_f32(&mut self.rng);
-            if grid.chart[i] == NO_CHART {
+            // Only where a chart owns the surface: a cut's ghosts are the other chart's texels.
+            if grid.chart[i] == NO_CHART || !grid.is_owned(i) {
                 continue;
             }
             let area = grid.area(i) / grid.max_area;

@@ -436,13 +436,22 @@ impl SharedNoise {
         let (x0, y0) = (x - lx % b, y - ly % b);
         // Block width: `b`, or what is left of the row (its right corner is the chart's first
         // column); block height: `b`, or up to the chart's last row.
-        let bw = b.min(t.x1 - x0);
+        // A cap does not wrap: its last block ends on its last column.
+        let bw = if t.wraps {
+            b.min(t.x1 - x0)
+        } else {
+            b.min(t.x1 - 1 - x0)
+        };
         let bh = b.min(t.y1 - 1 - y0);
         let i00 = y0 as usize * s + x0 as usize;
         let x1 = if x0 + bw >= t.x1 { t.x0 } else { x0 + bw };
         let i10 = y0 as usize * s + x1 as usize;
         let (i01, i11) = (i00 + bh as usize * s, i10 + bh as usize * s);
-        let fx = (x - x0) as f32 / bw as f32;
+        let fx = if bw == 0 {
+            0.0
+        } else {
+            (x - x0) as f32 / bw as f32
+        };
         let fy = if bh == 0 {
             0.0
         } else {

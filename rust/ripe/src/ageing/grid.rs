@@ -15,6 +15,15 @@
 //! scale in mm everywhere and degrades gracefully at the poles, whatever the atlas layout
 //! (it needs only each chart's rectangle and the metric).
 //!
+//! **Cap charts.** With a layout that has caps ([`atlas::Caps`]) the body is three charts: the
+//! band (wrapping around `u`) and two caps (squares that do not wrap). A body texel knows its
+//! body point ([`Grid::local_uv`]: turn and sweep `v`, wherever the texel lies), whether its
+//! chart owns it or holds it as a ghost past the cut ([`Grid::owned`]), and, near a cut, its
+//! twin: the texel of the other chart at the same surface point ([`Grid::twin`]). Positions come
+//! from the metric (`body_positions`: the same surface of revolution for band and caps, so noise
+//! is continuous across the cut). Fronts cross a cut through the twins (see
+//! [`super::propagation`]); particles land only on owned texels.
+//!
 //! [`Grid::ring`] lists the 8 neighbours in counter-clockwise order (E, NE, N, NW, W, SW, S, SE;
 //! "N" is `+v`) for the fast-marching updates of [`super::propagation`].
 
@@ -37,6 +46,8 @@ pub struct ChartTexels {
     pub y0: u32,
     /// One past the last row.
     pub y1: u32,
+    /// Whether the chart wraps around in `x` (the band and branch slots; caps do not).
+    pub wraps: bool,
 }
 
 /// The texel graph of one texture size on one surface.
@@ -58,7 +69,24 @@ pub struct Grid {
     pub pos: Vec<[f32; 3]>,
     /// The atlas layout the charts come from (the metric's).
     pub layout: atlas::Layout,
+    /// Per texel: chart-local `(u, v)` of its centre; for body texels (band or cap) the body
+    /// point, turn around and sweep `v` along ([`Grid::local_uv`]).
+    pub local: Vec<[f32; 2]>,
+    /// Per texel: whether its chart owns it (the mesh maps that surface there) rather than
+    /// holding it as a ghost past a cut; false outside every chart.
+    pub owned: Vec<bool>,
+    /// Per texel: the texel of the other body chart at the same surface point, near a cut
+    /// ([`NO_TWIN`] elsewhere).
+    pub twin: Vec<u32>,
+    /// Per texel: the body's radius there in mm ([`super::surface::SurfacePoint::r`]).
+    pub radius: Vec<f32>,
 }
+
+/// Marks a texel without a twin.
+pub const NO_TWIN: u32 = u32::MAX;
+/// Index in [`Grid::charts`] of the root cap's chart (the tip cap's follows), when the layout
+/// has caps.
+pub const CAP_INDEX: usize = atlas::BRANCH_SLOTS as usize + 1;
 
 /// Texel offsets `(dx, dy)` of [`Grid::ring`]'s entries, counter-clockwise from `+u`.
 pub const RING: [(i8, i8); 8] = [
@@ -89,9 +117,14 @@ impl Grid {
                 ),
             ));
         }
+        let layout = metric.layout;
+        let mut ids: Vec<u16> = (0..=atlas::BRANCH_SLOTS).collect();
+        if layout.caps.is_some() {
+            ids.extend(atlas::CAP_CHARTS);
+        }
         let mut charts = Vec::new();
-        for c in 0..=atlas::BRANCH_SLOTS {
-            let r = metric.layout.chart_rect(c);
+        for &c in &ids {
+            let r = layout.chart_rect(c);
             let lo = |a: f32| ((a * size as f32 - 0.5).ceil().max(0.0)) as u32;
             let hi = |a: f32| (((a * size as f32 - 0.5).floor() + 1.0).max(0.0) as u32).min(size);
             charts.push(ChartTexels {
@@ -99,6 +132,7 @@ impl Grid {
                 x1: hi(r.u1),
                 y0: lo(r.v0),
                 y1: hi(r.v1),
+                wraps: c <= atlas::BRANCH_SLOTS,
             });
         }
         let mut chart = vec![NO_CHART; n];
@@ -125,7 +159,48 @@ impl Grid {
                 max_area = max_area.max(u * v);
             }
         }
-        let pos = positions(metric, &charts, &chart);
+        let (mut pos, mut radius) = positions(metric, &charts, &chart);
+        let s = size as usize;
+        let mut local = vec![[0.0f32; 2]; n];
+        let mut owned = vec![false; n];
+        for i in 0..n {
+            let uv = [
+                ((i % s) as f32 + 0.5) / s as f32,
+                ((i / s) as f32 + 0.5) / s as f32,
+            ];
+            let c = chart[i];
+            let id = if c == NO_CHART {
+                0
+            } else {
+                ids[usize::from(c)]
+            };
+            let at = if c == NO_CHART {
+                // Outside every chart: the nearest point of the body rectangle.
+                let b = layout.body;
+                [uv[0].clamp(b.u0, b.u1), uv[1].clamp(b.v0, b.v1)]
+            } else {
+                uv
+            };
+            let (l, own) = match layout.atlas_to_body(id, at) {
+                Some((u, v, own)) => ([u, v], own),
+                None => {
+                    let l = layout.chart_rect(id).to_local(at);
+                    ([l[0].clamp(0.0, 1.0), l[1].clamp(0.0, 1.0)], true)
+                }
+            };
+            local[i] = l;
+            owned[i] = own && c != NO_CHART;
+        }
+        if let Some(body) = &metric.body_positions {
+            for i in 0..n {
+                let c = chart[i];
+                if c == 0 || (c != NO_CHART && usize::from(c) >= CAP_INDEX) {
+                    pos[i] = body[i];
+                    radius[i] = (body[i][0] * body[i][0] + body[i][1] * body[i][1]).sqrt();
+                }
+            }
+        }
+        let twin = twins(&layout, size, &chart, &local);
         Ok(Grid {
             size,
             chart,
@@ -133,8 +208,19 @@ impl Grid {
             edge,
             max_area,
             pos,
-            layout: metric.layout,
+            layout,
+            local,
+            owned,
+            twin,
+            radius,
         })
+    }
+
+    /// The twin of texel `i` ([`Grid::twin`]), if it has one.
+    #[inline]
+    pub fn twin_of(&self, i: usize) -> Option<usize> {
+        let t = self.twin[i];
+        (t != NO_TWIN).then_some(t as usize)
     }
 
     /// The 8 neighbours of texel `i` in [`RING`] order ([`NONE`] past a chart's `v` end, all
@@ -149,30 +235,32 @@ impl Grid {
         let t = self.charts[usize::from(c)];
         let s = self.size as usize;
         let (x, y) = (i % s, i / s);
+        // Past a non-wrapping chart's side there is no neighbour.
         let left = if x as u32 == t.x0 {
-            t.x1 as usize - 1
+            if t.wraps { t.x1 as usize - 1 } else { NONE }
         } else {
             x - 1
         };
         let right = if x as u32 + 1 == t.x1 {
-            t.x0 as usize
+            if t.wraps { t.x0 as usize } else { NONE }
         } else {
             x + 1
         };
         let row = y * s;
-        r[0] = row + right;
-        r[4] = row + left;
+        let at = |row: usize, x: usize| if x == NONE { NONE } else { row + x };
+        r[0] = at(row, right);
+        r[4] = at(row, left);
         if (y as u32) + 1 < t.y1 {
             let up = row + s;
-            r[1] = up + right;
+            r[1] = at(up, right);
             r[2] = up + x;
-            r[3] = up + left;
+            r[3] = at(up, left);
         }
         if y as u32 > t.y0 {
             let dn = row - s;
-            r[5] = dn + left;
+            r[5] = at(dn, left);
             r[6] = dn + x;
-            r[7] = dn + right;
+            r[7] = at(dn, right);
         }
         r
     }
@@ -205,18 +293,19 @@ impl Grid {
         self.chart.is_empty()
     }
 
-    /// Chart-local `(u, v)` of a texel's centre (clamped into the body chart outside every
-    /// chart, which repeats the body's edge into the gutters).
+    /// Chart-local `(u, v)` of a texel's centre; for a body texel, band or cap, the body point
+    /// (turn around, sweep `v` along) wherever the texel lies. Outside every chart, the nearest
+    /// point of the body rectangle's (which repeats the body's edge into the gutters).
+    #[inline]
     pub fn local_uv(&self, i: usize) -> (f32, f32) {
-        let s = self.size as usize;
-        let (x, y) = (i % s, i / s);
-        let uv = [(x as f32 + 0.5) / s as f32, (y as f32 + 0.5) / s as f32];
-        let c = self.chart[i];
-        let r = self
-            .layout
-            .chart_rect(if c == NO_CHART { 0 } else { u16::from(c) });
-        let l = r.to_local(uv);
-        (l[0].clamp(0.0, 1.0), l[1].clamp(0.0, 1.0))
+        let l = self.local[i];
+        (l[0], l[1])
+    }
+
+    /// Whether texel `i` is owned by its chart ([`Grid::owned`]).
+    #[inline]
+    pub fn is_owned(&self, i: usize) -> bool {
+        self.owned[i]
     }
 
     /// The texel at atlas `(u, v)`, if it lies in a chart.
@@ -246,7 +335,15 @@ impl Grid {
             return None;
         }
         let w = i64::from(t.x1 - t.x0);
-        let nx = i64::from(t.x0) + (x + dx - i64::from(t.x0)).rem_euclid(w);
+        let nx = if t.wraps {
+            i64::from(t.x0) + (x + dx - i64::from(t.x0)).rem_euclid(w)
+        } else {
+            let nx = x + dx;
+            if nx < i64::from(t.x0) || nx >= i64::from(t.x1) {
+                return None;
+            }
+            nx
+        };
         Some(ny as usize * s + nx as usize)
     }
 
@@ -272,33 +369,115 @@ impl Grid {
         } as usize;
         let [mu, mv] = self.edge[i];
         let md = (mu * mu + mv * mv).sqrt();
-        f(y * s + left, mu);
-        f(y * s + right, mu);
+        // A non-wrapping chart has no neighbour past its sides.
+        let has_left = t.wraps || x as u32 > t.x0;
+        let has_right = t.wraps || x as u32 + 1 < t.x1;
+        let mut row = |r: usize, straight: f32, diagonal: f32| {
+            if has_left {
+                f(r + left, diagonal);
+            }
+            if has_right {
+                f(r + right, diagonal);
+            }
+            if straight > 0.0 {
+                f(r + x, straight);
+            }
+        };
+        row(y * s, 0.0, mu);
         if y as u32 > t.y0 {
-            let r = (y - 1) * s;
-            f(r + x, mv);
-            f(r + left, md);
-            f(r + right, md);
+            row((y - 1) * s, mv, md);
         }
         if (y as u32) + 1 < t.y1 {
-            let r = (y + 1) * s;
-            f(r + x, mv);
-            f(r + left, md);
-            f(r + right, md);
+            row((y + 1) * s, mv, md);
         }
     }
 }
 
-/// Positions on the surface of revolution recovered from the metric (module doc).
-fn positions(metric: &SurfaceMetric, charts: &[ChartTexels], chart: &[u8]) -> Vec<[f32; 3]> {
+/// The twins of the body texels near a cut: a band texel within [`atlas::GHOST`] of a cut (on
+/// either side) is tied to the cap texel at its body point, a cap texel within it to the band
+/// texel at its body point (when the band's rectangle holds that point).
+fn twins(layout: &atlas::Layout, size: u32, chart: &[u8], local: &[[f32; 2]]) -> Vec<u32> {
+    let n = chart.len();
+    let mut twin = vec![NO_TWIN; n];
+    let Some(caps) = layout.caps else {
+        return twin;
+    };
+    let ghost = atlas::GHOST / caps.length;
+    let texel_at = |uv: [f32; 2]| -> Option<usize> {
+        let s = size as f32;
+        if !(uv[0] >= 0.0 && uv[1] >= 0.0 && uv[0] < 1.0 && uv[1] < 1.0) {
+            return None;
+        }
+        let x = ((uv[0] * s) as u32).min(size - 1);
+        let y = ((uv[1] * s) as u32).min(size - 1);
+        Some(y as usize * size as usize + x as usize)
+    };
+    for i in 0..n {
+        let c = chart[i];
+        if c == NO_CHART || (c != 0 && usize::from(c) < CAP_INDEX) {
+            continue;
+        }
+        let [u, v] = local[i];
+        let a = caps.arc_at(v);
+        let target = if c == 0 {
+            let k = if a < caps.cut[0] + ghost {
+                0
+            } else if a > caps.cut[1] - ghost {
+                1
+            } else {
+                continue;
+            };
+            // Past a pole the band's ghost rows repeat it: no twin there.
+            if v <= 0.0 || v >= 1.0 {
+                continue;
+            }
+            (texel_at(caps.cap_to_atlas(k, u, a)), CAP_INDEX + k)
+        } else {
+            let k = usize::from(c) - CAP_INDEX;
+            let near = if k == 0 {
+                a > caps.cut[0] - ghost
+            } else {
+                a < caps.cut[1] + ghost
+            };
+            if !near || a < caps.band_arc[0] || a > caps.band_arc[1] {
+                continue;
+            }
+            (
+                texel_at(layout.body_to_atlas(atlas::BodyChart::Band, u, v)),
+                0,
+            )
+        };
+        if let (Some(j), want) = target
+            && usize::from(chart[j]) == want
+            && chart[j] != NO_CHART
+        {
+            twin[i] = j as u32;
+        }
+    }
+    twin
+}
+
+/// Positions on the surface of revolution recovered from the metric (module doc), and the
+/// radius at each.
+fn positions(
+    metric: &SurfaceMetric,
+    charts: &[ChartTexels],
+    chart: &[u8],
+) -> (Vec<[f32; 3]>, Vec<f32>) {
     let s = metric.size as usize;
     let mut pos = vec![[0.0f32; 3]; s * s];
+    let mut radius = vec![0.0f32; s * s];
     for (c, t) in charts.iter().enumerate() {
         let w = (t.x1 - t.x0) as usize;
         if w == 0 {
             continue;
         }
-        let off = c as f32 * 1000.0;
+        // Caps are the body's: no offset.
+        let off = if c >= CAP_INDEX {
+            0.0
+        } else {
+            c as f32 * 1000.0
+        };
         for x in t.x0 as usize..t.x1 as usize {
             let th = std::f32::consts::TAU * ((x - t.x0 as usize) as f32 + 0.5) / w as f32;
             let (sn, cs) = libm::sincosf(th);
@@ -312,11 +491,19 @@ fn positions(metric: &SurfaceMetric, charts: &[ChartTexels], chart: &[u8]) -> Ve
                 z += 0.5 * mv;
                 let r = w as f32 * metric.mm_per_texel_u[i] / std::f32::consts::TAU;
                 pos[i] = [r * cs + off, r * sn, z];
+                radius[i] = r;
                 z += 0.5 * mv;
             }
         }
     }
-    pos
+    // Outside every chart: the body's width (what a gutter's surface point takes).
+    let w = charts.first().map_or(0, |t| t.x1 - t.x0) as f32;
+    for (i, &c) in chart.iter().enumerate() {
+        if c == NO_CHART {
+            radius[i] = w * metric.mm_per_texel_u[i] / std::f32::consts::TAU;
+        }
+    }
+    (pos, radius)
 }
 
 #[cfg(test)]

@@ -34,6 +34,11 @@
 //! queued texel whose arrival falls in `(t0, t1]` is covered, in arrival order, so the covered set
 //! at a step boundary does not depend on how time was cut into frames. Cost: `O(m log m)` for the
 //! `m` texels reached, independent of the texture size.
+//!
+//! Where the atlas cuts the body into a band and two caps ([`crate::atlas::Caps`]), each chart
+//! extends past its cut and a texel there is twinned with the other chart's texel at the same
+//! surface point ([`super::grid::Grid::twin`]): covering one reaches the other at the same time,
+//! with the same walked distance, and the front goes on in that chart's lattice.
 
 use std::cmp::Reverse;
 
@@ -125,7 +130,32 @@ impl PSystem {
             if self.prop_rate > 0.0 && t >= self.start && t < self.end {
                 self.spread_from(grid, i, t);
             }
+            self.reach_twin(grid, i, t);
         }
+    }
+
+    /// Across a cap chart's cut ([`super::grid`]): the texel of the other chart at the same
+    /// surface point is reached when `i` is, with `i`'s walked distance and coverage; the front
+    /// then goes on from there in that chart's lattice (its exact start is not carried over:
+    /// the other lattice is turned against this one).
+    #[inline]
+    fn reach_twin(&mut self, grid: &Grid, i: usize, t: f32) {
+        let Some(j) = grid.twin_of(i) else {
+            return;
+        };
+        if self.is_done(j) || self.cells[j].t <= t || self.prop_weight(grid, j) <= 0.0 {
+            return;
+        }
+        let c = self.cells[i];
+        let pushed = self.front.push(t, j);
+        let cj = &mut self.cells[j];
+        cj.t = pushed;
+        cj.dist = c.dist;
+        cj.ray = FAR;
+        cj.origin = c.origin;
+        // `i` was queued, so its coverage map is made.
+        let cov = self.cov[i];
+        self.set_cov(j, cov);
     }
 
     fn cover(&mut self, i: usize, t: f32) {

@@ -48,17 +48,20 @@ pub struct SurfacePoint {
 
 impl SurfacePoint {
     /// Where texel `i` of `grid` lies on the surface of revolution recovered from the metric
-    /// ([`Grid::pos`]): its turn (chart-local `u`) around the body, its radius (the chart's width
-    /// in texels times the texel's size around, over 2π) and its distance along the body. A
-    /// texel outside every chart (a gutter) takes the body chart's width.
+    /// ([`Grid::pos`]): its turn (chart-local `u`) around the body, its radius
+    /// ([`Grid::radius`]: the chart's width in texels times the texel's size around, over 2π,
+    /// or the metric's body positions' where the layout has caps) and its distance along the
+    /// body. A texel outside every chart (a gutter) takes the body chart's width.
     pub fn at_texel(grid: &Grid, i: usize) -> SurfacePoint {
         let (u, _) = grid.local_uv(i);
         let c = grid.chart[i];
-        let chart = if c == super::grid::NO_CHART { 0 } else { c };
-        let t = grid.charts[usize::from(chart)];
-        let w = (t.x1 - t.x0) as f32;
-        let r = w * grid.mm_u(i) / std::f32::consts::TAU;
-        SurfacePoint::new(u, r, grid.pos[i][2], chart)
+        // Gutters and caps are the body's.
+        let chart = if c == super::grid::NO_CHART || usize::from(c) >= super::grid::CAP_INDEX {
+            0
+        } else {
+            c
+        };
+        SurfacePoint::new(u, grid.radius[i], grid.pos[i][2], chart)
     }
 
     /// The point at `turn` (local `u`) with radius `r` and distance `z` on chart `chart`.
@@ -360,12 +363,21 @@ fn lattice_noise(l: &Lattice, grid: &Grid, i: usize, exact: impl Fn(&SurfacePoin
     let s = grid.size as usize;
     let (x, y) = ((i % s) as u32, (i / s) as u32);
     let (x0, y0) = (x - (x - t.x0) % b, y - (y - t.y0) % b);
-    let bw = b.min(t.x1 - x0);
+    // A wrapping chart's last block ends on its first column; a cap's, on its last.
+    let bw = if t.wraps {
+        b.min(t.x1 - x0)
+    } else {
+        b.min(t.x1 - 1 - x0)
+    };
     let bh = b.min(t.y1 - 1 - y0);
     let x1 = if x0 + bw >= t.x1 { t.x0 } else { x0 + bw };
     let i00 = y0 as usize * s + x0 as usize;
     let i10 = y0 as usize * s + x1 as usize;
-    let fx = (x - x0) as f32 / bw as f32;
+    let fx = if bw == 0 {
+        0.0
+    } else {
+        (x - x0) as f32 / bw as f32
+    };
     let lo = {
         let a = at(i00);
         a + (at(i10) - a) * fx

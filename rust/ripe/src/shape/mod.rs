@@ -17,6 +17,7 @@
 use glam::Vec3;
 
 pub mod budget;
+pub mod caps;
 pub mod check;
 pub mod decimate;
 pub mod deviation;

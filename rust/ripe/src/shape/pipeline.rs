@@ -119,7 +119,9 @@ fn generate_impl(
 ) -> Result<Variant> {
     check_deformity(deformity)?;
     let spec = &species.shape;
-    let (mesh_b, skel, malformations) = skin(species, seed, deformity, limits, timings)?;
+    let (mut mesh_b, skel, malformations) = skin(species, seed, deformity, limits, timings)?;
+    // Measured before the body charts are cut: the figures do not depend on the UV layout
+    // (the cut's duplicate vertices would shift the ICP's vertex samples).
     let measure = if measured {
         timings.time("deviation", || measure_skin(spec, &mesh_b))?
     } else {
@@ -129,6 +131,8 @@ fn generate_impl(
             scale: f32::NAN,
         }
     };
+    // The body chart goes where the species' layout puts it: a band and two caps.
+    super::caps::place_body_charts(&mut mesh_b, &atlas_layout(spec)?);
     let mut lods = timings.time("decimate", || {
         decimate::lod_chain(&mesh_b, &spec.mesh.lod_triangles)
     })?;
@@ -148,8 +152,9 @@ fn generate_impl(
     })
 }
 
-/// The skin (mesh-b, before decimation) of item `(seed, deformity)`, with its sampled skeleton
-/// and its malformations.
+/// The skin (mesh-b, before decimation; its body still one chart in the default layout, as the
+/// uv stage writes it) of item `(seed, deformity)`, with its sampled skeleton and its
+/// malformations.
 fn skin(
     species: &Species,
     seed: u64,
@@ -165,9 +170,7 @@ fn skin(
     })?;
     let mesh_a = build_mesh_a(&malformed, &skel, limits, timings)?;
     let settings = surface_settings(&species.shape);
-    let mut mesh_b = surface::build_surface(&mesh_a, &settings, limits, timings)?;
-    // The body chart goes where the species' layout puts it.
-    atlas_layout(&species.shape)?.place_body(&mut mesh_b.uvs);
+    let mesh_b = surface::build_surface(&mesh_a, &settings, limits, timings)?;
     Ok((mesh_b, skel, malformations))
 }
 
@@ -531,8 +534,14 @@ pub fn atlas_layout(shape: &ShapeSpec) -> Result<atlas::Layout> {
     Ok(base_shape(shape)?.layout)
 }
 
-/// [`atlas_layout`] measured on a base skin (default-layout UVs) and its skeleton.
+/// [`atlas_layout`] measured on a base skin (default-layout UVs) and its skeleton: the band and
+/// caps of [`atlas::Layout::for_profile`] from the skin's profile ([`super::caps`]), or, where
+/// that gives none, one body rectangle with the skin's proportions.
 fn measure_layout(skin: &crate::Mesh, skel: &Skeleton) -> atlas::Layout {
+    if let Some(l) = super::caps::measure_profile(skin).and_then(|p| atlas::Layout::for_profile(&p))
+    {
+        return l;
+    }
     let from = atlas::Layout::default().body;
     let ratio = super::uv_stats::stretch_ratio(skin, &skin.indices, &from).unwrap_or_else(|| {
         let (around, along) = Tube::new(skel, 0).map_or((1.0, 1.0), |t| t.chart_proportions());
@@ -594,17 +603,29 @@ pub fn surface_metric_with_limits(
     let mut mm_u = vec![0.0f32; n];
     let mut mm_v = vec![0.0f32; n];
     let texel = 1.0 / size as f32;
+    let heights = meridian_heights(body);
+    let mut positions = vec![[0.0f32; 3]; if layout.caps.is_some() { n } else { 0 }];
     for y in 0..size as usize {
         for x in 0..size as usize {
             let uv = [(x as f32 + 0.5) * texel, (y as f32 + 0.5) * texel];
             let k = y * size as usize + x;
-            let Some(chart) = layout.chart_at(uv).filter(|&c| c <= atlas::BRANCH_SLOTS) else {
+            let Some(chart) = layout
+                .chart_at(uv)
+                .filter(|&c| c <= atlas::BRANCH_SLOTS || atlas::CAP_CHARTS.contains(&c))
+            else {
                 // Outside every chart, or in a part region (parts do not age).
                 mm_u[k] = median * texel * 1e3;
                 mm_v[k] = median * texel * 1e3;
                 continue;
             };
             let rect = layout.chart_rect(chart);
+            if layout.caps.is_some() && (chart == 0 || atlas::CAP_CHARTS.contains(&chart)) {
+                let (du, dv) = body_steps(&layout, chart, uv, texel, body);
+                mm_u[k] = (du * 1e3).max(1e-3);
+                mm_v[k] = (dv * 1e3).max(1e-3);
+                positions[k] = body_position(&heights, body, uv_of(&layout, chart, uv));
+                continue;
+            }
             // Slot `c` shows branch `c` when there is one, else the last known branch.
             let tube = match usize::from(chart) {
                 0 => Some(0),
@@ -629,7 +650,80 @@ pub fn surface_metric_with_limits(
         layout,
         mm_per_texel_u: mm_u,
         mm_per_texel_v: mm_v,
+        body_positions: (!positions.is_empty()).then_some(positions),
     })
+}
+
+/// The body point `(u, v)` of atlas point `uv` on body chart `chart`.
+fn uv_of(layout: &atlas::Layout, chart: u16, uv: [f32; 2]) -> (f32, f32) {
+    layout
+        .atlas_to_body(chart, uv)
+        .map_or((0.0, 0.0), |(u, v, _)| (u, v))
+}
+
+/// Metres of surface per texel step along the atlas's `x` and `y` at `uv` on body chart `chart`
+/// of a layout with caps: the layout's map differentiated over the texel (central differences
+/// of `(u, v)`, `u` unwrapped), times the tube's `|∂S/∂u|` and `|∂S/∂v|` there (the two taken
+/// as orthogonal, as the sweep's frames make them).
+fn body_steps(
+    layout: &atlas::Layout,
+    chart: u16,
+    uv: [f32; 2],
+    texel: f32,
+    grid: &[(f32, f32)],
+) -> (f32, f32) {
+    let (u, v) = uv_of(layout, chart, uv);
+    let (gu, gv) = bilinear(grid, u, v);
+    let h = 0.5 * texel;
+    let step = |d: [f32; 2]| -> f32 {
+        let a = uv_of(layout, chart, [uv[0] - d[0], uv[1] - d[1]]);
+        let b = uv_of(layout, chart, [uv[0] + d[0], uv[1] + d[1]]);
+        let mut du = b.0 - a.0;
+        du -= du.round();
+        let dv = b.1 - a.1;
+        let (a, b) = (gu * du, gv * dv);
+        (a * a + b * b).sqrt()
+    };
+    (step([h, 0.0]), step([0.0, h]))
+}
+
+/// Per column of the derivative grid, the meridian length in metres from the root pole to each
+/// row boundary (`METRIC_GRID + 1` values a column): what [`body_position`] interpolates.
+fn meridian_heights(grid: &[(f32, f32)]) -> Vec<f32> {
+    let g = METRIC_GRID;
+    let mut out = vec![0.0f32; g * (g + 1)];
+    for x in 0..g {
+        let mut z = 0.0f32;
+        for y in 0..g {
+            z += grid[y * g + x].1 / g as f32;
+            out[x * (g + 1) + y + 1] = z;
+        }
+    }
+    out
+}
+
+/// A body point's place in mm on the surface of revolution recovered from the tube: radius
+/// `|∂S/∂u| / 2π` and height the meridian length from the root pole, both interpolated
+/// bilinearly (wrapping around `u`), at angle `2π u`.
+fn body_position(heights: &[f32], grid: &[(f32, f32)], (u, v): (f32, f32)) -> [f32; 3] {
+    let g = METRIC_GRID;
+    let (gu, _) = bilinear(grid, u, v);
+    let r = gu / std::f32::consts::TAU;
+    // Height: linear in v along a column, linear between the two nearest columns (wrapping).
+    let fx = u.rem_euclid(1.0) * g as f32 - 0.5;
+    let x0 = fx.floor();
+    let tx = fx - x0;
+    let col = |x: i64| x.rem_euclid(g as i64) as usize;
+    let fy = v.clamp(0.0, 1.0) * g as f32;
+    let y0 = (fy.floor() as usize).min(g - 1);
+    let ty = fy - y0 as f32;
+    let h = |c: usize| {
+        let a = heights[c * (g + 1) + y0];
+        a + (heights[c * (g + 1) + y0 + 1] - a) * ty
+    };
+    let z = h(col(x0 as i64)) * (1.0 - tx) + h(col(x0 as i64 + 1)) * tx;
+    let (s, c) = libm::sincosf(std::f32::consts::TAU * u);
+    [r * c * 1e3, r * s * 1e3, z * 1e3]
 }
 
 /// `(|∂S/∂u|, |∂S/∂v|)` in metres per unit on a `METRIC_GRID²` grid of cell centres (central
