@@ -201,15 +201,9 @@ fn cap_tangents(mesh: &mut Mesh, triangles: &[usize], in_cap: &[bool]) {
         let idx = [0, 1, 2].map(|k| mesh.indices[3 * t + k] as usize);
         let p = idx.map(|i| Vec3::from(mesh.positions[i]));
         let uv = idx.map(|i| Vec2::from(mesh.uvs[i]));
-        let (e1, e2) = (p[1] - p[0], p[2] - p[0]);
-        let (d1, d2) = (uv[1] - uv[0], uv[2] - uv[0]);
-        let det = d1.x * d2.y - d2.x * d1.y;
-        if det.abs() < 1e-20 {
+        let Some((tu, tv)) = super::uv::face_tangents(p, uv) else {
             continue;
-        }
-        let area = e1.cross(e2).length();
-        let tu = ((e1 * d2.y - e2 * d1.y) / det).normalize_or_zero() * area;
-        let tv = ((e2 * d1.x - e1 * d2.x) / det).normalize_or_zero() * area;
+        };
         for &i in &idx {
             let e = acc.entry(key(mesh, i)).or_insert((Vec3::ZERO, Vec3::ZERO));
             e.0 += tu;
@@ -220,11 +214,6 @@ fn cap_tangents(mesh: &mut Mesh, triangles: &[usize], in_cap: &[bool]) {
         let Some(&(tan, bit)) = acc.get(&key(mesh, i)) else {
             continue;
         };
-        let n = Vec3::from(mesh.normals[i]);
-        let t = (tan - n * n.dot(tan))
-            .try_normalize()
-            .unwrap_or_else(|| n.any_orthonormal_vector());
-        let w = if n.cross(t).dot(bit) < 0.0 { -1.0 } else { 1.0 };
-        mesh.tangents[i] = [t.x, t.y, t.z, w];
+        mesh.tangents[i] = super::uv::tangent_frame(Vec3::from(mesh.normals[i]), tan, bit);
     }
 }

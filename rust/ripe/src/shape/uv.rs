@@ -693,33 +693,16 @@ impl Builder {
         for t in self.indices.chunks_exact(3) {
             let s = [t[0], t[1], t[2]].map(|i| self.src[i as usize] as usize);
             let uv = [t[0], t[1], t[2]].map(|i| Vec2::from(self.uvs[i as usize]));
-            let (e1, e2) = (src_pos[s[1]] - src_pos[s[0]], src_pos[s[2]] - src_pos[s[0]]);
-            let (d1, d2) = (uv[1] - uv[0], uv[2] - uv[0]);
-            let det = d1.x * d2.y - d2.x * d1.y;
-            if det.abs() < 1e-20 {
+            let Some((tu, tv)) = face_tangents(s.map(|k| src_pos[k]), uv) else {
                 continue;
-            }
-            let area = e1.cross(e2).length();
-            let tu = ((e1 * d2.y - e2 * d1.y) / det).normalize_or_zero() * area;
-            let tv = ((e2 * d1.x - e1 * d2.x) / det).normalize_or_zero() * area;
+            };
             for &k in &s {
                 tan[k] += tu;
                 bit[k] += tv;
             }
         }
         let frames: Vec<[f32; 4]> = (0..src_pos.len())
-            .map(|k| {
-                let n = src_nrm[k];
-                let t = (tan[k] - n * n.dot(tan[k]))
-                    .try_normalize()
-                    .unwrap_or_else(|| n.any_orthonormal_vector());
-                let w = if n.cross(t).dot(bit[k]) < 0.0 {
-                    -1.0
-                } else {
-                    1.0
-                };
-                [t.x, t.y, t.z, w]
-            })
+            .map(|k| tangent_frame(src_nrm[k], tan[k], bit[k]))
             .collect();
         Mesh {
             positions: self
@@ -738,6 +721,32 @@ impl Builder {
             parts: Vec::new(),
         }
     }
+}
+
+/// A triangle's `∂p/∂u` and `∂p/∂v` directions from its corners and UVs (Lengyel 2001), each
+/// scaled by its area for accumulating at its vertices; `None` when its UVs are degenerate.
+pub(super) fn face_tangents(p: [Vec3; 3], uv: [Vec2; 3]) -> Option<(Vec3, Vec3)> {
+    let (e1, e2) = (p[1] - p[0], p[2] - p[0]);
+    let (d1, d2) = (uv[1] - uv[0], uv[2] - uv[0]);
+    let det = d1.x * d2.y - d2.x * d1.y;
+    if det.abs() < 1e-20 {
+        return None;
+    }
+    let area = e1.cross(e2).length();
+    let tu = ((e1 * d2.y - e2 * d1.y) / det).normalize_or_zero() * area;
+    let tv = ((e2 * d1.x - e1 * d2.x) / det).normalize_or_zero() * area;
+    Some((tu, tv))
+}
+
+/// A vertex's glTF tangent from its normal and accumulated `∂p/∂u`, `∂p/∂v`: `∂p/∂u` made
+/// orthogonal to the normal (any orthonormal vector when it vanishes), the bitangent's sign in
+/// `w`.
+pub(super) fn tangent_frame(n: Vec3, tan: Vec3, bit: Vec3) -> [f32; 4] {
+    let t = (tan - n * n.dot(tan))
+        .try_normalize()
+        .unwrap_or_else(|| n.any_orthonormal_vector());
+    let w = if n.cross(t).dot(bit) < 0.0 { -1.0 } else { 1.0 };
+    [t.x, t.y, t.z, w]
 }
 
 #[cfg(test)]
