@@ -83,6 +83,13 @@ fn lesion_signal(bake: &Bake, names: &[&str], t: f32) -> Vec<f32> {
         let k = bake.psystem_names().iter().position(|n| n == name).unwrap();
         let ramp = &bake.ramps()[k];
         let arr = bake.arrival_map(k).unwrap();
+        println!(
+            "layers {:?} ({} maps), session {}, first arrival {}",
+            bake.psystem_names(),
+            bake.psystem_count(),
+            bake.has_session_layers(),
+            arr.iter().copied().fold(f32::INFINITY, f32::min)
+        );
         let dep = bake.departure_map(k).unwrap();
         let cov = bake.coverage_map(k).unwrap();
         let scale = if ramp.duration_days > 0.0 {
@@ -1161,6 +1168,13 @@ fn fronts_cross_the_cap_cuts() {
             for name in names {
                 let k = bake.psystem_names().iter().position(|n| n == name).unwrap();
                 let arr = bake.arrival_map(k).unwrap();
+                println!(
+                    "layers {:?} ({} maps), session {}, first arrival {}",
+                    bake.psystem_names(),
+                    bake.psystem_count(),
+                    bake.has_session_layers(),
+                    arr.iter().copied().fold(f32::INFINITY, f32::min)
+                );
                 for i in 0..grid.len() {
                     let Some(j) = grid.twin_of(i) else { continue };
                     pairs += 1;
@@ -1185,4 +1199,61 @@ fn fronts_cross_the_cap_cuts() {
             "{id}: {one} twin pairs covered on one side only against {both} on both"
         );
     }
+}
+
+#[test]
+fn a_squeeze_next_to_a_cut_covers_both_charts_at_once() {
+    // A bruise seeded on the band 1 mm inside its cut, 8 mm in radius: the cap beside it is
+    // covered at once beyond the cut's ghost margin too (the twins alone reach only that
+    // margin, so before the disc was laid in every body chart the cap side stopped there).
+    let sp = presets::builtin("granny_smith").unwrap();
+    let size = 256u32;
+    let metric = ripe::stages::shape::surface_metric(&sp.shape, size).unwrap();
+    let grid = ripe::stages::ageing::grid::Grid::new(&metric).unwrap();
+    let caps = metric.layout.caps.expect("caps");
+    let ghost = atlas::GHOST / caps.length;
+    let s = size as usize;
+    let centre = (0..grid.len())
+        .find(|&i| {
+            grid.chart[i] == 0 && grid.is_owned(i) && {
+                let a = caps.arc_at(grid.local[i][1]);
+                a > caps.cut[0] && a < caps.cut[0] + 0.3 * ghost
+            }
+        })
+        .expect("a band texel next to the root cut");
+    let uv = [
+        ((centre % s) as f32 + 0.5) / size as f32,
+        ((centre / s) as f32 + 0.5) / size as f32,
+    ];
+    let mut m = ripe::AgeingManager::new(&sp, 1, size).unwrap();
+    m.seek(1.0).unwrap();
+    m.seed_particles("bruise", uv[0], uv[1], 0.008).unwrap();
+    let now = m.sim_time();
+    // The seeded bruise is a session layer: the bake holds its maps after the scheduled ones.
+    let bake = Bake::from_manager(&m).unwrap();
+    let k = bake
+        .psystem_names()
+        .iter()
+        .rposition(|n| *n == "bruise")
+        .unwrap();
+    let arr = bake.arrival_map(k).unwrap();
+    let deep_in_cap = (0..grid.len())
+        .filter(|&i| {
+            usize::from(grid.chart[i]) == ripe::stages::ageing::grid::CAP_INDEX
+                && grid.is_owned(i)
+                && caps.arc_at(grid.local[i][1]) < caps.cut[0] - ghost
+                && arr[i] <= now
+        })
+        .count();
+    let band = (0..grid.len())
+        .filter(|&i| grid.chart[i] == 0 && grid.is_owned(i) && arr[i] <= now)
+        .count();
+    println!(
+        "bruise at {uv:?}: {band} band texels, {deep_in_cap} cap texels past the ghost margin"
+    );
+    assert!(band > 10, "{band} band texels covered");
+    assert!(
+        deep_in_cap > 0,
+        "the cap past the ghost margin is bare at the squeeze"
+    );
 }

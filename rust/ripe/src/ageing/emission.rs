@@ -121,13 +121,26 @@ impl PSystem {
         let (mu, mv) = (grid.mm_u(parent), grid.mm_v(parent));
         let dx = (eu / mu).round() as i64;
         let dy = (ev / mv).round() as i64;
-        let Some(i) = grid.offset(parent, dx, dy) else {
+        let Some(mut i) = grid.offset(parent, dx, dy) else {
             return;
         };
+        // Past a cap chart's cut the texel is a ghost: the particle lands on its twin, the
+        // texel of the chart that owns that surface (at the twin's centre).
+        let mut at_centre = false;
+        if !grid.is_owned(i)
+            && let Some(t) = grid.twin_of(i)
+        {
+            i = t;
+            at_centre = true;
+        }
         if keep < self.emit_weight(grid, i) {
             let id = self.new_id();
             // The front starts from the landing point, not the texel's centre.
-            let ray = [dx as f32 * mu - eu, dy as f32 * mv - ev];
+            let ray = if at_centre {
+                [0.0; 2]
+            } else {
+                [dx as f32 * mu - eu, dy as f32 * mv - ev]
+            };
             if self.queue(i, birth, 0.0, ray, id, 255) {
                 self.particles.push(i as u32);
             }

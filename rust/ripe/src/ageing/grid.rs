@@ -22,7 +22,8 @@
 //! twin: the texel of the other chart at the same surface point ([`Grid::twin`]). Positions come
 //! from the metric (`body_positions`: the same surface of revolution for band and caps, so noise
 //! is continuous across the cut). Fronts cross a cut through the twins (see
-//! [`super::propagation`]); particles land only on owned texels.
+//! [`super::propagation`]); spontaneous particles land only on owned texels, and a child
+//! whose landing texel is a ghost lands on its twin.
 //!
 //! [`Grid::ring`] lists the 8 neighbours in counter-clockwise order (E, NE, N, NW, W, SW, S, SE;
 //! "N" is `+v`) for the fast-marching updates of [`super::propagation`].
@@ -135,11 +136,30 @@ impl Grid {
                 wraps: c <= atlas::BRANCH_SLOTS,
             });
         }
+        if let Some(p) = &metric.body_positions
+            && p.len() != n
+        {
+            return Err(Error::argument(
+                "metric.body_positions",
+                format!("needs {n} texels for size {size} (got {})", p.len()),
+            ));
+        }
+        if layout.caps.is_some() && metric.body_positions.is_none() {
+            return Err(Error::argument(
+                "metric.body_positions",
+                "a layout with cap charts needs the body's positions (surface_metric gives them)",
+            ));
+        }
         let mut chart = vec![NO_CHART; n];
         for (c, t) in charts.iter().enumerate() {
             for y in t.y0..t.y1 {
                 for x in t.x0..t.x1 {
-                    chart[y as usize * size as usize + x as usize] = c as u8;
+                    // At small sizes the gap between two charts can fall inside one texel: the
+                    // first chart keeps it.
+                    let k = &mut chart[y as usize * size as usize + x as usize];
+                    if *k == NO_CHART {
+                        *k = c as u8;
+                    }
                 }
             }
         }
@@ -214,6 +234,37 @@ impl Grid {
             twin,
             radius,
         })
+    }
+
+    /// The texels of the other body charts (band, caps) at body texel `i`'s body point, where
+    /// their rectangles hold it (none without caps, or for a texel off the body).
+    pub fn body_counterparts(&self, i: usize) -> Vec<usize> {
+        let c = self.chart[i];
+        let on_body = c == 0 || (c != NO_CHART && usize::from(c) >= CAP_INDEX);
+        if self.layout.caps.is_none() || !on_body {
+            return Vec::new();
+        }
+        let [u, v] = self.local[i];
+        let charts = [
+            (0u8, atlas::BodyChart::Band),
+            (CAP_INDEX as u8, atlas::BodyChart::Cap(0)),
+            (CAP_INDEX as u8 + 1, atlas::BodyChart::Cap(1)),
+        ];
+        let s = self.size as f32;
+        charts
+            .iter()
+            .filter(|&&(k, _)| k != c)
+            .filter_map(|&(k, chart)| {
+                let uv = self.layout.body_to_atlas(chart, u, v);
+                if !(uv[0] >= 0.0 && uv[1] >= 0.0 && uv[0] < 1.0 && uv[1] < 1.0) {
+                    return None;
+                }
+                let x = ((uv[0] * s) as u32).min(self.size - 1) as usize;
+                let y = ((uv[1] * s) as u32).min(self.size - 1) as usize;
+                let j = y * self.size as usize + x;
+                (self.chart[j] == k).then_some(j)
+            })
+            .collect()
     }
 
     /// The twin of texel `i` ([`Grid::twin`]), if it has one.

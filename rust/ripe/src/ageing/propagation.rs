@@ -306,16 +306,27 @@ impl PSystem {
     }
 
     /// Starts a particle at `centre` at time `t` covering at once every texel within
-    /// `radius_mm` (measured with the centre's metric, wrapping around `u`).
+    /// `radius_mm` (measured with the centre's metric, wrapping around `u`). With cap charts the
+    /// same disc is laid in each body chart around the centre's body point there, so a squeeze
+    /// next to a cut covers both sides of it at once (the twins alone reach only the cut's
+    /// ghost margin).
     pub fn seed_disc(&mut self, grid: &Grid, centre: usize, radius_mm: f32, t: f32) {
-        let (mu, mv) = (grid.mm_u(centre), grid.mm_v(centre));
-        let c = grid.charts[usize::from(grid.chart[centre])];
-        let rx = ((radius_mm / mu).ceil() as i64).min(i64::from(c.x1 - c.x0) / 2);
-        let ry = ((radius_mm / mv).ceil() as i64).min(i64::from(grid.size));
         let id = self.new_id();
         if self.queue(centre, t, 0.0, [0.0; 2], id, 255) {
             self.particles.push(centre as u32);
         }
+        self.disc(grid, centre, radius_mm, t, id);
+        for other in grid.body_counterparts(centre) {
+            self.disc(grid, other, radius_mm, t, id);
+        }
+    }
+
+    /// Queues every texel of `centre`'s chart within `radius_mm` of it at `t` ([`Self::seed_disc`]).
+    fn disc(&mut self, grid: &Grid, centre: usize, radius_mm: f32, t: f32, id: u32) {
+        let (mu, mv) = (grid.mm_u(centre), grid.mm_v(centre));
+        let c = grid.charts[usize::from(grid.chart[centre])];
+        let rx = ((radius_mm / mu).ceil() as i64).min(i64::from(c.x1 - c.x0) / 2);
+        let ry = ((radius_mm / mv).ceil() as i64).min(i64::from(grid.size));
         for dy in -ry..=ry {
             for dx in -rx..=rx {
                 let (eu, ev) = (dx as f32 * mu, dy as f32 * mv);

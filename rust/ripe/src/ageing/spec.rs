@@ -132,7 +132,10 @@ pub enum BaseTexture {
         #[serde(default)]
         parts: PartPaints,
     },
-    /// An embedded PNG in the atlas layout, resampled (nearest) to the texture size. Its alpha
+    /// An embedded PNG in the species' atlas layout, resampled (nearest) to the texture size:
+    /// since the cap charts that layout is measured per species (a band and two caps, see
+    /// `crate::atlas`), so a PNG painted for the old single body rectangle no longer lines up;
+    /// export a generated item's base albedo (`ripe generate`) to see the layout. Its alpha
     /// channel is not used: the albedo's alpha carries the smoothness (see [`super::base`]).
     Png {
         /// The PNG file, base64 (standard alphabet, padding optional).

@@ -576,7 +576,7 @@ fn streaks(
 /// chart's kind, never by its place in the atlas.
 fn is_body(grid: &Grid, i: usize) -> bool {
     let c = grid.chart[i];
-    c == 0 || (c != super::grid::NO_CHART && u16::from(c) > crate::atlas::BRANCH_SLOTS)
+    c == 0 || (c != super::grid::NO_CHART && usize::from(c) >= super::grid::CAP_INDEX)
 }
 
 /// Ribs at fixed turns around the body (see the module doc): the nearest rib's bump, `half_width_mm`

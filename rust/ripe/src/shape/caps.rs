@@ -183,6 +183,16 @@ pub fn place_body_charts(mesh: &mut Mesh, layout: &Layout) {
             mesh.indices[3 * t + k] = id;
         }
     }
+    // A vertex in the body rectangle that no body triangle claimed (one used only by triangles
+    // where a branch meets the body) goes to the chart of its own arc share.
+    for v in 0..n {
+        if chart_of_vertex[v] == u8::MAX && from.contains(original_uvs[v]) {
+            let l = from.to_local(original_uvs[v]);
+            let chart = caps.chart_of(caps.arc_at(l[1]));
+            mesh.uvs[v] = layout.body_to_atlas(chart, l[0], l[1]);
+            chart_of_vertex[v] = slot(chart) as u8;
+        }
+    }
     in_cap.resize(mesh.positions.len(), false);
     for (v, &c) in chart_of_vertex.iter().enumerate() {
         in_cap[v] = c == 1 || c == 2;

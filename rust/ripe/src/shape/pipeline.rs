@@ -704,16 +704,21 @@ fn meridian_heights(grid: &[(f32, f32)]) -> Vec<f32> {
 
 /// A body point's place in mm on the surface of revolution recovered from the tube: radius
 /// `|∂S/∂u| / 2π` and height the meridian length from the root pole, both interpolated
-/// bilinearly (wrapping around `u`), at angle `2π u`.
+/// bilinearly and wrapping around `u` (no step along the `u ≡ 0` meridian), at angle `2π u`.
 fn body_position(heights: &[f32], grid: &[(f32, f32)], (u, v): (f32, f32)) -> [f32; 3] {
     let g = METRIC_GRID;
-    let (gu, _) = bilinear(grid, u, v);
-    let r = gu / std::f32::consts::TAU;
-    // Height: linear in v along a column, linear between the two nearest columns (wrapping).
+    // Both linear between the two nearest columns, wrapping around `u`; the radius between the
+    // two nearest cell rows, the height along its column's row boundaries.
     let fx = u.rem_euclid(1.0) * g as f32 - 0.5;
     let x0 = fx.floor();
     let tx = fx - x0;
     let col = |x: i64| x.rem_euclid(g as i64) as usize;
+    let (c0, c1) = (col(x0 as i64), col(x0 as i64 + 1));
+    let gy = (v.clamp(0.0, 1.0) * g as f32 - 0.5).clamp(0.0, (g - 1) as f32);
+    let (r0, r1) = (gy.floor() as usize, (gy.floor() as usize + 1).min(g - 1));
+    let ry = gy - r0 as f32;
+    let girth = |c: usize| grid[r0 * g + c].0 + (grid[r1 * g + c].0 - grid[r0 * g + c].0) * ry;
+    let r = (girth(c0) * (1.0 - tx) + girth(c1) * tx) / std::f32::consts::TAU;
     let fy = v.clamp(0.0, 1.0) * g as f32;
     let y0 = (fy.floor() as usize).min(g - 1);
     let ty = fy - y0 as f32;
@@ -721,7 +726,7 @@ fn body_position(heights: &[f32], grid: &[(f32, f32)], (u, v): (f32, f32)) -> [f
         let a = heights[c * (g + 1) + y0];
         a + (heights[c * (g + 1) + y0 + 1] - a) * ty
     };
-    let z = h(col(x0 as i64)) * (1.0 - tx) + h(col(x0 as i64 + 1)) * tx;
+    let z = h(c0) * (1.0 - tx) + h(c1) * tx;
     let (s, c) = libm::sincosf(std::f32::consts::TAU * u);
     [r * c * 1e3, r * s * 1e3, z * 1e3]
 }
