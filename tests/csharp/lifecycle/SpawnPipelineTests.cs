@@ -164,6 +164,66 @@ namespace Ripe.Tests.Lifecycle
             StringAssert.Contains("deformit", error.Message.ToLowerInvariant(), "the message names the bad argument");
         }
 
+        // The session's shared objects (the preset, its preparation at 16²) made, and every
+        // unreachable wrapper of earlier tests finalized: what a leak check counts from.
+        static long LiveHandlesAfterWarmUp()
+        {
+            RipeSession.Preparation(RipeSession.Builtin(Fixture.AgeingPresetId()), 16);
+            GC.Collect();
+            GC.WaitForPendingFinalizers();
+            return RipeLibrary.LiveHandles;
+        }
+
+        [Test]
+        public void ABuildThatThrowsBeforeTakingItsManagerLeavesNoNativeHandle()
+        {
+            // A player that lacks the package's materials: ProduceItem.Build throws in MakeMaterial,
+            // before the surface takes the item's premade manager. No GC runs between the spawn and
+            // the count, so only a Dispose can bring the count back.
+            StandIn.Reset();
+            StandIn.IsEditor = false;
+            long before = LiveHandlesAfterWarmUp();
+            ShelfSpawner s = Fixture.Spawner(3, 1, AgeingMode.Live, 16);
+            Fixture.Set(s, "spawnOnStart", false);
+            StandIn.Frame();
+            InvalidOperationException e = Assert.Throws<InvalidOperationException>(() => s.Spawn());
+            StringAssert.Contains("Resources/", e.Message, "the missing material is named");
+            StandIn.Frame();
+            Assert.AreEqual(0, s.transform.childCount, "no slot is left");
+            Assert.AreEqual(before, RipeLibrary.LiveHandles, "native handles live after the failed spawn (its manager, meshes, ageing objects)");
+        }
+
+        [Test]
+        public void ABakedBuildThatThrowsLeavesNoNativeHandle()
+        {
+            StandIn.Reset();
+            StandIn.IsEditor = false;
+            long before = LiveHandlesAfterWarmUp();
+            ShelfSpawner s = Fixture.Spawner(3, 1, AgeingMode.Baked, 16);
+            Fixture.Set(s, "spawnOnStart", false);
+            StandIn.Frame();
+            Assert.Throws<InvalidOperationException>(() => s.Spawn());
+            StandIn.Frame();
+            Assert.AreEqual(before, RipeLibrary.LiveHandles, "native handles live after the failed baked spawn (its bakes, meshes)");
+        }
+
+        [Test]
+        public void AShelfSpawnedWhileInactiveFreesEveryManagerOnDespawn()
+        {
+            // Its items never become active in the hierarchy, so Unity gives them no OnDestroy: the
+            // spawner frees their native objects itself.
+            long before = LiveHandlesAfterWarmUp();
+            ShelfSpawner s = Fixture.Spawner(3, 1, AgeingMode.Live, 16);
+            Fixture.Set(s, "spawnOnStart", false);
+            s.gameObject.SetActive(false);
+            s.Spawn();
+            Assert.AreEqual(3, s.Items.Count);
+            Assert.AreEqual(before + 3, RipeLibrary.LiveHandles, "one live manager an item (the LOD meshes were copied and freed)");
+            s.Despawn();
+            StandIn.Frame();
+            Assert.AreEqual(before, RipeLibrary.LiveHandles, "native handles live after Despawn of a shelf spawned inactive");
+        }
+
         [Test]
         public void AFailedSpawnLeavesNoItemBehind()
         {
@@ -177,6 +237,19 @@ namespace Ripe.Tests.Lifecycle
             Assert.AreEqual(0, s.Items.Count);
             Assert.AreEqual(0, s.transform.childCount, "no slot's GameObject is left under the shelf");
             Assert.AreEqual(0, ProduceItem.Active.Count);
+        }
+
+        [Test]
+        public void AFailedSecondGroupLeavesNoNativeHandle()
+        {
+            long before = LiveHandlesAfterWarmUp();
+            ShelfSpawner s = Fixture.Spawner(4, 1, AgeingMode.Live, 16);
+            Fixture.Set(s, "species", new[] { new SpeciesShare(Fixture.AgeingPresetId(), 1), new SpeciesShare("no_such_species", 1) });
+            Fixture.Set(s, "spawnOnStart", false);
+            StandIn.Frame();
+            Assert.Throws<RipeException>(() => s.Spawn());
+            StandIn.Frame();
+            Assert.AreEqual(before, RipeLibrary.LiveHandles, "native handles live after a spawn whose second species failed");
         }
     }
 }

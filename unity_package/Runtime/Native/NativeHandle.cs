@@ -18,10 +18,19 @@ namespace Ripe
                 throw new PlatformNotSupportedException("Ripe needs a 64-bit process (its native handles are 64-bit ids)");
         }
 
-        /// <summary>Takes ownership of a native id.</summary>
+        static long s_live;
+
+        /// <summary>Native objects held through wrappers at this moment, every type together: adopted
+        /// and not yet released (by Dispose, or the critical finalizer). A debug counter: a test
+        /// reads it before and after something that must not leak.</summary>
+        internal static long LiveCount { get { return System.Threading.Interlocked.Read(ref s_live); } }
+
+        /// <summary>Takes ownership of a native id (once; the null id is not counted).</summary>
         public void Adopt(ulong id)
         {
+            if (!IsInvalid) throw new InvalidOperationException("the handle already owns native id " + Id);
             SetHandle(new IntPtr(unchecked((long)id)));
+            if (id != 0) System.Threading.Interlocked.Increment(ref s_live);
         }
 
         /// <summary>The native id.</summary>
@@ -32,6 +41,7 @@ namespace Ripe
         protected override bool ReleaseHandle()
         {
             Free(Id);
+            System.Threading.Interlocked.Decrement(ref s_live);
             return true;
         }
 

@@ -53,6 +53,12 @@ namespace Ripe
             }
         }
 
+        /// <summary>Native objects (presets, meshes, managers, bakes, preparations, shelves) this
+        /// process holds through the package's wrappers now: made and not yet disposed or finalized.
+        /// A debug counter for leak checks: read it before and after a piece of work that should
+        /// leave nothing behind.</summary>
+        public static long LiveHandles { get { return NativeHandle.LiveCount; } }
+
         /// <summary>The native library's ABI version.</summary>
         public static uint AbiVersion { get { return NativeMethods.ripe_abi_version(); } }
 

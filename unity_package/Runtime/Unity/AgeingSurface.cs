@@ -88,7 +88,24 @@ namespace Ripe
         /// with the item's native ageing object made beforehand (a spawner makes a shelf's on worker
         /// threads): an <see cref="AgeingManager"/> in live and frozen mode, an <see cref="AgeingBake"/>
         /// in baked mode, of this seed and size; the surface takes ownership. Null: made here.</summary>
-        public unsafe void Initialise(Preset preset, ulong seed, int size, float startDay, AgeingMode mode, Renderer[] renderers, System.IDisposable premade)
+        public void Initialise(Preset preset, ulong seed, int size, float startDay, AgeingMode mode, Renderer[] renderers, System.IDisposable premade)
+        {
+            // The surface owns premade on every path: one this mode cannot use (a bake handed to a
+            // live surface) is disposed, and a failure releases whatever was set up.
+            try
+            {
+                InitialiseOwned(preset, seed, size, startDay, mode, renderers, premade);
+            }
+            catch
+            {
+                Release(); // frees premade too where it was kept
+                if (premade != null) premade.Dispose(); // (Dispose is idempotent)
+                throw;
+            }
+            if (premade != null && !ReferenceEquals(premade, _manager) && !ReferenceEquals(premade, _bake)) premade.Dispose();
+        }
+
+        unsafe void InitialiseOwned(Preset preset, ulong seed, int size, float startDay, AgeingMode mode, Renderer[] renderers, System.IDisposable premade)
         {
             Release();
             _mode = mode;

@@ -176,18 +176,35 @@ namespace Ripe
         // As Build(preset, lods, premadeAgeing), with LOD 0's facts (rest rotation, rested bounds,
         // volume) computed beforehand by FactsOf (a spawner computes them on its worker threads);
         // null computes them here.
+        // The item owns premadeAgeing on every path: a Build that throws disposes it (or, once
+        // the surface took it, releases the surface) and every native object it made, so a failed
+        // slot leaves no native handle behind even though its GameObject, never active, gets no
+        // OnDestroy from Unity.
         internal void Build(Preset preset, IList<ProduceMesh> lods, System.IDisposable premadeAgeing, MeshFacts facts)
         {
-            if (preset == null) throw new System.ArgumentNullException("preset");
-            if (lods == null || lods.Count == 0) throw new System.ArgumentException("give at least LOD 0", "lods");
-            ProduceMesh lod0 = lods[0];
-            if (lod0.Seed != seed || lod0.Deformity != deformity)
-                throw new System.ArgumentException("the meshes were made with seed " + lod0.Seed + " and deformity " + lod0.Deformity + ", the item has " + seed + " and " + deformity, "lods");
-            Clear();
-            _preset = preset;
-            _ownsPreset = false;
-            BuildFrom(lods, premadeAgeing, facts);
+            _premade = premadeAgeing;
+            try
+            {
+                if (preset == null) throw new System.ArgumentNullException("preset");
+                if (lods == null || lods.Count == 0) throw new System.ArgumentException("give at least LOD 0", "lods");
+                ProduceMesh lod0 = lods[0];
+                if (lod0.Seed != seed || lod0.Deformity != deformity)
+                    throw new System.ArgumentException("the meshes were made with seed " + lod0.Seed + " and deformity " + lod0.Deformity + ", the item has " + seed + " and " + deformity, "lods");
+                Clear();
+                _preset = preset;
+                _ownsPreset = false;
+                BuildFrom(lods, facts);
+            }
+            catch
+            {
+                Clear(); // disposes _premade when the surface has not taken it yet
+                throw;
+            }
         }
+
+        // The ageing object Build was handed, until AgeingSurface.Initialise takes it (which owns
+        // it on every path from then on); Clear disposes it.
+        System.IDisposable _premade;
 
         /// <summary>Builds from a layout's bake of this item's stimulus: the baked mesh asset (one
         /// LOD) and, in baked ageing mode when <paramref name="useBakedMaps"/>, the baked ageing maps,
@@ -366,7 +383,7 @@ namespace Ripe
             return facts;
         }
 
-        void BuildFrom(IList<ProduceMesh> sources, System.IDisposable premadeAgeing = null, MeshFacts facts = null)
+        void BuildFrom(IList<ProduceMesh> sources, MeshFacts facts = null)
         {
             Material material = MakeMaterial();
             _material = material;
@@ -405,7 +422,9 @@ namespace Ripe
             }
             _surface = GetComponent<AgeingSurface>();
             if (_surface == null) _surface = gameObject.AddComponent<AgeingSurface>();
-            _surface.Initialise(_preset, seed, textureSize, startDay, ageing, renderers.ToArray(), premadeAgeing);
+            System.IDisposable premade = _premade;
+            _premade = null; // Initialise owns it on every path, throwing or not
+            _surface.Initialise(_preset, seed, textureSize, startDay, ageing, renderers.ToArray(), premade);
             if (facts == null) facts = FactsOf(sources[0], null);
             AddPhysics(_meshes[_meshes.Count - 1], facts.Volume);
             _restRotation = facts.Rest;
@@ -510,10 +529,15 @@ namespace Ripe
             if (_material != null) Destroy(_material);
             _material = null;
             if (_surface != null) _surface.Release();
+            if (_premade != null) { _premade.Dispose(); _premade = null; }
             // Presets from JSON are the item's own; built-ins are shared and live for the session.
             if (_preset != null && _ownsPreset) _preset.Dispose();
             _preset = null;
         }
+
+        // Frees the item's meshes, material and native ageing objects now (a spawner's Despawn,
+        // before Destroy: OnDestroy never runs on an item that was never active).
+        internal void ReleaseNative() { Clear(); }
 
         void Awake()
         {

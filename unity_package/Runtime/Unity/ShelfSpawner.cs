@@ -106,9 +106,11 @@ namespace Ripe
             }
             catch
             {
-                // No half-built shelf: the items made before the failure go too.
+                // No half-built shelf: the items made before the failure go too, their native
+                // objects at once (an item whose GameObject never became active in the hierarchy
+                // gets no OnDestroy from Unity).
                 foreach (ProduceItem made in itemOfSlot.Values)
-                    if (made != null) Destroy(made.gameObject);
+                    DestroyItem(made);
                 throw;
             }
 
@@ -168,7 +170,7 @@ namespace Ripe
                             ProduceItem item = NewItem(slot, startDays[slot.Slot]);
                             itemOfSlot[slot.Slot] = item; // from here a failure destroys it with the rest
                             System.IDisposable mine = made.Ageing;
-                            made.Ageing = null; // the item owns it now
+                            made.Ageing = null; // the item owns it now, on every path (a Build that throws disposes it)
                             item.Build(preset, made.Lods, mine, made.Facts);
                             item.gameObject.SetActive(true);
                             string expected = hashes[slot.Slot];
@@ -258,12 +260,24 @@ namespace Ripe
             _fromAssets.Clear();
         }
 
-        /// <summary>Destroys the spawned items.</summary>
+        /// <summary>Destroys the spawned items; their native objects are freed at once.</summary>
         public void Despawn()
         {
             foreach (ProduceItem item in _items)
-                if (item != null) Destroy(item.gameObject);
+                DestroyItem(item);
             _items.Clear();
+        }
+
+        // Frees an item's native objects now and destroys its GameObject at the frame's end. Unity
+        // calls OnDestroy only on objects that were once active, so an item spawned under an
+        // inactive shelf, or one whose Build failed, would otherwise keep its manager until the
+        // finalizer (MonoBehaviour.OnDestroy: "only called on game objects that have previously
+        // been active").
+        static void DestroyItem(ProduceItem item)
+        {
+            if (item == null) return;
+            item.ReleaseNative();
+            Destroy(item.gameObject);
         }
 
         void FromPolicyOrLayout(ShelfPlanSettings settings, out SlotPlan[] plan, out float[] startDays, out string[] hashes)
