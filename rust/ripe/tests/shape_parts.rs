@@ -346,20 +346,22 @@ fn sepals_stand_on_the_skin() {
     }
 }
 
-/// An apple's eye is closed (issue 10): its dried sepals, rooted on the basin's rim, converge
-/// over the eye, while a tomato's green star spreads outward. Measured on LOD 0 at deformity 0:
-/// per sepal, its tip (the vertices in the last sixth of its length, by the part chart's `v`,
-/// which runs from base 0 to tip 1) lies nearer the end's axis than its base (the first sixth)
-/// for the converging calyxes (apples), farther for the spreading ones (tomatoes; the apples'
-/// tips stood outward too before).
+/// An apple's or a pear's eye is closed (issue 10): its short dried sepals, rooted on the
+/// basin's rim, converge over the eye, while a tomato's green star spreads outward. Measured on
+/// LOD 0 at deformity 0: per sepal, its tip (the vertices in the last sixth of its length, by the
+/// part chart's `v`, which runs from base 0 to tip 1) lies nearer the end's axis than its base
+/// (the first sixth) for the converging calyxes (apples, pear), farther for the spreading ones
+/// (tomatoes; the apples' tips stood outward too before, and the pear's until its preset said
+/// `converge`).
 #[test]
-fn apple_sepals_converge_over_the_eye() {
+fn apple_and_pear_sepals_converge_over_the_eye() {
     let rect = atlas::part_rect(PartKind::Calyx);
     let local_v = |uv: [f32; 2]| (uv[1] - rect.v0) / (rect.v1 - rect.v0);
     for id in [
         "granny_smith",
         "fuji",
         "granny_smith_growth",
+        "pear",
         "beefsteak_tomato",
     ] {
         let species = presets::builtin(id).expect("preset");
