@@ -2,7 +2,8 @@
 //!
 //! Topology is taken after welding vertices with bit-identical positions (UV seams duplicate
 //! vertices, which must not count as holes). Each undirected edge records how many triangles use
-//! it and in which direction; the Euler characteristic V − E + F and the signed volume (the
+//! it and in which direction (the directed edges are counting-sorted by their lower vertex, then
+//! each vertex's few edges sorted and counted run by run); the Euler characteristic V − E + F and the signed volume (the
 //! divergence theorem over the triangles, Zhang & Chen 2001) follow. Components are found with a
 //! union–find over the welded vertices.
 
@@ -64,13 +65,6 @@ impl MeshReport {
             && self.signed_volume > 0.0
             && self.uvs_out_of_range == 0
     }
-}
-
-/// Per undirected edge: triangles using it `a → b` (a < b) and `b → a`.
-#[derive(Default, Clone, Copy)]
-struct EdgeUse {
-    forward: u32,
-    backward: u32,
 }
 
 fn find(parent: &mut [u32], mut x: u32) -> u32 {
@@ -209,9 +203,13 @@ fn check_view(view: &View) -> MeshReport {
     let area_floor = diag2 * 1e-14;
     let centre: [f64; 3] = std::array::from_fn(|k| 0.5 * f64::from(bounds.min[k] + bounds.max[k]));
 
-    let mut edges: FastMap<(u32, u32), EdgeUse> = map_with_capacity(mesh.indices.len());
-    let mut parent: Vec<u32> = (0..welded_pos.len() as u32).collect();
-    let mut used = vec![false; welded_pos.len()];
+    // Directed edges bucketed by their lower welded vertex (a counting sort), each entry the
+    // higher vertex with the direction (a > b) in the lowest bit; each bucket's few entries are
+    // sorted below and counted run by run (no hash map: this runs on every LOD of every item).
+    let vertices = welded_pos.len();
+    let mut starts = vec![0u32; vertices + 1];
+    let mut corners: Vec<[u32; 3]> = Vec::with_capacity(mesh.indices.len() / 3);
+    let mut used = vec![false; vertices];
     let mut volume = 0.0f64;
     for tri in mesh.indices.chunks_exact(3) {
         let tri = [local(tri[0]), local(tri[1]), local(tri[2])];
@@ -238,34 +236,61 @@ fn check_view(view: &View) -> MeshReport {
         for k in 0..3 {
             let (a, b) = (w[k], w[(k + 1) % 3]);
             used[a as usize] = true;
-            if a == b {
-                continue;
+            if a != b {
+                starts[a.min(b) as usize + 1] += 1;
             }
-            let e = edges.entry((a.min(b), a.max(b))).or_default();
-            if a < b {
-                e.forward += 1;
-            } else {
-                e.backward += 1;
-            }
-            let (ra, rb) = (find(&mut parent, a), find(&mut parent, b));
-            if ra != rb {
-                parent[ra.max(rb) as usize] = ra.min(rb);
+        }
+        corners.push(w);
+    }
+    for i in 0..vertices {
+        starts[i + 1] += starts[i];
+    }
+    let mut fill = starts[..vertices].to_vec();
+    let mut entries = vec![0u64; starts[vertices] as usize];
+    for w in &corners {
+        for k in 0..3 {
+            let (a, b) = (w[k], w[(k + 1) % 3]);
+            if a != b {
+                let slot = &mut fill[a.min(b) as usize];
+                entries[*slot as usize] = u64::from(a.max(b)) << 1 | u64::from(a > b);
+                *slot += 1;
             }
         }
     }
-    report.edges = edges.len();
-    for e in edges.values() {
-        match e.forward + e.backward {
-            1 => report.boundary_edges += 1,
-            2 => report.inconsistent_edges += usize::from(e.forward != 1),
-            _ => report.non_manifold_edges += 1,
+    let mut parent: Vec<u32> = (0..vertices as u32).collect();
+    for lo in 0..vertices {
+        let bucket = &mut entries[starts[lo] as usize..starts[lo + 1] as usize];
+        bucket.sort_unstable();
+        let mut i = 0;
+        while i < bucket.len() {
+            let hi = bucket[i] >> 1;
+            let (mut forward, mut backward, mut j) = (0usize, 0usize, i);
+            while j < bucket.len() && bucket[j] >> 1 == hi {
+                if bucket[j] & 1 == 0 {
+                    forward += 1;
+                } else {
+                    backward += 1;
+                }
+                j += 1;
+            }
+            report.edges += 1;
+            match forward + backward {
+                1 => report.boundary_edges += 1,
+                2 => report.inconsistent_edges += usize::from(forward != 1),
+                _ => report.non_manifold_edges += 1,
+            }
+            let (ra, rb) = (find(&mut parent, lo as u32), find(&mut parent, hi as u32));
+            if ra != rb {
+                parent[ra.max(rb) as usize] = ra.min(rb);
+            }
+            i = j;
         }
     }
     report.components = (0..welded_pos.len() as u32)
         .filter(|&v| used[v as usize] && find(&mut parent, v) == v)
         .count();
     let used_vertices = used.iter().filter(|&&u| u).count() as i64;
-    report.euler_characteristic = used_vertices - edges.len() as i64 + report.triangles as i64;
+    report.euler_characteristic = used_vertices - report.edges as i64 + report.triangles as i64;
     report.signed_volume = volume;
     report
 }

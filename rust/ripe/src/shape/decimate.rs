@@ -355,10 +355,27 @@ fn compact(mesh: &Mesh, indices: &[u32]) -> Mesh {
 /// Drops unused vertices, orders the triangles for the vertex cache, then the vertices by first
 /// use for fetch locality (what `meshopt_optimizeVertexFetchRemap` does; the crate's wrapper
 /// truncates its remap table, so it is done here).
+///
+/// The cache optimiser sees the used vertices renumbered by first use (as a compacted mesh would
+/// give them); its order is mapped back to `mesh`'s vertices and compacted once, the same mesh as
+/// compacting before and after but copying the attributes once.
 fn optimise(mesh: &Mesh, indices: &[u32]) -> Mesh {
-    let small = compact(mesh, indices);
-    let ordered = meshopt::optimize_vertex_cache(&small.indices, small.positions.len());
-    compact(&small, &ordered)
+    let mut remap = vec![u32::MAX; mesh.positions.len()];
+    let mut original: Vec<u32> = Vec::with_capacity(mesh.positions.len());
+    let local: Vec<u32> = indices
+        .iter()
+        .map(|&i| {
+            let r = &mut remap[i as usize];
+            if *r == u32::MAX {
+                *r = original.len() as u32;
+                original.push(i);
+            }
+            *r
+        })
+        .collect();
+    let ordered = meshopt::optimize_vertex_cache(&local, original.len());
+    let in_mesh: Vec<u32> = ordered.iter().map(|&i| original[i as usize]).collect();
+    compact(mesh, &in_mesh)
 }
 
 #[cfg(test)]
