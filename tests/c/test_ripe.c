@@ -621,6 +621,42 @@ static void test_ageing(RipePreset preset) {
         EXPECT(ripe_ageing_take_dirty(a, NULL, &changed), RIPE_STATUS_NULL_POINTER);
         EXPECT(ripe_ageing_take_dirty(a, &dirty, NULL), RIPE_STATUS_NULL_POINTER);
 
+        /* Dirty rectangles per chart: the buffer holds ripe_ageing_max_dirty_rects; a bad
+           argument writes nothing and forgets nothing. */
+        size_t max_rects = 0, nrects = 99;
+        EXPECT(ripe_ageing_max_dirty_rects(a, &max_rects), RIPE_STATUS_OK);
+        CHECK(max_rects >= 2 && max_rects <= 64);
+        EXPECT(ripe_ageing_max_dirty_rects(a, NULL), RIPE_STATUS_NULL_POINTER);
+        RipeAgeing no_ageing = {0};
+        EXPECT(ripe_ageing_max_dirty_rects(no_ageing, &max_rects), RIPE_STATUS_INVALID_HANDLE);
+        RipeRect rects[64];
+        EXPECT(ripe_ageing_step(a, 1.0f), RIPE_STATUS_OK);
+        EXPECT(ripe_ageing_take_dirty_rects(a, rects, max_rects - 1, &nrects),
+               RIPE_STATUS_BUFFER_TOO_SMALL);
+        CHECK(last_error_contains("out_rects"));
+        EXPECT(ripe_ageing_take_dirty_rects(a, NULL, max_rects, &nrects), RIPE_STATUS_NULL_POINTER);
+        EXPECT(ripe_ageing_take_dirty_rects(a, NULL, 0, &nrects), RIPE_STATUS_NULL_POINTER);
+        EXPECT(ripe_ageing_take_dirty_rects(a, rects, max_rects, NULL), RIPE_STATUS_NULL_POINTER);
+        EXPECT(ripe_ageing_take_dirty_rects(no_ageing, rects, max_rects, &nrects),
+               RIPE_STATUS_INVALID_HANDLE);
+        CHECK(nrects == 99);
+        EXPECT(ripe_ageing_take_dirty_rects(a, rects, max_rects, &nrects), RIPE_STATUS_OK);
+        CHECK(nrects <= max_rects);
+        {
+            int inside = 1;
+            for (size_t k = 0; k < nrects; k++)
+                inside &= rects[k].w > 0 && rects[k].h > 0 && rects[k].x + rects[k].w <= AGE_SIZE &&
+                          rects[k].y + rects[k].h <= AGE_SIZE;
+            CHECK(inside);
+        }
+        EXPECT(ripe_ageing_take_dirty_rects(a, rects, max_rects, &nrects), RIPE_STATUS_OK);
+        CHECK(nrects == 0);
+        EXPECT(ripe_ageing_take_dirty(a, &dirty, &changed), RIPE_STATUS_OK);
+        CHECK(changed == 0);
+        /* The step above moved the clock: the bakes below compare against the texture now. */
+        EXPECT(ripe_ageing_copy_albedo(a, NULL, alb, 4 * n), RIPE_STATUS_OK);
+        EXPECT(ripe_ageing_copy_height(a, NULL, hei, n), RIPE_STATUS_OK);
+
         /* Bakes: from the live run (with its seed) and from the preset. */
         RipeAgeingInfo now;
         EXPECT(ripe_ageing_info(a, &now), RIPE_STATUS_OK);

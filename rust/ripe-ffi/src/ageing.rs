@@ -561,6 +561,84 @@ pub unsafe extern "C" fn ripe_ageing_take_dirty(
     })
 }
 
+/// Writes to `*out_count` the most rectangles `ripe_ageing_take_dirty_rects` can return for this
+/// manager (its atlas charts, and one for texels outside them): the length to give its
+/// `out_rects`. The same for every manager of a preset and size.
+///
+/// Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`; `BUSY`.
+///
+/// Thread safety: one thread at a time per manager; concurrent use gives `BUSY`.
+///
+/// # Safety
+/// `out_count` must be NULL or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn ripe_ageing_max_dirty_rects(
+    ageing: RipeAgeing,
+    out_count: *mut usize,
+) -> RipeStatus {
+    guard(|| {
+        let count_out = args::out_ptr(out_count, "out_count")?;
+        let n = manager(ageing)?.with(|m| Ok(m.max_dirty_rects()))?;
+        // SAFETY: checked by `out_ptr`.
+        unsafe { args::write(count_out, n) };
+        Ok(())
+    })
+}
+
+/// Takes the texels rewritten since the last take as disjoint rectangles, one per atlas chart
+/// with changes (in chart order, then one for texels outside every chart), or the whole texture
+/// alone after a full recomposite (a seek backwards, a long step): writes them to the start of
+/// `out_rects` and their number (0 when nothing changed) to `*out_count`. Upload each: a change
+/// near a cap cut also rewrites the twin texels of the cap beside it, and
+/// `ripe_ageing_take_dirty`'s one rectangle around both spans the atlas between them. A take by
+/// either call forgets the changes for both.
+///
+/// `out_rects` holds `out_len` rectangles, at least `ripe_ageing_max_dirty_rects` (whatever the
+/// number this call finds), else `BUFFER_TOO_SMALL`.
+///
+/// Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`; `BUFFER_TOO_SMALL`; `BUSY`. On failure
+/// nothing is written and the manager keeps its rectangles.
+///
+/// Thread safety: one thread at a time per manager; concurrent use gives `BUSY`.
+///
+/// # Safety
+/// `out_rects` must be NULL or point to `out_len` writable `RipeRect`s; `out_count` must be NULL
+/// or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn ripe_ageing_take_dirty_rects(
+    ageing: RipeAgeing,
+    out_rects: *mut RipeRect,
+    out_len: usize,
+    out_count: *mut usize,
+) -> RipeStatus {
+    guard(|| {
+        let count_out = args::out_ptr(out_count, "out_count")?;
+        manager(ageing)?.with(|m| {
+            let rects = args::out_array(out_rects, out_len, m.max_dirty_rects(), "out_rects")?;
+            let mut n = 0;
+            for r in m.dirty_rects() {
+                // SAFETY: `out_array` checked room for `max_dirty_rects` ≥ the rectangles here.
+                unsafe {
+                    args::write(
+                        rects.add(n),
+                        RipeRect {
+                            x: r.x,
+                            y: r.y,
+                            w: r.w,
+                            h: r.h,
+                        },
+                    )
+                };
+                n += 1;
+            }
+            m.forget_dirty();
+            // SAFETY: checked by `out_ptr`.
+            unsafe { args::write(count_out, n) };
+            Ok(())
+        })
+    })
+}
+
 /// Copies the name of p-system `index` (layer order, bottom first; `index < psystem_count` of
 /// `ripe_ageing_info`) as a NUL-terminated string, count-then-fill as
 /// `ripe_last_error_message` describes.

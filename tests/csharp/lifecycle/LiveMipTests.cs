@@ -103,9 +103,8 @@ namespace Ripe.Tests.Lifecycle
                 // for that frame, else a day of ageing changes every texel of the item).
                 StandIn.DeltaTime = 0f;
                 double day = surface.ShownDay;
-                // In the middle of the body's band, away from its cuts: a bruise near a cut
-                // also covers the twin texels of the cap beside it, and the one dirty rectangle
-                // around both then spans the atlas between them (a known cost).
+                // In the middle of the body's band, away from its cuts (a bruise at a cut:
+                // ABruiseAtACapCutUploadsEachChartsRectangleNotTheAtlasBetween).
                 var uv = new Vector2(0.3f, 0.15f);
                 Assert.IsTrue(item.StartBruise(uv, 0.006f));
                 long before = TileUpload.UploadedBytes;
@@ -122,6 +121,95 @@ namespace Ripe.Tests.Lifecycle
                 long chain = 0;
                 for (int k = 0; k < surface.MipLevels; k++) chain += (long)(size >> k) * (size >> k) * (4 + 2);
                 Assert.Less(sent, chain / 4, "a bruise sends " + sent + " bytes, the whole chain is " + chain);
+            }
+        }
+
+        // Bytes one upload of rects[0..n) sends (every mip level, R16 height) onto fresh textures
+        // of manager m's present state: what those rectangles cost on their own.
+        static long BytesOfUpload(AgeingManager m, PixelRect[] rects, int n, int size)
+        {
+            var a = new Texture2D(size, size, TextureFormat.RGBA32, true, false);
+            var h = new Texture2D(size, size, TileUpload.HeightFormat(), true, true);
+            var mips = new LiveMips(size);
+            TileUpload.UploadAll(m, a, h, mips);
+            long before = TileUpload.UploadedBytes;
+            TileUpload.UploadRects(m, rects, n, a, h, mips);
+            long sent = TileUpload.UploadedBytes - before;
+            UnityEngine.Object.Destroy(a);
+            UnityEngine.Object.Destroy(h);
+            return sent;
+        }
+
+        [Test]
+        public void ABruiseAtACapCutUploadsEachChartsRectangleNotTheAtlasBetween()
+        {
+            const int size = 128;
+            Clock(2f);
+            ShelfSpawner s = Fixture.Spawner(1, 1, AgeingMode.Live, size);
+            StandIn.DeltaTime = 0.5f;
+            for (int f = 0; f < 3; f++) StandIn.Frame();
+            StandIn.DeltaTime = 0f; // the clock stands still: only the bruise changes texels
+            StandIn.Frame();
+            ProduceItem item = s.Items[0];
+            AgeingSurface surface = item.Surface;
+            double day = surface.ShownDay;
+            Assert.Greater(day, 0.5);
+            AgeingPreparation prep = RipeSession.Preparation(RipeSession.Builtin(item.PresetId), size);
+
+            // A bruise at a cut: up the atlas column u = 0.3, the first centre whose bruise
+            // rewrites texels of two charts (the band and, through the twins, a cap).
+            var rects = new PixelRect[64];
+            int n = 0;
+            Vector2 uv = default(Vector2);
+            long perChart = 0, union = 0;
+            for (int row = 0; row < size && n < 2; row++)
+            {
+                using (var probe = new AgeingManager(prep, item.Seed))
+                {
+                    Assert.LessOrEqual(probe.MaxChangedRects, rects.Length);
+                    probe.Seek(day);
+                    probe.TakeChangedRects(rects);
+                    uv = new Vector2(0.3f, (row + 0.5f) / size);
+                    try { probe.SeedParticles(AgeingManager.BruisePSystem, uv.x, uv.y, 0.006f); }
+                    catch (RipeException) { continue; } // no chart there
+                    n = probe.TakeChangedRects(rects);
+                    if (n < 2) continue;
+                    perChart = BytesOfUpload(probe, rects, n, size);
+                    PixelRect u = rects[0];
+                    for (int k = 1; k < n; k++)
+                    {
+                        PixelRect r = rects[k];
+                        int x0 = Math.Min(u.X, r.X), y0 = Math.Min(u.Y, r.Y);
+                        u = new PixelRect(x0, y0, Math.Max(u.X + u.Width, r.X + r.Width) - x0, Math.Max(u.Y + u.Height, r.Y + r.Height) - y0);
+                    }
+                    var one = new[] { u };
+                    union = BytesOfUpload(probe, one, 1, size);
+                    for (int k = 0; k < n; k++) Assert.Less(rects[k].Area, size * size, "a bruise, not a whole recomposite");
+                }
+            }
+            Assert.GreaterOrEqual(n, 2, "some centre up the column meets a cut");
+
+            Assert.IsTrue(item.StartBruise(uv, 0.006f));
+            long before = TileUpload.UploadedBytes;
+            StandIn.Frame();
+            long sent = TileUpload.UploadedBytes - before;
+            Console.WriteLine("bruise at a cap cut (uv {0:F3}, {1:F3}), {2}² live with mips: {3} bytes uploaded; the charts' rectangles alone {4} bytes ({5} rectangles); one rectangle around both {6} bytes",
+                uv.x, uv.y, size, sent, perChart, n, union);
+            Assert.Greater(sent, 0);
+            Assert.LessOrEqual(sent, perChart, "the upload sends the charts' own rectangles");
+            Assert.Less(sent, union, "not the one rectangle spanning the atlas between the charts");
+
+            using (var m = new AgeingManager(RipeSession.Builtin(item.PresetId), item.Seed, size))
+            {
+                m.Seek(day);
+                m.SeedParticles(AgeingManager.BruisePSystem, uv.x, uv.y, 0.006f);
+                m.Seek(surface.ShownDay);
+                CollectionAssert.AreEqual(m.Albedo(), StandIn.GpuPixels(surface.Albedo), "albedo level 0 as the native texture");
+                ushort[] h = m.Height();
+                var hb = new byte[2 * h.Length];
+                Buffer.BlockCopy(h, 0, hb, 0, hb.Length);
+                CollectionAssert.AreEqual(hb, StandIn.GpuPixels(surface.HeightMap), "height level 0 as the native texture");
+                AssertLevels(surface, m, size);
             }
         }
 

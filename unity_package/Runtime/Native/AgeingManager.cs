@@ -171,6 +171,48 @@ namespace Ripe
             return any != 0 ? new PixelRect((int)r.x, (int)r.y, (int)r.w, (int)r.h) : PixelRect.Empty;
         }
 
+        /// <summary>The most rectangles <see cref="TakeChangedRects"/> writes: the atlas charts
+        /// and one for texels outside them (ripe_ageing_max_dirty_rects).</summary>
+        public int MaxChangedRects
+        {
+            get
+            {
+                if (_rects == null)
+                {
+                    UIntPtr n;
+                    using (var use = Handle.Use("AgeingManager"))
+                        NativeCall.Check(NativeMethods.ripe_ageing_max_dirty_rects(new RipeAgeing { id = use.Id }, &n));
+                    _rects = new RipeRect[(int)n];
+                }
+                return _rects.Length;
+            }
+        }
+
+        private RipeRect[] _rects; // the native call's buffer, made once (no per-frame allocation)
+
+        /// <summary>The texels rewritten since the last take, as disjoint rectangles (one per
+        /// atlas chart with changes, or the whole texture alone), written to the start of
+        /// <paramref name="into"/> (at least <see cref="MaxChangedRects"/> long); returns their
+        /// number, 0 when nothing changed, and forgets them. A change near a cap cut rewrites the
+        /// cap's twin texels too: <see cref="TakeChanged"/>'s one rectangle around both spans the
+        /// atlas between the charts, these do not.</summary>
+        public int TakeChangedRects(PixelRect[] into)
+        {
+            if (into == null) throw new ArgumentNullException("into");
+            int max = MaxChangedRects;
+            if (into.Length < max) throw new ArgumentException("holds " + into.Length + " rectangles, the manager may report " + max + " (MaxChangedRects)", "into");
+            UIntPtr n;
+            fixed (RipeRect* r = _rects)
+            {
+                using (var use = Handle.Use("AgeingManager"))
+                    NativeCall.Check(NativeMethods.ripe_ageing_take_dirty_rects(new RipeAgeing { id = use.Id }, r, (UIntPtr)(uint)_rects.Length, &n));
+            }
+            int count = (int)n;
+            for (int i = 0; i < count; i++)
+                into[i] = new PixelRect((int)_rects[i].x, (int)_rects[i].y, (int)_rects[i].w, (int)_rects[i].h);
+            return count;
+        }
+
         /// <summary>Copies the whole albedo (4 × Size² bytes).</summary>
         public void CopyAlbedo(byte* destination, int capacity)
         {

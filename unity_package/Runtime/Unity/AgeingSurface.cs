@@ -300,9 +300,14 @@ namespace Ripe
 
         void UploadChanged()
         {
-            // Only the tiles of the changed rectangle go to the GPU.
-            TileUpload.UploadRect(_manager, _manager.TakeChanged(), _albedo, _height, _mips);
+            // Only the tiles of the changed rectangles go to the GPU, one rectangle per atlas
+            // chart (a bruise at a cap cut changes the band and the cap, not the atlas between).
+            if (_changed == null || _changed.Length < _manager.MaxChangedRects) _changed = new PixelRect[_manager.MaxChangedRects];
+            int n = _manager.TakeChangedRects(_changed);
+            TileUpload.UploadRects(_manager, _changed, n, _albedo, _height, _mips);
         }
+
+        PixelRect[] _changed; // made at the first upload, kept (no per-frame allocation)
 
         // Baked mode: the skin's relief before any ageing, which the baked composite starts from.
         unsafe void BindBaseRelief(int size, Renderer[] renderers)

@@ -203,22 +203,43 @@ namespace Ripe
         /// <summary>As <see cref="UploadRect(AgeingManager, PixelRect, Texture2D, Texture2D)"/>, with
         /// the covering texels of every mip level of textures made with <paramref name="mips"/>' level
         /// count (null: level 0 only).</summary>
-        public static unsafe void UploadRect(AgeingManager manager, PixelRect rect, Texture2D albedo, Texture2D height, LiveMips mips)
+        public static void UploadRect(AgeingManager manager, PixelRect rect, Texture2D albedo, Texture2D height, LiveMips mips)
         {
-            if (rect.IsEmpty) return;
+            s_OneRect[0] = rect;
+            UploadRects(manager, s_OneRect, 1, albedo, height, mips);
+        }
+
+        static readonly PixelRect[] s_OneRect = new PixelRect[1];
+
+        /// <summary>As <see cref="UploadRect(AgeingManager, PixelRect, Texture2D, Texture2D, LiveMips)"/>
+        /// for the first <paramref name="count"/> rectangles of <paramref name="rects"/> (disjoint:
+        /// a manager's changed rectangles, one per chart, <see cref="AgeingManager.TakeChangedRects"/>),
+        /// each rectangle's tiles, and the mip levels coarser than a tile once for all of them.</summary>
+        public static unsafe void UploadRects(AgeingManager manager, PixelRect[] rects, int count, Texture2D albedo, Texture2D height, LiveMips mips)
+        {
+            if (rects == null) throw new System.ArgumentNullException("rects");
+            if (count < 0 || count > rects.Length) throw new System.ArgumentOutOfRangeException("count", count, "rects holds " + rects.Length);
+            bool any = false;
+            for (int i = 0; i < count; i++) any |= !rects[i].IsEmpty;
+            if (!any) return;
             if (!TilesSupported)
             {
                 NativeArray<byte> a = albedo.GetPixelData<byte>(0);
-                manager.CopyAlbedoRect(rect, (byte*)a.GetUnsafePtr(), a.Length);
-                if (height.format == TextureFormat.R16)
+                for (int i = 0; i < count; i++)
                 {
-                    NativeArray<ushort> h = height.GetPixelData<ushort>(0);
-                    manager.CopyHeightRect(rect, (ushort*)h.GetUnsafePtr(), h.Length);
-                }
-                else
-                {
-                    ushort[] values = PackedHeight(manager, rect);
-                    WriteHeightAt(values, rect, manager.Size, height);
+                    PixelRect rect = rects[i];
+                    if (rect.IsEmpty) continue;
+                    manager.CopyAlbedoRect(rect, (byte*)a.GetUnsafePtr(), a.Length);
+                    if (height.format == TextureFormat.R16)
+                    {
+                        NativeArray<ushort> h = height.GetPixelData<ushort>(0);
+                        manager.CopyHeightRect(rect, (ushort*)h.GetUnsafePtr(), h.Length);
+                    }
+                    else
+                    {
+                        ushort[] values = PackedHeight(manager, rect);
+                        WriteHeightAt(values, rect, manager.Size, height);
+                    }
                 }
                 if (mips != null) WriteAllLevels(manager, albedo, height, mips);
                 albedo.Apply(false);
@@ -228,17 +249,25 @@ namespace Ripe
             }
             if (mips != null)
             {
-                UploadRectWithMips(manager, rect, albedo, height, mips);
+                bool tail = false;
+                for (int i = 0; i < count; i++)
+                    if (!rects[i].IsEmpty) tail |= UploadTilesWithMips(manager, rects[i], albedo, height, mips);
+                if (tail) UploadTail(albedo, height, mips);
                 return;
             }
-            int x1 = rect.X + rect.Width, y1 = rect.Y + rect.Height;
-            for (int ty = rect.Y / TileEdge * TileEdge; ty < y1; ty += TileEdge)
+            for (int i = 0; i < count; i++)
             {
-                for (int tx = rect.X / TileEdge * TileEdge; tx < x1; tx += TileEdge)
+                PixelRect rect = rects[i];
+                if (rect.IsEmpty) continue;
+                int x1 = rect.X + rect.Width, y1 = rect.Y + rect.Height;
+                for (int ty = rect.Y / TileEdge * TileEdge; ty < y1; ty += TileEdge)
                 {
-                    int x = System.Math.Max(tx, rect.X), y = System.Math.Max(ty, rect.Y);
-                    int w = System.Math.Min(tx + TileEdge, x1) - x, h = System.Math.Min(ty + TileEdge, y1) - y;
-                    UploadTile(manager, new PixelRect(x, y, w, h), albedo, height);
+                    for (int tx = rect.X / TileEdge * TileEdge; tx < x1; tx += TileEdge)
+                    {
+                        int x = System.Math.Max(tx, rect.X), y = System.Math.Max(ty, rect.Y);
+                        int w = System.Math.Min(tx + TileEdge, x1) - x, h = System.Math.Min(ty + TileEdge, y1) - y;
+                        UploadTile(manager, new PixelRect(x, y, w, h), albedo, height);
+                    }
                 }
             }
         }
@@ -247,8 +276,9 @@ namespace Ripe
         static readonly ushort[] s_TileHeight = new ushort[TileEdge * TileEdge];
 
         // The tiles of rect with their mips: each tile read whole, its cell sent at level 0, then
-        // the region of each finer level covering the cell; the tail levels whole at the end.
-        static unsafe void UploadRectWithMips(AgeingManager manager, PixelRect rect, Texture2D albedo, Texture2D height, LiveMips mips)
+        // the region of each finer level covering the cell. True when the tail levels (coarser
+        // than a texel a tile) need sending (UploadTail, once for every rectangle of an upload).
+        static unsafe bool UploadTilesWithMips(AgeingManager manager, PixelRect rect, Texture2D albedo, Texture2D height, LiveMips mips)
         {
             int edge = mips.TileEdgeTexels;
             int x1 = rect.X + rect.Width, y1 = rect.Y + rect.Height;
@@ -313,8 +343,12 @@ namespace Ripe
                     }
                 }
             }
-            if (!tail) return;
-            // The levels coarser than one texel per tile, whole, from the kept tile texels.
+            return tail;
+        }
+
+        // The levels coarser than one texel per tile, whole, from the kept tile texels.
+        static void UploadTail(Texture2D albedo, Texture2D height, LiveMips mips)
+        {
             ushort[] ta2 = mips.TailAlbedo, th2 = mips.TailHeight;
             int tw = mips.TilesPerSide;
             for (int k = mips.TileLevels + 1; k < mips.Levels; k++)

@@ -198,6 +198,116 @@ fn dirty_rectangles_are_taken_once() {
 }
 
 #[test]
+fn dirty_rectangles_per_chart_are_taken_once_and_bad_input_is_reported() {
+    let p = aged_preset();
+    let a = new_manager(p);
+    let mut max = 0usize;
+    // SAFETY: writable outputs and buffers of the lengths passed; NULL is what is tested.
+    unsafe {
+        assert_eq!(ripe_ageing_max_dirty_rects(a, &mut max), RipeStatus::Ok);
+        assert!(max >= 2, "a chart and the outside at least: {max}");
+        assert_eq!(
+            ripe_ageing_max_dirty_rects(a, std::ptr::null_mut()),
+            RipeStatus::NullPointer
+        );
+        let mut rects = vec![RipeRect::default(); max];
+        let mut n = 77usize;
+        // Too small a buffer, NULL buffer, NULL count: nothing written, nothing forgotten.
+        assert_eq!(
+            ripe_ageing_take_dirty_rects(a, rects.as_mut_ptr(), max - 1, &mut n),
+            RipeStatus::BufferTooSmall
+        );
+        assert!(last_error().contains("out_rects"), "{}", last_error());
+        assert_eq!(n, 77);
+        assert_eq!(
+            ripe_ageing_take_dirty_rects(a, std::ptr::null_mut(), max, &mut n),
+            RipeStatus::NullPointer
+        );
+        assert_eq!(
+            ripe_ageing_take_dirty_rects(a, std::ptr::null_mut(), 0, &mut n),
+            RipeStatus::NullPointer
+        );
+        assert_eq!(
+            ripe_ageing_take_dirty_rects(a, rects.as_mut_ptr(), max, std::ptr::null_mut()),
+            RipeStatus::NullPointer
+        );
+        assert_eq!(n, 77);
+        // A new manager is composited whole: one rectangle, the texture.
+        assert_eq!(
+            ripe_ageing_take_dirty_rects(a, rects.as_mut_ptr(), max, &mut n),
+            RipeStatus::Ok
+        );
+        assert_eq!(n, 1);
+        assert_eq!(
+            rects[0],
+            RipeRect {
+                x: 0,
+                y: 0,
+                w: SIZE,
+                h: SIZE
+            }
+        );
+        assert_eq!(
+            ripe_ageing_take_dirty_rects(a, rects.as_mut_ptr(), max, &mut n),
+            RipeStatus::Ok
+        );
+        assert_eq!(n, 0, "taken once");
+        // Single steps composite the touched texels: rectangles inside the texture, disjoint,
+        // whose union is what ripe_ageing_take_dirty reports for the same changes.
+        let mut seen = 0;
+        for _ in 0..40 {
+            assert_eq!(ripe_ageing_step(a, info(a).time_step_days), RipeStatus::Ok);
+            assert_eq!(
+                ripe_ageing_take_dirty_rects(a, rects.as_mut_ptr(), max, &mut n),
+                RipeStatus::Ok
+            );
+            assert!(n <= max);
+            let got = &rects[..n];
+            for (k, r) in got.iter().enumerate() {
+                assert!(
+                    r.w > 0 && r.h > 0 && r.x + r.w <= SIZE && r.y + r.h <= SIZE,
+                    "{r:?}"
+                );
+                for o in &got[k + 1..] {
+                    let apart = r.x + r.w <= o.x
+                        || o.x + o.w <= r.x
+                        || r.y + r.h <= o.y
+                        || o.y + o.h <= r.y;
+                    assert!(apart, "{r:?} overlaps {o:?}");
+                }
+            }
+            seen += n;
+            let (mut r, mut changed) = (RipeRect::default(), 9u8);
+            assert_eq!(
+                ripe_ageing_take_dirty(a, &mut r, &mut changed),
+                RipeStatus::Ok
+            );
+            assert_eq!(changed, 0, "the rectangles' take forgot the union too");
+        }
+        assert!(seen > 0, "40 steps changed something");
+    }
+    ripe_ageing_free(a);
+    let mut n = 0usize;
+    let mut rects = [RipeRect::default(); 8];
+    // SAFETY: writable outputs.
+    unsafe {
+        assert_eq!(
+            ripe_ageing_max_dirty_rects(a, &mut n),
+            RipeStatus::InvalidHandle
+        );
+        assert_eq!(
+            ripe_ageing_take_dirty_rects(a, rects.as_mut_ptr(), 8, &mut n),
+            RipeStatus::InvalidHandle
+        );
+        assert_eq!(
+            ripe_ageing_take_dirty_rects(RipeAgeing::default(), rects.as_mut_ptr(), 8, &mut n),
+            RipeStatus::InvalidHandle
+        );
+    }
+    ripe_preset_free(p);
+}
+
+#[test]
 fn psystems_are_named_and_seeded_by_name() {
     let p = aged_preset();
     let a = new_manager(p);

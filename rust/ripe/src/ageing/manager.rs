@@ -16,6 +16,10 @@
 //! Seeking forwards steps; seeking backwards resets to the start and replays, applying the
 //! recorded runtime seeds after the same steps as before, so a seek to `t` always equals stepping
 //! to `t`.
+//!
+//! **Dirty rectangles, one per chart.** The texels a step rewrites are gathered per atlas chart
+//! ([`Manager::take_dirty_rects`]): a change near a cap cut also rewrites the twin texels of the
+//! cap beside it, and one rectangle around both would span the atlas between the two charts.
 
 use std::sync::Arc;
 
@@ -42,6 +46,9 @@ pub const LIVE_RENDER_MAX_STEPS: u64 = 8;
 /// noise lattice, though not its pattern on the fruit, since the texel positions it is sampled
 /// at differ with the species' surface.
 const ROUGH_NOISE_SALT: u64 = 0x726f_7567_686e;
+
+/// Bounds of a chart without rewritten texels.
+const NO_DIRTY: [u32; 4] = [u32::MAX, u32::MAX, 0, 0];
 
 /// A texel rectangle: columns `x..x + w`, rows `y..y + h` (row 0 = atlas `v = 0`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -339,7 +346,11 @@ pub struct Manager {
     albedo: Vec<u8>,
     height: Vec<u16>,
     defect: Vec<u8>,
-    dirty: Option<Rect>,
+    /// Per chart of the grid (then one for texels outside every chart): the bounds of the
+    /// texels rewritten since the last take, `[x0, y0, x1, y1]` inclusive ([`NO_DIRTY`]: none).
+    dirty: Vec<[u32; 4]>,
+    /// Every texel was rewritten since the last take (one whole-texture rectangle).
+    dirty_all: bool,
     touched: Vec<u32>,
 }
 
@@ -410,7 +421,8 @@ impl Manager {
             albedo: Vec::new(),
             height: Vec::new(),
             defect: Vec::new(),
-            dirty: None,
+            dirty: vec![NO_DIRTY; prep.grid.charts.len() + 1],
+            dirty_all: false,
             touched: Vec::new(),
         })
     }
@@ -510,9 +522,57 @@ impl Manager {
         &self.defect
     }
 
-    /// The union of texels rewritten since the last call, if any.
+    /// The union of texels rewritten since the last take, if any (of this call or
+    /// [`Manager::take_dirty_rects`]).
     pub fn take_dirty(&mut self) -> Option<Rect> {
-        self.dirty.take()
+        self.take_dirty_rects()
+            .into_iter()
+            .reduce(|a, b| a.union(b))
+    }
+
+    /// The texels rewritten since the last take, as at most [`Manager::max_dirty_rects`]
+    /// disjoint rectangles: one per atlas chart with changes, in chart order (then one for
+    /// texels outside every chart), or the whole texture alone after a full recomposite.
+    /// Empty when nothing changed. Forgets them.
+    pub fn take_dirty_rects(&mut self) -> Vec<Rect> {
+        let out = self.dirty_rects().collect();
+        self.forget_dirty();
+        out
+    }
+
+    /// The rectangles [`Manager::take_dirty_rects`] would return, without forgetting them.
+    pub fn dirty_rects(&self) -> impl Iterator<Item = Rect> + '_ {
+        let s = self.prep.grid.size;
+        let whole = self.dirty_all.then_some(Rect {
+            x: 0,
+            y: 0,
+            w: s,
+            h: s,
+        });
+        let charts = self
+            .dirty
+            .iter()
+            .filter(move |_| !self.dirty_all)
+            .filter(|b| b[0] <= b[2])
+            .map(|&[x0, y0, x1, y1]| Rect {
+                x: x0,
+                y: y0,
+                w: x1 - x0 + 1,
+                h: y1 - y0 + 1,
+            });
+        whole.into_iter().chain(charts)
+    }
+
+    /// Forgets the rewritten texels (what a take does after reading them).
+    pub fn forget_dirty(&mut self) {
+        self.dirty_all = false;
+        self.dirty.iter_mut().for_each(|b| *b = NO_DIRTY);
+    }
+
+    /// The most rectangles [`Manager::take_dirty_rects`] returns: the grid's charts and one
+    /// for texels outside them.
+    pub fn max_dirty_rects(&self) -> usize {
+        self.dirty.len()
     }
 
     /// Bytes this manager holds on the heap (its own, not the shared [`Prepared`]): the
@@ -527,6 +587,7 @@ impl Manager {
             + self.height.capacity() * size_of::<u16>()
             + self.defect.capacity()
             + self.touched.capacity() * size_of::<u32>()
+            + self.dirty.capacity() * size_of::<[u32; 4]>()
     }
 
     /// The p-systems' names, in layer order (bottom first).
@@ -743,10 +804,13 @@ impl Manager {
         }
         let touched = std::mem::take(&mut self.touched);
         let s = self.prep.grid.size;
-        let (mut x0, mut y0, mut x1, mut y1) = (u32::MAX, u32::MAX, 0u32, 0u32);
+        // Each touched texel widens its chart's bounds (the last entry: outside every chart).
+        let outside = self.dirty.len() - 1;
+        let bounds = &mut self.dirty;
         {
             let layers = all_layers(&self.prep, &self.sched, self.session.as_ref());
             let base = &self.prep.base;
+            let chart = &self.prep.grid.chart;
             for &i in &touched {
                 let i = i as usize;
                 let (h, d) =
@@ -754,19 +818,13 @@ impl Manager {
                 self.height[i] = h;
                 self.defect[i] = d;
                 let (x, y) = (i as u32 % s, i as u32 / s);
-                x0 = x0.min(x);
-                x1 = x1.max(x);
-                y0 = y0.min(y);
-                y1 = y1.max(y);
+                let b = &mut bounds[usize::from(chart[i]).min(outside)];
+                b[0] = b[0].min(x);
+                b[1] = b[1].min(y);
+                b[2] = b[2].max(x);
+                b[3] = b[3].max(y);
             }
         }
-        let r = Rect {
-            x: x0,
-            y: y0,
-            w: x1 - x0 + 1,
-            h: y1 - y0 + 1,
-        };
-        self.dirty = Some(self.dirty.map_or(r, |d| d.union(r)));
         let mut touched = touched;
         touched.clear();
         self.touched = touched;
@@ -796,12 +854,7 @@ impl Manager {
         self.height = height;
         self.defect = defect;
         self.touched.clear();
-        self.dirty = Some(Rect {
-            x: 0,
-            y: 0,
-            w: s as u32,
-            h: s as u32,
-        });
+        self.dirty_all = true;
     }
 }
 

@@ -250,6 +250,45 @@ namespace Ripe.Native
         internal static extern RipeStatus ripe_ageing_take_dirty(RipeAgeing ageing, RipeRect* out_rect, byte* out_changed);
 
         /// <summary>
+        ///  Writes to `*out_count` the most rectangles `ripe_ageing_take_dirty_rects` can return for this
+        ///  manager (its atlas charts, and one for texels outside them): the length to give its
+        ///  `out_rects`. The same for every manager of a preset and size.
+        ///
+        ///  Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`; `BUSY`.
+        ///
+        ///  Thread safety: one thread at a time per manager; concurrent use gives `BUSY`.
+        ///
+        ///  # Safety
+        ///  `out_count` must be NULL or writable.
+        /// </summary>
+        [DllImport(__DllName, EntryPoint = "ripe_ageing_max_dirty_rects", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        internal static extern RipeStatus ripe_ageing_max_dirty_rects(RipeAgeing ageing, nuint* out_count);
+
+        /// <summary>
+        ///  Takes the texels rewritten since the last take as disjoint rectangles, one per atlas chart
+        ///  with changes (in chart order, then one for texels outside every chart), or the whole texture
+        ///  alone after a full recomposite (a seek backwards, a long step): writes them to the start of
+        ///  `out_rects` and their number (0 when nothing changed) to `*out_count`. Upload each: a change
+        ///  near a cap cut also rewrites the twin texels of the cap beside it, and
+        ///  `ripe_ageing_take_dirty`'s one rectangle around both spans the atlas between them. A take by
+        ///  either call forgets the changes for both.
+        ///
+        ///  `out_rects` holds `out_len` rectangles, at least `ripe_ageing_max_dirty_rects` (whatever the
+        ///  number this call finds), else `BUFFER_TOO_SMALL`.
+        ///
+        ///  Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`; `BUFFER_TOO_SMALL`; `BUSY`. On failure
+        ///  nothing is written and the manager keeps its rectangles.
+        ///
+        ///  Thread safety: one thread at a time per manager; concurrent use gives `BUSY`.
+        ///
+        ///  # Safety
+        ///  `out_rects` must be NULL or point to `out_len` writable `RipeRect`s; `out_count` must be NULL
+        ///  or writable.
+        /// </summary>
+        [DllImport(__DllName, EntryPoint = "ripe_ageing_take_dirty_rects", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        internal static extern RipeStatus ripe_ageing_take_dirty_rects(RipeAgeing ageing, RipeRect* out_rects, nuint out_len, nuint* out_count);
+
+        /// <summary>
         ///  Copies the name of p-system `index` (layer order, bottom first; `index &lt; psystem_count` of
         ///  `ripe_ageing_info`) as a NUL-terminated string, count-then-fill as
         ///  `ripe_last_error_message` describes.
