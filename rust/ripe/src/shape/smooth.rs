@@ -54,18 +54,21 @@ impl Adjacency {
                 fill[v] += 2;
             }
         }
-        // Sort and deduplicate each row in place, compacting.
+        // Deduplicate each row (a closed mesh names every neighbour twice; `seen[n] == v` marks
+        // one already kept), then sort what is kept.
         let mut neighbours = Vec::with_capacity(raw.len() / 2);
         let mut out_offsets = vec![0u32; vertex_count + 1];
+        let mut seen = vec![u32::MAX; vertex_count];
         for v in 0..vertex_count {
-            let row = &mut raw[offsets[v] as usize..offsets[v + 1] as usize];
-            row.sort_unstable();
             let start = neighbours.len();
-            for &n in row.iter() {
-                if neighbours.len() == start || neighbours[neighbours.len() - 1] != n {
+            for &n in &raw[offsets[v] as usize..offsets[v + 1] as usize] {
+                let mark = &mut seen[n as usize];
+                if *mark != v as u32 {
+                    *mark = v as u32;
                     neighbours.push(n);
                 }
             }
+            neighbours[start..].sort_unstable();
             out_offsets[v + 1] = neighbours.len() as u32;
         }
         Adjacency {

@@ -8,16 +8,16 @@
 //! 3. Edge splitting: every edge longer than `d` is bisected, pass after pass, with red–green
 //!    refinement patterns (1, 2 or 3 split edges per triangle). The decision belongs to the edge
 //!    (its length), so the two triangles sharing it split it identically and the mesh stays
-//!    conforming; midpoints are shared through an edge map.
+//!    conforming; midpoints are shared through an edge map (lookups only, so its hasher cannot
+//!    change the result).
 //!
 //! Sweep coordinates follow the vertices: `u` is periodic, so averages unwrap it around the
 //! first corner's value; pole vertices (`v` exactly 0 or 1) carry no `u` and are left out of
 //! `u` averages.
 
-use std::collections::HashMap;
-
 use glam::Vec3;
 
+use super::fasthash::{FastMap, map_with_capacity};
 use super::sweep::QuadMesh;
 use super::{SweepCoord, SweepMesh};
 use crate::{Error, Limits, Result};
@@ -85,7 +85,7 @@ fn catmull_clark(mesh: &QuadMesh) -> Result<QuadMesh> {
     }
 
     // Edges in first-encounter order, with their (up to two) faces.
-    let mut edge_id: HashMap<(u32, u32), u32> = HashMap::with_capacity(faces.len() * 2);
+    let mut edge_id: FastMap<(u32, u32), u32> = map_with_capacity(faces.len() * 2);
     let mut edges: Vec<(u32, u32)> = Vec::new();
     let mut edge_faces: Vec<[u32; 2]> = Vec::new();
     let mut face_edges: Vec<u32> = Vec::with_capacity(faces.len() * 4);
@@ -227,7 +227,7 @@ fn split_long_edges(mut out: SweepMesh, d: f32, limits: &Limits) -> Result<Sweep
         {
             return Ok(out);
         }
-        let mut mids: HashMap<(u32, u32), u32> = HashMap::new();
+        let mut mids: FastMap<(u32, u32), u32> = map_with_capacity(out.triangles.len());
         let mut next: Vec<[u32; 3]> = Vec::with_capacity(out.triangles.len() * 2);
         let triangles = std::mem::take(&mut out.triangles);
         for t in triangles {
@@ -282,7 +282,7 @@ fn split_long_edges(mut out: SweepMesh, d: f32, limits: &Limits) -> Result<Sweep
 }
 
 /// The shared midpoint vertex of edge `(a, b)`, created on first use.
-fn midpoint(out: &mut SweepMesh, mids: &mut HashMap<(u32, u32), u32>, a: u32, b: u32) -> u32 {
+fn midpoint(out: &mut SweepMesh, mids: &mut FastMap<(u32, u32), u32>, a: u32, b: u32) -> u32 {
     *mids.entry(edge_key(a, b)).or_insert_with(|| {
         let p = (out.positions[a as usize] + out.positions[b as usize]) * 0.5;
         let c = average_coord(&[out.sweep[a as usize], out.sweep[b as usize]]);
