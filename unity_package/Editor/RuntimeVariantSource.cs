@@ -72,7 +72,9 @@ namespace Ripe.Editing
             using (var source = ProduceMesh.Generate(p, stimulus.Seed, stimulus.Deformity, 0))
             {
                 v.Mesh = ProduceMeshBuilder.Build(source);
-                v.RestRotation = ProduceItem.RestRotationOf(source);
+                bool lying;
+                v.RestRotation = ProduceItem.ShelfRestRotationOf(source, out lying);
+                v.LiesAlongBoard = lying;
                 v.RestedBounds = ProduceItem.RotatedBounds(v.Mesh, v.RestRotation);
             }
             v.Mesh.name = BakePlanner.BaseName(stimulus);

@@ -192,6 +192,62 @@ namespace Ripe.Tests.Lifecycle
             Assert.Greater(standing.size.y, Math.Max(standing.size.x, standing.size.z), "a bake without a rest rotation stands upright");
         }
 
+        // The angle in degrees, in (-90, 90], between +x and the principal axis of the item's LOD 0
+        // vertices as placed (world x and z): the market's footprint measure.
+        static double LongAxisDegrees(ProduceItem item, out double elongation)
+        {
+            int unused;
+            Vector2 uv;
+            var w = new List<Vector3>();
+            foreach (Vector3 v in Vertices(item, out unused, out uv)) w.Add(item.transform.TransformPoint(v));
+            double mx = 0, mz = 0;
+            foreach (Vector3 v in w) { mx += v.x / w.Count; mz += v.z / w.Count; }
+            double sxx = 0, szz = 0, sxz = 0;
+            foreach (Vector3 v in w)
+            {
+                double x = v.x - mx, z = v.z - mz;
+                sxx += x * x / w.Count;
+                szz += z * z / w.Count;
+                sxz += x * z / w.Count;
+            }
+            double half = 0.5 * (sxx + szz), disc = Math.Sqrt(0.25 * (sxx - szz) * (sxx - szz) + sxz * sxz);
+            elongation = Math.Sqrt((half + disc) / Math.Max(1e-18, half - disc));
+            // Unity's yaw turns +x towards -z: the axis (cos a, sin a) in (x, z) is at -a degrees of yaw.
+            return 0.5 * Math.Atan2(2 * sxz, sxx - szz) * 180.0 / Math.PI;
+        }
+
+        [Test]
+        public void ACarrotShelfKeepsEveryItemWithin12DegreesOfTheBoard()
+        {
+            // The Rust market's rule (LYING_ELONGATION, LYING_JITTER_DEG in rust/ripe-cli/src/
+            // market.rs): a rested footprint 1.5 times longer than wide lies along the board within
+            // 12 degrees. Before, the planner's yaw of up to 180 degrees showed carrots end-on.
+            var go = new GameObject("Shelf");
+            go.SetActive(false);
+            ShelfSpawner s = go.AddComponent<ShelfSpawner>();
+            Fixture.Set(s, "columns", 3);
+            Fixture.Set(s, "rows", 3);
+            Fixture.Set(s, "size", new Vector3(1.0f, 0.3f, 1.0f)); // cells that would fit a carrot end-on too
+            Fixture.Set(s, "ageing", AgeingMode.Frozen);
+            Fixture.Set(s, "textureSize", Size);
+            Fixture.Set(s, "species", new[] { new SpeciesShare("carrot", 1) });
+            go.SetActive(true);
+            StandIn.Frame();
+            Assert.AreEqual(9, s.Items.Count);
+            double worst = 0;
+            foreach (ProduceItem item in s.Items)
+            {
+                double e;
+                double a = LongAxisDegrees(item, out e);
+                Assert.IsTrue(item.LiesAlongBoard, "carrot seed " + item.Seed + " (d " + item.Deformity + ", footprint elongation " + e.ToString("0.00") + ") lies along its length");
+                Assert.GreaterOrEqual(e, ShelfPlanner.LyingElongation * 0.999, "seed " + item.Seed);
+                worst = Math.Max(worst, Math.Abs(a));
+                Assert.LessOrEqual(Math.Abs(a), ShelfPlanner.LyingJitterDegrees + 0.01, "carrot seed " + item.Seed + "'s long axis is " + a.ToString("0.0") + " degrees off the board");
+            }
+            Console.WriteLine("carrot shelf: 9 carrots, worst long axis " + worst.ToString("0.0") + " degrees off the board");
+            Assert.IsEmpty(StandIn.LogsOf("Error"));
+        }
+
         [Test]
         public void WithRestPosesOffItemsStandUprightAsGenerated()
         {

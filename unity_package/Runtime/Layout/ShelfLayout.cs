@@ -84,6 +84,10 @@ namespace Ripe
         /// so a spawn from the bake places the item without reading its vertices; zero size in bakes
         /// made before it was recorded (the spawner then computes it).</summary>
         public Bounds RestedBounds;
+        /// <summary>The item lies along its length and <see cref="RestRotation"/> lays that length
+        /// along +x (ProduceItem.LiesAlongBoard): the spawner keeps it along the board. False in
+        /// bakes made before it was recorded (their items get the slot's random yaw).</summary>
+        public bool LiesAlongBoard;
 
         /// <summary>What <paramref name="bake"/> holds, for <see cref="BakeUsePolicy"/>: its assets'
         /// presence (Unity's null test, so a deleted asset counts as missing); nothing when null.</summary>

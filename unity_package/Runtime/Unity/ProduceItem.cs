@@ -100,6 +100,15 @@ namespace Ripe
         /// locator stay in the item's own frame, so they turn with it.</summary>
         public Quaternion RestRotation { get { return _restRotation; } }
 
+        /// <summary>The item lies along its length (its rested footprint at least
+        /// ShelfPlanner.LyingElongation times longer than wide: bananas, carrots, a pear that fell
+        /// over), and <see cref="RestRotation"/> also turns it about +y so that length lies along
+        /// +x; the spawner then keeps it along the board (ShelfPlanner.LyingJitterDegrees), as the
+        /// Rust market does. False for round and upright items, and before Build.</summary>
+        public bool LiesAlongBoard { get { return _liesAlongBoard; } }
+
+        bool _liesAlongBoard;
+
         /// <summary>LOD 0's bounds turned by <see cref="RestRotation"/>: the box, in the item's
         /// local axes after the rest rotation, that the spawner stands on the shelf floor.</summary>
         public Bounds RestedBounds { get { return _restedBounds; } }
@@ -233,6 +242,7 @@ namespace Ripe
                 // Recorded by the baker: no vertex is read.
                 _restRotation = rest;
                 _restedBounds = bake.RestedBounds;
+                _liesAlongBoard = bake.LiesAlongBoard;
             }
             else SetRest(rest, bake.Mesh);
             Material material = MakeMaterial();
@@ -285,6 +295,52 @@ namespace Ripe
 
         // Domain reload off: the list of enabled items starts empty in each play session.
         internal static void ResetStatics() { s_Active.Clear(); }
+
+        /// <summary>The rotation an item gets on a shelf: <see cref="RestRotationOf"/>, then, for
+        /// an item that lies along its length (<paramref name="lying"/>), the turn about +y that
+        /// lays that length along +x (ShelfPlanner.LyingYaw of the rested vertices). What
+        /// <see cref="RestRotation"/> holds after Build. Thread-safe.</summary>
+        public static unsafe Quaternion ShelfRestRotationOf(ProduceMesh lod0, out bool lying)
+        {
+            if (lod0 == null) throw new System.ArgumentNullException("lod0");
+            var positions = new float[3 * lod0.VertexCount];
+            fixed (float* p = positions)
+            {
+                lod0.CopyPositions(p, positions.Length);
+                return AlongTheBoard(p, lod0.VertexCount, RestRotationOf(lod0), true, out lying);
+            }
+        }
+
+        // rest, then the turn about +y that lays a lying item's length along +x (see
+        // ShelfRestRotationOf): the second moments of the n positions turned by rest across +y
+        // (the core's positions mirrored in z when flipZ, as ProduceMeshBuilder converts them).
+        static unsafe Quaternion AlongTheBoard(float* p, int n, Quaternion rest, bool flipZ, out bool lying)
+        {
+            double mx = 0, mz = 0;
+            for (int i = 0; i < n; i++)
+            {
+                float z = p[3 * i + 2];
+                Vector3 v = rest * new Vector3(p[3 * i], p[3 * i + 1], flipZ ? -z : z);
+                mx += v.x;
+                mz += v.z;
+            }
+            int count = System.Math.Max(1, n);
+            mx /= count;
+            mz /= count;
+            double sxx = 0, szz = 0, sxz = 0;
+            for (int i = 0; i < n; i++)
+            {
+                float z = p[3 * i + 2];
+                Vector3 v = rest * new Vector3(p[3 * i], p[3 * i + 1], flipZ ? -z : z);
+                double x = v.x - mx, w = v.z - mz;
+                sxx += x * x;
+                szz += w * w;
+                sxz += x * w;
+            }
+            float yaw;
+            lying = ShelfPlanner.LyingYaw(sxx / count, szz / count, sxz / count, out yaw);
+            return lying ? Normalised(Quaternion.Euler(0f, yaw, 0f) * rest) : rest;
+        }
 
         /// <summary>LOD 0's rest rotation (ProduceMesh.ComputeRestPose, set down upright) as a Unity
         /// quaternion. Thread-safe: a spawner calls it for many items at once.</summary>
@@ -364,6 +420,7 @@ namespace Ripe
             internal Quaternion Rest;
             internal Bounds RestedBounds;
             internal double Volume;
+            internal bool Lying;
         }
 
         // LOD 0's facts from the native mesh alone (no Unity object: thread-safe, so a spawner's
@@ -377,7 +434,10 @@ namespace Ripe
             fixed (float* p = positions) lod0.CopyPositions(p, positions.Length);
             fixed (uint* ix = indices) lod0.CopyIndices(ix, indices.Length);
             Quaternion r = rest ?? RestRotationOf(lod0);
-            var facts = new MeshFacts { Rest = r, Volume = MeshVolume.Of(positions, indices) };
+            bool lying = false;
+            if (rest == null)
+                fixed (float* p = positions) r = AlongTheBoard(p, lod0.VertexCount, r, true, out lying);
+            var facts = new MeshFacts { Rest = r, Volume = MeshVolume.Of(positions, indices), Lying = lying };
             if (IsIdentity(r)) facts.RestedBounds = ProduceMeshBuilder.UnityBounds(lod0);
             else fixed (float* p = positions) facts.RestedBounds = RotatedBounds(p, lod0.VertexCount, r, true);
             return facts;
@@ -429,6 +489,7 @@ namespace Ripe
             AddPhysics(_meshes[_meshes.Count - 1], facts.Volume);
             _restRotation = facts.Rest;
             _restedBounds = facts.RestedBounds;
+            _liesAlongBoard = facts.Lying;
         }
 
         /// <summary>Mass in kilograms: LOD 0's enclosed volume × the species' density (after Build).</summary>
@@ -526,6 +587,7 @@ namespace Ripe
             _bakedHash = null;
             _restRotation = Quaternion.identity;
             _restedBounds = new Bounds();
+            _liesAlongBoard = false;
             if (_material != null) Destroy(_material);
             _material = null;
             if (_surface != null) _surface.Release();

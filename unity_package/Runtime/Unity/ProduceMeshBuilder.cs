@@ -117,5 +117,14 @@ namespace Ripe
 
         /// <summary>Unity bounds to the planner's item bounds.</summary>
         public static ItemBounds ToItemBounds(Bounds b) { return new ItemBounds(ToFloat3(b.min), ToFloat3(b.max)); }
+
+        /// <summary>As <see cref="ToItemBounds(Bounds)"/>, for an item that lies along +x when
+        /// <paramref name="liesAlongX"/> (<see cref="ProduceItem.LiesAlongBoard"/>).</summary>
+        public static ItemBounds ToItemBounds(Bounds b, bool liesAlongX)
+        {
+            ItemBounds r = ToItemBounds(b);
+            r.LiesAlongX = liesAlongX;
+            return r;
+        }
     }
 }

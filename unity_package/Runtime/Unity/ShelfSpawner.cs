@@ -120,7 +120,7 @@ namespace Ripe
             {
                 ProduceItem item = itemOfSlot[slot.Slot];
                 _items.Add(item);
-                bounds.Add(UnityConvert.ToItemBounds(restPose ? item.RestedBounds : item.LocalBounds));
+                bounds.Add(restPose ? UnityConvert.ToItemBounds(item.RestedBounds, item.LiesAlongBoard) : UnityConvert.ToItemBounds(item.LocalBounds));
                 slots.Add(slot.Slot);
             }
 
