@@ -1,5 +1,7 @@
 //! # Exports: glTF 2.0 binary, Wavefront OBJ + MTL, PNG
 //!
+//! * [`astc`] — ASTC LDR block compression (Khronos Data Format Specification 1.3, ch. 23) of
+//!   RGBA8 images for devices that sample ASTC, with the decoder of the subset it writes.
 //! * [`gltf`] — a glTF 2.0 binary (`.glb`, Khronos glTF 2.0 specification §4.4) writer: one node
 //!   per item in one scene, embedded PNG textures, metallic-roughness materials.
 //! * [`obj`] — Wavefront OBJ + MTL text (the Wavefront *Advanced Visualizer* appendix B1/B2
@@ -16,6 +18,7 @@ use std::path::Path;
 
 use crate::{Error, Result};
 
+pub mod astc;
 pub mod gltf;
 pub mod obj;
 pub mod png;
