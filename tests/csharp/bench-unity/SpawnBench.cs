@@ -90,6 +90,41 @@ static class SpawnBench
             generatedCpu.Add(Cpu() - cpu0);
             phases.Add(live.LastSpawnTimes);
         }
+        // 1b. Worker counts compared (RIPE_SPAWN_WORKERS="2,1": a spawn with each, alternated, runs
+        //     times): wall time of Spawn and CPU over all threads.
+        string counts = Environment.GetEnvironmentVariable("RIPE_SPAWN_WORKERS");
+        if (!string.IsNullOrEmpty(counts))
+        {
+            FieldInfo over = typeof(ShelfSpawner).GetField("s_WorkersOverride", BindingFlags.Static | BindingFlags.NonPublic);
+            string[] each = counts.Split(',');
+            var wall = new List<double>[each.Length];
+            var cpu = new List<double>[each.Length];
+            var wait = new List<double>[each.Length];
+            var build = new List<double>[each.Length];
+            for (int k = 0; k < each.Length; k++) { wall[k] = new List<double>(); cpu[k] = new List<double>(); wait[k] = new List<double>(); build[k] = new List<double>(); }
+            for (int r = 0; r < runs; r++)
+                for (int k = 0; k < each.Length; k++)
+                {
+                    over.SetValue(null, int.Parse(each[k]));
+                    UnityEngine.Object.Destroy(live.gameObject);
+                    StandIn.FlushDestroyed();
+                    live = Spawner(columns, rows, AgeingMode.Live, size, id, null);
+                    double cpu0 = Cpu();
+                    var sw = Stopwatch.StartNew();
+                    live.Spawn();
+                    wall[k].Add(sw.Elapsed.TotalSeconds);
+                    cpu[k].Add(Cpu() - cpu0);
+                    SpawnTimes t = live.LastSpawnTimes;
+                    wait[k].Add(1e3 * t.MainWait / Math.Max(1, t.Generated));
+                    build[k].Add(1e3 * t.MainBuild / Math.Max(1, t.Generated));
+                }
+            over.SetValue(null, 0);
+            for (int k = 0; k < each.Length; k++)
+                Console.WriteLine("spawn bench: {0} worker thread(s) beside the main thread: wall {1} s (median {2:F3}), CPU {3} s (median {4:F3}); main thread per item: waiting for the workers median {5:F1} ms, building {6:F1} ms; load average after {7}",
+                    each[k], string.Join(" ", wall[k].ConvertAll(x => x.ToString("F3"))), Median(new List<double>(wall[k])),
+                    string.Join(" ", cpu[k].ConvertAll(x => x.ToString("F3"))), Median(new List<double>(cpu[k])),
+                    Median(new List<double>(wait[k])), Median(new List<double>(build[k])), LoadAverage());
+        }
         {
             // Where the time goes: the native parts alone, on the same seeds.
             Preset p = RipeSession.Builtin(id);

@@ -140,6 +140,15 @@ namespace Ripe
 
         SpawnTimes _times;
 
+        // Worker threads of a spawn's pipeline: one per core (0: that default; the spawn benchmark
+        // sets others to compare, RIPE_SPAWN_WORKERS).
+        internal static int s_WorkersOverride;
+
+        static int SpawnWorkers()
+        {
+            return s_WorkersOverride > 0 ? s_WorkersOverride : System.Environment.ProcessorCount;
+        }
+
         // The generated slots, one species group at a time through a SpawnPipeline: the native
         // work on worker threads, each item's Unity objects here, in slot order within the group.
         void SpawnGenerated(List<string> order, Dictionary<string, List<SlotPlan>> bySpecies, float[] startDays, string[] hashes, double sceneDay, Dictionary<int, ProduceItem> itemOfSlot)
@@ -153,7 +162,7 @@ namespace Ripe
                 var days = new float[group.Count];
                 for (int i = 0; i < group.Count; i++) { seeds[i] = group[i].Seed; defs[i] = group[i].Deformity; days[i] = startDays[group[i].Slot]; }
                 AgeingPreparation prep = RipeSession.Preparation(preset, textureSize);
-                var work = new SpawnPipeline(preset, seeds, defs, days, prep, ageing, sceneDay, System.Environment.ProcessorCount);
+                var work = new SpawnPipeline(preset, seeds, defs, days, prep, ageing, sceneDay, SpawnWorkers());
                 try
                 {
                     double f = 1.0 / System.Diagnostics.Stopwatch.Frequency;
