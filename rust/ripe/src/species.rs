@@ -89,12 +89,19 @@ impl Species {
                 v.error("must not be empty");
             }
         });
+        let mut shape_ok = false;
         v.field("shape", |v| {
             if self.shape.validate(v, limits) {
+                shape_ok = true;
                 crate::shape::budget::validate(&self.shape, v, limits);
             }
         });
-        v.field("malformations", |v| self.malformations.validate(v));
+        v.field("malformations", |v| {
+            self.malformations.validate(v);
+            if shape_ok {
+                self.malformations.validate_on(&self.shape, v);
+            }
+        });
         v.field("ageing", |v| self.ageing.validate(v, limits));
         v.finish()
     }

@@ -233,6 +233,41 @@ impl MalformationSpec {
     }
 }
 
+impl MalformationSpec {
+    /// Checks the rules that need the skeleton the kinds edit (a valid `shape`), recording
+    /// broken ones at their paths under `kinds`: a lopsided kind whose `at` range selects only
+    /// the body nodes at its two ends would change nothing (its swell `sin(π t)` is zero at both
+    /// ends of the range, which keep their sections), so it is an error rather than silence.
+    pub fn validate_on(&self, shape: &ShapeSpec, v: &mut Validator) {
+        if shape.nodes.is_empty() {
+            return;
+        }
+        let chain = body(shape);
+        v.field("kinds", |v| {
+            for (i, k) in self.kinds.iter().enumerate() {
+                if k.kind != MalformationKind::Lopsided {
+                    continue;
+                }
+                let sel = selected(&chain, &k.at);
+                let ends_only = sel.len() > 1 && sel.iter().all(|&(_, t)| t <= 1e-6 || t >= 1.0 - 1e-6);
+                if ends_only {
+                    v.index(i, |v| {
+                        v.field("at", |v| {
+                            v.error(format!(
+                                "[{}, {}] selects only the body nodes at its ends ({} of the body's {}): a lopsided swell keeps the sections at the ends of its range, so it would change nothing; widen `at` so a body node lies inside it, or give the body a node between",
+                                k.at.min,
+                                k.at.max,
+                                sel.len(),
+                                chain.len()
+                            ))
+                        })
+                    });
+                }
+            }
+        });
+    }
+}
+
 impl KindSpec {
     fn validate(&self, v: &mut Validator) {
         v.field("name", |v| {
