@@ -2,7 +2,7 @@
 //! deformity, over a few seeds, the LOD0 skin's (parts excluded) median and p90 anisotropy of the
 //! UV Jacobian, p99 / median texel density, the share of the surface stretched above 2:1 and the
 //! share whose UVs are flipped; each figure is the worst over the seeds. `--charts` adds the same
-//! figures per atlas chart.
+//! figures per atlas chart, and the layout's cuts and cap sectors.
 //!
 //! ```text
 //! cargo run --release -p ripe --example uv_stats -- [--seeds N] [--charts] [PRESET_ID...]
@@ -44,6 +44,12 @@ fn main() {
     for id in ripe::presets::ids().filter(|id| only.is_empty() || only.iter().any(|o| o == id)) {
         let species = ripe::presets::builtin(id).expect("built-in preset");
         let layout = ripe::stages::shape::atlas_layout(&species.shape).expect("layout");
+        if charts && let Some(c) = layout.caps {
+            println!(
+                "{id}: cuts at arc shares {:.3} / {:.3}, cap sectors {:.3} / {:.3} of a turn",
+                c.cut[0], c.cut[1], c.sector[0], c.sector[1]
+            );
+        }
         for deformity in [0.0f32, 0.5, 1.0] {
             let mut worst: Option<UvStats> = None;
             let mut per_chart: Vec<(u16, UvStats)> = Vec::new();

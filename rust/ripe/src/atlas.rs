@@ -20,7 +20,10 @@
 //! where the band is at its reference girth); each cap, cut where the two charts stretch
 //! texels least ([`Layout::for_profile`]), is an azimuthal equidistant projection of that end (the pole at
 //! the cap's centre, the arc length from the pole as the radius, `u` as the angle), so no pole
-//! is a twisted fan of texels. Every chart extends [`GHOST`] atlas units past its cut: the mesh
+//! is a twisted fan of texels. A tapering end (the carrot's tip, the pear's neck) would be
+//! stretched around on a disc, so its cap is a sector instead, the end's cone unrolled flat
+//! ([`Caps::sector`]); the wedge left over holds ghosts of the texels across the sector's
+//! seam. Every chart extends [`GHOST`] atlas units past its cut: the mesh
 //! never samples there, but the ageing grid computes those texels too and ties each to the texel
 //! of the other chart at the same surface point, so fronts and filtering cross the cut.
 //!
@@ -126,6 +129,11 @@ pub const ARC_SAMPLES: usize = 64;
 pub const GHOST: f32 = 3.0 / 128.0;
 /// Gap between two body charts in the atlas (2 texels at 128²).
 pub const CHART_GAP: f32 = 2.0 / 128.0;
+/// The narrowest [`Caps::sector`] a cap takes (a cone of half-angle 3°).
+pub const MIN_SECTOR: f32 = 0.05;
+/// A cap whose best sector is wider than this stays a whole disc (a sphere's best is about
+/// 0.95: a wedge of ghosts would buy it little and add one more seam inside the cap).
+pub const DISC_SECTOR: f32 = 0.9;
 /// Chart ids of the root cap (sweep `v = 0`) and the tip cap (`v = 1`).
 pub const CAP_CHARTS: [u16; 2] = [0xFFE0, 0xFFE1];
 
@@ -152,9 +160,19 @@ pub struct Caps {
     /// Arc shares at the band rectangle's bottom and top edges (the cuts ∓ [`GHOST`]; may fall
     /// outside `[0, 1]`, where the band's ghost rows repeat the pole).
     pub band_arc: [f32; 2],
+    /// Share of the full turn each cap's chart spans around its pole: 1 is a disc (the
+    /// azimuthal equidistant cap), less is a sector, a cone unrolled flat (`sin` of its
+    /// half-angle), so a tapering end's texels are as long as wide. The rest of the disc, the
+    /// wedge past the sector, holds ghosts of the texels across the sector's two edges.
+    pub sector: [f32; 2],
+    /// The turn (share of a full one, counter-clockwise from the atlas's `+u`, mirrored in `v`
+    /// for the root cap) at which each cap's `u = 0` edge lies: a sector is turned so that its
+    /// bounding box is small in the packing's tight direction.
+    pub turn0: [f32; 2],
     /// Cap centres (the poles) in the atlas.
     pub centre: [[f32; 2]; 2],
-    /// Cap squares in the atlas (the owned disc and the ghosts around it).
+    /// Cap rectangles in the atlas (the owned disc or sector and the ghosts around it: its
+    /// bounding box plus [`GHOST`] on each side).
     pub rect: [ChartRect; 2],
 }
 
@@ -193,11 +211,13 @@ impl Caps {
         }
     }
 
-    /// Atlas point of cap `k` at turn `u` and arc share `a`. The root cap is mirrored so both
-    /// caps keep the band's winding (UV triangles counter-clockwise seen from outside).
+    /// Atlas point of cap `k` at turn `u` and arc share `a`: the arc length from the pole as
+    /// the radius, `u` times the cap's [`Caps::sector`] of a turn as the angle. The root cap is
+    /// mirrored so both caps keep the band's winding (UV triangles counter-clockwise seen from
+    /// outside).
     pub fn cap_to_atlas(&self, k: usize, u: f32, a: f32) -> [f32; 2] {
         let rho = self.length * if k == 0 { a } else { 1.0 - a };
-        let (s, c) = libm::sincosf(std::f32::consts::TAU * u);
+        let (s, c) = libm::sincosf(std::f32::consts::TAU * (self.turn0[k] + self.sector[k] * u));
         let sign = if k == 0 { -1.0 } else { 1.0 };
         [
             self.centre[k][0] + rho * c,
@@ -206,23 +226,92 @@ impl Caps {
     }
 
     /// Turn `u ∈ [0, 1)` and arc share of atlas point `uv` of cap `k` (the inverse of
-    /// [`Caps::cap_to_atlas`]; any point of the plane has one, `u = 0` at the centre).
+    /// [`Caps::cap_to_atlas`]; any point of the plane has one, `u = 0` at the centre). A point
+    /// in the wedge past a sector ([`Caps::in_sector`] false) takes the turn continued across
+    /// the nearer of the sector's edges, wrapped into `[0, 1)`.
     pub fn cap_from_atlas(&self, k: usize, uv: [f32; 2]) -> (f32, f32) {
         let dx = uv[0] - self.centre[k][0];
         let dy = uv[1] - self.centre[k][1];
         let rho = (dx * dx + dy * dy).sqrt();
-        let sign = if k == 0 { -1.0 } else { 1.0 };
-        let u = if rho > 0.0 {
-            (libm::atan2f(sign * dy, dx) / std::f32::consts::TAU).rem_euclid(1.0)
+        let t = self.turn(k, uv);
+        let sigma = self.sector[k];
+        let u = if t <= sigma {
+            t / sigma
+        } else if t < 0.5 * (1.0 + sigma) {
+            // Past the edge at `u = 1`: on from `u = 0`.
+            (t - sigma) / sigma
         } else {
-            0.0
+            // Before the edge at `u = 0`: back from `u = 1`.
+            1.0 - (1.0 - t) / sigma
         };
         let a = if k == 0 {
             rho / self.length
         } else {
             1.0 - rho / self.length
         };
-        (u.min(1.0 - f32::EPSILON), a)
+        (u.rem_euclid(1.0).min(1.0 - f32::EPSILON), a)
+    }
+
+    /// Whether atlas point `uv` lies in cap `k`'s sector (always, for a disc), where the mesh
+    /// maps the body; outside it, in the wedge, the cap holds ghosts.
+    pub fn in_sector(&self, k: usize, uv: [f32; 2]) -> bool {
+        self.sector[k] >= 1.0 || self.turn(k, uv) <= self.sector[k]
+    }
+
+    /// Across a sector cap's seam ([`Caps::sector`] below 1), the other atlas point of the
+    /// surface point at `uv` of cap `k`: a point of the sector within [`GHOST`] (along its
+    /// ring) of one of its edges has a copy in the wedge past the other edge, and a wedge point
+    /// within [`GHOST`] of an edge the sector's point it continues. `None` elsewhere and on a
+    /// disc.
+    pub fn across_seam(&self, k: usize, uv: [f32; 2]) -> Option<[f32; 2]> {
+        let sigma = self.sector[k];
+        if sigma >= 1.0 {
+            return None;
+        }
+        let dx = uv[0] - self.centre[k][0];
+        let dy = uv[1] - self.centre[k][1];
+        let rho = (dx * dx + dy * dy).sqrt();
+        if rho <= 0.0 {
+            return None;
+        }
+        let t = self.turn(k, uv);
+        // Turns of the ring at this radius that GHOST spans, at most half the wedge.
+        let reach = (GHOST / (std::f32::consts::TAU * rho)).min(0.5 * (1.0 - sigma));
+        let to = if t <= sigma {
+            if t <= reach {
+                t + sigma
+            } else if sigma - t <= reach {
+                t - sigma + 1.0
+            } else {
+                return None;
+            }
+        } else if t - sigma <= reach {
+            t - sigma
+        } else if 1.0 - t <= reach {
+            t + sigma - 1.0
+        } else {
+            return None;
+        };
+        let (s, c) = libm::sincosf(std::f32::consts::TAU * (self.turn0[k] + to));
+        let sign = if k == 0 { -1.0 } else { 1.0 };
+        Some([
+            self.centre[k][0] + rho * c,
+            self.centre[k][1] + sign * rho * s,
+        ])
+    }
+
+    /// Share of a full turn, in `[0, 1)`, of atlas point `uv` around cap `k`'s centre, counted
+    /// the way [`Caps::cap_to_atlas`] turns (0 at the centre).
+    fn turn(&self, k: usize, uv: [f32; 2]) -> f32 {
+        let dx = uv[0] - self.centre[k][0];
+        let dy = uv[1] - self.centre[k][1];
+        let sign = if k == 0 { -1.0 } else { 1.0 };
+        if dx == 0.0 && dy == 0.0 {
+            return 0.0;
+        }
+        (libm::atan2f(sign * dy, dx) / std::f32::consts::TAU - self.turn0[k])
+            .rem_euclid(1.0)
+            .min(1.0 - f32::EPSILON)
     }
 }
 
@@ -276,9 +365,15 @@ impl Layout {
     ///   texels are wider than tall and half narrower); the band is as wide as that and as tall
     ///   as its meridian length, plus [`GHOST`] at each end; its width is rounded down to
     ///   [`LAYOUT_STEP`];
-    /// * each cap is a square of twice its pole-to-cut arc length plus [`GHOST`] on each side;
+    /// * each cap spans [`Caps::sector`] of a turn, the σ that minimises the same score over
+    ///   it (`ln σ` the area-weighted mean of `ln(girth / 2πs)`): a cone of half-angle α
+    ///   unrolls to a sector of `sin α` turns with isotropic texels at one density; σ is kept
+    ///   in `[MIN_SECTOR, 1]` and rounded up to 1 (a disc) above [`DISC_SECTOR`];
+    /// * each cap's rectangle is its disc's or sector's bounding box (radius: its pole-to-cut
+    ///   arc length) plus [`GHOST`] on each side;
     /// * two packings are tried, the caps side by side above the band (round bodies) or stacked
-    ///   right of it (long ones), and the one with the larger scale is kept.
+    ///   right of it (long ones), each with the sectors' bisectors along `v` or along `u`, and
+    ///   the one with the largest scale is kept.
     ///
     /// A profile that is empty, has mismatched lengths or a non-finite or non-positive value
     /// anywhere, or leaves no band, gives `None` (the caller keeps a capless layout).
@@ -335,16 +430,44 @@ impl Layout {
             let l = libm::log(ratio.max(1e-9));
             l * l
         };
-        let cap_cost: Vec<[f64; 2]> = (0..n)
-            .map(|i| {
-                let g = f64::from(profile.girth[i]);
-                let tau = std::f64::consts::TAU;
-                [
-                    area[i] * ln2(g / (tau * centre_s(i))),
-                    area[i] * ln2(g / (tau * (total - centre_s(i)))),
-                ]
-            })
-            .collect();
+        // Per bin and cap, `ln(girth / 2πs)`: the log stretch of an equidistant disc there;
+        // a sector of σ turns takes `ln σ` off it. Prefix sums (weight, Σwx, Σwx²) from each
+        // pole give every candidate cap's best σ and its cost in O(1).
+        let tau = std::f64::consts::TAU;
+        let log_stretch = |i: usize, k: usize| {
+            let s = if k == 0 {
+                centre_s(i)
+            } else {
+                total - centre_s(i)
+            };
+            libm::log((f64::from(profile.girth[i]) / (tau * s)).max(1e-9))
+        };
+        let mut sums = [vec![[0.0f64; 3]; n + 1], vec![[0.0f64; 3]; n + 1]];
+        for i in 0..n {
+            let (x0, x1) = (log_stretch(i, 0), log_stretch(n - 1 - i, 1));
+            let (w0, w1) = (area[i], area[n - 1 - i]);
+            let (p0, p1) = (sums[0][i], sums[1][i]);
+            sums[0][i + 1] = [p0[0] + w0, p0[1] + w0 * x0, p0[2] + w0 * x0 * x0];
+            sums[1][i + 1] = [p1[0] + w1, p1[1] + w1 * x1, p1[2] + w1 * x1 * x1];
+        }
+        // Cap `k` over its first `bins` bins from its pole: (cost, σ).
+        let cap = |k: usize, bins: usize| -> (f64, f64) {
+            let [w, wx, wxx] = sums[k][bins];
+            let ln_sigma = if w > 0.0 {
+                (wx / w).clamp(libm::log(f64::from(MIN_SECTOR)), 0.0)
+            } else {
+                0.0
+            };
+            let ln_sigma = if ln_sigma > libm::log(f64::from(DISC_SECTOR)) {
+                0.0
+            } else {
+                ln_sigma
+            };
+            (
+                wxx - 2.0 * ln_sigma * wx + ln_sigma * ln_sigma * w,
+                libm::exp(ln_sigma),
+            )
+        };
         let median_girth = |lo: usize, hi: usize| -> f64 {
             let mut b: Vec<(f32, f64)> = (lo..hi).map(|i| (profile.girth[i], area[i])).collect();
             b.sort_by(|x, y| x.0.total_cmp(&y.0));
@@ -360,9 +483,9 @@ impl Layout {
         };
         let mut best: Option<(f64, usize, usize, f64)> = None;
         for c0 in 1..n {
-            let root: f64 = cap_cost[..c0].iter().map(|c| c[0]).sum();
+            let root = cap(0, c0).0;
             for c1 in (c0 + 2)..n {
-                let tip: f64 = cap_cost[c1..].iter().map(|c| c[1]).sum();
+                let tip = cap(1, n - c1).0;
                 let reference = median_girth(c0, c1);
                 if reference.is_nan() || reference <= 0.0 {
                     continue;
@@ -377,6 +500,7 @@ impl Layout {
             }
         }
         let (_, c0, c1, girth) = best?;
+        let sector = [cap(0, c0).1 as f32, cap(1, n - c1).1 as f32];
         let cut = [(cum[c0] / total) as f32, (cum[c1] / total) as f32];
         let girth = girth as f32;
         let total = total as f32;
@@ -390,35 +514,93 @@ impl Layout {
                 .map(|&(a, b, c)| if a > 0.0 { (c - b) / a } else { f32::INFINITY })
                 .fold(f32::INFINITY, f32::min)
         };
-        let d = [2.0 * cap_len[0], 2.0 * cap_len[1]];
-        let dmax = d[0].max(d[1]);
-        let above = scale(&[
-            (girth, 0.0, 1.0),
-            (d[0] + d[1], 4.0 * g + gap, 1.0),
-            (band_len + dmax, 4.0 * g + gap, BODY_V_MAX),
-        ]);
-        let beside = scale(&[
-            (girth + dmax, 2.0 * g + gap, 1.0),
-            (band_len, 2.0 * g, BODY_V_MAX),
-            (d[0] + d[1], 4.0 * g + gap, BODY_V_MAX),
-        ]);
-        let k = above.max(beside);
+        // Each cap's bounding box per unit of radius, its sector's bisector along `v` (a
+        // short box for the caps side by side above the band) or along `u` (a narrow one for
+        // the caps stacked beside it); `u = 0` at the turn `turn0`.
+        let boxes = |along_v: bool| -> [([f32; 4], f32); 2] {
+            [0, 1].map(|c| {
+                let sigma = sector[c];
+                if sigma >= 1.0 {
+                    return ([-1.0, 1.0, -1.0, 1.0], 0.0);
+                }
+                let bisector = if along_v { 0.25 } else { 0.0 };
+                let turn0 = bisector - 0.5 * sigma;
+                let sign = if c == 0 { -1.0 } else { 1.0 };
+                let mut ext = [0.0f32; 4];
+                let mut take = |t: f32| {
+                    let (y, x) = libm::sincosf(std::f32::consts::TAU * t);
+                    ext = [
+                        ext[0].min(x),
+                        ext[1].max(x),
+                        ext[2].min(sign * y),
+                        ext[3].max(sign * y),
+                    ];
+                };
+                take(turn0);
+                take(turn0 + sigma);
+                for q in 0..4 {
+                    // A quarter turn inside the sector reaches the circle's extreme there.
+                    let t = 0.25 * q as f32;
+                    if (t - turn0).rem_euclid(1.0) <= sigma {
+                        take(t);
+                    }
+                }
+                (ext, turn0)
+            })
+        };
+        let size = |e: [f32; 4], c: usize| [(e[1] - e[0]) * cap_len[c], (e[3] - e[2]) * cap_len[c]];
+        // Both packings with both turns of the sectors; the largest scale wins (the first of
+        // equals: above, bisectors along `v`).
+        // (scale, above, per cap (unit box, turn0), per cap box size in metres)
+        type Packing = (f32, bool, [([f32; 4], f32); 2], [[f32; 2]; 2]);
+        let mut pick: Option<Packing> = None;
+        for above in [true, false] {
+            for along_v in [true, false] {
+                let b = boxes(along_v);
+                let w = [0, 1].map(|c| size(b[c].0, c));
+                let k = if above {
+                    scale(&[
+                        (girth, 0.0, 1.0),
+                        (w[0][0] + w[1][0], 4.0 * g + gap, 1.0),
+                        (band_len + w[0][1].max(w[1][1]), 4.0 * g + gap, BODY_V_MAX),
+                    ])
+                } else {
+                    scale(&[
+                        (girth + w[0][0].max(w[1][0]), 2.0 * g + gap, 1.0),
+                        (band_len, 2.0 * g, BODY_V_MAX),
+                        (w[0][1] + w[1][1], 4.0 * g + gap, BODY_V_MAX),
+                    ])
+                };
+                if pick.is_none_or(|p| k > p.0) {
+                    pick = Some((k, above, b, w));
+                }
+            }
+        }
+        let (k, above, boxes, dims) = pick?;
         if !(k.is_finite() && k > 0.0) {
             return None;
         }
         let width = ((k * girth / LAYOUT_STEP + 1e-3).floor() * LAYOUT_STEP).max(LAYOUT_STEP);
         let height = k * band_len + 2.0 * g;
-        let side = [k * d[0] + 2.0 * g, k * d[1] + 2.0 * g];
-        let origins = if above >= beside {
-            [[0.0, height + gap], [side[0] + gap, height + gap]]
+        let side = dims.map(|d| [k * d[0] + 2.0 * g, k * d[1] + 2.0 * g]);
+        let origins = if above {
+            [[0.0, height + gap], [side[0][0] + gap, height + gap]]
         } else {
-            [[width + gap, 0.0], [width + gap, side[0] + gap]]
+            [[width + gap, 0.0], [width + gap, side[0][1] + gap]]
         };
         let rect = [0, 1].map(|c| ChartRect {
             u0: origins[c][0],
             v0: origins[c][1],
-            u1: origins[c][0] + side[c],
-            v1: origins[c][1] + side[c],
+            u1: origins[c][0] + side[c][0],
+            v1: origins[c][1] + side[c][1],
+        });
+        // The pole sits where the box's corner puts it.
+        let centre = [0, 1].map(|c| {
+            let e = boxes[c].0;
+            [
+                rect[c].u0 + g - e[0] * k * cap_len[c],
+                rect[c].v0 + g - e[2] * k * cap_len[c],
+            ]
         });
         let length = k * total;
         let ghost_arc = g / length;
@@ -434,7 +616,9 @@ impl Layout {
                 length,
                 cut,
                 band_arc: [cut[0] - ghost_arc, cut[1] + ghost_arc],
-                centre: rect.map(|r| [0.5 * (r.u0 + r.u1), 0.5 * (r.v0 + r.v1)]),
+                sector,
+                turn0: boxes.map(|b| b.1),
+                centre,
                 rect,
             }),
         })
@@ -508,7 +692,7 @@ impl Layout {
             Some(c) => {
                 let k = CAP_CHARTS.iter().position(|&id| id == chart)?;
                 let (u, a) = c.cap_from_atlas(k, uv);
-                let owned = if k == 0 { a < c.cut[0] } else { a > c.cut[1] };
+                let owned = c.in_sector(k, uv) && if k == 0 { a < c.cut[0] } else { a > c.cut[1] };
                 Some((u, c.v_at(a), owned))
             }
         }
@@ -698,9 +882,11 @@ mod tests {
     fn a_sphere_gets_a_band_and_two_round_caps_that_fit() {
         let l = Layout::for_profile(&sphere()).expect("layout");
         let c = l.caps.expect("caps");
-        // Symmetric cuts between 25° and 65° from each pole.
+        // Symmetric cuts between 25° and 70° from each pole; the caps are sectors a little
+        // short of a turn (a sphere's girth 2πR sin θ falls behind the disc's 2πRθ).
         assert!((c.cut[0] - (1.0 - c.cut[1])).abs() < 0.02, "{c:?}");
-        assert!(c.cut[0] > 0.14 && c.cut[0] < 0.36, "{c:?}");
+        assert!(c.cut[0] > 0.14 && c.cut[0] < 0.39, "{c:?}");
+        assert!(c.sector.iter().all(|&s| s > 0.85 && s <= 1.0), "{c:?}");
         // One scale: the band's width over its owned height is its girth over its meridian.
         let owned_h = l.body.v1 - l.body.v0 - 2.0 * GHOST;
         let ratio = (l.body.u1 - l.body.u0) / owned_h;
@@ -773,6 +959,129 @@ mod tests {
                 - (p[2][0] - p[0][0]) * (p[1][1] - p[0][1]);
             assert!(area > 0.0, "{chart:?}: {area}");
         }
+    }
+
+    /// A body whose root half is a hemisphere of radius 30 mm and whose tip is a cone of
+    /// half-angle 10° on it (a carrot-like taper), 64 bins of equal meridian length.
+    fn cone_tipped() -> (BodyProfile, f32) {
+        let n = 64;
+        let r = 0.03f32;
+        let sin_a = libm::sinf(10f32.to_radians());
+        let (dome, cone) = (0.5 * std::f32::consts::PI * r, r / sin_a);
+        let total = dome + cone;
+        let girth = (0..n)
+            .map(|b| {
+                let s = total * (b as f32 + 0.5) / n as f32;
+                let g = if s < dome {
+                    r * libm::sinf(s / r)
+                } else {
+                    (total - s) * sin_a
+                };
+                std::f32::consts::TAU * g
+            })
+            .collect();
+        (
+            BodyProfile {
+                girth,
+                speed: vec![total; n],
+            },
+            sin_a,
+        )
+    }
+
+    #[test]
+    fn a_conical_end_unrolls_to_a_sector_and_a_round_one_stays_a_disc() {
+        let (profile, sin_a) = cone_tipped();
+        let l = Layout::for_profile(&profile).expect("layout");
+        let c = l.caps.expect("caps");
+        // The tip's cap is the cone unrolled: a sector of sin α turns; the dome's nearly a
+        // disc.
+        assert!((c.sector[1] / sin_a - 1.0).abs() < 0.05, "{c:?}");
+        assert!(c.sector[0] > 0.85, "{c:?}");
+        // Most of the cone lies in its cap, where an equidistant disc would stretch texels
+        // 1 / sin α = 5.8 times around.
+        assert!(c.cut[1] < 0.5, "{c:?}");
+        // Body points of the sector round-trip; its winding is the band's; the wedge past it is
+        // a ghost whose turn continues across the nearer edge.
+        for &(u, v) in &[(0.02f32, 0.9f32), (0.5, 0.8), (0.97, 0.95)] {
+            let a = c.arc_at(v);
+            assert_eq!(c.chart_of(a), BodyChart::Cap(1));
+            let uv = l.body_to_atlas(BodyChart::Cap(1), u, v);
+            assert!(c.in_sector(1, uv));
+            let (u2, v2, owned) = l.atlas_to_body(CAP_CHARTS[1], uv).unwrap();
+            assert!(
+                owned && (u2 - u).abs() < 1e-3 && (v2 - v).abs() < 1e-3,
+                "{u2} {v2}"
+            );
+            let p = [(u, v), (u + 0.01, v), (u, v + 0.01)]
+                .map(|(u, v)| l.body_to_atlas(BodyChart::Cap(1), u, v));
+            let area = (p[1][0] - p[0][0]) * (p[2][1] - p[0][1])
+                - (p[2][0] - p[0][0]) * (p[1][1] - p[0][1]);
+            assert!(area > 0.0, "({u}, {v}): {area}");
+        }
+        let rho = c.length * (1.0 - c.arc_at(0.9));
+        // `turn` counted from the sector's `u = 0` edge.
+        let past = |turn: f32| {
+            let (s, co) = libm::sincosf(std::f32::consts::TAU * (c.turn0[1] + turn));
+            [c.centre[1][0] + rho * co, c.centre[1][1] + rho * s]
+        };
+        let sigma = c.sector[1];
+        let (u_after, _, owned) = l.atlas_to_body(CAP_CHARTS[1], past(sigma + 0.01)).unwrap();
+        assert!(!owned && (u_after - 0.01 / sigma).abs() < 1e-3, "{u_after}");
+        let (u_before, _, owned) = l.atlas_to_body(CAP_CHARTS[1], past(0.99)).unwrap();
+        assert!(
+            !owned && (u_before - (1.0 - 0.01 / sigma)).abs() < 1e-3,
+            "{u_before}"
+        );
+        // Across the seam: a sector point next to an edge and its copy in the wedge.
+        let inner = l.body_to_atlas(BodyChart::Cap(1), 0.001, 0.9);
+        let copy = c.across_seam(1, inner).expect("next to the seam");
+        assert!(!c.in_sector(1, copy));
+        let back = c
+            .across_seam(1, copy)
+            .expect("the copy is next to the seam");
+        assert!((back[0] - inner[0]).abs() < 1e-5 && (back[1] - inner[1]).abs() < 1e-5);
+        // Each cap's rectangle holds its sector with GHOST to spare (a box round the sector, not
+        // the whole disc's square), and no chart overlaps another or leaves the body area.
+        for k in 0..2 {
+            let r = c.rect[k];
+            for i in 0..=64 {
+                for &a in &[c.cut[k], if k == 0 { 0.0 } else { 1.0 }] {
+                    let p = c.cap_to_atlas(k, i as f32 / 64.0, a);
+                    assert!(
+                        p[0] - r.u0 >= GHOST - 1e-5
+                            && r.u1 - p[0] >= GHOST - 1e-5
+                            && p[1] - r.v0 >= GHOST - 1e-5
+                            && r.v1 - p[1] >= GHOST - 1e-5,
+                        "cap {k}: {p:?} in {r:?}"
+                    );
+                }
+            }
+        }
+        let tip = c.rect[1];
+        assert!(
+            (tip.u1 - tip.u0).min(tip.v1 - tip.v0)
+                < 0.8 * (2.0 * c.length * (1.0 - c.cut[1]) + 2.0 * GHOST),
+            "{tip:?}"
+        );
+        let rects = [l.body, c.rect[0], c.rect[1]];
+        for (k, a) in rects.iter().enumerate() {
+            assert!(
+                a.u0 >= 0.0 && a.u1 <= 1.0 + 1e-6 && a.v0 >= 0.0 && a.v1 <= BODY_V_MAX + 1e-6,
+                "{a:?}"
+            );
+            for b in &rects[k + 1..] {
+                assert!(
+                    a.u1 <= b.u0 || b.u1 <= a.u0 || a.v1 <= b.v0 || b.v1 <= a.v0,
+                    "{a:?} {b:?}"
+                );
+            }
+        }
+        // Far from the pole, halfway round, is far from the seam.
+        assert_eq!(
+            c.across_seam(1, l.body_to_atlas(BodyChart::Cap(1), 0.5, 0.55)),
+            None
+        );
     }
 
     #[test]

@@ -1193,9 +1193,12 @@ fn fronts_cross_the_cap_cuts() {
             both > 20,
             "{id}: lesions reach the cuts ({both} pairs covered)"
         );
-        // Covered on one side only: the outline passing between the two centres.
+        // Covered on one side only: the outline passing between the two centres (a ghost
+        // the lesion ended short of, its owned twin covered). With the sector caps (larger caps,
+        // longer cuts) Granny Smith gives 3,452 such pairs against 12,104 on both sides; with
+        // disc caps 3,334 against 13,756; with the twins disabled 13,570 against 470.
         assert!(
-            one * 4 <= both,
+            one * 3 <= both,
             "{id}: {one} twin pairs covered on one side only against {both} on both"
         );
     }

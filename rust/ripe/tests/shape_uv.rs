@@ -12,18 +12,13 @@ use ripe::stages::shape::{atlas_layout, surface_metric};
 const GOAL: (f64, f64, f64) = (1.25, 1.6, 3.0);
 
 /// Where the band-and-caps layout does not reach [`GOAL`] yet, the figures it does reach (the
-/// worst over seeds 0–2 at deformity 0 and 0.5 when the caps came in, plus about 0.03): the
-/// misshapen tomato's lobes are branch charts of their own (median 1.52, p90 2.08); the
-/// carrot's and pear's tapering ends stay in the band, since a cone's cap would be stretched
-/// around (p90 1.89 and 1.65); the apples' stem cavities are steep walls inside their root caps
-/// (p90 1.64 and 1.63); the beefsteak tomato's median at deformity 0.5 is 1.25.
-const KNOWN_GAPS: [(&str, (f64, f64, f64)); 6] = [
+/// worst over seeds 0–2 at deformity 0 and 0.5, plus about 0.03): the misshapen tomato's lobes
+/// are branch charts of their own (median 1.52, p90 2.08); the carrot's tip cap is one sector
+/// for a taper whose half-angle grows towards the point (its p90 1.64; 1.89 before the sector
+/// caps). The pear, the apples and the beefsteak tomato met the goal with the sector caps.
+const KNOWN_GAPS: [(&str, (f64, f64, f64)); 2] = [
     ("beefsteak_tomato_misshapen", (1.55, 2.1, 3.0)),
-    ("carrot", (1.28, 1.95, 3.0)),
-    ("pear", (1.27, 1.7, 3.0)),
-    ("granny_smith", (1.26, 1.7, 3.0)),
-    ("fuji", (1.25, 1.66, 3.0)),
-    ("beefsteak_tomato", (1.28, 1.6, 3.0)),
+    ("carrot", (1.25, 1.67, 3.0)),
 ];
 
 #[test]

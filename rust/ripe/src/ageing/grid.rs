@@ -19,7 +19,9 @@
 //! band (wrapping around `u`) and two caps (squares that do not wrap). A body texel knows its
 //! body point ([`Grid::local_uv`]: turn and sweep `v`, wherever the texel lies), whether its
 //! chart owns it or holds it as a ghost past the cut ([`Grid::owned`]), and, near a cut, its
-//! twin: the texel of the other chart at the same surface point ([`Grid::twin`]). Positions come
+//! twin: the texel of the other chart at the same surface point ([`Grid::twin`]); a cap that is
+//! a sector ([`atlas::Caps::sector`]) also twins the texels along its seam with their copies in
+//! the wedge past the other edge. Positions come
 //! from the metric (`body_positions`: the same surface of revolution for band and caps, so noise
 //! is continuous across the cut). Fronts cross a cut through the twins (see
 //! [`super::propagation`]); spontaneous particles land only on owned texels, and a child
@@ -164,9 +166,8 @@ impl Grid {
             }
         }
         let mut edge = Vec::with_capacity(n);
-        let mut max_area = 0.0f32;
         let sizes = metric.mm_per_texel_u.iter().zip(&metric.mm_per_texel_v);
-        for (i, ((&u, &v), &c)) in sizes.zip(&chart).enumerate() {
+        for (i, (&u, &v)) in sizes.enumerate() {
             if !(u.is_finite() && v.is_finite() && u >= 0.0 && v > 0.0) {
                 return Err(Error::argument(
                     "metric",
@@ -175,14 +176,12 @@ impl Grid {
             }
             let u = u.max(POLE_CLAMP * v);
             edge.push([u, v]);
-            if c != NO_CHART {
-                max_area = max_area.max(u * v);
-            }
         }
         let (mut pos, mut radius) = positions(metric, &charts, &chart);
         let s = size as usize;
         let mut local = vec![[0.0f32; 2]; n];
         let mut owned = vec![false; n];
+        let mut max_area = 0.0f32;
         for i in 0..n {
             let uv = [
                 ((i % s) as f32 + 0.5) / s as f32,
@@ -210,6 +209,11 @@ impl Grid {
             };
             local[i] = l;
             owned[i] = own && c != NO_CHART;
+            // Over the texels particles land on: a ghost's sizes can be wild (the midline of a
+            // sector cap's wedge, where the turn jumps), and it never takes a particle.
+            if owned[i] {
+                max_area = max_area.max(edge[i][0] * edge[i][1]);
+            }
         }
         if let Some(body) = &metric.body_positions {
             for i in 0..n {
@@ -446,7 +450,9 @@ impl Grid {
 
 /// The twins of the body texels near a cut: a band texel within [`atlas::GHOST`] of a cut (on
 /// either side) is tied to the cap texel at its body point, a cap texel within it to the band
-/// texel at its body point (when the band's rectangle holds that point).
+/// texel at its body point (when the band's rectangle holds that point). A texel in the wedge
+/// past a sector cap ([`atlas::Caps::sector`]) is tied to the cap's own texel at its body point,
+/// across the sector's nearer edge.
 fn twins(layout: &atlas::Layout, size: u32, chart: &[u8], local: &[[f32; 2]]) -> Vec<u32> {
     let n = chart.len();
     let mut twin = vec![NO_TWIN; n];
@@ -485,11 +491,34 @@ fn twins(layout: &atlas::Layout, size: u32, chart: &[u8], local: &[[f32; 2]]) ->
             (texel_at(caps.cap_to_atlas(k, u, a)), CAP_INDEX + k)
         } else {
             let k = usize::from(c) - CAP_INDEX;
+            let s = size as usize;
+            let at = [
+                ((i % s) as f32 + 0.5) / size as f32,
+                ((i / s) as f32 + 0.5) / size as f32,
+            ];
             let near = if k == 0 {
                 a > caps.cut[0] - ghost
             } else {
                 a < caps.cut[1] + ghost
             };
+            let inside = if k == 0 {
+                a < caps.cut[0]
+            } else {
+                a > caps.cut[1]
+            };
+            // Next to a sector cap's seam (and not at its cut, whose twins are the band's): the
+            // same surface point across the seam, in the same chart.
+            let seam = if !inside || (near && caps.in_sector(k, at)) {
+                None
+            } else {
+                caps.across_seam(k, at)
+            };
+            if let Some(to) = seam {
+                if let Some(j) = texel_at(to).filter(|&j| chart[j] == c && j != i) {
+                    twin[i] = j as u32;
+                }
+                continue;
+            }
             if !near || a < caps.band_arc[0] || a > caps.band_arc[1] {
                 continue;
             }
