@@ -1790,6 +1790,36 @@ enum RipeStatus ripe_preset_lod_count(struct RipePreset preset, uint32_t *out_co
  */
 enum RipeStatus ripe_preset_free(struct RipePreset preset);
 
+/**
+ * Bytes the ASTC blocks of a `width` × `height` image take with a `block_width` ×
+ * `block_height` footprint (16 bytes a block, partial blocks at the right and bottom edges
+ * included), or 0 when the footprint is not one `ripe_astc_encode_rgba8` writes (4×4, 5×5,
+ * 6×6, 8×8) or a side is 0 or above 16384.
+ *
+ * Thread safety: any number of threads at once.
+ */
+size_t ripe_astc_encoded_len(uint32_t width, uint32_t height, uint32_t block_width, uint32_t block_height);
+
+/**
+ * Encodes an RGBA8 image (`width * height * 4` bytes, rows from the first, as a texture level
+ * is stored) as ASTC LDR blocks of `block_width` × `block_height` texels into `out`
+ * (`ripe_astc_encoded_len` bytes): void-extent blocks where a block is one colour, otherwise
+ * one partition with direct RGB or RGBA endpoints and a weight grid chosen per block by the
+ * decoded error. Deterministic: the same pixels give the same bytes on every platform. About
+ * 80 ms of one core for 512² at 6×6 on a 2-core x86-64 development machine.
+ *
+ * Statuses: `OK`; `NULL_POINTER` (`pixels` or `out`); `INVALID_ARGUMENT` (a footprint other than
+ * 4×4, 5×5, 6×6, 8×8; a side of 0 or above 16384; `pixels_len` other than `width * height * 4`);
+ * `BUFFER_TOO_SMALL` (`out_len` under `ripe_astc_encoded_len`). Nothing is written on failure.
+ *
+ * Thread safety: any number of threads at once.
+ *
+ * # Safety
+ * `pixels` must be NULL or point to `pixels_len` readable bytes; `out` must be NULL or point to
+ * `out_len` writable bytes, not overlapping `pixels`.
+ */
+enum RipeStatus ripe_astc_encode_rgba8(const uint8_t *pixels, size_t pixels_len, uint32_t width, uint32_t height, uint32_t block_width, uint32_t block_height, uint8_t *out, size_t out_len);
+
 #ifdef __cplusplus
 }  // extern "C"
 #endif  // __cplusplus

@@ -1093,6 +1093,47 @@ static void test_levels_and_grades(void) {
     EXPECT(ripe_preset_free(p), RIPE_STATUS_OK);
 }
 
+/* ASTC compression of an RGBA8 level: sizes, a round of real data, and every bad input
+ * (NULL, wrong footprint, wrong lengths, a short output) refused by name with nothing written. */
+static void test_astc(void) {
+    enum { W = 20, H = 14 };
+    static uint8_t px[W * H * 4];
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            uint8_t *p = px + 4 * (y * W + x);
+            p[0] = (uint8_t)(x * 7); p[1] = (uint8_t)(y * 5); p[2] = 128; p[3] = (uint8_t)(255 - x);
+        }
+    size_t n = ripe_astc_encoded_len(W, H, 6, 6);
+    CHECK(n == 4 * 3 * 16);
+    CHECK(ripe_astc_encoded_len(W, H, 7, 7) == 0);
+    CHECK(ripe_astc_encoded_len(0, H, 6, 6) == 0);
+    CHECK(ripe_astc_encoded_len(W, 16385, 6, 6) == 0);
+    uint8_t *out = malloc(n);
+    uint8_t *again = malloc(n);
+    CHECK(out != NULL && again != NULL);
+    if (!out || !again) { free(out); free(again); return; }
+    EXPECT(ripe_astc_encode_rgba8(px, sizeof px, W, H, 6, 6, out, n), RIPE_STATUS_OK);
+    EXPECT(ripe_astc_encode_rgba8(px, sizeof px, W, H, 6, 6, again, n), RIPE_STATUS_OK);
+    CHECK(memcmp(out, again, n) == 0);
+    memset(again, 0xAA, n);
+    EXPECT(ripe_astc_encode_rgba8(NULL, sizeof px, W, H, 6, 6, again, n), RIPE_STATUS_NULL_POINTER);
+    CHECK(last_error_contains("pixels"));
+    EXPECT(ripe_astc_encode_rgba8(px, sizeof px, W, H, 6, 6, NULL, n), RIPE_STATUS_NULL_POINTER);
+    CHECK(last_error_contains("out"));
+    EXPECT(ripe_astc_encode_rgba8(px, sizeof px, W, H, 7, 7, again, n), RIPE_STATUS_INVALID_ARGUMENT);
+    CHECK(last_error_contains("footprint"));
+    EXPECT(ripe_astc_encode_rgba8(px, sizeof px - 4, W, H, 6, 6, again, n), RIPE_STATUS_INVALID_ARGUMENT);
+    CHECK(last_error_contains("pixels"));
+    EXPECT(ripe_astc_encode_rgba8(px, 0, 0, 0, 6, 6, again, n), RIPE_STATUS_INVALID_ARGUMENT);
+    CHECK(last_error_contains("width/height"));
+    EXPECT(ripe_astc_encode_rgba8(px, sizeof px, W, H, 6, 6, again, n - 1), RIPE_STATUS_BUFFER_TOO_SMALL);
+    int untouched = 1;
+    for (size_t i = 0; i < n; i++) untouched &= again[i] == 0xAA;
+    CHECK(untouched);
+    free(out);
+    free(again);
+}
+
 int main(int argc, char **argv) {
     RipePreset first = {0};
     test_versions_and_statuses();
@@ -1100,6 +1141,7 @@ int main(int argc, char **argv) {
     test_presets(&first);
     test_preset_json(first);
     test_levels_and_grades();
+    test_astc();
     if (first.id != 0) {
         test_mesh(first);
         test_batch(first);

@@ -25,6 +25,7 @@ pub mod handle;
 pub mod mesh;
 pub mod preset;
 pub mod status;
+pub mod texture;
 
 pub use ageing::*;
 pub use batch::*;
@@ -34,6 +35,7 @@ pub use handle::RIPE_MAX_LIVE_HANDLES;
 pub use mesh::*;
 pub use preset::*;
 pub use status::*;
+pub use texture::*;
 
 use libc::c_char;
 

@@ -47,3 +47,4 @@ pub(crate) fn preset_json() -> &'static str {
         .map(|(_, json)| *json)
         .unwrap_or(r#"{"id":"test_fruit","name":"Test fruit","shape":{}}"#)
 }
+mod texture;

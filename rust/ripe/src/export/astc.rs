@@ -23,6 +23,8 @@
 //! decoder here reads exactly what the encoder writes and refuses anything else by block index;
 //! tests compare it with Arm's reference decoder (`astcenc -dl`).
 
+use std::sync::OnceLock;
+
 use crate::{Error, Result};
 
 /// Block footprints the encoder writes (texels per block, width × height).
@@ -54,7 +56,10 @@ pub fn astc_file(blocks: &[u8], width: u32, height: u32, footprint: (u32, u32)) 
     out
 }
 
-fn check_args(len: usize, width: u32, height: u32, footprint: (u32, u32)) -> Result<()> {
+/// Checks an image for the encoder: `footprint` one of [`FOOTPRINTS`], each side in 1..=16384,
+/// `len` exactly `width × height × 4` bytes. Errors name the argument (`footprint`,
+/// `width/height`, `pixels`).
+pub fn check_args(len: usize, width: u32, height: u32, footprint: (u32, u32)) -> Result<()> {
     if !FOOTPRINTS.contains(&footprint) {
         return Err(Error::Argument {
             name: "footprint",
@@ -318,13 +323,30 @@ impl Encoder {
     /// An encoder for `footprint` (one of [`FOOTPRINTS`]).
     pub fn new(footprint: (u32, u32)) -> Result<Encoder> {
         check_args(4, 1, 1, footprint)?;
+        Ok(Encoder::build(footprint))
+    }
+
+    fn build(footprint: (u32, u32)) -> Encoder {
         let (bw, bh) = (footprint.0 as usize, footprint.1 as usize);
-        Ok(Encoder {
+        Encoder {
             bw,
             bh,
             rgb: grids_for(bw, bh, 6),
             rgba: grids_for(bw, bh, 8),
-        })
+        }
+    }
+
+    /// The process-wide encoder of `footprint`, built on first use (its grids' inverses take
+    /// about a millisecond) and shared by every thread: what a caller encoding many textures,
+    /// such as the C ABI, uses.
+    pub fn shared(footprint: (u32, u32)) -> Result<&'static Encoder> {
+        static SHARED: [OnceLock<Encoder>; FOOTPRINTS.len()] = [const { OnceLock::new() }; 4];
+        check_args(4, 1, 1, footprint)?;
+        let k = FOOTPRINTS
+            .iter()
+            .position(|f| *f == footprint)
+            .unwrap_or_default();
+        Ok(SHARED[k].get_or_init(|| Encoder::build(footprint)))
     }
 
     /// Encodes one block of texels (RGBA8, `bw × bh`, row-major; `valid` marks texels inside the
@@ -649,8 +671,7 @@ pub fn encode_rgba8(
     footprint: (u32, u32),
 ) -> Result<Vec<u8>> {
     check_args(pixels.len(), width, height, footprint)?;
-    let enc = Encoder::new(footprint)?;
-    Ok(enc.encode(pixels, width, height))
+    Ok(Encoder::shared(footprint)?.encode(pixels, width, height))
 }
 
 impl Encoder {

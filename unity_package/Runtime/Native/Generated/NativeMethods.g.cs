@@ -1293,6 +1293,38 @@ namespace Ripe.Native
         [DllImport(__DllName, EntryPoint = "ripe_preset_free", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
         internal static extern RipeStatus ripe_preset_free(RipePreset preset);
 
+        /// <summary>
+        ///  Bytes the ASTC blocks of a `width` × `height` image take with a `block_width` ×
+        ///  `block_height` footprint (16 bytes a block, partial blocks at the right and bottom edges
+        ///  included), or 0 when the footprint is not one `ripe_astc_encode_rgba8` writes (4×4, 5×5,
+        ///  6×6, 8×8) or a side is 0 or above 16384.
+        ///
+        ///  Thread safety: any number of threads at once.
+        /// </summary>
+        [DllImport(__DllName, EntryPoint = "ripe_astc_encoded_len", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        internal static extern nuint ripe_astc_encoded_len(uint width, uint height, uint block_width, uint block_height);
+
+        /// <summary>
+        ///  Encodes an RGBA8 image (`width * height * 4` bytes, rows from the first, as a texture level
+        ///  is stored) as ASTC LDR blocks of `block_width` × `block_height` texels into `out`
+        ///  (`ripe_astc_encoded_len` bytes): void-extent blocks where a block is one colour, otherwise
+        ///  one partition with direct RGB or RGBA endpoints and a weight grid chosen per block by the
+        ///  decoded error. Deterministic: the same pixels give the same bytes on every platform. About
+        ///  80 ms of one core for 512² at 6×6 on a 2-core x86-64 development machine.
+        ///
+        ///  Statuses: `OK`; `NULL_POINTER` (`pixels` or `out`); `INVALID_ARGUMENT` (a footprint other than
+        ///  4×4, 5×5, 6×6, 8×8; a side of 0 or above 16384; `pixels_len` other than `width * height * 4`);
+        ///  `BUFFER_TOO_SMALL` (`out_len` under `ripe_astc_encoded_len`). Nothing is written on failure.
+        ///
+        ///  Thread safety: any number of threads at once.
+        ///
+        ///  # Safety
+        ///  `pixels` must be NULL or point to `pixels_len` readable bytes; `out` must be NULL or point to
+        ///  `out_len` writable bytes, not overlapping `pixels`.
+        /// </summary>
+        [DllImport(__DllName, EntryPoint = "ripe_astc_encode_rgba8", CallingConvention = CallingConvention.Cdecl, ExactSpelling = true)]
+        internal static extern RipeStatus ripe_astc_encode_rgba8(byte* pixels, nuint pixels_len, uint width, uint height, uint block_width, uint block_height, byte* @out, nuint out_len);
+
 
     }
 
