@@ -274,12 +274,48 @@ namespace Ripe.Tests.Lifecycle
         }
 
         [Test]
-        public void WithoutBcTheBakedBaseStaysRgba32()
+        public void WithoutBcOrAstcTheBakedBaseStaysRgba32()
         {
-            StandIn.UnsupportedFormats.Add(TextureFormat.DXT5); // a mobile GPU
+            StandIn.UnsupportedFormats.Add(TextureFormat.DXT5);
+            StandIn.UnsupportedFormats.Add(TextureFormat.ASTC_6x6);
             ShelfSpawner s = Fixture.Spawner(1, 1, AgeingMode.Baked, 32);
             StandIn.Frame();
             Assert.AreEqual(TextureFormat.RGBA32, s.Items[0].Surface.Albedo.format);
+        }
+
+        // A headset (samples ASTC, not BC): the base is ASTC 6 × 6 with every level, and each
+        // level's blocks are the native encoder's of the RGBA32 level the same item has where
+        // neither format is sampled (so the chain, the level order and the sizes are right).
+        [Test]
+        public void WithAstcButNoBcTheBakedBaseIsAstcOfEveryLevel()
+        {
+            const int size = 64;
+            StandIn.UnsupportedFormats.Add(TextureFormat.DXT5);
+            StandIn.UnsupportedFormats.Add(TextureFormat.ASTC_6x6);
+            ShelfSpawner plain = Fixture.Spawner(1, 1, AgeingMode.Baked, size);
+            StandIn.Frame();
+            Texture2D rgba = plain.Items[0].Surface.Albedo;
+            var levels = new byte[rgba.mipmapCount][];
+            for (int k = 0; k < levels.Length; k++) levels[k] = StandIn.GpuPixels(rgba, k);
+            Fixture.Player();
+            StandIn.UnsupportedFormats.Add(TextureFormat.DXT5);
+            ShelfSpawner s = Fixture.Spawner(1, 1, AgeingMode.Baked, size);
+            StandIn.Frame();
+            Texture2D astc = s.Items[0].Surface.Albedo;
+            Assert.AreEqual(TextureFormat.ASTC_6x6, astc.format);
+            Assert.AreEqual(levels.Length, astc.mipmapCount, "the chain is kept");
+            Assert.IsFalse(astc.isReadable, "the CPU copy is freed");
+            long bytes = 0;
+            for (int k = 0; k < levels.Length; k++)
+            {
+                int side = Math.Max(1, size >> k);
+                byte[] want = AstcEncoder.Encode(levels[k], side, side);
+                byte[] got = StandIn.GpuPixels(astc, k);
+                CollectionAssert.AreEqual(want, got, "level " + k);
+                bytes += got.Length;
+            }
+            Assert.AreEqual((11 * 11 + 6 * 6 + 3 * 3 + 2 * 2 + 1 + 1 + 1) * 16, bytes, "16 bytes a 6 × 6 block, partial blocks whole");
+            Assert.AreEqual(0, StandIn.Logs.FindAll(l => l.Key == "Error").Count, "no error logged");
         }
     }
 

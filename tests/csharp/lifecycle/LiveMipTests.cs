@@ -262,6 +262,7 @@ namespace Ripe.Tests.Lifecycle
         {
             const int size = 64;
             StandIn.UnsupportedFormats.Add(TextureFormat.DXT5); // the base stays RGBA32: its texels are checkable
+            StandIn.UnsupportedFormats.Add(TextureFormat.ASTC_6x6);
             ShelfSpawner s = Fixture.Spawner(1, 1, AgeingMode.Baked, size);
             StandIn.Frame();
             AgeingSurface surface = s.Items[0].Surface;

@@ -47,8 +47,11 @@ namespace UnityEngine
 
         public static bool IsBlockFormat(TextureFormat f)
         {
-            return f == TextureFormat.DXT5 || f == TextureFormat.BC7 || f == TextureFormat.ETC2_RGBA8;
+            return f == TextureFormat.DXT5 || f == TextureFormat.BC7 || f == TextureFormat.ETC2_RGBA8 || f == TextureFormat.ASTC_6x6;
         }
+
+        // Texels a block side: 4 for DXT5, BC7, ETC2; 6 for ASTC 6 × 6 (16 bytes a block each).
+        public static int BlockSide(TextureFormat f) { return f == TextureFormat.ASTC_6x6 ? 6 : 4; }
 
         public static int TexelBytes(TextureFormat f)
         {
@@ -374,11 +377,13 @@ namespace UnityEngine
 
         internal int LevelWidth(int mip) { return Math.Max(1, m_Width >> mip); }
         internal int LevelHeight(int mip) { return Math.Max(1, m_Height >> mip); }
-        // Block formats (DXT5, BC7, ETC2: 16 bytes a 4 × 4 block) round each side of a level up
-        // to whole blocks, as GPUs store them: the 2 × 2 and 1 × 1 levels take a block each.
+        // Block formats (DXT5, BC7, ETC2: 16 bytes a 4 × 4 block; ASTC 6 × 6: 16 bytes a 6 × 6
+        // block) round each side of a level up to whole blocks, as GPUs store them: the small
+        // levels take a block each.
         internal long LevelBytes(int mip)
         {
-            if (Native.IsBlockFormat(m_Format)) return 16L * ((LevelWidth(mip) + 3) / 4) * ((LevelHeight(mip) + 3) / 4);
+            int b = Native.BlockSide(m_Format);
+            if (Native.IsBlockFormat(m_Format)) return 16L * ((LevelWidth(mip) + b - 1) / b) * ((LevelHeight(mip) + b - 1) / b);
             return (long)LevelWidth(mip) * LevelHeight(mip) * Native.TexelBytes(m_Format);
         }
         internal long LevelOffset(int mip)
@@ -431,6 +436,22 @@ namespace UnityEngine
         }
         // ref: Runtime/Export/Graphics/Texture.cs ([uei.ExcludeFromDocs] public void Apply(bool updateMipmaps))
         public void Apply(bool updateMipmaps) { Apply(updateMipmaps, false); }
+
+        // ref: Runtime/Export/Graphics/Texture.cs (public void LoadRawTextureData(IntPtr data, int size)):
+        // not readable → the non-readable UnityException; NULL or size 0 → Debug.LogError and
+        // nothing loaded; less than the whole chain → UnityException "LoadRawTextureData: not
+        // enough data provided (will result in overread)." (LoadRawTextureDataImpl returns false).
+        // The stand-in copies the chain's bytes into the texture's CPU copy.
+        public void LoadRawTextureData(IntPtr data, int size)
+        {
+            StandIn.Alive(this);
+            if (!m_Readable) throw new UnityException("Texture '" + name + "' is not readable, the texture memory can not be accessed from scripts. You can make the texture readable in the Texture Import Settings.");
+            if (data == IntPtr.Zero || size == 0) { Debug.LogError("No texture data provided to LoadRawTextureData", this); return; }
+            if (size < Bytes) throw new UnityException("LoadRawTextureData: not enough data provided (will result in overread).");
+            var copy = new byte[Bytes];
+            Marshal.Copy(data, copy, 0, copy.Length);
+            Marshal.Copy(copy, 0, m_Cpu, copy.Length);
+        }
 
         // ref: Runtime/Export/Graphics/Texture.bindings.cs (extern public void Compress(bool highQuality))
         // Desktop: RGBA32 becomes DXT5 (BC3), every mip level kept and compressed (what the

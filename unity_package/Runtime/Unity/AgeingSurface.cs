@@ -127,9 +127,12 @@ namespace Ripe
                 _bake.CopyBase((byte*)basePixels.GetUnsafePtr(), basePixels.Length);
                 if (mips) TileUpload.WriteStaticLevels(_albedo, null, null);
                 // The base never changes in baked mode: BC-compressed where the device samples BC
-                // (desktop; a quarter of the memory; every mip level), and the CPU copies of every
+                // (desktop; a quarter of the memory; every mip level); else ASTC 6 × 6 by the
+                // native encoder where the device samples ASTC (Android, iOS: 3.56 bits a texel,
+                // every level; Unity's runtime Compress has no ASTC); and the CPU copies of every
                 // baked map freed.
                 if (size % 4 == 0 && SystemInfo.SupportsTextureFormat(TextureFormat.DXT5)) _albedo.Compress(true);
+                else if (SystemInfo.SupportsTextureFormat(TextureFormat.ASTC_6x6)) ReplaceWithAstc(ref _albedo, size, mips);
                 _albedo.Apply(false, true);
                 _arrival = NewTexture(size, size, TextureFormat.RGBAHalf, true, "arrival days");
                 NativeArray<ushort> arrival = _arrival.GetPixelData<ushort>(0);
@@ -331,6 +334,32 @@ namespace Ripe
         {
             float[] d = bake.ShaderSkinRampDays();
             return new Vector4(d[0], d[1], d[2], d[3]);
+        }
+
+        /// <summary>Replaces a square RGBA32 texture (every mip level written) by an ASTC 6 × 6
+        /// copy of the same levels, encoded natively (<see cref="AstcEncoder"/>, about 80 ms of
+        /// one core at 512² on a desktop x86-64, about a third more with the mips), and destroys
+        /// the RGBA32 one. The copy stays readable until the caller's Apply.</summary>
+        static unsafe void ReplaceWithAstc(ref Texture2D rgba, int size, bool mips)
+        {
+            int levels = rgba.mipmapCount;
+            var blocks = new byte[AstcEncoder.ChainLength(size, levels)];
+            int at = 0;
+            fixed (byte* o = blocks)
+            {
+                for (int k = 0; k < levels; k++)
+                {
+                    int s = System.Math.Max(1, size >> k);
+                    int n = AstcEncoder.EncodedLength(s, s);
+                    NativeArray<byte> level = rgba.GetPixelData<byte>(k);
+                    AstcEncoder.Encode((byte*)level.GetUnsafePtr(), level.Length, s, s, o + at, n);
+                    at += n;
+                }
+                Texture2D astc = NewTexture(size, size, TextureFormat.ASTC_6x6, true, "base", mips);
+                astc.LoadRawTextureData((System.IntPtr)o, blocks.Length);
+                DestroyTexture(ref rgba);
+                rgba = astc;
+            }
         }
 
         static Texture2D NewTexture(int w, int h, TextureFormat format, bool linear, string name, bool mips = false)
