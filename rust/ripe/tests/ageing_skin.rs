@@ -128,11 +128,16 @@ const LESIONS: [Lesions; 3] = [
 
 /// Items pooled per measurement: one item holds a handful of lesions, whose outline energy
 /// alone swings the share by a few hundredths either way (4 items still swung it by 0.02 when
-/// the measured region changed with the cap charts).
-const ITEMS: u64 = 8;
+/// the measured region changed with the cap charts). The tomato's day-8 lesions are few and
+/// small (about 6e4 of outline energy over 8 items, a tenth of its day 16's): over 8 items
+/// their share moved between 0.24 and 0.29 with the length of the fronts' exact start (2, 1.5
+/// and 3 texels) while every larger sample moved by 0.02 at most, so the tomato pools 16.
+fn items(preset: &str) -> u64 {
+    if preset == "beefsteak_tomato" { 16 } else { 8 }
+}
 
 /// The grid share of the lesions of `lesion` baked on `metric` (the species' own or a square
-/// one) for [`ITEMS`] items from its seed on, energy pooled, per day; `tag` names the metric in
+/// one) for [`items`] items from its seed on, energy pooled, per day; `tag` names the metric in
 /// the printed lines and PNG names.
 fn lesion_shares(lesion: &Lesions, metric: &SurfaceMetric, tag: &str) -> Vec<(f32, f64, f64)> {
     let &(id, names, seed, size, days) = lesion;
@@ -165,7 +170,7 @@ fn lesion_shares(lesion: &Lesions, metric: &SurfaceMetric, tag: &str) -> Vec<(f3
         }
     }
     let mut pooled = [(0.0f64, 0.0f64); 2];
-    for item in seed..seed + ITEMS {
+    for item in seed..seed + items(id) {
         let bake = Bake::with_metric(&sp, item, size, metric.clone()).unwrap();
         for (d, t) in days.into_iter().enumerate() {
             let img = lesion_signal(&bake, names, t);
@@ -191,9 +196,11 @@ fn lesion_shares(lesion: &Lesions, metric: &SurfaceMetric, tag: &str) -> Vec<(f3
         let (near, energy) = pooled[d];
         let share = near / energy.max(1e-30);
         println!(
-            "{id} {} ({tag} texels, {ITEMS} items) day {t}: grid share {share:.3} (random {:.3}), \
+            "{id} {} ({tag} texels, {} items) day {t}: grid share {share:.3} (random {:.3}), \
              energy {energy:.3e}",
-            names[0], RANDOM_SHARE
+            names[0],
+            items(id),
+            RANDOM_SHARE
         );
         out.push((t, share, energy));
     }
@@ -207,28 +214,6 @@ const RANDOM_SHARE: f64 = 80.0 / 360.0;
 /// a random orientation's.
 const GOAL: f64 = 1.2;
 
-/// The lesions that do not reach [`GOAL`] since the cap charts made the body's texels square
-/// (preset, day, whether on square texels, the limit held instead), as measured with 8 items
-/// pooled: the tomato's small day-8 lesions on its own texels 0.305, Granny Smith's day-40
-/// blotches on square texels 0.267 and the tomato's day-16 lesions there 0.274 (the old single
-/// chart's texels, stretched along `v` and resampled for the measure, hid part of this: 0.247,
-/// 0.259 and 0.247 with 4 items). The first-order fronts' own bias shows on isotropic texels;
-/// not yet fixed.
-const KNOWN_GAPS: [(&str, f32, bool, f64); 3] = [
-    ("beefsteak_tomato", 8.0, false, 1.45),
-    ("granny_smith", 40.0, true, 1.3),
-    ("beefsteak_tomato", 16.0, true, 1.3),
-];
-
-/// The limit held for `preset`'s lesions at day `t` (on square texels or the species' own), as
-/// a multiple of [`RANDOM_SHARE`].
-fn limit(preset: &str, t: f32, square: bool) -> f64 {
-    KNOWN_GAPS
-        .iter()
-        .find(|g| g.0 == preset && g.1 == t && g.2 == square)
-        .map_or(GOAL, |g| g.3)
-}
-
 #[test]
 fn lesion_outlines_have_no_grid_directions() {
     for lesion in &LESIONS {
@@ -237,7 +222,7 @@ fn lesion_outlines_have_no_grid_directions() {
         for (t, share, energy) in lesion_shares(lesion, &metric, "species") {
             assert!(energy > 0.0, "{}: lesions at day {t}", lesion.0);
             assert!(
-                share < limit(lesion.0, t, false) * RANDOM_SHARE,
+                share < GOAL * RANDOM_SHARE,
                 "{} day {t}: {share:.3} of the outline energy lies along grid directions",
                 lesion.0
             );
@@ -280,7 +265,7 @@ fn lesion_outlines_on_square_texels_have_no_grid_directions() {
         let metric = square_metric(&sp, lesion.3);
         for (t, share, energy) in lesion_shares(lesion, &metric, "square") {
             assert!(energy > 0.0, "{}: lesions at day {t}", lesion.0);
-            if share >= limit(lesion.0, t, true) * RANDOM_SHARE {
+            if share >= GOAL * RANDOM_SHARE {
                 biased.push(format!("{} day {t}: {share:.3}", lesion.0));
             }
         }
@@ -333,6 +318,132 @@ fn a_front_from_a_point_is_round_in_mm() {
         worst < 0.03,
         "arrival off the Euclidean distance by {worst:.3}"
     );
+}
+
+/// Arrival times (days) on a flat `size²` grid of square texels `h` mm wide of one p-system
+/// spreading 1 mm/day × `probability` without roughness, from a point particle seeded at texel
+/// coordinates `at` (sub-texel).
+fn point_front(size: u32, h: f32, probability: &str, at: [f32; 2]) -> (SurfaceMetric, Vec<f32>) {
+    let spec: ripe::stages::ageing::AgeingSpec = serde_json::from_str(&format!(
+        r#"{{ "start_days": 0, "end_days": 60, "time_step_days": 0.5,
+             "psystems": [ {{ "name": "spot",
+               "propagation": {{ "rate_mm_per_day": 1, "distance_mm": 100, "roughness": 0,
+                                 "probability": {probability} }},
+               "maturation": {{ "keys": [ {{ "age_days": 0, "rgba": [0, 0, 0, 1] }} ] }} }} ] }}"#
+    ))
+    .unwrap();
+    let metric = SurfaceMetric::uniform(size, h, h);
+    let mut m = ripe::stages::ageing::Manager::from_spec(&spec, 1, size, &metric).unwrap();
+    let s = size as f32;
+    m.seed_particles("spot", at[0] / s, at[1] / s, 0.0).unwrap();
+    m.seek(60.0).unwrap();
+    let arr = m.session_arrival_map(0).unwrap().to_vec();
+    (metric, arr)
+}
+
+/// Per 5° of direction (folded into 0°–45°: the grid's symmetry), the largest and the mean
+/// relative error of `arrival` against `exact(dx, dy)` (mm from the source) over texels `range`
+/// mm from the source at texel coordinates `at`.
+fn error_by_direction(
+    size: u32,
+    h: f32,
+    at: [f32; 2],
+    range: std::ops::RangeInclusive<f32>,
+    arrival: &[f32],
+    exact: impl Fn(f32, f32) -> f32,
+) -> Vec<(f64, f64)> {
+    let s = size as usize;
+    let mut bins = vec![(0.0f64, 0.0f64, 0usize); 9];
+    for (i, &t) in arrival.iter().enumerate() {
+        let (dx, dy) = (
+            ((i % s) as f32 + 0.5 - at[0]) * h,
+            ((i / s) as f32 + 0.5 - at[1]) * h,
+        );
+        let d = libm::hypotf(dx, dy);
+        if !range.contains(&d) {
+            continue;
+        }
+        let want = exact(dx, dy);
+        assert!(t.is_finite(), "the front reached ({dx}, {dy}) mm");
+        let a = libm::atan2f(dy.abs(), dx.abs()).to_degrees();
+        let a = if a > 45.0 { 90.0 - a } else { a };
+        let b = &mut bins[((a / 5.0) as usize).min(8)];
+        let e = f64::from((t - want) / want);
+        b.0 = b.0.max(e.abs());
+        b.1 += e;
+        b.2 += 1;
+    }
+    bins.iter()
+        .map(|b| (b.0, b.1 / b.2.max(1) as f64))
+        .collect()
+}
+
+/// Where [`point_front`] seeds its particle: a texel centre (a seed starts at its texel's
+/// centre) in the middle of the body chart of a 256² uniform grid, whose `v` spans 200 rows.
+const SOURCE: [f32; 2] = [128.5, 100.5];
+
+#[test]
+fn fronts_keep_the_euclidean_distance_in_every_direction() {
+    // Constant speed on square texels 0.2 mm wide: arrival = distance, 20–90 texels out. A
+    // first-order update is exact along the grid's 8 directions and late between them
+    // (interpolating a curved front along a triangle's edge), least so at 22.5°.
+    let at = SOURCE;
+    let (_, arr) = point_front(256, 0.2, r#"{ "kind": "constant", "value": 1 }"#, at);
+    let bins = error_by_direction(256, 0.2, at, 4.0..=18.0, &arr, libm::hypotf);
+    for (k, (max, mean)) in bins.iter().enumerate() {
+        println!(
+            "constant speed, {}–{}°: max |error| {max:.4}, mean {mean:+.4}",
+            k * 5,
+            k * 5 + 5
+        );
+        assert!(
+            *max < 0.015 && mean.abs() < 0.008,
+            "{}°: {max:.4} / {mean:+.4}",
+            k * 5
+        );
+    }
+}
+
+#[test]
+fn fronts_in_a_speed_gradient_keep_the_exact_travel_times() {
+    // Speed rising linearly along `v` (the probability field) from 0.1 to 1 mm/day across 20
+    // rows around the source, so that it changes by half within a few texels of it: rays bend,
+    // and the travel time from a point is known in closed form, T = acosh(1 + g² r² /
+    // (2 c_s c)) / g for the speed c = c_s + g·Δy (Červený 2001, "Seismic ray theory", §3.6).
+    // A front reaching a texel along grid steps charged only for their part along the straight
+    // ray from the source (a long exact start) arrives early where the speed changes most, by
+    // how much depending on the direction.
+    let prob = r#"{ "kind": "gradient", "axis": "v", "keys": [[0.45, 0.1], [0.55, 1]] }"#;
+    let at = SOURCE;
+    let (metric, arr) = point_front(256, 0.2, prob, at);
+    let body = metric.layout.body;
+    let rows = (body.v1 - body.v0) * 256.0;
+    // Speed (mm/day) at texel row `y` (fractional), from the body's `v`.
+    let speed = |y: f32| {
+        let v = (y / 256.0 - body.v0) / (body.v1 - body.v0);
+        0.1 + 0.9 * ((v - 0.45) / 0.1).clamp(0.0, 1.0)
+    };
+    let g = 0.9 / (0.1 * rows * 0.2);
+    let cs = speed(at[1]);
+    // Within 1.6 mm (8 rows) of the source, where the speed is linear.
+    let bins = error_by_direction(256, 0.2, at, 0.5..=1.6, &arr, |dx, dy| {
+        let c = cs + g * dy;
+        libm::acoshf(1.0 + g * g * (dx * dx + dy * dy) / (2.0 * cs * c)) / g
+    });
+    for (k, (max, mean)) in bins.iter().enumerate() {
+        println!(
+            "speed gradient, {}–{}°: max |error| {max:.4}, mean {mean:+.4}",
+            k * 5,
+            k * 5 + 5
+        );
+    }
+    for (k, (max, mean)) in bins.iter().enumerate() {
+        assert!(
+            *max < 0.08 && mean.abs() < 0.03,
+            "{}°: arrival off the exact travel time by {max:.4} (mean {mean:+.4})",
+            k * 5
+        );
+    }
 }
 
 #[test]

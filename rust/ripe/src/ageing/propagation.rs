@@ -20,7 +20,17 @@
 //! spot is a disc of the right radius at any sub-texel position (spots centred on texel centres
 //! all share the grid's 8-fold aliasing: banana sugar spots on square texels scored 0.34 of
 //! their outline energy along grid directions, against 0.222 for a random orientation); beyond,
-//! the triangle updates take over from that exact start. A transition starts a front at every
+//! the triangle updates take over from that exact start. The exact start is kept short
+//! ([`NEAR_TEXELS`]): a step along the ray is charged only for its part along the ray, so
+//! where the speed varies (roughness, probability) a texel can be reached early through
+//! neighbours beside the ray, by an amount that depends on the direction against the grid. On
+//! a speed rising from 0.1 to 1 mm/day across 20 texels, 4 texels of exact start arrived up to
+//! 15.6 % early (mean −5 %, worst at 30–35° from the grid), 2 texels within 6.2 % (mean within
+//! ±2 %); lesion outlines on square texels lost most of their grid bias with it (Granny Smith's
+//! day-40 blotches 0.259 → 0.238 of their outline energy within 5° of the grid's directions,
+//! the tomato's day-16 lesions 0.274 → 0.262, against 0.222 for a random orientation). With a
+//! constant speed the triangle updates from 2 texels on leave arrivals within 1.2 % of the
+//! Euclidean distance 20–90 texels out (4 texels: 0.8 %). A transition starts a front at every
 //! texel it hands over, each with its own exact start. `p` is the
 //! propagation mask × probability map (`p = 0` blocks) and `g = 1 − roughness · n` with `n` smooth
 //! fractal value noise over the texel positions of [`super::grid::Grid::pos`] (cells of
@@ -84,8 +94,10 @@ pub fn edge_coverage(max_d: f32, d: f32, texel_mm: f32) -> u8 {
 }
 
 /// Radius of the exact start around a particle's landing point, in texel widths: texels that
-/// close are reached along straight rays from the point (see the module doc).
-pub const NEAR_TEXELS: f32 = 4.0;
+/// close are reached along straight rays from the point (see the module doc: enough for a
+/// young spot's sub-texel position, short enough that a varying speed cannot bend it along
+/// the grid).
+pub const NEAR_TEXELS: f32 = 2.0;
 /// A [`super::psystem::Cell::ray`] that is no longer followed (the texel was reached by the
 /// triangle updates, beyond the exact start).
 pub const FAR: [f32; 2] = [f32::INFINITY, 0.0];
