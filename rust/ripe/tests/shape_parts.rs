@@ -3,8 +3,9 @@
 //! LOD as documented; bad parts get validation errors at their JSON paths.
 //!
 //! Measurements use the skeleton only for the end's axis line; the figures come from the mesh:
-//! * cavity depth: the highest skin point within 1.5 rim radii of the axis, down to where the
-//!   axis line meets the skin (its outermost crossing);
+//! * cavity depth: the highest skin point (the rim's crest) within 1.5 rim radii of the axis,
+//!   down to where the axis line meets the skin (its outermost crossing), on LOD 0's skin; the
+//!   rim radius is that crest's distance from the axis;
 //! * stalk length: the farthest stalk vertex from that crossing (a chord, so a bent stalk measures
 //!   a little short; the tolerance says how much);
 //! * sepal count: connected components of the calyx ranges.
@@ -13,7 +14,7 @@ use glam::Vec3;
 use ripe::stages::atlas;
 use ripe::stages::shape::check::check_mesh;
 use ripe::stages::shape::partspec::PartSpec;
-use ripe::stages::shape::sample::sample;
+use ripe::stages::shape::sample::{CAVITY_ROUNDING, SampledPart, sample};
 use ripe::stages::shape::sweep::Tube;
 use ripe::{Error, Limits, Mesh, PartKind, Species, generate, presets};
 
@@ -51,7 +52,9 @@ fn axis_crossing(m: &Mesh, o: Vec3, axis: Vec3) -> Option<f32> {
 }
 
 struct Measured {
-    cavity_depth_mm: Vec<(usize, f32)>,
+    /// Per cavity: its part index, measured depth and rim radius, and the depth drawn for
+    /// this item (mm).
+    cavity_depth_mm: Vec<(usize, f32, f32, f32)>,
     stalk_length_mm: Vec<f32>,
     sepals: usize,
 }
@@ -78,14 +81,24 @@ fn measure(species: &Species, seed: u64, deformity: f32) -> (Measured, ripe::Var
         if let PartSpec::Cavity(c) = p {
             let bottom = bottom.expect("the axis meets the skin");
             let reach = 1.5 * c.radius_mm.max * 1e-3;
-            let rim = skin
+            // The rim: the highest skin point near the axis; its distance from the axis is the
+            // rim radius.
+            let (rim, width) = skin
                 .positions
                 .iter()
                 .map(|&q| v3(q) - bottom)
-                .filter(|d| (*d - axis * d.dot(axis)).length() < reach)
-                .map(|d| d.dot(axis))
-                .fold(f32::NEG_INFINITY, f32::max);
-            out.cavity_depth_mm.push((i, rim * 1e3));
+                .map(|d| (d.dot(axis), (d - axis * d.dot(axis)).length()))
+                .filter(|&(_, r)| r < reach)
+                .fold(
+                    (f32::NEG_INFINITY, 0.0),
+                    |a, b| if b.0 > a.0 { b } else { a },
+                );
+            let SampledPart::Cavity { depth, .. } = skel.parts[i] else {
+                unreachable!("parts are sampled in preset order")
+            };
+            let drawn = depth - CAVITY_ROUNDING * species.shape.mesh.metaball_radius;
+            out.cavity_depth_mm
+                .push((i, rim * 1e3, width * 1e3, drawn * 1e3));
         }
     }
     for r in &lod.parts {
@@ -140,15 +153,27 @@ fn parts_measure_within_their_ranges() {
             // Malformations (issue 11) reshape the ends at deformity > 0 on purpose (an orange's
             // protruding navel fills its cavity, a pear's bent neck deepens the stem cavity):
             // depths are judged on standard items.
-            for (i, d) in m.cavity_depth_mm.iter().filter(|_| deformity == 0.0) {
-                let PartSpec::Cavity(c) = species.shape.parts[*i] else {
+            for &(i, d, w, drawn) in m.cavity_depth_mm.iter().filter(|_| deformity == 0.0) {
+                let PartSpec::Cavity(c) = species.shape.parts[i] else {
                     unreachable!()
                 };
-                // The metaballs round the bowl: allow 1.5 mm shallower, 1 mm deeper.
-                if *d < c.depth_mm.min - 1.5 || *d > c.depth_mm.max + 1.0 {
+                // The rim-to-bottom depth on the skin is the one drawn for this item (the field
+                // carves the bowl back out of the metaballs) within 0.6 mm (it was up to 1.5 mm
+                // short before the carve), and in the preset's range widened by the item's
+                // natural size; the rim's crest lies within the preset's rim radii, 15% less to
+                // 35% more (a tomato's shoulders rise past the rim and read as its crest). The
+                // pear's 3-5 mm stem dimple is under two cells wide, too small for the lattice
+                // to follow: its depth is judged on the range only.
+                eprintln!("{what}: cavity {i} depth {d:.2} mm (drawn {drawn:.2}), rim {w:.2} mm");
+                let small = c.radius_mm.min < 2.0 * species.shape.mesh.cell_size * 1e3;
+                let exact = small || (d - drawn).abs() <= 0.6;
+                let in_range = d >= 0.85 * c.depth_mm.min - 0.5 && d <= 1.15 * c.depth_mm.max;
+                let rim = w >= 0.85 * c.radius_mm.min && w <= 1.35 * c.radius_mm.max;
+                if !(exact && in_range && rim) {
                     failures.push(format!(
-                        "{what}: cavity {i} {d:.2} mm deep, preset {:?}",
-                        c.depth_mm
+                        "{what}: cavity {i} {d:.2} mm deep (drawn {drawn:.2}, preset {:?}), \
+                         rim radius {w:.2} mm (preset {:?})",
+                        c.depth_mm, c.radius_mm
                     ));
                 }
             }

@@ -31,6 +31,17 @@
 //! then sees one solid and finds only its outer surface. As a last guard
 //! [`crate::shape::polygonize::keep_outer_component`] keeps the largest component of positive
 //! volume, which also drops small disconnected fragments.
+//!
+//! **Cavities carved in the field.** Metaballs of radius `R` cannot follow a bowl whose bottom
+//! bends tighter than `R`: summed over a stem cavity, they fill its bottom by about a third of a
+//! ball radius. [`carve`] therefore cuts each cavity's solid out of the field after the solid is
+//! made, as a signed-distance subtraction (Ricci 1973's constructive solids, blended by a
+//! polynomial smooth minimum, Quílez 2013): the carved surface is mesh-a's cavity profile (a
+//! surface of revolution about the end's axis, [`Carve`]) lifted by [`surface_offset`], turned
+//! into a field that crosses [`ISO_LEVEL`] there with the slope the balls have at the skin, and
+//! the field becomes the smooth minimum of the two. It acts only within the rim and fades out
+//! towards it, so the rim stays the balls' rounded one; it only removes solid, so the skin stays
+//! one closed surface; and it visits only the stored blocks in the cavity's bounding box.
 
 use glam::Vec3;
 
@@ -201,6 +212,152 @@ pub fn evaluate_solid(
     }
     fill_interior(&mut f, iso);
     Ok(f)
+}
+
+/// Samples of a [`Carve`] profile, from the axis (index 0) to the rim.
+pub const CARVE_SAMPLES: usize = 33;
+/// Fraction of the rim radius where a carve starts fading out (fully gone at the rim).
+pub const CARVE_FADE: f32 = 0.75;
+/// Blend width of the carve's smooth minimum, in field units (about a fifth of a ball radius
+/// in distance at the skin), which rounds the line where the carve meets the balls' surface.
+pub const CARVE_BLEND: f32 = 0.2;
+
+/// A cavity to cut out of the solid: the surface of revolution about `axis` through `bottom`
+/// whose height above `bottom` at distance `ρ` from the axis is `profile` (linear between
+/// [`CARVE_SAMPLES`] samples evenly spaced over `[0, radius]`). Everything above it, within
+/// `radius` of the axis, is removed (see the module notes); heights are mesh-a's, and [`carve`]
+/// lifts them by the skin's offset from mesh-a.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Carve {
+    /// The cavity's bottom on mesh-a (the end's pole), metres.
+    pub bottom: Vec3,
+    /// The end's outward axis (unit).
+    pub axis: Vec3,
+    /// Rim radius, metres: nothing farther from the axis is carved.
+    pub radius: f32,
+    /// Heights above `bottom` along `axis`, metres, [`CARVE_SAMPLES`] of them.
+    pub profile: Vec<f32>,
+}
+
+impl Carve {
+    /// `(height of the carved surface above the bottom, its slope dh/dρ)` at distance `rho`
+    /// from the axis, before the skin's offset.
+    fn surface_at(&self, rho: f32) -> (f32, f32) {
+        let n = self.profile.len();
+        let step = self.radius / (n - 1) as f32;
+        let x = (rho / step).max(0.0);
+        let i = (x as usize).min(n - 2);
+        let t = (x - i as f32).min(1.0);
+        let (a, b) = (self.profile[i], self.profile[i + 1]);
+        (a + (b - a) * t, (b - a) / step)
+    }
+
+    /// The corner range `(lo, hi)` (inclusive, in lattice units of `cell_size`) of the box
+    /// around everything this carve may change, `margin` metres wide on every side.
+    fn corner_box(&self, offset: f32, margin: f32, cell_size: f32) -> ([i32; 3], [i32; 3]) {
+        let top = self.profile.iter().copied().fold(0.0f32, f32::max) + offset + margin;
+        let (a, b) = (
+            self.bottom - self.axis * margin,
+            self.bottom + self.axis * top,
+        );
+        let reach = self.radius + margin;
+        let (mut lo, mut hi) = ([0i32; 3], [0i32; 3]);
+        for k in 0..3 {
+            let e = reach * (1.0 - self.axis[k] * self.axis[k]).max(0.0).sqrt();
+            lo[k] = ((a[k].min(b[k]) - e) / cell_size).floor() as i32;
+            hi[k] = ((a[k].max(b[k]) + e) / cell_size).ceil() as i32;
+        }
+        (lo, hi)
+    }
+}
+
+/// The field's slope (per metre) across the skin of a dense sheet of balls of radius `radius`:
+/// the derivative of `(1 − z²/R²)⁴` at the skin's distance `z = offset` from the sheet.
+fn skin_gradient(radius: f32, offset: f32) -> f32 {
+    let q = 1.0 - offset * offset / (radius * radius);
+    8.0 * offset / (radius * radius) * q * q * q
+}
+
+/// Polynomial smooth minimum of `a` and `b` with blend width `k` (Quílez 2013): `min(a, b)`
+/// once they differ by `k` or more, and C¹ across.
+fn smooth_min(a: f32, b: f32, k: f32) -> f32 {
+    let h = (0.5 + 0.5 * (b - a) / k).clamp(0.0, 1.0);
+    b + (a - b) * h - k * h * (1.0 - h)
+}
+
+/// Cuts `carves` out of the solid `field` of balls of radius `radius` whose skin sits `offset`
+/// outside mesh-a (the pipeline passes [`surface_offset`]), at iso level `iso`: within each
+/// carve's rim, the field becomes the smooth minimum of itself and a field that crosses `iso`
+/// on the carve's surface lifted by `offset`, with the balls' slope there, fading back to the
+/// balls' own field between [`CARVE_FADE`] of the rim radius and the rim. Only stored blocks
+/// in each carve's bounding box are visited; absent blocks are left as they are (outside
+/// ones are empty already, and the deep inside lies below every carve, which follows
+/// mesh-a's own cavity).
+pub fn carve(field: &mut SparseField, carves: &[Carve], radius: f32, offset: f32, iso: f32) {
+    let grad = skin_gradient(radius, offset).max(1e-6);
+    let h = field.cell_size;
+    let margin = CARVE_BLEND / grad + h;
+    let b = BLOCK as i32;
+    for c in carves {
+        if c.radius.is_nan() || c.radius <= 0.0 || c.profile.len() < 2 {
+            continue;
+        }
+        let (lo, hi) = c.corner_box(offset, margin, h);
+        let (blo, bhi) = (lo.map(|x| x.div_euclid(b)), hi.map(|x| x.div_euclid(b)));
+        for bz in blo[2]..=bhi[2] {
+            for by in blo[1]..=bhi[1] {
+                for bx in blo[0]..=bhi[0] {
+                    let Some(id) = field.block_at([bx, by, bz]) else {
+                        continue;
+                    };
+                    let base = id as usize * BLOCK_CORNERS;
+                    let origin = [bx * b, by * b, bz * b];
+                    carve_block(
+                        &mut field.values[base..base + BLOCK_CORNERS],
+                        origin,
+                        (lo, hi),
+                        c,
+                        (h, grad, offset, iso),
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// [`carve`] over the corners of one block (lattice origin `origin`) inside `range`.
+fn carve_block(
+    values: &mut [f32],
+    origin: [i32; 3],
+    range: ([i32; 3], [i32; 3]),
+    c: &Carve,
+    (h, grad, offset, iso): (f32, f32, f32, f32),
+) {
+    let b = BLOCK as i32;
+    let (lo, hi) = range;
+    let span = |k: usize| (lo[k].max(origin[k]), hi[k].min(origin[k] + b - 1));
+    let ((x0, x1), (y0, y1), (z0, z1)) = (span(0), span(1), span(2));
+    for z in z0..=z1 {
+        for y in y0..=y1 {
+            for x in x0..=x1 {
+                let p = Vec3::new(x as f32, y as f32, z as f32) * h - c.bottom;
+                let up = p.dot(c.axis);
+                let rho = (p - c.axis * up).length();
+                if rho >= c.radius {
+                    continue;
+                }
+                let (top, slope) = c.surface_at(rho);
+                // Signed distance below the carved surface, to first order.
+                let depth = (top + offset - up) / (1.0 + slope * slope).sqrt();
+                let k = ((z - origin[2]) * b * b + (y - origin[1]) * b + (x - origin[0])) as usize;
+                let v = values[k];
+                let carved = smooth_min(v, iso + grad * depth, CARVE_BLEND);
+                let f = ((rho / c.radius - CARVE_FADE) / (1.0 - CARVE_FADE)).clamp(0.0, 1.0);
+                let fade = f * f * (3.0 - 2.0 * f);
+                values[k] = carved + (v - carved) * fade;
+            }
+        }
+    }
 }
 
 /// Area-weighted outward vertex normals of mesh-a (unit; +Y where undefined).

@@ -71,6 +71,8 @@ pub struct SweepMesh {
     pub sweep: Vec<SweepCoord>,
     /// Triangles, counter-clockwise seen from outside the tube.
     pub triangles: Vec<[u32; 3]>,
+    /// The cavities of the body's end caps, which the field stage carves ([`field::carve`]).
+    pub carves: Vec<field::Carve>,
 }
 
 /// How mesh-b is smoothed.

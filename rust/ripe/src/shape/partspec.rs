@@ -6,8 +6,9 @@
 //! intervals they are natural variation, not scaled by deformity: every standard apple has a
 //! stalk of some length.
 //!
-//! * `cavity` — a smooth bowl pressed into the end cap of the skin (stem cavity, calyx basin,
-//!   stem scar, navel): part of the skin, which stays one closed surface.
+//! * `cavity` — a smooth bowl pressed into the end cap of mesh-a (stem cavity, calyx basin,
+//!   stem scar, navel) and carved back out of the metaball field where the balls fill its
+//!   bottom (`field::carve`): part of the skin, which stays one closed surface.
 //! * `stalk` — thin swept tubes (stalk, banana neck, pepper stalk, carrot crown stubs, banana
 //!   blossom tip): closed meshes of their own in the item, in the atlas's stalk region.
 //! * `calyx` — sepals lying on the skin around the end (tomato star, dried apple sepals, pepper

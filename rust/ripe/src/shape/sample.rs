@@ -74,7 +74,8 @@ pub enum SampledPart {
         /// Which end.
         end: usize,
         /// Depth from the rim's highest point to the bottom in mesh-a: the preset's depth plus
-        /// [`CAVITY_FILL`] metaball radii.
+        /// [`CAVITY_ROUNDING`] metaball radii (the field stage carves out what the metaballs
+        /// fill of the bowl, `field::carve`).
         depth: f32,
         /// Rim radius.
         radius: f32,
@@ -125,10 +126,13 @@ pub enum SampledPart {
     },
 }
 
-/// How much of a metaball radius the metaball stage fills of a bowl in mesh-a (measured on the
-/// shipped presets: 1.5 to 2.5 mm of 5.6 mm balls), added to a cavity's depth in mesh-a so the
-/// skin's cavity keeps the preset's depth.
-pub const CAVITY_FILL: f32 = 0.35;
+/// How much of a metaball radius the skin still loses of a cavity's depth once the field stage
+/// has carved the bowl back out of the metaballs (`field::carve`): the rim's crest is convex,
+/// so the skin sits a little closer to mesh-a there than the offset the carve restores at the
+/// bottom, and the smoothing lifts the bottom a little. Measured on the shipped presets at
+/// deformity 0: 0.6 to 0.9 mm of 5.6 mm balls (it was 0.35 radii, 2 mm, before the carve, when
+/// the balls filled the bowl's bottom). Added to a cavity's depth in mesh-a.
+pub const CAVITY_ROUNDING: f32 = 0.13;
 
 /// Uniform draws taken per part, whatever its kind (so parts never shift each other's numbers).
 const PART_DRAWS: usize = 10;
@@ -163,7 +167,8 @@ fn sample_parts(spec: &ShapeSpec, seed: u64, nominal: bool, size: f32) -> Vec<Sa
             match p {
                 PartSpec::Cavity(c) => SampledPart::Cavity {
                     end,
-                    depth: mm(&c.depth_mm, u[0]) * size + CAVITY_FILL * spec.mesh.metaball_radius,
+                    depth: mm(&c.depth_mm, u[0]) * size
+                        + CAVITY_ROUNDING * spec.mesh.metaball_radius,
                     radius: mm(&c.radius_mm, u[1]) * size,
                 },
                 PartSpec::Stalk(s) => SampledPart::Stalk {

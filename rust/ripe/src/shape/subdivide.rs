@@ -148,6 +148,7 @@ fn catmull_clark(mesh: &QuadMesh) -> Result<QuadMesh> {
         sweep: Vec::with_capacity(nv + edges.len() + faces.len()),
         quads: Vec::with_capacity(face_edges.len()),
         triangles: Vec::new(),
+        carves: Vec::new(),
     };
     for i in 0..nv {
         let n = valence[i] as f32;
@@ -327,6 +328,7 @@ pub fn subdivide(
         positions: src.positions.clone(),
         sweep: src.sweep.clone(),
         triangles: triangulate(src),
+        carves: mesh.carves.clone(),
     };
     split_long_edges(out, d, limits)
 }

@@ -95,7 +95,7 @@ pub fn build_surface(
         let weights = field::ball_weights(mesh_a, settings.metaball_radius);
         let normals = field::ball_normals(mesh_a);
         // The shell of balls and everything inside mesh-a, as one solid.
-        field::evaluate_solid(
+        let mut f = field::evaluate_solid(
             &mesh_a.positions,
             &weights,
             &normals,
@@ -103,7 +103,16 @@ pub fn build_surface(
             settings.cell_size,
             field::ISO_LEVEL,
             limits,
-        )
+        )?;
+        // The cavities cut back to mesh-a's bowls, which the balls fill.
+        field::carve(
+            &mut f,
+            &mesh_a.carves,
+            settings.metaball_radius,
+            field::surface_offset(settings),
+            field::ISO_LEVEL,
+        );
+        Ok::<_, Error>(f)
     })?;
     // Marching cubes, then the outer side of the shell.
     let mut b = timings.time("polygonize", || {

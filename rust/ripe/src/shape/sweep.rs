@@ -33,6 +33,7 @@
 use glam::{Vec2, Vec3};
 
 use super::SweepCoord;
+use super::field::{CARVE_SAMPLES, Carve};
 use super::sample::{SECTION_POINTS, SampledPart, Section, Skeleton, catmull_rom};
 use crate::{Error, Limits, Result};
 
@@ -47,6 +48,8 @@ pub struct QuadMesh {
     pub quads: Vec<[u32; 4]>,
     /// Triangles (the pole fans), counter-clockwise seen from outside.
     pub triangles: Vec<[u32; 3]>,
+    /// The body's cavities as field carves (their profiles as pressed into the caps).
+    pub carves: Vec<Carve>,
 }
 
 /// Points closer than this along a chain are merged (metres).
@@ -341,6 +344,50 @@ impl Tube {
             depth: 0.5 * (lo + hi),
             radius,
         }
+    }
+
+    /// The cavity pressed into cap `end` as a field carve, if the cap has one: the dented cap's
+    /// meridian as heights above its pole along the end's outward axis, against the distance
+    /// from the axis (the mean section radius times the cap's shrink, as the bowl itself is laid).
+    pub fn cavity_carve(&self, end: usize) -> Option<Carve> {
+        let dip = self.dips[end];
+        if dip.radius <= 0.0 {
+            return None;
+        }
+        let (bottom, axis) = self.end_pole(end);
+        let r0 = self.end_radius[end];
+        let base = self.cap_at(end, 1.0).0;
+        // The meridian from the pole outward as (distance from the axis, height).
+        const STEPS: usize = 256;
+        let meridian: Vec<(f32, f32)> = (0..=STEPS)
+            .rev()
+            .map(|i| {
+                let (lift, shrink) = self.cap_at(end, i as f32 / STEPS as f32);
+                (shrink * r0, lift - base)
+            })
+            .collect();
+        let mut j = 0;
+        let profile = (0..CARVE_SAMPLES)
+            .map(|k| {
+                let rho = dip.radius * k as f32 / (CARVE_SAMPLES - 1) as f32;
+                while j + 2 < meridian.len() && meridian[j + 1].0 < rho {
+                    j += 1;
+                }
+                let ((r0, h0), (r1, h1)) = (meridian[j], meridian[j + 1]);
+                let t = if r1 > r0 {
+                    ((rho - r0) / (r1 - r0)).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
+                h0 + (h1 - h0) * t
+            })
+            .collect();
+        Some(Carve {
+            bottom,
+            axis,
+            radius: dip.radius,
+            profile,
+        })
     }
 
     /// The pole of end `end` (0 start, 1 end: the cavity's bottom when it has one) and the
@@ -894,6 +941,24 @@ pub fn tubes(skel: &Skeleton) -> Result<Vec<Tube>> {
         .collect()
 }
 
+/// Whether a branch of the skeleton (a growth such as an orange's protruding navel) reaches
+/// into the cavity `c`: one of its nodes past the first lies within the rim's cylinder, above
+/// the bottom, by its own radius. Such a cavity is not carved, so the branch fills it as the
+/// metaballs merge them.
+fn branch_fills(skel: &Skeleton, c: &Carve) -> bool {
+    skel.branches
+        .iter()
+        .skip(1)
+        .flat_map(|b| b.iter().skip(1))
+        .any(|&n| {
+            let node = &skel.nodes[n];
+            let r = mean_radius(&node.section);
+            let d = node.position - c.bottom;
+            let up = d.dot(c.axis);
+            up > -r && (d - c.axis * up).length() < c.radius + r
+        })
+}
+
 /// Sweeps every chain of the skeleton at about `spacing` metres between rings and around them:
 /// mesh-a as closed quad tubes, one connected component per chain.
 pub fn sweep(skel: &Skeleton, spacing: f32, limits: &Limits) -> Result<QuadMesh> {
@@ -906,6 +971,11 @@ pub fn sweep(skel: &Skeleton, spacing: f32, limits: &Limits) -> Result<QuadMesh>
     let mut out = QuadMesh::default();
     for tube in tubes(skel)? {
         tube.tessellate(spacing, limits, &mut out)?;
+        out.carves.extend(
+            (0..2)
+                .filter_map(|end| tube.cavity_carve(end))
+                .filter(|c| !branch_fills(skel, c)),
+        );
     }
     if out.positions.iter().any(|p| !p.is_finite()) {
         return Err(Error::Geometry("sweep produced a non-finite vertex".into()));
