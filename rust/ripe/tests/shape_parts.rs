@@ -440,3 +440,84 @@ fn apple_and_pear_sepals_converge_over_the_eye() {
         }
     }
 }
+
+/// The field carve (`field::carve`) only removes solid, and only within its rim: on the solid
+/// field of a 40 mm ball, a bowl carved 6 mm into its top pole raises no corner's value, leaves every corner at or past the rim radius exactly as it was, and turns the
+/// solid corner on the axis 2.5 mm under the pole (inside mesh-a) into empty space.
+#[test]
+fn the_field_carve_only_removes_solid_within_its_rim() {
+    use ripe::stages::shape::field::{self, BLOCK, BLOCK_CORNERS, CARVE_SAMPLES, Carve};
+    use ripe::stages::shape::surface::synthetic::ellipsoid;
+    use ripe::stages::shape::{SmoothingMode, SurfaceSettings};
+    let settings = SurfaceSettings {
+        metaball_radius: 0.0056,
+        cell_size: 0.0025,
+        smoothing_iterations: 0,
+        smoothing: SmoothingMode::Taubin,
+    };
+    let ball = ellipsoid(Vec3::ZERO, Vec3::splat(0.04), 96, 48, 0);
+    let r = settings.metaball_radius;
+    let before = field::evaluate_solid(
+        &ball.positions,
+        &field::ball_weights(&ball, r),
+        &field::ball_normals(&ball),
+        r,
+        settings.cell_size,
+        field::ISO_LEVEL,
+        &Limits::default(),
+    )
+    .expect("field");
+    let (depth, rim) = (0.006f32, 0.012f32);
+    let carve = Carve {
+        bottom: Vec3::new(0.0, 0.04 - depth, 0.0),
+        axis: Vec3::Y,
+        radius: rim,
+        profile: (0..CARVE_SAMPLES)
+            .map(|k| {
+                let x = k as f32 / (CARVE_SAMPLES - 1) as f32;
+                depth * (1.0 - (1.0 - x * x) * (1.0 - x * x))
+            })
+            .collect(),
+    };
+    let mut after = before.clone();
+    field::carve(
+        &mut after,
+        std::slice::from_ref(&carve),
+        r,
+        field::surface_offset(&settings),
+        field::ISO_LEVEL,
+    );
+    assert_eq!(
+        after.blocks, before.blocks,
+        "the carve adds or drops no block"
+    );
+    for (id, b) in before.blocks.iter().enumerate() {
+        for local in 0..BLOCK_CORNERS {
+            let c = [
+                local % BLOCK,
+                (local / BLOCK) % BLOCK,
+                local / (BLOCK * BLOCK),
+            ];
+            let p = Vec3::new(
+                (b[0] * BLOCK as i32 + c[0] as i32) as f32,
+                (b[1] * BLOCK as i32 + c[1] as i32) as f32,
+                (b[2] * BLOCK as i32 + c[2] as i32) as f32,
+            ) * settings.cell_size;
+            let (v0, v1) = (
+                before.values[id * BLOCK_CORNERS + local],
+                after.values[id * BLOCK_CORNERS + local],
+            );
+            assert!(v1 <= v0 + 1e-6, "corner {p:?} raised from {v0} to {v1}");
+            if Vec3::new(p.x, 0.0, p.z).length() >= rim {
+                assert_eq!(v1, v0, "corner {p:?} past the rim changed");
+            }
+        }
+    }
+    let axis_corner = [0, 15, 0]; // 37.5 mm up: inside mesh-a, above the carved bottom
+    assert!(before.value(axis_corner) > field::ISO_LEVEL, "solid before");
+    assert!(
+        after.value(axis_corner) < field::ISO_LEVEL,
+        "carved: {}",
+        after.value(axis_corner)
+    );
+}
