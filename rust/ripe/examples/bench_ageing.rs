@@ -6,6 +6,27 @@
 //! texels), the blend of the changed region, a full bake of the run, a composite from the bake
 //! at a random t, and the peer: a naive full-texture blend of four RGBA8 layers. Then what a
 //! shelf of 200 items costs per frame in each mode. `--png DIR` writes the banana at a few days.
+//!
+//! Measured against issue 12's budget (within 1.5× of 2026-12-15: live step 0.53 ms, bake
+//! 41 ms, composite from the bake 1.06 ms at 512², banana) on 2026-12-24 at main 1265218 against
+//! 39c699c (the last commit of 2026-12-15), each built in its own target, alternated old, new ×
+//! 3 in one script at 512² (`RIPE_BENCH_SIZES=512`) on the 2-core machine, two series (load
+//! 5–6, then 4–5). On-CPU means per run, median of each series' 3 (39c699c reads the thread's
+//! CPU time from `/proc/thread-self/schedstat`, main through `cpu-time`):
+//!
+//! | 512² banana | 39c699c | 1265218 | ratio |
+//! |---|---|---|---|
+//! | live step | 3.27, 2.85 ms | 5.22, 3.99 ms | 1.60, 1.40 |
+//! | full bake | 153.8, 150.1 ms | 227.2, 223.7 ms | 1.48, 1.49 |
+//! | composite from bake | 2.39, 1.64 ms | 1.77, 1.97 ms | 0.74, 1.20 |
+//!
+//! At that load every figure is 3–6× the quiet machine's of 2026-12-15, so the ratios are the
+//! reading, and the bake stands at the budget's edge. Instructions (callgrind,
+//! `examples/profile_bake`, one bake of this banana at 512², `Bake::from_prepared` inclusive):
+//! 466.9 M at 39c699c, 538.8 M at 1265218 (1.15×; the whole process with the preparation
+//! 735.4 M → 844.5 M), so most of the bake's CPU ratio is time per instruction (memory), not
+//! work; 1265218's fronts with the old 4-texel exact start: 542.5 M, so the shorter start costs
+//! nothing. The live step's 1.40–1.60 is CPU time under load only; it was not profiled.
 
 #[path = "../tests/support/ageing_fixtures.rs"]
 mod fixtures;
