@@ -21,7 +21,9 @@ pub extern "C" fn ripe_astc_encoded_len(
 ) -> usize {
     guard_value(0, || {
         let fp = (block_width, block_height);
-        let n = width as usize * height as usize * 4;
+        let n = (width as usize)
+            .saturating_mul(height as usize)
+            .saturating_mul(4);
         if ripe::export::astc::check_args(n, width, height, fp).is_err() {
             return 0;
         }

@@ -258,6 +258,20 @@ namespace Ripe.Tests.Lifecycle
         }
     }
 
+    static class SkinPoints
+    {
+        // Bruises the item at the first of a few atlas points that lies on its skin and returns it:
+        // the atlas layout is per species (band and caps), so no fixed point is on every skin.
+        public static Vector2 Bruised(ProduceItem item, float radius)
+        {
+            foreach (float v in new[] { 0.6f, 0.5f, 0.4f, 0.3f, 0.7f, 0.2f })
+                foreach (float u in new[] { 0.4f, 0.3f, 0.5f, 0.2f, 0.6f })
+                    if (item.StartBruise(new Vector2(u, v), radius)) return new Vector2(u, v);
+            Assert.Fail("none of the atlas points lies on the skin");
+            return default(Vector2);
+        }
+    }
+
     [TestFixture]
     public class BakedAgeingThroughTheLifecycle
     {
@@ -384,9 +398,8 @@ namespace Ripe.Tests.Lifecycle
             AssertShown(item, size);
             AssertShown(s.Items[1], size);
             Assert.Greater(TileUpload.UploadedBytes, bytes, "updates were uploaded");
-            var uv = new Vector2(0.4f, 0.6f);
             double bruiseDay = item.Surface.ShownDay;
-            Assert.IsTrue(item.StartBruise(uv, Radius));
+            var uv = SkinPoints.Bruised(item, Radius);
             for (int f = 0; f < 3; f++) StandIn.Frame();
             AssertShown(item, size, bruiseDay, uv);
             clock.JumpToDay(bruiseDay + 0.1);
@@ -512,8 +525,7 @@ namespace Ripe.Tests.Lifecycle
             // A bruise, the clock paused so that the tiles show the bruise's own day.
             clock.Paused = true;
             double bruiseDay = clock.Day;
-            var uv = new Vector2(0.4f, 0.6f);
-            Assert.IsTrue(item.StartBruise(uv, Radius));
+            var uv = SkinPoints.Bruised(item, Radius);
             clock.Shelves.WaitIdle();
             StandIn.Frame();
             Assert.Greater(clock.Shelves.LastTiles, 0, "the bruise's tiles came with the next frame's collect");

@@ -174,6 +174,33 @@ namespace Ripe.Tests.Lifecycle
             return RipeLibrary.LiveHandles;
         }
 
+        // The ageing object a spawner's worker made is the one the item keeps (review finding:
+        // Build's Clear disposed the premade manager or bake, and the surface made, and sought, a
+        // new one on the main thread, so the workers' ageing work was thrown away).
+        [TestCase(AgeingMode.Live)]
+        [TestCase(AgeingMode.Baked)]
+        public void BuildKeepsTheAgeingObjectItIsHanded(AgeingMode mode)
+        {
+            Fixture.Player();
+            Clock(8f);
+            var go = new GameObject("item");
+            go.SetActive(false);
+            ProduceItem item = go.AddComponent<ProduceItem>();
+            item.Configure("granny_smith", 5, 0.2f, 8f, mode);
+            item.TextureSize = 16;
+            Preset preset = Preset.Builtin("granny_smith");
+            ProduceMesh[] lods = ProduceMesh.GenerateLods(preset, 5, 0.2f);
+            AgeingPreparation prep = RipeSession.Preparation(preset, 16);
+            IDisposable premade = mode == AgeingMode.Live ? (IDisposable)new AgeingManager(prep, 5) : AgeingBake.Create(prep, 5);
+            long made = RipeLibrary.HandlesMade;
+            item.Build(preset, lods, premade);
+            go.SetActive(true);
+            object kept = typeof(AgeingSurface).GetField(mode == AgeingMode.Live ? "_manager" : "_bake",
+                System.Reflection.BindingFlags.NonPublic | System.Reflection.BindingFlags.Instance).GetValue(item.Surface);
+            Assert.AreSame(premade, kept, "the surface holds the object it was handed");
+            Assert.AreEqual(made, RipeLibrary.HandlesMade, "Build made no native object of its own");
+        }
+
         [Test]
         public void ABuildThatThrowsBeforeTakingItsManagerLeavesNoNativeHandle()
         {

@@ -19,6 +19,11 @@ namespace Ripe
         }
 
         static long s_live;
+        static long s_adopted;
+
+        /// <summary>Native objects adopted by wrappers since the process started (never goes
+        /// down): a debug counter for tests that check work is not done twice.</summary>
+        internal static long AdoptedCount { get { return System.Threading.Interlocked.Read(ref s_adopted); } }
 
         /// <summary>Native objects held through wrappers at this moment, every type together: adopted
         /// and not yet released (by Dispose, or the critical finalizer). A debug counter: a test
@@ -30,7 +35,11 @@ namespace Ripe
         {
             if (!IsInvalid) throw new InvalidOperationException("the handle already owns native id " + Id);
             SetHandle(new IntPtr(unchecked((long)id)));
-            if (id != 0) System.Threading.Interlocked.Increment(ref s_live);
+            if (id != 0)
+            {
+                System.Threading.Interlocked.Increment(ref s_live);
+                System.Threading.Interlocked.Increment(ref s_adopted);
+            }
         }
 
         /// <summary>The native id.</summary>

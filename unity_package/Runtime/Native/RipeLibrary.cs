@@ -59,6 +59,11 @@ namespace Ripe
         /// leave nothing behind.</summary>
         public static long LiveHandles { get { return NativeHandle.LiveCount; } }
 
+        /// <summary>Native objects adopted by the package's wrappers since the process started
+        /// (only grows). A debug counter: a test reads it around a piece of work to count the
+        /// native objects it made (e.g. one ageing manager an item, not two).</summary>
+        public static long HandlesMade { get { return NativeHandle.AdoptedCount; } }
+
         /// <summary>The native library's ABI version.</summary>
         public static uint AbiVersion { get { return NativeMethods.ripe_abi_version(); } }
 

@@ -356,7 +356,15 @@ namespace Ripe
                     at += n;
                 }
                 Texture2D astc = NewTexture(size, size, TextureFormat.ASTC_6x6, true, "base", mips);
-                astc.LoadRawTextureData((System.IntPtr)o, blocks.Length);
+                try
+                {
+                    astc.LoadRawTextureData((System.IntPtr)o, blocks.Length);
+                }
+                catch
+                {
+                    DestroyTexture(ref astc);
+                    throw;
+                }
                 DestroyTexture(ref rgba);
                 rgba = astc;
             }

@@ -191,7 +191,7 @@ namespace Ripe
         // OnDestroy from Unity.
         internal void Build(Preset preset, IList<ProduceMesh> lods, System.IDisposable premadeAgeing, MeshFacts facts)
         {
-            _premade = premadeAgeing;
+            bool held = false;
             try
             {
                 if (preset == null) throw new System.ArgumentNullException("preset");
@@ -199,13 +199,19 @@ namespace Ripe
                 ProduceMesh lod0 = lods[0];
                 if (lod0.Seed != seed || lod0.Deformity != deformity)
                     throw new System.ArgumentException("the meshes were made with seed " + lod0.Seed + " and deformity " + lod0.Deformity + ", the item has " + seed + " and " + deformity, "lods");
+                // Clear first: it disposes whatever ageing object the item still holds, so the one
+                // handed in is taken only after it (else Clear would dispose it and the surface
+                // would make, and seek, a new one on the main thread).
                 Clear();
+                _premade = premadeAgeing;
+                held = true;
                 _preset = preset;
                 _ownsPreset = false;
                 BuildFrom(lods, facts);
             }
             catch
             {
+                if (!held && premadeAgeing != null) premadeAgeing.Dispose();
                 Clear(); // disposes _premade when the surface has not taken it yet
                 throw;
             }

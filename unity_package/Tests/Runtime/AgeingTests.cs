@@ -198,7 +198,17 @@ namespace Ripe.Tests
             using (var live = new AgeingManager(p, 12, Size))
             {
                 live.Seek(live.StartDay + 2 + 0.5 * live.TimeStep);
-                live.SeedParticles(AgeingManager.BruisePSystem, 0.3f, 0.6f, 0.012f);
+                // A point on the skin: the atlas layout is per species (band and caps), so the
+                // first of a few atlas points that lies in a chart is used.
+                bool seeded = false;
+                foreach (float v in new[] { 0.6f, 0.5f, 0.4f, 0.3f, 0.7f, 0.2f })
+                    foreach (float u in new[] { 0.3f, 0.4f, 0.5f, 0.2f, 0.6f })
+                    {
+                        if (seeded) break;
+                        try { live.SeedParticles(AgeingManager.BruisePSystem, u, v, 0.012f); seeded = true; }
+                        catch (RipeException e) { StringAssert.Contains("outside every chart", e.Message); }
+                    }
+                Assert.IsTrue(seeded, "one of the atlas points lies on the skin");
                 using (AgeingBake bake = AgeingBake.FromManager(live))
                 {
                     live.Seek(live.StartDay + 5 + 0.5 * live.TimeStep);

@@ -16,7 +16,8 @@
 //! covariance), ideal texel weights by projection, grid weights by the least-squares inverse of
 //! the decoder's bilinear weight infill (§23.19, precomputed per footprint and grid), quantised,
 //! then endpoints refitted by least squares to the decoded weights, twice. The error is measured
-//! with the decoder's own integer arithmetic ([`decode_rgba8`]), so the choice is exact.
+//! with the decoder's integer arithmetic (the same infill and interpolation [`decode_rgba8`]
+//! uses), so the choice between the fitted grids is by their exact decoded error.
 //!
 //! Multiple partitions, dual planes, trit and quint ranges and the other endpoint modes are not
 //! written: they would buy quality at a bit rate this encoder does not need to reach. The
@@ -522,9 +523,9 @@ fn fit(
         for w in gweights.iter_mut().take(grid.w * grid.h) {
             *w = levels - *w;
         }
-        for w in decoded_w.iter_mut().take(n) {
-            *w = 64 - *w;
-        }
+        // The infill's rounding is not symmetric ((1024 − s + 8) >> 4 ≠ 64 − ((s + 8) >> 4)
+        // when s ≡ 8 mod 16): decode the mirrored grid again so the error is the decoder's.
+        decoded_w = decoded_weights(grid, &gweights);
     }
     if channels == 3 {
         e0[3] = 255;
