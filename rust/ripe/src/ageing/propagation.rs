@@ -27,8 +27,8 @@
 //! a speed rising from 0.1 to 1 mm/day across 20 texels, 4 texels of exact start arrived up to
 //! 15.6 % early (mean −5 %, worst at 30–35° from the grid), 2 texels within 6.2 % (mean within
 //! ±2 %); lesion outlines on square texels lost most of their grid bias with it (Granny Smith's
-//! day-40 blotches 0.259 → 0.238 of their outline energy within 5° of the grid's directions,
-//! the tomato's day-16 lesions 0.274 → 0.262, against 0.222 for a random orientation). With a
+//! day-40 blotches 0.259 → 0.247 of their outline energy within 5° of the grid's directions,
+//! the tomato's day-16 lesions 0.274 → 0.263 as the test pools them, against 0.222 for a random orientation). With a
 //! constant speed the triangle updates from 2 texels on leave arrivals within 1.2 % of the
 //! Euclidean distance 20–90 texels out (4 texels: 0.8 %). A transition starts a front at every
 //! texel it hands over, each with its own exact start. `p` is the
