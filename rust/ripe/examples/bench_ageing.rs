@@ -26,7 +26,16 @@
 //! 466.9 M at 39c699c, 538.8 M at 1265218 (1.15×; the whole process with the preparation
 //! 735.4 M → 844.5 M), so most of the bake's CPU ratio is time per instruction (memory), not
 //! work; 1265218's fronts with the old 4-texel exact start: 542.5 M, so the shorter start costs
-//! nothing. The live step's 1.40–1.60 is CPU time under load only; it was not profiled.
+//! nothing.
+//!
+//! The live step by instructions (callgrind `--toggle-collect='*Manager::step*'`, the 200 steps
+//! of this run at 512², same binary arguments, main 3e00d8b against 39c699c): 7.41 M → 10.04 M
+//! a step (1.35×, inside the budget; the 1.40–1.60 by CPU is time per instruction under load).
+//! The simulation (`Group::run_phase`, `end_step`) 2.32 → 2.70 M (1.16×); the blend of the
+//! touched texels 5.09 → 7.34 M (1.44×) = 1.19× more texels touched (23.5 k → 27.9 k a step,
+//! the simulation's own output) × 1.21× instructions a texel (217 → 262: the smoothness channel
+//! and base relief of the blend, about 5, and the per-chart dirty bounds, the chart lookup and
+//! four min/max, about 9 at their own lines plus their indexing, roughly 20 in all).
 
 #[path = "../tests/support/ageing_fixtures.rs"]
 mod fixtures;
