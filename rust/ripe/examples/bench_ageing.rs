@@ -33,9 +33,9 @@
 //! a step (1.35×, inside the budget; the 1.40–1.60 by CPU is time per instruction under load).
 //! The simulation (`Group::run_phase`, `end_step`) 2.32 → 2.70 M (1.16×); the blend of the
 //! touched texels 5.09 → 7.34 M (1.44×) = 1.19× more texels touched (23.5 k → 27.9 k a step,
-//! the simulation's own output) × 1.21× instructions a texel (217 → 262: the smoothness channel
-//! and base relief of the blend, about 5, and the per-chart dirty bounds, the chart lookup and
-//! four min/max, about 9 at their own lines plus their indexing, roughly 20 in all).
+//! the simulation's own output) × 1.21× instructions a texel (217 → 262). Of the 45 more a
+//! texel, the per-chart dirty bounds take 11 (measured: one shared bound instead runs 9.73 M a
+//! step, so they cost 3 % of the step); the rest is the blend's smoothness channel and base relief.
 
 #[path = "../tests/support/ageing_fixtures.rs"]
 mod fixtures;
