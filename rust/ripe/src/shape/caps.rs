@@ -202,10 +202,11 @@ pub fn place_body_charts(mesh: &mut Mesh, layout: &Layout) {
 
 /// Tangents of the cap vertices from their cap UVs, accumulated on welded positions.
 fn cap_tangents(mesh: &mut Mesh, triangles: &[usize], in_cap: &[bool]) {
-    use std::collections::HashMap;
     // Keyed by position: the two caps lie at opposite ends and never share one, and only cap
-    // triangles are accumulated and only cap copies read.
-    let mut acc: HashMap<[u32; 3], (Vec3, Vec3)> = HashMap::new();
+    // triangles are accumulated and only cap copies read. Lookups only (never iterated), so the
+    // fixed hasher cannot change a result; it saves SipHash's ~2 M instructions an item.
+    let mut acc: super::fasthash::FastMap<[u32; 3], (Vec3, Vec3)> =
+        super::fasthash::map_with_capacity(triangles.len());
     let key = |mesh: &Mesh, i: usize| mesh.positions[i].map(f32::to_bits);
     for &t in triangles {
         let idx = [0, 1, 2].map(|k| mesh.indices[3 * t + k] as usize);
