@@ -772,7 +772,17 @@ static void test_ageing(RipePreset preset) {
         EXPECT(ripe_shelf_set_day_offset(sh, 0, 0.0f), RIPE_STATUS_OK);
         EXPECT(ripe_shelf_advance(sh, bi.start_days + 1.0f), RIPE_STATUS_OK);
         EXPECT(ripe_shelf_advance(sh, NAN), RIPE_STATUS_INVALID_ARGUMENT);
-        EXPECT(ripe_shelf_seed(sh, 0, "bruise", 6, 0.5f, 0.3f, 0.01f), RIPE_STATUS_OK);
+        /* A point on the skin: the atlas layout is per species (band and caps), so the first of
+         * a few atlas points that lies in a chart is bruised; the others are refused by name. */
+        int seeded = 0;
+        static const float su[] = {0.5f, 0.4f, 0.3f, 0.6f}, sv[] = {0.3f, 0.5f, 0.6f, 0.4f, 0.7f};
+        for (int j = 0; j < 5 && !seeded; j++)
+            for (int i = 0; i < 4 && !seeded; i++) {
+                RipeStatus st = ripe_shelf_seed(sh, 0, "bruise", 6, su[i], sv[j], 0.01f);
+                if (st == RIPE_STATUS_OK) seeded = 1;
+                else CHECK(st == RIPE_STATUS_INVALID_ARGUMENT && last_error_contains("outside every chart"));
+            }
+        CHECK(seeded);
         EXPECT(ripe_shelf_seed(sh, 0, "nope", 4, 0.5f, 0.3f, 0.01f), RIPE_STATUS_UNKNOWN_NAME);
         EXPECT(ripe_shelf_seed(sh, 7, "bruise", 6, 0.5f, 0.3f, 0.01f), RIPE_STATUS_INVALID_ARGUMENT);
         EXPECT(ripe_shelf_seed(sh, 0, NULL, 6, 0.5f, 0.3f, 0.01f), RIPE_STATUS_NULL_POINTER);
