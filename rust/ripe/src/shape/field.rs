@@ -515,6 +515,7 @@ fn evaluate_impl(
     };
     let inv_r2 = 1.0 / (radius * radius);
     let (mut fx, mut fy, mut fz) = (Vec::new(), Vec::new(), Vec::new());
+    let mut dxn: Vec<f32> = Vec::new();
     let axis_terms = |out: &mut Vec<f32>, lo: i64, hi: i64, c: f32| {
         out.clear();
         out.extend((lo..=hi).map(|i| {
@@ -530,6 +531,11 @@ fn evaluate_impl(
         axis_terms(&mut fx, lo[0], hi[0], c.x);
         axis_terms(&mut fy, lo[1], hi[1], c.y);
         axis_terms(&mut fz, lo[2], hi[2], c.z);
+        if let Some(n) = normal {
+            // The x offsets along the normal, `dx · n.x`, once a ball.
+            dxn.clear();
+            dxn.extend((lo[0]..=hi[0]).map(|i| (i as f32 * cell_size - c.x) * n.x));
+        }
         for bz in bdiv(lo[2])..=bdiv(hi[2]) {
             let (z0, z1) = (lo[2].max(bz * b), hi[2].min(bz * b + b - 1));
             for by in bdiv(lo[1])..=bdiv(hi[1]) {
@@ -551,21 +557,28 @@ fn evaluate_impl(
                             let base = id * BLOCK_CORNERS
                                 + BLOCK * ((y - by * b) as usize + BLOCK * (z - bz * b) as usize)
                                 + (x0 - bx * b) as usize;
-                            let row = &mut values[base..base + xs.len()];
-                            for (v, &tx) in row.iter_mut().zip(xs) {
-                                let t = (1.0 - tyz - tx).max(0.0);
-                                *v += w * t * t * t;
-                            }
-                            if let Some(n) = normal {
-                                // Side sum: the kernel times the offset along the normal.
-                                let dyz = (y as f32 * cell_size - c.y) * n.y
-                                    + (z as f32 * cell_size - c.z) * n.z;
-                                let srow = &mut side[base..base + xs.len()];
-                                for (k, (sv, &tx)) in srow.iter_mut().zip(xs).enumerate() {
+                            let len = xs.len();
+                            let row = &mut values[base..base + len];
+                            let Some(n) = normal else {
+                                for (v, &tx) in row.iter_mut().zip(xs) {
                                     let t = (1.0 - tyz - tx).max(0.0);
-                                    let dx = (x0 + k as i64) as f32 * cell_size - c.x;
-                                    *sv += w * t * t * t * (dx * n.x + dyz);
+                                    *v += w * t * t * t;
                                 }
+                                continue;
+                            };
+                            // With the side sum (the kernel times the offset along the
+                            // normal) in the same pass, over equal-length slices so that the
+                            // loop has no bounds check and vectorises.
+                            let dyz = (y as f32 * cell_size - c.y) * n.y
+                                + (z as f32 * cell_size - c.z) * n.z;
+                            let srow = &mut side[base..base + len];
+                            let dxs = &dxn[(x0 - lo[0]) as usize..][..len];
+                            let terms = xs.iter().zip(dxs);
+                            for ((v, sv), (&tx, &dx)) in row.iter_mut().zip(srow).zip(terms) {
+                                let t = (1.0 - tyz - tx).max(0.0);
+                                let k = w * t * t * t;
+                                *v += k;
+                                *sv += k * (dx + dyz);
                             }
                         }
                     }
