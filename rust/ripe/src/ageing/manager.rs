@@ -352,6 +352,9 @@ pub struct Manager {
     /// Every texel was rewritten since the last take (one whole-texture rectangle).
     dirty_all: bool,
     touched: Vec<u32>,
+    /// One bit a texel, set for the texels of `touched` while they are blended, clear between
+    /// steps: the blend visits each touched texel once, in texel order (see `composite_touched`).
+    touched_bits: Vec<u64>,
 }
 
 impl Manager {
@@ -424,6 +427,7 @@ impl Manager {
             dirty: vec![NO_DIRTY; prep.grid.charts.len() + 1],
             dirty_all: false,
             touched: Vec::new(),
+            touched_bits: Vec::new(),
         })
     }
 
@@ -587,6 +591,7 @@ impl Manager {
             + self.height.capacity() * size_of::<u16>()
             + self.defect.capacity()
             + self.touched.capacity() * size_of::<u32>()
+            + self.touched_bits.capacity() * size_of::<u64>()
             + self.dirty.capacity() * size_of::<[u32; 4]>()
     }
 
@@ -798,12 +803,31 @@ impl Manager {
         }
         Ok(())
     }
+    /// Blends the texels of `touched` at `t` and widens their charts' dirty bounds.
+    ///
+    /// The list comes from the p-systems' maturing bands in arrival order: texels of fronts all
+    /// over the atlas, and a texel in several p-systems' bands more than once. Blending in that
+    /// order reads every layer's maps at scattered addresses; so the texels are first marked in
+    /// a bitmap and then blended in texel order, each once. The blend of a texel depends only on
+    /// the state at `t`, so the bytes are those of the list's order.
     fn composite_touched(&mut self, t: f32) {
         if self.touched.is_empty() {
             return;
         }
         let touched = std::mem::take(&mut self.touched);
         let s = self.prep.grid.size;
+        let words = self.prep.grid.len().div_ceil(64);
+        if self.touched_bits.len() != words {
+            self.touched_bits = vec![0; words];
+        }
+        let bits = &mut self.touched_bits;
+        let (mut lo, mut hi) = (usize::MAX, 0);
+        for &i in &touched {
+            let w = i as usize / 64;
+            bits[w] |= 1 << (i % 64);
+            lo = lo.min(w);
+            hi = hi.max(w);
+        }
         // Each touched texel widens its chart's bounds (the last entry: outside every chart).
         let outside = self.dirty.len() - 1;
         let bounds = &mut self.dirty;
@@ -811,18 +835,22 @@ impl Manager {
             let layers = all_layers(&self.prep, &self.sched, self.session.as_ref());
             let base = &self.prep.base;
             let chart = &self.prep.grid.chart;
-            for &i in &touched {
-                let i = i as usize;
-                let (h, d) =
-                    composite::texel(base, &layers, i, t, &mut self.albedo[i * 4..i * 4 + 4]);
-                self.height[i] = h;
-                self.defect[i] = d;
-                let (x, y) = (i as u32 % s, i as u32 / s);
-                let b = &mut bounds[usize::from(chart[i]).min(outside)];
-                b[0] = b[0].min(x);
-                b[1] = b[1].min(y);
-                b[2] = b[2].max(x);
-                b[3] = b[3].max(y);
+            for (w, slot) in bits.iter_mut().enumerate().take(hi + 1).skip(lo) {
+                let mut word = std::mem::take(slot);
+                while word != 0 {
+                    let i = w * 64 + word.trailing_zeros() as usize;
+                    word &= word - 1;
+                    let (h, d) =
+                        composite::texel(base, &layers, i, t, &mut self.albedo[i * 4..i * 4 + 4]);
+                    self.height[i] = h;
+                    self.defect[i] = d;
+                    let (x, y) = (i as u32 % s, i as u32 / s);
+                    let b = &mut bounds[usize::from(chart[i]).min(outside)];
+                    b[0] = b[0].min(x);
+                    b[1] = b[1].min(y);
+                    b[2] = b[2].max(x);
+                    b[3] = b[3].max(y);
+                }
             }
         }
         let mut touched = touched;
