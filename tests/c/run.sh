@@ -82,7 +82,17 @@ fi
 passed=$((passed + 1))
 
 # The same program under AddressSanitizer and UBSan (the C side instrumented; Rust writes into
-# C buffers through memcpy, which ASan checks), then under Valgrind (both sides).
+# C buffers through memcpy, which ASan checks) and under Valgrind (both sides: ASan sees none of
+# the Rust side's own reads, so neither run covers the other). Both run at once on two cores: the
+# Valgrind run (about 14 s of CPU, 20× the plain run) starts first, in the background.
+have_valgrind=0
+if require_apt valgrind valgrind; then
+  have_valgrind=1
+  log="$build/test_ripe.out"
+  valgrind --quiet --leak-check=full --show-possibly-lost=no --errors-for-leak-kinds=definite,indirect \
+    --error-exitcode=99 "$build/test_ripe" tests/c/aged_fruit.json >"$log" &
+  valgrind_pid=$!
+fi
 asan_run() {
   gcc -std=c99 -Wall -Wextra -Werror -g -fsanitize=address,undefined -fno-omit-frame-pointer \
     -Ibindings -DRIPE_EXPECTED_VERSION="\"$version\"" tests/c/test_ripe.c -o "$build/test_ripe_asan" \
@@ -93,13 +103,11 @@ asan_run() {
 }
 step "test_ripe under ASan and UBSan" asan_run
 
-if ! require_apt valgrind valgrind; then
+if [ "$have_valgrind" -eq 0 ]; then
   failed=$((failed + 1))
   finish
 fi
-log="$build/test_ripe.out"
-valgrind --quiet --leak-check=full --show-possibly-lost=no --errors-for-leak-kinds=definite,indirect \
-  --error-exitcode=99 "$build/test_ripe" tests/c/aged_fruit.json >"$log"
+wait "$valgrind_pid"
 rc=$?
 cat "$log"
 line=$(grep -E '^[0-9]+ passed, [0-9]+ failed$' "$log" | tail -n 1)
