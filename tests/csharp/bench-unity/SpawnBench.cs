@@ -5,7 +5,8 @@
 //      threads while the main thread builds the Unity objects and uploads the first textures),
 //      with where the time went (ShelfSpawner.LastSpawnTimes);
 //   2. the same shelf spawned from a layout's bake (baked mesh and maps: no native call);
-//   3. live ageing frames: bytes sent to the GPU per frame by the tile upload (TileUpload).
+//   3. live ageing frames: bytes sent to the GPU per frame by the tile upload (TileUpload);
+//   and a baked spawn's ASTC bases encoded on the main thread against on the workers.
 //
 //   mono RipeSpawnBench.exe [items=200] [size=256] [frames=180] [runs=3]
 //
@@ -156,6 +157,44 @@ static class SpawnBench
         Console.WriteLine("spawn bench: generated, per item (thread clocks, medians): workers ({0} threads) meshes {1:F1} ms, ageing (manager made and sought to day {2}) {3:F1} ms, rest pose, bounds and volume {4:F2} ms; main thread Unity objects, textures and first upload {5:F2} ms, waiting for the workers {6:F2} ms",
             phases[0].Workers, per(t => t.WorkerMeshes), StartDay, per(t => t.WorkerAgeing), per(t => t.WorkerFacts), per(t => t.MainBuild), per(t => t.MainWait));
 
+        // 1c. Baked bases as ASTC 6 × 6 (a device that samples ASTC but not BC: DXT5 made
+        //     unsupported): encoded on the main thread as each item is built (the path before,
+        //     ShelfSpawner.s_AstcOnMainThread) against on the spawn's workers, alternated, a
+        //     sample of the shelf in baked mode; the main thread's build time per item
+        //     (LastSpawnTimes.MainBuild) and the workers' encoding (WorkerBaseAstc).
+        {
+            FieldInfo onMain = typeof(ShelfSpawner).GetField("s_AstcOnMainThread", BindingFlags.Static | BindingFlags.NonPublic);
+            int sample = Math.Min(columns * rows, 16), sampleColumns = Math.Min(columns, sample);
+            StandIn.UnsupportedFormats.Add(TextureFormat.DXT5);
+            var mainMs = new Dictionary<bool, List<double>> { { true, new List<double>() }, { false, new List<double>() } };
+            var workerMs = new Dictionary<bool, List<double>> { { true, new List<double>() }, { false, new List<double>() } };
+            var wallS = new Dictionary<bool, List<double>> { { true, new List<double>() }, { false, new List<double>() } };
+            var mainCpuMs = new Dictionary<bool, List<double>> { { true, new List<double>() }, { false, new List<double>() } };
+            for (int r = -1; r < runs; r++) // run -1: both paths once, not counted (JIT, first native calls)
+                foreach (bool main in new[] { true, false })
+                {
+                    onMain.SetValue(null, main);
+                    ShelfSpawner b = Spawner(sampleColumns, (sample + sampleColumns - 1) / sampleColumns, AgeingMode.Baked, size, id, null);
+                    var sw = Stopwatch.StartNew();
+                    double cpu0 = ThreadCpu();
+                    b.Spawn();
+                    double mainCpu = ThreadCpu() - cpu0;
+                    wallS[main].Add(sw.Elapsed.TotalSeconds);
+                    SpawnTimes t = b.LastSpawnTimes;
+                    if (b.Items[0].Surface.Albedo.format != TextureFormat.ASTC_6x6) { Console.WriteLine("spawn bench: the ASTC spawn's base is {0}", b.Items[0].Surface.Albedo.format); return 1; }
+                    UnityEngine.Object.Destroy(b.gameObject);
+                    StandIn.FlushDestroyed();
+                    if (r < 0) continue;
+                    mainMs[main].Add(1e3 * t.MainBuild / Math.Max(1, t.Generated));
+                    mainCpuMs[main].Add(1e3 * mainCpu / Math.Max(1, t.Generated));
+                    workerMs[main].Add(1e3 * t.WorkerBaseAstc / Math.Max(1, t.Generated));
+                }
+            onMain.SetValue(null, false);
+            StandIn.UnsupportedFormats.Remove(TextureFormat.DXT5);
+            Console.WriteLine("spawn bench: baked bases as ASTC 6x6 at {0}² with mips ({1} items, {2} runs, alternated), per item, encoding on the main thread -> on the workers: main thread building (LastSpawnTimes.MainBuild, wall) median {3:F2} -> {4:F2} ms, main thread CPU during Spawn {5:F2} -> {6:F2} ms; the workers' encoding {7:F2} ms (wall); spawn wall {8:F3} -> {9:F3} s; load average {10}",
+                size, sample, runs, Median(mainMs[true]), Median(mainMs[false]), Median(mainCpuMs[true]), Median(mainCpuMs[false]), Median(workerMs[false]), Median(wallS[true]), Median(wallS[false]), LoadAverage());
+        }
+
         // What a live item's mip chain adds to its first upload: TileUpload.UploadAll with every
         // level minus UploadAll of level 0 only (main-thread CPU: the box filter and the writes of
         // every level into the readable textures; textures made outside the timer; the stand-in's
@@ -294,6 +333,17 @@ static class SpawnBench
     }
 
     static double Cpu() { return Process.GetCurrentProcess().TotalProcessorTime.TotalSeconds; }
+
+    // This thread's CPU time in seconds (Linux clock_gettime(CLOCK_THREAD_CPUTIME_ID)): what the
+    // thread ran, whatever the machine's load; a thread waiting on a lock or a core adds nothing.
+    [System.Runtime.InteropServices.DllImport("libc", EntryPoint = "clock_gettime")]
+    static extern int ClockGetTime(int clock, out TimeSpec ts);
+    struct TimeSpec { public long Sec; public long Nsec; }
+    static double ThreadCpu()
+    {
+        TimeSpec ts;
+        return ClockGetTime(3 /* CLOCK_THREAD_CPUTIME_ID */, out ts) == 0 ? ts.Sec + 1e-9 * ts.Nsec : double.NaN;
+    }
 
     static string LoadAverage()
     {

@@ -331,6 +331,54 @@ namespace Ripe.Tests.Lifecycle
             Assert.AreEqual((11 * 11 + 6 * 6 + 3 * 3 + 2 * 2 + 1 + 1 + 1) * 16, bytes, "16 bytes a 6 × 6 block, partial blocks whole");
             Assert.AreEqual(0, StandIn.Logs.FindAll(l => l.Key == "Error").Count, "no error logged");
         }
+
+        // Where the device samples ASTC but not BC, a spawn's workers encode the baked bases and
+        // the main thread only loads the blocks: the same bytes on the GPU as the main thread's
+        // own encoding (the path before, ShelfSpawner.s_AstcOnMainThread, and that of an item
+        // built alone), and no level encoded on the main thread (21 before: 3 items × 7 levels).
+        [Test]
+        public void ASpawnEncodesItsAstcBasesOnTheWorkersWithTheMainThreadsBytes()
+        {
+            const int size = 64, items = 3;
+            FieldInfo onMain = typeof(ShelfSpawner).GetField("s_AstcOnMainThread", BindingFlags.Static | BindingFlags.NonPublic);
+            Assert.IsNotNull(onMain, "ShelfSpawner.s_AstcOnMainThread");
+            var gpu = new Dictionary<bool, List<byte[]>>();
+            var encodedHere = new Dictionary<bool, long>();
+            try
+            {
+                foreach (bool main in new[] { true, false })
+                {
+                    Fixture.Player();
+                    StandIn.UnsupportedFormats.Add(TextureFormat.DXT5);
+                    onMain.SetValue(null, main);
+                    long before = AstcEncoder.LevelsEncodedOnThisThread;
+                    ShelfSpawner s = Fixture.Spawner(items, 1, AgeingMode.Baked, size);
+                    StandIn.Frame();
+                    encodedHere[main] = AstcEncoder.LevelsEncodedOnThisThread - before;
+                    Assert.AreEqual(items, s.Items.Count);
+                    var levels = new List<byte[]>();
+                    foreach (ProduceItem item in s.Items)
+                    {
+                        Texture2D t = item.Surface.Albedo;
+                        Assert.AreEqual(TextureFormat.ASTC_6x6, t.format);
+                        Assert.AreEqual(7, t.mipmapCount);
+                        Assert.IsFalse(t.isReadable, "the CPU copy is freed");
+                        for (int k = 0; k < t.mipmapCount; k++) levels.Add(StandIn.GpuPixels(t, k));
+                    }
+                    gpu[main] = levels;
+                    SpawnTimes times = s.LastSpawnTimes;
+                    Console.WriteLine("ASTC bases encoded {0}: main thread building {1:F2} ms an item, workers encoding {2:F2} ms an item, levels encoded on the main thread {3}",
+                        main ? "on the main thread" : "on the workers", 1e3 * times.MainBuild / items, 1e3 * times.WorkerBaseAstc / items, encodedHere[main]);
+                    Assert.AreEqual(0, StandIn.Logs.FindAll(l => l.Key == "Error").Count, "no error logged");
+                }
+            }
+            finally { onMain.SetValue(null, false); }
+            Assert.AreEqual(items * 7, encodedHere[true], "the main-thread path encodes every level of every base there");
+            Assert.AreEqual(0, encodedHere[false], "with the workers encoding, the main thread encodes nothing");
+            Assert.AreEqual(gpu[true].Count, gpu[false].Count);
+            for (int i = 0; i < gpu[true].Count; i++)
+                CollectionAssert.AreEqual(gpu[true][i], gpu[false][i], "item " + i / 7 + " level " + i % 7 + ": the workers' blocks equal the main thread's");
+        }
     }
 
     [TestFixture]

@@ -16,6 +16,12 @@ namespace Ripe
         /// <summary>Texels a block side (6 × 6 blocks).</summary>
         public const int BlockSize = 6;
 
+        [ThreadStatic] static long t_Levels;
+
+        /// <summary>Levels this thread has asked the encoder for (diagnostics: the tests check
+        /// which thread of a spawn encodes).</summary>
+        public static long LevelsEncodedOnThisThread { get { return t_Levels; } }
+
         /// <summary>Bytes the ASTC 6 × 6 blocks of a <paramref name="width"/> ×
         /// <paramref name="height"/> level take (16 a block, partial edge blocks included).</summary>
         public static int EncodedLength(int width, int height)
@@ -50,8 +56,51 @@ namespace Ripe
             if (pixelsLength < 0) throw new ArgumentOutOfRangeException("pixelsLength");
             if (capacity < 0) throw new ArgumentOutOfRangeException("capacity");
             RipeLibrary.EnsureReady();
+            t_Levels++;
             NativeCall.Check(NativeMethods.ripe_astc_encode_rgba8(pixels, NativeCall.Size(pixelsLength), (uint)Math.Max(0, width), (uint)Math.Max(0, height),
                 BlockSize, BlockSize, destination, NativeCall.Size(capacity)));
+        }
+
+        /// <summary>Encodes a square RGBA8 base texture's whole mip chain from its level 0
+        /// (<paramref name="size"/>² texels, 4 bytes each, in <paramref name="level0"/>): levels 1 ..
+        /// <paramref name="levels"/> − 1 made by <see cref="MipFilter"/>'s box filter (the colour
+        /// averaged in linear light), as the Unity layer writes a baked base's levels; then every
+        /// level's blocks, in the order Texture2D.LoadRawTextureData expects them
+        /// (<see cref="ChainLength"/> bytes). Allocates its own buffers: any thread, at once.
+        /// A spawn's worker threads run it so that the main thread only loads the blocks.</summary>
+        public static byte[] EncodeChain(byte[] level0, int size, int levels)
+        {
+            if (level0 == null) throw new ArgumentNullException("level0");
+            if (levels < 1 || levels > MipFilter.LevelCount(size))
+                throw new ArgumentOutOfRangeException("levels", levels, "1, or up to " + MipFilter.LevelCount(size) + " for a " + size + "² texture");
+            if (level0.Length != 4L * size * size) throw new ArgumentException(level0.Length + " bytes for a " + size + "² RGBA8 level", "level0");
+            var blocks = new byte[ChainLength(size, levels)];
+            int at = 0;
+            ushort[] filtered = null; // level k's filter values (16-bit linear colour, alpha × 257)
+            byte[] rgba = level0;
+            fixed (byte* o = blocks)
+            {
+                for (int k = 0; k < levels; k++)
+                {
+                    int s = Math.Max(1, size >> k);
+                    if (k > 0)
+                    {
+                        var next = new ushort[4 * s * s];
+                        if (k == 1)
+                        {
+                            fixed (byte* p0 = level0) MipFilter.HalfAlbedo(p0, level0.Length, size, next);
+                        }
+                        else MipFilter.Half(filtered, 2 * s, 2 * s, 4, next);
+                        filtered = next;
+                        rgba = new byte[4 * s * s];
+                        fixed (byte* d = rgba) MipFilter.EncodeAlbedo(filtered, s, 0, 0, s, s, d, rgba.Length, s);
+                    }
+                    int n = EncodedLength(s, s);
+                    fixed (byte* p = rgba) Encode(p, rgba.Length, s, s, o + at, n);
+                    at += n;
+                }
+            }
+            return blocks;
         }
 
         /// <summary>As <see cref="Encode(byte*, int, int, int, byte*, int)"/> for managed arrays;

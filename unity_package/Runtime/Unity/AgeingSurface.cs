@@ -90,11 +90,20 @@ namespace Ripe
         /// in baked mode, of this seed and size; the surface takes ownership. Null: made here.</summary>
         public void Initialise(Preset preset, ulong seed, int size, float startDay, AgeingMode mode, Renderer[] renderers, System.IDisposable premade)
         {
+            // A spawn's bake may come with its base's ASTC blocks, encoded on the worker that made
+            // it (BakeWithAstcBase): the surface takes the bake and only loads the blocks.
+            byte[] astcBase = null;
+            var withBase = premade as BakeWithAstcBase;
+            if (withBase != null)
+            {
+                astcBase = withBase.AstcBase;
+                premade = withBase.TakeBake();
+            }
             // The surface owns premade on every path: one this mode cannot use (a bake handed to a
             // live surface) is disposed, and a failure releases whatever was set up.
             try
             {
-                InitialiseOwned(preset, seed, size, startDay, mode, renderers, premade);
+                InitialiseOwned(preset, seed, size, startDay, mode, renderers, premade, astcBase);
             }
             catch
             {
@@ -105,7 +114,7 @@ namespace Ripe
             if (premade != null && !ReferenceEquals(premade, _manager) && !ReferenceEquals(premade, _bake)) premade.Dispose();
         }
 
-        unsafe void InitialiseOwned(Preset preset, ulong seed, int size, float startDay, AgeingMode mode, Renderer[] renderers, System.IDisposable premade)
+        unsafe void InitialiseOwned(Preset preset, ulong seed, int size, float startDay, AgeingMode mode, Renderer[] renderers, System.IDisposable premade, byte[] astcBase)
         {
             Release();
             _mode = mode;
@@ -122,17 +131,26 @@ namespace Ripe
                 // At a power-of-two size it has its whole mip chain, made as the live chains are
                 // (TileUpload.WriteStaticLevels: the colour averaged in linear light), trilinear.
                 bool mips = MipFilter.LevelCount(size) > 1;
-                _albedo = NewTexture(size, size, TextureFormat.RGBA32, true, "base", mips);
-                NativeArray<byte> basePixels = _albedo.GetPixelData<byte>(0);
-                _bake.CopyBase((byte*)basePixels.GetUnsafePtr(), basePixels.Length);
-                if (mips) TileUpload.WriteStaticLevels(_albedo, null, null);
                 // The base never changes in baked mode: BC-compressed where the device samples BC
                 // (desktop; a quarter of the memory; every mip level); else ASTC 6 × 6 by the
                 // native encoder where the device samples ASTC (Android, iOS: 3.56 bits a texel,
-                // every level; Unity's runtime Compress has no ASTC); and the CPU copies of every
-                // baked map freed.
-                if (size % 4 == 0 && SystemInfo.SupportsTextureFormat(TextureFormat.DXT5)) _albedo.Compress(true);
-                else if (SystemInfo.SupportsTextureFormat(TextureFormat.ASTC_6x6)) ReplaceWithAstc(ref _albedo, size, mips);
+                // every level; Unity's runtime Compress has no ASTC), its blocks encoded on a
+                // spawn's worker when they come with the bake; and the CPU copies of every baked
+                // map freed.
+                if (astcBase != null && BaseIsRuntimeAstc(size))
+                {
+                    _albedo = NewTexture(size, size, TextureFormat.ASTC_6x6, true, "base", mips);
+                    LoadBlocks(_albedo, astcBase, size);
+                }
+                else
+                {
+                    _albedo = NewTexture(size, size, TextureFormat.RGBA32, true, "base", mips);
+                    NativeArray<byte> basePixels = _albedo.GetPixelData<byte>(0);
+                    _bake.CopyBase((byte*)basePixels.GetUnsafePtr(), basePixels.Length);
+                    if (mips) TileUpload.WriteStaticLevels(_albedo, null, null);
+                    if (size % 4 == 0 && SystemInfo.SupportsTextureFormat(TextureFormat.DXT5)) _albedo.Compress(true);
+                    else if (SystemInfo.SupportsTextureFormat(TextureFormat.ASTC_6x6)) ReplaceWithAstc(ref _albedo, size, mips);
+                }
                 _albedo.Apply(false, true);
                 _arrival = NewTexture(size, size, TextureFormat.RGBAHalf, true, "arrival days");
                 NativeArray<ushort> arrival = _arrival.GetPixelData<ushort>(0);
@@ -336,9 +354,39 @@ namespace Ripe
             return new Vector4(d[0], d[1], d[2], d[3]);
         }
 
+        /// <summary>Whether a baked base of <paramref name="size"/>² becomes ASTC 6 × 6 by the
+        /// native encoder on this device: no BC (DXT5) for it, ASTC 6 × 6 sampled. Main thread
+        /// (SystemInfo); a spawner asks before its workers encode.</summary>
+        internal static bool BaseIsRuntimeAstc(int size)
+        {
+            return !(size % 4 == 0 && SystemInfo.SupportsTextureFormat(TextureFormat.DXT5)) && SystemInfo.SupportsTextureFormat(TextureFormat.ASTC_6x6);
+        }
+
+        /// <summary>The ASTC 6 × 6 blocks of <paramref name="bake"/>'s base with its whole mip
+        /// chain at <paramref name="size"/>² (<see cref="AstcEncoder.EncodeChain"/>: the levels
+        /// filtered as <see cref="TileUpload.WriteStaticLevels"/> filters them): the same bytes
+        /// <see cref="ReplaceWithAstc"/> loads. No Unity object: any thread, for a bake no other
+        /// thread uses (a spawn's workers).</summary>
+        internal static unsafe byte[] EncodeBaseAstc(AgeingBake bake, int size)
+        {
+            var level0 = new byte[4 * size * size];
+            fixed (byte* p = level0) bake.CopyBase(p, level0.Length);
+            return AstcEncoder.EncodeChain(level0, size, MipFilter.LevelCount(size));
+        }
+
+        // Loads a whole chain of ASTC blocks into a new ASTC_6x6 texture (readable until Apply).
+        static unsafe void LoadBlocks(Texture2D astc, byte[] blocks, int size)
+        {
+            int want = AstcEncoder.ChainLength(size, astc.mipmapCount);
+            if (blocks.Length != want)
+                throw new System.ArgumentException(blocks.Length + " bytes of ASTC blocks for a " + size + "² base of " + astc.mipmapCount + " levels, which takes " + want, "blocks");
+            fixed (byte* o = blocks) astc.LoadRawTextureData((System.IntPtr)o, blocks.Length);
+        }
+
         /// <summary>Replaces a square RGBA32 texture (every mip level written) by an ASTC 6 × 6
-        /// copy of the same levels, encoded natively (<see cref="AstcEncoder"/>, about 80 ms of
-        /// one core at 512² on a desktop x86-64, about a third more with the mips), and destroys
+        /// copy of the same levels, encoded natively on this thread (<see cref="AstcEncoder"/>,
+        /// about 80 ms of one core at 512² on a desktop x86-64, about a third more with the mips;
+        /// a spawn encodes on its workers instead, <see cref="EncodeBaseAstc"/>), and destroys
         /// the RGBA32 one. The copy stays readable until the caller's Apply.</summary>
         static unsafe void ReplaceWithAstc(ref Texture2D rgba, int size, bool mips)
         {

@@ -144,6 +144,10 @@ namespace Ripe
         // sets others to compare, RIPE_SPAWN_WORKERS).
         internal static int s_WorkersOverride;
 
+        // Encode runtime-ASTC baked bases on the main thread as each item is built, as before
+        // they moved to the workers (the spawn benchmark and a test compare the two).
+        internal static bool s_AstcOnMainThread;
+
         static int SpawnWorkers()
         {
             return s_WorkersOverride > 0 ? s_WorkersOverride : System.Environment.ProcessorCount;
@@ -162,7 +166,10 @@ namespace Ripe
                 var days = new float[group.Count];
                 for (int i = 0; i < group.Count; i++) { seeds[i] = group[i].Seed; defs[i] = group[i].Deformity; days[i] = startDays[group[i].Slot]; }
                 AgeingPreparation prep = RipeSession.Preparation(preset, textureSize);
-                var work = new SpawnPipeline(preset, seeds, defs, days, prep, ageing, sceneDay, SpawnWorkers());
+                // A baked base that becomes ASTC is encoded on the workers (about 80 ms an item at
+                // 512²), unless a comparison asks for the main thread (s_AstcOnMainThread).
+                bool astcOnWorkers = !s_AstcOnMainThread && AgeingSurface.BaseIsRuntimeAstc(textureSize);
+                var work = new SpawnPipeline(preset, seeds, defs, days, prep, ageing, sceneDay, SpawnWorkers(), astcOnWorkers);
                 try
                 {
                     double f = 1.0 / System.Diagnostics.Stopwatch.Frequency;

@@ -6,7 +6,8 @@
 // (ProduceMesh.GenerateBatchLods, threads 1: the same meshes byte for byte as any other batch),
 // makes each item's ageing object from the species' shared preparation (a live manager sought to
 // the day its surface first shows, or a whole bake in baked and hybrid mode) and LOD 0's facts
-// (rest rotation, rested bounds, volume: ProduceItem.FactsOf). The main thread takes the items in
+// (rest rotation, rested bounds, volume: ProduceItem.FactsOf); where the device samples ASTC
+// but not BC, a bake's base is encoded there too (AgeingSurface.EncodeBaseAstc). The main thread takes the items in
 // order (Take waits for the next one) and makes every GameObject, Mesh, Texture and component
 // itself: no Unity object is created or touched off the main thread.
 //
@@ -37,12 +38,46 @@ namespace Ripe
         /// <summary>Workers: ageing objects (live managers made from the shared preparation and
         /// sought to their first day, or bakes).</summary>
         public double WorkerAgeing;
+        /// <summary>Workers: baked bases encoded as ASTC 6 × 6 with their mip chains, where the
+        /// device samples ASTC but not BC (0 elsewhere; the main thread only loads the blocks).</summary>
+        public double WorkerBaseAstc;
         /// <summary>Workers: LOD 0's rest pose, rested bounds and volume.</summary>
         public double WorkerFacts;
         /// <summary>Worker threads started (over every species group).</summary>
         public int Workers;
         /// <summary>Items generated (not built from a layout's bake).</summary>
         public int Generated;
+    }
+
+    /// <summary>A bake made on a spawn's worker with its base's ASTC 6 × 6 blocks, whole mip
+    /// chain (<see cref="AgeingSurface.EncodeBaseAstc"/>): what the surface then only loads.
+    /// Owns the bake until <see cref="TakeBake"/>.</summary>
+    internal sealed class BakeWithAstcBase : IDisposable
+    {
+        AgeingBake _bake;
+
+        internal BakeWithAstcBase(AgeingBake bake, byte[] astcBase)
+        {
+            _bake = bake;
+            AstcBase = astcBase;
+        }
+
+        /// <summary>The base's blocks, every level, in LoadRawTextureData's order.</summary>
+        internal byte[] AstcBase { get; private set; }
+
+        /// <summary>The bake; the caller owns it from here.</summary>
+        internal AgeingBake TakeBake()
+        {
+            AgeingBake b = _bake;
+            _bake = null;
+            return b;
+        }
+
+        public void Dispose()
+        {
+            if (_bake != null) _bake.Dispose();
+            _bake = null;
+        }
     }
 
     internal sealed class SpawnPipeline : IDisposable
@@ -76,6 +111,7 @@ namespace Ripe
         readonly float[] _startDays;
         readonly AgeingPreparation _prep;
         readonly bool _baked;
+        readonly bool _astcBase;
         readonly double _sceneDay;
         readonly Item[] _ready;
         readonly bool[] _taken;
@@ -84,7 +120,7 @@ namespace Ripe
         int _nextChunk = -1;
         volatile bool _stop;
         ExceptionDispatchInfo _error;
-        long _meshTicks, _ageingTicks, _factsTicks;
+        long _meshTicks, _ageingTicks, _astcTicks, _factsTicks;
 
         /// <summary>Adds the workers' times to <paramref name="times"/> (after Dispose).</summary>
         internal void AddTimes(ref SpawnTimes times)
@@ -92,6 +128,7 @@ namespace Ripe
             double f = 1.0 / System.Diagnostics.Stopwatch.Frequency;
             times.WorkerMeshes += Interlocked.Read(ref _meshTicks) * f;
             times.WorkerAgeing += Interlocked.Read(ref _ageingTicks) * f;
+            times.WorkerBaseAstc += Interlocked.Read(ref _astcTicks) * f;
             times.WorkerFacts += Interlocked.Read(ref _factsTicks) * f;
             times.Workers += _threads.Length;
         }
@@ -99,8 +136,18 @@ namespace Ripe
         /// <summary>Starts the workers for items (seeds[i], deformities[i]) of <paramref name="preset"/>
         /// with their ageing from <paramref name="prep"/> in <paramref name="mode"/>; a live or frozen
         /// item i is sought to the day its surface first shows at <paramref name="sceneDay"/> with start
-        /// day startDays[i]. <paramref name="threads"/> workers (at most one per chunk).</summary>
+        /// day startDays[i]. <paramref name="threads"/> workers (at most one per chunk). With
+        /// <paramref name="astcBase"/> (baked and hybrid modes; the caller asks
+        /// <see cref="AgeingSurface.BaseIsRuntimeAstc"/> on the main thread), each bake comes with
+        /// its base's ASTC blocks (<see cref="BakeWithAstcBase"/>).</summary>
         internal SpawnPipeline(Preset preset, ulong[] seeds, float[] deformities, float[] startDays, AgeingPreparation prep, AgeingMode mode, double sceneDay, int threads)
+            : this(preset, seeds, deformities, startDays, prep, mode, sceneDay, threads, false)
+        {
+        }
+
+        /// <summary>As the constructor above; with <paramref name="astcBase"/>, bakes come with
+        /// their base's ASTC blocks.</summary>
+        internal SpawnPipeline(Preset preset, ulong[] seeds, float[] deformities, float[] startDays, AgeingPreparation prep, AgeingMode mode, double sceneDay, int threads, bool astcBase)
         {
             if (preset == null) throw new ArgumentNullException("preset");
             if (prep == null) throw new ArgumentNullException("prep");
@@ -114,6 +161,7 @@ namespace Ripe
             _prep = prep;
             _baked = mode == AgeingMode.Baked || mode == AgeingMode.Hybrid; // hybrid items start from their bake
             _sceneDay = sceneDay;
+            _astcBase = astcBase && _baked;
             _ready = new Item[seeds.Length];
             _taken = new bool[seeds.Length];
             int chunks = (seeds.Length + ChunkItems - 1) / ChunkItems;
@@ -167,7 +215,20 @@ namespace Ripe
                     {
                         Item item = made[j];
                         t0 = System.Diagnostics.Stopwatch.GetTimestamp();
-                        if (_baked) item.Ageing = AgeingBake.Create(_prep, seeds[j]);
+                        if (_baked)
+                        {
+                            AgeingBake bake = AgeingBake.Create(_prep, seeds[j]);
+                            item.Ageing = bake;
+                            if (_astcBase)
+                            {
+                                long a0 = System.Diagnostics.Stopwatch.GetTimestamp();
+                                byte[] blocks = AgeingSurface.EncodeBaseAstc(bake, _prep.Size);
+                                item.Ageing = new BakeWithAstcBase(bake, blocks);
+                                long a1 = System.Diagnostics.Stopwatch.GetTimestamp();
+                                Interlocked.Add(ref _astcTicks, a1 - a0);
+                                t0 += a1 - a0; // counted apart from the bake
+                            }
+                        }
                         else
                         {
                             var manager = new AgeingManager(_prep, seeds[j]);
