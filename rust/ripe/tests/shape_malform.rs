@@ -491,3 +491,133 @@ fn a_pear_keeps_its_neck_at_every_deformity() {
         worst.0, worst.1
     );
 }
+
+/// The skin of an item's LOD 0 (its parts left out) as its own closed surface.
+fn skin_of(v: &ripe::Variant) -> ripe::Mesh {
+    let m = &v.lods[0];
+    m.sub_mesh(0, m.skin_index_count())
+}
+
+/// The RMS surface distance of `b` from `a` after the similarity alignment of
+/// `shape::deviation`, relative to `a`'s size.
+fn apart(a: &ripe::Mesh, b: &ripe::Mesh) -> f32 {
+    use ripe::stages::shape::deviation::{Reference, surface_deviation};
+    let r = Reference::new(&a.positions, &a.indices).expect("reference");
+    surface_deviation(&r, &b.positions, &b.indices)
+        .expect("deviation")
+        .rms
+}
+
+fn median(mut v: Vec<f32>) -> f32 {
+    v.sort_by(f32::total_cmp);
+    v[v.len() / 2]
+}
+
+/// Half deformity reads between none and full (issue 10: the tomatoes at deformity 0 and 0.5
+/// looked the same on the render sheets, while apples, pear and carrot read). A participant
+/// tells two items apart when they differ by more than two standard items of the species do.
+/// So per seed, the item at deformity 0.5 is measured against the same seed's standard item
+/// and the item at 1 against the one at 0.5 (the same seed keeps its natural variation, so
+/// only what the deformity adds is measured), and each step's median over 8 seeds must be at
+/// least 2.1 times the median distance between two standard items (seed `s` against seed
+/// `s + 100`). Before: beefsteak tomato 1.91 / 1.96, the misshapen one 1.89 / 2.36 (its lobe
+/// stayed buried until deformity 0.75); the other species 2.2-3.3 for the first step.
+#[test]
+fn each_half_of_the_deformity_range_makes_a_clear_step_on_every_preset() {
+    const N: u64 = 8;
+    const STEP: f32 = 2.1;
+    let mut failures = Vec::new();
+    for s in all() {
+        let (mut first, mut second, mut natural) = (Vec::new(), Vec::new(), Vec::new());
+        for seed in 0..N {
+            let [m0, m5, m1] =
+                [0.0f32, 0.5, 1.0].map(|d| skin_of(&generate(&s, seed, d).expect("generate")));
+            let other = skin_of(&generate(&s, seed + 100, 0.0).expect("generate"));
+            first.push(apart(&m0, &m5));
+            second.push(apart(&m5, &m1));
+            natural.push(apart(&m0, &other));
+        }
+        let nat = median(natural);
+        let (a, b) = (median(first) / nat, median(second) / nat);
+        eprintln!(
+            "{}: steps 0 -> 0.5 {a:.2}, 0.5 -> 1 {b:.2} (x natural)",
+            s.id
+        );
+        if a < STEP || b < STEP {
+            failures.push(format!(
+                "{}: 0 -> 0.5 is {a:.2}, 0.5 -> 1 is {b:.2} times the distance between two standard items (both >= {STEP})",
+                s.id
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// The sagitta of a long item's centre line relative to its chord: the skin cut in 20 slices
+/// along its principal axis, each slice's centroid, and the farthest of them from the line
+/// through the second and the second-last (the end slices are the caps).
+fn sagitta(m: &ripe::Mesh) -> f32 {
+    use glam::Vec3;
+    let p: Vec<Vec3> = m.positions.iter().map(|&q| Vec3::from(q)).collect();
+    let mean = p.iter().copied().sum::<Vec3>() / p.len() as f32;
+    let mut cov = glam::Mat3::ZERO;
+    for &q in &p {
+        let d = q - mean;
+        cov += glam::Mat3::from_cols(d * d.x, d * d.y, d * d.z);
+    }
+    let mut axis = Vec3::ONE.normalize();
+    for _ in 0..50 {
+        axis = (cov * axis).normalize();
+    }
+    let t: Vec<f32> = p.iter().map(|&q| (q - mean).dot(axis)).collect();
+    let (lo, hi) = t
+        .iter()
+        .fold((f32::MAX, f32::MIN), |(a, b), &x| (a.min(x), b.max(x)));
+    const BINS: usize = 20;
+    let mut sum = [Vec3::ZERO; BINS];
+    let mut count = [0usize; BINS];
+    for (&q, &x) in p.iter().zip(&t) {
+        let b = (((x - lo) / (hi - lo) * BINS as f32) as usize).min(BINS - 1);
+        sum[b] += q;
+        count[b] += 1;
+    }
+    let line: Vec<Vec3> = sum
+        .iter()
+        .zip(&count)
+        .filter(|(_, n)| **n > 0)
+        .map(|(s, n)| *s / *n as f32)
+        .collect();
+    let (a, e) = (line[1], line[line.len() - 2]);
+    let dir = (e - a).normalize();
+    let far = line
+        .iter()
+        .map(|&c| (c - a).reject_from_normalized(dir).length())
+        .fold(0.0f32, f32::max);
+    far / (e - a).length()
+}
+
+/// The banana's own figure, its bend (issue 10: deformity 0.5 looked like 0). Real defects are
+/// excess or irregular curvature and straight, short or twisted fingers (Codex CXS 205-1997:
+/// every class "free of malformation or abnormal curvature of the fingers"). Over 8 seeds, the
+/// median change of the centre line's sagitta (relative to the chord) from the same seed's
+/// standard item must be at least 0.035 at deformity 0.5 and 0.07 at 1, and the change at 0.5
+/// at least a third of the change at 1. Before: 0.030 at 0.5 and 0.074 at 1 (one malformation,
+/// starting as late as deformity 0.2, at most 0.9 times the bend and half the time a
+/// straightening, which reads as a normal banana); after: 0.038 and 0.085.
+#[test]
+fn the_banana_bends_away_from_its_standard_shape_by_half_deformity() {
+    let banana = presets::builtin("banana").expect("banana");
+    let (mut half, mut full) = (Vec::new(), Vec::new());
+    for seed in 0..8u64 {
+        let [s0, s5, s1] = [0.0f32, 0.5, 1.0]
+            .map(|d| sagitta(&skin_of(&generate(&banana, seed, d).expect("banana"))));
+        half.push((s5 - s0).abs());
+        full.push((s1 - s0).abs());
+    }
+    let (h, f) = (median(half), median(full));
+    eprintln!("banana: sagitta change {h:.3} at deformity 0.5, {f:.3} at 1");
+    assert!(
+        h >= 0.035 && f >= 0.07 && h >= f / 3.0,
+        "banana: the sagitta changes by {h:.3} at deformity 0.5 and {f:.3} at 1 (>= 0.035, >= 0.07, and the first >= a third of the second)"
+    );
+}

@@ -13,6 +13,7 @@
 use glam::Vec3;
 use ripe::stages::atlas;
 use ripe::stages::shape::check::check_mesh;
+use ripe::stages::shape::malform;
 use ripe::stages::shape::partspec::PartSpec;
 use ripe::stages::shape::sample::{CAVITY_ROUNDING, SampledPart, sample};
 use ripe::stages::shape::sweep::Tube;
@@ -61,7 +62,10 @@ struct Measured {
 
 fn measure(species: &Species, seed: u64, deformity: f32) -> (Measured, ripe::Variant) {
     let v = generate(species, seed, deformity).expect("generates");
-    let skel = sample(&species.shape, seed, deformity, &Limits::default()).expect("samples");
+    // The skeleton the pipeline sweeps: the preset's with the item's malformations made (a
+    // banana's irregular curvature turns its tip end, and the unbent tube's axis missed it).
+    let (malformed, _) = malform::apply(&species.shape, &species.malformations, seed, deformity);
+    let skel = sample(&malformed, seed, deformity, &Limits::default()).expect("samples");
     let body = Tube::new(&skel, 0).expect("body tube");
     let lod = &v.lods[0];
     let skin = lod.sub_mesh(0, lod.skin_index_count());

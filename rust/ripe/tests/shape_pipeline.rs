@@ -177,17 +177,19 @@ fn every_preset_seed_and_deformity_is_a_valid_mesh() {
                 }
             }
             // The stated size is that of standard items; malformations (a twin fruit, a
-            // growth, a straightened banana) may exceed its maximum by up to half.
+            // growth, a straightened banana) may exceed its maximum by up to half, and one that
+            // curls a long item (an over-curved banana with a bent tip half) may leave its box up
+            // to a tenth shorter than its length (banana seeds 13-36 of 50 at deformity 1:
+            // 157.8-166.1 mm for a minimum of 170).
             let e = extent_mm(&v.lods[0]);
-            let max = if v.deformity == 0.0 {
-                size.max
+            let (min, max) = if v.deformity == 0.0 {
+                (size.min, size.max)
             } else {
-                1.5 * size.max
+                (0.9 * size.min, 1.5 * size.max)
             };
-            if !(size.min..=max).contains(&e) && !known_defect(&v.species_id, v.seed, v.deformity) {
+            if !(min..=max).contains(&e) && !known_defect(&v.species_id, v.seed, v.deformity) {
                 failures.push(format!(
-                    "{what}: largest extent {e:.1} mm outside {}..{max} mm",
-                    size.min
+                    "{what}: largest extent {e:.1} mm outside {min}..{max} mm"
                 ));
             }
         }

@@ -15,9 +15,14 @@ const GOAL: (f64, f64, f64) = (1.25, 1.6, 3.0);
 /// worst over seeds 0–2 at deformity 0 and 0.5, plus about 0.03): the misshapen tomato's lobes
 /// are branch charts of their own (median 1.52, p90 2.08); the carrot's tip cap is one sector
 /// for a taper whose half-angle grows towards the point (its p90 1.64; 1.89 before the sector
-/// caps). The pear, the apples and the beefsteak tomato met the goal with the sector caps.
-const KNOWN_GAPS: [(&str, (f64, f64, f64)); 2] = [
-    ("beefsteak_tomato_misshapen", (1.55, 2.1, 3.0)),
+/// caps). The pear, the apples and the beefsteak tomato met the goal with the sector caps; the
+/// tomatoes' stronger malformations at deformity 0.5 (issue 10: 0.5 read like 0) put lobes of
+/// 0.16-0.25 of the radius into the band, whose `u` is not arc length around a lobed section:
+/// worst of seeds 0-2 at 0.5, beefsteak 1.24 / 1.52 -> 1.26 / 1.63, misshapen 1.52 / 2.08 ->
+/// 1.52 / 2.29 (median / p90); deformity 0 is unchanged.
+const KNOWN_GAPS: [(&str, (f64, f64, f64)); 3] = [
+    ("beefsteak_tomato", (1.29, 1.66, 3.0)),
+    ("beefsteak_tomato_misshapen", (1.55, 2.32, 3.0)),
     ("carrot", (1.25, 1.67, 3.0)),
 ];
 

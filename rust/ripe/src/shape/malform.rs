@@ -60,9 +60,12 @@ pub enum MalformationKind {
     /// does not grow; offsets times `1 + a / 2`.
     Conical,
     /// A rounded lump (growth, twin fruit, navel): a new branch node at a body node in `at`,
-    /// at `R (0.5 + a (reach − 0.5))` from it, radius `R max(a size, 0.1)` (`R` the body node's
-    /// radius), at `polar_deg` from the body's outward direction (90: sideways; at the root or
-    /// the last body node 0 points out of that end), azimuth drawn.
+    /// radius `r = R max(a size, 0.1)` (`R` the body node's radius), at `polar_deg` from the
+    /// body's outward direction (90: sideways; at the root or the last body node 0 points out
+    /// of that end), azimuth drawn. A lump that stands out at full strength (`reach + size >
+    /// 1`) lies at `R (1 + a (reach + size − 1)) − r` from the node (at least the inner path's
+    /// distance), so its outer point leaves the surface evenly with `a`; one that stays inside
+    /// lies at `R (0.5 + a (reach − 0.5))`. Both reach `R reach` at full strength.
     Growth,
     /// Legs (forked, multi-legged roots): `count` three-node branches from body nodes in `at`,
     /// at `angle_deg` from the body's direction, `a × reach` of the remaining body length long,
@@ -627,8 +630,19 @@ fn edit(shape: &mut ShapeSpec, ks: &KindSpec, a: f32, d: &[f32; 8]) {
             let polar = lerp(&ks.polar_deg, d[3]).to_radians();
             let dir = axis * libm::cosf(polar) + across(axis, d[4]) * libm::sinf(polar);
             let size = lerp(&ks.size, d[5]);
-            let dist = r * (0.5 + a * (ks.reach - 0.5));
             let radius = (r * (a * size).max(0.1)).max(min_r);
+            // A lump that stands out of the body at full strength (reach + size > 1) has its
+            // outer point move evenly from the body's surface, `R`, to `R (reach + size)`: on
+            // the old path, `R (0.5 + a (reach − 0.5))` from the node, it stayed buried until
+            // `a = 0.5 / (reach + size − 0.5)` (the misshapen tomato's lobe, reach 0.78 and size
+            // 0.39, until a = 0.75: nothing showed at deformity 0.5). Either path ends at
+            // `R reach` at full strength; a lump inside the body keeps the old one.
+            let old = r * (0.5 + a * (ks.reach - 0.5));
+            let dist = if ks.reach + size > 1.0 {
+                (r * (1.0 + a.max(0.0) * (ks.reach + size - 1.0)) - radius).max(old)
+            } else {
+                old
+            };
             shape.nodes.push(plain_node(at, dir * dist, radius));
         }
         MalformationKind::Branch => {
