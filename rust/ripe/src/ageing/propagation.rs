@@ -198,15 +198,21 @@ impl PSystem {
         let max_d = self.prop_distance;
         let ring = grid.ring(i);
         for (q, &j) in ring.iter().enumerate() {
-            // Nothing reaches `j` before `t`: a texel queued by then cannot be lowered.
-            if j == NONE || self.is_done(j) || self.cells[j].t <= t {
+            if j == NONE || self.is_done(j) {
                 continue;
             }
-            let p = self.prop_weight(grid, j);
+            // One read of `j`'s cell serves the visit: the map caches written below leave its
+            // tentative arrival as read.
+            let cj = self.cells[j];
+            // Nothing reaches `j` before `t`: a texel queued by then cannot be lowered.
+            if cj.t <= t {
+                continue;
+            }
+            let p = self.prop_weight_cached(grid, j, cj.prop);
             if p <= 0.0 {
                 continue;
             }
-            let g = self.rough_weight(grid, j);
+            let g = self.rough_weight(grid, j, cj.rough);
             let [mu, mv] = grid.edge[j];
             let (ox, oy) = RING[q];
             let slow = inv_rate / (p * g);
@@ -229,7 +235,7 @@ impl PSystem {
                 continue;
             }
             // The front stops at the p-system's end.
-            if tj < self.cells[j].t && tj < end {
+            if tj < cj.t && tj < end {
                 let pushed = self.front.push(tj, j);
                 let c = &mut self.cells[j];
                 c.t = pushed;

@@ -380,17 +380,24 @@ impl PSystem {
     /// The propagation map at texel `i`.
     #[inline]
     pub fn prop_weight(&mut self, grid: &Grid, i: usize) -> f32 {
-        let (w, slot) = self.prop_map.get(grid, i, self.cells[i].prop);
+        self.prop_weight_cached(grid, i, self.cells[i].prop)
+    }
+
+    /// [`Self::prop_weight`] given the texel's cached slot as read from its cell (`slot`), so a
+    /// caller holding the cell reads it once.
+    #[inline]
+    pub fn prop_weight_cached(&mut self, grid: &Grid, i: usize, slot: u16) -> f32 {
+        let (w, slot) = self.prop_map.get(grid, i, slot);
         if let Some(q) = slot {
             self.cells[i].prop = q;
         }
         w
     }
 
-    /// The front's speed factor at texel `i` from the roughness noise, in `(0, 1]`.
+    /// The front's speed factor at texel `i` from the roughness noise, in `(0, 1]`, given the
+    /// factor cached in the texel's cell as the caller read it (`c`, 0 = not evaluated yet).
     #[inline]
-    pub fn rough_weight(&mut self, grid: &Grid, i: usize) -> f32 {
-        let c = self.cells[i].rough;
+    pub fn rough_weight(&mut self, grid: &Grid, i: usize, c: u16) -> f32 {
         if c != 0 {
             return f32::from(c) / 65535.0;
         }
