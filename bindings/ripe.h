@@ -857,7 +857,8 @@ enum RipeStatus ripe_ageing_take_dirty(struct RipeAgeing ageing, struct RipeRect
 
 /**
  * Writes to `*out_count` the most rectangles `ripe_ageing_take_dirty_rects` can return for this
- * manager (its atlas charts, and one for texels outside them): the length to give its
+ * manager (two for each atlas chart, the sides of a wrapping chart's seam, and one for texels
+ * outside them): the length to give its
  * `out_rects`. The same for every manager of a preset and size.
  *
  * Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE`; `BUSY`.
@@ -871,7 +872,8 @@ enum RipeStatus ripe_ageing_max_dirty_rects(struct RipeAgeing ageing, size_t *ou
 
 /**
  * Takes the texels rewritten since the last take as disjoint rectangles, one per atlas chart
- * with changes (in chart order, then one for texels outside every chart), or the whole texture
+ * with changes, or two where a chart that wraps around (the band) changed on both sides of its
+ * u = 0 / 1 seam (in chart order, then one for texels outside every chart), or the whole texture
  * alone after a full recomposite (a seek backwards, a long step): writes them to the start of
  * `out_rects` and their number (0 when nothing changed) to `*out_count`. Upload each: a change
  * near a cap cut also rewrites the twin texels of the cap beside it, and

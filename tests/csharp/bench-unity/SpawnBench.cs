@@ -282,6 +282,32 @@ static class SpawnBench
             bruise.Add(TileUpload.UploadedBytes - before);
         }
         Console.WriteLine("spawn bench: one bruise a frame: median {0:F0} bytes a frame, max {1:F0}", Median(bruise), Max(bruise));
+        // A bruise on the band's u = 0 / 1 seam, the first centre up the seam's column whose bruise
+        // changes only the band's two sides: bytes its upload sends (TileUpload.UploadRects of the
+        // manager's rectangles, what a live surface sends), against one rectangle across the band
+        // (what one rectangle a chart sent before the seam's sides were split).
+        {
+            ProduceItem it = live.Items[0];
+            AgeingPreparation prep = RipeSession.Preparation(RipeSession.Builtin(id), size);
+            var rects = new PixelRect[64];
+            for (int row = 0; row < size; row++)
+                using (var probe = new AgeingManager(prep, it.Seed))
+                {
+                    probe.Seek(it.Surface.ShownDay);
+                    probe.TakeChangedRects(rects);
+                    var uv = new Vector2(0.5f / size, (row + 0.5f) / size);
+                    try { probe.SeedParticles(AgeingManager.BruisePSystem, uv.x, uv.y, 0.006f); }
+                    catch (RipeException) { continue; }
+                    int n = probe.TakeChangedRects(rects);
+                    if (n != 2 || rects[0].X != 0 || rects[1].X + rects[1].Width != size) continue;
+                    int y0 = Math.Min(rects[0].Y, rects[1].Y), y1 = Math.Max(rects[0].Y + rects[0].Height, rects[1].Y + rects[1].Height);
+                    long sides = UploadBytes(probe, rects, 2, size);
+                    long across = UploadBytes(probe, new[] { new PixelRect(0, y0, size, y1 - y0) }, 1, size);
+                    Console.WriteLine("spawn bench: a bruise on the band's u seam (uv {0:F4}, {1:F3}) at {2}² with mips: its two sides ({3}×{4}, {5}×{6} texels) upload {7} bytes, one rectangle across the band ({8}×{9}) {10} bytes",
+                        uv.x, uv.y, size, rects[0].Width, rects[0].Height, rects[1].Width, rects[1].Height, sides, size, y1 - y0, across);
+                    break;
+                }
+        }
         UnityEngine.Object.Destroy(live.gameObject);
         StandIn.FlushDestroyed();
 
@@ -330,6 +356,22 @@ static class SpawnBench
         Console.WriteLine("spawn bench: from a bake (baked mode, no native call): median {0:F4} s, runs {1} (goal ≤ 0.2 s)",
             Median(new List<double>(baked)), string.Join(" ", baked.ConvertAll(x => x.ToString("F4"))));
         return 0;
+    }
+
+    // Bytes one upload of rects[0..n) sends (every mip level) onto fresh textures of m's state.
+    static long UploadBytes(AgeingManager m, PixelRect[] rects, int n, int size)
+    {
+        bool mips = MipFilter.LevelCount(size) > 1;
+        var a = new Texture2D(size, size, TextureFormat.RGBA32, mips, false);
+        var h = new Texture2D(size, size, TileUpload.HeightFormat(), mips, true);
+        LiveMips lm = mips ? new LiveMips(size) : null;
+        TileUpload.UploadAll(m, a, h, lm);
+        long before = TileUpload.UploadedBytes;
+        TileUpload.UploadRects(m, rects, n, a, h, lm);
+        long sent = TileUpload.UploadedBytes - before;
+        UnityEngine.Object.Destroy(a);
+        UnityEngine.Object.Destroy(h);
+        return sent;
     }
 
     static double Cpu() { return Process.GetCurrentProcess().TotalProcessorTime.TotalSeconds; }

@@ -213,6 +213,95 @@ namespace Ripe.Tests.Lifecycle
             }
         }
 
+        // One rectangle around rects[0..n).
+        static PixelRect Around(PixelRect[] rects, int n)
+        {
+            PixelRect u = rects[0];
+            for (int k = 1; k < n; k++)
+            {
+                PixelRect r = rects[k];
+                int x0 = Math.Min(u.X, r.X), y0 = Math.Min(u.Y, r.Y);
+                u = new PixelRect(x0, y0, Math.Max(u.X + u.Width, r.X + r.Width) - x0, Math.Max(u.Y + u.Height, r.Y + r.Height) - y0);
+            }
+            return u;
+        }
+
+        // A bruise on the band's u = 0 / 1 seam rewrites both ends of the band's rows: the manager
+        // reports the two sides (ripe_ageing_take_dirty_rects), and the upload sends no more than
+        // those two rectangles alone, less than one rectangle the band's width (what it sent
+        // before: the test fails then); the textures equal the native manager's byte for byte.
+        [Test]
+        public void ABruiseOnTheBandsSeamUploadsItsTwoSidesNotTheBandsWidth()
+        {
+            const int size = 128;
+            Clock(2f);
+            ShelfSpawner s = Fixture.Spawner(1, 1, AgeingMode.Live, size);
+            StandIn.DeltaTime = 0.5f;
+            for (int f = 0; f < 3; f++) StandIn.Frame();
+            StandIn.DeltaTime = 0f; // the clock stands still: only the bruise changes texels
+            StandIn.Frame();
+            ProduceItem item = s.Items[0];
+            AgeingSurface surface = item.Surface;
+            double day = surface.ShownDay;
+            AgeingPreparation prep = RipeSession.Preparation(RipeSession.Builtin(item.PresetId), size);
+
+            // Up the atlas column of the seam (u of the first texel column), the first centre whose
+            // bruise rewrites texels at both ends of the atlas rows (the band's two sides).
+            var rects = new PixelRect[64];
+            int n = 0;
+            Vector2 uv = default(Vector2);
+            long sides = 0, across = 0;
+            bool found = false;
+            for (int row = 0; row < size && !found; row++)
+            {
+                using (var probe = new AgeingManager(prep, item.Seed))
+                {
+                    Assert.LessOrEqual(probe.MaxChangedRects, rects.Length);
+                    probe.Seek(day);
+                    probe.TakeChangedRects(rects);
+                    uv = new Vector2(0.5f / size, (row + 0.5f) / size);
+                    try { probe.SeedParticles(AgeingManager.BruisePSystem, uv.x, uv.y, 0.006f); }
+                    catch (RipeException) { continue; } // no chart there
+                    n = probe.TakeChangedRects(rects);
+                    bool left = false, right = false;
+                    for (int k = 0; k < n; k++)
+                    {
+                        left |= rects[k].X == 0;
+                        right |= rects[k].X + rects[k].Width == size;
+                    }
+                    if (!left || !right) continue;
+                    found = true;
+                    for (int k = 0; k < n; k++) Assert.Less(rects[k].Width, size / 2, "the seam's sides, not the band's width: rectangle " + k);
+                    sides = BytesOfUpload(probe, rects, n, size);
+                    across = BytesOfUpload(probe, new[] { Around(rects, n) }, 1, size);
+                }
+            }
+            Assert.IsTrue(found, "some centre up the seam's column wraps across it");
+
+            Assert.IsTrue(item.StartBruise(uv, 0.006f));
+            long before = TileUpload.UploadedBytes;
+            StandIn.Frame();
+            long sent = TileUpload.UploadedBytes - before;
+            Console.WriteLine("bruise on the band's seam (uv {0:F4}, {1:F3}), {2}² live with mips: {3} bytes uploaded; the two sides alone {4} bytes ({5} rectangles); one rectangle across the band {6} bytes",
+                uv.x, uv.y, size, sent, sides, n, across);
+            Assert.Greater(sent, 0);
+            Assert.LessOrEqual(sent, sides, "the upload sends the seam's two sides");
+            Assert.Less(sent, across, "not one rectangle the band's width");
+
+            using (var m = new AgeingManager(RipeSession.Builtin(item.PresetId), item.Seed, size))
+            {
+                m.Seek(day);
+                m.SeedParticles(AgeingManager.BruisePSystem, uv.x, uv.y, 0.006f);
+                m.Seek(surface.ShownDay);
+                CollectionAssert.AreEqual(m.Albedo(), StandIn.GpuPixels(surface.Albedo), "albedo level 0 as the native texture");
+                ushort[] h = m.Height();
+                var hb = new byte[2 * h.Length];
+                Buffer.BlockCopy(h, 0, hb, 0, hb.Length);
+                CollectionAssert.AreEqual(hb, StandIn.GpuPixels(surface.HeightMap), "height level 0 as the native texture");
+                AssertLevels(surface, m, size);
+            }
+        }
+
         // Live uploads of changed tiles with their mips allocate no managed memory once every
         // staging texture and scratch buffer exists (DESIGN.md: no per-frame managed allocation):
         // GC.GetAllocatedBytesForCurrentThread (Mono 6.8, .NET Standard 2.1) over 3 passes of

@@ -171,8 +171,9 @@ namespace Ripe
             return any != 0 ? new PixelRect((int)r.x, (int)r.y, (int)r.w, (int)r.h) : PixelRect.Empty;
         }
 
-        /// <summary>The most rectangles <see cref="TakeChangedRects"/> writes: the atlas charts
-        /// and one for texels outside them (ripe_ageing_max_dirty_rects).</summary>
+        /// <summary>The most rectangles <see cref="TakeChangedRects"/> writes: two for each atlas
+        /// chart (the sides of the band's u seam) and one for texels outside them
+        /// (ripe_ageing_max_dirty_rects).</summary>
         public int MaxChangedRects
         {
             get
@@ -191,7 +192,8 @@ namespace Ripe
         private RipeRect[] _rects; // the native call's buffer, made once (no per-frame allocation)
 
         /// <summary>The texels rewritten since the last take, as disjoint rectangles (one per
-        /// atlas chart with changes, or the whole texture alone), written to the start of
+        /// atlas chart with changes, two for a change on both sides of the band's u = 0 / 1 seam,
+        /// or the whole texture alone), written to the start of
         /// <paramref name="into"/> (at least <see cref="MaxChangedRects"/> long); returns their
         /// number, 0 when nothing changed, and forgets them. A change near a cap cut rewrites the
         /// cap's twin texels too: <see cref="TakeChanged"/>'s one rectangle around both spans the

@@ -20,6 +20,9 @@
 //! **Dirty rectangles, one per chart.** The texels a step rewrites are gathered per atlas chart
 //! ([`Manager::take_dirty_rects`]): a change near a cap cut also rewrites the twin texels of the
 //! cap beside it, and one rectangle around both would span the atlas between the two charts.
+//! A chart that wraps around in `x` (the band's u seam at 0 / 1) keeps a bound for each half of
+//! its columns: a change on the seam touches both ends of its row, and is reported as its two
+//! sides, not as a rectangle the chart's width; halves that meet give one rectangle.
 
 use std::sync::Arc;
 
@@ -346,8 +349,10 @@ pub struct Manager {
     albedo: Vec<u8>,
     height: Vec<u16>,
     defect: Vec<u8>,
-    /// Per chart of the grid (then one for texels outside every chart): the bounds of the
-    /// texels rewritten since the last take, `[x0, y0, x1, y1]` inclusive ([`NO_DIRTY`]: none).
+    /// Per chart of the grid (then for texels outside every chart), two bounds, of the texels
+    /// rewritten since the last take left and right of the chart's middle column (only the
+    /// first for a chart that does not wrap in `x`): `[x0, y0, x1, y1]` inclusive
+    /// ([`NO_DIRTY`]: none).
     dirty: Vec<[u32; 4]>,
     /// Every texel was rewritten since the last take (one whole-texture rectangle).
     dirty_all: bool,
@@ -424,7 +429,7 @@ impl Manager {
             albedo: Vec::new(),
             height: Vec::new(),
             defect: Vec::new(),
-            dirty: vec![NO_DIRTY; prep.grid.charts.len() + 1],
+            dirty: vec![NO_DIRTY; 2 * (prep.grid.charts.len() + 1)],
             dirty_all: false,
             touched: Vec::new(),
             touched_bits: Vec::new(),
@@ -535,9 +540,11 @@ impl Manager {
     }
 
     /// The texels rewritten since the last take, as at most [`Manager::max_dirty_rects`]
-    /// disjoint rectangles: one per atlas chart with changes, in chart order (then one for
-    /// texels outside every chart), or the whole texture alone after a full recomposite.
-    /// Empty when nothing changed. Forgets them.
+    /// disjoint rectangles: per atlas chart with changes, in chart order (then one for texels
+    /// outside every chart), one rectangle, or two where the changes of a chart that wraps in
+    /// `x` lie on both sides of its seam apart from each other (the sides of the band's u = 0 /
+    /// 1 seam); or the whole texture alone after a full recomposite. Empty when nothing changed.
+    /// Forgets them.
     pub fn take_dirty_rects(&mut self) -> Vec<Rect> {
         let out = self.dirty_rects().collect();
         self.forget_dirty();
@@ -555,15 +562,9 @@ impl Manager {
         });
         let charts = self
             .dirty
-            .iter()
+            .chunks_exact(2)
             .filter(move |_| !self.dirty_all)
-            .filter(|b| b[0] <= b[2])
-            .map(|&[x0, y0, x1, y1]| Rect {
-                x: x0,
-                y: y0,
-                w: x1 - x0 + 1,
-                h: y1 - y0 + 1,
-            });
+            .flat_map(|halves| chart_rects(halves[0], halves[1]));
         whole.into_iter().chain(charts)
     }
 
@@ -573,10 +574,10 @@ impl Manager {
         self.dirty.iter_mut().for_each(|b| *b = NO_DIRTY);
     }
 
-    /// The most rectangles [`Manager::take_dirty_rects`] returns: the grid's charts and one
-    /// for texels outside them.
+    /// The most rectangles [`Manager::take_dirty_rects`] returns: two for each chart of the
+    /// grid (the sides of a wrapping chart's seam) and one for texels outside them.
     pub fn max_dirty_rects(&self) -> usize {
-        self.dirty.len()
+        self.dirty.len() - 1
     }
 
     /// Bytes this manager holds on the heap (its own, not the shared [`Prepared`]): the
@@ -828,8 +829,10 @@ impl Manager {
             lo = lo.min(w);
             hi = hi.max(w);
         }
-        // Each touched texel widens its chart's bounds (the last entry: outside every chart).
-        let outside = self.dirty.len() - 1;
+        // Each touched texel widens its chart's bounds (the last entry: outside every chart), of
+        // its half of the chart's columns where the chart wraps in x.
+        let charts = &self.prep.grid.charts;
+        let outside = charts.len();
         let bounds = &mut self.dirty;
         {
             let layers = all_layers(&self.prep, &self.sched, self.session.as_ref());
@@ -845,7 +848,11 @@ impl Manager {
                     self.height[i] = h;
                     self.defect[i] = d;
                     let (x, y) = (i as u32 % s, i as u32 / s);
-                    let b = &mut bounds[usize::from(chart[i]).min(outside)];
+                    let c = usize::from(chart[i]).min(outside);
+                    let right = charts
+                        .get(c)
+                        .is_some_and(|k| k.wraps && 2 * x >= k.x0 + k.x1);
+                    let b = &mut bounds[2 * c + usize::from(right)];
                     b[0] = b[0].min(x);
                     b[1] = b[1].min(y);
                     b[2] = b[2].max(x);
@@ -884,6 +891,26 @@ impl Manager {
         self.touched.clear();
         self.dirty_all = true;
     }
+}
+
+/// A chart's rectangles from the bounds of its two halves (left, right of its middle column):
+/// none, one, or both apart (a change on each side of a wrapping chart's seam); halves that meet
+/// or overlap in `x` (a change across the middle) give their union.
+fn chart_rects(left: [u32; 4], right: [u32; 4]) -> impl Iterator<Item = Rect> {
+    let rect = |[x0, y0, x1, y1]: [u32; 4]| {
+        (x0 <= x1).then_some(Rect {
+            x: x0,
+            y: y0,
+            w: x1 - x0 + 1,
+            h: y1 - y0 + 1,
+        })
+    };
+    let (l, r) = (rect(left), rect(right));
+    let pair = match (l, r) {
+        (Some(a), Some(b)) if left[2] + 1 >= right[0] => [Some(a.union(b)), None],
+        _ => [l, r],
+    };
+    pair.into_iter().flatten()
 }
 
 /// The blend's layers: the scheduled group's, then the session group's.
