@@ -9,8 +9,9 @@
 //! Collapses can close a UV seam into a "fin" (two triangles on the same three welded
 //! vertices, opposite windings); those are removed so every LOD stays 2-manifold.
 //! Then the triangles are reordered for the post-transform vertex cache (meshoptimizer's
-//! cache optimiser, after Forsyth) and the vertices by first use for fetch locality, dropping
-//! unused ones.
+//! FIFO cache optimiser, `meshopt_optimizeVertexCacheFifo`, the Tipsify algorithm of Sander,
+//! Nehab and Barczak 2007) and the vertices by first use for fetch locality, dropping unused
+//! ones.
 
 use super::fasthash::{FastMap, map_with_capacity};
 use crate::{Error, Mesh, Result};
@@ -21,6 +22,12 @@ const WEIGH_NORMALS: bool = false;
 
 /// Weight of each normal component next to positions in the simplifier's error metric.
 const NORMAL_WEIGHT: f32 = 0.5;
+
+/// Entries of the FIFO vertex cache the triangle order is made for. meshoptimizer's FIFO
+/// optimiser (Tipsify) costs about a fifth of its table-driven one (Forsyth) here, for a
+/// slightly worse order (see `performance.md`: ACMR of the LODs under both); LODs are made at
+/// every spawn, drawn every frame.
+const VERTEX_CACHE_FIFO: u32 = 16;
 
 /// The LOD chain: one simplified mesh per triangle target (descending), LOD 0 first.
 /// Each LOD stays watertight and keeps UV seams; vertex cache and fetch order are optimised.
@@ -373,7 +380,7 @@ fn optimise(mesh: &Mesh, indices: &[u32]) -> Mesh {
             *r
         })
         .collect();
-    let ordered = meshopt::optimize_vertex_cache(&local, original.len());
+    let ordered = meshopt::optimize_vertex_cache_fifo(&local, original.len(), VERTEX_CACHE_FIFO);
     let in_mesh: Vec<u32> = ordered.iter().map(|&i| original[i as usize]).collect();
     compact(mesh, &in_mesh)
 }
