@@ -53,22 +53,35 @@ run_rust_tests() {
   list="$dir/list"
   echo "==> cargo test --workspace --release --no-fail-fast (test binaries ${RIPE_TEST_JOBS:-$(nproc)} at a time)"
   if ! cargo test --workspace --release --no-run --message-format=json 2>"$dir/build.log" |
-    python3 -c '
+    RIPE_TEST_LIST_DIR=$dir python3 -c '
 import json, os, sys
+rebuilt = []
 for line in sys.stdin:
     try:
         m = json.loads(line)
     except ValueError:
         continue
-    if m.get("reason") == "compiler-artifact" and m.get("executable") and m["profile"]["test"]:
+    if m.get("reason") != "compiler-artifact":
+        continue
+    if not m["fresh"]:
+        rebuilt.append(m["target"]["name"] + " (" + ",".join(m["target"]["kind"]) + ")")
+    if m.get("executable") and m["profile"]["test"]:
         name = m["target"]["name"] + "-" + m["target"]["kind"][0]
         print(os.path.dirname(m["manifest_path"]), name, m["executable"], sep="\t")
+with open(os.path.join(os.environ["RIPE_TEST_LIST_DIR"], "rebuilt"), "w") as f:
+    f.write("\n".join(rebuilt))
 ' >"$list" || [ ! -s "$list" ]; then
     cat "$dir/build.log"
     echo "FAILED: cargo test --no-run"
     cargo_failed=$((cargo_failed + 1))
     rm -rf "$dir"
     return
+  fi
+  # The build step made every test with the same features: a unit compiled again here is the
+  # waste that step exists to avoid (a feature set that differs between the two), named.
+  if [ -s "$dir/rebuilt" ]; then
+    echo "FAILED: cargo test compiled again what the build step had made: $(tr '\n' ' ' <"$dir/rebuilt")"
+    cargo_failed=$((cargo_failed + 1))
   fi
   # One binary: run it in its package's directory, keep its output, exit status and seconds.
   export RIPE_TEST_DIR=$dir
