@@ -324,3 +324,39 @@ fn rings_of_short_wide_bodies_do_not_cross() {
         }
     }
 }
+
+#[test]
+fn u_follows_arc_length_around_a_ribbed_section() {
+    // The misshapen tomato's sections have eight uneven ribs: read by angle, a ring's steps
+    // ran from 0.71 to 1.49 times their mean (longest on the ribs' flanks, `|dp/dθ| =
+    // √(r² + r'²)`), which stretched its texels around. Read at equal arc length around the
+    // tube's mean section they stay within 0.82–1.2 of it (not exactly equal: the end node's
+    // ribs are even, the others' not, and one map serves all), and the seam's point stays.
+    let species = presets::builtin("beefsteak_tomato_misshapen").expect("preset");
+    let skel = nominal_skeleton(&species.shape).expect("skeleton");
+    let tube = Tube::new(&skel, 0).expect("tube");
+    let around = 256;
+    let us: Vec<f32> = (0..around).map(|j| j as f32 / around as f32).collect();
+    let mut ring = vec![Vec3::ZERO; around];
+    for v in [0.3f32, 0.5, 0.7] {
+        tube.ring_points(v, &us, &mut ring);
+        let steps: Vec<f32> = (0..around)
+            .map(|j| ring[j].distance(ring[(j + 1) % around]))
+            .collect();
+        let mean = steps.iter().sum::<f32>() / around as f32;
+        let (lo, hi) = steps
+            .iter()
+            .fold((f32::MAX, 0.0f32), |(lo, hi), &s| (lo.min(s), hi.max(s)));
+        assert!(
+            hi / mean < 1.25 && lo / mean > 0.8,
+            "v {v}: ring steps {lo} .. {hi} m around a mean of {mean} m"
+        );
+    }
+    // `u = 0` is still the section's angle-0 point: straight ahead along the frame's normal.
+    let (a, b) = (tube.point(0.0, 0.5), tube.point(0.5, 0.5));
+    let c = (0..around).map(|j| ring[j]).sum::<Vec3>() / around as f32;
+    assert!(
+        (a - c).dot(b - c) < 0.0,
+        "u = 0 and u = ½ on one side: {a} {b} {c}"
+    );
+}

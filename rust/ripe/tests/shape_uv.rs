@@ -12,14 +12,18 @@ use ripe::stages::shape::{atlas_layout, surface_metric};
 const GOAL: (f64, f64, f64) = (1.25, 1.6, 3.0);
 
 /// Where the band-and-caps layout does not reach [`GOAL`] yet, the figures it does reach (the
-/// worst over seeds 0–2 at deformity 0 and 0.5, plus about 0.03): the misshapen tomato's lobes
-/// are branch charts of their own (median 1.52, p90 2.08); the carrot's tip cap is one sector
-/// for a taper whose half-angle grows towards the point (its p90 1.64; 1.89 before the sector
-/// caps). The pear, the apples and the beefsteak tomato met the goal with the sector caps; the
-/// tomatoes' stronger malformations at deformity 0.5 (issue 10: 0.5 read like 0) put lobes of
-/// 0.16-0.25 of the radius into the band, whose `u` is not arc length around a lobed section:
-/// worst of seeds 0-2 at 0.5, beefsteak 1.24 / 1.52 -> 1.26 / 1.63, misshapen 1.52 / 2.08 ->
-/// 1.52 / 2.29 (median / p90); deformity 0 is unchanged.
+/// worst over seeds 0–2 at deformity 0 and 0.5, plus about 0.03): the misshapen tomato (median
+/// 1.50, p90 1.96 at deformity 0 and the old 0.5; 1.52 / 2.08 before the sweep's `u` followed
+/// arc length around its ribbed sections) is sheared where its eight ribs run into the flat
+/// caps: the rings there are scaled copies of the ribbed section, so on a rib's flank the
+/// meridian (`u` fixed) meets the ring at up to about 40° off square (38–42 % of each cap's
+/// area is above 1.5:1, nearly all of it sheared, not stretched along an axis). The carrot's
+/// tip cap is one sector for a taper whose half-angle grows towards the point (its p90 1.65;
+/// 1.89 before the sector caps). The pear, the apples and the beefsteak tomato met the goal
+/// with the sector caps; the tomatoes' stronger malformations at deformity 0.5 (issue 10: 0.5
+/// read like 0) put lobes of 0.16-0.25 of the radius into the band: worst of seeds 0-2 at
+/// 0.5, beefsteak 1.24 / 1.52 -> 1.26 / 1.63, misshapen 1.52 / 2.08 -> 1.52 / 2.29 (median /
+/// p90, before the arc-length `u`); deformity 0 is unchanged.
 const KNOWN_GAPS: [(&str, (f64, f64, f64)); 3] = [
     ("beefsteak_tomato", (1.29, 1.66, 3.0)),
     ("beefsteak_tomato_misshapen", (1.55, 2.32, 3.0)),

@@ -17,7 +17,7 @@
 //!   non-uniform Catmull–Rom of Fritsch and Carlson's setting, *Monotone piecewise cubic
 //!   interpolation*, SIAM J. Numer. Anal. 17(2), 1980, without their limiter): radius, aspect and
 //!   shape are C¹ in arc length, like the centre curve, so no kink or waist appears at a node
-//!   whatever the node spacing. Each section is read at angle `2πu` by a periodic Catmull–Rom.
+//!   whatever the node spacing. Each section is read at `u` by a periodic Catmull–Rom.
 //! * Both ends close with a rounded cap that continues the tube's slope (C¹ outline): an ellipse
 //!   arc, `end_cap` times longer along the axis than across, tangent to the tube's outline where
 //!   it leaves it; rings shrink along it and converge to a pole vertex. A tube narrowing into its
@@ -26,7 +26,9 @@
 //!   run outward; the metaballs merge the overlap. Branch `i` uses atlas chart `i` (the body is
 //!   chart 0).
 //!
-//! Sweep coordinates: `u = j / M` around (periodic), `v` along the meridian from the first pole
+//! Sweep coordinates: `u = j / M` around (periodic), proportional to arc length around the
+//! tube's mean section (every node's section is resampled by that one map, from the seam's
+//! point, so a lobed or ribbed section does not stretch its texels), `v` along the meridian from the first pole
 //! (`v = 0`) to the last (`v = 1`), proportional to cap meridian length and curve arc length.
 //! Ring spacing and the ring size `M` are derived from the requested spacing.
 
@@ -291,6 +293,14 @@ impl Tube {
             }
             tube.meridian[end] = tube.cap_meridian(end);
         }
+        // `u` becomes arc length around the tube's mean section, one map for every node so
+        // the points that blend from node to node stay at one angle (the caps above were
+        // fitted to the sections as sampled by angle, which this leaves the same curves).
+        let map = arc_length_map(&tube.sections);
+        for s in &mut tube.sections {
+            *s = map.iter().map(|&u| section_point(s, u)).collect();
+        }
+        tube.build_slopes();
         Ok(tube)
     }
 
@@ -923,6 +933,82 @@ fn hermite(p0: Vec2, m0: Vec2, p1: Vec2, m1: Vec2, t: f32) -> Vec2 {
         + m0 * (t3 - 2.0 * t2 + t)
         + p1 * (-2.0 * t3 + 3.0 * t2)
         + m1 * (t3 - t2)
+}
+
+/// Steps per section point when a section's arc length is measured ([`arc_length_map`]).
+const ARC_RESAMPLE: usize = 16;
+
+/// Largest ratio of the fastest to the slowest step around a tube's mean section read by angle
+/// at which [`arc_length_map`] leaves the angles as they are: an ellipse of aspect 1.05 or the
+/// apples' and the orange's wobble up to deformity 0.5 (1.002–1.07), where `u` by angle
+/// served their caps as well or better; the banana's five ridges measure 1.11–1.13, the
+/// tomatoes' ribs 1.15–1.74, the pepper's lobes 1.2–1.6.
+const ROUND_SPEED_RATIO: f32 = 1.1;
+
+/// Where to read every section of a tube (as [`section_point`]'s `u`) so that its points lie at
+/// equal arc length around the tube's mean section: the sections scaled to unit mean radius
+/// and averaged point by point (they are sampled at the same angles). A lobed or ribbed
+/// section sampled by angle has its points crowded in the grooves and spread on the flanks
+/// (`|dp/dθ| = √(r² + r'²)`), which stretches the texels around it. One map for every node,
+/// not each section's own, so a section that differs from its neighbours (a deformed node's
+/// wobble) does not turn its points against theirs, shearing the texels between them. The
+/// first point, where the seam runs, stays at `u = 0`. A nearly round mean section
+/// ([`ROUND_SPEED_RATIO`]) keeps the angles.
+fn arc_length_map(sections: &[Section]) -> Vec<f32> {
+    let n = sections.first().map_or(0, Vec::len);
+    let identity = || (0..n).map(|k| k as f32 / n as f32).collect::<Vec<f32>>();
+    if n < 3 || sections.iter().any(|s| s.len() != n) {
+        return identity();
+    }
+    let mut mean: Section = vec![Vec2::ZERO; n];
+    for s in sections {
+        let r = mean_radius(s);
+        if r.is_finite() && r > 0.0 {
+            for (m, p) in mean.iter_mut().zip(s) {
+                *m += *p / r;
+            }
+        }
+    }
+    let m = n * ARC_RESAMPLE;
+    let mut cum = Vec::with_capacity(m + 1);
+    cum.push(0.0f32);
+    let mut prev = section_point(&mean, 0.0);
+    for i in 1..=m {
+        let p = section_point(&mean, i as f32 / m as f32);
+        cum.push(cum[i - 1] + p.distance(prev));
+        prev = p;
+    }
+    let total = cum[m];
+    if !(total.is_finite() && total > 0.0) {
+        return identity();
+    }
+    // A nearly round section keeps its angles: its texels gain nothing, and its metaballs (on
+    // mesh-a's vertices) stay where they were.
+    let (lo, hi) = cum
+        .windows(2)
+        .map(|w| w[1] - w[0])
+        .fold((f32::INFINITY, 0.0f32), |(lo, hi), d| {
+            (lo.min(d), hi.max(d))
+        });
+    if hi <= ROUND_SPEED_RATIO * lo {
+        return identity();
+    }
+    let mut j = 0;
+    (0..n)
+        .map(|k| {
+            let target = total * k as f32 / n as f32;
+            while j + 1 < m && cum[j + 1] < target {
+                j += 1;
+            }
+            let step = cum[j + 1] - cum[j];
+            let t = if step > 0.0 {
+                ((target - cum[j]) / step).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            (j as f32 + t) / m as f32
+        })
+        .collect()
 }
 
 /// A section read at `u ∈ [0, 1)` (periodic Catmull–Rom through its points).
