@@ -23,11 +23,31 @@ const GOAL: (f64, f64, f64) = (1.25, 1.6, 3.0);
 /// with the sector caps; the tomatoes' stronger malformations at deformity 0.5 (issue 10: 0.5
 /// read like 0) put lobes of 0.16-0.25 of the radius into the band: worst of seeds 0-2 at
 /// 0.5, beefsteak 1.24 / 1.52 -> 1.26 / 1.63, misshapen 1.52 / 2.08 -> 1.52 / 2.29 (median /
-/// p90, before the arc-length `u`); deformity 0 is unchanged.
+/// p90, before the arc-length `u`; 1.26 / 1.59 and 1.50 / 2.12 with it); deformity 0 is
+/// unchanged.
 const KNOWN_GAPS: [(&str, (f64, f64, f64)); 3] = [
-    ("beefsteak_tomato", (1.29, 1.66, 3.0)),
-    ("beefsteak_tomato_misshapen", (1.55, 2.32, 3.0)),
+    ("beefsteak_tomato", (1.29, 1.62, 3.0)),
+    ("beefsteak_tomato_misshapen", (1.53, 2.15, 3.0)),
     ("carrot", (1.25, 1.67, 3.0)),
+];
+
+/// At deformity 1, the species that miss [`GOAL`] and what they reach (worst of seeds 0–2, plus
+/// about 0.03; the others meet it: Granny Smith with its growth 1.19 / 1.53, orange 1.15 /
+/// 1.39, pear 1.18 / 1.56, banana 1.21 / 1.54, bell pepper 1.24 / 1.59). The layout is
+/// measured on the base shape, and at deformity 1 the skin leaves it (per triangle, LOD 0,
+/// seed 0, the share of each chart above 1.5:1 and which way): Granny Smith's band swells past
+/// the girth it was sized for (27 % of the band stretched around at its old 2.5 mm cell, p90
+/// 1.70; 1.60 at 2.8 mm), Fuji's band likewise (18 %) and its root cap along the meridian
+/// (25 %; p90 1.63); the carrot's forks, spawned branches on tube rectangles with a pole fan at
+/// the tip, hold about a quarter of the skin with 30–70 % of each above 1.5:1, beside its tip
+/// cap's one sector (p90 1.95); the tomatoes add to their deformity-0.5 lobes and shear
+/// (beefsteak 1.37 / 2.06, misshapen 1.57 / 2.69).
+const KNOWN_GAPS_DEFORMITY_1: [(&str, (f64, f64, f64)); 5] = [
+    ("granny_smith", (1.22, 1.63, 3.0)),
+    ("fuji", (1.25, 1.66, 3.0)),
+    ("beefsteak_tomato", (1.40, 2.09, 3.0)),
+    ("beefsteak_tomato_misshapen", (1.60, 2.72, 3.0)),
+    ("carrot", (1.31, 1.98, 3.0)),
 ];
 
 #[test]
@@ -40,9 +60,14 @@ fn every_species_skin_has_isotropic_texels_and_no_pinched_pole() {
         let sp = presets::builtin(id).unwrap();
         let layout = atlas_layout(&sp.shape).unwrap();
         assert!(layout.caps.is_some(), "{id}: no cap charts in {layout:?}");
-        let limit = KNOWN_GAPS.iter().find(|g| g.0 == id).map_or(GOAL, |g| g.1);
         for seed in 0..3 {
-            for deformity in [0.0, 0.5] {
+            for deformity in [0.0, 0.5, 1.0] {
+                let gaps: &[_] = if deformity < 1.0 {
+                    &KNOWN_GAPS
+                } else {
+                    &KNOWN_GAPS_DEFORMITY_1
+                };
+                let limit = gaps.iter().find(|g| g.0 == id).map_or(GOAL, |g| g.1);
                 let v = ripe::generate(&sp, seed, deformity).unwrap();
                 let lod = &v.lods[0];
                 let skin = &lod.indices[..lod.skin_index_count()];
