@@ -7,7 +7,9 @@
 //!   down to where the axis line meets the skin (its outermost crossing), on LOD 0's skin; the
 //!   rim radius is that crest's distance from the axis;
 //! * stalk length: the farthest stalk vertex from that crossing (a chord, so a bent stalk measures
-//!   a little short; the tolerance says how much);
+//!   a little short; the tolerance says how much); stalk root: how far its deepest vertex lies
+//!   below that crossing along the axis, and whether those vertices are inside the skin (ray
+//!   parity);
 //! * sepal count: connected components of the calyx ranges.
 
 use glam::Vec3;
@@ -57,7 +59,38 @@ struct Measured {
     /// this item (mm).
     cavity_depth_mm: Vec<(usize, f32, f32, f32)>,
     stalk_length_mm: Vec<f32>,
+    /// Per single stalk: how deep its deepest vertex lies below where the end's axis meets the
+    /// skin (the cavity's bottom), the preset's `embed_mm` and largest radius, and whether its
+    /// deepest vertices lie inside the skin (mm).
+    stalk_root: Vec<(f32, f32, f32, bool)>,
     sepals: usize,
+}
+
+/// Whether `p` lies inside the closed surface `m`: an odd number of crossings of a ray.
+fn inside(m: &Mesh, p: Vec3) -> bool {
+    let d = Vec3::new(0.289, 0.913, 0.287).normalize();
+    let mut n = 0;
+    for t in m.indices.chunks_exact(3) {
+        let (a, b, c) = (
+            v3(m.positions[t[0] as usize]),
+            v3(m.positions[t[1] as usize]),
+            v3(m.positions[t[2] as usize]),
+        );
+        let (e1, e2) = (b - a, c - a);
+        let q = d.cross(e2);
+        let det = e1.dot(q);
+        if det.abs() < 1e-14 {
+            continue;
+        }
+        let s = p - a;
+        let u = s.dot(q) / det;
+        let r = s.cross(e1);
+        let v = d.dot(r) / det;
+        if u >= 0.0 && v >= 0.0 && u + v <= 1.0 && e2.dot(r) / det > 0.0 {
+            n += 1;
+        }
+    }
+    n % 2 == 1
 }
 
 fn measure(species: &Species, seed: u64, deformity: f32) -> (Measured, ripe::Variant) {
@@ -72,16 +105,25 @@ fn measure(species: &Species, seed: u64, deformity: f32) -> (Measured, ripe::Var
     let mut out = Measured {
         cavity_depth_mm: Vec::new(),
         stalk_length_mm: Vec::new(),
+        stalk_root: Vec::new(),
         sepals: 0,
     };
     let ends = |node: usize| usize::from(node != 0);
     let mut bottoms = [None; 2];
+    let mut axes = [Vec3::ZERO; 2];
+    let mut single_stalk = [None; 2];
     for (i, p) in species.shape.parts.iter().enumerate() {
         let end = ends(p.node());
         let (pole, axis) = body.end_pole(end);
         let o = pole - axis * 0.05;
         let bottom = axis_crossing(&skin, o, axis).map(|t| o + axis * t);
         bottoms[end] = bottom;
+        axes[end] = axis;
+        if let PartSpec::Stalk(st) = p {
+            if st.count.max <= 1 {
+                single_stalk[end] = Some((st.embed_mm, st.radius_mm.max));
+            }
+        }
         if let PartSpec::Cavity(c) = p {
             let bottom = bottom.expect("the axis meets the skin");
             let reach = 1.5 * c.radius_mm.max * 1e-3;
@@ -112,12 +154,29 @@ fn measure(species: &Species, seed: u64, deformity: f32) -> (Measured, ripe::Var
                 // Which end: the nearer crossing.
                 let c = part.positions.iter().map(|&q| v3(q)).sum::<Vec3>()
                     / part.positions.len() as f32;
-                let base = bottoms
+                let (end, base) = bottoms
                     .iter()
-                    .flatten()
-                    .min_by(|a, b| a.distance(c).total_cmp(&b.distance(c)))
-                    .copied()
+                    .enumerate()
+                    .filter_map(|(e, b)| b.map(|b| (e, b)))
+                    .min_by(|a, b| a.1.distance(c).total_cmp(&b.1.distance(c)))
                     .expect("a stalk at a measured end");
+                if let Some((embed, radius)) = single_stalk[end] {
+                    // The root: the stalk's vertices deepest below the bottom along the axis.
+                    let depth = |q: Vec3| (base - q).dot(axes[end]);
+                    let deepest = part
+                        .positions
+                        .iter()
+                        .map(|&q| depth(v3(q)))
+                        .fold(f32::NEG_INFINITY, f32::max);
+                    let root_inside = part
+                        .positions
+                        .iter()
+                        .map(|&q| v3(q))
+                        .filter(|&q| depth(q) > deepest - 1e-4)
+                        .all(|q| inside(&skin, q));
+                    out.stalk_root
+                        .push((deepest * 1e3, embed, radius, root_inside));
+                }
                 let far = part
                     .positions
                     .iter()
@@ -203,6 +262,21 @@ fn parts_measure_within_their_ranges() {
                 // end tilts: up to 15% short.
                 if *l < 0.85 * lo || *l > hi {
                     failures.push(format!("{what}: stalk {l:.1} mm long, preset {lo}..{hi}"));
+                }
+            }
+            // The stalk is rooted on the carved bottom: its root ring lies `embed_mm` below
+            // where the axis meets the skin and its domed end 0.3 radii further, within 0.3 mm
+            // (on the tube's pole the root lay 2.6-3.6 mm deeper: Granny Smith 4.97 mm for an
+            // embed of 2, the pear 6.08 for 3), and inside the skin.
+            for &(depth, embed, radius, root_inside) in
+                m.stalk_root.iter().filter(|_| deformity < 1.0)
+            {
+                eprintln!("{what}: stalk root {depth:.2} mm below the bottom (embed {embed})");
+                if depth < embed - 0.3 || depth > embed + 0.3 * radius + 0.3 || !root_inside {
+                    failures.push(format!(
+                        "{what}: stalk root {depth:.2} mm below the skin on the axis (embed_mm \
+                         {embed}), inside the skin: {root_inside}"
+                    ));
                 }
             }
             let sepals: Option<(u32, u32)> = species.shape.parts.iter().find_map(|p| match p {

@@ -7,8 +7,10 @@
 //! ```
 //!
 //! * **Stalks** are generalized cylinders (Bloomenthal's swept tubes, as the body) along a
-//!   circular arc: they start `embed` below the end's pole (inside the flesh, so they look
-//!   attached), leave along the end's axis leaned by `tilt`, bend by `bend` in the lean's plane,
+//!   circular arc: they start `embed` below where the end's axis meets the LOD's skin (a carved
+//!   cavity's bottom; Möller–Trumbore as below; less where the skin's far side is within twice
+//!   that), inside the flesh so they look attached, leave along the end's axis leaned by
+//!   `tilt`, bend by `bend` in the lean's plane,
 //!   and flare (or narrow) to `tip_scale` over the last fifth. Several stalks (a carrot's crown)
 //!   stand on a ring of radius `spread`, each leaning outward.
 //! * **Sepals** follow the skin: the centre line walks the body tube's meridian from the pole at
@@ -37,6 +39,12 @@ use crate::{Error, Result};
 
 /// Smallest LOD triangle target that still gets sepals.
 pub const CALYX_MIN_LOD_TRIANGLES: u32 = 1000;
+
+/// Radius (m) around a stalk's foot of the skin triangles searched for where it roots.
+const STALK_PATCH: f32 = 0.015;
+/// Crossings nearer than this (m) below a stalk's root point are the skin it roots on, not its
+/// far side.
+const STALK_FAR_SIDE: f32 = 1e-4;
 
 /// One part instance ready to append: vertex attributes and local triangle indices.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -122,14 +130,21 @@ pub fn build_parts(
             } => {
                 let (pole, axis) = body.end_pole(end);
                 let (e1, e2) = axis.any_orthonormal_pair();
+                let near = SkinPatch::around(skin, pole, spread + STALK_PATCH);
                 for k in 0..count {
                     let az = azimuth + k as f32 * std::f32::consts::TAU / count as f32;
                     let side = e1 * libm::cosf(az) + e2 * libm::sinf(az);
-                    let base = if count > 1 {
+                    let on_tube = if count > 1 {
                         pole + side * spread
                     } else {
                         pole
                     };
+                    // Rooted on the skin, not on the tube: where the end's axis through the
+                    // stalk's foot meets the LOD's skin (a carved cavity's bottom lies about
+                    // 2 mm above the tube's pole, so the stalk sank that much deeper than
+                    // `embed` and stood that much shorter than `length`).
+                    let base = on_tube + axis * near.height(on_tube, axis);
+                    let embed = near.embed_within(base, axis, embed);
                     let rings = stalk_rings(
                         base, axis, side, length, radius, bend, tilt, tip_scale, embed, detail,
                     );
@@ -321,6 +336,19 @@ impl SkinPatch {
             .filter(|t| t.iter().any(|p| p.distance(centre) <= radius))
             .collect();
         SkinPatch { triangles }
+    }
+
+    /// How deep below `base`, a point on the skin, a stalk may reach along `-axis`: `embed`,
+    /// or less where the skin's far side lies within twice that (the stalk's root stays in the
+    /// flesh, half-way through at most).
+    fn embed_within(&self, base: Vec3, axis: Vec3, embed: f32) -> f32 {
+        let far = self
+            .triangles
+            .iter()
+            .filter_map(|t| ray_triangle(base, -axis, t))
+            .filter(|&h| h > STALK_FAR_SIDE)
+            .fold(f32::INFINITY, f32::min);
+        embed.min(0.5 * far)
     }
 
     /// How far along the unit `normal` from `p` the skin lies: the nearest crossing of the ray

@@ -97,8 +97,8 @@ pub struct StalkSpec {
     /// on a ring), `[0, 100]`. Default 0.
     #[serde(default = "zero")]
     pub spread_mm: Interval,
-    /// How far the tube reaches into the skin below the pole, in millimetres, `[0, 20]`, so it
-    /// looks attached. Default 2.
+    /// How far the tube reaches into the skin below where the end's axis meets it (a cavity's
+    /// bottom), in millimetres, `[0, 20]`, so it looks attached. Default 2.
     #[serde(default = "default_embed")]
     pub embed_mm: f32,
 }
