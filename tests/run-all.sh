@@ -52,7 +52,7 @@ run_rust_tests() {
   dir=$(mktemp -d)
   list="$dir/list"
   echo "==> cargo test --workspace --release --no-fail-fast (test binaries ${RIPE_TEST_JOBS:-$(nproc)} at a time)"
-  if ! cargo test --workspace --release --no-run --message-format=json 2>"$dir/build.log" |
+  if ! cargo test --workspace --release --no-run --message-format=json-render-diagnostics 2>"$dir/build.log" |
     RIPE_TEST_LIST_DIR=$dir python3 -c '
 import json, os, sys
 rebuilt = []
@@ -83,18 +83,25 @@ with open(os.path.join(os.environ["RIPE_TEST_LIST_DIR"], "rebuilt"), "w") as f:
     echo "FAILED: cargo test compiled again what the build step had made: $(tr '\n' ' ' <"$dir/rebuilt")"
     cargo_failed=$((cargo_failed + 1))
   fi
-  # One binary: run it in its package's directory, keep its output, exit status and seconds.
-  export RIPE_TEST_DIR=$dir
+  # One binary: run it in its package's directory, keep its output, exit status and seconds,
+  # in files named after the executable (cargo's hashed file name: unique, where two packages'
+  # test targets may share a name). A binary still running after RIPE_TEST_TIMEOUT seconds
+  # (default 900) is stopped and fails, with the output it had printed.
+  export RIPE_TEST_DIR=$dir RIPE_TEST_TIMEOUT=${RIPE_TEST_TIMEOUT:-900}
   # shellcheck disable=SC2016
   tr '\t' '\n' <"$list" | xargs -d '\n' -n 3 -P "${RIPE_TEST_JOBS:-$(nproc)}" bash -c '
-    s=$SECONDS
-    (cd "$0" && "$2") >"$RIPE_TEST_DIR/$1.out" 2>&1
-    echo "$? $((SECONDS - s))" >"$RIPE_TEST_DIR/$1.rc"'
-  local name exe pkg rc secs
+    s=$SECONDS key=$(basename "$2")
+    (cd "$0" && timeout "$RIPE_TEST_TIMEOUT" "$2") >"$RIPE_TEST_DIR/$key.out" 2>&1
+    echo "$? $((SECONDS - s))" >"$RIPE_TEST_DIR/$key.rc"'
+  local name exe pkg rc secs key
   while IFS=$'\t' read -r pkg name exe; do
+    key=$(basename "$exe")
     echo "     Running $name ($exe)"
-    cat "$dir/$name.out" 2>/dev/null
-    read -r rc secs <"$dir/$name.rc" 2>/dev/null || { rc=1; secs=0; }
+    cat "$dir/$key.out" 2>/dev/null
+    read -r rc secs <"$dir/$key.rc" 2>/dev/null || { rc=1; secs=0; }
+    if [ "$rc" -eq 124 ]; then
+      echo "FAILED: test binary $name ran past ${RIPE_TEST_TIMEOUT} s and was stopped"
+    fi
     echo "step test $name: $secs s"
     if [ "$rc" -ne 0 ]; then
       echo "FAILED: test binary $name (exit $rc)"

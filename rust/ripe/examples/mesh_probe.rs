@@ -135,6 +135,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             .map_err(|_| format!("N must be a number, got {a:?}"))?,
         None => 4,
     };
+    if n == 0 {
+        return Err("N must be at least 1 (items to compare), got 0".into());
+    }
     let base = ripe::presets::builtin(&id)?;
     let mut alt = base.clone();
     alt.shape.mesh.cell_size = cell * 1e-3;

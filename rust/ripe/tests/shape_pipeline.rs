@@ -12,6 +12,7 @@ use std::collections::BTreeMap;
 use std::sync::OnceLock;
 
 use ripe::stages::shape::check::check_mesh;
+use ripe::stages::shape::malform::MalformationKind;
 use ripe::stages::shape::sample::sample;
 use ripe::stages::shape::{generate, generate_batch, surface_metric};
 use ripe::{Error, Limits, Mesh, Species, Variant, presets};
@@ -181,11 +182,19 @@ fn every_preset_seed_and_deformity_is_a_valid_mesh() {
             // curls a long item (an over-curved banana with a bent tip half) may leave its box up
             // to a tenth shorter than its length (banana seeds 13-36 of 50 at deformity 1:
             // 157.8-166.1 mm for a minimum of 170).
+            // Only a preset that can curl (a curvature or bend malformation) may come out
+            // shorter than its minimum: a shrinking item of any other species is a failure.
             let e = extent_mm(&v.lods[0]);
+            let curls =
+                species.malformations.kinds.iter().any(|k| {
+                    matches!(k.kind, MalformationKind::Curvature | MalformationKind::Bend)
+                });
             let (min, max) = if v.deformity == 0.0 {
                 (size.min, size.max)
-            } else {
+            } else if curls {
                 (0.9 * size.min, 1.5 * size.max)
+            } else {
+                (size.min, 1.5 * size.max)
             };
             if !(min..=max).contains(&e) && !known_defect(&v.species_id, v.seed, v.deformity) {
                 failures.push(format!(
