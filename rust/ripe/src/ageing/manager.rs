@@ -838,8 +838,32 @@ impl Manager {
             let layers = all_layers(&self.prep, &self.sched, self.session.as_ref());
             let base = &self.prep.base;
             let chart = &self.prep.grid.chart;
+            // The bound a texel widens, with its column and row.
+            let key = |i: usize| {
+                let (x, y) = (i as u32 % s, i as u32 / s);
+                let c = usize::from(chart[i]).min(outside);
+                let right = charts
+                    .get(c)
+                    .is_some_and(|k| k.wraps && 2 * x >= k.x0 + k.x1);
+                (2 * c + usize::from(right), x, y)
+            };
+            let widen = |b: &mut [u32; 4], x0: u32, x1: u32, y: u32| {
+                b[0] = b[0].min(x0);
+                b[1] = b[1].min(y);
+                b[2] = b[2].max(x1);
+                b[3] = b[3].max(y);
+            };
+            // Where rows are whole words, a word's texels lie in one row; and when its first and
+            // last touched texels widen the same bound, so do those between (charts are
+            // disjoint rectangles, a wrapping chart's halves split its columns): one widening
+            // serves the word.
+            let rows_of_words = s % 64 == 0;
             for (w, slot) in bits.iter_mut().enumerate().take(hi + 1).skip(lo) {
-                let mut word = std::mem::take(slot);
+                let set = std::mem::take(slot);
+                if set == 0 {
+                    continue;
+                }
+                let mut word = set;
                 while word != 0 {
                     let i = w * 64 + word.trailing_zeros() as usize;
                     word &= word - 1;
@@ -847,16 +871,18 @@ impl Manager {
                         composite::texel(base, &layers, i, t, &mut self.albedo[i * 4..i * 4 + 4]);
                     self.height[i] = h;
                     self.defect[i] = d;
-                    let (x, y) = (i as u32 % s, i as u32 / s);
-                    let c = usize::from(chart[i]).min(outside);
-                    let right = charts
-                        .get(c)
-                        .is_some_and(|k| k.wraps && 2 * x >= k.x0 + k.x1);
-                    let b = &mut bounds[2 * c + usize::from(right)];
-                    b[0] = b[0].min(x);
-                    b[1] = b[1].min(y);
-                    b[2] = b[2].max(x);
-                    b[3] = b[3].max(y);
+                }
+                let first = key(w * 64 + set.trailing_zeros() as usize);
+                let last = key(w * 64 + 63 - set.leading_zeros() as usize);
+                if rows_of_words && first.0 == last.0 {
+                    widen(&mut bounds[first.0], first.1, last.1, first.2);
+                } else {
+                    let mut word = set;
+                    while word != 0 {
+                        let (k, x, y) = key(w * 64 + word.trailing_zeros() as usize);
+                        word &= word - 1;
+                        widen(&mut bounds[k], x, x, y);
+                    }
                 }
             }
         }
