@@ -8,34 +8,39 @@
 //! shelf of 200 items costs per frame in each mode. `--png DIR` writes the banana at a few days.
 //!
 //! Measured against issue 12's budget (within 1.5× of 2026-12-15: live step 0.53 ms, bake
-//! 41 ms, composite from the bake 1.06 ms at 512², banana) on 2026-12-24 at main 1265218 against
-//! 39c699c (the last commit of 2026-12-15), each built in its own target, alternated old, new ×
-//! 3 in one script at 512² (`RIPE_BENCH_SIZES=512`) on the 2-core machine, two series (load
-//! 5–6, then 4–5). On-CPU means per run, median of each series' 3 (39c699c reads the thread's
-//! CPU time from `/proc/thread-self/schedstat`, main through `cpu-time`):
+//! 41 ms, composite from the bake 1.06 ms at 512², banana) on 2026-12-24, 07:48–08:00, with the
+//! machine otherwise idle (load 0.9–1.5): 39c699c (the last commit of 2026-12-15) and main,
+//! each built in its own target, alternated old, new × 5 in one script at 512²
+//! (`RIPE_BENCH_SIZES=512`), two series (main at 40bf19f, then a9b4421, each against its own
+//! 39c699c runs: the second series' are given after "vs"). Medians of the 5 runs' figures;
+//! "mean" is the on-CPU mean a step:
 //!
-//! | 512² banana | 39c699c | 1265218 | ratio |
+//! | 512² banana | 39c699c | 40bf19f | a9b4421 |
 //! |---|---|---|---|
-//! | live step | 3.27, 2.85 ms | 5.22, 3.99 ms | 1.60, 1.40 |
-//! | full bake | 153.8, 150.1 ms | 227.2, 223.7 ms | 1.48, 1.49 |
-//! | composite from bake | 2.39, 1.64 ms | 1.77, 1.97 ms | 0.74, 1.20 |
+//! | live step, median of the steps | 0.94 ms | 1.57 ms (1.67×) | 1.97 ms (vs 1.07 ms: 1.84×) |
+//! | live step, on-CPU mean | 1.70 ms | 1.71 ms (1.00×) | 1.93 ms (vs 2.00 ms: 0.96×) |
+//! | live step, max | 5.2–13.2 ms; 7.6–9.3 ms | 4.5–5.9 ms | 5.0–6.8 ms |
+//! | full bake | 97.5 ms | 125.3 ms (1.29×) | 158.2 ms (vs 116.7 ms: 1.36×) |
+//! | composite from bake | 1.41 ms | 1.59 ms (1.13×) | 1.53 ms (vs 1.47 ms: 1.04×) |
 //!
-//! At that load every figure is 3–6× the quiet machine's of 2026-12-15, so the ratios are the
-//! reading, and the bake stands at the budget's edge. Instructions (callgrind,
-//! `examples/profile_bake`, one bake of this banana at 512², `Bake::from_prepared` inclusive):
-//! 466.9 M at 39c699c, 538.8 M at 1265218 (1.15×; the whole process with the preparation
-//! 735.4 M → 844.5 M), so most of the bake's CPU ratio is time per instruction (memory), not
-//! work; 1265218's fronts with the old 4-texel exact start: 542.5 M, so the shorter start costs
-//! nothing.
+//! This machine ran 39c699c's figures 1.8–2.4× slower than the quiet machine of 2026-12-15, so
+//! the ratios are the reading. The bake and the composite are within the budget. The live
+//! step's cost over a run is the same as 39c699c's (on-CPU mean a step 0.96–1.00×; a shelf of 200
+//! live items, 8.36 → 8.94 ms a frame on average, 1.07×), and its worst step is shorter, but the
+//! median step is 1.7–1.8× 39c699c's: the steps now cost nearly the same each (median ≈ mean),
+//! where 39c699c's median step was a light one and its mean carried heavy steps (max up to
+//! 13 ms). By the median of the steps the budget is not met.
 //!
-//! The live step by instructions (callgrind `--toggle-collect='*Manager::step*'`, the 200 steps
-//! of this run at 512², same binary arguments, main 3e00d8b against 39c699c): 7.41 M → 10.04 M
-//! a step (1.35×, inside the budget; the 1.40–1.60 by CPU is time per instruction under load).
-//! The simulation (`Group::run_phase`, `end_step`) 2.32 → 2.70 M (1.16×); the blend of the
-//! touched texels 5.09 → 7.34 M (1.44×) = 1.19× more texels touched (23.5 k → 27.9 k a step,
-//! the simulation's own output) × 1.21× instructions a texel (217 → 262). Of the 45 more a
-//! texel, the per-chart dirty bounds take 11 (measured: one shared bound instead runs 9.73 M a
-//! step, so they cost 3 % of the step); the rest is the blend's smoothness channel and base relief.
+//! Instructions (callgrind, same binary arguments): the live step (`--toggle-collect=
+//! '*Manager::step*'`, the 200 steps of this run) 7.41 M at 39c699c; 10.04 M at 3e00d8b;
+//! 9.78 M after the touched texels were blended in texel order from a bitmap (0528b79: the same
+//! instructions, D1 read misses 51.7 M → 12.0 M and write misses 16.9 M → 3.6 M over the 200
+//! steps, `--cache-sim=yes`) and the fronts read a neighbour's cell once (98a9fad); 10.22 M
+//! with the band's seam split into two dirty bounds (632e64c); 9.21 M with a bound widened
+//! once a word of texels (a9b4421): 1.24× 39c699c. The blend of the touched texels is most of
+//! it: about 26 k texels a step (23.5 k at 39c699c, the simulation's own output) at about 270
+//! instructions each (217). The bake (`examples/profile_bake`, `Bake::from_prepared`
+//! inclusive): 466.9 M at 39c699c, 538.8 M at 1265218, 493.6 M at 98a9fad (1.06×).
 
 #[path = "../tests/support/ageing_fixtures.rs"]
 mod fixtures;
