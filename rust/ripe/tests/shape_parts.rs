@@ -25,33 +25,35 @@ fn v3(p: [f32; 3]) -> Vec3 {
     Vec3::from(p)
 }
 
-/// Outermost crossing of the line `o + t·axis` with the triangles of `m`, as `t`.
-fn axis_crossing(m: &Mesh, o: Vec3, axis: Vec3) -> Option<f32> {
-    let mut best: Option<f32> = None;
-    for t in m.indices.chunks_exact(3) {
+/// Every crossing of the line `o + t·dir` (both directions) with the triangles of `m`, as `t`
+/// (Möller–Trumbore).
+fn line_crossings(m: &Mesh, o: Vec3, dir: Vec3) -> impl Iterator<Item = f32> + '_ {
+    m.indices.chunks_exact(3).filter_map(move |t| {
         let (a, b, c) = (
             v3(m.positions[t[0] as usize]),
             v3(m.positions[t[1] as usize]),
             v3(m.positions[t[2] as usize]),
         );
-        // Möller–Trumbore, line (both directions).
         let (e1, e2) = (b - a, c - a);
-        let p = axis.cross(e2);
+        let p = dir.cross(e2);
         let det = e1.dot(p);
         if det.abs() < 1e-14 {
-            continue;
+            return None;
         }
         let s = o - a;
         let u = s.dot(p) / det;
         let q = s.cross(e1);
-        let v = axis.dot(q) / det;
+        let v = dir.dot(q) / det;
         if u < 0.0 || v < 0.0 || u + v > 1.0 {
-            continue;
+            return None;
         }
-        let tt = e2.dot(q) / det;
-        best = Some(best.map_or(tt, |x: f32| x.max(tt)));
-    }
-    best
+        Some(e2.dot(q) / det)
+    })
+}
+
+/// Outermost crossing of the line `o + t·axis` with the triangles of `m`, as `t`.
+fn axis_crossing(m: &Mesh, o: Vec3, axis: Vec3) -> Option<f32> {
+    line_crossings(m, o, axis).reduce(f32::max)
 }
 
 struct Measured {
@@ -69,28 +71,7 @@ struct Measured {
 /// Whether `p` lies inside the closed surface `m`: an odd number of crossings of a ray.
 fn inside(m: &Mesh, p: Vec3) -> bool {
     let d = Vec3::new(0.289, 0.913, 0.287).normalize();
-    let mut n = 0;
-    for t in m.indices.chunks_exact(3) {
-        let (a, b, c) = (
-            v3(m.positions[t[0] as usize]),
-            v3(m.positions[t[1] as usize]),
-            v3(m.positions[t[2] as usize]),
-        );
-        let (e1, e2) = (b - a, c - a);
-        let q = d.cross(e2);
-        let det = e1.dot(q);
-        if det.abs() < 1e-14 {
-            continue;
-        }
-        let s = p - a;
-        let u = s.dot(q) / det;
-        let r = s.cross(e1);
-        let v = d.dot(r) / det;
-        if u >= 0.0 && v >= 0.0 && u + v <= 1.0 && e2.dot(r) / det > 0.0 {
-            n += 1;
-        }
-    }
-    n % 2 == 1
+    line_crossings(m, p, d).filter(|&t| t > 0.0).count() % 2 == 1
 }
 
 fn measure(species: &Species, seed: u64, deformity: f32) -> (Measured, ripe::Variant) {
