@@ -112,3 +112,37 @@ fn the_committed_band_table_is_fresh_for_every_builtin() {
         );
     }
 }
+
+/// The freshness hash covers the presets' shape and malformation sections, not the code that
+/// turns them into meshes: a change to the pipeline or the malformations (a growth's placement,
+/// a marching-cubes detail) moves the deviations of every species without changing a hash. So
+/// two species' rows are recomputed here in full and must equal the committed ones: the growth
+/// preset (lumps, the body's cavities and parts) and the banana (bends, ridges, a long body).
+#[test]
+fn two_committed_rows_equal_their_recomputation() {
+    use ripe::stages::shape::levels;
+    let table = levels::committed_table().unwrap();
+    for id in ["granny_smith_growth", "banana"] {
+        let s = ripe::presets::builtin(id).unwrap();
+        let t = std::time::Instant::now();
+        let now = levels::compute_row(&s, levels::TABLE_SEEDS).unwrap();
+        let committed = table.iter().find(|r| r.species == s.id).unwrap();
+        let close = |a: f32, b: f32| (a - b).abs() <= 1e-6 * a.abs().max(b.abs()).max(1e-6);
+        let same = now.quantiles.len() == committed.quantiles.len()
+            && now
+                .quantiles
+                .iter()
+                .zip(&committed.quantiles)
+                .all(|(&a, &b)| close(a, b))
+            && close(now.standard_p95, committed.standard_p95)
+            && close(now.full_p05, committed.full_p05);
+        assert!(
+            same,
+            "{id}: rust/ripe/data/level_bands.json no longer matches the code (quantile 50 \
+             committed {} now {}); regenerate it: cargo run --release -p ripe --example \
+             level_table -- write",
+            committed.quantiles[50], now.quantiles[50]
+        );
+        eprintln!("{id}: row recomputed in {:?}", t.elapsed());
+    }
+}
