@@ -103,6 +103,20 @@ namespace Ripe
             return blocks;
         }
 
+        /// <summary>The ASTC blocks of <paramref name="bake"/>'s base with its whole mip chain at
+        /// <paramref name="size"/>² (<see cref="EncodeChain"/>): what the Unity layer's
+        /// AgeingSurface loads for a baked base on a device with ASTC and no BC. A spawn's worker
+        /// threads call it, so it lives here, in the engine-free layer (the Unity component's type
+        /// holds Shader.PropertyToID ids in its static fields, which a worker must not be the one
+        /// to initialise). Any thread, for a bake no other thread uses.</summary>
+        internal static byte[] EncodeBakeBase(AgeingBake bake, int size)
+        {
+            if (bake == null) throw new ArgumentNullException("bake");
+            var level0 = new byte[4 * size * size];
+            fixed (byte* p = level0) bake.CopyBase(p, level0.Length);
+            return EncodeChain(level0, size, MipFilter.LevelCount(size));
+        }
+
         /// <summary>As <see cref="Encode(byte*, int, int, int, byte*, int)"/> for managed arrays;
         /// returns the blocks.</summary>
         public static byte[] Encode(byte[] rgba, int width, int height)

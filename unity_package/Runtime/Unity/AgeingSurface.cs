@@ -362,18 +362,6 @@ namespace Ripe
             return !(size % 4 == 0 && SystemInfo.SupportsTextureFormat(TextureFormat.DXT5)) && SystemInfo.SupportsTextureFormat(TextureFormat.ASTC_6x6);
         }
 
-        /// <summary>The ASTC 6 × 6 blocks of <paramref name="bake"/>'s base with its whole mip
-        /// chain at <paramref name="size"/>² (<see cref="AstcEncoder.EncodeChain"/>: the levels
-        /// filtered as <see cref="TileUpload.WriteStaticLevels"/> filters them): the same bytes
-        /// <see cref="ReplaceWithAstc"/> loads. No Unity object: any thread, for a bake no other
-        /// thread uses (a spawn's workers).</summary>
-        internal static unsafe byte[] EncodeBaseAstc(AgeingBake bake, int size)
-        {
-            var level0 = new byte[4 * size * size];
-            fixed (byte* p = level0) bake.CopyBase(p, level0.Length);
-            return AstcEncoder.EncodeChain(level0, size, MipFilter.LevelCount(size));
-        }
-
         // Loads a whole chain of ASTC blocks into a new ASTC_6x6 texture (readable until Apply).
         static unsafe void LoadBlocks(Texture2D astc, byte[] blocks, int size)
         {
@@ -386,7 +374,7 @@ namespace Ripe
         /// <summary>Replaces a square RGBA32 texture (every mip level written) by an ASTC 6 × 6
         /// copy of the same levels, encoded natively on this thread (<see cref="AstcEncoder"/>,
         /// about 80 ms of one core at 512² on a desktop x86-64, about a third more with the mips;
-        /// a spawn encodes on its workers instead, <see cref="EncodeBaseAstc"/>), and destroys
+        /// a spawn encodes on its workers instead, <see cref="AstcEncoder.EncodeBakeBase"/>), and destroys
         /// the RGBA32 one. The copy stays readable until the caller's Apply.</summary>
         static unsafe void ReplaceWithAstc(ref Texture2D rgba, int size, bool mips)
         {

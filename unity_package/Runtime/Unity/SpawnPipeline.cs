@@ -7,7 +7,7 @@
 // makes each item's ageing object from the species' shared preparation (a live manager sought to
 // the day its surface first shows, or a whole bake in baked and hybrid mode) and LOD 0's facts
 // (rest rotation, rested bounds, volume: ProduceItem.FactsOf); where the device samples ASTC
-// but not BC, a bake's base is encoded there too (AgeingSurface.EncodeBaseAstc). The main thread takes the items in
+// but not BC, a bake's base is encoded there too (AstcEncoder.EncodeBakeBase). The main thread takes the items in
 // order (Take waits for the next one) and makes every GameObject, Mesh, Texture and component
 // itself: no Unity object is created or touched off the main thread.
 //
@@ -50,7 +50,7 @@ namespace Ripe
     }
 
     /// <summary>A bake made on a spawn's worker with its base's ASTC 6 × 6 blocks, whole mip
-    /// chain (<see cref="AgeingSurface.EncodeBaseAstc"/>): what the surface then only loads.
+    /// chain (<see cref="AstcEncoder.EncodeBakeBase"/>): what the surface then only loads.
     /// Owns the bake until <see cref="TakeBake"/>.</summary>
     internal sealed class BakeWithAstcBase : IDisposable
     {
@@ -222,7 +222,7 @@ namespace Ripe
                             if (_astcBase)
                             {
                                 long a0 = System.Diagnostics.Stopwatch.GetTimestamp();
-                                byte[] blocks = AgeingSurface.EncodeBaseAstc(bake, _prep.Size);
+                                byte[] blocks = AstcEncoder.EncodeBakeBase(bake, _prep.Size);
                                 item.Ageing = new BakeWithAstcBase(bake, blocks);
                                 long a1 = System.Diagnostics.Stopwatch.GetTimestamp();
                                 Interlocked.Add(ref _astcTicks, a1 - a0);
