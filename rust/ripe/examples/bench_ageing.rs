@@ -23,7 +23,7 @@
 //! | full bake | 97.5 ms | 125.3 ms (1.29×) | 158.2 ms (vs 116.7 ms: 1.36×) |
 //! | composite from bake | 1.41 ms | 1.59 ms (1.13×) | 1.53 ms (vs 1.47 ms: 1.04×) |
 //!
-//! This machine ran 39c699c's figures 1.8–2.4× slower than the quiet machine of 2026-12-15, so
+//! This machine ran 39c699c's figures 1.3–2.4× slower than the quiet machine of 2026-12-15, so
 //! the ratios are the reading. The bake and the composite are within the budget. The live
 //! step's cost over a run is the same as 39c699c's (on-CPU mean a step 0.96–1.00×; a shelf of 200
 //! live items, 8.36 → 8.94 ms a frame on average, 1.07×), and its worst step is shorter, but the
