@@ -124,6 +124,25 @@ namespace Ripe.Tests.Lifecycle
             }
         }
 
+        // After a bruise of 6 mm at uv on day `day`, the item's GPU textures (albedo and height,
+        // level 0 byte for byte, then every mip level) equal a native manager's that was given
+        // the same bruise on the same day.
+        static void AssertGpuEqualsNativeBruise(ProduceItem item, AgeingSurface surface, double day, Vector2 uv, int size)
+        {
+            using (var m = new AgeingManager(RipeSession.Builtin(item.PresetId), item.Seed, size))
+            {
+                m.Seek(day);
+                m.SeedParticles(AgeingManager.BruisePSystem, uv.x, uv.y, 0.006f);
+                m.Seek(surface.ShownDay);
+                CollectionAssert.AreEqual(m.Albedo(), StandIn.GpuPixels(surface.Albedo), "albedo level 0 as the native texture");
+                ushort[] h = m.Height();
+                var hb = new byte[2 * h.Length];
+                Buffer.BlockCopy(h, 0, hb, 0, hb.Length);
+                CollectionAssert.AreEqual(hb, StandIn.GpuPixels(surface.HeightMap), "height level 0 as the native texture");
+                AssertLevels(surface, m, size);
+            }
+        }
+
         // Bytes one upload of rects[0..n) sends (every mip level, R16 height) onto fresh textures
         // of manager m's present state: what those rectangles cost on their own.
         static long BytesOfUpload(AgeingManager m, PixelRect[] rects, int n, int size)
@@ -199,18 +218,7 @@ namespace Ripe.Tests.Lifecycle
             Assert.LessOrEqual(sent, perChart, "the upload sends the charts' own rectangles");
             Assert.Less(sent, union, "not the one rectangle spanning the atlas between the charts");
 
-            using (var m = new AgeingManager(RipeSession.Builtin(item.PresetId), item.Seed, size))
-            {
-                m.Seek(day);
-                m.SeedParticles(AgeingManager.BruisePSystem, uv.x, uv.y, 0.006f);
-                m.Seek(surface.ShownDay);
-                CollectionAssert.AreEqual(m.Albedo(), StandIn.GpuPixels(surface.Albedo), "albedo level 0 as the native texture");
-                ushort[] h = m.Height();
-                var hb = new byte[2 * h.Length];
-                Buffer.BlockCopy(h, 0, hb, 0, hb.Length);
-                CollectionAssert.AreEqual(hb, StandIn.GpuPixels(surface.HeightMap), "height level 0 as the native texture");
-                AssertLevels(surface, m, size);
-            }
+            AssertGpuEqualsNativeBruise(item, surface, day, uv, size);
         }
 
         // One rectangle around rects[0..n).
@@ -288,18 +296,7 @@ namespace Ripe.Tests.Lifecycle
             Assert.LessOrEqual(sent, sides, "the upload sends the seam's two sides");
             Assert.Less(sent, across, "not one rectangle the band's width");
 
-            using (var m = new AgeingManager(RipeSession.Builtin(item.PresetId), item.Seed, size))
-            {
-                m.Seek(day);
-                m.SeedParticles(AgeingManager.BruisePSystem, uv.x, uv.y, 0.006f);
-                m.Seek(surface.ShownDay);
-                CollectionAssert.AreEqual(m.Albedo(), StandIn.GpuPixels(surface.Albedo), "albedo level 0 as the native texture");
-                ushort[] h = m.Height();
-                var hb = new byte[2 * h.Length];
-                Buffer.BlockCopy(h, 0, hb, 0, hb.Length);
-                CollectionAssert.AreEqual(hb, StandIn.GpuPixels(surface.HeightMap), "height level 0 as the native texture");
-                AssertLevels(surface, m, size);
-            }
+            AssertGpuEqualsNativeBruise(item, surface, day, uv, size);
         }
 
         // Live uploads of changed tiles with their mips allocate no managed memory once every
