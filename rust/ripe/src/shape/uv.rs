@@ -49,6 +49,9 @@ fn unwrap(u: f32, reference: f32) -> f32 {
     u + (reference - u).round()
 }
 
+/// Triangles whose edges set a lookup's grid cell (a strided sample of mesh-a's).
+const EDGE_SAMPLE: usize = 1024;
+
 /// Nearest-point queries on mesh-a returning interpolated sweep coordinates.
 #[derive(Debug, Clone)]
 pub struct SweepLookup<'a> {
@@ -78,17 +81,22 @@ impl<'a> SweepLookup<'a> {
             lo = lo.min(*p);
             hi = hi.max(*p);
         }
-        // Cell edge: the mean edge length, grown if needed so there are at most ~2 cells a vertex.
+        // Cell edge: the mean edge length (of at most `EDGE_SAMPLE` triangles spread over the
+        // mesh), grown if needed so there are at most ~2 cells a vertex. The cell sets only how
+        // fast the search is: `nearest_vertex` is exact whatever it is.
+        let stride = mesh.triangles.len().div_ceil(EDGE_SAMPLE).max(1);
         let mut edge_sum = 0.0f64;
-        for t in &mesh.triangles {
+        let mut sampled = 0usize;
+        for t in mesh.triangles.iter().step_by(stride) {
             let [a, b, c] = t.map(|i| mesh.positions[i as usize]);
             edge_sum += f64::from(a.distance(b) + b.distance(c) + c.distance(a));
+            sampled += 1;
         }
         let extent = (hi - lo).max(Vec3::splat(1e-6));
-        let mut cell = if mesh.triangles.is_empty() {
+        let mut cell = if sampled == 0 {
             extent.max_element() / 8.0
         } else {
-            (edge_sum / (3.0 * mesh.triangles.len() as f64)) as f32
+            (edge_sum / (3.0 * sampled as f64)) as f32
         }
         .max(extent.max_element() * 1e-3);
         let count = |cell: f32| -> [usize; 3] {
@@ -107,13 +115,9 @@ impl<'a> SweepLookup<'a> {
             let iz = (c.z.max(0.0) as usize).min(dims[2] - 1);
             ix + dims[0] * (iy + dims[1] * iz)
         };
-        let (cell_start, cell_vertices) = compressed_rows(
-            cells,
-            mesh.positions
-                .iter()
-                .enumerate()
-                .map(|(i, p)| (key(*p), i as u32)),
-        );
+        let keys: Vec<usize> = mesh.positions.iter().map(|&p| key(p)).collect();
+        let (cell_start, cell_vertices) =
+            compressed_rows(cells, keys.iter().enumerate().map(|(i, &k)| (k, i as u32)));
         let (vert_start, vert_triangles) = compressed_rows(
             n,
             mesh.triangles
