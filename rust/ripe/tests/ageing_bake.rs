@@ -47,6 +47,49 @@ fn live_equals_baked_at_many_times() {
     }
 }
 
+/// Stepped frame by frame (every step blends only the texels it touched, a 64-texel word of the
+/// bitmap at a time), live equals the bake at every step, at a size whose texel count is a
+/// multiple of 64 and at one whose is not (the last word runs past the texture's end, and rows
+/// are not whole words).
+#[test]
+fn live_frames_equal_baked_at_every_step_at_any_size() {
+    for (id, json) in fixtures::all() {
+        let spec = fixtures::spec(&json);
+        for size in [36u32, 64] {
+            let metric = if id == "banana" {
+                fixtures::banana_metric(size)
+            } else {
+                fixtures::round_metric(size)
+            };
+            let bake = Bake::from_spec(&spec, 5, size, &metric).unwrap();
+            let mut m = Manager::from_spec(&spec, 5, size, &metric).unwrap();
+            let n = (size * size) as usize;
+            let (mut al, mut h, mut de) = (vec![0u8; n * 4], vec![0u16; n], vec![0u8; n]);
+            let mut changed = 0;
+            let mut steps = 0;
+            while m.sim_time() < m.end_time() && steps < 400 {
+                let before = m.albedo().to_vec();
+                m.step(m.time_step()).unwrap();
+                steps += 1;
+                changed += usize::from(before != m.albedo());
+                bake.composite_threads(m.sim_time(), &mut al, &mut h, Some(&mut de), 1)
+                    .unwrap();
+                let t = m.sim_time();
+                assert!(al == m.albedo(), "{id} {size}²: albedo differs at t = {t}");
+                assert!(h == m.height(), "{id} {size}²: height differs at t = {t}");
+                assert!(
+                    de == m.defect_mask(),
+                    "{id} {size}²: defect differs at t = {t}"
+                );
+            }
+            assert!(
+                changed > 10,
+                "{id} {size}²: only {changed} of {steps} frames changed"
+            );
+        }
+    }
+}
+
 #[test]
 fn baked_maps_and_ramps_for_a_shader() {
     let spec = fixtures::spec(fixtures::BANANA);

@@ -8,9 +8,10 @@
 //! roughness. A lesion's height replaces the pores under it as its opacity grows. The defect
 //! mask is the topmost covering p-system + 1.
 //!
-//! This one function serves the live manager (texels the step touched) and the baked composite
-//! (every texel, rows with no covered texel copied from the base), which is why the two agree
-//! byte for byte.
+//! One blend ([`texel`], and [`word`] for the texels of a 64-texel word with every map cut to
+//! the word once, which the same per-texel steps serve) is used by the live manager (texels the
+//! step touched, word by word) and the baked composite (every texel, tiles with no covered
+//! texel copied from the base), which is why the two agree byte for byte.
 
 use super::base::BaseMaps;
 use super::maturation::Ramp;
@@ -36,6 +37,74 @@ pub struct LayerView<'a> {
     pub defect: u8,
 }
 
+/// One texel's blend in progress: colour and smoothness side by side (`[r, g, b, s]`, 0–255),
+/// relief in height-map units, the defect so far.
+struct Blend {
+    c: [f32; 4],
+    h: f32,
+    defect: u8,
+    any: bool,
+}
+
+impl Blend {
+    /// Starts from the base: `b` its RGBA8 (alpha = smoothness), `h` its stored height.
+    #[inline(always)]
+    fn new(b: &[u8], h: u16) -> Blend {
+        Blend {
+            c: [
+                f32::from(b[0]),
+                f32::from(b[1]),
+                f32::from(b[2]),
+                f32::from(b[3]),
+            ],
+            h: f32::from(h) - f32::from(HEIGHT_ZERO),
+            defect: 0,
+            any: false,
+        }
+    }
+
+    /// Blends a layer that covers the texel (`arrival ≤ t < departure`) at age `age` with the
+    /// texel's coverage (`None`: 255). The four channels blend lane by lane with the same
+    /// operations as one at a time; the smoothness lane by weight 0 where the layer keeps the
+    /// gloss, which leaves it as it was, exactly.
+    #[inline(always)]
+    fn over(&mut self, ramp: &Ramp, defect: u8, age: f32, coverage: Option<u8>) {
+        self.defect = defect;
+        let (e, eh, opacity) = ramp.sample(age);
+        let al = match coverage {
+            None => opacity,
+            Some(cov) => opacity * f32::from(cov) * (1.0 / 255.0),
+        };
+        if al > 0.0 {
+            self.any = true;
+            let w = ramp.weights();
+            let c = &mut self.c;
+            c[0] += (e[0] - c[0]) * (al * w[0]);
+            c[1] += (e[1] - c[1]) * (al * w[1]);
+            c[2] += (e[2] - c[2]) * (al * w[2]);
+            c[3] += (e[3] - c[3]) * (al * w[3]);
+            self.h += (eh - self.h) * al;
+        }
+    }
+
+    /// Writes the RGBA8 to `rgba` (the base's `b` where no layer showed) and returns
+    /// `(height, defect)` (the base's `h` where no layer showed).
+    #[inline(always)]
+    fn finish(self, b: &[u8], h: u16, rgba: &mut [u8]) -> (u16, u8) {
+        if self.any {
+            let c = self.c;
+            rgba[0] = (c[0] + 0.5) as u8;
+            rgba[1] = (c[1] + 0.5) as u8;
+            rgba[2] = (c[2] + 0.5) as u8;
+            rgba[3] = (c[3] + 0.5) as u8;
+            (encode_height(self.h), self.defect)
+        } else {
+            rgba.copy_from_slice(b);
+            (h, self.defect)
+        }
+    }
+}
+
 /// Blends texel `i` at time `t`: writes RGBA8 to `rgba`, returns `(height, defect)`.
 #[inline(always)]
 pub fn texel(
@@ -45,47 +114,137 @@ pub fn texel(
     t: f32,
     rgba: &mut [u8],
 ) -> (u16, u8) {
-    let b = &base.albedo[i * 4..i * 4 + 4];
-    let mut c = [
-        f32::from(b[0]),
-        f32::from(b[1]),
-        f32::from(b[2]),
-        f32::from(b[3]),
-    ];
-    let mut h = f32::from(base.height[i]) - f32::from(HEIGHT_ZERO);
-    let mut defect = 0u8;
-    let mut any = false;
+    let (b, bh) = (&base.albedo[i * 4..i * 4 + 4], base.height[i]);
+    let mut blend = Blend::new(b, bh);
     for l in layers {
         let a = l.arrival[i];
         if a <= t && (l.departure.is_empty() || t < l.departure[i]) {
-            defect = l.defect;
-            let e = l.ramp.sample(t - a);
-            let al = if l.coverage.is_empty() {
-                e[3]
-            } else {
-                e[3] * f32::from(l.coverage[i]) * (1.0 / 255.0)
-            };
-            if al > 0.0 {
-                any = true;
-                c[0] += (e[0] - c[0]) * al;
-                c[1] += (e[1] - c[1]) * al;
-                c[2] += (e[2] - c[2]) * al;
-                h += (e[4] - h) * al;
-                if let Some(sm) = l.ramp.smoothness() {
-                    c[3] += (sm - c[3]) * al;
-                }
-            }
+            let cov = (!l.coverage.is_empty()).then(|| l.coverage[i]);
+            blend.over(l.ramp, l.defect, t - a, cov);
         }
     }
-    if any {
-        rgba[0] = (c[0] + 0.5) as u8;
-        rgba[1] = (c[1] + 0.5) as u8;
-        rgba[2] = (c[2] + 0.5) as u8;
-        rgba[3] = (c[3] + 0.5) as u8;
-        (encode_height(h), defect)
-    } else {
-        rgba.copy_from_slice(b);
-        (base.height[i], defect)
+    blend.finish(b, bh, rgba)
+}
+
+/// Texels per word of a touched-texel bitmap ([`word`]).
+pub const WORD: usize = 64;
+
+/// A layer's maps cut to one [`WORD`] of texels.
+#[derive(Clone, Copy)]
+pub struct WordLayer<'a> {
+    arrival: &'a [f32; WORD],
+    departure: Option<&'a [f32; WORD]>,
+    coverage: Option<&'a [u8; WORD]>,
+    ramp: &'a Ramp,
+    defect: u8,
+}
+
+/// The outputs the live blend writes: RGBA8 albedo, height and defect mask of a whole texture.
+pub struct Outputs<'a> {
+    /// RGBA8, 4 bytes a texel.
+    pub albedo: &'a mut [u8],
+    /// Stored heights.
+    pub height: &'a mut [u16],
+    /// Defect mask.
+    pub defect: &'a mut [u8],
+}
+
+/// Blends, at time `t`, the texels of word `w` (texels `64·w … 64·w + 63`) whose bits are set
+/// in `set`, as [`texel`] does each (same operations, same bytes), into `out`. Every map is cut
+/// to the word once, so the blend of a texel indexes fixed-size arrays. `scratch` holds the cut
+/// layers (any contents; reused between calls). A word that runs past the texture's end
+/// (texel counts that are not a multiple of 64) goes texel by texel.
+pub fn word<'a>(
+    base: &BaseMaps,
+    layers: &[LayerView<'a>],
+    w: usize,
+    set: u64,
+    t: f32,
+    out: &mut Outputs<'_>,
+    scratch: &mut Vec<WordLayer<'a>>,
+) {
+    let (Some(ba), Some(bh), Some(oa), Some(oh), Some(od)) = (
+        chunk::<_, { 4 * WORD }>(&base.albedo, w),
+        chunk::<_, WORD>(&base.height, w),
+        chunk_mut::<_, { 4 * WORD }>(out.albedo, w),
+        chunk_mut::<_, WORD>(out.height, w),
+        chunk_mut::<_, WORD>(out.defect, w),
+    ) else {
+        return by_texel(base, layers, w, set, t, out);
+    };
+    scratch.clear();
+    for l in layers {
+        // An empty departure or coverage stands for "never" or 255; a map of another length
+        // than the texture's (none is made so) would go texel by texel.
+        fn cut<T, const N: usize>(m: &[T], w: usize) -> Option<Option<&[T; N]>> {
+            if m.is_empty() {
+                Some(None)
+            } else {
+                chunk(m, w).map(Some)
+            }
+        }
+        let (Some(Some(arrival)), Some(departure), Some(coverage)) =
+            (cut(l.arrival, w), cut(l.departure, w), cut(l.coverage, w))
+        else {
+            return by_texel(base, layers, w, set, t, out);
+        };
+        scratch.push(WordLayer {
+            arrival,
+            departure,
+            coverage,
+            ramp: l.ramp,
+            defect: l.defect,
+        });
+    }
+    let mut bits = set;
+    while bits != 0 {
+        let j = (bits.trailing_zeros() & (WORD as u32 - 1)) as usize;
+        bits &= bits - 1;
+        let b = &ba[j * 4..j * 4 + 4];
+        let mut blend = Blend::new(b, bh[j]);
+        for l in scratch.iter() {
+            let a = l.arrival[j];
+            if a <= t && l.departure.is_none_or(|d| t < d[j]) {
+                blend.over(l.ramp, l.defect, t - a, l.coverage.map(|c| c[j]));
+            }
+        }
+        let (h, d) = blend.finish(b, bh[j], &mut oa[j * 4..j * 4 + 4]);
+        oh[j] = h;
+        od[j] = d;
+    }
+}
+
+/// Elements `N·w … N·w + N − 1` of `m` as an array, if `m` holds them.
+#[inline(always)]
+fn chunk<T, const N: usize>(m: &[T], w: usize) -> Option<&[T; N]> {
+    m.get(w * N..(w + 1) * N)?.try_into().ok()
+}
+
+/// [`chunk`], mutable.
+#[inline(always)]
+fn chunk_mut<T, const N: usize>(m: &mut [T], w: usize) -> Option<&mut [T; N]> {
+    m.get_mut(w * N..(w + 1) * N)?.try_into().ok()
+}
+
+/// [`word`] texel by texel, for a word past the texture's end or maps of another length.
+fn by_texel(
+    base: &BaseMaps,
+    layers: &[LayerView<'_>],
+    w: usize,
+    set: u64,
+    t: f32,
+    out: &mut Outputs<'_>,
+) {
+    let n = base.height.len();
+    let mut bits = set;
+    while bits != 0 {
+        let i = w * WORD + bits.trailing_zeros() as usize;
+        bits &= bits - 1;
+        if i < n {
+            let (h, d) = texel(base, layers, i, t, &mut out.albedo[i * 4..i * 4 + 4]);
+            out.height[i] = h;
+            out.defect[i] = d;
+        }
     }
 }
 

@@ -214,6 +214,9 @@ impl Group {
             .zip(&prep.ramps)
             .enumerate()
             .filter_map(|(k, (p, r))| p.as_ref().map(|p| (k, p, r)))
+            // A p-system that has covered no texel yet blends nothing and marks no defect: left
+            // out, so the blend does not read its arrival at every texel.
+            .filter(|(_, p, _)| p.has_covered())
             .map(|(k, p, r)| LayerView {
                 // Nothing covered: every texel's arrival infinite. Nothing departed: an empty
                 // departure reads as never (the coverage is read only where covered, so its

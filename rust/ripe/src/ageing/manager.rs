@@ -809,8 +809,9 @@ impl Manager {
     /// The list comes from the p-systems' maturing bands in arrival order: texels of fronts all
     /// over the atlas, and a texel in several p-systems' bands more than once. Blending in that
     /// order reads every layer's maps at scattered addresses; so the texels are first marked in
-    /// a bitmap and then blended in texel order, each once. The blend of a texel depends only on
-    /// the state at `t`, so the bytes are those of the list's order.
+    /// a bitmap and then blended in texel order, each once, a word of 64 texels at a time
+    /// ([`composite::word`]: each layer's maps cut to the word once). The blend of a texel
+    /// depends only on the state at `t`, so the bytes are those of the list's order.
     fn composite_touched(&mut self, t: f32) {
         if self.touched.is_empty() {
             return;
@@ -838,6 +839,12 @@ impl Manager {
             let layers = all_layers(&self.prep, &self.sched, self.session.as_ref());
             let base = &self.prep.base;
             let chart = &self.prep.grid.chart;
+            let mut out = composite::Outputs {
+                albedo: &mut self.albedo,
+                height: &mut self.height,
+                defect: &mut self.defect,
+            };
+            let mut scratch = Vec::with_capacity(layers.len());
             // The bound a texel widens, with its column and row.
             let key = |i: usize| {
                 let (x, y) = (i as u32 % s, i as u32 / s);
@@ -863,15 +870,7 @@ impl Manager {
                 if set == 0 {
                     continue;
                 }
-                let mut word = set;
-                while word != 0 {
-                    let i = w * 64 + word.trailing_zeros() as usize;
-                    word &= word - 1;
-                    let (h, d) =
-                        composite::texel(base, &layers, i, t, &mut self.albedo[i * 4..i * 4 + 4]);
-                    self.height[i] = h;
-                    self.defect[i] = d;
-                }
+                composite::word(base, &layers, w, set, t, &mut out, &mut scratch);
                 let first = key(w * 64 + set.trailing_zeros() as usize);
                 let last = key(w * 64 + 63 - set.leading_zeros() as usize);
                 if rows_of_words && first.0 == last.0 {

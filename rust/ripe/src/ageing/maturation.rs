@@ -25,8 +25,17 @@ pub struct Ramp {
     pub roughness: Option<f32>,
     /// The smoothness it stands for on the albedo alpha's 0–255 scale (unused when `None`).
     smoothness: f32,
-    /// `[r, g, b]` in 0–255, opacity in [0, 1], height in height-map units, per entry.
-    table: Vec<[f32; 5]>,
+    /// What a covered texel's `[r, g, b, smoothness]` blends towards per entry: colour 0–255,
+    /// then the smoothness (0 where the p-system keeps the gloss, which [`Ramp::weights`] then
+    /// leaves out). Fixed-size, so an index of type `u8` needs no bounds check.
+    target: Box<[[f32; 4]; RAMP_LEN]>,
+    /// Height in height-map units per entry.
+    height: Box<[f32; RAMP_LEN]>,
+    /// Opacity in [0, 1] per entry.
+    opacity: Box<[f32; RAMP_LEN]>,
+    /// Per channel of the target, the share of the opacity it blends with: 1 for the colour,
+    /// 1 or 0 for the smoothness.
+    weights: [f32; 4],
     /// Whether any entry has a non-zero opacity.
     visible: bool,
     /// `(RAMP_LEN − 1) / duration` (0 for a constant ramp).
@@ -38,32 +47,39 @@ impl Ramp {
     pub fn new(spec: &MaturationSpec, height_units_per_mm: f32) -> Ramp {
         let keys = &spec.keys;
         let duration = keys.last().map_or(0.0, |k| k.age_days);
-        let mut table = Vec::with_capacity(RAMP_LEN);
+        let smoothness = spec
+            .roughness
+            .map_or(0.0, |r| (1.0 - r.clamp(0.0, 1.0)) * 255.0);
+        let mut target = Box::new([[0.0; 4]; RAMP_LEN]);
+        let mut height = Box::new([0.0; RAMP_LEN]);
+        let mut opacity = Box::new([0.0; RAMP_LEN]);
         let mut rgba8 = Vec::with_capacity(RAMP_LEN);
         let mut height_mm = Vec::with_capacity(RAMP_LEN);
         for i in 0..RAMP_LEN {
             let age = duration * i as f32 / (RAMP_LEN - 1) as f32;
             let (c, h) = eval_keys(spec, age);
-            table.push([
-                c[0] * 255.0,
-                c[1] * 255.0,
-                c[2] * 255.0,
-                c[3],
-                h * height_units_per_mm,
-            ]);
+            target[i] = [c[0] * 255.0, c[1] * 255.0, c[2] * 255.0, smoothness];
+            height[i] = h * height_units_per_mm;
+            opacity[i] = c[3];
             rgba8.push(c.map(|x| (x * 255.0 + 0.5) as u8));
             height_mm.push(h);
         }
-        let visible = table.iter().any(|e| e[3] > 0.0);
+        let visible = opacity.iter().any(|&o| o > 0.0);
         Ramp {
             duration_days: duration,
             rgba8,
             height_mm,
             roughness: spec.roughness,
-            smoothness: spec
-                .roughness
-                .map_or(0.0, |r| (1.0 - r.clamp(0.0, 1.0)) * 255.0),
-            table,
+            smoothness,
+            target,
+            height,
+            opacity,
+            weights: [
+                1.0,
+                1.0,
+                1.0,
+                if spec.roughness.is_some() { 1.0 } else { 0.0 },
+            ],
             visible,
             scale: if duration > 0.0 {
                 (RAMP_LEN - 1) as f32 / duration
@@ -77,16 +93,35 @@ impl Ramp {
     #[inline]
     pub fn index(&self, age_days: f32) -> usize {
         if self.scale > 0.0 {
-            ((age_days * self.scale + 0.5) as usize).min(RAMP_LEN - 1)
+            usize::from(self.entry(age_days))
         } else {
             RAMP_LEN - 1
         }
     }
 
-    /// `[r, g, b]` (0–255), opacity (0–1) and height (height-map units) at an age.
+    /// [`Ramp::index`] as a `u8` (every entry of a constant ramp is the same, so there the
+    /// first serves): `age · scale + 0.5` truncated, which the cast's saturation clamps to the
+    /// last entry ([`RAMP_LEN`] is 256).
     #[inline]
-    pub fn sample(&self, age_days: f32) -> &[f32; 5] {
-        &self.table[self.index(age_days)]
+    fn entry(&self, age_days: f32) -> u8 {
+        const _: () = assert!(RAMP_LEN == 256);
+        (age_days * self.scale + 0.5) as u8
+    }
+
+    /// At an age: the `[r, g, b, smoothness]` target (colour 0–255, smoothness 0–255 or 0 where
+    /// the p-system keeps the gloss), the height (height-map units) and the opacity (0–1).
+    #[inline]
+    pub fn sample(&self, age_days: f32) -> (&[f32; 4], f32, f32) {
+        let k = usize::from(self.entry(age_days));
+        (&self.target[k], self.height[k], self.opacity[k])
+    }
+
+    /// The share of the opacity each channel of [`Ramp::sample`]'s target blends with: 1 for
+    /// the colour, 1 for the smoothness where the p-system sets a roughness, else 0 (a blend
+    /// by 0 leaves the value as it was, exactly).
+    #[inline]
+    pub fn weights(&self) -> &[f32; 4] {
+        &self.weights
     }
 
     /// The covered texels' smoothness on the 0–255 scale of the albedo's alpha, when the
@@ -154,10 +189,21 @@ mod tests {
         };
         let r = Ramp::new(&spec, 100.0);
         assert_eq!(r.duration_days, 2.0);
-        assert_eq!(r.sample(0.0), &[255.0, 0.0, 0.0, 0.0, 0.0]);
-        let mid = r.sample(1.0);
-        assert!((mid[3] - 0.5).abs() < 0.01 && (mid[4] + 50.0).abs() < 1.0);
-        assert_eq!(r.sample(9.0), &[0.0, 0.0, 255.0, 1.0, -100.0]);
+        let sm = (1.0 - 0.8) * 255.0;
+        assert_eq!(r.sample(0.0), (&[255.0, 0.0, 0.0, sm], 0.0, 0.0));
+        let (_, mid_height, mid_opacity) = r.sample(1.0);
+        assert!((mid_opacity - 0.5).abs() < 0.01 && (mid_height + 50.0).abs() < 1.0);
+        assert_eq!(r.sample(9.0), (&[0.0, 0.0, 255.0, sm], -100.0, 1.0));
+        assert_eq!(r.weights(), &[1.0; 4]);
+        assert_eq!(
+            (r.index(0.0), r.index(1.0), r.index(9.0)),
+            (0, 128, RAMP_LEN - 1)
+        );
+        // A constant ramp: every entry alike, the index its last.
+        let flat = Ramp::new(&MaturationSpec::default(), 1.0);
+        assert_eq!(flat.index(3.0), RAMP_LEN - 1);
+        assert!(flat.target.iter().all(|e| e == &flat.target[0]));
+        assert_eq!(flat.weights(), &[1.0, 1.0, 1.0, 0.0]);
         assert_eq!(r.rgba8[RAMP_LEN - 1], [0, 0, 255, 255]);
         assert!(r.visible());
         assert!((r.smoothness().unwrap() - 51.0).abs() < 1e-3);

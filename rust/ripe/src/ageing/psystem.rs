@@ -452,6 +452,12 @@ impl PSystem {
         self.departure[i] = t;
     }
 
+    /// Whether any texel has an arrival yet (its arrival map exists); until then every
+    /// arrival is `f32::INFINITY`.
+    pub fn has_covered(&self) -> bool {
+        !self.arrival.is_empty()
+    }
+
     /// The arrival per texel, `fresh` (every texel `f32::INFINITY`, [`Prepared`]'s) while
     /// nothing is covered.
     ///
