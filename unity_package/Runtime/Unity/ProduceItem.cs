@@ -322,13 +322,13 @@ namespace Ripe
         // (the core's positions mirrored in z when flipZ, as ProduceMeshBuilder converts them).
         static unsafe Quaternion AlongTheBoard(float* p, int n, Quaternion rest, bool flipZ, out bool lying)
         {
+            var m = new Turn(rest, flipZ);
             double mx = 0, mz = 0;
             for (int i = 0; i < n; i++)
             {
-                float z = p[3 * i + 2];
-                Vector3 v = rest * new Vector3(p[3 * i], p[3 * i + 1], flipZ ? -z : z);
-                mx += v.x;
-                mz += v.z;
+                float* q = p + 3 * i;
+                mx += m.X(q);
+                mz += m.Z(q);
             }
             int count = System.Math.Max(1, n);
             mx /= count;
@@ -336,9 +336,8 @@ namespace Ripe
             double sxx = 0, szz = 0, sxz = 0;
             for (int i = 0; i < n; i++)
             {
-                float z = p[3 * i + 2];
-                Vector3 v = rest * new Vector3(p[3 * i], p[3 * i + 1], flipZ ? -z : z);
-                double x = v.x - mx, w = v.z - mz;
+                float* q = p + 3 * i;
+                double x = m.X(q) - mx, w = m.Z(q) - mz;
                 sxx += x * x;
                 szz += w * w;
                 sxz += x * w;
@@ -405,18 +404,45 @@ namespace Ripe
         // when flipZ (mirrored in z as they are read, the conversion ProduceMeshBuilder makes).
         static unsafe Bounds RotatedBounds(float* p, int n, Quaternion rest, bool flipZ)
         {
-            var lo = new Vector3(float.PositiveInfinity, float.PositiveInfinity, float.PositiveInfinity);
-            var hi = new Vector3(float.NegativeInfinity, float.NegativeInfinity, float.NegativeInfinity);
+            var m = new Turn(rest, flipZ);
+            float lx = float.PositiveInfinity, ly = float.PositiveInfinity, lz = float.PositiveInfinity;
+            float hx = float.NegativeInfinity, hy = float.NegativeInfinity, hz = float.NegativeInfinity;
             for (int i = 0; i < n; i++)
             {
-                float z = p[3 * i + 2];
-                Vector3 v = rest * new Vector3(p[3 * i], p[3 * i + 1], flipZ ? -z : z);
-                lo = new Vector3(System.Math.Min(lo.x, v.x), System.Math.Min(lo.y, v.y), System.Math.Min(lo.z, v.z));
-                hi = new Vector3(System.Math.Max(hi.x, v.x), System.Math.Max(hi.y, v.y), System.Math.Max(hi.z, v.z));
+                float* q = p + 3 * i;
+                float x = m.X(q), y = m.Y(q), z = m.Z(q);
+                lx = System.Math.Min(lx, x); ly = System.Math.Min(ly, y); lz = System.Math.Min(lz, z);
+                hx = System.Math.Max(hx, x); hy = System.Math.Max(hy, y); hz = System.Math.Max(hz, z);
             }
             var b = new Bounds();
-            if (n > 0) b.SetMinMax(lo, hi);
+            if (n > 0) b.SetMinMax(new Vector3(lx, ly, lz), new Vector3(hx, hy, hz));
             return b;
+        }
+
+        // A rotation as the 3 × 3 matrix Unity's `Quaternion * Vector3` forms from the quaternion
+        // (Runtime/Export/Math/Quaternion.cs: the same products and sums in the same order, so the
+        // same floats), formed once for a loop over a mesh's vertices instead of once a vertex
+        // (on Mono the operator's struct copies cost about 1 ms an item over LOD 0's three passes).
+        // flipZ negates the third column: the core's positions mirrored in z as they are read.
+        struct Turn
+        {
+            readonly float m00, m01, m02, m10, m11, m12, m20, m21, m22;
+
+            internal Turn(Quaternion r, bool flipZ)
+            {
+                float x = r.x * 2f, y = r.y * 2f, z = r.z * 2f;
+                float xx = r.x * x, yy = r.y * y, zz = r.z * z;
+                float xy = r.x * y, xz = r.x * z, yz = r.y * z;
+                float wx = r.w * x, wy = r.w * y, wz = r.w * z;
+                m00 = 1f - (yy + zz); m01 = xy - wz; m02 = xz + wy;
+                m10 = xy + wz; m11 = 1f - (xx + zz); m12 = yz - wx;
+                m20 = xz - wy; m21 = yz + wx; m22 = 1f - (xx + yy);
+                if (flipZ) { m02 = -m02; m12 = -m12; m22 = -m22; }
+            }
+
+            internal unsafe float X(float* p) { return m00 * p[0] + m01 * p[1] + m02 * p[2]; }
+            internal unsafe float Y(float* p) { return m10 * p[0] + m11 * p[1] + m12 * p[2]; }
+            internal unsafe float Z(float* p) { return m20 * p[0] + m21 * p[1] + m22 * p[2]; }
         }
 
         // What an item needs of its LOD 0 beside the Unity meshes: the rest rotation, LOD 0's

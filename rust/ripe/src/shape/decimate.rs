@@ -29,10 +29,25 @@ const NORMAL_WEIGHT: f32 = 0.5;
 /// every spawn, drawn every frame.
 const VERTEX_CACHE_FIFO: u32 = 16;
 
+/// How far over its target a LOD's source may be and still be kept whole: a fraction of the
+/// target. The LOD targets allow 10 % either way (the simplifier's retries go to 8 %), and
+/// simplifying a mesh that is only a little over its target costs as much as a large reduction
+/// (meshoptimizer's cost is set by the input's size): for granny_smith, mesh-b is about 6,300
+/// triangles against LOD 0's 6,000, so LOD 0 is mesh-b (about 5 % more triangles drawn) and the
+/// spawn saves a simplification (see `performance.md`).
+const KEEP_WITHIN: f64 = 0.1;
+
+/// Whether a source of `triangles` triangles is kept whole for `target`: at most
+/// [`KEEP_WITHIN`] over it.
+fn kept_whole(triangles: usize, target: u32) -> bool {
+    triangles as f64 <= f64::from(target) * (1.0 + KEEP_WITHIN)
+}
+
 /// The LOD chain: one simplified mesh per triangle target (descending), LOD 0 first.
 /// Each LOD stays watertight and keeps UV seams; vertex cache and fetch order are optimised.
 ///
-/// A target at or above the mesh's triangle count keeps every triangle (only reordered). The
+/// A target that the previous LOD (for LOD 0, the mesh) exceeds by at most [`KEEP_WITHIN`]
+/// (10 %), or that is at or above its triangle count, keeps every triangle (only reordered). The
 /// simplifier stops short of a target when a collapse would break the topology, so a LOD may
 /// keep more triangles than asked for on very small targets.
 ///
@@ -47,7 +62,7 @@ pub fn lod_chain(mesh: &Mesh, triangle_targets: &[u32]) -> Result<Vec<Mesh>> {
     let mut current_euler = None;
     for &target in triangle_targets {
         let current = lods.last().unwrap_or(mesh);
-        let next = if (target as usize) < current.triangle_count() {
+        let next = if !kept_whole(current.triangle_count(), target) {
             // From the previous LOD (cheaper); from the full mesh if that cannot stay manifold.
             let from_mesh = std::ptr::eq(current, mesh);
             let (bad, indices, euler) = simplify_manifold(current, target as usize, current_euler);
@@ -429,6 +444,39 @@ mod tests {
         }
         // Deterministic.
         assert_eq!(lods, lod_chain(&mesh, &targets).unwrap());
+    }
+
+    /// A source at most 10 % over its target is kept whole (every triangle, only reordered); one
+    /// just past that is simplified to within 10 % of the target.
+    #[test]
+    fn a_source_within_a_tenth_of_its_target_is_kept_whole() {
+        let mesh = apple_surface();
+        let n = mesh.triangle_count();
+        let within = (n as f64 / 1.1).ceil() as u32;
+        let lods = lod_chain(&mesh, &[within]).unwrap();
+        assert_eq!(lods[0].triangle_count(), n, "target {within} for {n}");
+        let sorted = |m: &Mesh| {
+            let mut t: Vec<[[u32; 3]; 3]> = m
+                .indices
+                .chunks_exact(3)
+                .map(|t| {
+                    t.iter()
+                        .map(|&i| m.positions[i as usize].map(f32::to_bits))
+                        .collect::<Vec<_>>()
+                        .try_into()
+                        .unwrap()
+                })
+                .collect();
+            t.sort_unstable();
+            t
+        };
+        assert_eq!(sorted(&lods[0]), sorted(&mesh), "the same triangles");
+        let over = within - 2;
+        let lods = lod_chain(&mesh, &[over]).unwrap();
+        let got = lods[0].triangle_count();
+        assert!(got < n, "{got} triangles for target {over} from {n}");
+        assert!((got as f64 / f64::from(over) - 1.0).abs() <= 0.1);
+        assert!(check_mesh(&lods[0]).is_watertight_sphere());
     }
 
     fn bad(mesh: &Mesh) -> usize {

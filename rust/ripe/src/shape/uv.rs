@@ -49,6 +49,9 @@ fn unwrap(u: f32, reference: f32) -> f32 {
     u + (reference - u).round()
 }
 
+/// Triangles whose edges set a lookup's grid cell (a strided sample of mesh-a's).
+const EDGE_SAMPLE: usize = 1024;
+
 /// Nearest-point queries on mesh-a returning interpolated sweep coordinates.
 #[derive(Debug, Clone)]
 pub struct SweepLookup<'a> {
@@ -78,17 +81,22 @@ impl<'a> SweepLookup<'a> {
             lo = lo.min(*p);
             hi = hi.max(*p);
         }
-        // Cell edge: the mean edge length, grown if needed so there are at most ~2 cells a vertex.
+        // Cell edge: the mean edge length (of at most `EDGE_SAMPLE` triangles spread over the
+        // mesh), grown if needed so there are at most ~2 cells a vertex. The cell sets only how
+        // fast the search is: `nearest_vertex` is exact whatever it is.
+        let stride = mesh.triangles.len().div_ceil(EDGE_SAMPLE).max(1);
         let mut edge_sum = 0.0f64;
-        for t in &mesh.triangles {
+        let mut sampled = 0usize;
+        for t in mesh.triangles.iter().step_by(stride) {
             let [a, b, c] = t.map(|i| mesh.positions[i as usize]);
             edge_sum += f64::from(a.distance(b) + b.distance(c) + c.distance(a));
+            sampled += 1;
         }
         let extent = (hi - lo).max(Vec3::splat(1e-6));
-        let mut cell = if mesh.triangles.is_empty() {
+        let mut cell = if sampled == 0 {
             extent.max_element() / 8.0
         } else {
-            (edge_sum / (3.0 * mesh.triangles.len() as f64)) as f32
+            (edge_sum / (3.0 * sampled as f64)) as f32
         }
         .max(extent.max_element() * 1e-3);
         let count = |cell: f32| -> [usize; 3] {
@@ -107,13 +115,9 @@ impl<'a> SweepLookup<'a> {
             let iz = (c.z.max(0.0) as usize).min(dims[2] - 1);
             ix + dims[0] * (iy + dims[1] * iz)
         };
-        let (cell_start, cell_vertices) = compressed_rows(
-            cells,
-            mesh.positions
-                .iter()
-                .enumerate()
-                .map(|(i, p)| (key(*p), i as u32)),
-        );
+        let keys: Vec<usize> = mesh.positions.iter().map(|&p| key(p)).collect();
+        let (cell_start, cell_vertices) =
+            compressed_rows(cells, keys.iter().enumerate().map(|(i, &k)| (k, i as u32)));
         let (vert_start, vert_triangles) = compressed_rows(
             n,
             mesh.triangles
@@ -147,28 +151,33 @@ impl<'a> SweepLookup<'a> {
             let reach = ring + 1;
             let lo: [i64; 3] = std::array::from_fn(|k| (c[k] - reach).max(0));
             let hi: [i64; 3] = std::array::from_fn(|k| (c[k] + reach).min(self.dims[k] as i64 - 1));
+            // A row's cells are consecutive in `cell_points`, so each run of cells is one slice:
+            // the whole row, or in the rows through the searched block, the shell's two ends.
+            let mut scan = |row: usize, x0: i64, x1: i64| {
+                let points = self.cell_start[row + x0 as usize] as usize
+                    ..self.cell_start[row + x1 as usize + 1] as usize;
+                for &(q, v) in &self.cell_points[points] {
+                    let d = q.distance_squared(p);
+                    if d < best.0 || (d == best.0 && v < best.1) {
+                        best = (d, v);
+                    }
+                }
+            };
             for z in lo[2]..=hi[2] {
                 for y in lo[1]..=hi[1] {
                     let inner_row =
                         ring > 0 && (z - c[2]).abs() < reach && (y - c[1]).abs() < reach;
                     let row = self.dims[0] * (y as usize + self.dims[1] * z as usize);
-                    let mut x = lo[0];
-                    while x <= hi[0] {
-                        if inner_row && x > c[0] - reach && x < c[0] + reach {
-                            // Already searched: jump to the far side of the shell.
-                            x = c[0] + reach;
-                            continue;
-                        }
-                        let cell = row + x as usize;
-                        let rows =
-                            self.cell_start[cell] as usize..self.cell_start[cell + 1] as usize;
-                        for &(q, v) in &self.cell_points[rows] {
-                            let d = q.distance_squared(p);
-                            if d < best.0 || (d == best.0 && v < best.1) {
-                                best = (d, v);
-                            }
-                        }
-                        x += 1;
+                    if !inner_row {
+                        scan(row, lo[0], hi[0]);
+                        continue;
+                    }
+                    // Already searched between the ends.
+                    if c[0] - reach >= lo[0] {
+                        scan(row, c[0] - reach, c[0] - reach);
+                    }
+                    if c[0] + reach <= hi[0] {
+                        scan(row, c[0] + reach, c[0] + reach);
                     }
                 }
             }
@@ -794,6 +803,44 @@ mod tests {
                 (u - want).abs() < 0.02,
                 "u {u} around the pole, want {want}"
             );
+        }
+    }
+
+    /// The grid search finds the vertex a scan of every vertex finds (lowest index on ties), for
+    /// points on, near, inside, outside and far from mesh-a, with repeated positions (as seams
+    /// have) so that ties occur.
+    #[test]
+    fn nearest_vertex_is_the_brute_force_nearest() {
+        use rand::{Rng, SeedableRng};
+        let mut a = ellipsoid(
+            Vec3::new(0.01, 0.0, -0.02),
+            Vec3::new(0.04, 0.05, 0.03),
+            36,
+            18,
+            0,
+        );
+        for i in (0..a.positions.len()).step_by(7) {
+            a.positions.push(a.positions[i]);
+            a.sweep.push(a.sweep[i]);
+        }
+        let l = SweepLookup::new(&a).unwrap();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(3);
+        for i in 0..4000 {
+            let q = a.positions[rng.random_range(0..a.positions.len())];
+            let scale = [0.0, 0.002, 0.01, 0.05][rng.random_range(0..4)];
+            let jitter = Vec3::new(rng.random(), rng.random(), rng.random()) - Vec3::splat(0.5);
+            let p = if i % 2 == 0 {
+                q + jitter * scale * 2.0
+            } else {
+                q * rng.random_range(0.2..3.0f32)
+            };
+            let want = (0..a.positions.len() as u32)
+                .min_by(|&x, &y| {
+                    let d = |v: u32| a.positions[v as usize].distance_squared(p);
+                    d(x).total_cmp(&d(y)).then(x.cmp(&y))
+                })
+                .unwrap();
+            assert_eq!(l.nearest_vertex(p), want, "point {i} {p}");
         }
     }
 
