@@ -163,3 +163,35 @@ fn branch_joins_keep_their_uv_triangles_open() {
         );
     }
 }
+
+#[test]
+fn a_lump_lies_in_its_body_charts_so_lesions_cross_its_join() {
+    // The misshapen tomato's lobe is a growth, a spawned branch whose join with the body lies
+    // somewhere else on every variant, while the ageing texture is the species' own: a lesion
+    // on the body stopped dead at the join, and one in the branch's slot at the slot's edges.
+    // A lump that projects onto the body without folding now takes the body's charts (the
+    // band and caps, whose cuts the ageing grid ties across), so no triangle of it is left in
+    // a branch slot. Seed 7 at deformity 1: before, 960 of its LOD 0 skin's corners lay in slot
+    // 0; some seeds' lumps still fold at the crease and keep their slot (what is left).
+    let sp = presets::builtin("beefsteak_tomato_misshapen").unwrap();
+    let v = ripe::generate(&sp, 7, 1.0).unwrap();
+    assert!(
+        v.malformations.iter().any(|m| m.name == "lobe_growth"),
+        "{:?}",
+        v.malformations
+    );
+    for (l, lod) in v.lods.iter().enumerate() {
+        let skin = &lod.indices[..lod.skin_index_count()];
+        let in_slot = skin
+            .iter()
+            .filter(|&&i| {
+                let uv = lod.uvs[i as usize];
+                (1..=atlas::BRANCH_SLOTS).any(|c| atlas::chart_rect(c).contains(uv))
+            })
+            .count();
+        assert_eq!(
+            in_slot, 0,
+            "LOD {l}: {in_slot} skin corners in a branch slot"
+        );
+    }
+}

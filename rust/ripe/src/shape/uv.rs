@@ -19,7 +19,9 @@
 //!    point on that chart's own tube (a duplicate vertex), so the piece keeps its shape in the
 //!    atlas instead of collapsing onto a line; a cut point of another chart takes the mean of
 //!    the piece's other points. Chart coordinates go to the atlas with
-//!    [`crate::atlas::chart_rect`], so every UV lies in `[0, 1]`.
+//!    [`crate::atlas::chart_rect`], so every UV lies in `[0, 1]`. A branch that is a lump on
+//!    its parent (a growth) and projects onto it without folding is first moved into the
+//!    parent's chart ([`merge_lumps`]), so lesions run across its join.
 //! 4. **Normals and tangents** are accumulated on the welded topology (area-weighted face
 //!    normals; per-face `∂p/∂u` and `∂p/∂v` from the UVs, Lengyel 2001), so seam duplicates
 //!    share them and no seam shows. Tangents point along `+u` with the bitangent sign in `w`
@@ -408,7 +410,8 @@ pub fn build_uv_mesh(
     }
     // Transfer the sweep coordinates.
     let lookup = SweepLookup::new(mesh_a)?;
-    let coords: Vec<SweepCoord> = positions.iter().map(|&p| lookup.coord_at(p)).collect();
+    let mut coords: Vec<SweepCoord> = positions.iter().map(|&p| lookup.coord_at(p)).collect();
+    merge_lumps(positions, triangles, &mut coords, mesh_a)?;
     let normals = vertex_normals(positions, triangles);
     let foreign = foreign_coords(positions, triangles, &coords, mesh_a)?;
 
@@ -499,6 +502,267 @@ pub fn build_uv_mesh(
         }
     }
     Ok(out.finish(&src_pos, &src_nrm))
+}
+
+/// Most a merged lump's triangle may be denser (3D area over UV area) than its parent chart's
+/// median triangle ([`merge_lumps`]): a guard against a projection that collapses, far above
+/// the few triangles at a crease that come out 3–8 times as dense.
+const LUMP_DENSITY: f32 = 12.0;
+
+/// Moves the skin of each branch that is a *lump* on its parent (a growth: a dome standing out of
+/// the body) into the parent's chart, so that the parent's texels cover it and a lesion on the
+/// parent runs on over the lump instead of stopping at the join (the species' ageing texture is
+/// shared by every variant, and the join's place differs from variant to variant, so a cut there
+/// could never be tied across in the ageing grid). Each connected patch of a branch's chart is
+/// taken alone (a buried tube's chart also wins small islands where the body dips below it): its
+/// vertices start from their nearest point on the parent's own tube, as a join's foreign
+/// corners do ([`foreign_coords`]), and are relaxed with the parent's vertices around them
+/// ([`relax`]). A patch is merged only when every triangle touching what moved keeps its
+/// orientation in the parent's chart (`u` unwrapped), none reaches a pole, and none is more than
+/// [`LUMP_DENSITY`] times as dense as the parent's median; otherwise (a leg or fork, a carrot's,
+/// folds onto its join) it keeps its own chart. Charts and patches in ascending order (a lump on
+/// a merged lump follows it into the body).
+fn merge_lumps(
+    positions: &[Vec3],
+    triangles: &[[u32; 3]],
+    coords: &mut [SweepCoord],
+    mesh_a: &SweepMesh,
+) -> Result<()> {
+    let charts: std::collections::BTreeSet<u16> =
+        coords.iter().map(|c| c.chart).filter(|&c| c != 0).collect();
+    let mut lookups: std::collections::BTreeMap<u16, Option<SweepMesh>> = Default::default();
+    for chart in charts {
+        for patch in patches(triangles, coords, chart) {
+            // The parent: the chart most of its foreign neighbours lie on.
+            let mut votes: std::collections::BTreeMap<u16, usize> = Default::default();
+            for t in triangles {
+                let c = t.map(|i| coords[i as usize].chart);
+                if t.iter().any(|i| patch.contains(i)) {
+                    for &o in c.iter().filter(|&&o| o != chart) {
+                        *votes.entry(o).or_default() += 1;
+                    }
+                }
+            }
+            let Some((&parent, _)) = votes
+                .iter()
+                .max_by_key(|&(c, n)| (*n, std::cmp::Reverse(*c)))
+            else {
+                continue;
+            };
+            let part = lookups.entry(parent).or_insert_with(|| {
+                let part = chart_part(mesh_a, parent);
+                (!part.triangles.is_empty()).then_some(part)
+            });
+            let Some(part) = part.as_ref() else {
+                continue;
+            };
+            let lookup = SweepLookup::new(part)?;
+            let mut moved: std::collections::BTreeMap<u32, SweepCoord> = patch
+                .iter()
+                .map(|&i| (i, lookup.coord_at(positions[i as usize])))
+                .collect();
+            // The parent's vertices within RELAX_RINGS edges of the patch move too: next to
+            // the crease their own coordinates fold as well.
+            for _ in 0..RELAX_RINGS {
+                let mut ring = Vec::new();
+                for t in triangles {
+                    if t.iter().any(|i| moved.contains_key(i)) {
+                        ring.extend(t.iter().filter(|i| !moved.contains_key(i)));
+                    }
+                }
+                for i in ring {
+                    if coords[i as usize].chart == parent && !is_pole(&coords[i as usize]) {
+                        moved.insert(i, coords[i as usize]);
+                    }
+                }
+            }
+            relax(triangles, coords, &mut moved);
+            if fits(positions, triangles, coords, &moved, parent) {
+                for (i, c) in moved {
+                    coords[i as usize] = c;
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The connected patches of `chart`'s vertices (joined by triangle edges), each sorted, in
+/// order of their first vertex.
+fn patches(triangles: &[[u32; 3]], coords: &[SweepCoord], chart: u16) -> Vec<Vec<u32>> {
+    let mut root: Vec<u32> = (0..coords.len() as u32).collect();
+    fn find(root: &mut [u32], mut i: u32) -> u32 {
+        while root[i as usize] != i {
+            root[i as usize] = root[root[i as usize] as usize];
+            i = root[i as usize];
+        }
+        i
+    }
+    for t in triangles {
+        for e in 0..3 {
+            let (a, b) = (t[e], t[(e + 1) % 3]);
+            if coords[a as usize].chart == chart && coords[b as usize].chart == chart {
+                let (ra, rb) = (find(&mut root, a), find(&mut root, b));
+                root[ra.max(rb) as usize] = ra.min(rb);
+            }
+        }
+    }
+    let mut out: std::collections::BTreeMap<u32, Vec<u32>> = Default::default();
+    for i in 0..coords.len() as u32 {
+        if coords[i as usize].chart == chart {
+            let r = find(&mut root, i);
+            out.entry(r).or_default().push(i);
+        }
+    }
+    out.into_values().collect()
+}
+
+/// Whether the `moved` coordinates (in chart `parent`) leave every triangle touching them
+/// oriented as the parent's own triangles are, off the poles and at most [`LUMP_DENSITY`] times
+/// as dense as the parent's median triangle.
+fn fits(
+    positions: &[Vec3],
+    triangles: &[[u32; 3]],
+    coords: &[SweepCoord],
+    moved: &std::collections::BTreeMap<u32, SweepCoord>,
+    parent: u16,
+) -> bool {
+    let at = |i: u32| moved.get(&i).copied().unwrap_or(coords[i as usize]);
+    // Signed UV area (u unwrapped to the first corner) and 3D area.
+    let signed = |c: [SweepCoord; 3], t: &[u32; 3]| -> Option<(f32, f32)> {
+        if c.iter().any(|c| c.chart != parent || is_pole(c)) {
+            return None;
+        }
+        let u0 = c[0].u;
+        let q = c.map(|c| Vec2::new(unwrap(c.u, u0), c.v));
+        let p = t.map(|i| positions[i as usize]);
+        Some((
+            0.5 * (q[1] - q[0]).perp_dot(q[2] - q[0]),
+            0.5 * (p[1] - p[0]).cross(p[2] - p[0]).length(),
+        ))
+    };
+    let mut density: Vec<f32> = Vec::new();
+    let mut sign = 0.0f32;
+    for t in triangles {
+        if let Some((uv, area)) = signed(t.map(|i| coords[i as usize]), t)
+            && uv != 0.0
+        {
+            sign += uv.signum();
+            density.push(area / uv.abs());
+        }
+    }
+    if density.is_empty() || sign == 0.0 {
+        return false;
+    }
+    density.sort_by(f32::total_cmp);
+    let limit = LUMP_DENSITY * density[density.len() / 2];
+    triangles
+        .iter()
+        .filter(|t| t.iter().any(|i| moved.contains_key(i)))
+        .all(|t| {
+            signed(t.map(at), t)
+                .is_some_and(|(uv, area)| uv * sign.signum() > 0.0 && area / uv.abs() <= limit)
+        })
+}
+
+/// Gauss–Seidel sweeps of [`relax`] (a lump has a few hundred vertices, about 15 across).
+const RELAX_SWEEPS: usize = 400;
+
+/// Rings of the parent's vertices around a lump that [`relax`] moves with it.
+const RELAX_RINGS: usize = 2;
+
+/// Tutte's embedding (Tutte 1963; Floater 1997) of a lump's vertices in its parent's chart: the
+/// parent's vertices around it stay where they are, and each of the lump's moves to the mean of
+/// its neighbours (`u` unwrapped to the first of them), from its nearest-point projection, so
+/// that the projection's folds at the crease open out and the lump's texels spread evenly over
+/// its footprint. A ring that is convex in the chart gives an embedding without a flipped
+/// triangle ([`merge_lumps`] checks it).
+fn relax(
+    triangles: &[[u32; 3]],
+    coords: &[SweepCoord],
+    moved: &mut std::collections::BTreeMap<u32, SweepCoord>,
+) {
+    let Some(first) = moved.values().next().copied() else {
+        return;
+    };
+    // Free vertices (the lump's) first, then the fixed ring, each with its neighbours.
+    let mut index: std::collections::BTreeMap<u32, usize> = Default::default();
+    let mut uv: Vec<Vec2> = Vec::new();
+    for (&i, c) in moved.iter() {
+        index.insert(i, uv.len());
+        uv.push(Vec2::new(unwrap(c.u, first.u), c.v));
+    }
+    let free = uv.len();
+    let mut edges: Vec<(usize, usize)> = Vec::new();
+    let mut tris: Vec<[usize; 3]> = Vec::new();
+    for t in triangles {
+        if !t.iter().any(|i| moved.contains_key(i)) {
+            continue;
+        }
+        let k = t.map(|i| {
+            *index.entry(i).or_insert_with(|| {
+                let c = coords[i as usize];
+                uv.push(Vec2::new(unwrap(c.u, first.u), c.v));
+                uv.len() - 1
+            })
+        });
+        for e in 0..3 {
+            let (a, b) = (k[e], k[(e + 1) % 3]);
+            edges.push((a.min(b), a.max(b)));
+        }
+        tris.push(k);
+    }
+    edges.sort_unstable();
+    edges.dedup();
+    let mut nb: Vec<Vec<usize>> = vec![Vec::new(); free];
+    for &(a, b) in &edges {
+        if a < free {
+            nb[a].push(b);
+        }
+        if b < free {
+            nb[b].push(a);
+        }
+    }
+    let area = |uv: &[Vec2], t: &[usize; 3]| (uv[t[1]] - uv[t[0]]).perp_dot(uv[t[2]] - uv[t[0]]);
+    let sign: f32 = tris
+        .iter()
+        .map(|t| area(&uv, t).signum())
+        .sum::<f32>()
+        .signum();
+    let mut bad = vec![false; free];
+    for _ in 0..RELAX_SWEEPS {
+        bad.iter_mut().for_each(|b| *b = false);
+        let mut any = false;
+        for t in &tris {
+            if area(&uv, t) * sign <= 0.0 {
+                for &k in t.iter().filter(|&&k| k < free) {
+                    bad[k] = true;
+                    any = true;
+                }
+            }
+        }
+        if !any {
+            break;
+        }
+        // The flipped triangles' free corners and their free neighbours move to their
+        // neighbours' mean.
+        for _ in 0..2 {
+            let grown: Vec<bool> = (0..free)
+                .map(|a| bad[a] || nb[a].iter().any(|&b| b < free && bad[b]))
+                .collect();
+            bad = grown;
+        }
+        for a in 0..free {
+            if bad[a] {
+                uv[a] = nb[a].iter().map(|&b| uv[b]).sum::<Vec2>() / nb[a].len().max(1) as f32;
+            }
+        }
+    }
+    for (&i, &k) in index.iter().filter(|(_, k)| **k < free) {
+        let c = moved.get_mut(&i).expect("a free vertex is moved");
+        c.u = uv[k].x.rem_euclid(1.0).min(1.0 - f32::EPSILON);
+        c.v = uv[k].y.clamp(0.0, 1.0);
+    }
 }
 
 /// For every mesh-b vertex that shares a triangle with a vertex of another chart, its sweep
