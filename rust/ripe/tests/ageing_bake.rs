@@ -50,7 +50,7 @@ fn live_equals_baked_at_many_times() {
 /// Stepped frame by frame (every step blends only the texels it touched, a 64-texel word of the
 /// bitmap at a time), live equals the bake at every step, at a size whose texel count is a
 /// multiple of 64 and at one whose is not (the last word runs past the texture's end, and rows
-/// are not whole words).
+/// are not whole words); then after seeks back and forward, which blend every texel.
 #[test]
 fn live_frames_equal_baked_at_every_step_at_any_size() {
     for (id, json) in fixtures::all() {
@@ -86,6 +86,26 @@ fn live_frames_equal_baked_at_every_step_at_any_size() {
                 changed > 10,
                 "{id} {size}²: only {changed} of {steps} frames changed"
             );
+            // Jumps back (a replay) and forward by more than a few steps blend every texel.
+            let span = m.end_time() - m.start_time();
+            for f in [0.37, 0.81, 0.3] {
+                let t = m.start_time() + f * span;
+                m.seek(t).unwrap();
+                bake.composite_threads(m.sim_time(), &mut al, &mut h, Some(&mut de), 1)
+                    .unwrap();
+                assert!(
+                    al == m.albedo(),
+                    "{id} {size}²: albedo differs after a seek to {t}"
+                );
+                assert!(
+                    h == m.height(),
+                    "{id} {size}²: height differs after a seek to {t}"
+                );
+                assert!(
+                    de == m.defect_mask(),
+                    "{id} {size}²: defect differs after a seek to {t}"
+                );
+            }
         }
     }
 }

@@ -606,11 +606,6 @@ impl Manager {
             .collect()
     }
 
-    /// Every layer for the blend: scheduled, then session.
-    fn layers(&self) -> Vec<LayerView<'_>> {
-        all_layers(&self.prep, &self.sched, self.session.as_ref())
-    }
-
     fn groups(&self) -> impl Iterator<Item = &Group> {
         std::iter::once(&self.sched).chain(self.session.as_ref())
     }
@@ -890,29 +885,27 @@ impl Manager {
         self.touched = touched;
     }
 
+    /// Blends every texel at the shown time, a 64-texel word at a time as a live step does
+    /// ([`composite::word`], every bit set; the last word's bits stop at the texture's end).
     fn composite_all(&mut self) {
         let t = self.sim_time();
-        let s = self.prep.grid.size as usize;
-        let mut albedo = std::mem::take(&mut self.albedo);
-        let mut height = std::mem::take(&mut self.height);
-        let mut defect = std::mem::take(&mut self.defect);
-        let layers = self.layers();
-        composite::rows(
-            &self.prep.base,
-            &layers,
-            None,
-            s,
-            0,
-            s,
-            t,
-            &mut albedo,
-            &mut height,
-            Some(&mut defect),
-        );
-        drop(layers);
-        self.albedo = albedo;
-        self.height = height;
-        self.defect = defect;
+        let n = self.prep.grid.len();
+        let layers = all_layers(&self.prep, &self.sched, self.session.as_ref());
+        let mut out = composite::Outputs {
+            albedo: &mut self.albedo,
+            height: &mut self.height,
+            defect: &mut self.defect,
+        };
+        let mut scratch = Vec::with_capacity(layers.len());
+        for w in 0..n.div_ceil(composite::WORD) {
+            let left = n - w * composite::WORD;
+            let set = if left >= composite::WORD {
+                u64::MAX
+            } else {
+                (1u64 << left) - 1
+            };
+            composite::word(&self.prep.base, &layers, w, set, t, &mut out, &mut scratch);
+        }
         self.touched.clear();
         self.dirty_all = true;
     }
