@@ -621,3 +621,58 @@ fn the_banana_bends_away_from_its_standard_shape_by_half_deformity() {
         "banana: the sagitta changes by {h:.3} at deformity 0.5 and {f:.3} at 1 (>= 0.035, >= 0.07, and the first >= a third of the second)"
     );
 }
+
+/// Every item reads by half deformity, not only the median (issue 10: a study's participant
+/// must tell the levels apart on each item; on the side sheets seeds 0 and 2 of the tomatoes and
+/// the banana read mildly at 0.5). For seeds 0-9 of the beefsteak tomatoes, each item at
+/// deformity 0.5 lies at least 2.0 times the median distance between two standard items (seed
+/// `s` against `s + 100`) from its own standard item; each banana's sagitta moves by at least
+/// 0.025 of its chord (its own figure: a bend that hides out of the curve's plane, or that
+/// unbends an over-curved finger, moves it little). Before: beefsteak seeds 7 and 8 at 1.17 and
+/// 1.64 (a catface drawn on the bottom ring with zippering), the misshapen one's seed 2 at 1.36
+/// (its lobe a small sphere among deep ribs); banana seed 0 at 0.002 (the tip bend undoing the
+/// over-curvature) and seed 2 at 0.020 (bent towards the viewer).
+#[test]
+fn every_item_steps_clearly_by_half_deformity_on_the_tomatoes_and_banana() {
+    const SEEDS: u64 = 10;
+    const STEP: f32 = 2.0;
+    const BEND: f32 = 0.025;
+    let mut failures = Vec::new();
+    for id in ["beefsteak_tomato", "beefsteak_tomato_misshapen"] {
+        let s = presets::builtin(id).expect("preset");
+        let (mut step, mut natural) = (Vec::new(), Vec::new());
+        for seed in 0..SEEDS {
+            let [m0, m5] =
+                [0.0f32, 0.5].map(|d| skin_of(&generate(&s, seed, d).expect("generate")));
+            let other = skin_of(&generate(&s, seed + 100, 0.0).expect("generate"));
+            step.push(apart(&m0, &m5));
+            natural.push(apart(&m0, &other));
+        }
+        let nat = median(natural);
+        let ratios: Vec<f32> = step.iter().map(|x| x / nat).collect();
+        eprintln!("{id}: steps 0 -> 0.5 per seed {ratios:.2?} (x natural)");
+        for (seed, r) in ratios.iter().enumerate() {
+            if *r < STEP {
+                failures.push(format!(
+                    "{id} seed {seed}: 0 -> 0.5 is {r:.2} times the distance between two standard items (>= {STEP})"
+                ));
+            }
+        }
+    }
+    let banana = presets::builtin("banana").expect("banana");
+    let mut moves = Vec::new();
+    for seed in 0..SEEDS {
+        let [s0, s5] =
+            [0.0f32, 0.5].map(|d| sagitta(&skin_of(&generate(&banana, seed, d).expect("banana"))));
+        moves.push((s5 - s0).abs());
+    }
+    eprintln!("banana: sagitta change at 0.5 per seed {moves:.3?}");
+    for (seed, m) in moves.iter().enumerate() {
+        if *m < BEND {
+            failures.push(format!(
+                "banana seed {seed}: the sagitta moves by {m:.3} of the chord at deformity 0.5 (>= {BEND})"
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}

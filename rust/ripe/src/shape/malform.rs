@@ -16,7 +16,7 @@
 //! per malformation j (its own stream "shape.malform.kind", j; 8 draws, always all taken):
 //!   onset_j  = lerp(onset.min, onset.max, u0)        deformity at which it starts
 //!   full_j   = lerp(strength.min, strength.max, u1)   its strength at deformity 1
-//!   a_j(δ)   = full_j × clamp((δ − onset_j) / (1 − onset_j), 0, 1)
+//!   a_j(δ)   = full_j × clamp((δ − onset_j) / (1 − onset_j), 0, 1)^response_k
 //! ```
 //!
 //! So deformity 0 has none (a standard item), every malformation grows continuously with the
@@ -74,8 +74,9 @@ pub enum MalformationKind {
     /// A corkscrew: each `at` node's offset gains a sideways part `a |offset|` turning 90° per
     /// node.
     Twist,
-    /// A bent neck: each `at` node turns `a × angle_deg` about one drawn axis across the body,
-    /// so the bends add up.
+    /// A bent neck: each `at` node turns `a × angle_deg` about one axis across the body, at an
+    /// azimuth drawn in `azimuth_deg`, so the bends add up; then the body's offsets scaled so
+    /// that its chord keeps its length, as for `Curvature`.
     Bend,
     /// Abnormal curvature: the `at` nodes' preset orientations times `1 − a` (straightened,
     /// with probability `chance`) or `1 + a` (over-curved), then the body's offsets scaled so
@@ -124,6 +125,12 @@ pub struct KindSpec {
     /// Default `{min: 90, max: 90}`.
     #[serde(default = "default_polar")]
     pub polar_deg: Interval,
+    /// Bend: the azimuth `φ` of its turn, degrees, bounds in `[0, 360]`: each node's rotation
+    /// gains `b cos φ` about its x axis and `b sin φ` about its z axis, so 90 and 270 bend in
+    /// the body's xy plane (a banana's own curve is about z: 270 adds to it, 90 unbends it).
+    /// Default `{min: 0, max: 360}` (any direction).
+    #[serde(default = "default_azimuth")]
+    pub azimuth_deg: Interval,
     /// How many legs or lobes, bounds in `[1, 8]` (rounded). Default `{min: 1, max: 1}`.
     #[serde(default = "default_count")]
     pub count: Interval,
@@ -131,6 +138,12 @@ pub struct KindSpec {
     /// Default 0.5.
     #[serde(default = "half")]
     pub chance: f32,
+    /// The exponent `γ` of its response to the deformity, in `[0.25, 4]`: its strength is
+    /// `full × ramp^γ` (`ramp` rising from 0 at its onset to 1 at deformity 1), so below 1 it
+    /// shows more by half deformity and still ends at `full` (a lump drawn as a small sphere
+    /// stays lost among a tomato's ribs at half its full strength). Default 1 (linear).
+    #[serde(default = "one")]
+    pub response: f32,
 }
 
 /// The preset section `malformations`.
@@ -179,6 +192,12 @@ fn default_angle() -> Interval {
 }
 fn default_polar() -> Interval {
     Interval::point(90.0)
+}
+fn default_azimuth() -> Interval {
+    Interval {
+        min: 0.0,
+        max: 360.0,
+    }
 }
 fn default_count() -> Interval {
     Interval::point(1.0)
@@ -298,8 +317,14 @@ impl KindSpec {
         v.field("reach", |v| v.in_range(f64::from(self.reach), 0.0, 3.0));
         v.field("angle_deg", |v| interval(v, &self.angle_deg, 0.0, 180.0));
         v.field("polar_deg", |v| interval(v, &self.polar_deg, 0.0, 180.0));
+        v.field("azimuth_deg", |v| {
+            interval(v, &self.azimuth_deg, 0.0, 360.0)
+        });
         v.field("count", |v| interval(v, &self.count, 1.0, 8.0));
         v.field("chance", |v| v.in_range(f64::from(self.chance), 0.0, 1.0));
+        v.field("response", |v| {
+            v.in_range(f64::from(self.response), 0.25, 4.0)
+        });
     }
 }
 
@@ -370,7 +395,13 @@ pub fn choose(
             let onset = lerp(&spec.onset, d[0]).min(0.95);
             let full = lerp(&ks.strength, d[1]);
             let ramp = ((deformity - onset) / (1.0 - onset)).clamp(0.0, 1.0);
-            let a = full * ramp;
+            // Linear unless asked (the same bytes as before the exponent existed).
+            let shaped = if ks.response == 1.0 {
+                ramp
+            } else {
+                libm::powf(ramp, ks.response)
+            };
+            let a = full * shaped;
             (a != 0.0).then(|| {
                 (
                     k,
@@ -558,6 +589,18 @@ fn chord(shape: &ShapeSpec, chain: &[usize]) -> f32 {
     pos.length()
 }
 
+/// Scales the body's offsets (every node after the root) so that its nominal [`chord`] is
+/// `before` again.
+fn keep_chord(shape: &mut ShapeSpec, chain: &[usize], before: f32) {
+    let after = chord(shape, chain);
+    if before > 0.0 && after > 0.0 {
+        for &i in &chain[1..] {
+            let n = &mut shape.nodes[i];
+            n.position = (Vec3::from(n.position) * (before / after)).to_array();
+        }
+    }
+}
+
 /// Makes one malformation of strength `a` with its draws `d` (d[0], d[1] went to onset and
 /// strength).
 fn edit(shape: &mut ShapeSpec, ks: &KindSpec, a: f32, d: &[f32; 8]) {
@@ -689,7 +732,12 @@ fn edit(shape: &mut ShapeSpec, ks: &KindSpec, a: f32, d: &[f32; 8]) {
             }
         }
         MalformationKind::Bend => {
-            let az = d[2] * std::f32::consts::TAU;
+            // In turns, so the default [0, 360] gives exactly `d[2]` turns (the bytes of the
+            // draws before the range existed).
+            let turns = ks.azimuth_deg.min / 360.0
+                + (ks.azimuth_deg.max - ks.azimuth_deg.min) / 360.0 * d[2];
+            let az = turns * std::f32::consts::TAU;
+            let before = chord(shape, &chain);
             for &(j, _) in &sel {
                 if j == 0 {
                     continue;
@@ -699,6 +747,9 @@ fn edit(shape: &mut ShapeSpec, ks: &KindSpec, a: f32, d: &[f32; 8]) {
                 n.orientation_deg[0] += b * libm::cosf(az);
                 n.orientation_deg[2] += b * libm::sinf(az);
             }
+            // As for curvature: a tip hooked in the finger's own plane on an over-curved banana
+            // shortened it to 155 mm against the stated 170 mm minimum (banana seed 111).
+            keep_chord(shape, &chain, before);
         }
         MalformationKind::Curvature => {
             let f = if d[2] < ks.chance {
@@ -714,13 +765,7 @@ fn edit(shape: &mut ShapeSpec, ks: &KindSpec, a: f32, d: &[f32; 8]) {
             // The bend changes, the size does not: the body's offsets scale so that its nominal
             // chord (root to last body node) keeps its length (over-curved bananas came out up
             // to 10 % shorter, under the stated size; straightened ones as much longer).
-            let after = chord(shape, &chain);
-            if before > 0.0 && after > 0.0 {
-                for &i in &chain[1..] {
-                    let n = &mut shape.nodes[i];
-                    n.position = (Vec3::from(n.position) * (before / after)).to_array();
-                }
-            }
+            keep_chord(shape, &chain, before);
         }
         MalformationKind::Lobes => {
             let count = lerp(&ks.count, d[2]).round().clamp(1.0, 8.0) as usize;
