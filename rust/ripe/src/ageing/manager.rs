@@ -896,6 +896,16 @@ impl Manager {
             height: &mut self.height,
             defect: &mut self.defect,
         };
+        if layers.is_empty() {
+            // No p-system has an arrival (a new manager): every texel shows the base.
+            let base = &self.prep.base;
+            out.albedo.copy_from_slice(&base.albedo);
+            out.height.copy_from_slice(&base.height);
+            out.defect.fill(0);
+            self.touched.clear();
+            self.dirty_all = true;
+            return;
+        }
         let mut scratch = Vec::with_capacity(layers.len());
         for w in 0..n.div_ceil(composite::WORD) {
             let left = n - w * composite::WORD;
