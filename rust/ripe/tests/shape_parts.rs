@@ -206,8 +206,13 @@ fn parts_measure_within_their_ranges() {
                 // short before the carve), and in the preset's range widened by the item's
                 // natural size; the rim's crest lies within the preset's rim radii, 15% less to
                 // 35% more (a tomato's shoulders rise past the rim and read as its crest). The
-                // pear's 3-5 mm stem dimple is under two cells wide, too small for the lattice
-                // to follow: its depth is judged on the range only.
+                // pear's 3-5 mm stem dimple is under two cells wide: its depth is judged on the
+                // range only. Measured, seeds 0-3, drawn 1.96 / 1.08 / 1.18 / 1.55 mm: 1.74 /
+                // 0.61 / 1.19 / 1.50 as shipped (2.5 mm cells, 2 Taubin passes); 1.79 / 1.14 /
+                // 1.44 / 1.49 with no smoothing; 1.94 / 1.49 / 1.53 / 1.73 at 1.25 mm cells. So
+                // the smoothing takes most of what is lost (seed 1: 0.53 of its 1.08 mm), the
+                // lattice the rest (seed 0: 0.17 mm), and at finer cells the carve's smooth
+                // minimum digs up to 0.4 mm past the drawn depth.
                 eprintln!("{what}: cavity {i} depth {d:.2} mm (drawn {drawn:.2}), rim {w:.2} mm");
                 let small = c.radius_mm.min < 2.0 * species.shape.mesh.cell_size * 1e3;
                 let exact = small || (d - drawn).abs() <= 0.6;
