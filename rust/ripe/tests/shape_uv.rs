@@ -180,10 +180,11 @@ fn a_lump_lies_in_its_body_charts_so_lesions_cross_its_join() {
     // A lump that projects onto the body without folding now takes the body's charts (the
     // band and caps, whose cuts the ageing grid ties across), so no triangle of it is left in
     // a branch slot. Seed 7 at deformity 1: before, 960 of its LOD 0 skin's corners lay in slot
-    // 0; some seeds' lumps still fold at the crease and keep their slot (what is left). The
-    // larger lobe that reads at deformity 0.5 on every seed (size 0.45-0.5, reach 0.85, was
-    // 0.36-0.42 and 0.78) folds on 23 of seeds 0-23 at deformity 1 (seed 7: 1764 corners in its
-    // slot); seed 0's still merges.
+    // 0. The larger lobe that reads at deformity 0.5 on every seed (size 0.45-0.5, reach 0.85,
+    // was 0.36-0.42 and 0.78) folded on 23 of seeds 0-23 at deformity 1 (seed 7: 1764 corners
+    // in its slot) while only flips were relaxed out; relaxing the too-dense triangles too
+    // (measured on the older lobe) took seeds 100-115 from 2 to 13 of 16 merged at deformity 1
+    // and from 11 to 16 at 0.5. Seed 0's merges.
     let sp = presets::builtin("beefsteak_tomato_misshapen").unwrap();
     let v = ripe::generate(&sp, 0, 1.0).unwrap();
     assert!(

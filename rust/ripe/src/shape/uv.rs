@@ -576,7 +576,7 @@ fn merge_lumps(
                     }
                 }
             }
-            relax(triangles, coords, &mut moved);
+            relax(positions, triangles, coords, &mut moved);
             if fits(positions, triangles, coords, &moved, parent) {
                 for (i, c) in moved {
                     coords[i as usize] = c;
@@ -671,13 +671,17 @@ const RELAX_SWEEPS: usize = 400;
 /// Rings of the parent's vertices around a lump that [`relax`] moves with it.
 const RELAX_RINGS: usize = 2;
 
-/// Tutte's embedding (Tutte 1963; Floater 1997) of a lump's vertices in its parent's chart: the
-/// parent's vertices around it stay where they are, and each of the lump's moves to the mean of
-/// its neighbours (`u` unwrapped to the first of them), from its nearest-point projection, so
-/// that the projection's folds at the crease open out and the lump's texels spread evenly over
-/// its footprint. A ring that is convex in the chart gives an embedding without a flipped
-/// triangle ([`merge_lumps`] checks it).
+/// Untangles a lump's nearest-point projection into its parent's chart with the local
+/// averaging of Tutte's embedding (Tutte 1963; Floater 1997): the parent's vertices around the
+/// moved ones stay where they are, and a moved vertex goes to the mean of its neighbours (`u`
+/// unwrapped to the first moved vertex), so that the projection's folds at the crease open out
+/// (a fixed ring that is convex in the chart admits an embedding without a flipped triangle;
+/// [`merge_lumps`] checks the result). Only where the projection went wrong: each sweep moves
+/// the free corners of the triangles that are flipped or more than half [`LUMP_DENSITY`] times
+/// as dense as the region's median, with two rings of free neighbours around them, until none
+/// is left or [`RELAX_SWEEPS`] have run.
 fn relax(
+    positions: &[Vec3],
     triangles: &[[u32; 3]],
     coords: &[SweepCoord],
     moved: &mut std::collections::BTreeMap<u32, SweepCoord>,
@@ -695,6 +699,7 @@ fn relax(
     let free = uv.len();
     let mut edges: Vec<(usize, usize)> = Vec::new();
     let mut tris: Vec<[usize; 3]> = Vec::new();
+    let mut areas: Vec<f32> = Vec::new();
     for t in triangles {
         if !t.iter().any(|i| moved.contains_key(i)) {
             continue;
@@ -711,6 +716,8 @@ fn relax(
             edges.push((a.min(b), a.max(b)));
         }
         tris.push(k);
+        let p = t.map(|i| positions[i as usize]);
+        areas.push((p[1] - p[0]).cross(p[2] - p[0]).length());
     }
     edges.sort_unstable();
     edges.dedup();
@@ -729,12 +736,21 @@ fn relax(
         .map(|t| area(&uv, t).signum())
         .sum::<f32>()
         .signum();
+    // Too dense: past half the limit [`fits`] holds a merged lump to, against the median here.
+    let mut density: Vec<f32> = tris
+        .iter()
+        .zip(&areas)
+        .map(|(t, a)| a / area(&uv, t).abs().max(f32::MIN_POSITIVE))
+        .collect();
+    density.sort_by(f32::total_cmp);
+    let dense = 0.5 * LUMP_DENSITY * density.get(density.len() / 2).copied().unwrap_or(0.0);
     let mut bad = vec![false; free];
     for _ in 0..RELAX_SWEEPS {
         bad.iter_mut().for_each(|b| *b = false);
         let mut any = false;
-        for t in &tris {
-            if area(&uv, t) * sign <= 0.0 {
+        for (t, a) in tris.iter().zip(&areas) {
+            let uv_area = area(&uv, t);
+            if uv_area * sign <= 0.0 || *a > dense * uv_area.abs() {
                 for &k in t.iter().filter(|&&k| k < free) {
                     bad[k] = true;
                     any = true;
