@@ -41,6 +41,22 @@
 //! it: about 26 k texels a step (23.5 k at 39c699c, the simulation's own output) at about 270
 //! instructions each (217). The bake (`examples/profile_bake`, `Bake::from_prepared`
 //! inclusive): 466.9 M at 39c699c, 538.8 M at 1265218, 493.6 M at 98a9fad (1.06×).
+//!
+//! Later the same day (0d0503a, 915851c, cb14c3e, all same bytes): the live blend goes a 64-texel
+//! word of the touched bitmap at a time with every layer's maps cut to the word once, ramp
+//! tables are fixed-size arrays read by a saturating `u8` index, colour and smoothness blend
+//! 4-wide, and p-systems with no arrival yet are left out. Callgrind: the live step 9.21 →
+//! 7.93 M a step (1.07× 39c699c), the composite from the bake −9 % (588 → 535 M over its 41
+//! composites), the bake unchanged (493.6 M). **By time this did not show**: 39c699c, main
+//! before (c665516) and after (c39bf95) alternated × 10 at 10:53 (load 1.0–1.7): live step
+//! median of the steps 1.36 / 1.80 / 1.95 ms (medians of the 10 runs), on-CPU mean a step
+//! 2.34 / 1.88 / 1.87 ms. The step is bound by its scattered reads of the layers' maps, not by
+//! its instructions. Against 39c699c the median step reads 1.43× in this series (1.53× by the
+//! fastest run of each, 1.02 against 1.56 ms; 39c699c's own runs spread 1.02–2.20 ms), 1.67–1.84×
+//! in the morning's: at the budget's edge, not clearly within it. What the same changes bought
+//! elsewhere: a spawned item's ageing (manager made from the shared preparation, sought to day
+//! 10, Granny Smith at 256²) 22.5 → 10.0 M instructions, 5.7–6.4 → 4.5–4.7 ms on the spawn
+//! bench's workers.
 
 #[path = "../tests/support/ageing_fixtures.rs"]
 mod fixtures;

@@ -50,7 +50,8 @@ fn live_equals_baked_at_many_times() {
 /// Stepped frame by frame (every step blends only the texels it touched, a 64-texel word of the
 /// bitmap at a time), live equals the bake at every step, at a size whose texel count is a
 /// multiple of 64 and at one whose is not (the last word runs past the texture's end, and rows
-/// are not whole words); then after seeks back and forward, which blend every texel.
+/// are not whole words), with a bruise seeded mid-run (a session layer); then after seeks back
+/// and forward, which blend every texel.
 #[test]
 fn live_frames_equal_baked_at_every_step_at_any_size() {
     for (id, json) in fixtures::all() {
@@ -61,17 +62,27 @@ fn live_frames_equal_baked_at_every_step_at_any_size() {
             } else {
                 fixtures::round_metric(size)
             };
-            let bake = Bake::from_spec(&spec, 5, size, &metric).unwrap();
+            let mut bake = Bake::from_spec(&spec, 5, size, &metric).unwrap();
             let mut m = Manager::from_spec(&spec, 5, size, &metric).unwrap();
             let n = (size * size) as usize;
             let (mut al, mut h, mut de) = (vec![0u8; n * 4], vec![0u16; n], vec![0u8; n]);
             let mut changed = 0;
             let mut steps = 0;
+            let mut seeded = false;
             while m.sim_time() < m.end_time() && steps < 400 {
                 let before = m.albedo().to_vec();
                 m.step(m.time_step()).unwrap();
                 steps += 1;
                 changed += usize::from(before != m.albedo());
+                if steps == 15 {
+                    // A bruise mid-run: from here the session layer blends word by word too;
+                    // the bake made from the manager replays it.
+                    let name = m.psystem_names()[0].to_string();
+                    seeded = [(0.5, 0.5), (0.3, 0.3), (0.6, 0.45), (0.001, 0.4)]
+                        .iter()
+                        .any(|&(u, v)| m.seed_particles(&name, u, v, 0.004).is_ok());
+                    bake = Bake::from_manager(&m).unwrap();
+                }
                 bake.composite_threads(m.sim_time(), &mut al, &mut h, Some(&mut de), 1)
                     .unwrap();
                 let t = m.sim_time();
@@ -82,6 +93,7 @@ fn live_frames_equal_baked_at_every_step_at_any_size() {
                     "{id} {size}²: defect differs at t = {t}"
                 );
             }
+            assert!(seeded, "{id} {size}²: no seed point on a chart");
             assert!(
                 changed > 10,
                 "{id} {size}²: only {changed} of {steps} frames changed"

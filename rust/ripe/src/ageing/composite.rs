@@ -128,6 +128,7 @@ pub fn texel(
 
 /// Texels per word of a touched-texel bitmap ([`word`]).
 pub const WORD: usize = 64;
+const _: () = assert!(WORD == u64::BITS as usize);
 
 /// A layer's maps cut to one [`WORD`] of texels.
 #[derive(Clone, Copy)]

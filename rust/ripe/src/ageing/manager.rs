@@ -813,15 +813,15 @@ impl Manager {
         }
         let touched = std::mem::take(&mut self.touched);
         let s = self.prep.grid.size;
-        let words = self.prep.grid.len().div_ceil(64);
+        let words = self.prep.grid.len().div_ceil(composite::WORD);
         if self.touched_bits.len() != words {
             self.touched_bits = vec![0; words];
         }
         let bits = &mut self.touched_bits;
         let (mut lo, mut hi) = (usize::MAX, 0);
         for &i in &touched {
-            let w = i as usize / 64;
-            bits[w] |= 1 << (i % 64);
+            let w = i as usize / composite::WORD;
+            bits[w] |= 1 << (i as usize % composite::WORD);
             lo = lo.min(w);
             hi = hi.max(w);
         }
@@ -859,21 +859,22 @@ impl Manager {
             // last touched texels widen the same bound, so do those between (charts are
             // disjoint rectangles, a wrapping chart's halves split its columns): one widening
             // serves the word.
-            let rows_of_words = s % 64 == 0;
+            let rows_of_words = s as usize % composite::WORD == 0;
             for (w, slot) in bits.iter_mut().enumerate().take(hi + 1).skip(lo) {
                 let set = std::mem::take(slot);
                 if set == 0 {
                     continue;
                 }
                 composite::word(base, &layers, w, set, t, &mut out, &mut scratch);
-                let first = key(w * 64 + set.trailing_zeros() as usize);
-                let last = key(w * 64 + 63 - set.leading_zeros() as usize);
+                let first = key(w * composite::WORD + set.trailing_zeros() as usize);
+                let last =
+                    key(w * composite::WORD + composite::WORD - 1 - set.leading_zeros() as usize);
                 if rows_of_words && first.0 == last.0 {
                     widen(&mut bounds[first.0], first.1, last.1, first.2);
                 } else {
                     let mut word = set;
                     while word != 0 {
-                        let (k, x, y) = key(w * 64 + word.trailing_zeros() as usize);
+                        let (k, x, y) = key(w * composite::WORD + word.trailing_zeros() as usize);
                         word &= word - 1;
                         widen(&mut bounds[k], x, x, y);
                     }

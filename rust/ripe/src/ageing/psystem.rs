@@ -452,10 +452,10 @@ impl PSystem {
         self.departure[i] = t;
     }
 
-    /// Whether any texel has an arrival yet (its arrival map exists); until then every
-    /// arrival is `f32::INFINITY`.
+    /// Whether any texel has been covered since the start or the last reset (arrivals are set
+    /// only by a covering, which counts it); until then every arrival is `f32::INFINITY`.
     pub fn has_covered(&self) -> bool {
-        !self.arrival.is_empty()
+        self.covered > 0
     }
 
     /// The arrival per texel, `fresh` (every texel `f32::INFINITY`, [`Prepared`]'s) while

@@ -287,7 +287,8 @@ pub struct MeshSettings {
     #[serde(default = "default_smoothing")]
     pub smoothing: SmoothingMode,
     /// Triangle targets of the LOD chain, strictly descending, each in `[4, max_triangles]`,
-    /// 1 to 8 levels. Required.
+    /// 1 to 8 levels. A level whose source is at most 10 % over its target is kept whole, so a
+    /// level may have up to 10 % more triangles than asked. Required.
     pub lod_triangles: Vec<u32>,
 }
 
