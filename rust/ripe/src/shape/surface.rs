@@ -338,24 +338,44 @@ mod tests {
     }
 
     #[test]
-    fn overlapping_second_chart_joins_and_maps_to_its_slot() {
-        let body = apple();
-        let growth = ellipsoid(Vec3::new(0.038, 0.01, 0.0), Vec3::splat(0.015), 32, 16, 1);
-        let mesh = build(&merge(body, &growth), &settings()).unwrap();
-        assert_good(&mesh);
+    fn overlapping_second_chart_joins_and_takes_the_body_charts_or_its_slot() {
+        // A round growth projects onto the body without folding, so it takes the body's charts
+        // (lesions cross its join: `uv::merge_lumps`); a finger sticking out folds onto its
+        // join when projected, so it keeps its branch slot.
         let slot = chart_rect(1);
-        let tip = Vec3::new(0.038 + 0.015, 0.01, 0.0);
-        let mut near_tip = 0;
-        for (p, uv) in mesh.positions.iter().zip(&mesh.uvs) {
-            if Vec3::from(*p).distance(tip) < 0.006 {
-                near_tip += 1;
-                assert!(
-                    slot.contains(*uv),
-                    "growth vertex {p:?} has UV {uv:?} outside chart 1"
-                );
+        for (growth, tip, merged) in [
+            (
+                ellipsoid(Vec3::new(0.038, 0.01, 0.0), Vec3::splat(0.015), 32, 16, 1),
+                Vec3::new(0.038 + 0.015, 0.01, 0.0),
+                true,
+            ),
+            (
+                ellipsoid(
+                    Vec3::new(0.05, 0.01, 0.0),
+                    Vec3::new(0.03, 0.007, 0.007),
+                    32,
+                    24,
+                    1,
+                ),
+                Vec3::new(0.05 + 0.03, 0.01, 0.0),
+                false,
+            ),
+        ] {
+            let mesh = build(&merge(apple(), &growth), &settings()).unwrap();
+            assert_good(&mesh);
+            let mut near_tip = 0;
+            for (p, uv) in mesh.positions.iter().zip(&mesh.uvs) {
+                if Vec3::from(*p).distance(tip) < 0.006 {
+                    near_tip += 1;
+                    let in_body = !slot.contains(*uv) && uv[1] <= crate::atlas::BODY_V_MAX;
+                    assert!(
+                        if merged { in_body } else { slot.contains(*uv) },
+                        "growth vertex {p:?} (merged: {merged}) has UV {uv:?}"
+                    );
+                }
             }
+            assert!(near_tip > 10, "{near_tip} vertices near the tip");
         }
-        assert!(near_tip > 10);
     }
 
     #[test]
