@@ -27,7 +27,8 @@
 //!    share them and no seam shows. Tangents point along `+u` with the bitangent sign in `w`
 //!    (glTF: `bitangent = cross(normal, tangent.xyz) · w`).
 
-use std::collections::HashMap;
+use std::cell::OnceCell;
+use std::collections::{BTreeMap, BTreeSet, HashMap};
 
 use glam::{Vec2, Vec3};
 
@@ -411,9 +412,11 @@ pub fn build_uv_mesh(
     // Transfer the sweep coordinates.
     let lookup = SweepLookup::new(mesh_a)?;
     let mut coords: Vec<SweepCoord> = positions.iter().map(|&p| lookup.coord_at(p)).collect();
-    merge_lumps(positions, triangles, &mut coords, mesh_a)?;
+    let parts = ChartLookups::cells(mesh_a);
+    let charts = ChartLookups::new(mesh_a, &parts);
+    merge_lumps(positions, triangles, &mut coords, &charts)?;
     let normals = vertex_normals(positions, triangles);
-    let foreign = foreign_coords(positions, triangles, &coords, mesh_a)?;
+    let foreign = foreign_coords(positions, triangles, &coords, &charts)?;
 
     // Source vertices: mesh-b's, then seam cuts (keyed by edge), then pole centroids.
     let mut src_pos: Vec<Vec3> = positions.to_vec();
@@ -509,6 +512,54 @@ pub fn build_uv_mesh(
 /// the few triangles at a crease that come out 3–8 times as dense.
 const LUMP_DENSITY: f32 = 12.0;
 
+/// Each chart's part of mesh-a ([`chart_part`]) and its [`SweepLookup`], built when first asked
+/// for and shared by [`merge_lumps`] and [`foreign_coords`] (a part and its grid are built at
+/// most once an item, whatever the number of patches and joins that need them).
+struct ChartLookups<'a> {
+    mesh_a: &'a SweepMesh,
+    parts: &'a [OnceCell<SweepMesh>],
+    lookups: Vec<OnceCell<Option<SweepLookup<'a>>>>,
+}
+
+impl<'a> ChartLookups<'a> {
+    /// One empty cell per chart of `mesh_a`, for [`ChartLookups::new`].
+    fn cells(mesh_a: &SweepMesh) -> Vec<OnceCell<SweepMesh>> {
+        let charts = mesh_a.sweep.iter().map(|c| c.chart as usize + 1).max();
+        (0..charts.unwrap_or(0)).map(|_| OnceCell::new()).collect()
+    }
+
+    fn new(mesh_a: &'a SweepMesh, parts: &'a [OnceCell<SweepMesh>]) -> Self {
+        ChartLookups {
+            mesh_a,
+            parts,
+            lookups: (0..parts.len()).map(|_| OnceCell::new()).collect(),
+        }
+    }
+
+    /// The lookup over `chart`'s own triangles of mesh-a, or `None` when it has none.
+    fn get(&self, chart: u16) -> Result<Option<&SweepLookup<'a>>> {
+        let Some(cell) = self.lookups.get(chart as usize) else {
+            return Ok(None);
+        };
+        if let Some(lookup) = cell.get() {
+            return Ok(lookup.as_ref());
+        }
+        let parts: &'a [OnceCell<SweepMesh>] = self.parts;
+        let part = parts[chart as usize].get_or_init(|| chart_part(self.mesh_a, chart));
+        let lookup = if part.triangles.is_empty() {
+            None
+        } else {
+            Some(SweepLookup::new(part)?)
+        };
+        Ok(cell.get_or_init(|| lookup).as_ref())
+    }
+}
+
+/// No index: a mesh-b vertex outside the region [`merge_lumps`] works on. Its per-vertex marks
+/// (the vertex's index in the region) are reset after each patch, so they cost no pass over the
+/// mesh.
+const NONE: u32 = u32::MAX;
+
 /// Moves the skin of each branch that is a *lump* on its parent (a growth: a dome standing out of
 /// the body) into the parent's chart, so that the parent's texels cover it and a lesion on the
 /// parent runs on over the lump instead of stopping at the join (the species' ageing texture is
@@ -522,23 +573,49 @@ const LUMP_DENSITY: f32 = 12.0;
 /// [`LUMP_DENSITY`] times as dense as the parent's median; otherwise (a leg or fork, a carrot's,
 /// folds onto its join) it keeps its own chart. Charts and patches in ascending order (a lump on
 /// a merged lump follows it into the body).
+///
+/// Cost: a patch visits only the triangles around it (per-vertex triangle rows), the parent's
+/// lookup is built once ([`ChartLookups`]), and the parent's median density is computed again
+/// only after a merge has changed the coordinates.
 fn merge_lumps(
     positions: &[Vec3],
     triangles: &[[u32; 3]],
     coords: &mut [SweepCoord],
-    mesh_a: &SweepMesh,
+    lookups: &ChartLookups,
 ) -> Result<()> {
-    let charts: std::collections::BTreeSet<u16> =
-        coords.iter().map(|c| c.chart).filter(|&c| c != 0).collect();
-    let mut lookups: std::collections::BTreeMap<u16, Option<SweepMesh>> = Default::default();
+    let charts: BTreeSet<u16> = coords.iter().map(|c| c.chart).filter(|&c| c != 0).collect();
+    if charts.is_empty() {
+        return Ok(());
+    }
+    let (tri_start, tri_of) = compressed_rows(
+        positions.len(),
+        triangles
+            .iter()
+            .enumerate()
+            .flat_map(|(t, tri)| tri.iter().map(move |&v| (v as usize, t as u32))),
+    );
+    // The triangles around `ids`, ascending (the order the whole-mesh scans had).
+    let around = |ids: &mut dyn Iterator<Item = u32>, out: &mut Vec<u32>| {
+        out.clear();
+        for i in ids {
+            out.extend_from_slice(
+                &tri_of[tri_start[i as usize] as usize..tri_start[i as usize + 1] as usize],
+            );
+        }
+        out.sort_unstable();
+        out.dedup();
+    };
+    let mut local = vec![NONE; positions.len()];
+    let mut tris: Vec<u32> = Vec::new();
+    let mut stats: BTreeMap<u16, Option<ChartStats>> = BTreeMap::new();
     for chart in charts {
         for patch in patches(triangles, coords, chart) {
             // The parent: the chart most of its foreign neighbours lie on.
-            let mut votes: std::collections::BTreeMap<u16, usize> = Default::default();
-            for t in triangles {
-                let c = t.map(|i| coords[i as usize].chart);
-                if t.iter().any(|i| patch.contains(i)) {
-                    for &o in c.iter().filter(|&&o| o != chart) {
+            around(&mut patch.iter().copied(), &mut tris);
+            let mut votes: BTreeMap<u16, usize> = BTreeMap::new();
+            for &t in &tris {
+                for o in triangles[t as usize].map(|i| coords[i as usize].chart) {
+                    if o != chart {
                         *votes.entry(o).or_default() += 1;
                     }
                 }
@@ -549,38 +626,61 @@ fn merge_lumps(
             else {
                 continue;
             };
-            let part = lookups.entry(parent).or_insert_with(|| {
-                let part = chart_part(mesh_a, parent);
-                (!part.triangles.is_empty()).then_some(part)
-            });
-            let Some(part) = part.as_ref() else {
+            let Some(lookup) = lookups.get(parent)? else {
                 continue;
             };
-            let lookup = SweepLookup::new(part)?;
-            let mut moved: std::collections::BTreeMap<u32, SweepCoord> = patch
+            let mut moved: Vec<(u32, SweepCoord)> = patch
                 .iter()
                 .map(|&i| (i, lookup.coord_at(positions[i as usize])))
                 .collect();
+            for &(i, _) in &moved {
+                local[i as usize] = 0;
+            }
             // The parent's vertices within RELAX_RINGS edges of the patch move too: next to
             // the crease their own coordinates fold as well.
             for _ in 0..RELAX_RINGS {
-                let mut ring = Vec::new();
-                for t in triangles {
-                    if t.iter().any(|i| moved.contains_key(i)) {
-                        ring.extend(t.iter().filter(|i| !moved.contains_key(i)));
+                around(&mut moved.iter().map(|m| m.0), &mut tris);
+                let mut ring: Vec<u32> = Vec::new();
+                for &t in &tris {
+                    for i in triangles[t as usize] {
+                        let c = &coords[i as usize];
+                        if local[i as usize] == NONE && c.chart == parent && !is_pole(c) {
+                            ring.push(i);
+                        }
                     }
                 }
+                ring.sort_unstable();
+                ring.dedup();
                 for i in ring {
-                    if coords[i as usize].chart == parent && !is_pole(&coords[i as usize]) {
-                        moved.insert(i, coords[i as usize]);
-                    }
+                    local[i as usize] = 0;
+                    moved.push((i, coords[i as usize]));
                 }
             }
-            relax(positions, triangles, coords, &mut moved);
-            if fits(positions, triangles, coords, &moved, parent) {
+            moved.sort_unstable_by_key(|m| m.0);
+            for (k, &(i, _)) in moved.iter().enumerate() {
+                local[i as usize] = k as u32;
+            }
+            around(&mut moved.iter().map(|m| m.0), &mut tris);
+            relax(positions, triangles, &tris, coords, &mut moved, &mut local);
+            let parent_stats = *stats
+                .entry(parent)
+                .or_insert_with(|| chart_stats(positions, triangles, coords, parent));
+            let merged = parent_stats.is_some_and(|s| {
+                fits(
+                    positions, triangles, &tris, coords, &moved, &local, parent, s,
+                )
+            });
+            for &t in &tris {
+                for i in triangles[t as usize] {
+                    local[i as usize] = NONE;
+                }
+            }
+            if merged {
                 for (i, c) in moved {
                     coords[i as usize] = c;
                 }
+                // Every chart's triangles may have changed (the patch's and the parent's).
+                stats.clear();
             }
         }
     }
@@ -607,7 +707,7 @@ fn patches(triangles: &[[u32; 3]], coords: &[SweepCoord], chart: u16) -> Vec<Vec
             }
         }
     }
-    let mut out: std::collections::BTreeMap<u32, Vec<u32>> = Default::default();
+    let mut out: BTreeMap<u32, Vec<u32>> = BTreeMap::new();
     for i in 0..coords.len() as u32 {
         if coords[i as usize].chart == chart {
             let r = find(&mut root, i);
@@ -617,34 +717,47 @@ fn patches(triangles: &[[u32; 3]], coords: &[SweepCoord], chart: u16) -> Vec<Vec
     out.into_values().collect()
 }
 
-/// Whether the `moved` coordinates (in chart `parent`) leave every triangle touching them
-/// oriented as the parent's own triangles are, off the poles and at most [`LUMP_DENSITY`] times
-/// as dense as the parent's median triangle.
-fn fits(
+/// A chart's orientation and density over mesh-b's triangles in it, for [`fits`].
+#[derive(Debug, Clone, Copy)]
+struct ChartStats {
+    /// The sign most of the chart's triangles have in UV (`u` unwrapped).
+    sign: f32,
+    /// [`LUMP_DENSITY`] times the median triangle's density (3D area over UV area).
+    limit: f32,
+}
+
+/// Signed UV area (`u` unwrapped to the first corner) and 3D area of triangle `t` with corner
+/// coordinates `c`, or `None` when a corner is off `chart` or on a pole.
+fn signed_area(
+    positions: &[Vec3],
+    c: [SweepCoord; 3],
+    t: &[u32; 3],
+    chart: u16,
+) -> Option<(f32, f32)> {
+    if c.iter().any(|c| c.chart != chart || is_pole(c)) {
+        return None;
+    }
+    let u0 = c[0].u;
+    let q = c.map(|c| Vec2::new(unwrap(c.u, u0), c.v));
+    let p = t.map(|i| positions[i as usize]);
+    Some((
+        0.5 * (q[1] - q[0]).perp_dot(q[2] - q[0]),
+        0.5 * (p[1] - p[0]).cross(p[2] - p[0]).length(),
+    ))
+}
+
+/// [`ChartStats`] of `chart` over its triangles off the poles, or `None` when it has none (or
+/// as many of each orientation).
+fn chart_stats(
     positions: &[Vec3],
     triangles: &[[u32; 3]],
     coords: &[SweepCoord],
-    moved: &std::collections::BTreeMap<u32, SweepCoord>,
-    parent: u16,
-) -> bool {
-    let at = |i: u32| moved.get(&i).copied().unwrap_or(coords[i as usize]);
-    // Signed UV area (u unwrapped to the first corner) and 3D area.
-    let signed = |c: [SweepCoord; 3], t: &[u32; 3]| -> Option<(f32, f32)> {
-        if c.iter().any(|c| c.chart != parent || is_pole(c)) {
-            return None;
-        }
-        let u0 = c[0].u;
-        let q = c.map(|c| Vec2::new(unwrap(c.u, u0), c.v));
-        let p = t.map(|i| positions[i as usize]);
-        Some((
-            0.5 * (q[1] - q[0]).perp_dot(q[2] - q[0]),
-            0.5 * (p[1] - p[0]).cross(p[2] - p[0]).length(),
-        ))
-    };
+    chart: u16,
+) -> Option<ChartStats> {
     let mut density: Vec<f32> = Vec::new();
     let mut sign = 0.0f32;
     for t in triangles {
-        if let Some((uv, area)) = signed(t.map(|i| coords[i as usize]), t)
+        if let Some((uv, area)) = signed_area(positions, t.map(|i| coords[i as usize]), t, chart)
             && uv != 0.0
         {
             sign += uv.signum();
@@ -652,17 +765,40 @@ fn fits(
         }
     }
     if density.is_empty() || sign == 0.0 {
-        return false;
+        return None;
     }
-    density.sort_by(f32::total_cmp);
-    let limit = LUMP_DENSITY * density[density.len() / 2];
-    triangles
-        .iter()
-        .filter(|t| t.iter().any(|i| moved.contains_key(i)))
-        .all(|t| {
-            signed(t.map(at), t)
-                .is_some_and(|(uv, area)| uv * sign.signum() > 0.0 && area / uv.abs() <= limit)
-        })
+    let mid = density.len() / 2;
+    let (_, median, _) = density.select_nth_unstable_by(mid, f32::total_cmp);
+    Some(ChartStats {
+        sign: sign.signum(),
+        limit: LUMP_DENSITY * *median,
+    })
+}
+
+/// Whether the `moved` coordinates (in chart `parent`; `local` gives each moved vertex's index
+/// in `moved`) leave every triangle of `tris` (those touching them) oriented as the parent's own
+/// triangles are, off the poles and at most [`LUMP_DENSITY`] times as dense as the parent's
+/// median triangle.
+#[allow(clippy::too_many_arguments)]
+fn fits(
+    positions: &[Vec3],
+    triangles: &[[u32; 3]],
+    tris: &[u32],
+    coords: &[SweepCoord],
+    moved: &[(u32, SweepCoord)],
+    local: &[u32],
+    parent: u16,
+    stats: ChartStats,
+) -> bool {
+    let at = |i: u32| match moved.get(local[i as usize] as usize) {
+        Some(&(_, c)) => c,
+        None => coords[i as usize],
+    };
+    tris.iter().all(|&t| {
+        let t = &triangles[t as usize];
+        signed_area(positions, t.map(at), t, parent)
+            .is_some_and(|(uv, area)| uv * stats.sign > 0.0 && area / uv.abs() <= stats.limit)
+    })
 }
 
 /// Gauss–Seidel sweeps of [`relax`] (a lump has a few hundred vertices, about 15 across).
@@ -680,42 +816,45 @@ const RELAX_RINGS: usize = 2;
 /// the free corners of the triangles that are flipped or more than half [`LUMP_DENSITY`] times
 /// as dense as the region's median, with two rings of free neighbours around them, until none
 /// is left or [`RELAX_SWEEPS`] have run.
+///
+/// `moved` is sorted by vertex, `local` holds each moved vertex's index in it, and `tris` are
+/// the triangles touching them in ascending order; the fixed corners get the next indices in
+/// `local`, in the order of `tris` (the caller resets them).
 fn relax(
     positions: &[Vec3],
     triangles: &[[u32; 3]],
+    tris: &[u32],
     coords: &[SweepCoord],
-    moved: &mut std::collections::BTreeMap<u32, SweepCoord>,
+    moved: &mut [(u32, SweepCoord)],
+    local: &mut [u32],
 ) {
-    let Some(first) = moved.values().next().copied() else {
+    let Some(&(_, first)) = moved.first() else {
         return;
     };
     // Free vertices (the lump's) first, then the fixed ring, each with its neighbours.
-    let mut index: std::collections::BTreeMap<u32, usize> = Default::default();
-    let mut uv: Vec<Vec2> = Vec::new();
-    for (&i, c) in moved.iter() {
-        index.insert(i, uv.len());
-        uv.push(Vec2::new(unwrap(c.u, first.u), c.v));
-    }
+    let mut uv: Vec<Vec2> = moved
+        .iter()
+        .map(|(_, c)| Vec2::new(unwrap(c.u, first.u), c.v))
+        .collect();
     let free = uv.len();
-    let mut edges: Vec<(usize, usize)> = Vec::new();
-    let mut tris: Vec<[usize; 3]> = Vec::new();
-    let mut areas: Vec<f32> = Vec::new();
-    for t in triangles {
-        if !t.iter().any(|i| moved.contains_key(i)) {
-            continue;
-        }
+    let mut edges: Vec<(usize, usize)> = Vec::with_capacity(3 * tris.len());
+    let mut region: Vec<[usize; 3]> = Vec::with_capacity(tris.len());
+    let mut areas: Vec<f32> = Vec::with_capacity(tris.len());
+    for &t in tris {
+        let t = triangles[t as usize];
         let k = t.map(|i| {
-            *index.entry(i).or_insert_with(|| {
+            if local[i as usize] == NONE {
                 let c = coords[i as usize];
+                local[i as usize] = uv.len() as u32;
                 uv.push(Vec2::new(unwrap(c.u, first.u), c.v));
-                uv.len() - 1
-            })
+            }
+            local[i as usize] as usize
         });
         for e in 0..3 {
             let (a, b) = (k[e], k[(e + 1) % 3]);
             edges.push((a.min(b), a.max(b)));
         }
-        tris.push(k);
+        region.push(k);
         let p = t.map(|i| positions[i as usize]);
         areas.push((p[1] - p[0]).cross(p[2] - p[0]).length());
     }
@@ -731,24 +870,29 @@ fn relax(
         }
     }
     let area = |uv: &[Vec2], t: &[usize; 3]| (uv[t[1]] - uv[t[0]]).perp_dot(uv[t[2]] - uv[t[0]]);
-    let sign: f32 = tris
+    let sign: f32 = region
         .iter()
         .map(|t| area(&uv, t).signum())
         .sum::<f32>()
         .signum();
     // Too dense: past half the limit [`fits`] holds a merged lump to, against the median here.
-    let mut density: Vec<f32> = tris
+    let mut density: Vec<f32> = region
         .iter()
         .zip(&areas)
         .map(|(t, a)| a / area(&uv, t).abs().max(f32::MIN_POSITIVE))
         .collect();
-    density.sort_by(f32::total_cmp);
-    let dense = 0.5 * LUMP_DENSITY * density.get(density.len() / 2).copied().unwrap_or(0.0);
+    let dense = if density.is_empty() {
+        0.0
+    } else {
+        let mid = density.len() / 2;
+        0.5 * LUMP_DENSITY * *density.select_nth_unstable_by(mid, f32::total_cmp).1
+    };
     let mut bad = vec![false; free];
+    let mut grown = vec![false; free];
     for _ in 0..RELAX_SWEEPS {
         bad.iter_mut().for_each(|b| *b = false);
         let mut any = false;
-        for (t, a) in tris.iter().zip(&areas) {
+        for (t, a) in region.iter().zip(&areas) {
             let uv_area = area(&uv, t);
             if uv_area * sign <= 0.0 || *a > dense * uv_area.abs() {
                 for &k in t.iter().filter(|&&k| k < free) {
@@ -763,10 +907,10 @@ fn relax(
         // The flipped triangles' free corners and their free neighbours move to their
         // neighbours' mean.
         for _ in 0..2 {
-            let grown: Vec<bool> = (0..free)
-                .map(|a| bad[a] || nb[a].iter().any(|&b| b < free && bad[b]))
-                .collect();
-            bad = grown;
+            for a in 0..free {
+                grown[a] = bad[a] || nb[a].iter().any(|&b| b < free && bad[b]);
+            }
+            std::mem::swap(&mut bad, &mut grown);
         }
         for a in 0..free {
             if bad[a] {
@@ -774,10 +918,9 @@ fn relax(
             }
         }
     }
-    for (&i, &k) in index.iter().filter(|(_, k)| **k < free) {
-        let c = moved.get_mut(&i).expect("a free vertex is moved");
-        c.u = uv[k].x.rem_euclid(1.0).min(1.0 - f32::EPSILON);
-        c.v = uv[k].y.clamp(0.0, 1.0);
+    for ((_, c), q) in moved.iter_mut().zip(&uv) {
+        c.u = q.x.rem_euclid(1.0).min(1.0 - f32::EPSILON);
+        c.v = q.y.clamp(0.0, 1.0);
     }
 }
 
@@ -789,9 +932,9 @@ fn foreign_coords(
     positions: &[Vec3],
     triangles: &[[u32; 3]],
     coords: &[SweepCoord],
-    mesh_a: &SweepMesh,
-) -> Result<std::collections::BTreeMap<(u32, u16), SweepCoord>> {
-    let mut wanted: std::collections::BTreeSet<(u16, u32)> = Default::default();
+    lookups: &ChartLookups,
+) -> Result<BTreeMap<(u32, u16), SweepCoord>> {
+    let mut wanted: BTreeSet<(u16, u32)> = BTreeSet::new();
     for t in triangles {
         for &a in t {
             for &b in t {
@@ -802,18 +945,11 @@ fn foreign_coords(
             }
         }
     }
-    let mut out = std::collections::BTreeMap::new();
-    let mut rest = &wanted.iter().copied().collect::<Vec<_>>()[..];
-    while let Some(&(chart, _)) = rest.first() {
-        let n = rest.iter().take_while(|w| w.0 == chart).count();
-        let part = chart_part(mesh_a, chart);
-        if !part.triangles.is_empty() {
-            let lookup = SweepLookup::new(&part)?;
-            for &(_, v) in &rest[..n] {
-                out.insert((v, chart), lookup.coord_at(positions[v as usize]));
-            }
+    let mut out = BTreeMap::new();
+    for (chart, v) in wanted {
+        if let Some(lookup) = lookups.get(chart)? {
+            out.insert((v, chart), lookup.coord_at(positions[v as usize]));
         }
-        rest = &rest[n..];
     }
     Ok(out)
 }
@@ -843,7 +979,7 @@ fn chart_part(mesh_a: &SweepMesh, chart: u16) -> SweepMesh {
 #[derive(Default)]
 struct Builder {
     /// Coordinates of vertices in the charts of their foreign neighbours ([`foreign_coords`]).
-    foreign: std::collections::BTreeMap<(u32, u16), SweepCoord>,
+    foreign: BTreeMap<(u32, u16), SweepCoord>,
     /// Per source vertex, its first output vertex (most have only one).
     primary: Vec<u32>,
     /// The other (source, UV) duplicates: seams, chart borders, poles.
