@@ -130,7 +130,7 @@ pub fn build_parts(
             } => {
                 let (pole, axis) = body.end_pole(end);
                 let (e1, e2) = axis.any_orthonormal_pair();
-                let near = SkinPatch::around(skin, pole, spread + STALK_PATCH);
+                let near = SkinPatch::around(skin, pole, spread + STALK_PATCH, axis);
                 for k in 0..count {
                     let az = azimuth + k as f32 * std::f32::consts::TAU / count as f32;
                     let side = e1 * libm::cosf(az) + e2 * libm::sinf(az);
@@ -165,7 +165,8 @@ pub fn build_parts(
                 if !detail.sepals {
                     continue;
                 }
-                let near = SkinPatch::around(skin, body.end_pole(end).0, start + length + 0.02);
+                let (pole, axis) = body.end_pole(end);
+                let near = SkinPatch::around(skin, pole, start + length + 0.02, axis);
                 for k in 0..count {
                     let u = (phase / std::f32::consts::TAU + k as f32 / count as f32).fract();
                     let shape = SepalShape {
@@ -284,18 +285,15 @@ fn sepal_rings(body: &Tube, skin: &SkinPatch, end: usize, u: f32, s: &SepalShape
     // on the tube; offsets along the normals of a basin narrower than the offset crossed and
     // turned sepals inside out.
     let axis = body.end_pole(end).1;
-    let mut heights: Vec<f32> = (0..=n)
-        .map(|i| {
-            let (p, _, _, _) = place(i as f32 / n as f32);
-            skin.height(p, axis)
-        })
-        .collect();
+    let placed: Vec<_> = (0..=n).map(|i| place(i as f32 / n as f32)).collect();
+    let mut heights: Vec<f32> = placed.iter().map(|&(p, ..)| skin.height(p, axis)).collect();
     heights.sort_by(f32::total_cmp);
     let shift = axis * heights[n / 2];
-    (0..=n)
-        .map(|i| {
+    placed
+        .iter()
+        .enumerate()
+        .map(|(i, &(p, along, around, normal))| {
             let f = i as f32 / n as f32;
-            let (p, along, around, normal) = place(f);
             let lift = 0.5 * thickness + 1e-4 + 0.5 * length * libm::sinf(curl) * f * f * f;
             // Widest at a third, closing to a narrow tip.
             let w = width
@@ -316,38 +314,72 @@ fn sepal_rings(body: &Tube, skin: &SkinPatch, end: usize, u: f32, s: &SepalShape
         .collect()
 }
 
-/// The skin triangles near a part, for finding where the skin lies above the body tube.
+/// The skin triangles near a part, for finding where the skin lies above the body tube along
+/// the end's axis.
 struct SkinPatch {
     triangles: Vec<[Vec3; 3]>,
+    /// The axis every ray of this part runs along (either way).
+    axis: Vec3,
+    grid: LineGrid,
 }
 
 impl SkinPatch {
-    /// The triangles of `skin` with a corner within `radius` of `centre`.
-    fn around(skin: (&[[f32; 3]], &[u32]), centre: Vec3, radius: f32) -> SkinPatch {
+    /// The triangles of `skin` with a corner within `radius` of `centre`, gridded across `axis`.
+    fn around(skin: (&[[f32; 3]], &[u32]), centre: Vec3, radius: f32, axis: Vec3) -> SkinPatch {
         let (positions, indices) = skin;
         let at = |i: u32| {
             positions
                 .get(i as usize)
                 .map_or(Vec3::splat(f32::INFINITY), |p| Vec3::from(*p))
         };
-        let triangles = indices
-            .chunks_exact(3)
-            .map(|t| [at(t[0]), at(t[1]), at(t[2])])
-            .filter(|t| t.iter().any(|p| p.distance(centre) <= radius))
+        // Each vertex's distance once (a vertex has about six triangles).
+        let near: Vec<bool> = positions
+            .iter()
+            .map(|&p| Vec3::from(p).distance(centre) <= radius)
             .collect();
-        SkinPatch { triangles }
+        let is_near = |i: u32| near.get(i as usize).copied().unwrap_or(false);
+        let triangles: Vec<[Vec3; 3]> = indices
+            .chunks_exact(3)
+            .filter(|t| t.iter().any(|&i| is_near(i)))
+            .map(|t| [at(t[0]), at(t[1]), at(t[2])])
+            .collect();
+        let grid = LineGrid::new(&triangles, axis);
+        SkinPatch {
+            triangles,
+            axis,
+            grid,
+        }
+    }
+
+    /// Calls `hit` with the signed distance along `d` from `o` of every crossing of that line
+    /// with a patch triangle ([`ray_triangle`]). A line along the patch's axis tests only the
+    /// triangles [`LineGrid`] keeps at its foot (the same crossings: the others miss it); any
+    /// other line tests every triangle. Callers fold the crossings with `min` / `max`, so their
+    /// order does not matter.
+    fn crossings(&self, o: Vec3, d: Vec3, mut hit: impl FnMut(f32)) {
+        let mut test = |t: &[Vec3; 3]| {
+            if let Some(h) = ray_triangle(o, d, t) {
+                hit(h);
+            }
+        };
+        if d == self.axis || d == -self.axis {
+            self.grid
+                .candidates(o, |i| test(&self.triangles[i as usize]));
+        } else {
+            self.triangles.iter().for_each(test);
+        }
     }
 
     /// How deep below `base`, a point on the skin, a stalk may reach along `-axis`: `embed`,
     /// or less where the skin's far side lies within twice that (the stalk's root stays in the
     /// flesh, half-way through at most).
     fn embed_within(&self, base: Vec3, axis: Vec3, embed: f32) -> f32 {
-        let far = self
-            .triangles
-            .iter()
-            .filter_map(|t| ray_triangle(base, -axis, t))
-            .filter(|&h| h > STALK_FAR_SIDE)
-            .fold(f32::INFINITY, f32::min);
+        let mut far = f32::INFINITY;
+        self.crossings(base, -axis, |h| {
+            if h > STALK_FAR_SIDE {
+                far = far.min(h);
+            }
+        });
         embed.min(0.5 * far)
     }
 
@@ -356,21 +388,158 @@ impl SkinPatch {
     /// none).
     fn height(&self, p: Vec3, normal: Vec3) -> f32 {
         let (mut out, mut back) = (f32::INFINITY, f32::NEG_INFINITY);
-        for t in &self.triangles {
-            if let Some(h) = ray_triangle(p, normal, t) {
-                if h >= 0.0 {
-                    out = out.min(h);
-                } else {
-                    back = back.max(h);
-                }
+        self.crossings(p, normal, |h| {
+            if h >= 0.0 {
+                out = out.min(h);
+            } else {
+                back = back.max(h);
             }
-        }
+        });
         if out.is_finite() {
             out
         } else if back.is_finite() {
             back
         } else {
             0.0
+        }
+    }
+}
+
+/// How far (m) each triangle's projected bounds are widened in [`LineGrid`]: far more than the
+/// rounding of [`ray_triangle`]'s barycentric coordinates moves a crossing on a triangle that is
+/// not nearly edge-on (about 1e-6 m at a part's scale), so no crossing is lost.
+const GRID_MARGIN: f32 = 1e-4;
+
+/// Triangles whose area seen along the axis is below this fraction of `|e1| |e2|` (nearly
+/// edge-on to the axis, where the barycentric coordinates' rounding is large) are tested by
+/// every line.
+const GRID_EDGE_ON: f32 = 0.05;
+
+/// A uniform grid over the plane across an axis, holding each triangle in the cells its
+/// projected bounds (widened by [`GRID_MARGIN`]) touch, so that a line along the axis is tested
+/// only against the triangles whose bounds hold its foot: a line misses a triangle whose
+/// projection does not hold its foot. Nearly edge-on and non-finite triangles are tested by
+/// every line.
+struct LineGrid {
+    across: (Vec3, Vec3),
+    min: [f32; 2],
+    inv_cell: f32,
+    dims: [usize; 2],
+    /// Per cell, where its triangles start in `items` (one more entry than cells).
+    starts: Vec<u32>,
+    items: Vec<u32>,
+    /// Triangles every line is tested against.
+    always: Vec<u32>,
+}
+
+impl LineGrid {
+    fn new(triangles: &[[Vec3; 3]], axis: Vec3) -> LineGrid {
+        let across = axis.any_orthonormal_pair();
+        let project = |p: Vec3| [p.dot(across.0), p.dot(across.1)];
+        let mut always = Vec::new();
+        let mut boxes: Vec<(u32, [f32; 2], [f32; 2])> = Vec::with_capacity(triangles.len());
+        let (mut lo, mut hi) = ([f32::INFINITY; 2], [f32::NEG_INFINITY; 2]);
+        for (i, t) in triangles.iter().enumerate() {
+            let (e1, e2) = (t[1] - t[0], t[2] - t[0]);
+            let seen = axis.dot(e1.cross(e2)).abs();
+            let finite = t.iter().all(|p| p.is_finite());
+            if !finite || seen.is_nan() || seen < GRID_EDGE_ON * e1.length() * e2.length() {
+                always.push(i as u32);
+                continue;
+            }
+            let (mut a, mut b) = ([f32::INFINITY; 2], [f32::NEG_INFINITY; 2]);
+            for p in t.iter().map(|&p| project(p)) {
+                for k in 0..2 {
+                    a[k] = a[k].min(p[k] - GRID_MARGIN);
+                    b[k] = b[k].max(p[k] + GRID_MARGIN);
+                    lo[k] = lo[k].min(a[k]);
+                    hi[k] = hi[k].max(b[k]);
+                }
+            }
+            boxes.push((i as u32, a, b));
+        }
+        let mut grid = LineGrid {
+            across,
+            min: lo,
+            inv_cell: 0.0,
+            dims: [0, 0],
+            starts: vec![0],
+            items: Vec::new(),
+            always,
+        };
+        if boxes.is_empty() {
+            return grid;
+        }
+        // About two triangles a cell.
+        let (w, h) = ((hi[0] - lo[0]).max(1e-9), (hi[1] - lo[1]).max(1e-9));
+        let cell = (w * h / (boxes.len() as f32 / 2.0).max(1.0)).sqrt();
+        let dims = [
+            ((w / cell).ceil() as usize).clamp(1, 256),
+            ((h / cell).ceil() as usize).clamp(1, 256),
+        ];
+        grid.inv_cell = (dims[0] as f32 / w).min(dims[1] as f32 / h);
+        grid.dims = dims;
+        let range = |grid: &LineGrid, a: [f32; 2], b: [f32; 2]| {
+            let (x0, y0) = grid.cell_of(a);
+            let (x1, y1) = grid.cell_of(b);
+            (x0..=x1, y0..=y1)
+        };
+        let mut counts = vec![0u32; dims[0] * dims[1] + 1];
+        for &(_, a, b) in &boxes {
+            let (xs, ys) = range(&grid, a, b);
+            for y in ys {
+                for x in xs.clone() {
+                    counts[y * dims[0] + x + 1] += 1;
+                }
+            }
+        }
+        for c in 1..counts.len() {
+            counts[c] += counts[c - 1];
+        }
+        let mut fill = counts.clone();
+        let mut items = vec![0u32; *counts.last().unwrap_or(&0) as usize];
+        for &(i, a, b) in &boxes {
+            let (xs, ys) = range(&grid, a, b);
+            for y in ys {
+                for x in xs.clone() {
+                    let slot = &mut fill[y * dims[0] + x];
+                    items[*slot as usize] = i;
+                    *slot += 1;
+                }
+            }
+        }
+        grid.starts = counts;
+        grid.items = items;
+        grid
+    }
+
+    /// The cell holding the projected point `q`, clamped into the grid.
+    fn cell_of(&self, q: [f32; 2]) -> (usize, usize) {
+        let at = |k: usize| {
+            let c = ((q[k] - self.min[k]) * self.inv_cell).floor();
+            (c.max(0.0) as usize).min(self.dims[k] - 1)
+        };
+        (at(0), at(1))
+    }
+
+    /// Calls `f` with every triangle a line along the axis through `o` may cross.
+    fn candidates(&self, o: Vec3, mut f: impl FnMut(u32)) {
+        self.always.iter().for_each(|&i| f(i));
+        if self.dims[0] == 0 {
+            return;
+        }
+        let q = [o.dot(self.across.0), o.dot(self.across.1)];
+        let inside = (0..2).all(|k| {
+            q[k] >= self.min[k] && q[k] <= self.min[k] + self.dims[k] as f32 / self.inv_cell
+        });
+        if !inside {
+            // Past every gridded triangle's bounds (or not finite).
+            return;
+        }
+        let (x, y) = self.cell_of(q);
+        let c = y * self.dims[0] + x;
+        for &i in &self.items[self.starts[c] as usize..self.starts[c + 1] as usize] {
+            f(i);
         }
     }
 }
@@ -500,5 +669,123 @@ pub fn append_parts(mesh: &mut Mesh, parts: &[PartMesh]) {
             first_index: first,
             index_count: p.indices.len() as u32,
         });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use glam::Vec3;
+    use rand::Rng;
+
+    use super::*;
+    use crate::Limits;
+    use crate::shape::surface::{build_surface, synthetic::ellipsoid};
+    use crate::shape::{SmoothingMode, StageTimings, SurfaceSettings};
+
+    /// Every crossing of `d`'s line through `o` with `patch`'s triangles, tested one by one,
+    /// as sorted bit patterns.
+    fn every(patch: &SkinPatch, o: Vec3, d: Vec3) -> Vec<u32> {
+        let mut h: Vec<u32> = patch
+            .triangles
+            .iter()
+            .filter_map(|t| ray_triangle(o, d, t))
+            .map(f32::to_bits)
+            .collect();
+        h.sort_unstable();
+        h
+    }
+
+    fn gridded(patch: &SkinPatch, o: Vec3, d: Vec3) -> Vec<u32> {
+        let mut h = Vec::new();
+        patch.crossings(o, d, |x| h.push(x.to_bits()));
+        h.sort_unstable();
+        h
+    }
+
+    /// Lines along the patch's axis (either way) cross the same triangles at the same distances
+    /// through the grid as when every triangle is tested: on a metaball skin, whose sides are
+    /// edge-on to the axis, with feet on vertices, on edges and scattered; and on triangle soups
+    /// with slivers, repeated corners and non-finite corners.
+    #[test]
+    fn gridded_crossings_are_every_triangles_crossings() {
+        let a = ellipsoid(Vec3::ZERO, Vec3::new(0.03, 0.04, 0.03), 48, 24, 0);
+        let s = SurfaceSettings {
+            metaball_radius: 0.004,
+            cell_size: 0.003,
+            smoothing_iterations: 2,
+            smoothing: SmoothingMode::Taubin,
+        };
+        let skin = build_surface(&a, &s, &Limits::default(), &mut StageTimings::default())
+            .expect("a skin");
+        let mut rng = crate::rng::stream(5, "test.parts.grid", 0);
+        let axes = [Vec3::Y, -Vec3::Y, Vec3::new(0.3, 0.9, -0.2).normalize()];
+        let mut crossed = 0;
+        for axis in axes {
+            let patch =
+                SkinPatch::around((&skin.positions, &skin.indices), axis * 0.04, 0.03, axis);
+            assert!(patch.triangles.len() > 50, "{}", patch.triangles.len());
+            assert!(!patch.grid.always.is_empty(), "some triangles edge-on");
+            let mut feet: Vec<Vec3> = skin.positions.iter().map(|&p| Vec3::from(p)).collect();
+            for t in skin.indices.chunks_exact(3) {
+                let (p, q) = (
+                    Vec3::from(skin.positions[t[0] as usize]),
+                    Vec3::from(skin.positions[t[1] as usize]),
+                );
+                feet.push(p.lerp(q, rng.random_range(0.0..1.0)));
+            }
+            for _ in 0..2000 {
+                feet.push(Vec3::new(
+                    rng.random_range(-0.05..0.05),
+                    rng.random_range(-0.05..0.05),
+                    rng.random_range(-0.05..0.05),
+                ));
+            }
+            for o in feet {
+                for d in [axis, -axis] {
+                    let want = every(&patch, o, d);
+                    crossed += usize::from(!want.is_empty());
+                    assert_eq!(gridded(&patch, o, d), want, "axis {axis}, foot {o}");
+                }
+            }
+            // Another direction tests every triangle.
+            let o = Vec3::new(0.001, 0.0, 0.002);
+            assert_eq!(gridded(&patch, o, Vec3::X), every(&patch, o, Vec3::X));
+        }
+        assert!(crossed > 1000, "{crossed} lines crossed the skin");
+
+        for case in 0..200 {
+            let n = rng.random_range(1..30usize);
+            let mut corners: Vec<Vec3> = (0..8)
+                .map(|_| {
+                    Vec3::new(
+                        rng.random_range(-0.01..0.01),
+                        rng.random_range(-0.01..0.01),
+                        rng.random_range(-0.01..0.01),
+                    )
+                })
+                .collect();
+            // A sliver along the axis and a repeated point.
+            corners.push(corners[0] + Vec3::Y * 0.005);
+            corners.push(corners[0] + Vec3::new(1e-7, 0.003, 0.0));
+            let mut positions: Vec<[f32; 3]> = corners.iter().map(|p| p.to_array()).collect();
+            if case % 10 == 0 {
+                positions.push([f32::NAN, 0.0, 0.0]);
+            }
+            let indices: Vec<u32> = (0..3 * n)
+                .map(|_| rng.random_range(0..positions.len() as u32))
+                .chain([0, 8, 9])
+                .collect();
+            let patch = SkinPatch::around((&positions, &indices), Vec3::ZERO, 1.0, Vec3::Y);
+            for _ in 0..200 {
+                let o = Vec3::new(
+                    rng.random_range(-0.012..0.012),
+                    rng.random_range(-0.012..0.012),
+                    rng.random_range(-0.012..0.012),
+                );
+                for d in [Vec3::Y, -Vec3::Y] {
+                    assert_eq!(gridded(&patch, o, d), every(&patch, o, d), "case {case}");
+                }
+            }
+        }
     }
 }
