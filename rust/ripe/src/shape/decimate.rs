@@ -54,6 +54,22 @@ fn kept_whole(triangles: usize, target: u32) -> bool {
 /// Fails with [`Error::Argument`] when the mesh has no triangle, its attribute arrays do not match
 /// its positions, an index is out of range, or the targets are empty, zero or not descending.
 pub fn lod_chain(mesh: &Mesh, triangle_targets: &[u32]) -> Result<Vec<Mesh>> {
+    chain(mesh, triangle_targets, None)
+}
+
+/// [`lod_chain`] for a caller that rejects every LOD that is not of sphere topology (the
+/// pipeline's checks): a LOD kept whole from the mesh is taken to have the welded Euler
+/// characteristic 2 that the simplified LODs after it must keep, so the mesh's topology is not
+/// counted for it (about a fifth of the chain's work besides the simplifier on a Granny Smith).
+/// Where the mesh is not of sphere topology, that LOD is rejected whatever the LODs after it are;
+/// otherwise the LODs are [`lod_chain`]'s, byte for byte.
+pub fn lod_chain_of_sphere(mesh: &Mesh, triangle_targets: &[u32]) -> Result<Vec<Mesh>> {
+    chain(mesh, triangle_targets, Some(2))
+}
+
+/// The chain; `kept_euler` is the Euler characteristic a LOD kept whole from the mesh is taken to
+/// have (counted when `None`).
+fn chain(mesh: &Mesh, triangle_targets: &[u32], kept_euler: Option<i64>) -> Result<Vec<Mesh>> {
     validate(mesh, triangle_targets)?;
     let mut lods: Vec<Mesh> = Vec::with_capacity(triangle_targets.len());
     // The Euler characteristic of the welded input mesh, then of the last LOD (reordering and
@@ -85,6 +101,10 @@ pub fn lod_chain(mesh: &Mesh, triangle_targets: &[u32]) -> Result<Vec<Mesh>> {
                 optimise(current, &indices)
             }
         } else {
+            if std::ptr::eq(current, mesh) {
+                mesh_euler = mesh_euler.or(kept_euler);
+                current_euler = current_euler.or(kept_euler);
+            }
             optimise(current, &current.indices)
         };
         lods.push(next);
@@ -477,6 +497,22 @@ mod tests {
         assert!(got < n, "{got} triangles for target {over} from {n}");
         assert!((got as f64 / f64::from(over) - 1.0).abs() <= 0.1);
         assert!(check_mesh(&lods[0]).is_watertight_sphere());
+    }
+
+    /// On a sphere, the chain that takes a LOD kept whole to be one gives the same LODs as the
+    /// chain that counts its topology, byte for byte: with LOD 0 kept whole and simplified.
+    #[test]
+    fn the_sphere_chain_is_the_counted_chain_on_a_sphere() {
+        let mesh = apple_surface();
+        assert!(check_mesh(&mesh).is_watertight_sphere());
+        let n = mesh.triangle_count() as u32;
+        for targets in [[n, n / 3, n / 10], [n / 2, n / 5, n / 12]] {
+            assert_eq!(
+                lod_chain_of_sphere(&mesh, &targets).unwrap(),
+                lod_chain(&mesh, &targets).unwrap(),
+                "{targets:?}"
+            );
+        }
     }
 
     fn bad(mesh: &Mesh) -> usize {

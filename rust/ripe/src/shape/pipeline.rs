@@ -134,7 +134,8 @@ fn generate_impl(
     // The body chart goes where the species' layout puts it: a band and two caps.
     super::caps::place_body_charts(&mut mesh_b, &atlas_layout(spec)?);
     let mut lods = timings.time("decimate", || {
-        decimate::lod_chain(&mesh_b, &spec.mesh.lod_triangles)
+        // Every LOD must be of sphere topology (verify_lods).
+        decimate::lod_chain_of_sphere(&mesh_b, &spec.mesh.lod_triangles)
     })?;
     timings.time("parts", || add_parts(&mut lods, spec, &skel))?;
     timings.time("verify", || verify_lods(&lods, spec))?;
