@@ -105,6 +105,49 @@ fn every_species_skin_has_isotropic_texels_and_no_pinched_pole() {
     );
 }
 
+/// Most of the LOD 0 skin (by area) whose UVs may be flipped, per preset, where
+/// [`FLIPPED_MAX`] is not reached: the carrot (0.30 % at deformity 1, seeds 0-2; 0.41 %
+/// before), whose folds left lie in its forks' slots (branch charts 1-4) next to their joins,
+/// where the join's vertices are held so both sides meet.
+const FLIPPED_GAPS: [(&str, f64); 1] = [("carrot", 0.0035)];
+
+/// Most of the LOD 0 skin (by area) whose UVs may be flipped (worst measured 0.11 %, the
+/// misshapen tomato at deformity 1; before the untangling 0.03-0.41 %, over 0.15 % on Granny
+/// Smith, the orange, the beefsteak and the carrot).
+const FLIPPED_MAX: f64 = 0.0015;
+
+#[test]
+fn every_preset_skin_has_its_uv_folds_opened() {
+    // The folds were: next to the cap charts' poles, where each fan piece's centre (the mean of
+    // the piece, [`ripe::stages::shape::uv`]) lay off the pole at its own place; on a cavity's
+    // wall, where the skin turns back on the sweep; along a chart's `u` seam. Each is opened by
+    // relaxing the flipped triangles' vertices (`caps::untangle`).
+    let mut report = Vec::new();
+    for id in presets::ids() {
+        let sp = presets::builtin(id).unwrap();
+        let bar = FLIPPED_GAPS
+            .iter()
+            .find(|g| g.0 == id)
+            .map_or(FLIPPED_MAX, |g| g.1);
+        for deformity in [0.0, 0.5, 1.0] {
+            for seed in 0..3 {
+                let v = ripe::generate(&sp, seed, deformity).unwrap();
+                let lod = &v.lods[0];
+                let skin = &lod.indices[..lod.skin_index_count()];
+                let s = uv_stats(lod, skin).unwrap();
+                if s.flipped > bar {
+                    report.push(format!(
+                        "{id} seed {seed} deformity {deformity}: {:.3} % flipped (at most {:.3} %)",
+                        100.0 * s.flipped,
+                        100.0 * bar
+                    ));
+                }
+            }
+        }
+    }
+    assert!(report.is_empty(), "flipped UVs: {report:#?}");
+}
+
 #[test]
 fn every_variant_uses_its_species_layout_and_the_metric_agrees() {
     for id in presets::ids() {

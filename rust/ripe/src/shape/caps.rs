@@ -8,8 +8,8 @@
 //! on the species' base skin ([`measure_profile`]) and moves a skin's body triangles into it
 //! ([`place_body_charts`]):
 //!
-//! 1. each body triangle goes to the chart of the mean arc share of its corners, so the cut is a
-//!    closed loop of mesh edges near the layout's cut (the charts' [`crate::atlas::GHOST`]
+//! 1. each body triangle goes to the chart of the mean arc share of its corners, so the cut is a closed loop of mesh edges near
+//!    the layout's cut (the charts' [`crate::atlas::GHOST`]
 //!    margins cover the few millimetres the loop strays from it);
 //! 2. a vertex used by triangles of two charts is duplicated, one copy per chart, at the same
 //!    position and normal: the welded surface stays watertight and the cut is one more UV seam
@@ -125,6 +125,7 @@ pub fn place_body_charts(mesh: &mut Mesh, layout: &Layout) {
     );
     let Some(caps) = layout.caps else {
         layout.place_body(&mut mesh.uvs);
+        untangle(mesh, layout);
         return;
     };
     let from = Layout::default().body;
@@ -197,7 +198,247 @@ pub fn place_body_charts(mesh: &mut Mesh, layout: &Layout) {
     for (v, &c) in chart_of_vertex.iter().enumerate() {
         in_cap[v] = c == 1 || c == 2;
     }
+    untangle(mesh, layout);
     cap_tangents(mesh, &cap_triangles, &in_cap);
+}
+
+/// Most sweeps of [`untangle`] (the folds it meets span a few triangles and open in a handful).
+const UNTANGLE_SWEEPS: usize = 64;
+
+/// Opens the skin's UV folds: triangles whose UV orientation is the minority one (weighted by
+/// surface area, as [`super::uv_stats`] counts them). The nearest-point transfer folds where
+/// the skin turns back on the sweep (a cavity's wall; next to a pole, where a small error in
+/// `u` is a large one in angle; a fork folding onto its join). Each sweep moves the corners of
+/// the flipped triangles, and the ring of vertices around them, to the mean of their neighbours'
+/// UVs (Gauss–Seidel steps of Tutte's embedding, Tutte 1963; Floater 1997: with the vertices
+/// around a region held, the region's harmonic map has no fold where their polygon is convex),
+/// until none is flipped or [`UNTANGLE_SWEEPS`] have run.
+///
+/// The copies of one position move together: copies with one UV (a pole's fan pieces) as one
+/// vertex with all their neighbours, and the two sides of a `u` seam (two UVs a chart's width
+/// apart in `u` in one chart, [`seam_pair`]) by one shift along the seam (in `v`), so the seam
+/// still meets itself and stays on the chart's edges, and the two edges of a cap's sector each
+/// along its radius by one amount ([`Move`]). Any
+/// other copies (a cut between band and cap, a cap's sector edges, a branch's join) stay, so
+/// both sides keep meeting; a fold made only of them stays too. UVs move only inside the
+/// convex hull of their neighbours (shifted alike across a seam), so they stay in their chart.
+fn untangle(mesh: &mut Mesh, layout: &Layout) {
+    let skin: Vec<[u32; 3]> = mesh.indices[..mesh.skin_index_count()]
+        .chunks_exact(3)
+        .map(|t| [t[0], t[1], t[2]])
+        .collect();
+    let n = mesh.positions.len();
+    let p = |i: u32| Vec3::from(mesh.positions[i as usize]);
+    let signed = |uvs: &[[f32; 2]], t: &[u32; 3]| {
+        let q = t.map(|i| Vec2::from(uvs[i as usize]));
+        (q[1] - q[0]).perp_dot(q[2] - q[0])
+    };
+    let areas: Vec<f32> = skin
+        .iter()
+        .map(|t| (p(t[1]) - p(t[0])).cross(p(t[2]) - p(t[0])).length())
+        .collect();
+    let (mut pos, mut neg) = (0.0f64, 0.0f64);
+    for (t, a) in skin.iter().zip(&areas) {
+        let s = signed(&mesh.uvs, t);
+        if s > 0.0 {
+            pos += f64::from(*a);
+        } else if s < 0.0 {
+            neg += f64::from(*a);
+        }
+    }
+    let sign = if pos >= neg { 1.0f32 } else { -1.0 };
+    let flipped = |uvs: &[[f32; 2]], t: &[u32; 3], a: f32| a > 0.0 && signed(uvs, t) * sign <= 0.0;
+    if !skin
+        .iter()
+        .zip(&areas)
+        .any(|(t, &a)| flipped(&mesh.uvs, t, a))
+    {
+        return;
+    }
+    // Nodes: the runs of vertices at one position (sorted keys, so nothing hangs on hash
+    // order), each movable or held.
+    let mut order: Vec<u32> = (0..n as u32).collect();
+    order.sort_unstable_by_key(|&i| (mesh.positions[i as usize].map(f32::to_bits), i));
+    let mut nodes: Vec<(usize, usize, Move)> = Vec::new();
+    let mut node_of = vec![0usize; n];
+    let mut k = 0;
+    while k < n {
+        let key = mesh.positions[order[k] as usize].map(f32::to_bits);
+        let end = k + order[k..]
+            .iter()
+            .take_while(|&&i| mesh.positions[i as usize].map(f32::to_bits) == key)
+            .count();
+        let members = &order[k..end];
+        let mut uvs: Vec<[u32; 2]> = members
+            .iter()
+            .map(|&i| mesh.uvs[i as usize].map(f32::to_bits))
+            .collect();
+        uvs.sort_unstable();
+        uvs.dedup();
+        let uvs: Vec<[f32; 2]> = uvs.iter().map(|a| a.map(f32::from_bits)).collect();
+        let movable = node_move(layout, &uvs);
+        for &i in members {
+            node_of[i as usize] = nodes.len();
+        }
+        nodes.push((k, end, movable));
+        k = end;
+    }
+    // Neighbours by triangle edges.
+    let mut edges: Vec<(u32, u32)> = Vec::with_capacity(6 * skin.len());
+    for t in &skin {
+        for k in 0..3 {
+            let (a, b) = (t[k], t[(k + 1) % 3]);
+            edges.push((a, b));
+            edges.push((b, a));
+        }
+    }
+    edges.sort_unstable();
+    edges.dedup();
+    let mut start = vec![0usize; n + 1];
+    for &(a, _) in &edges {
+        start[a as usize + 1] += 1;
+    }
+    for i in 0..n {
+        start[i + 1] += start[i];
+    }
+    // A neighbour counts only from the vertex's own chart (a join's triangle may span two).
+    let chart: Vec<Option<u16>> = mesh.uvs.iter().map(|&uv| layout.chart_at(uv)).collect();
+    let mut bad = vec![false; nodes.len()];
+    let mut grown = vec![false; nodes.len()];
+    for _ in 0..UNTANGLE_SWEEPS {
+        bad.iter_mut().for_each(|b| *b = false);
+        let mut any = false;
+        for (t, &a) in skin.iter().zip(&areas) {
+            if flipped(&mesh.uvs, t, a) {
+                for &i in t {
+                    bad[node_of[i as usize]] = true;
+                    any = true;
+                }
+            }
+        }
+        if !any {
+            break;
+        }
+        // The flipped triangles' nodes and the ring around them.
+        grown.copy_from_slice(&bad);
+        for &(a, b) in &edges {
+            if bad[node_of[a as usize]] {
+                grown[node_of[b as usize]] = true;
+            }
+        }
+        for (node, &(k0, k1, movable)) in nodes.iter().enumerate() {
+            if !grown[node] || movable == Move::Held {
+                continue;
+            }
+            // Each copy's direction of motion (a cap seam's: away from the pole).
+            let axis = |uv: Vec2| match movable {
+                Move::Radial(c) => (uv - c).normalize_or_zero(),
+                _ => Vec2::ZERO,
+            };
+            // One shift for every copy: the mean over their neighbours of (neighbour − copy),
+            // in `v` along a band's seam, along each copy's radius across a cap's seam.
+            let (mut shift, mut along, mut count) = (Vec2::ZERO, 0.0f32, 0usize);
+            let mut target = Vec2::ZERO;
+            for &i in &order[k0..k1] {
+                let at = Vec2::from(mesh.uvs[i as usize]);
+                for e in &edges[start[i as usize]..start[i as usize + 1]] {
+                    if chart[e.1 as usize] != chart[i as usize] {
+                        continue;
+                    }
+                    let d = Vec2::from(mesh.uvs[e.1 as usize]) - at;
+                    target += Vec2::from(mesh.uvs[e.1 as usize]);
+                    shift += d;
+                    along += d.dot(axis(at));
+                    count += 1;
+                }
+            }
+            if count == 0 {
+                continue;
+            }
+            let (shift, along) = (shift / count as f32, along / count as f32);
+            let merged = target / count as f32;
+            for &i in &order[k0..k1] {
+                let at = Vec2::from(mesh.uvs[i as usize]);
+                let to = match movable {
+                    Move::Free => at + shift,
+                    Move::Merge => merged,
+                    Move::AlongV => at + Vec2::new(0.0, shift.y),
+                    Move::Radial(_) => at + axis(at) * along,
+                    Move::Held => at,
+                };
+                mesh.uvs[i as usize] = to.to_array();
+            }
+        }
+    }
+}
+
+/// How [`untangle`] may move the copies of one position.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Move {
+    /// One UV (copies made for other reasons, such as a pole's fan pieces): anywhere.
+    Free,
+    /// The two sides of a band's `u` seam ([`seam_pair`]): both alike, in `v` only.
+    AlongV,
+    /// The two edges of a cap's sector (both at one distance from its pole, the centre given):
+    /// each along its own radius, by one amount, so both stay at one arc share.
+    Radial(Vec2),
+    /// Copies in one cap at different distances from its pole: all to one UV, the mean of
+    /// their neighbours.
+    Merge,
+    /// Anything else (a cut between charts, a branch's join): not at all.
+    Held,
+}
+
+/// How the copies of one position with these distinct UVs may move.
+fn node_move(layout: &Layout, uvs: &[[f32; 2]]) -> Move {
+    match uvs {
+        [_] => Move::Free,
+        [a, b] if seam_pair(layout, *a, *b) => Move::AlongV,
+        _ => {
+            let Some(caps) = layout.caps else {
+                return Move::Held;
+            };
+            let chart = layout.chart_at(uvs[0]);
+            let Some(k) = crate::atlas::CAP_CHARTS
+                .iter()
+                .position(|&c| Some(c) == chart)
+            else {
+                return Move::Held;
+            };
+            if uvs.iter().any(|&uv| layout.chart_at(uv) != chart) {
+                return Move::Held;
+            }
+            let c = Vec2::from(caps.centre[k]);
+            let r: Vec<f32> = uvs
+                .iter()
+                .map(|&uv| (Vec2::from(uv) - c).length())
+                .collect();
+            let (lo, hi) = r
+                .iter()
+                .fold((f32::MAX, 0.0f32), |(l, h), &x| (l.min(x), h.max(x)));
+            match uvs.len() {
+                2 if hi - lo <= 1e-5 * hi + 1e-7 => Move::Radial(c),
+                // Copies inside one cap at different distances from its pole: the centres of a
+                // triangle's fan pieces around the pole (each piece's mean, [`super::uv`]),
+                // one point of the surface that the cap maps to one point.
+                _ if hi - lo > 1e-5 * hi + 1e-7 => Move::Merge,
+                _ => Move::Held,
+            }
+        }
+    }
+}
+
+/// Whether two UVs of one position are the two sides of a `u` seam: in one chart, at one `v`,
+/// and at least half the chart's width apart in `u` (the seam's copies sit at its two edges).
+fn seam_pair(layout: &Layout, a: [f32; 2], b: [f32; 2]) -> bool {
+    let Some(chart) = layout.chart_at(a) else {
+        return false;
+    };
+    if layout.chart_at(b) != Some(chart) || (a[1] - b[1]).abs() > 1e-6 {
+        return false;
+    }
+    let r = layout.chart_rect(chart);
+    (a[0] - b[0]).abs() >= 0.5 * (r.u1 - r.u0)
 }
 
 /// Tangents of the cap vertices from their cap UVs, accumulated on welded positions.
