@@ -215,6 +215,15 @@ fn branch_joins_keep_their_uv_triangles_open() {
     }
 }
 
+/// Least number of the misshapen tomato's lobes, of seeds 0-15 (every one has a lobe), that
+/// must lie in the body's charts at deformity 0.5
+/// ([`a_lump_lies_in_its_body_charts_so_lesions_cross_its_join`]): 12 do today (seeds 1, 3, 7
+/// and 14 fold), one may be lost to an unrelated change of the lobe's mesh.
+const LEAST_05: usize = 11;
+
+/// The same at deformity 1: 7 of 16 today (seeds 0, 4, 6, 8, 9, 11, 14).
+const LEAST_1: usize = 6;
+
 #[test]
 fn a_lump_lies_in_its_body_charts_so_lesions_cross_its_join() {
     // The misshapen tomato's lobe is a growth, a spawned branch whose join with the body lies
@@ -227,26 +236,47 @@ fn a_lump_lies_in_its_body_charts_so_lesions_cross_its_join() {
     // was 0.36-0.42 and 0.78) folded on 23 of seeds 0-23 at deformity 1 (seed 7: 1764 corners
     // in its slot) while only flips were relaxed out; relaxing the too-dense triangles too
     // (measured on the older lobe) took seeds 100-115 from 2 to 13 of 16 merged at deformity 1
-    // and from 11 to 16 at 0.5. Seed 0's merges.
+    // and from 11 to 16 at 0.5. Today's lobe, seeds 0-15: 12 of 16 merged at 0.5, 7 of 16 at
+    // 1. Why the others fold (after the 400 relaxing sweeps, merge_lumps' check on the patch
+    // and its two rings): at 1, 1-33 flipped triangles of the 1,400-2,200 around the lobe
+    // (seeds 1, 3, 10, 12, 13, 15) and 1-11 triangles past 12x the body's median density
+    // (seeds 2, 3, 5, 7, 13, 15; worst 16-1,211x) where the lobe's crease is deeper than the
+    // two held rings of body around it can open; at 0.5 one flip (seeds 1, 3, 7) or 13-23x
+    // density (seeds 1, 7, 14). Accepting the crease as it is would put flipped or collapsed
+    // texels into the body's chart; opening it needs a larger relaxed region (more rings) or
+    // the untangling after the charts are placed (`caps::untangle`) to take the few flips left.
     let sp = presets::builtin("beefsteak_tomato_misshapen").unwrap();
-    let v = ripe::generate(&sp, 0, 1.0).unwrap();
-    assert!(
-        v.malformations.iter().any(|m| m.name == "lobe_growth"),
-        "{:?}",
-        v.malformations
-    );
-    for (l, lod) in v.lods.iter().enumerate() {
-        let skin = &lod.indices[..lod.skin_index_count()];
-        let in_slot = skin
-            .iter()
-            .filter(|&&i| {
-                let uv = lod.uvs[i as usize];
-                (1..=atlas::BRANCH_SLOTS).any(|c| atlas::chart_rect(c).contains(uv))
-            })
-            .count();
-        assert_eq!(
-            in_slot, 0,
-            "LOD {l}: {in_slot} skin corners in a branch slot"
+    for (deformity, least) in [(0.5, LEAST_05), (1.0, LEAST_1)] {
+        let (mut merged, mut lumps) = (Vec::new(), 0);
+        for seed in 0..16 {
+            let v = ripe::generate(&sp, seed, deformity).unwrap();
+            if !v.malformations.iter().any(|m| m.name == "lobe_growth") {
+                continue;
+            }
+            lumps += 1;
+            let in_slot: usize = v
+                .lods
+                .iter()
+                .map(|lod| {
+                    lod.indices[..lod.skin_index_count()]
+                        .iter()
+                        .filter(|&&i| {
+                            let uv = lod.uvs[i as usize];
+                            (1..=atlas::BRANCH_SLOTS).any(|c| atlas::chart_rect(c).contains(uv))
+                        })
+                        .count()
+                })
+                .sum();
+            println!("deformity {deformity} seed {seed}: {in_slot} skin corners in a branch slot");
+            if in_slot == 0 {
+                merged.push(seed);
+            }
+        }
+        println!("deformity {deformity}: merged {merged:?} of {lumps} lumps");
+        assert!(
+            merged.len() >= least,
+            "deformity {deformity}: {} of {lumps} lumps merged ({merged:?}), at least {least}",
+            merged.len()
         );
     }
 }
