@@ -676,3 +676,67 @@ fn every_item_steps_clearly_by_half_deformity_on_the_tomatoes_and_banana() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// The widest radius of the skin's lowest `band` of its height (the blossom end), about the
+/// vertical line through its vertices' mean, and the widest radius of the whole skin.
+fn blossom_band_width(m: &ripe::Mesh, band: f32) -> (f32, f32) {
+    let used: std::collections::BTreeSet<u32> = m.indices.iter().copied().collect();
+    let p: Vec<[f32; 3]> = used.iter().map(|&i| m.positions[i as usize]).collect();
+    let n = p.len() as f32;
+    let (cx, cz) = (
+        p.iter().map(|q| q[0]).sum::<f32>() / n,
+        p.iter().map(|q| q[2]).sum::<f32>() / n,
+    );
+    let (lo, hi) = p
+        .iter()
+        .fold((f32::MAX, f32::MIN), |(a, b), q| (a.min(q[1]), b.max(q[1])));
+    let cut = lo + band * (hi - lo);
+    let r = |q: &[f32; 3]| libm::hypotf(q[0] - cx, q[2] - cz);
+    let low = p
+        .iter()
+        .filter(|q| q[1] < cut)
+        .map(r)
+        .fold(0.0f32, f32::max);
+    let all = p.iter().map(r).fold(0.0f32, f32::max);
+    (low, all)
+}
+
+/// A catfaced tomato's blossom end is puckered and furrowed, not flared (issue 10: at deformity
+/// 1 the tomatoes' lower lobes flared into a flat star-like skirt). A catface is scarring with
+/// channels at the blossom end (US 7 CFR 51.1877 table II: "scars are rough or deep, channels
+/// are very deep or wide", damage over a 13 mm circle, serious over 19 mm; California CCR 3
+/// § 1472.2: it "generally affect[s] the blossom end"), and a misshapen tomato is "kidney-shaped,
+/// lop-sided, elongated, angular" (7 CFR 51.1875), none of which widens the blossom end past the
+/// fruit. Measured per seed 0-9 at deformity 1: the widest radius of the lowest 35 % of the
+/// skin's height over the same seed's standard item's widest radius (0.91-0.95 at deformity 0)
+/// must stay at most 1.2. Before (seeds 0-5): 1.22-1.39 on every seed with a catface (bumps
+/// 0.5-0.75 of the radius on the bottom ring and the widest one, 12-19 mm out), up to 1.15 on
+/// the others; after (catface channels, lower extra lobes and lopsided swell): at most 1.11 on
+/// the beefsteak and 1.17 on the misshapen one (seed 5, a lopsided swell).
+#[test]
+fn a_catfaced_blossom_end_puckers_rather_than_flares() {
+    const SEEDS: u64 = 10;
+    const BAND: f32 = 0.35;
+    const MOST: f32 = 1.2;
+    let mut failures = Vec::new();
+    for id in ["beefsteak_tomato", "beefsteak_tomato_misshapen"] {
+        let s = presets::builtin(id).expect("preset");
+        let mut flare = Vec::new();
+        for seed in 0..SEEDS {
+            let [m0, m1] =
+                [0.0f32, 1.0].map(|d| skin_of(&generate(&s, seed, d).expect("generate")));
+            let (_, standard) = blossom_band_width(&m0, BAND);
+            let (low, _) = blossom_band_width(&m1, BAND);
+            flare.push(low / standard);
+        }
+        eprintln!("{id}: blossom band / standard width at deformity 1 per seed {flare:.2?}");
+        for (seed, f) in flare.iter().enumerate() {
+            if *f > MOST {
+                failures.push(format!(
+                    "{id} seed {seed}: the lowest {BAND} of the height is {f:.2} times as wide as the standard item (<= {MOST})"
+                ));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}

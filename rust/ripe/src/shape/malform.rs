@@ -84,7 +84,8 @@ pub enum MalformationKind {
     Curvature,
     /// Extra lobes, ridges or wrinkles (extra lobes, a zippering scar, a catfaced blossom end):
     /// `count` bumps of full width `angle_deg` and relative height `a` in the profile of the
-    /// `at` nodes, fading towards the range's ends.
+    /// `at` nodes, fading towards the range's ends; a negative strength cuts channels instead
+    /// (a catface's furrows, which pucker a blossom end rather than flare from it).
     Lobes,
 }
 
