@@ -217,12 +217,13 @@ fn branch_joins_keep_their_uv_triangles_open() {
 
 /// Least number of the misshapen tomato's lobes, of seeds 0-15 (every one has a lobe), that
 /// must lie in the body's charts at deformity 0.5
-/// ([`a_lump_lies_in_its_body_charts_so_lesions_cross_its_join`]): 12 do today (seeds 1, 3, 7
-/// and 14 fold), one may be lost to an unrelated change of the lobe's mesh.
-const LEAST_05: usize = 11;
+/// ([`a_lump_lies_in_its_body_charts_so_lesions_cross_its_join`]): 15 do with the puckering
+/// catface of c5f2604 (seed 1 folds; 12 before it, seeds 1, 3, 7 and 14 folding); one may be
+/// lost to an unrelated change of the lobe's mesh.
+const LEAST_05: usize = 14;
 
-/// The same at deformity 1: 7 of 16 today (seeds 0, 4, 6, 8, 9, 11, 14).
-const LEAST_1: usize = 6;
+/// The same at deformity 1: 10 of 16 (seeds 2, 6, 8, 10, 12 and 15 fold; 7 before c5f2604).
+const LEAST_1: usize = 9;
 
 #[test]
 fn a_lump_lies_in_its_body_charts_so_lesions_cross_its_join() {
@@ -236,9 +237,9 @@ fn a_lump_lies_in_its_body_charts_so_lesions_cross_its_join() {
     // was 0.36-0.42 and 0.78) folded on 23 of seeds 0-23 at deformity 1 (seed 7: 1764 corners
     // in its slot) while only flips were relaxed out; relaxing the too-dense triangles too
     // (measured on the older lobe) took seeds 100-115 from 2 to 13 of 16 merged at deformity 1
-    // and from 11 to 16 at 0.5. Today's lobe, seeds 0-15: 12 of 16 merged at 0.5, 7 of 16 at
-    // 1. Why the others fold (after the 400 relaxing sweeps, merge_lumps' check on the patch
-    // and its two rings): at 1, 1-33 flipped triangles of the 1,400-2,200 around the lobe
+    // and from 11 to 16 at 0.5. Seeds 0-15 before c5f2604's catface: 12 of 16 merged at 0.5,
+    // 7 of 16 at 1 (15 and 10 after it). Why the others folded (after the 400 relaxing sweeps,
+    // merge_lumps' check on the patch and its two rings): at 1, 1-33 flipped triangles of the 1,400-2,200 around the lobe
     // (seeds 1, 3, 10, 12, 13, 15) and 1-11 triangles past 12x the body's median density
     // (seeds 2, 3, 5, 7, 13, 15; worst 16-1,211x) where the lobe's crease is deeper than the
     // two held rings of body around it can open; at 0.5 one flip (seeds 1, 3, 7) or 13-23x
