@@ -164,12 +164,18 @@ fn main() -> ripe::Result<()> {
         let mut m = Manager::from_prepared(&prep, 1)?;
         m.take_dirty();
         let mut steps = Vec::new();
+        // The thread's CPU time of each step: on a shared machine a step the scheduler
+        // preempts reads a whole time slice longer by the clock, not by this.
+        let mut step_cpus = Vec::new();
         let cpu0 = cpu_ns();
         let mut rects: Vec<(f32, Rect)> = Vec::new();
         while m.sim_time() < m.end_time() {
-            let t = Instant::now();
+            let (t, c) = (Instant::now(), cpu_ns());
             m.step(m.time_step())?;
             steps.push(t.elapsed());
+            if let (Some(c0), Some(c1)) = (c, cpu_ns()) {
+                step_cpus.push(Duration::from_nanos(c1.saturating_sub(c0)));
+            }
             if let Some(r) = m.take_dirty() {
                 rects.push((m.sim_time(), r));
             }
@@ -258,6 +264,12 @@ fn main() -> ripe::Result<()> {
             ms(step_max),
             steps.len()
         );
+        if step_cpus.len() == steps.len() {
+            println!(
+                "  live step, on-CPU median of the steps {:.3} ms  (thread CPU time a step)",
+                ms(median(step_cpus))
+            );
+        }
         println!(
             "  composite of the changed region median {:.3} ms  (mean dirty rect {:.0} texels = {:.1}% of the texture)",
             ms(part_med),
