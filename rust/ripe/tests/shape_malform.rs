@@ -740,3 +740,46 @@ fn a_catfaced_blossom_end_puckers_rather_than_flares() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// A lump rises through the skin without a jump at its onset (issue 10: the misshapen tomato's
+/// surface jumped 3.1-3.9 mm between deformity onset - 0.001 and onset + 0.001 of its lobe on
+/// seeds 0-4, Granny Smith's with its growth 0.24-0.44 mm). Held at its floor of a tenth of the
+/// body node's radius, the lump's outer point sat on the node's radius from the first
+/// deformity, out of the ribs' troughs, and the field summed its balls into a bump. Per seed
+/// 0-4 of both growth species, the largest surface distance (after the deviation's similarity
+/// alignment) between the items at the required growth's onset -/+ 0.001 must stay under
+/// `MOST_MM`. Before: misshapen tomato 3.52 3.11 3.13 3.90 3.96 mm, Granny Smith 0.31 0.44
+/// 0.37 0.36 0.40 mm; after (the lump rising from a metaball radius inside the section's
+/// shallowest point): 0.14-0.17 mm and 0.05-0.11 mm.
+#[test]
+fn a_lump_rises_through_the_skin_without_a_jump_at_its_onset() {
+    use ripe::stages::shape::deviation::{Reference, surface_deviation};
+    const SEEDS: u64 = 5;
+    const MOST_MM: f32 = 0.22;
+    let mut failures = Vec::new();
+    for id in ["beefsteak_tomato_misshapen", "granny_smith_growth"] {
+        let s = presets::builtin(id).expect("preset");
+        let mut jumps = Vec::new();
+        for seed in 0..SEEDS {
+            let (_, growth, _) = malform::choose(&s.malformations, seed, 1.0)
+                .into_iter()
+                .find(|(k, _, _)| s.malformations.kinds[*k].required)
+                .expect("a required growth");
+            let onset = growth.onset;
+            let [before, after] = [(onset - 0.001).max(0.0), onset + 0.001]
+                .map(|d| skin_of(&generate(&s, seed, d).expect("generate")));
+            let r = Reference::new(&before.positions, &before.indices).expect("reference");
+            let d = surface_deviation(&r, &after.positions, &after.indices).expect("deviation");
+            jumps.push(1000.0 * d.max * r.size());
+        }
+        eprintln!("{id}: surface jump at the growth's onset per seed {jumps:.2?} mm");
+        for (seed, j) in jumps.iter().enumerate() {
+            if *j > MOST_MM {
+                failures.push(format!(
+                    "{id} seed {seed}: the surface jumps {j:.2} mm at the growth's onset (<= {MOST_MM} mm)"
+                ));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}

@@ -40,6 +40,10 @@ use crate::validate::Validator;
 /// Most malformation kinds in a preset.
 pub const MAX_KINDS: usize = 16;
 
+/// The smallest radius of a growth's lump relative to its body node's radius (see
+/// [`MalformationKind::Growth`]).
+pub const LUMP_FLOOR: f32 = 0.1;
+
 /// What a malformation does to the skeleton. `a` is its strength at the item's deformity.
 #[derive(
     Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize, schemars::JsonSchema,
@@ -65,7 +69,11 @@ pub enum MalformationKind {
     /// of that end), azimuth drawn. A lump that stands out at full strength (`reach + size >
     /// 1`) lies at `R (1 + a (reach + size − 1)) − r` from the node (at least the inner path's
     /// distance), so its outer point leaves the surface evenly with `a`; one that stays inside
-    /// lies at `R (0.5 + a (reach − 0.5))`. Both reach `R reach` at full strength.
+    /// lies at `R (0.5 + a (reach − 0.5))`. Both reach `R reach` at full strength. While `a
+    /// size < 0.1` (the radius held at its floor) a standing-out lump rises from inside: at its
+    /// onset its outer point lies one metaball radius inside the node's shallowest section
+    /// point, and it joins the path above as the floor lets go, so the surface moves
+    /// continuously through the onset.
     Growth,
     /// Legs (forked, multi-legged roots): `count` three-node branches from body nodes in `at`,
     /// at `angle_deg` from the body's direction, `a × reach` of the remaining body length long,
@@ -674,7 +682,7 @@ fn edit(shape: &mut ShapeSpec, ks: &KindSpec, a: f32, d: &[f32; 8]) {
             let polar = lerp(&ks.polar_deg, d[3]).to_radians();
             let dir = axis * libm::cosf(polar) + across(axis, d[4]) * libm::sinf(polar);
             let size = lerp(&ks.size, d[5]);
-            let radius = (r * (a * size).max(0.1)).max(min_r);
+            let radius = (r * (a * size).max(LUMP_FLOOR)).max(min_r);
             // A lump that stands out of the body at full strength (reach + size > 1) has its
             // outer point move evenly from the body's surface, `R`, to `R (reach + size)`: on
             // the old path, `R (0.5 + a (reach − 0.5))` from the node, it stayed buried until
@@ -683,7 +691,20 @@ fn edit(shape: &mut ShapeSpec, ks: &KindSpec, a: f32, d: &[f32; 8]) {
             // `R reach` at full strength; a lump inside the body keeps the old one.
             let old = r * (0.5 + a * (ks.reach - 0.5));
             let dist = if ks.reach + size > 1.0 {
-                (r * (1.0 + a.max(0.0) * (ks.reach + size - 1.0)) - radius).max(old)
+                let dist = (r * (1.0 + a.max(0.0) * (ks.reach + size - 1.0)) - radius).max(old);
+                // While the radius is held at its floor the lump rises from inside: at its onset
+                // its outer point lies a metaball radius inside the section's shallowest point
+                // and it reaches the path above when the floor lets go, so the surface moves
+                // continuously through the onset. (Held at the floor on that path, the lump's
+                // outer point sat on `R` from the first deformity, out of the ribs' troughs, and
+                // the field summed its balls into a bump: the misshapen tomato's surface jumped
+                // 3.1-3.9 mm at its lobe's onset, Granny Smith's 0.24-0.44 mm.)
+                let held = ((LUMP_FLOOR - a.max(0.0) * size) / LUMP_FLOOR).clamp(0.0, 1.0);
+                let cs = &shape.nodes[at].cross_section;
+                let shallowest = profile_samples(cs).into_iter().fold(f32::MAX, f32::min)
+                    * cs.aspect.min(1.0 / cs.aspect);
+                let start = r * shallowest - shape.mesh.metaball_radius;
+                (dist - held * (dist + radius - start).max(0.0)).max(0.0)
             } else {
                 old
             };
