@@ -57,6 +57,22 @@
 //! elsewhere: a spawned item's ageing (manager made from the shared preparation, sought to day
 //! 10, Granny Smith at 256²) 22.5 → 10.0 M instructions, 5.7–6.4 → 4.5–4.7 ms on the spawn
 //! bench's workers.
+//!
+//! 2026-12-24, 13:23–13:24, machine otherwise idle (load 0.9–1.1): 39c699c and main (a77b40c)
+//! alternated × 10 in one script, twice; this benchmark now also prints each step's on-CPU
+//! median (thread CPU time a step, which a preemption does not lengthen). Live step, medians of
+//! the 10 runs: 39c699c 0.99 / 0.94 ms, main 1.41 / 1.35 ms, **1.43× in both series** by the
+//! clock and by the on-CPU median (fastest runs 0.88 → 1.26 and 0.83 → 1.23 ms: 1.43×, 1.48×);
+//! full bake 100.2 → 128.5 ms (1.28×), composite from the bake 1.31 → 1.37 ms (1.05×), × 5. So
+//! every figure of issue 12's budget is within 1.5× on the quiet machine. Why the median step
+//! costs more than 39c699c's while the run costs no more: the steps of the median's region
+//! (steps 60–130 of 200) blend 1.25–1.4× as many texels (step 100: 15.6 k → 19.9 k touched;
+//! at the end 88 k → 95 k), because issue 12 item 1's anti-aliased rim (1.5 texels) and exact
+//! start make every spot cover more texels; per touched texel the step runs fewer instructions
+//! (about 284 against 316) and on-CPU the run is cheaper (mean 1.38–1.53 ms). Measured with
+//! temporary counters in `Manager::run_step`, not committed; the simulation's part is about
+//! 60 % of a step's time and 31 % of its instructions (its reads of the fronts' cells and the
+//! grid's edge lengths miss the cache), the blend's 40 % and 69 %.
 
 #[path = "../tests/support/ageing_fixtures.rs"]
 mod fixtures;
