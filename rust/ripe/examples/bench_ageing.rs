@@ -69,7 +69,8 @@
 //! (steps 60–130 of 200) blend 1.25–1.4× as many texels (step 100: 15.6 k → 19.9 k touched;
 //! at the end 88 k → 95 k), because issue 12 item 1's anti-aliased rim (1.5 texels) and exact
 //! start make every spot cover more texels; per touched texel the step runs fewer instructions
-//! (about 284 against 316) and on-CPU the run is cheaper (mean 1.38–1.53 ms). Measured with
+//! (about 284 against 316), and over the run a step costs no more (on-CPU mean 1.38–1.53 ms here;
+//! 39c699c's was 1.70–2.34 ms in the series above). Measured with
 //! temporary counters in `Manager::run_step`, not committed; the simulation's part is about
 //! 60 % of a step's time and 31 % of its instructions (its reads of the fronts' cells and the
 //! grid's edge lengths miss the cache), the blend's 40 % and 69 %.
