@@ -108,11 +108,8 @@ fn every_species_skin_has_isotropic_texels_and_no_pinched_pole() {
 /// Most of the LOD 0 skin (by area) whose UVs may be flipped, per preset, where
 /// [`FLIPPED_MAX`] is not reached: the carrot (0.30 % at deformity 1, seeds 0-2; 0.41 %
 /// before), whose folds left lie in its forks' slots (branch charts 1-4) next to their joins,
-/// where the join's vertices are held so both sides meet; the orange at deformity 1 (0.150 % on
-/// seed 0 since its refit to nine nodes on the ellipse, 0.03 % before over seeds 0-5, 0.23 %
-/// after), whose folds lie in its navel growth's slot (branch chart 1: 1.5 % of it flipped) and
-/// the root cap around it (0.9 %): the refit's cost, not yet opened.
-const FLIPPED_GAPS: [(&str, f64); 2] = [("carrot", 0.0035), ("orange", 0.0025)];
+/// where the join's vertices are held so both sides meet.
+const FLIPPED_GAPS: [(&str, f64); 1] = [("carrot", 0.0035)];
 
 /// Most of the LOD 0 skin (by area) whose UVs may be flipped (worst measured 0.11 %, the
 /// misshapen tomato at deformity 1; before the untangling 0.03-0.41 %, over 0.15 % on Granny
