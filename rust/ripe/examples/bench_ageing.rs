@@ -187,7 +187,9 @@ fn main() -> ripe::Result<()> {
         let cpu0 = cpu_ns();
         let mut rects: Vec<(f32, Rect)> = Vec::new();
         while m.sim_time() < m.end_time() {
-            let (t, c) = (Instant::now(), cpu_ns());
+            // The CPU clock's reads stay outside the wall timer.
+            let c = cpu_ns();
+            let t = Instant::now();
             m.step(m.time_step())?;
             steps.push(t.elapsed());
             if let (Some(c0), Some(c1)) = (c, cpu_ns()) {

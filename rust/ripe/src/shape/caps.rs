@@ -8,8 +8,8 @@
 //! on the species' base skin ([`measure_profile`]) and moves a skin's body triangles into it
 //! ([`place_body_charts`]):
 //!
-//! 1. each body triangle goes to the chart of the mean arc share of its corners, so the cut is a closed loop of mesh edges near
-//!    the layout's cut (the charts' [`crate::atlas::GHOST`]
+//! 1. each body triangle goes to the chart of the mean arc share of its corners, so the cut is
+//!    a closed loop of mesh edges near the layout's cut (the charts' [`crate::atlas::GHOST`]
 //!    margins cover the few millimetres the loop strays from it);
 //! 2. a vertex used by triangles of two charts is duplicated, one copy per chart, at the same
 //!    position and normal: the welded surface stays watertight and the cut is one more UV seam

@@ -58,12 +58,13 @@ pub fn lod_chain(mesh: &Mesh, triangle_targets: &[u32]) -> Result<Vec<Mesh>> {
 }
 
 /// [`lod_chain`] for a caller that rejects every LOD that is not of sphere topology (the
-/// pipeline's checks): a LOD kept whole from the mesh is taken to have the welded Euler
+/// pipeline's checks; crate-private, since a caller that does not check would get such LODs
+/// without an error): a LOD kept whole from the mesh is taken to have the welded Euler
 /// characteristic 2 that the simplified LODs after it must keep, so the mesh's topology is not
 /// counted for it (about a fifth of the chain's work besides the simplifier on a Granny Smith).
 /// Where the mesh is not of sphere topology, that LOD is rejected whatever the LODs after it are;
 /// otherwise the LODs are [`lod_chain`]'s, byte for byte.
-pub fn lod_chain_of_sphere(mesh: &Mesh, triangle_targets: &[u32]) -> Result<Vec<Mesh>> {
+pub(crate) fn lod_chain_of_sphere(mesh: &Mesh, triangle_targets: &[u32]) -> Result<Vec<Mesh>> {
     chain(mesh, triangle_targets, Some(2))
 }
 

@@ -1,7 +1,7 @@
 //! # The shape pipeline end to end (paper §III-A, Fig. 1–2)
 //!
 //! ```text
-//! sample → sweep → subdivide → surface::build_surface → decimate::lod_chain
+//! sample → sweep → subdivide → surface::build_surface → decimate::lod_chain_of_sphere
 //! ```
 //!
 //! **Deviation** (what [`Variant::deviation`], [`Variant::deviation_max`] and [`Variant::scale`]
