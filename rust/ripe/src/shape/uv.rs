@@ -28,10 +28,11 @@
 //!    (glTF: `bitangent = cross(normal, tangent.xyz) · w`).
 
 use std::cell::OnceCell;
-use std::collections::{BTreeMap, BTreeSet, HashMap};
+use std::collections::{BTreeMap, BTreeSet};
 
 use glam::{Vec2, Vec3};
 
+use super::fasthash::FastMap;
 use super::{SweepCoord, SweepMesh};
 use crate::atlas::chart_rect;
 use crate::{Error, Mesh, Result};
@@ -113,8 +114,10 @@ impl<'a> SweepLookup<'a> {
         }
         let dims = count(cell);
         let cells = dims.iter().product::<usize>();
+        // `as usize` truncates and saturates at 0 (NaN too), so on the clamped values it is
+        // `floor` (a library call on x86-64's baseline) bit for bit.
         let key = |p: Vec3| -> usize {
-            let c = ((p - lo) / cell).floor();
+            let c = (p - lo) / cell;
             let ix = (c.x.max(0.0) as usize).min(dims[0] - 1);
             let iy = (c.y.max(0.0) as usize).min(dims[1] - 1);
             let iz = (c.z.max(0.0) as usize).min(dims[2] - 1);
@@ -148,8 +151,9 @@ impl<'a> SweepLookup<'a> {
     /// The mesh-a vertex nearest to `p` (lowest index on ties).
     pub fn nearest_vertex(&self, p: Vec3) -> u32 {
         let rel = (p - self.origin) / self.cell;
+        // Truncation is `floor` here: the values it differs on (negative ones) clamp to 0 both ways.
         let c: [i64; 3] =
-            std::array::from_fn(|k| (rel[k].floor() as i64).clamp(0, self.dims[k] as i64 - 1));
+            std::array::from_fn(|k| (rel[k] as i64).clamp(0, self.dims[k] as i64 - 1));
         let mut best = (f32::INFINITY, u32::MAX);
         // Ring 0 is the 3×3×3 block around p's cell; ring r > 0 adds the shell at distance r + 1.
         for ring in 0i64.. {
@@ -420,12 +424,21 @@ pub fn build_uv_mesh(
     let normals = vertex_normals(positions, triangles);
     let foreign = foreign_coords(positions, triangles, &coords, &charts)?;
 
-    // Source vertices: mesh-b's, then seam cuts (keyed by edge), then pole centroids.
-    let mut src_pos: Vec<Vec3> = positions.to_vec();
+    // Source vertices: mesh-b's, then seam cuts (keyed by edge), then pole centroids. Room
+    // for them and for the output's seam and chart-border duplicates is made up front (the
+    // capacities change no output; a growth past them is a copy, as before).
+    let extra = positions.len() / 16 + 64;
+    let mut src_pos: Vec<Vec3> = Vec::with_capacity(positions.len() + extra);
+    src_pos.extend_from_slice(positions);
     let mut src_nrm: Vec<Vec3> = normals;
-    let mut cuts: HashMap<(u32, u32), PolyPoint> = HashMap::new();
+    src_nrm.reserve(extra);
+    let mut cuts: FastMap<(u32, u32), PolyPoint> = FastMap::default();
     let mut out = Builder {
         foreign,
+        primary: vec![u32::MAX; positions.len()],
+        src: Vec::with_capacity(positions.len() + 2 * extra),
+        uvs: Vec::with_capacity(positions.len() + 2 * extra),
+        indices: Vec::with_capacity(3 * triangles.len() + 6 * extra),
         ..Builder::default()
     };
     let mut poly: Vec<PolyPoint> = Vec::with_capacity(8);
@@ -985,7 +998,7 @@ struct Builder {
     /// Per source vertex, its first output vertex (most have only one).
     primary: Vec<u32>,
     /// The other (source, UV) duplicates: seams, chart borders, poles.
-    keys: HashMap<(u32, [u32; 2]), u32>,
+    keys: FastMap<(u32, [u32; 2]), u32>,
     src: Vec<u32>,
     uvs: Vec<[f32; 2]>,
     indices: Vec<u32>,
@@ -1152,6 +1165,11 @@ impl Builder {
 
 /// A triangle's `∂p/∂u` and `∂p/∂v` directions from its corners and UVs (Lengyel 2001), each
 /// scaled by its area for accumulating at its vertices; `None` when its UVs are degenerate.
+///
+/// Inlined into its loops: called, its corners went through the stack as 12-byte stores read
+/// back by 16-byte loads, which stall store forwarding (5 % of a spawn's worker samples for 2 %
+/// of its instructions).
+#[inline(always)]
 pub(super) fn face_tangents(p: [Vec3; 3], uv: [Vec2; 3]) -> Option<(Vec3, Vec3)> {
     let (e1, e2) = (p[1] - p[0], p[2] - p[0]);
     let (d1, d2) = (uv[1] - uv[0], uv[2] - uv[0]);
@@ -1168,6 +1186,7 @@ pub(super) fn face_tangents(p: [Vec3; 3], uv: [Vec2; 3]) -> Option<(Vec3, Vec3)>
 /// A vertex's glTF tangent from its normal and accumulated `∂p/∂u`, `∂p/∂v`: `∂p/∂u` made
 /// orthogonal to the normal (any orthonormal vector when it vanishes), the bitangent's sign in
 /// `w`.
+#[inline]
 pub(super) fn tangent_frame(n: Vec3, tan: Vec3, bit: Vec3) -> [f32; 4] {
     let t = (tan - n * n.dot(tan))
         .try_normalize()
