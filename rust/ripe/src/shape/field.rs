@@ -391,6 +391,29 @@ impl Carve {
     }
 }
 
+/// `x.floor() as i64`, bit for bit (saturating; NaN gives 0), without a library call: `as`
+/// truncates toward zero, one less where that rounded up.
+#[inline]
+fn floor_i64(x: f32) -> i64 {
+    let t = x as i64;
+    if (t as f32) > x {
+        t.saturating_sub(1)
+    } else {
+        t
+    }
+}
+
+/// `x.ceil() as i64`, bit for bit (saturating; NaN gives 0), as [`floor_i64`].
+#[inline]
+fn ceil_i64(x: f32) -> i64 {
+    let t = x as i64;
+    if (t as f32) < x {
+        t.saturating_add(1)
+    } else {
+        t
+    }
+}
+
 /// The field's slope (per metre) across the skin of a dense sheet of balls of radius `radius`:
 /// the derivative of `(1 − z²/R²)⁴` at the skin's distance `z = offset` from the sheet.
 fn skin_gradient(radius: f32, offset: f32) -> f32 {
@@ -551,13 +574,14 @@ fn evaluate_impl(
     }
     let inv_h = 1.0 / cell_size;
     // Corner range of each ball, extended one corner downwards (see the module notes).
+    // `ceil_i64` / `floor_i64`: `ceil() as i64` and `floor() as i64` without glam's libm calls
+    // (three a ball and bound each, about 1 M instructions an item).
     let range = |c: Vec3| -> ([i64; 3], [i64; 3]) {
-        let lo = ((c - Vec3::splat(radius)) * inv_h).ceil();
-        let hi = ((c + Vec3::splat(radius)) * inv_h).floor();
-        (
-            [lo.x as i64 - 1, lo.y as i64 - 1, lo.z as i64 - 1],
-            [hi.x as i64, hi.y as i64, hi.z as i64],
-        )
+        let lo = ((c - Vec3::splat(radius)) * inv_h).to_array().map(ceil_i64);
+        let hi = ((c + Vec3::splat(radius)) * inv_h)
+            .to_array()
+            .map(floor_i64);
+        ([lo[0] - 1, lo[1] - 1, lo[2] - 1], hi)
     };
     let bdiv = |x: i64| x.div_euclid(BLOCK as i64);
     let mut bmin = [i64::MAX; 3];
@@ -978,6 +1002,48 @@ fn fill_interior_with(field: &mut SparseField, iso: f32, scratch: &mut FieldScra
 
 #[cfg(test)]
 mod tests {
+    /// The lattice bounds without libm agree with `floor` / `ceil` then `as i64` everywhere:
+    /// integers, halves, values a bit either side of an integer, both signs, zeros, beyond
+    /// 2^23 (already integral) and past `i64`'s range (saturated), infinities and NaN.
+    #[test]
+    fn lattice_bounds_match_floor_and_ceil() {
+        use super::{ceil_i64, floor_i64};
+        let mut xs: Vec<f32> = vec![
+            0.0,
+            -0.0,
+            f32::MIN_POSITIVE,
+            -f32::MIN_POSITIVE,
+            1e-30,
+            -1e-30,
+            8388607.5,
+            -8388607.5,
+            8388608.0,
+            1.0e19,
+            -1.0e19,
+            f32::MAX,
+            f32::MIN,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NAN,
+        ];
+        // One unit in the last place larger or smaller in magnitude.
+        let ulp = |x: f32, k: i32| f32::from_bits(x.to_bits().wrapping_add_signed(k));
+        for i in -3000..3000 {
+            for x in [
+                i as f32 * 0.37,
+                i as f32,
+                i as f32 + 0.5,
+                i as f32 * 1234.567,
+            ] {
+                xs.extend([x, ulp(x, 1), ulp(x, -1)]);
+            }
+        }
+        for x in xs {
+            assert_eq!(floor_i64(x), x.floor() as i64, "floor of {x:e}");
+            assert_eq!(ceil_i64(x), x.ceil() as i64, "ceil of {x:e}");
+        }
+    }
+
     use super::*;
     use rand::Rng;
 

@@ -515,8 +515,10 @@ impl LineGrid {
 
     /// The cell holding the projected point `q`, clamped into the grid.
     fn cell_of(&self, q: [f32; 2]) -> (usize, usize) {
+        // Truncation is `floor` on what is kept (the negative values clamp to 0 both ways), and
+        // costs no library call.
         let at = |k: usize| {
-            let c = ((q[k] - self.min[k]) * self.inv_cell).floor();
+            let c = (q[k] - self.min[k]) * self.inv_cell;
             (c.max(0.0) as usize).min(self.dims[k] - 1)
         };
         (at(0), at(1))

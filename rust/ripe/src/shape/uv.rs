@@ -49,8 +49,27 @@ fn is_pole(c: &SweepCoord) -> bool {
 }
 
 /// `u` shifted by a whole number of turns to lie within ½ of `reference`.
+#[inline]
 fn unwrap(u: f32, reference: f32) -> f32 {
-    u + (reference - u).round()
+    u + round(reference - u)
+}
+
+/// `x.round()` (half away from zero) bit for bit, signed zeros included, without the library
+/// call x86-64's baseline makes of it (about 0.7 M instructions an item in the UV transfer).
+#[inline]
+fn round(x: f32) -> f32 {
+    if x.is_nan() || x.abs() >= 8_388_608.0 {
+        // Already integral (2^23 and above), or NaN.
+        return x;
+    }
+    // Truncated, exactly (|x| < 2^23); `x - t` is x's fraction, exactly.
+    let t = x as i32 as f32;
+    let r = if (x - t).abs() >= 0.5 {
+        t + x.signum()
+    } else {
+        t
+    };
+    r.copysign(x)
 }
 
 /// Triangles whose edges set a lookup's grid cell (a strided sample of mesh-a's).
@@ -1278,6 +1297,44 @@ mod tests {
                 })
                 .unwrap();
             assert_eq!(l.nearest_vertex(p), want, "point {i} {p}");
+        }
+    }
+
+    /// [`round`] is `f32::round` bit for bit: halves both ways, values either side of them,
+    /// signed zeros, tiny and huge values, infinities and NaN.
+    #[test]
+    fn round_matches_std() {
+        let mut xs: Vec<f32> = vec![
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1e-30,
+            -1e-30,
+            8_388_607.5,
+            -8_388_607.5,
+            8_388_608.0,
+            4_194_303.5,
+            1e30,
+            -1e30,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            f32::NAN,
+        ];
+        // One unit in the last place larger or smaller in magnitude.
+        let ulp = |x: f32, k: i32| f32::from_bits(x.to_bits().wrapping_add_signed(k));
+        for i in -4000..4000 {
+            let h = i as f32 + 0.5;
+            xs.extend([
+                h,
+                ulp(h, 1),
+                ulp(h, -1),
+                i as f32 * 0.0137,
+                i as f32 * 977.3,
+            ]);
+        }
+        for x in xs {
+            assert_eq!(round(x).to_bits(), x.round().to_bits(), "round of {x:e}");
         }
     }
 
