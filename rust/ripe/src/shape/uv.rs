@@ -55,20 +55,17 @@ fn unwrap(u: f32, reference: f32) -> f32 {
 }
 
 /// `x.round()` (half away from zero) bit for bit, signed zeros included, without the library
-/// call x86-64's baseline makes of it (about 0.7 M instructions an item in the UV transfer).
+/// call x86-64's baseline makes of it (about 0.7 M instructions an item in the UV transfer):
+/// truncated after adding the largest float below ½ with x's sign (½ itself would carry
+/// 0.49999997 up to 1). Checked against `f32::round` on every one of the 2^32 floats once
+/// (2026-12-25); [`tests::round_matches_std`] keeps a sample.
 #[inline]
 fn round(x: f32) -> f32 {
     if x.is_nan() || x.abs() >= 8_388_608.0 {
         // Already integral (2^23 and above), or NaN.
         return x;
     }
-    // Truncated, exactly (|x| < 2^23); `x - t` is x's fraction, exactly.
-    let t = x as i32 as f32;
-    let r = if (x - t).abs() >= 0.5 {
-        t + x.signum()
-    } else {
-        t
-    };
+    let r = (x + 0.499_999_97f32.copysign(x)) as i32 as f32;
     r.copysign(x)
 }
 
