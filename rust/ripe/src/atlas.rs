@@ -19,8 +19,8 @@
 //! meridian's arc length (not the sweep's `v`, so a texel covers as many mm along as around
 //! where the band is at its reference girth); each cap, cut where the two charts stretch
 //! texels least ([`Layout::for_profile`]), is an azimuthal equidistant projection of that end (the pole at
-//! the cap's centre, the arc length from the pole as the radius, `u` as the angle), so no pole
-//! is a twisted fan of texels. A tapering end (the carrot's tip, the pear's neck) would be
+//! the cap's centre, the arc length from the pole along each ray of `u` as the radius, `u` as
+//! the angle: [`Caps::ray`]), so no pole is a twisted fan of texels. A tapering end (the carrot's tip, the pear's neck) would be
 //! stretched around on a disc, so its cap is a sector instead, the end's cone unrolled flat
 //! ([`Caps::sector`]); the wedge left over holds ghosts of the texels across the sector's
 //! seam. Every chart extends [`GHOST`] atlas units past its cut: the mesh
@@ -125,6 +125,9 @@ pub const LAYOUT_STEP: f32 = 1.0 / 128.0;
 
 /// Samples of a cap layout's arc-length table over the sweep's `v` (`ARC_SAMPLES + 1` values).
 pub const ARC_SAMPLES: usize = 64;
+/// Rays of the sweep's `u` in a cap layout's per-ray arc-length table ([`Caps::ray`]) and in a
+/// measured [`BodyProfile::rays`]: ray `j` is the meridian at `u = (j + 0.5) / RAYS`.
+pub const RAYS: usize = 32;
 /// How far every body chart extends past its cut, in atlas units (3 texels at 128²).
 pub const GHOST: f32 = 3.0 / 128.0;
 /// Gap between two body charts in the atlas (2 texels at 128²).
@@ -174,6 +177,13 @@ pub struct Caps {
     /// Cap rectangles in the atlas (the owned disc or sector and the ghosts around it: its
     /// bounding box plus [`GHOST`] on each side).
     pub rect: [ChartRect; 2],
+    /// Per ray `j` of the sweep's `u` ([`RAYS`]), the meridian arc length from the root pole
+    /// along that ray at sweep `v = i / ARC_SAMPLES`, in [`Caps::arc`]'s unit (a share of the
+    /// median meridian's whole; `ray[j][0] = 0`, increasing). A cap's radius at a point is the
+    /// arc along its own ray from the pole ([`Caps::cap_to_atlas`]), so where the rings are not
+    /// circles round the axis (a ribbed tomato's scaled ribbed sections) its rings in the atlas
+    /// bend with them and stay square to its rays, instead of shearing across a rib's flank.
+    pub ray: [[f32; ARC_SAMPLES + 1]; RAYS],
 }
 
 impl Caps {
@@ -211,12 +221,64 @@ impl Caps {
         }
     }
 
-    /// Atlas point of cap `k` at turn `u` and arc share `a`: the arc length from the pole as
-    /// the radius, `u` times the cap's [`Caps::sector`] of a turn as the angle. The root cap is
-    /// mirrored so both caps keep the band's winding (UV triangles counter-clockwise seen from
-    /// outside).
-    pub fn cap_to_atlas(&self, k: usize, u: f32, a: f32) -> [f32; 2] {
-        let rho = self.length * if k == 0 { a } else { 1.0 - a };
+    /// The arc along ray `u` from the root pole to sweep `v`, in [`Caps::arc`]'s unit (the
+    /// [`Caps::ray`] table, linear in `v` and, between the two nearest rays, in `u`, which
+    /// wraps).
+    pub fn ray_arc(&self, u: f32, v: f32) -> f32 {
+        let ((j0, j1), f) = ray_pair(u);
+        let x = v.clamp(0.0, 1.0) * ARC_SAMPLES as f32;
+        let i = (x.floor() as usize).min(ARC_SAMPLES - 1);
+        let g = x - i as f32;
+        let at = |r: &[f32; ARC_SAMPLES + 1]| r[i] + (r[i + 1] - r[i]) * g;
+        let (a0, a1) = (at(&self.ray[j0]), at(&self.ray[j1]));
+        a0 + (a1 - a0) * f
+    }
+
+    /// Distance in the atlas from cap `k`'s pole of the body point at turn `u` and sweep `v`:
+    /// the arc along ray `u` from that pole ([`Caps::ray_arc`]) at the layout's scale.
+    pub fn cap_radius(&self, k: usize, u: f32, v: f32) -> f32 {
+        let a = self.ray_arc(u, v);
+        self.length * if k == 0 { a } else { self.ray_arc(u, 1.0) - a }
+    }
+
+    /// The sweep `v` on ray `u` at distance `rho` (atlas units) from cap `k`'s pole: the
+    /// inverse of [`Caps::cap_radius`] in `v`, clamped to `[0, 1]`.
+    pub fn v_on_ray(&self, k: usize, u: f32, rho: f32) -> f32 {
+        let ((j0, j1), f) = ray_pair(u);
+        let col = |i: usize| self.ray[j0][i] + (self.ray[j1][i] - self.ray[j0][i]) * f;
+        let r = rho / self.length;
+        let target = if k == 0 { r } else { col(ARC_SAMPLES) - r };
+        if target.is_nan() || target <= 0.0 {
+            return 0.0;
+        }
+        if target >= col(ARC_SAMPLES) {
+            return 1.0;
+        }
+        // First sample above the target (the column is increasing).
+        let (mut lo, mut hi) = (0usize, ARC_SAMPLES);
+        while hi - lo > 1 {
+            let mid = (lo + hi) / 2;
+            if col(mid) <= target {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let (a0, a1) = (col(lo), col(hi));
+        let g = if a1 > a0 {
+            (target - a0) / (a1 - a0)
+        } else {
+            0.0
+        };
+        ((lo as f32 + g) / ARC_SAMPLES as f32).clamp(0.0, 1.0)
+    }
+
+    /// Atlas point of cap `k` at turn `u` and sweep `v`: the arc length along ray `u` from the
+    /// pole as the radius ([`Caps::cap_radius`]), `u` times the cap's [`Caps::sector`] of a
+    /// turn as the angle. The root cap is mirrored so both caps keep the band's winding (UV
+    /// triangles counter-clockwise seen from outside).
+    pub fn cap_to_atlas(&self, k: usize, u: f32, v: f32) -> [f32; 2] {
+        let rho = self.cap_radius(k, u, v);
         let (s, c) = libm::sincosf(std::f32::consts::TAU * (self.turn0[k] + self.sector[k] * u));
         let sign = if k == 0 { -1.0 } else { 1.0 };
         [
@@ -225,10 +287,10 @@ impl Caps {
         ]
     }
 
-    /// Turn `u ∈ [0, 1)` and arc share of atlas point `uv` of cap `k` (the inverse of
-    /// [`Caps::cap_to_atlas`]; any point of the plane has one, `u = 0` at the centre). A point
-    /// in the wedge past a sector ([`Caps::in_sector`] false) takes the turn continued across
-    /// the nearer of the sector's edges, wrapped into `[0, 1)`.
+    /// Turn `u ∈ [0, 1)` and sweep `v` of atlas point `uv` of cap `k` (the inverse of
+    /// [`Caps::cap_to_atlas`]; any point of the plane has one, `u = 0` at the centre, `v`
+    /// clamped to `[0, 1]`). A point in the wedge past a sector ([`Caps::in_sector`] false)
+    /// takes the turn continued across the nearer of the sector's edges, wrapped into `[0, 1)`.
     pub fn cap_from_atlas(&self, k: usize, uv: [f32; 2]) -> (f32, f32) {
         let dx = uv[0] - self.centre[k][0];
         let dy = uv[1] - self.centre[k][1];
@@ -244,12 +306,8 @@ impl Caps {
             // Before the edge at `u = 0`: back from `u = 1`.
             1.0 - (1.0 - t) / sigma
         };
-        let a = if k == 0 {
-            rho / self.length
-        } else {
-            1.0 - rho / self.length
-        };
-        (u.rem_euclid(1.0).min(1.0 - f32::EPSILON), a)
+        let u = u.rem_euclid(1.0).min(1.0 - f32::EPSILON);
+        (u, self.v_on_ray(k, u, rho))
     }
 
     /// Whether atlas point `uv` lies in cap `k`'s sector (always, for a disc), where the mesh
@@ -315,6 +373,16 @@ impl Caps {
     }
 }
 
+/// Ray `j` and `j + 1` (wrapped) whose centres lie either side of turn `u`, and how far `u`
+/// lies from the first to the second.
+fn ray_pair(u: f32) -> ((usize, usize), f32) {
+    let x = u.rem_euclid(1.0) * RAYS as f32 - 0.5;
+    let j = x.floor();
+    let f = x - j;
+    let j0 = (j as i64).rem_euclid(RAYS as i64) as usize;
+    ((j0, (j0 + 1) % RAYS), f.clamp(0.0, 1.0))
+}
+
 /// Per bin of the sweep's `v` (bin `i` covers `[i, i + 1) / n`), a body's girth and the
 /// meridian's speed, measured on its base skin: what [`Layout::for_profile`] needs.
 #[derive(Debug, Clone, PartialEq)]
@@ -323,6 +391,10 @@ pub struct BodyProfile {
     pub girth: Vec<f32>,
     /// Metres of meridian per unit of `v` (`|∂p/∂v|`, median over the bin).
     pub speed: Vec<f32>,
+    /// The meridian's speed per ray: [`RAYS`] rows (ray `j` the sweep's `u` in
+    /// `[j, j + 1) / RAYS`) of one value per bin of `v`, each as `speed`'s but over that ray
+    /// only; empty, every ray runs at `speed`.
+    pub rays: Vec<Vec<f32>>,
 }
 
 impl Layout {
@@ -369,8 +441,9 @@ impl Layout {
     ///   it (`ln σ` the area-weighted mean of `ln(girth / 2πs)`): a cone of half-angle α
     ///   unrolls to a sector of `sin α` turns with isotropic texels at one density; σ is kept
     ///   in `[MIN_SECTOR, 1]` and rounded up to 1 (a disc) above [`DISC_SECTOR`];
-    /// * each cap's rectangle is its disc's or sector's bounding box (radius: its pole-to-cut
-    ///   arc length) plus [`GHOST`] on each side;
+    /// * each ray of `u` keeps its own arc from the pole ([`BodyProfile::rays`], [`Caps::ray`]);
+    ///   each cap's rectangle is its disc's or sector's bounding box (radius: the longest ray's
+    ///   pole-to-cut arc length) plus [`GHOST`] on each side;
     /// * two packings are tried, the caps side by side above the band (round bodies) or stacked
     ///   right of it (long ones), each with the sectors' bisectors along `v` or along `u`, and
     ///   the one with the largest scale is kept.
@@ -384,6 +457,15 @@ impl Layout {
         }
         let ok = |x: &f32| x.is_finite() && *x >= 0.0;
         if !profile.girth.iter().all(ok) || !profile.speed.iter().all(ok) {
+            return None;
+        }
+        if !profile.rays.is_empty()
+            && (profile.rays.len() != RAYS
+                || profile
+                    .rays
+                    .iter()
+                    .any(|r| r.len() != n || !r.iter().all(ok)))
+        {
             return None;
         }
         let mean_speed = profile.speed.iter().sum::<f32>() / n as f32;
@@ -413,6 +495,28 @@ impl Layout {
         for i in 1..=ARC_SAMPLES {
             if arc[i] <= arc[i - 1] {
                 return None;
+            }
+        }
+        // Each ray's own arc from the root pole, in the same unit (the median meridian's whole).
+        let mut ray = [arc; RAYS];
+        if !profile.rays.is_empty() {
+            for (r, speeds) in ray.iter_mut().zip(&profile.rays) {
+                let seg: Vec<f64> = speeds
+                    .iter()
+                    .map(|&s| f64::from(s.max(1e-3 * mean_speed)) / n as f64)
+                    .collect();
+                let mut cum = 0.0f64;
+                let mut at = vec![0.0f64];
+                for s in &seg {
+                    cum += s;
+                    at.push(cum);
+                }
+                for (i, a) in r.iter_mut().enumerate() {
+                    let x = i as f64 / ARC_SAMPLES as f64 * n as f64;
+                    let b = (x.floor() as usize).min(n - 1);
+                    let f = x - b as f64;
+                    *a = ((at[b] + seg[b] * f) / total) as f32;
+                }
             }
         }
         // The cuts: the pair of bin edges whose charts stretch texels least, scored by the
@@ -505,7 +609,22 @@ impl Layout {
         let girth = girth as f32;
         let total = total as f32;
         let band_len = total * (cut[1] - cut[0]);
-        let cap_len = [total * cut[0], total * (1.0 - cut[1])];
+        // Each cap's radius at its cut: the longest ray's arc from the pole (the table sampled
+        // at the cut's bin edge).
+        let ray_to = |r: &[f32; ARC_SAMPLES + 1], v: f32| {
+            let x = v * ARC_SAMPLES as f32;
+            let i = (x.floor() as usize).min(ARC_SAMPLES - 1);
+            r[i] + (r[i + 1] - r[i]) * (x - i as f32)
+        };
+        let (v0, v1) = (c0 as f32 / n as f32, c1 as f32 / n as f32);
+        let cap_len = [
+            total * ray.iter().map(|r| ray_to(r, v0)).fold(0.0f32, f32::max),
+            total
+                * ray
+                    .iter()
+                    .map(|r| r[ARC_SAMPLES] - ray_to(r, v1))
+                    .fold(0.0f32, f32::max),
+        ];
         let (g, gap) = (GHOST, CHART_GAP);
         // Largest scale k (atlas units per metre) with every `a·k + b <= c`.
         let scale = |rules: &[(f32, f32, f32)]| -> f32 {
@@ -620,6 +739,7 @@ impl Layout {
                 turn0: boxes.map(|b| b.1),
                 centre,
                 rect,
+                ray,
             }),
         })
     }
@@ -630,7 +750,7 @@ impl Layout {
         if chart == 0 {
             self.body
         } else if let Some(k) = CAP_CHARTS.iter().position(|&c| c == chart) {
-            self.caps.map_or(
+            self.caps.as_ref().map_or(
                 ChartRect {
                     u0: 0.0,
                     v0: 0.0,
@@ -659,7 +779,7 @@ impl Layout {
 
     /// The atlas point of body point `(u, v)` (turn around, sweep `v` along) on `chart`.
     pub fn body_to_atlas(&self, chart: BodyChart, u: f32, v: f32) -> [f32; 2] {
-        match (self.caps, chart) {
+        match (&self.caps, chart) {
             (None, _) => self.body.to_atlas(u, v),
             (Some(c), BodyChart::Band) => {
                 let a = c.arc_at(v);
@@ -669,7 +789,7 @@ impl Layout {
                     self.body.v0 + (self.body.v1 - self.body.v0) * l,
                 ]
             }
-            (Some(c), BodyChart::Cap(k)) => c.cap_to_atlas(k, u, c.arc_at(v)),
+            (Some(c), BodyChart::Cap(k)) => c.cap_to_atlas(k, u, v),
         }
     }
 
@@ -677,7 +797,7 @@ impl Layout {
     /// whether the chart owns it (the mesh maps it there) rather than holding it as a ghost.
     /// `None` for other charts.
     pub fn atlas_to_body(&self, chart: u16, uv: [f32; 2]) -> Option<(f32, f32, bool)> {
-        match self.caps {
+        match &self.caps {
             None if chart == 0 => {
                 let l = self.body.to_local(uv);
                 Some((l[0].clamp(0.0, 1.0), l[1].clamp(0.0, 1.0), true))
@@ -691,9 +811,10 @@ impl Layout {
             }
             Some(c) => {
                 let k = CAP_CHARTS.iter().position(|&id| id == chart)?;
-                let (u, a) = c.cap_from_atlas(k, uv);
+                let (u, v) = c.cap_from_atlas(k, uv);
+                let a = c.arc_at(v);
                 let owned = c.in_sector(k, uv) && if k == 0 { a < c.cut[0] } else { a > c.cut[1] };
-                Some((u, c.v_at(a), owned))
+                Some((u, v, owned))
             }
         }
     }
@@ -875,6 +996,7 @@ mod tests {
                 .map(|b| std::f32::consts::TAU * r * libm::sinf(th(b)))
                 .collect(),
             speed: vec![std::f32::consts::PI * r; n],
+            rays: Vec::new(),
         }
     }
 
@@ -945,6 +1067,58 @@ mod tests {
     }
 
     #[test]
+    fn a_ribbed_cap_takes_each_rays_own_arc_and_round_trips() {
+        // Eight ribs: ray `j`'s meridian runs 20 % longer or shorter than the median's.
+        let mut p = sphere();
+        let rib = |j: usize| {
+            1.0 + 0.2 * libm::cosf(8.0 * std::f32::consts::TAU * (j as f32 + 0.5) / RAYS as f32)
+        };
+        p.rays = (0..RAYS)
+            .map(|j| p.speed.iter().map(|s| s * rib(j)).collect())
+            .collect();
+        let l = Layout::for_profile(&p).expect("layout");
+        let c = l.caps.expect("caps");
+        let plain = Layout::for_profile(&sphere()).unwrap().caps.unwrap();
+        assert_eq!(c.cut, plain.cut);
+        // On a ray's centre the radius is that ray's arc: its rib's share of the median's.
+        for j in [0usize, 2, 4] {
+            let u = (j as f32 + 0.5) / RAYS as f32;
+            let v = 0.1;
+            let want = rib(j) * c.length * c.arc_at(v);
+            assert!((c.cap_radius(0, u, v) / want - 1.0).abs() < 1e-3, "ray {j}");
+        }
+        // Body points round-trip through both caps, also between ray centres, and each cap's
+        // rectangle holds its cut on the longest ray with GHOST to spare.
+        for &(u, v) in &[(0.01f32, 0.05f32), (0.33, 0.2), (0.7, 0.9), (0.999, 0.97)] {
+            let k = if v < 0.5 { 0 } else { 1 };
+            let uv = l.body_to_atlas(BodyChart::Cap(k), u, v);
+            let (u2, v2, owned) = l.atlas_to_body(CAP_CHARTS[k], uv).unwrap();
+            assert!(owned, "({u}, {v})");
+            assert!(
+                (u2 - u).abs() < 1e-3 && (v2 - v).abs() < 1e-3,
+                "({u}, {v}) -> ({u2}, {v2})"
+            );
+        }
+        for k in 0..2 {
+            let r = c.rect[k];
+            for i in 0..256 {
+                let p = c.cap_to_atlas(k, i as f32 / 256.0, c.v_at(c.cut[k]));
+                assert!(
+                    p[0] - r.u0 >= GHOST - 1e-5
+                        && r.u1 - p[0] >= GHOST - 1e-5
+                        && p[1] - r.v0 >= GHOST - 1e-5
+                        && r.v1 - p[1] >= GHOST - 1e-5,
+                    "cap {k}: {p:?} in {r:?}"
+                );
+            }
+        }
+        // A table of the wrong shape gives no caps.
+        let mut bad = p.clone();
+        bad.rays.pop();
+        assert_eq!(Layout::for_profile(&bad), None);
+    }
+
+    #[test]
     fn both_caps_keep_the_band_winding() {
         // A small counter-clockwise (u, v) triangle stays counter-clockwise in every chart.
         let l = Layout::for_profile(&sphere()).expect("layout");
@@ -984,6 +1158,7 @@ mod tests {
             BodyProfile {
                 girth,
                 speed: vec![total; n],
+                rays: Vec::new(),
             },
             sin_a,
         )
@@ -1047,7 +1222,7 @@ mod tests {
             let r = c.rect[k];
             for i in 0..=64 {
                 for &a in &[c.cut[k], if k == 0 { 0.0 } else { 1.0 }] {
-                    let p = c.cap_to_atlas(k, i as f32 / 64.0, a);
+                    let p = c.cap_to_atlas(k, i as f32 / 64.0, c.v_at(a));
                     assert!(
                         p[0] - r.u0 >= GHOST - 1e-5
                             && r.u1 - p[0] >= GHOST - 1e-5
@@ -1094,10 +1269,12 @@ mod tests {
         let zero = BodyProfile {
             girth: vec![0.0; 64],
             speed: vec![0.0; 64],
+            rays: Vec::new(),
         };
         let tiny = BodyProfile {
             girth: vec![1.0; 2],
             speed: vec![1.0; 2],
+            rays: Vec::new(),
         };
         for p in [nan, short, zero, tiny] {
             assert_eq!(Layout::for_profile(&p), None, "{p:?}");

@@ -26,99 +26,62 @@ const SEEDS: std::ops::Range<u64> = 0..30;
 const CI_SEEDS: std::ops::Range<u64> = 0..5;
 
 /// Where the band-and-caps layout does not reach [`GOAL`] yet at deformity 0 and 0.5, the figures
-/// it does reach: the worst over [`SEEDS`] (LOD 0 skin, 2026-12-24; median / p90 / density p99 over
-/// median, seed) plus about 0.03. Beefsteak 1.29 (s1) / 1.68 (s7) / 2.13 (with its flatter blossom
-/// end of 13d158a; 1.29 / 1.66 / 2.21 before); misshapen 1.50 (s5) / 2.02 (s7) / 2.35; carrot 1.29
-/// / 1.78 / 2.14 (s25, at 0.5; at 0 1.24 / 1.66 / 1.90); Fuji 1.24 / 1.604 (s4, at 0.5; at 0 1.12 /
-/// 1.35). Every other preset meets the goal on every seed: worst Granny Smith 1.15 / 1.46 / 1.75,
-/// with its growth 1.14 / 1.45 / 1.68, orange 1.19 / 1.50 / 2.35, pear 1.17 / 1.52 / 1.89, banana
-/// 1.21 / 1.52 / 1.74, bell pepper 1.23 / 1.52 / 1.66. Fitted to seeds 0-2 these rows were
-/// beefsteak 1.32 / 1.67, misshapen 1.52 / 2.01, carrot 1.25 / 1.67 and no Fuji row; on seeds 0-29
-/// the misshapen (s7), the carrot (s25) and Fuji (s4) missed them, all at deformity 0.5.
+/// it does reach: the worst over [`SEEDS`] (LOD 0 skin, 2026-12-25; median / p90 / density p99 over
+/// median, seed) plus about 0.03. Beefsteak 1.27 (s7) / 1.67 (s7) / 2.11, at 0.5 (at 0 1.15 /
+/// 1.36); misshapen 1.34 (s25) / 1.82 (s25) / 2.20 at 0.5 (at 0 1.27 / 1.66 / 1.85); carrot 1.29 /
+/// 1.79 / 2.14 (s25, at 0.5; at 0 1.24 / 1.66 / 1.91); Fuji 1.24 / 1.608 (s4, at 0.5; at 0 1.12 /
+/// 1.34). Every other preset meets the goal on every seed: worst Granny Smith 1.16 / 1.46 / 1.76,
+/// with its growth 1.15 / 1.45 / 1.68, orange 1.19 / 1.50 / 2.37, pear 1.17 / 1.52 / 1.85, banana
+/// 1.21 / 1.52 / 1.73, bell pepper 1.20 / 1.51 / 1.65.
 ///
-/// Why, measured on seeds 0-2: the misshapen tomato (median 1.50, p90 1.96 at deformity 0 and the
-/// old 0.5; 1.52 / 2.08 before the sweep's `u` followed arc length around its ribbed sections) is
-/// sheared where its eight ribs run into the flat caps: the rings there are scaled copies of the
-/// ribbed section, so on a rib's flank the meridian (`u` fixed) meets the ring at up to about 40°
-/// off square (38–42 % of each cap's area is above 1.5:1, nearly all of it sheared, not stretched
-/// along an axis). The carrot's tip cap is one sector for a taper whose half-angle grows towards
-/// the point (its p90 1.65; 1.89 before the sector caps). The pear, the apples and the beefsteak
-/// tomato met the goal with the sector caps; the tomatoes' stronger malformations at deformity 0.5
-/// (issue 10: 0.5 read like 0) put lobes of 0.16-0.25 of the radius into the band: worst of seeds
-/// 0-2 at 0.5, beefsteak 1.24 / 1.52 -> 1.26 / 1.63, misshapen 1.52 / 2.08 -> 1.52 / 2.29 (median /
-/// p90, before the arc-length `u`; 1.26 / 1.59 and 1.50 / 2.12 with it); deformity 0 is unchanged.
-/// Making every seed read at 0.5 (issue 10: catface on the lower half, taller and narrower extra
-/// lobes, a larger fused lobe; the banana's tip hooked in its own plane and its curvature at 0.6 of
-/// full by 0.5) moved the worst of seeds 0-2 at 0.5: beefsteak 1.26 / 1.59 -> 1.29 / 1.64,
-/// misshapen 1.50 / 2.12 -> 1.50 / 2.04, banana 1.16 / 1.47 -> 1.26 / 1.58 (seed 0, over-curved and
-/// hooked: sagitta 0.10 -> 0.24 of its chord). With its bends keeping its length along the finger
-/// instead of its chord (anatomy), the banana meets the goal at 0.5 again: worst of seeds 0-2 1.20
-/// / 1.50. Where the misshapen tomato's anisotropy sits (2026-12-24, LOD 0, seeds 0-2, per chart
-/// and fifth of its radius or height; median anisotropy, ring / meridian scale, |shear| = 90° less
-/// the angle between `∂p/∂ρ` and `∂p/∂θ`): at deformity 0 both caps 1.39-1.74 in every fifth but
-/// the root cap's innermost (1.19), their scales within 0.84-1.07 (the cuts and sizing are right)
-/// and their shear 19-25° (45-68 % of each fifth above 1.5:1, most of it sheared over 20°); a 20°
-/// shear alone is 1.44:1. The band is 1.27-1.41 with 7-14° of shear. So the cause is the cap's
-/// polar coordinates, not its size: its rings are the sweep's (scaled copies of the ribbed section)
-/// and its rays the sweep's `u`, which on a rib's flank are not square to each other. A geodesic
-/// polar map (distance from the pole along the surface, rays square to its circles by Gauss's
-/// lemma) would take the shear out; not built. Tried on the exported meshes only (rays kept, `ρ`
-/// the straight distance from the pole, a flat cap's stand-in for the arc length along each ray's
-/// own meridian): the caps' inner four fifths fall from 1.43-1.63 to 1.10-1.27, while the tip cap's
-/// outer fifth, where the chord falls short of the arc, rises 1.39 -> 1.56. The layout would need
-/// `ρ` per ray (a table over `u` and `v`) and its inverse for the ageing grid.
+/// Why (per chart, LOD 0, seeds 0-29): the tomatoes' band (misshapen at 0 1.39 / 1.82 against its
+/// caps' 1.22-1.26 / 1.53-1.63; at 0.5 1.44 / 2.11) is sheared 7-14° where the ribs' flanks cross
+/// its rings, which are the sweep's scaled copies of the ribbed section, square to its `u` rays
+/// only on a rib's crest or in a groove; at 0.5 the malformations' lobes (0.16-0.25 of the radius)
+/// lie in it too. The caps were sheared 19-25° the same way until each ray took its own meridian
+/// arc from the pole as its radius ([`atlas::Caps::ray`], measured on the base skin): misshapen
+/// 1.50 / 2.02 -> 1.34 / 1.82, beefsteak 1.29 / 1.68 -> 1.27 / 1.67, bell pepper 1.23 / 1.52 ->
+/// 1.20 / 1.51 (worst of 0 and 0.5), the others within 0.01. The band's `v` from the rays' arcs
+/// would make its rings wave (the arcs differ by a tenth at the equator, where rings and rays
+/// already meet square): not built. The carrot's tip cap (1.54 / 2.81) is one sector for a taper
+/// whose half-angle grows towards the point: its innermost two fifths' rings are 2.2-2.5x longer
+/// than their meridians (the blunt point wants a wider sector than the cone). Fuji s4 at 0.5: its
+/// deformed skin leaves the base shape the layout is sized on (caps p90 2.07-2.09).
 const KNOWN_GAPS: [(&str, (f64, f64, f64)); 4] = [
     ("fuji", (1.27, 1.64, 3.0)),
-    ("beefsteak_tomato", (1.32, 1.71, 3.0)),
-    ("beefsteak_tomato_misshapen", (1.53, 2.06, 3.0)),
+    ("beefsteak_tomato", (1.30, 1.70, 3.0)),
+    ("beefsteak_tomato_misshapen", (1.37, 1.85, 3.0)),
     ("carrot", (1.32, 1.82, 3.0)),
 ];
 
 /// At deformity 1, what each species reaches: the worst over [`SEEDS`] plus about 0.03 (LOD 0 skin,
-/// 2026-12-24; median / p90 / density, seed): Granny Smith 1.27 (s4) / 1.69 (s25) / 2.12, with its
-/// growth 1.21 / 2.01 (s25) / 2.04, Fuji 1.51 (s4) / 2.39 (s21) / 4.19 (s4), beefsteak 1.37 (s1) /
-/// 1.95 (s7) / 3.11 (s19; 1.37 / 1.93 / 3.13 before 13d158a), misshapen 1.63 / 2.46 (s5) / 2.82,
-/// orange 1.37 (s25) / 1.98 / 3.72 (s18), pear 1.20 / 1.64 (s13) / 2.21, banana 1.26 / 2.00 (s5) /
-/// 1.84, carrot 1.38 (s25) / 2.16 (s28) / 2.73, bell pepper 1.33 / 1.69 (s14) / 2.04; no species
-/// meets [`GOAL`] on all 30 seeds. Where the worst items miss it (per chart, LOD 0): a spawned
-/// branch in its slot, a tube rectangle of one fixed size whatever the branch's length (Fuji s21's
-/// chart 1 2.25 / 3.26, 70 % above 2:1; the growth s25's chart 1 3.98 and chart 2 1.91 / 2.78; the
-/// banana s5's chart 1 2.21 / 3.50), or caps the deformed skin has left (Fuji s4's root cap 1.83 /
-/// 2.51 / 5.31 and tip cap 1.48 / 2.21 / 3.33; orange s18's caps 1.46 / 2.09-2.31 / 4.17-4.41): the
-/// layout is the species', sized on its base shape, so that the ageing grid is one per species.
-/// Fitted to seeds 0-2 (the earlier rows below), 26 of 180 items of seeds 3-8 and more of 9-29
-/// missed them (the review of 2026-12-24).
-///
-/// Measured on seeds 0-2 before (the species that missed the goal there; the others met it: Granny
-/// Smith with its growth 1.19 / 1.53, orange 1.15 / 1.39, pear 1.18 / 1.56, bell pepper 1.24 /
-/// 1.59; the banana met it too, 1.21 / 1.54). The layout is measured on the base shape, and at
-/// deformity 1 the skin leaves it (per triangle, LOD 0, seed 0, the share of each chart above 1.5:1
-/// and which way): Granny Smith's band swells past the girth it was sized for (27 % of the band
-/// stretched around at its old 2.5 mm cell, p90 1.70; 1.60 at 2.8 mm), Fuji's band likewise (18 %)
-/// and its root cap along the meridian (25 %; p90 1.63); the carrot's forks, spawned branches on
-/// tube rectangles with a pole fan at the tip, hold about a quarter of the skin with 30–70 % of
-/// each above 1.5:1, beside its tip cap's one sector (p90 1.95); the tomatoes add to their
-/// deformity-0.5 lobes and shear (beefsteak 1.37 / 2.06, misshapen 1.57 / 2.69; after the
-/// malformations that read on every seed, 1.51 / 2.43 and 1.67 / 2.55); the banana curled by
-/// over-curvature and a hooked tip (seed 0, sagitta 0.39 of its chord, which it kept) 1.56 / 1.94;
-/// keeping its length along the finger instead, 1.26 / 1.55 (seeds 1-2 1.17-1.18 / 1.45-1.50).
-/// Re-measured on main 2026-12-24 (the catface channels, the Fuji re-tune): Granny Smith 1.19 /
-/// 1.60, Fuji 1.20 / 1.68, beefsteak 1.37 / 1.88 (its root cap 1.42 / 1.98 and band 1.41 / 1.94),
-/// misshapen 1.53 / 2.17 (its caps 1.52-1.62 / 2.02-2.25 with the same 19-25° shear as at deformity
-/// 0; the lobe left in its slot, chart 1, 1.98 / 2.69), carrot 1.29 / 1.95 (its forks, charts 1-4,
-/// 1.42-1.76 / 2.75-5.56, and its tip cap 1.59 / 2.26, whose innermost two fifths have rings
-/// 2.2-2.5x longer than their meridians: the blunt point wants a wider sector than the cone).
+/// 2026-12-25; median / p90 / density, seed): Granny Smith 1.27 (s4) / 1.69 (s25) / 2.12, with its
+/// growth 1.21 / 2.00 (s25) / 2.03, Fuji 1.50 (s4) / 2.38 (s21) / 4.14 (s4), beefsteak 1.36 (s7) /
+/// 1.96 (s7) / 3.05 (s19), misshapen 1.54 / 2.46 (s5) / 2.66, orange 1.37 (s25) / 1.99 / 3.71
+/// (s18), pear 1.20 / 1.63 / 2.15, banana 1.26 / 2.01 (s5) / 1.84, carrot 1.38 (s25) / 2.16 (s28)
+/// / 2.73, bell pepper 1.30 / 1.71 (s14) / 2.02; no species meets [`GOAL`] on all 30 seeds. Where
+/// the worst items miss it (per chart, LOD 0, worst of the 30 seeds; median / p90 / density): a
+/// spawned branch in its slot, a tube rectangle of one fixed size whatever the branch's length
+/// (Fuji's chart 1 2.26 / 3.30, s21 70 % above 2:1; the growth's chart 1 3.98 (s25) and chart 2
+/// 1.91 / 4.33; the banana's chart 1 3.09 / 5.50; Granny Smith's 2.31 / 3.74; the carrot's forks,
+/// charts 1-4, 1.82-1.92 / 3.77-5.72; the misshapen tomato's lobe left in its slot 2.05 / 2.69),
+/// or caps and band the deformed skin has left (Fuji s4's root cap 1.82 / 2.57 / 5.29, its tip cap
+/// 1.49 / 2.41 / 3.36; orange's caps 1.53 / 2.14-2.31 / 4.41-4.46; the beefsteak's root cap 1.43 /
+/// 2.19 and band 1.43 / 2.00; the misshapen's band and root cap 1.60 / 2.59-2.61; the carrot's tip
+/// cap 2.03 / 5.97, s14): the layout is the species', sized on its base shape, so that the ageing
+/// grid is one per species. The rays' own arcs in the caps (above) moved these rows by -0.09 (the
+/// misshapen median) to +0.02.
 const KNOWN_GAPS_DEFORMITY_1: [(&str, (f64, f64, f64)); 10] = [
     ("granny_smith", (1.30, 1.72, 3.0)),
-    ("granny_smith_growth", (1.25, 2.04, 3.0)),
-    ("fuji", (1.54, 2.42, 4.22)),
-    ("beefsteak_tomato", (1.41, 1.98, 3.15)),
-    ("beefsteak_tomato_misshapen", (1.67, 2.50, 3.0)),
+    ("granny_smith_growth", (1.25, 2.03, 3.0)),
+    ("fuji", (1.54, 2.42, 4.18)),
+    ("beefsteak_tomato", (1.40, 1.99, 3.09)),
+    ("beefsteak_tomato_misshapen", (1.57, 2.50, 3.0)),
     ("orange", (1.40, 2.02, 3.75)),
-    ("pear", (1.25, 1.67, 3.0)),
-    ("banana", (1.29, 2.03, 3.0)),
+    ("pear", (1.24, 1.66, 3.0)),
+    ("banana", (1.30, 2.04, 3.0)),
     ("carrot", (1.42, 2.20, 3.0)),
-    ("bell_pepper", (1.36, 1.72, 3.0)),
+    ("bell_pepper", (1.34, 1.74, 3.0)),
 ];
 
 #[test]

@@ -456,7 +456,7 @@ impl Grid {
 fn twins(layout: &atlas::Layout, size: u32, chart: &[u8], local: &[[f32; 2]]) -> Vec<u32> {
     let n = chart.len();
     let mut twin = vec![NO_TWIN; n];
-    let Some(caps) = layout.caps else {
+    let Some(caps) = &layout.caps else {
         return twin;
     };
     let ghost = atlas::GHOST / caps.length;
@@ -488,7 +488,7 @@ fn twins(layout: &atlas::Layout, size: u32, chart: &[u8], local: &[[f32; 2]]) ->
             if v <= 0.0 || v >= 1.0 {
                 continue;
             }
-            (texel_at(caps.cap_to_atlas(k, u, a)), CAP_INDEX + k)
+            (texel_at(caps.cap_to_atlas(k, u, v)), CAP_INDEX + k)
         } else {
             let k = usize::from(c) - CAP_INDEX;
             let s = size as usize;

@@ -4,7 +4,8 @@
 //! ([`super::uv`]); next to each pole that rectangle squeezes a whole row of texels into a point
 //! (a "dartboard with a twisted centre"). [`crate::atlas::Layout::for_profile`] lays out a band
 //! and two caps instead (an azimuthal equidistant projection of each end, Snyder, *Map
-//! Projections: A Working Manual*, USGS 1987, §25); this module measures what that layout needs
+//! Projections: A Working Manual*, USGS 1987, §25, whose radius is each ray's own meridian arc
+//! from the pole, so a ribbed end's rings stay square to its rays); this module measures what that layout needs
 //! on the species' base skin ([`measure_profile`]) and moves a skin's body triangles into it
 //! ([`place_body_charts`]):
 //!
@@ -22,7 +23,7 @@
 use glam::{Vec2, Vec3};
 
 use crate::Mesh;
-use crate::atlas::{BodyChart, BodyProfile, Layout};
+use crate::atlas::{BodyChart, BodyProfile, Layout, RAYS};
 
 /// Bins of the sweep's `v` in a measured [`BodyProfile`].
 pub const PROFILE_BINS: usize = 64;
@@ -31,7 +32,13 @@ pub const PROFILE_BINS: usize = 64;
 /// (UVs in the default layout, as the uv stage writes them): per triangle, `∂p/∂u` and `∂p/∂v`
 /// solved from its edges and UV differences, into the bin of its centroid; per bin the medians
 /// weighted by UV area (over `u` at that `v`). Bins no triangle reached, and the two bins at
-/// the poles, take the nearest filled bin's values. `None` when no body triangle has a usable
+/// the poles, take the nearest filled bin's values. Per ray of `u` ([`RAYS`]; ray `j` at
+/// `u = (j + 0.5) / RAYS`), the meridian speed per bin is the chord between the skin's points
+/// at the bin's two `v` edges on that ray (found in the body triangles' UVs), as its ratio to
+/// the mean of those chords over every ray, times the bin's median speed: the per-triangle
+/// derivatives scatter by a tenth from one triangle to the next, the points hardly at all. A
+/// bin whose ends are not both found on every ray (the pole bins, whose ends are the fans'
+/// centres) keeps the median speed on every ray. `None` when no body triangle has a usable
 /// parametrisation.
 pub fn measure_profile(skin: &Mesh) -> Option<BodyProfile> {
     let body = Layout::default().body;
@@ -39,6 +46,8 @@ pub fn measure_profile(skin: &Mesh) -> Option<BodyProfile> {
     // Per bin: (girth, speed, weight) samples, reduced to weighted medians (a pole's fan
     // triangles, squeezed to slivers in UV, give wild derivatives that a mean would keep).
     let mut bins: Vec<Vec<(f32, f32, f64)>> = vec![Vec::new(); n];
+    // The body triangles in local (u, v), bucketed for finding the rays' points.
+    let mut locate = Locate::new(n);
     let skin_end = skin.skin_index_count();
     for t in skin.indices[..skin_end].chunks_exact(3) {
         let uv = [t[0], t[1], t[2]].map(|i| skin.uvs[i as usize]);
@@ -54,6 +63,7 @@ pub fn measure_profile(skin: &Mesh) -> Option<BodyProfile> {
             continue;
         }
         let p = [t[0], t[1], t[2]].map(|i| Vec3::from(skin.positions[i as usize]));
+        locate.insert(l, p);
         let (e1, e2) = (p[1] - p[0], p[2] - p[0]);
         let (d1, d2) = (l[1] - l[0], l[2] - l[0]);
         let det = d1.x * d2.y - d2.x * d1.y;
@@ -101,6 +111,7 @@ pub fn measure_profile(skin: &Mesh) -> Option<BodyProfile> {
     let mut out = BodyProfile {
         girth: vec![0.0; n],
         speed: vec![0.0; n],
+        rays: Vec::with_capacity(RAYS),
     };
     for b in 0..n {
         let src = *filled
@@ -110,7 +121,87 @@ pub fn measure_profile(skin: &Mesh) -> Option<BodyProfile> {
         out.girth[b] = girth[src];
         out.speed[b] = speed[src];
     }
+    // Per ray, its points at the bins' edges; per bin, each ray's chord over their mean.
+    let points: Vec<Vec<Option<Vec3>>> = (0..RAYS)
+        .map(|j| {
+            let u = (j as f32 + 0.5) / RAYS as f32;
+            (0..=n)
+                .map(|i| locate.point(Vec2::new(u, i as f32 / n as f32)))
+                .collect()
+        })
+        .collect();
+    out.rays = vec![out.speed.clone(); RAYS];
+    for b in 0..n {
+        let chords: Option<Vec<f32>> = points
+            .iter()
+            .map(|r| Some((r[b + 1]? - r[b]?).length()))
+            .collect();
+        let Some(chords) = chords else {
+            continue;
+        };
+        let mean = chords.iter().sum::<f32>() / RAYS as f32;
+        if mean.is_nan() || mean <= 0.0 {
+            continue;
+        }
+        for (ray, c) in out.rays.iter_mut().zip(&chords) {
+            ray[b] = out.speed[b] * c / mean;
+        }
+    }
     Some(out)
+}
+
+/// Body triangles in the default layout's local `(u, v)`, bucketed on a square grid for
+/// finding the skin's point at a body point ([`measure_profile`]'s rays).
+struct Locate {
+    /// Buckets per side.
+    n: usize,
+    /// Per bucket, the triangles (indices into `tris`) whose UV box touches it.
+    cells: Vec<Vec<u32>>,
+    /// Local UVs and positions of each triangle.
+    tris: Vec<([Vec2; 3], [Vec3; 3])>,
+}
+
+impl Locate {
+    fn new(n: usize) -> Self {
+        Locate {
+            n,
+            cells: vec![Vec::new(); n * n],
+            tris: Vec::new(),
+        }
+    }
+
+    fn cell(&self, x: f32) -> usize {
+        ((x.clamp(0.0, 1.0) * self.n as f32) as usize).min(self.n - 1)
+    }
+
+    fn insert(&mut self, l: [Vec2; 3], p: [Vec3; 3]) {
+        let id = self.tris.len() as u32;
+        self.tris.push((l, p));
+        let (lo, hi) = (l[0].min(l[1]).min(l[2]), l[0].max(l[1]).max(l[2]));
+        for y in self.cell(lo.y)..=self.cell(hi.y) {
+            for x in self.cell(lo.x)..=self.cell(hi.x) {
+                self.cells[y * self.n + x].push(id);
+            }
+        }
+    }
+
+    /// The skin's point at local body point `at`: barycentric in the first triangle (of
+    /// positive UV area) that holds it; `None` where none does.
+    fn point(&self, at: Vec2) -> Option<Vec3> {
+        let cell = self.cell(at.y) * self.n + self.cell(at.x);
+        self.cells[cell].iter().find_map(|&t| {
+            let (l, p) = &self.tris[t as usize];
+            let det = (l[1] - l[0]).perp_dot(l[2] - l[0]);
+            if det.abs() < 1e-12 {
+                return None;
+            }
+            let b1 = (at - l[0]).perp_dot(l[2] - l[0]) / det;
+            let b2 = (l[1] - l[0]).perp_dot(at - l[0]) / det;
+            let eps = -1e-6;
+            (b1 >= eps && b2 >= eps && b1 + b2 <= 1.0 - eps)
+                .then(|| p[0] + (p[1] - p[0]) * b1 + (p[2] - p[0]) * b2)
+        })
+    }
 }
 
 /// Moves the body triangles of `mesh` (a skin with UVs in the default layout) into `layout`'s
@@ -124,7 +215,7 @@ pub fn place_body_charts(mesh: &mut Mesh, layout: &Layout) {
         mesh.parts.is_empty(),
         "parts are added after the body charts"
     );
-    let Some(caps) = layout.caps else {
+    let Some(caps) = &layout.caps else {
         layout.place_body(&mut mesh.uvs);
         untangle(mesh, layout);
         return;
@@ -495,7 +586,7 @@ fn node_move(layout: &Layout, uvs: &[[f32; 2]]) -> Move {
         [_] => Move::Free,
         [a, b] if seam_pair(layout, *a, *b) => Move::AlongV,
         _ => {
-            let Some(caps) = layout.caps else {
+            let Some(caps) = &layout.caps else {
                 return Move::Held;
             };
             let chart = layout.chart_at(uvs[0]);
