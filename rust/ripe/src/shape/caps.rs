@@ -357,8 +357,15 @@ fn untangle(mesh: &mut Mesh, layout: &Layout) {
     let node_key = |i: u32| keys[i as usize];
     // Nodes: the runs of vertices at one position in one slot or in the body (sorted keys, so
     // nothing hangs on hash order), each movable or held.
-    let mut sorted: Vec<(([u32; 3], u16), u32)> =
-        (0..n as u32).map(|i| (keys[i as usize], i)).collect();
+    // Sorted as one `u128` a key (x, y, z bits then the class, so in the order of the
+    // `([u32; 3], u16)` tuples; the vertex breaks ties as before): the same order, in about
+    // half the instructions of comparing tuples.
+    let packed = |(p, c): ([u32; 3], u16)| {
+        u128::from(p[0]) << 80 | u128::from(p[1]) << 48 | u128::from(p[2]) << 16 | u128::from(c)
+    };
+    let mut sorted: Vec<(u128, u32)> = (0..n as u32)
+        .map(|i| (packed(keys[i as usize]), i))
+        .collect();
     sorted.sort_unstable();
     let order: Vec<u32> = sorted.iter().map(|s| s.1).collect();
     let mut nodes: Vec<(usize, usize, Move)> = Vec::new();
@@ -405,14 +412,16 @@ fn untangle(mesh: &mut Mesh, layout: &Layout) {
     for i in 0..n {
         start[i + 1] += start[i];
     }
-    let mut rows = vec![(0u32, 0u32); start[n]];
+    // Each entry `a << 32 | b`: a row's entries share `a`, so one integer compare orders them
+    // as the `(a, b)` pairs they stand for.
+    let mut rows = vec![0u64; start[n]];
     let mut fill = start.clone();
     for t in &skin {
         for k in 0..3 {
             let (a, b) = (t[k], t[(k + 1) % 3]);
-            rows[fill[a as usize]] = (a, b);
+            rows[fill[a as usize]] = u64::from(a) << 32 | u64::from(b);
             fill[a as usize] += 1;
-            rows[fill[b as usize]] = (b, a);
+            rows[fill[b as usize]] = u64::from(b) << 32 | u64::from(a);
             fill[b as usize] += 1;
         }
     }
@@ -423,7 +432,7 @@ fn untangle(mesh: &mut Mesh, layout: &Layout) {
         start[i] = edges.len();
         for (k, &e) in row.iter().enumerate() {
             if k == 0 || row[k - 1] != e {
-                edges.push(e);
+                edges.push(((e >> 32) as u32, e as u32));
             }
         }
     }

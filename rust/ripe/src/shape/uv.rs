@@ -308,19 +308,23 @@ fn compressed_rows(
     rows: usize,
     pairs: impl Iterator<Item = (usize, u32)> + Clone,
 ) -> (Vec<u32>, Vec<u32>) {
-    let mut start = vec![0u32; rows + 1];
+    // Counted one slot further on, so that after the sums `start[r + 1]` is where row `r`
+    // begins and serves as its fill cursor, ending where row `r + 1` begins: no copy of the
+    // starts (a grid's are about 6 a vertex).
+    let mut start = vec![0u32; rows + 2];
     for (r, _) in pairs.clone() {
-        start[r + 1] += 1;
+        start[r + 2] += 1;
     }
-    for r in 0..rows {
-        start[r + 1] += start[r];
+    for r in 2..rows + 2 {
+        start[r] += start[r - 1];
     }
-    let mut fill = start.clone();
-    let mut values = vec![0u32; start[rows] as usize];
+    let mut values = vec![0u32; start[rows + 1] as usize];
     for (r, v) in pairs {
-        values[fill[r] as usize] = v;
-        fill[r] += 1;
+        let slot = &mut start[r + 1];
+        values[*slot as usize] = v;
+        *slot += 1;
     }
+    start.pop();
     (start, values)
 }
 
