@@ -446,25 +446,35 @@ fn remove_fins(welded: &[u32], indices: &[u32], scratch: &mut DecimateScratch) -
 }
 
 /// The vertices `indices` use, renumbered by first use, as a new mesh.
-fn compact(mesh: &Mesh, indices: &[u32], remap: &mut Vec<u32>) -> Mesh {
+fn compact(mesh: &Mesh, indices: &[u32], remap: &mut Vec<u32>, firsts: &mut Vec<u32>) -> Mesh {
+    // The used vertices in order of first use (`firsts`), then each attribute copied once into
+    // a buffer made with room for the parts the pipeline appends (pushed one by one, they grew
+    // by copies).
     remap.clear();
     remap.resize(mesh.positions.len(), u32::MAX);
-    let mut out = Mesh::default();
+    firsts.clear();
     let mut new_indices = Vec::with_capacity(indices.len());
     for &i in indices {
         let r = &mut remap[i as usize];
         if *r == u32::MAX {
-            *r = out.positions.len() as u32;
-            let i = i as usize;
-            out.positions.push(mesh.positions[i]);
-            out.normals.push(mesh.normals[i]);
-            out.tangents.push(mesh.tangents[i]);
-            out.uvs.push(mesh.uvs[i]);
+            *r = firsts.len() as u32;
+            firsts.push(i);
         }
         new_indices.push(*r);
     }
-    out.indices = new_indices;
-    out
+    fn gather<T: Copy>(values: &[T], at: &[u32]) -> Vec<T> {
+        let mut out = Vec::with_capacity(at.len() + at.len() / 4 + 64);
+        out.extend(at.iter().map(|&i| values[i as usize]));
+        out
+    }
+    Mesh {
+        positions: gather(&mesh.positions, firsts),
+        normals: gather(&mesh.normals, firsts),
+        tangents: gather(&mesh.tangents, firsts),
+        uvs: gather(&mesh.uvs, firsts),
+        indices: new_indices,
+        ..Mesh::default()
+    }
 }
 
 /// Drops unused vertices, orders the triangles for the vertex cache, then the vertices by first
@@ -498,7 +508,7 @@ fn optimise(mesh: &Mesh, indices: &[u32], scratch: &mut DecimateScratch) -> Mesh
     let ordered = meshopt::optimize_vertex_cache_fifo(local, original.len(), VERTEX_CACHE_FIFO);
     in_mesh.clear();
     in_mesh.extend(ordered.iter().map(|&i| original[i as usize]));
-    compact(mesh, in_mesh, remap)
+    compact(mesh, in_mesh, remap, original)
 }
 
 #[cfg(test)]
