@@ -1,47 +1,174 @@
 //! Side outlines of the round species (apples, orange, tomatoes, pepper): no "stacked gourd"
-//! waist. Between its ends the outline of a real apple, orange, tomato or pepper is convex, so
-//! the reach of the mesh in every direction around +Y stays within 0.5 mm of its concave envelope
-//! (`shape::outline`), at deformity 0 (standard produce), over several seeds. (At deformity 0.5
-//! node offsets and per-node wobble may dent an outline by up to about 1.5 mm; that is deformity,
-//! not a profile artefact.) The zones excluded at the ends
-//! are each preset's pole zone (`POLE_ZONE_M`): where the metaball surface closes over a pole.
+//! waist. Between its cavities the outline of a real apple, orange, tomato or pepper is convex,
+//! so the reach of the mesh in every direction around +Y stays within 0.5 mm of its concave
+//! envelope (`shape::outline`). Checked on 30 seeds at deformity 0 (standard produce, the preset
+//! as it is) and at deformity 0.5 and 1 with the preset's malformations taken out: what dents
+//! an outline there is the skeleton itself (its nodes' own offsets, tilts, scales and aspects),
+//! not a malformation, so it must not dent either. The zones excluded at the ends are each end's
+//! pole zone (`POLE_ZONE_M`, where the metaball surface closes over a pole) or, where the end
+//! has a cavity, the heights its rim's crest spans, measured on the mesh ([`cavity_zone`]): the
+//! shoulders rising round a stalk cavity (a pepper's lobed shoulders, an apple's or a tomato's
+//! uneven rim) are higher on one side than the other, and a side view across the low side sees
+//! the far shoulders rise behind it, which is anatomy, not a waist.
 //! The proportions the presets cite are checked too (height over width, where the widest slice
 //! sits).
 
 use ripe::generate;
 use ripe::presets;
 use ripe::stages::shape::outline::outline;
+use ripe::stages::shape::partspec::PartSpec;
+use ripe::{Mesh, Species};
 
 /// Height excluded at each end, in metres: the rounded pole.
 const POLE_ZONE_M: f32 = 3e-3;
 /// Deepest waist allowed, in metres.
 const MAX_WAIST_M: f32 = 5e-4;
 
+/// The preset `id` with its malformations taken out (the skeleton's own variation only).
+fn without_malformations(id: &str) -> Species {
+    let (_, text) = presets::BUILTIN
+        .iter()
+        .find(|(i, _)| *i == id)
+        .expect("built-in preset");
+    let mut doc: serde_json::Value = serde_json::from_str(text).expect("preset is JSON");
+    doc.as_object_mut()
+        .expect("preset is an object")
+        .remove("malformations")
+        .expect("the preset has malformations to take out");
+    Species::from_json(&doc.to_string()).expect("still a valid preset")
+}
+
+/// How far below the top (`top`) or above the bottom of `skin` its cavity's rim crest reaches:
+/// around the end's axis (the vertical line through the mean of the skin's vertices within
+/// `reach` of the end's height, first through the bounds' centre), in 16 sectors of azimuth,
+/// the crest is the sector's highest skin vertex (lowest, at the bottom) within `reach` of the
+/// axis; the figure is the lowest sector's crest, so the heights it spans are those where one
+/// side of the rim stands and the other does not.
+fn cavity_zone(skin: &Mesh, reach: f32, top: bool) -> f32 {
+    let b = skin.bounds();
+    let end_y = if top { b.max[1] } else { b.min[1] };
+    let depth = |p: [f32; 3]| if top { end_y - p[1] } else { p[1] - end_y };
+    let mut axis = [0.5 * (b.min[0] + b.max[0]), 0.5 * (b.min[2] + b.max[2])];
+    let near = |p: [f32; 3], axis: [f32; 2]| {
+        let (dx, dz) = (p[0] - axis[0], p[2] - axis[1]);
+        (dx, dz, (dx * dx + dz * dz).sqrt())
+    };
+    let (mut sx, mut sz, mut n) = (0.0f64, 0.0f64, 0u32);
+    for &p in &skin.positions {
+        if depth(p) < reach && near(p, axis).2 < reach {
+            sx += f64::from(p[0]);
+            sz += f64::from(p[2]);
+            n += 1;
+        }
+    }
+    if n > 0 {
+        axis = [(sx / f64::from(n)) as f32, (sz / f64::from(n)) as f32];
+    }
+    const SECTORS: usize = 16;
+    let mut crest = [f32::INFINITY; SECTORS];
+    for &p in &skin.positions {
+        let (dx, dz, r) = near(p, axis);
+        if r >= reach {
+            continue;
+        }
+        let a = libm::atan2f(dz, dx).rem_euclid(std::f32::consts::TAU);
+        let k = ((a / std::f32::consts::TAU * SECTORS as f32) as usize).min(SECTORS - 1);
+        crest[k] = crest[k].min(depth(p));
+    }
+    crest
+        .iter()
+        .copied()
+        .filter(|c| c.is_finite())
+        .fold(0.0, f32::max)
+}
+
+/// The heights excluded at the bottom and the top of an item of `species`: each end's cavity
+/// zone ([`cavity_zone`], within 1.5 times the preset's largest rim radius of the axis, as
+/// `shape_parts` finds the rim) where the end has a cavity, at least [`POLE_ZONE_M`].
+fn end_zones(species: &Species, skin: &Mesh) -> [f32; 2] {
+    let last = species.shape.nodes.len() - 1;
+    let mut zones = [POLE_ZONE_M; 2];
+    for p in &species.shape.parts {
+        if let PartSpec::Cavity(c) = p {
+            let top = c.node == last;
+            let reach = 1.5 * c.radius_mm.max * 1e-3;
+            let z = &mut zones[usize::from(top)];
+            *z = z.max(cavity_zone(skin, reach, top));
+        }
+    }
+    zones
+}
+
+/// The round species, with the deepest waist each meets (in metres) at deformity 0 and, without
+/// its malformations, at deformity 0.5 and 1 (seeds 0-29; the deepest waists measured, at
+/// deformity 0 / 0.5 / 1, in brackets; "before" figures are main at d249498):
+/// * the apples, the beefsteak and the pepper meet [`MAX_WAIST_M`] throughout (Granny Smith
+///   0.18 / 0.25 / 0.35 mm, with its growth 0.15 / 0.20 / 0.35, beefsteak 0.27 / 0.33 / 0.47,
+///   pepper 0.20 / 0.27 / 0.47 once their nodes' sideways offsets and tilts were narrowed: at
+///   ±1.5 mm and ±4-5° four nodes 15-20 mm apart zig-zagged the centre line and the outline
+///   dented 0.65-1.25 mm at 0.15-0.3 of the height, on 11 of 30 Granny Smiths at deformity 1);
+///   the pepper's shoulders round its stalk cavity dip 0.9-2.7 mm at 3.3-3.8 mm below its top
+///   on 7 of 30 seeds at deformity 1, inside its measured cavity zone (3.2-4.4 mm there);
+/// * Fuji and the orange, 0.7 mm when deformed (Fuji 0.36 / 0.39 / 0.67, orange 0.50 / 0.57 /
+///   0.44): their nine nodes, 5-10 mm apart, each draw their ±1.5 % scale and aspect, ±0.6 mm
+///   offset and ±2° tilt independently, and one seed in 30 puts neighbours far enough apart for
+///   a shallow crease (Fuji seed 16 at mid-height); halving the tilts or the scales left
+///   0.65-0.8 mm there, so that is the nine-node body's floor, not one variation's artefact;
+/// * the misshapen tomato, 1 mm (0.83 / 0.74 / 0.86): its sixteen irregular ribs (0.75-1.1 of
+///   the radius) rise round the stem end as lobes of their own heights, beyond the cavity's
+///   rim, and its middle node's ±10 % scale is the variety's irregularity. Its top node had
+///   regular ribs under the body's irregular ones, and each rib's own taper dented the outline
+///   between them: 0.53-1.09 mm at 0.6-0.78 of the height on 26 of 30 standard items; its ribs
+///   now run to the stem end.
+const ROUND: [(&str, f32, f32); 7] = [
+    ("granny_smith", MAX_WAIST_M, MAX_WAIST_M),
+    ("granny_smith_growth", MAX_WAIST_M, MAX_WAIST_M),
+    ("fuji", MAX_WAIST_M, 7e-4),
+    ("orange", MAX_WAIST_M, 7e-4),
+    ("beefsteak_tomato", MAX_WAIST_M, MAX_WAIST_M),
+    ("bell_pepper", MAX_WAIST_M, MAX_WAIST_M),
+    ("beefsteak_tomato_misshapen", 1e-3, 1e-3),
+];
+
 #[test]
 fn round_species_have_no_waist() {
     let mut failures = Vec::new();
-    for id in [
-        "granny_smith",
-        "fuji",
-        "orange",
-        "beefsteak_tomato",
-        "bell_pepper",
-    ] {
-        let species = presets::builtin(id).expect("built-in preset");
-        for deformity in [0.0] {
-            for seed in 0..8 {
-                let v = generate(&species, seed, deformity).expect("generates");
+    for (id, standard_bound, deformed_bound) in ROUND {
+        let standard = presets::builtin(id).expect("built-in preset");
+        let bare = without_malformations(id);
+        for (deformity, species, bound) in [
+            (0.0, &standard, standard_bound),
+            (0.5, &bare, deformed_bound),
+            (1.0, &bare, deformed_bound),
+        ] {
+            let mut worst = (0.0f32, 0u64, 0.0f32, [0.0f32; 2]);
+            for seed in 0..30 {
+                let v = generate(species, seed, deformity).expect("generates");
                 let lod = &v.lods[0];
                 let skin = lod.sub_mesh(0, lod.skin_index_count());
-                let o = outline(&skin, [POLE_ZONE_M; 2]);
-                if o.waist_m > MAX_WAIST_M {
+                let zones = end_zones(species, &skin);
+                let o = outline(&skin, zones);
+                if o.waist_m > worst.0 {
+                    worst = (o.waist_m, seed, o.waist_at, zones);
+                }
+                if o.waist_m > bound {
                     failures.push(format!(
-                        "{id} seed {seed} deformity {deformity}: waist {:.2} mm at {:.2} of the height",
+                        "{id} seed {seed} deformity {deformity}: waist {:.2} mm at {:.2} of the height (ends {:.1} and {:.1} mm excluded)",
                         o.waist_m * 1e3,
-                        o.waist_at
+                        o.waist_at,
+                        zones[0] * 1e3,
+                        zones[1] * 1e3
                     ));
                 }
             }
+            eprintln!(
+                "{id} deformity {deformity}: deepest waist {:.2} mm (seed {}, at {:.2}; ends {:.1} and {:.1} mm excluded)",
+                worst.0 * 1e3,
+                worst.1,
+                worst.2,
+                worst.3[0] * 1e3,
+                worst.3[1] * 1e3
+            );
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
@@ -236,16 +363,7 @@ fn an_orange_at_full_deformity_has_no_crease() {
 fn many_node_bodies_get_no_crease_from_their_nodes() {
     let mut failures = Vec::new();
     for id in ["fuji", "orange"] {
-        let (_, text) = presets::BUILTIN
-            .iter()
-            .find(|(i, _)| *i == id)
-            .expect("built-in preset");
-        let mut doc: serde_json::Value = serde_json::from_str(text).expect("preset is JSON");
-        doc.as_object_mut()
-            .expect("preset is an object")
-            .remove("malformations")
-            .expect("the preset has malformations to take out");
-        let species = ripe::Species::from_json(&doc.to_string()).expect("still a valid preset");
+        let species = without_malformations(id);
         assert!(
             species.shape.nodes.len() >= 9,
             "{id} has its many-node body"
