@@ -581,11 +581,19 @@ fn tube_mesh(rings: &[Ring], m: usize, kind: PartKind) -> Result<PartMesh> {
         ));
     }
     let rect: ChartRect = part_rect(kind);
+    let last = rings.len() - 1;
+    // Sized exactly: two fan centres and `m + 1` vertices a ring (the seam twice); `m` fan
+    // triangles at each end and two a quad between rings (pushed one by one, the buffers grew
+    // by copies).
+    let vertices = 2 + rings.len() * (m + 1);
     let mut out = PartMesh {
         kind: Some(kind),
-        ..PartMesh::default()
+        positions: Vec::with_capacity(vertices),
+        normals: Vec::with_capacity(vertices),
+        tangents: Vec::with_capacity(vertices),
+        uvs: Vec::with_capacity(vertices),
+        indices: Vec::with_capacity(6 * m * (last + 1)),
     };
-    let last = rings.len() - 1;
     let v_of = |i: usize| 0.05 + 0.9 * i as f32 / last as f32;
     let first = rings[0];
     let tip = rings[last];
