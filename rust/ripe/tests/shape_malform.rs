@@ -138,9 +138,11 @@ fn bad_sections_are_refused_by_path() {
 
 /// `flattened` squashes each node's offset jitter with its offset: the range of every axis of
 /// `variation.offset` is `1 − a` times the preset's on the nodes its `at` range selects (their
-/// offsets `1 − a` times closer, their radii `1 + a/2` times wider), and the nodes outside it
-/// (fuji's ends: the calyx node and the shoulders under the stalk) keep all three. (Kept whole, the jitter bent the squat apple's centre curve tighter than its tube's
-/// radius.)
+/// offsets `1 − a` times closer), and the nodes outside it (fuji's ends: the calyx node and the
+/// shoulders under the stalk) keep both; every body node's radius is `1 + a/2` times wider, in
+/// the range or not (widened only in it, the ends stepped in and creased the shoulders:
+/// `shape_outline`'s `a_flattened_fuji_has_no_rim_crease`). (Kept whole, the jitter bent the
+/// squat apple's centre curve tighter than its tube's radius.)
 #[test]
 fn flattening_squashes_the_offset_jitter_too() {
     let fuji = presets::builtin("fuji").expect("fuji");
@@ -178,7 +180,11 @@ fn flattening_squashes_the_offset_jitter_too() {
     for (i, (before, after)) in fuji.shape.nodes.iter().zip(&out.nodes).enumerate() {
         let squashed = squashed_nodes.contains(&i);
         let factor = if squashed { 1.0 - a } else { 1.0 };
-        let widen = if squashed { 1.0 + 0.5 * a } else { 1.0 };
+        let widen = if chain.contains(&i) {
+            1.0 + 0.5 * a
+        } else {
+            1.0
+        };
         let (r0, r1) = (before.cross_section.radius, after.cross_section.radius);
         assert!(
             (r1 - r0 * widen).abs() < 1e-6 * r0.max(1.0),

@@ -385,3 +385,61 @@ fn many_node_bodies_get_no_crease_from_their_nodes() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// A flattened Fuji is oblate, not a cushion with creased shoulders: with its flattened
+/// malformation alone (count 1, from deformity 0) at deformity 1, its side outline stays within
+/// 0.6 mm of convex outside its cavity zones ([`end_zones`]), seeds 0-15. The malformation
+/// squashes the nodes in its `at` range (0.2-0.8 of the body for Fuji) and widened only those,
+/// so the unwidened nodes beyond stepped in from their widened neighbours and the skin creased
+/// round both shoulders: waists of 0.80-2.23 mm near 0.1 and 0.8 of the height on 15 of 16 seeds
+/// (seen as a rim crease round the top of seed 11 at deformity 1). Every body node widens now:
+/// 0.54 mm at most (3 mm pole zones; one seed over 0.5).
+#[test]
+fn a_flattened_fuji_has_no_rim_crease() {
+    let (_, text) = presets::BUILTIN
+        .iter()
+        .find(|(i, _)| *i == "fuji")
+        .expect("built-in preset");
+    let mut doc: serde_json::Value = serde_json::from_str(text).expect("preset is JSON");
+    let m = &mut doc["malformations"];
+    let kinds: Vec<serde_json::Value> = m["kinds"]
+        .as_array()
+        .expect("kinds")
+        .iter()
+        .filter(|k| k["kind"] == "flattened")
+        .cloned()
+        .collect();
+    assert_eq!(kinds.len(), 1, "fuji has one flattened kind");
+    m["kinds"] = serde_json::Value::Array(kinds);
+    m["count"] = serde_json::json!({"min": 1, "max": 1});
+    m["onset"] = serde_json::json!({"min": 0, "max": 0});
+    let species = Species::from_json(&doc.to_string()).expect("still a valid preset");
+    let flat = presets::builtin("fuji").expect("built-in preset");
+    let mut failures = Vec::new();
+    for seed in 0..16 {
+        let v = generate(&species, seed, 1.0).expect("generates");
+        let lod = &v.lods[0];
+        let skin = lod.sub_mesh(0, lod.skin_index_count());
+        let o = outline(&skin, end_zones(&species, &skin));
+        // It is flattened: lower than the standard item of that seed.
+        let s = generate(&flat, seed, 0.0).expect("generates");
+        let standard = outline(
+            &s.lods[0].sub_mesh(0, s.lods[0].skin_index_count()),
+            [0.0; 2],
+        );
+        assert!(
+            o.height_m / o.width_m < 0.95 * standard.height_m / standard.width_m,
+            "seed {seed}: H/W {:.3} against {:.3} standard",
+            o.height_m / o.width_m,
+            standard.height_m / standard.width_m
+        );
+        if o.waist_m > 6e-4 {
+            failures.push(format!(
+                "seed {seed}: crease {:.2} mm at {:.2} of the height",
+                o.waist_m * 1e3,
+                o.waist_at
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}

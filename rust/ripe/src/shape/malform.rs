@@ -58,7 +58,8 @@ pub enum MalformationKind {
     /// pepper at deformity 0.5 looked like the standard one.)
     Lopsided,
     /// Squashed along the body: the `at` nodes' offsets and the ranges of their offset
-    /// variation times `1 − a`, their radii times `1 + a / 2` (a negative strength elongates).
+    /// variation times `1 − a`, every body node's radius times `1 + a / 2` (a negative strength
+    /// elongates).
     Flattened,
     /// Tapers: radii times `1 + a (2t − 1)` across the `at` range (narrow at its start, wide at
     /// its end; a negative strength reverses), then scaled so that the body's widest radius
@@ -677,7 +678,14 @@ fn edit(shape: &mut ShapeSpec, ks: &KindSpec, a: f32, d: &[f32; 8]) {
                         max: i.max * squash,
                     };
                 }
-                n.cross_section.radius *= (1.0 + 0.5 * a).max(0.1);
+            }
+            // Every body node widens, not only the squashed ones: a fruit flattened in its
+            // middle is wider all round. Widened only in the `at` range, the unwidened nodes
+            // beyond it stepped in from their widened neighbours and creased the skin round
+            // both shoulders (Fuji with `at` 0.2-0.8, flattened alone at deformity 1: waists of
+            // 0.6-2.2 mm, seeds 0-15, near 0.1 and 0.8 of the height).
+            for &i in &chain {
+                shape.nodes[i].cross_section.radius *= (1.0 + 0.5 * a).max(0.1);
             }
         }
         MalformationKind::Conical => {
