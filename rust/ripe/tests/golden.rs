@@ -9,8 +9,8 @@
 //! normals, tangents, UVs and indices (little-endian bytes, as in the glTF buffers); then, for
 //! each seed, the live ageing manager's albedo (RGBA8) and height (u16) at [`SIZE`]² texels on
 //! the middle day of the preset's ageing, and the bake's composite of the same day; and each
-//! variant's grade that day under its species' standard (size in mm, size, shape, skin and
-//! overall class, as values), so that a change to grading (such as `grading::centre_line_mm`)
+//! variant's grade under its species' standard on the ageing's first day and on that middle day
+//! (size in mm, size, shape, skin and overall class, as values), so that a change to grading (such as `grading::centre_line_mm`)
 //! changes the table, and with it `ripe::output_version()`, as a study's records would.
 //!
 //! A change that alters output bytes on purpose regenerates the table, in its own commit that
@@ -119,24 +119,33 @@ fn rows(id: &str, species: &Species, out: &mut BTreeMap<String, String>) {
             sha(height.iter().flat_map(|h| h.to_le_bytes())),
         );
         // What a study records of each variant of this seed: its grade under the species'
-        // standard on that day, the size (`grading::size_mm`: a long species' centre line) and
-        // every class, so that a change to grading fails here even when no buffer changes.
+        // standard on the first day of its ageing (fresh: the classes tell the deformities
+        // apart) and on the middle day (most skins out of grade by then), the size
+        // (`grading::size_mm`: a long species' centre line) and every class, so that a change to
+        // grading fails here even when no buffer changes.
         let Some(standard) = &standard else { continue };
+        let days = [m.start_time(), day];
         for (_, deformity, v) in variants.iter().filter(|c| c.0 == seed) {
-            let g = ripe::grading::grade(species, v, &bake, standard, &[day])
-                .unwrap_or_else(|e| panic!("{id} seed {seed} deformity {deformity} grade: {e}"))
-                .remove(0);
-            let key = |item: &str| {
-                format!(
-                    "{id} {seed} {deformity:.2} {day:.2} grade.{}.{item}",
-                    standard.id
-                )
-            };
-            out.insert(key("size_mm"), value(g.size_mm));
-            out.insert(key("size_class"), value(g.size_class.name()));
-            out.insert(key("shape_class"), value(g.shape_class.name()));
-            out.insert(key("skin_class"), value(g.skin_class.name()));
-            out.insert(key("class"), value(g.class.name()));
+            let grades = ripe::grading::grade(species, v, &bake, standard, &days)
+                .unwrap_or_else(|e| panic!("{id} seed {seed} deformity {deformity} grade: {e}"));
+            assert_eq!(
+                grades.len(),
+                days.len(),
+                "{id} seed {seed}: one grade a day"
+            );
+            for (g, when) in grades.iter().zip(days) {
+                let key = |item: &str| {
+                    format!(
+                        "{id} {seed} {deformity:.2} {when:.2} grade.{}.{item}",
+                        standard.id
+                    )
+                };
+                out.insert(key("size_mm"), value(g.size_mm));
+                out.insert(key("size_class"), value(g.size_class.name()));
+                out.insert(key("shape_class"), value(g.shape_class.name()));
+                out.insert(key("skin_class"), value(g.skin_class.name()));
+                out.insert(key("class"), value(g.class.name()));
+            }
         }
     }
 }
