@@ -82,21 +82,48 @@ fn cavity_zone(skin: &Mesh, reach: f32, top: bool) -> f32 {
         .fold(0.0, f32::max)
 }
 
+/// The largest cavity zone allowed, as a share of the cavity's deepest preset depth: a rim
+/// whose crest sits lower than this below the end is not an uneven rim but a sunken or collapsed
+/// one, which the zone must not hide. The zones measured (seeds 0-29, deformity 0 / 0.5 / 1
+/// without malformations, 2026-12-25) reach 0.55 of the depth at most: the misshapen tomato's
+/// stem end at deformity 1, seed 3 (3.3 of its 6 mm); the beefsteak's 0.52 (3.1 mm), Fuji's stem
+/// end 0.53 (seed 8, 5.3 of 10 mm), the orange's navel end 0.50 (2.0 of 4 mm), the pepper's
+/// 0.44 (4.4 of 10 mm), the apples' calyx ends and Granny Smith's stem end 0.28-0.34.
+const MAX_ZONE_OF_DEPTH: f32 = 0.6;
+
 /// The heights excluded at the bottom and the top of an item of `species`: each end's cavity
 /// zone ([`cavity_zone`], within 1.5 times the preset's largest rim radius of the axis, as
-/// `shape_parts` finds the rim) where the end has a cavity, at least [`POLE_ZONE_M`].
-fn end_zones(species: &Species, skin: &Mesh) -> [f32; 2] {
+/// `shape_parts` finds the rim) where the end has a cavity, at least [`POLE_ZONE_M`]. Err names
+/// the end whose zone passes [`MAX_ZONE_OF_DEPTH`] of its cavity's deepest depth.
+fn end_zones(species: &Species, skin: &Mesh) -> Result<[f32; 2], String> {
     let last = species.shape.nodes.len() - 1;
     let mut zones = [POLE_ZONE_M; 2];
+    let mut sunken = Vec::new();
     for p in &species.shape.parts {
         if let PartSpec::Cavity(c) = p {
             let top = c.node == last;
             let reach = 1.5 * c.radius_mm.max * 1e-3;
+            let zone = cavity_zone(skin, reach, top);
+            let cap = MAX_ZONE_OF_DEPTH * c.depth_mm.max * 1e-3;
+            if zone > cap {
+                sunken.push(format!(
+                    "the {} cavity's rim crest sits {:.1} mm from the end, past {:.1} mm \
+                     ({MAX_ZONE_OF_DEPTH} of its {} mm deepest depth): a sunken rim",
+                    if top { "top" } else { "bottom" },
+                    zone * 1e3,
+                    cap * 1e3,
+                    c.depth_mm.max
+                ));
+            }
             let z = &mut zones[usize::from(top)];
-            *z = z.max(cavity_zone(skin, reach, top));
+            *z = z.max(zone);
         }
     }
-    zones
+    if sunken.is_empty() {
+        Ok(zones)
+    } else {
+        Err(sunken.join("; "))
+    }
 }
 
 /// The round species, with the deepest waist each meets (in metres) at deformity 0 and, without
@@ -107,13 +134,18 @@ fn end_zones(species: &Species, skin: &Mesh) -> [f32; 2] {
 ///   pepper 0.20 / 0.27 / 0.47 once their nodes' sideways offsets and tilts were narrowed: at
 ///   ±1.5 mm and ±4-5° four nodes 15-20 mm apart zig-zagged the centre line and the outline
 ///   dented 0.65-1.25 mm at 0.15-0.3 of the height, on 11 of 30 Granny Smiths at deformity 1);
-///   the pepper's shoulders round its stalk cavity dip 0.9-2.7 mm at 3.3-3.8 mm below its top
-///   on 7 of 30 seeds at deformity 1, inside its measured cavity zone (3.2-4.4 mm there);
+///   the pepper's shoulders round its stalk cavity dip 0.89-2.70 mm just below its top on 5 of
+///   30 seeds at deformity 1 (0, 8, 12, 22, 29), inside its measured cavity zone (3.5-4.4 mm
+///   there; with plain 3 mm pole zones they would fail): its lobed shoulders, seen as such in
+///   top views;
 /// * Fuji and the orange, 0.7 mm when deformed (Fuji 0.36 / 0.39 / 0.67, orange 0.50 / 0.57 /
 ///   0.44): their nine nodes, 5-10 mm apart, each draw their ±1.5 % scale and aspect, ±0.6 mm
 ///   offset and ±2° tilt independently, and one seed in 30 puts neighbours far enough apart for
 ///   a shallow crease (Fuji seed 16 at mid-height); halving the tilts or the scales left
-///   0.65-0.8 mm there, so that is the nine-node body's floor, not one variation's artefact;
+///   0.65-0.8 mm there, so that is the nine-node body's floor, not one variation's artefact.
+///   Fuji's stem-end cavity zone hides 0.70-0.88 mm dips beside its rim (seed 8 at 0.5, zone
+///   4.0 mm; seeds 8 and 10 at 1, zones 5.3 and 4.2 mm): the uneven shoulders round an apple's
+///   stem cavity, which a 3 mm pole zone would count as waists past 0.7 mm;
 /// * the misshapen tomato, 1 mm (0.83 / 0.74 / 0.86): its sixteen irregular ribs (0.75-1.1 of
 ///   the radius) rise round the stem end as lobes of their own heights, beyond the cavity's
 ///   rim, and its middle node's ±10 % scale is the variety's irregularity. Its top node had
@@ -130,8 +162,28 @@ const ROUND: [(&str, f32, f32); 7] = [
     ("beefsteak_tomato_misshapen", 1e-3, 1e-3),
 ];
 
+/// The seeds [`ROUND`]'s bounds were measured on; `cargo test --release -p ripe --test
+/// shape_outline -- --ignored` checks them all (630 items, about 25 s on one core).
+const SEEDS: std::ops::Range<u64> = 0..30;
+
+/// The seeds the CI checks, a part of [`SEEDS`] (168 items, about 7 s).
+const CI_SEEDS: std::ops::Range<u64> = 0..8;
+
 #[test]
 fn round_species_have_no_waist() {
+    check_waists(CI_SEEDS);
+}
+
+/// The test above on every seed of [`SEEDS`] (run with `--ignored`).
+#[test]
+#[ignore = "sweep over 30 seeds: run with --ignored"]
+fn round_species_have_no_waist_over_30_seeds() {
+    check_waists(SEEDS);
+}
+
+/// Every [`ROUND`] species on `seeds` within its bounds, its cavity zones within
+/// [`MAX_ZONE_OF_DEPTH`].
+fn check_waists(seeds: std::ops::Range<u64>) {
     let mut failures = Vec::new();
     for (id, standard_bound, deformed_bound) in ROUND {
         let standard = presets::builtin(id).expect("built-in preset");
@@ -142,11 +194,17 @@ fn round_species_have_no_waist() {
             (1.0, &bare, deformed_bound),
         ] {
             let mut worst = (0.0f32, 0u64, 0.0f32, [0.0f32; 2]);
-            for seed in 0..30 {
+            for seed in seeds.clone() {
                 let v = generate(species, seed, deformity).expect("generates");
                 let lod = &v.lods[0];
                 let skin = lod.sub_mesh(0, lod.skin_index_count());
-                let zones = end_zones(species, &skin);
+                let zones = match end_zones(species, &skin) {
+                    Ok(z) => z,
+                    Err(e) => {
+                        failures.push(format!("{id} seed {seed} deformity {deformity}: {e}"));
+                        continue;
+                    }
+                };
                 let o = outline(&skin, zones);
                 if o.waist_m > worst.0 {
                     worst = (o.waist_m, seed, o.waist_at, zones);
@@ -393,7 +451,9 @@ fn many_node_bodies_get_no_crease_from_their_nodes() {
 /// so the unwidened nodes beyond stepped in from their widened neighbours and the skin creased
 /// round both shoulders: waists of 0.80-2.23 mm near 0.1 and 0.8 of the height on 15 of 16 seeds
 /// (seen as a rim crease round the top of seed 11 at deformity 1). Every body node widens now:
-/// 0.54 mm at most (3 mm pole zones; one seed over 0.5).
+/// 0.54 mm at most (3 mm pole zones; one seed over 0.5). The bound is above the issue's 0.5 mm
+/// on purpose: this is a full-deformity malformation, and deformed Fuji is held to 0.7 mm in
+/// [`ROUND`] for its nine nodes' own variation.
 #[test]
 fn a_flattened_fuji_has_no_rim_crease() {
     let (_, text) = presets::BUILTIN
@@ -414,15 +474,15 @@ fn a_flattened_fuji_has_no_rim_crease() {
     m["count"] = serde_json::json!({"min": 1, "max": 1});
     m["onset"] = serde_json::json!({"min": 0, "max": 0});
     let species = Species::from_json(&doc.to_string()).expect("still a valid preset");
-    let flat = presets::builtin("fuji").expect("built-in preset");
+    let standard_fuji = presets::builtin("fuji").expect("built-in preset");
     let mut failures = Vec::new();
     for seed in 0..16 {
         let v = generate(&species, seed, 1.0).expect("generates");
         let lod = &v.lods[0];
         let skin = lod.sub_mesh(0, lod.skin_index_count());
-        let o = outline(&skin, end_zones(&species, &skin));
+        let o = outline(&skin, end_zones(&species, &skin).expect("an even rim"));
         // It is flattened: lower than the standard item of that seed.
-        let s = generate(&flat, seed, 0.0).expect("generates");
+        let s = generate(&standard_fuji, seed, 0.0).expect("generates");
         let standard = outline(
             &s.lods[0].sub_mesh(0, s.lods[0].skin_index_count()),
             [0.0; 2],
