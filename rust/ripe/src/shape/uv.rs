@@ -58,7 +58,9 @@ fn unwrap(u: f32, reference: f32) -> f32 {
 /// call x86-64's baseline makes of it (about 0.7 M instructions an item in the UV transfer):
 /// truncated after adding the largest float below ½ with x's sign (½ itself would carry
 /// 0.49999997 up to 1). Checked against `f32::round` on every one of the 2^32 floats once
-/// (2026-12-25); [`tests::round_matches_std`] keeps a sample.
+/// (2026-12-25): the same bits on every float but the signalling NaNs, which this returns as
+/// they are where `f32::round` quiets them (no UV is NaN); [`tests::round_matches_std`] keeps a
+/// sample.
 #[inline]
 fn round(x: f32) -> f32 {
     if x.is_nan() || x.abs() >= 8_388_608.0 {
