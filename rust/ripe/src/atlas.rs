@@ -137,6 +137,13 @@ pub const MIN_SECTOR: f32 = 0.05;
 /// A cap whose best sector is wider than this stays a whole disc (a sphere's best is about
 /// 0.95: a wedge of ghosts would buy it little and add one more seam inside the cap).
 pub const DISC_SECTOR: f32 = 0.9;
+/// How far a cap's radius goes from the arc length towards the conformal map where its rings
+/// would be longer than their meridians ([`Caps::warp`]): the ring-over-meridian stretch `x` of
+/// the equidistant cap becomes `x^(1 - CAP_CONFORMAL)`.
+pub const CAP_CONFORMAL: f64 = 0.75;
+/// The largest ring-over-meridian stretch [`Caps::warp`] answers for (a pole bin's girth, taken
+/// from its neighbour, can claim any).
+pub const CAP_STRETCH_MAX: f64 = 4.0;
 /// Chart ids of the root cap (sweep `v = 0`) and the tip cap (`v = 1`).
 pub const CAP_CHARTS: [u16; 2] = [0xFFE0, 0xFFE1];
 
@@ -184,6 +191,15 @@ pub struct Caps {
     /// circles round the axis (a ribbed tomato's scaled ribbed sections) its rings in the atlas
     /// bend with them and stay square to its rays, instead of shearing across a rib's flank.
     pub ray: [[f32; ARC_SAMPLES + 1]; RAYS],
+    /// Per cap, its radius (in [`Caps::arc`]'s unit) at the median meridian's arc distance
+    /// from its pole at sample `i` (cap 0: `arc[i]`; cap 1: `1 - arc[ARC_SAMPLES - i]`);
+    /// linear between, the distance itself past the last. The arc distance `r` is the radius
+    /// wherever the equidistant cap's rings are no longer than their meridians; where they are
+    /// longer by `x` (a blunt point in a sector cut for the cone behind it: `girth / 2πσr`),
+    /// `d ln ρ / d ln r` is `x^-CAP_CONFORMAL` instead of 1 ([`CAP_CONFORMAL`]), integrated in from
+    /// the cut, so the stretch falls to `x^(1 - CAP_CONFORMAL)` and the inner rings open out
+    /// (denser texels there: the conformal map's price, paid in part).
+    pub warp: [[f32; ARC_SAMPLES + 1]; 2],
 }
 
 impl Caps {
@@ -238,7 +254,56 @@ impl Caps {
     /// the arc along ray `u` from that pole ([`Caps::ray_arc`]) at the layout's scale.
     pub fn cap_radius(&self, k: usize, u: f32, v: f32) -> f32 {
         let a = self.ray_arc(u, v);
-        self.length * if k == 0 { a } else { self.ray_arc(u, 1.0) - a }
+        let r = if k == 0 { a } else { self.ray_arc(u, 1.0) - a };
+        self.length * self.warp_of(k, r)
+    }
+
+    /// The median meridian's arc distance from cap `k`'s pole at sample `i` (increasing in `i`).
+    fn pole_distance(&self, k: usize, i: usize) -> f32 {
+        if k == 0 {
+            self.arc[i]
+        } else {
+            1.0 - self.arc[ARC_SAMPLES - i]
+        }
+    }
+
+    /// Cap `k`'s radius at arc distance `r` from its pole ([`Caps::warp`]), both in
+    /// [`Caps::arc`]'s unit.
+    pub fn warp_of(&self, k: usize, r: f32) -> f32 {
+        if r.is_nan() || r <= 0.0 {
+            return 0.0;
+        }
+        if r >= self.pole_distance(k, ARC_SAMPLES) {
+            return r - self.pole_distance(k, ARC_SAMPLES) + self.warp[k][ARC_SAMPLES];
+        }
+        let (mut lo, mut hi) = (0usize, ARC_SAMPLES);
+        while hi - lo > 1 {
+            let mid = (lo + hi) / 2;
+            if self.pole_distance(k, mid) <= r {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let (d0, d1) = (self.pole_distance(k, lo), self.pole_distance(k, hi));
+        let f = if d1 > d0 { (r - d0) / (d1 - d0) } else { 0.0 };
+        self.warp[k][lo] + (self.warp[k][hi] - self.warp[k][lo]) * f
+    }
+
+    /// The arc distance from cap `k`'s pole at radius `w` (the inverse of [`Caps::warp_of`]).
+    pub fn unwarp(&self, k: usize, w: f32) -> f32 {
+        let table = &self.warp[k];
+        if w.is_nan() || w <= 0.0 {
+            return 0.0;
+        }
+        if w >= table[ARC_SAMPLES] {
+            return w - table[ARC_SAMPLES] + self.pole_distance(k, ARC_SAMPLES);
+        }
+        let hi = table.partition_point(|&x| x <= w).clamp(1, ARC_SAMPLES);
+        let (w0, w1) = (table[hi - 1], table[hi]);
+        let f = if w1 > w0 { (w - w0) / (w1 - w0) } else { 0.0 };
+        let (d0, d1) = (self.pole_distance(k, hi - 1), self.pole_distance(k, hi));
+        d0 + (d1 - d0) * f
     }
 
     /// The sweep `v` on ray `u` at distance `rho` (atlas units) from cap `k`'s pole: the
@@ -246,7 +311,7 @@ impl Caps {
     pub fn v_on_ray(&self, k: usize, u: f32, rho: f32) -> f32 {
         let ((j0, j1), f) = ray_pair(u);
         let col = |i: usize| self.ray[j0][i] + (self.ray[j1][i] - self.ray[j0][i]) * f;
-        let r = rho / self.length;
+        let r = self.unwarp(k, rho / self.length);
         let target = if k == 0 { r } else { col(ARC_SAMPLES) - r };
         if target.is_nan() || target <= 0.0 {
             return 0.0;
@@ -437,10 +502,13 @@ impl Layout {
     ///   texels are wider than tall and half narrower); the band is as wide as that and as tall
     ///   as its meridian length, plus [`GHOST`] at each end; its width is rounded down to
     ///   [`LAYOUT_STEP`];
-    /// * each cap spans [`Caps::sector`] of a turn, the σ that minimises the same score over
-    ///   it (`ln σ` the area-weighted mean of `ln(girth / 2πs)`): a cone of half-angle α
-    ///   unrolls to a sector of `sin α` turns with isotropic texels at one density; σ is kept
-    ///   in `[MIN_SECTOR, 1]` and rounded up to 1 (a disc) above [`DISC_SECTOR`];
+    /// * each cap spans [`Caps::sector`] of a turn: for the cuts, the σ that minimises the same
+    ///   score over it (`ln σ` the area-weighted mean of `ln(girth / 2πs)`: a cone of
+    ///   half-angle α unrolls to a sector of `sin α` turns with isotropic texels at one
+    ///   density); at the chosen cuts, the σ that minimises what the stretch leaves after the
+    ///   cap's warp ([`Caps::warp`], which opens out rings longer than their meridians, so a
+    ///   blunt point no longer pulls the sector wider than the cone behind it); σ is kept in
+    ///   `[MIN_SECTOR, 1]` and rounded up to 1 (a disc) above [`DISC_SECTOR`];
     /// * each ray of `u` keeps its own arc from the pole ([`BodyProfile::rays`], [`Caps::ray`]);
     ///   each cap's rectangle is its disc's or sector's bounding box (radius: the longest ray's
     ///   pole-to-cut arc length) plus [`GHOST`] on each side;
@@ -535,8 +603,10 @@ impl Layout {
             l * l
         };
         // Per bin and cap, `ln(girth / 2πs)`: the log stretch of an equidistant disc there;
-        // a sector of σ turns takes `ln σ` off it. Prefix sums (weight, Σwx, Σwx²) from each
-        // pole give every candidate cap's best σ and its cost in O(1).
+        // a sector of σ turns takes `ln σ` off it, and where what is left is positive (rings
+        // longer than meridians) the cap's warp ([`Caps::warp`]) takes `CAP_CONFORMAL` of it
+        // (up to [`CAP_STRETCH_MAX`]). The chosen caps' σ minimises the area-weighted square of
+        // the stretch left (convex in `ln σ`: a golden-section search).
         let tau = std::f64::consts::TAU;
         let log_stretch = |i: usize, k: usize| {
             let s = if k == 0 {
@@ -546,15 +616,63 @@ impl Layout {
             };
             libm::log((f64::from(profile.girth[i]) / (tau * s)).max(1e-9))
         };
+        let ln_max = libm::log(CAP_STRETCH_MAX);
+        let left = |q: f64| {
+            if q <= 0.0 {
+                q
+            } else if q <= ln_max {
+                (1.0 - CAP_CONFORMAL) * q
+            } else {
+                q - CAP_CONFORMAL * ln_max
+            }
+        };
+        // Per cap, its bins from the pole: (weight, log stretch).
+        let from_pole: [Vec<(f64, f64)>; 2] = [
+            (0..n).map(|i| (area[i], log_stretch(i, 0))).collect(),
+            (0..n)
+                .map(|i| (area[n - 1 - i], log_stretch(n - 1 - i, 1)))
+                .collect(),
+        ];
+        let cost_at = |k: usize, bins: usize, ln_sigma: f64| -> f64 {
+            from_pole[k][..bins]
+                .iter()
+                .map(|&(w, x)| {
+                    let l = left(x - ln_sigma);
+                    w * l * l
+                })
+                .sum()
+        };
+        // Cap `k` over its first `bins` bins from its pole: σ.
+        let fit = |k: usize, bins: usize| -> f64 {
+            let (mut lo, mut hi) = (libm::log(f64::from(MIN_SECTOR)), 0.0f64);
+            let g = 0.5 * (5f64.sqrt() - 1.0);
+            for _ in 0..48 {
+                let a = hi - g * (hi - lo);
+                let b = lo + g * (hi - lo);
+                if cost_at(k, bins, a) <= cost_at(k, bins, b) {
+                    hi = b;
+                } else {
+                    lo = a;
+                }
+            }
+            let ln_sigma = 0.5 * (lo + hi);
+            if ln_sigma > libm::log(f64::from(DISC_SECTOR)) {
+                1.0
+            } else {
+                libm::exp(ln_sigma)
+            }
+        };
+        // The cuts are chosen on the equidistant caps' cost (the warp's gain at a blunt point
+        // would draw a cut far into a tapering body, where spawned branches join and fold);
+        // prefix sums (weight, Σwx, Σwx²) from each pole give every candidate's in O(1).
         let mut sums = [vec![[0.0f64; 3]; n + 1], vec![[0.0f64; 3]; n + 1]];
         for i in 0..n {
-            let (x0, x1) = (log_stretch(i, 0), log_stretch(n - 1 - i, 1));
-            let (w0, w1) = (area[i], area[n - 1 - i]);
-            let (p0, p1) = (sums[0][i], sums[1][i]);
-            sums[0][i + 1] = [p0[0] + w0, p0[1] + w0 * x0, p0[2] + w0 * x0 * x0];
-            sums[1][i + 1] = [p1[0] + w1, p1[1] + w1 * x1, p1[2] + w1 * x1 * x1];
+            for k in 0..2 {
+                let (w, x) = from_pole[k][i];
+                let p = sums[k][i];
+                sums[k][i + 1] = [p[0] + w, p[1] + w * x, p[2] + w * x * x];
+            }
         }
-        // Cap `k` over its first `bins` bins from its pole: (cost, σ).
         let cap = |k: usize, bins: usize| -> (f64, f64) {
             let [w, wx, wxx] = sums[k][bins];
             let ln_sigma = if w > 0.0 {
@@ -604,7 +722,7 @@ impl Layout {
             }
         }
         let (_, c0, c1, girth) = best?;
-        let sector = [cap(0, c0).1 as f32, cap(1, n - c1).1 as f32];
+        let sector = [fit(0, c0) as f32, fit(1, n - c1) as f32];
         let cut = [(cum[c0] / total) as f32, (cum[c1] / total) as f32];
         let girth = girth as f32;
         let total = total as f32;
@@ -617,6 +735,49 @@ impl Layout {
             r[i] + (r[i + 1] - r[i]) * (x - i as f32)
         };
         let (v0, v1) = (c0 as f32 / n as f32, c1 as f32 / n as f32);
+        // Each cap's radius over its arc distance from the pole (`Caps::warp`), integrated in
+        // from the cut: per sample interval, `ln ρ` falls by `m ln(r1 / r0)` where `m` is
+        // `x^-CAP_CONFORMAL` (at most 1) and `x` the equidistant cap's ring stretch there.
+        let mut warp = [[0.0f32; ARC_SAMPLES + 1]; 2];
+        for k in 0..2 {
+            let dist = |i: usize| -> f64 {
+                if k == 0 {
+                    f64::from(arc[i])
+                } else {
+                    1.0 - f64::from(arc[ARC_SAMPLES - i])
+                }
+            };
+            let sigma = f64::from(sector[k]);
+            let mut ln_w = 0.0f64;
+            for i in (0..=ARC_SAMPLES).rev() {
+                let d = dist(i);
+                // Sample `i`'s sweep `v`, and whether the interval below it lies in the cap.
+                let v = if k == 0 { i } else { ARC_SAMPLES - i } as f32 / ARC_SAMPLES as f32;
+                let inside = if k == 0 { v <= v0 } else { v >= v1 };
+                warp[k][i] = if i == 0 {
+                    0.0
+                } else {
+                    (d * libm::exp(ln_w)) as f32
+                };
+                if i == 0 || !inside {
+                    continue;
+                }
+                let below = dist(i - 1);
+                let mid_v = if k == 0 {
+                    (i as f64 - 0.5) / ARC_SAMPLES as f64
+                } else {
+                    (ARC_SAMPLES as f64 - i as f64 + 0.5) / ARC_SAMPLES as f64
+                };
+                let b = ((mid_v * n as f64) as usize).min(n - 1);
+                let s = 0.5 * (d + below) * f64::from(total);
+                let x =
+                    (f64::from(profile.girth[b]) / (tau * sigma * s)).clamp(1.0, CAP_STRETCH_MAX);
+                let m = libm::pow(x, -CAP_CONFORMAL);
+                if below > 0.0 {
+                    ln_w += (1.0 - m) * libm::log(d / below);
+                }
+            }
+        }
         let cap_len = [
             total * ray.iter().map(|r| ray_to(r, v0)).fold(0.0f32, f32::max),
             total
@@ -740,6 +901,7 @@ impl Layout {
                 centre,
                 rect,
                 ray,
+                warp,
             }),
         })
     }
@@ -1004,11 +1166,26 @@ mod tests {
     fn a_sphere_gets_a_band_and_two_round_caps_that_fit() {
         let l = Layout::for_profile(&sphere()).expect("layout");
         let c = l.caps.expect("caps");
-        // Symmetric cuts between 25° and 70° from each pole; the caps are sectors a little
-        // short of a turn (a sphere's girth 2πR sin θ falls behind the disc's 2πRθ).
+        // Symmetric cuts between 25° and 70° from each pole; the caps are sectors short of a
+        // turn (a sphere's girth 2πR sin θ falls behind the disc's 2πRθ), their inner rings,
+        // longer than their meridians on such a sector, opened out by the warp.
         assert!((c.cut[0] - (1.0 - c.cut[1])).abs() < 0.02, "{c:?}");
         assert!(c.cut[0] > 0.14 && c.cut[0] < 0.39, "{c:?}");
-        assert!(c.sector.iter().all(|&s| s > 0.85 && s <= 1.0), "{c:?}");
+        assert!(c.sector.iter().all(|&s| s > 0.7 && s <= 1.0), "{c:?}");
+        for k in 0..2 {
+            let w = &c.warp[k];
+            assert!(w.windows(2).all(|p| p[1] > p[0]), "cap {k}: {w:?}");
+            // The radius is the arc distance at and past the cut, larger inside it.
+            let cut = if k == 0 { c.cut[0] } else { 1.0 - c.cut[1] };
+            for r in [cut, cut + 0.1, 1.0] {
+                assert!((c.warp_of(k, r) - r).abs() < 1e-5, "cap {k} at {r}");
+            }
+            for r in [0.02, 0.5 * cut] {
+                let w = c.warp_of(k, r);
+                assert!(w > r && w < cut, "cap {k} at {r}: {w}");
+                assert!((c.unwarp(k, w) - r).abs() < 1e-5, "cap {k} at {r}");
+            }
+        }
         // One scale: the band's width over its owned height is its girth over its meridian.
         let owned_h = l.body.v1 - l.body.v0 - 2.0 * GHOST;
         let ratio = (l.body.u1 - l.body.u0) / owned_h;
@@ -1084,7 +1261,7 @@ mod tests {
         for j in [0usize, 2, 4] {
             let u = (j as f32 + 0.5) / RAYS as f32;
             let v = 0.1;
-            let want = rib(j) * c.length * c.arc_at(v);
+            let want = c.length * c.warp_of(0, rib(j) * c.arc_at(v));
             assert!((c.cap_radius(0, u, v) / want - 1.0).abs() < 1e-3, "ray {j}");
         }
         // Body points round-trip through both caps, also between ray centres, and each cap's
@@ -1172,7 +1349,7 @@ mod tests {
         // The tip's cap is the cone unrolled: a sector of sin α turns; the dome's nearly a
         // disc.
         assert!((c.sector[1] / sin_a - 1.0).abs() < 0.05, "{c:?}");
-        assert!(c.sector[0] > 0.85, "{c:?}");
+        assert!(c.sector[0] > 0.75, "{c:?}");
         // Most of the cone lies in its cap, where an equidistant disc would stretch texels
         // 1 / sin α = 5.8 times around.
         assert!(c.cut[1] < 0.5, "{c:?}");

@@ -28,60 +28,58 @@ const CI_SEEDS: std::ops::Range<u64> = 0..5;
 /// Where the band-and-caps layout does not reach [`GOAL`] yet at deformity 0 and 0.5, the figures
 /// it does reach: the worst over [`SEEDS`] (LOD 0 skin, 2026-12-25; median / p90 / density p99 over
 /// median, seed) plus about 0.03. Beefsteak 1.27 (s7) / 1.67 (s7) / 2.11, at 0.5 (at 0 1.15 /
-/// 1.36); misshapen 1.34 (s25) / 1.82 (s25) / 2.20 at 0.5 (at 0 1.27 / 1.66 / 1.85); carrot 1.29 /
-/// 1.79 / 2.14 (s25, at 0.5; at 0 1.24 / 1.66 / 1.91); Fuji 1.24 / 1.608 (s4, at 0.5; at 0 1.12 /
-/// 1.34). Every other preset meets the goal on every seed: worst Granny Smith 1.16 / 1.46 / 1.76,
-/// with its growth 1.15 / 1.45 / 1.68, orange 1.19 / 1.50 / 2.37, pear 1.17 / 1.52 / 1.85, banana
-/// 1.21 / 1.52 / 1.73, bell pepper 1.20 / 1.51 / 1.65.
+/// 1.36); misshapen 1.34 (s25) / 1.83 (s18) / 2.20 at 0.5 (at 0 1.27 / 1.67 / 1.87); carrot 1.27 /
+/// 1.72 / 2.09 (s25, at 0.5; at 0 1.21 / 1.58 / 1.83, within the goal). Every other preset meets
+/// the goal on every seed: worst Granny Smith 1.15 / 1.46 / 1.86, with its growth 1.15 / 1.45 /
+/// 1.82, Fuji 1.22 / 1.599 (s4, at 0.5) / 2.41, orange 1.19 / 1.49 / 2.44, pear 1.15 / 1.44 / 2.00,
+/// banana 1.19 / 1.47 / 1.74, bell pepper 1.19 / 1.51 / 1.72.
 ///
 /// Why (per chart, LOD 0, seeds 0-29): the tomatoes' band (misshapen at 0 1.39 / 1.82 against its
 /// caps' 1.22-1.26 / 1.53-1.63; at 0.5 1.44 / 2.11) is sheared 7-14° where the ribs' flanks cross
 /// its rings, which are the sweep's scaled copies of the ribbed section, square to its `u` rays
 /// only on a rib's crest or in a groove; at 0.5 the malformations' lobes (0.16-0.25 of the radius)
-/// lie in it too. The caps were sheared 19-25° the same way until each ray took its own meridian
-/// arc from the pole as its radius ([`atlas::Caps::ray`], measured on the base skin): misshapen
-/// 1.50 / 2.02 -> 1.34 / 1.82, beefsteak 1.29 / 1.68 -> 1.27 / 1.67, bell pepper 1.23 / 1.52 ->
-/// 1.20 / 1.51 (worst of 0 and 0.5), the others within 0.01. The band's `v` from the rays' arcs
-/// would make its rings wave (the arcs differ by a tenth at the equator, where rings and rays
-/// already meet square): not built. The carrot's tip cap (1.54 / 2.81) is one sector for a taper
-/// whose half-angle grows towards the point: its innermost two fifths' rings are 2.2-2.5x longer
-/// than their meridians (the blunt point wants a wider sector than the cone). Fuji s4 at 0.5: its
-/// deformed skin leaves the base shape the layout is sized on (caps p90 2.07-2.09).
-const KNOWN_GAPS: [(&str, (f64, f64, f64)); 4] = [
-    ("fuji", (1.27, 1.64, 3.0)),
+/// lie in it too. The band's `v` from the rays' own arcs, as the caps have it, would make its rings
+/// wave (the arcs differ by a tenth at the equator, where rings and rays already meet square): not
+/// built. The carrot at 0.5: its forks' slots (charts 1-4, 1.32-3.39 / 2.61-6.26) and its tip cap
+/// (1.26 / 2.07, s15, where forks join it). History, worst of 0 and 0.5: the caps' polar
+/// coordinates sheared 19-25° on the ribs until each ray took its own meridian arc as its radius
+/// ([`atlas::Caps::ray`]; misshapen 1.50 / 2.02 -> 1.34 / 1.82, beefsteak 1.29 / 1.68 -> 1.27 /
+/// 1.67); a sector cap's blunt point had rings 2.2-2.5x longer than its meridians until the cap's
+/// radius opened them out ([`atlas::Caps::warp`]; carrot 1.29 / 1.79 -> 1.27 / 1.72, Fuji 1.24 /
+/// 1.61 -> 1.22 / 1.60, pear 1.17 / 1.52 -> 1.15 / 1.44, banana 1.21 / 1.52 -> 1.19 / 1.47).
+const KNOWN_GAPS: [(&str, (f64, f64, f64)); 3] = [
     ("beefsteak_tomato", (1.30, 1.70, 3.0)),
-    ("beefsteak_tomato_misshapen", (1.37, 1.85, 3.0)),
-    ("carrot", (1.32, 1.82, 3.0)),
+    ("beefsteak_tomato_misshapen", (1.37, 1.86, 3.0)),
+    ("carrot", (1.30, 1.76, 3.0)),
 ];
 
 /// At deformity 1, what each species reaches: the worst over [`SEEDS`] plus about 0.03 (LOD 0 skin,
-/// 2026-12-25; median / p90 / density, seed): Granny Smith 1.27 (s4) / 1.69 (s25) / 2.12, with its
-/// growth 1.21 / 2.00 (s25) / 2.03, Fuji 1.50 (s4) / 2.38 (s21) / 4.14 (s4), beefsteak 1.36 (s7) /
-/// 1.96 (s7) / 3.05 (s19), misshapen 1.54 / 2.46 (s5) / 2.66, orange 1.37 (s25) / 1.99 / 3.71
-/// (s18), pear 1.20 / 1.63 / 2.15, banana 1.26 / 2.01 (s5) / 1.84, carrot 1.38 (s25) / 2.16 (s28)
-/// / 2.73, bell pepper 1.30 / 1.71 (s14) / 2.02; no species meets [`GOAL`] on all 30 seeds. Where
+/// 2026-12-25; median / p90 / density, seed): Granny Smith 1.26 (s4) / 1.68 (s25) / 2.28, with its
+/// growth 1.21 / 2.00 (s25) / 2.13, Fuji 1.49 (s4) / 2.38 (s21) / 3.98 (s4), beefsteak 1.36 (s7) /
+/// 1.96 (s7) / 3.05 (s19), misshapen 1.54 / 2.47 (s5) / 2.73, orange 1.36 (s25) / 1.96 / 3.60
+/// (s18), banana 1.24 / 2.01 (s5) / 1.88, carrot 1.35 (s25) / 2.12 (s28) / 2.74, bell pepper 1.30 /
+/// 1.70 (s14) / 2.15; the pear (1.19 / 1.53 / 2.21) meets [`GOAL`] on all 30 seeds. Where
 /// the worst items miss it (per chart, LOD 0, worst of the 30 seeds; median / p90 / density): a
 /// spawned branch in its slot, a tube rectangle of one fixed size whatever the branch's length
 /// (Fuji's chart 1 2.26 / 3.30, s21 70 % above 2:1; the growth's chart 1 3.98 (s25) and chart 2
 /// 1.91 / 4.33; the banana's chart 1 3.09 / 5.50; Granny Smith's 2.31 / 3.74; the carrot's forks,
 /// charts 1-4, 1.82-1.92 / 3.77-5.72; the misshapen tomato's lobe left in its slot 2.05 / 2.69),
-/// or caps and band the deformed skin has left (Fuji s4's root cap 1.82 / 2.57 / 5.29, its tip cap
-/// 1.49 / 2.41 / 3.36; orange's caps 1.53 / 2.14-2.31 / 4.41-4.46; the beefsteak's root cap 1.43 /
-/// 2.19 and band 1.43 / 2.00; the misshapen's band and root cap 1.60 / 2.59-2.61; the carrot's tip
-/// cap 2.03 / 5.97, s14): the layout is the species', sized on its base shape, so that the ageing
-/// grid is one per species. The rays' own arcs in the caps (above) moved these rows by -0.09 (the
-/// misshapen median) to +0.02.
-const KNOWN_GAPS_DEFORMITY_1: [(&str, (f64, f64, f64)); 10] = [
-    ("granny_smith", (1.30, 1.72, 3.0)),
-    ("granny_smith_growth", (1.25, 2.03, 3.0)),
-    ("fuji", (1.54, 2.42, 4.18)),
+/// or caps and band the deformed skin has left (Fuji s4's root cap 1.77 / 2.52 / 5.71, its tip cap
+/// 1.46 / 2.39 / 3.48; orange's caps 1.49-1.50 / 2.12-2.28 / 4.66-4.76; the beefsteak's root cap
+/// 1.44 / 2.19 and band 1.43 / 2.00; the misshapen's band and root cap 1.60-1.62 / 2.59-2.61; the
+/// carrot's tip cap 1.62 / 5.98, s14, where a fork joins it): the layout is the species', sized on its base shape, so that the ageing
+/// grid is one per species. The rays' own arcs and the warp in the caps (above) moved these rows
+/// by -0.09 (the misshapen median) to +0.02 (the banana's p90 +0.01).
+const KNOWN_GAPS_DEFORMITY_1: [(&str, (f64, f64, f64)); 9] = [
+    ("granny_smith", (1.29, 1.72, 3.0)),
+    ("granny_smith_growth", (1.24, 2.03, 3.0)),
+    ("fuji", (1.53, 2.41, 4.01)),
     ("beefsteak_tomato", (1.40, 1.99, 3.09)),
-    ("beefsteak_tomato_misshapen", (1.57, 2.50, 3.0)),
-    ("orange", (1.40, 2.02, 3.75)),
-    ("pear", (1.24, 1.66, 3.0)),
-    ("banana", (1.30, 2.04, 3.0)),
-    ("carrot", (1.42, 2.20, 3.0)),
-    ("bell_pepper", (1.34, 1.74, 3.0)),
+    ("beefsteak_tomato_misshapen", (1.58, 2.51, 3.0)),
+    ("orange", (1.39, 1.99, 3.64)),
+    ("banana", (1.28, 2.05, 3.0)),
+    ("carrot", (1.38, 2.16, 3.0)),
+    ("bell_pepper", (1.33, 1.74, 3.0)),
 ];
 
 #[test]

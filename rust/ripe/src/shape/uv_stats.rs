@@ -331,14 +331,19 @@ pub fn tangent_faults(mesh: &Mesh, layout: &crate::atlas::Layout, bar: f32) -> T
     // Vertices none of whose triangles has UV area: their point's unflipped triangles (those of
     // its copies) stand in, or where it has none, their neighbours' (the other corners of their
     // triangles in their chart), or where none has any, the nearest point's of their chart.
-    let mut has_own = vec![false; mesh.positions.len()];
+    // A vertex has UV area of its own where any triangle of its point (its position at its UV,
+    // one frame in `caps::skin_tangents`) has: a copy whose triangles are all slivers shares the
+    // frame of its point's others (orange seed 28 at deformity 1: a sliver's corner at the point
+    // of a flipped triangle's, which took that triangle's frame, 132° off the neighbours').
+    let mut point_has = vec![false; point_of.len()];
     let mut in_skin = vec![false; mesh.positions.len()];
     for (t, f) in skin.chunks_exact(3).zip(&faces) {
         for &i in t {
             in_skin[i as usize] = true;
-            has_own[i as usize] |= f.0 != 0.0 && f.3 > 0.0;
+            point_has[point[i as usize]] |= f.0 != 0.0 && f.3 > 0.0;
         }
     }
+    let has_own: Vec<bool> = point.iter().map(|&p| point_has[p]).collect();
     let chart: Vec<Option<u16>> = mesh.uvs.iter().map(|&uv| layout.chart_at(uv)).collect();
     let mut near: Vec<Vec<(Vec3, f32)>> = (0..mesh.positions.len())
         .map(|i| match has_own[i] {
