@@ -27,15 +27,15 @@ const CI_SEEDS: std::ops::Range<u64> = 0..5;
 
 /// Where the band-and-caps layout does not reach [`GOAL`] yet at deformity 0 and 0.5, the figures
 /// it does reach: the worst over [`SEEDS`] (LOD 0 skin, 2026-12-25; median / p90 / density p99 over
-/// median, seed) plus about 0.03. Beefsteak 1.27 (s7) / 1.67 (s7) / 2.11, at 0.5 (at 0 1.15 /
-/// 1.36); misshapen 1.34 (s25) / 1.83 (s18) / 2.20 at 0.5 (at 0 1.27 / 1.67 / 1.87); carrot 1.27 /
+/// median, seed) plus about 0.03. Beefsteak 1.27 (s7) / 1.64 (s7) / 2.05, at 0.5 (at 0 1.15 /
+/// 1.38); misshapen 1.34 (s5) / 1.80 (s5) / 2.35 at 0.5 (at 0 1.28 / 1.64 / 2.07); carrot 1.27 /
 /// 1.72 / 2.09 (s25, at 0.5; at 0 1.21 / 1.58 / 1.83, within the goal). Every other preset meets
-/// the goal on every seed: worst Granny Smith 1.15 / 1.46 / 1.86, with its growth 1.15 / 1.45 /
-/// 1.82, Fuji 1.22 / 1.599 (s4, at 0.5) / 2.41, orange 1.19 / 1.49 / 2.44, pear 1.15 / 1.44 / 2.00,
-/// banana 1.19 / 1.47 / 1.74, bell pepper 1.19 / 1.51 / 1.72.
+/// the goal on every seed: worst Granny Smith 1.13 / 1.43 / 1.88, with its growth 1.13 / 1.42 /
+/// 1.78, Fuji 1.20 / 1.58 (s4, at 0.5) / 2.37, orange 1.19 / 1.49 / 2.44, pear 1.15 / 1.44 / 2.00,
+/// banana 1.19 / 1.47 / 1.74, bell pepper 1.18 / 1.49 / 1.61.
 ///
-/// Why (per chart, LOD 0, seeds 0-29): the tomatoes' band (misshapen at 0 1.39 / 1.82 against its
-/// caps' 1.22-1.26 / 1.53-1.63; at 0.5 1.44 / 2.11) is sheared 7-14° where the ribs' flanks cross
+/// Why (per chart, LOD 0, seeds 0-29): the tomatoes' band (misshapen at 0 1.38 / 1.79 against its
+/// caps' 1.24-1.25 / 1.55-1.59; at 0.5 1.42 / 2.04) is sheared 7-14° where the ribs' flanks cross
 /// its rings, which are the sweep's scaled copies of the ribbed section, square to its `u` rays
 /// only on a rib's crest or in a groove; at 0.5 the malformations' lobes (0.16-0.25 of the radius)
 /// lie in it too. The band's `v` from the rays' own arcs, as the caps have it, would make its rings
@@ -48,38 +48,41 @@ const CI_SEEDS: std::ops::Range<u64> = 0..5;
 /// radius opened them out ([`atlas::Caps::warp`]; carrot 1.29 / 1.79 -> 1.27 / 1.72, Fuji 1.24 /
 /// 1.61 -> 1.22 / 1.60, pear 1.17 / 1.52 -> 1.15 / 1.44, banana 1.21 / 1.52 -> 1.19 / 1.47).
 const KNOWN_GAPS: [(&str, (f64, f64, f64)); 3] = [
-    ("beefsteak_tomato", (1.30, 1.70, 3.0)),
-    ("beefsteak_tomato_misshapen", (1.37, 1.86, 3.0)),
+    ("beefsteak_tomato", (1.31, 1.68, 3.0)),
+    ("beefsteak_tomato_misshapen", (1.37, 1.83, 3.0)),
     ("carrot", (1.30, 1.76, 3.0)),
 ];
 
 /// At deformity 1, what each species reaches: the worst over [`SEEDS`] plus about 0.03 (LOD 0 skin,
-/// 2026-12-25; median / p90 / density, seed): Granny Smith 1.26 (s4) / 1.68 (s25) / 2.28, with its
-/// growth 1.21 / 2.00 (s25) / 2.13, Fuji 1.49 (s4) / 2.38 (s21) / 3.98 (s4), beefsteak 1.36 (s7) /
-/// 1.96 (s7) / 3.05 (s19), misshapen 1.54 / 2.47 (s5) / 2.73, orange 1.36 (s25) / 1.96 / 3.60
-/// (s18), banana 1.24 / 2.01 (s5) / 1.88, carrot 1.35 (s25) / 2.12 (s28) / 2.74, bell pepper 1.30 /
-/// 1.70 (s14) / 2.15; the pear (1.19 / 1.53 / 2.21) meets [`GOAL`] on all 30 seeds. Where
+/// 2026-12-25; median / p90 / density, seed): Granny Smith 1.26 (s4) / 1.70 (s25) / 2.24, with its
+/// growth 1.20 / 1.99 (s25) / 2.18, Fuji 1.38 (s4) / 2.38 (s21) / 3.46 (s4), beefsteak 1.36 (s7) /
+/// 1.99 (s7) / 2.88 (s18), misshapen 1.53 (s5) / 2.75 (s25) / 3.19 (s25), orange 1.36 (s25) / 1.96
+/// / 3.60 (s18), banana 1.24 / 2.01 (s5) / 1.88, carrot 1.35 (s25) / 2.12 (s28) / 2.74, bell pepper
+/// 1.27 / 1.70 (s24) / 1.91; the pear (1.19 / 1.53 / 2.21) meets [`GOAL`] on all 30 seeds. Where
 /// the worst items miss it (per chart, LOD 0, worst of the 30 seeds; median / p90 / density): a
 /// spawned branch in its slot, a tube rectangle of one fixed size whatever the branch's length
 /// (Fuji's chart 1 2.26 / 3.30, s21 70 % above 2:1; the growth's chart 1 3.98 (s25) and chart 2
 /// 1.91 / 4.33; the banana's chart 1 3.09 / 5.50; Granny Smith's 2.31 / 3.74; the carrot's forks,
 /// charts 1-4, 1.82-1.92 / 3.77-5.72; the misshapen tomato's lobe left in its slot 2.05 / 2.69),
-/// or caps and band the deformed skin has left (Fuji s4's root cap 1.77 / 2.52 / 5.71, its tip cap
-/// 1.46 / 2.39 / 3.48; orange's caps 1.49-1.50 / 2.12-2.28 / 4.66-4.76; the beefsteak's root cap
-/// 1.44 / 2.19 and band 1.43 / 2.00; the misshapen's band and root cap 1.60-1.62 / 2.59-2.61; the
-/// carrot's tip cap 1.62 / 5.98, s14, where a fork joins it): the layout is the species', sized on its base shape, so that the ageing
-/// grid is one per species. The rays' own arcs and the warp in the caps (above) moved these rows
-/// by -0.09 (the misshapen median) to +0.02 (the banana's p90 +0.01).
+/// or caps and band the deformed skin has left (Fuji's root cap 1.61 / 2.16 / 4.56, its tip cap
+/// 1.51 / 2.46 / 3.37; orange's caps 1.49-1.50 / 2.12-2.28 / 4.66-4.76; the beefsteak's root cap
+/// 1.42 / 2.14 and band 1.42 / 2.03; the misshapen's band and root cap 1.60-1.62 / 3.02-3.05, s25;
+/// the carrot's tip cap 1.62 / 5.98, s14, where a fork joins it): the layout is the species', sized
+/// on its base shape, so that the ageing grid is one per species. The rays' own arcs and the warp
+/// in the caps (above) moved these rows by -0.09 (the misshapen median) to +0.02 (the banana's p90
+/// +0.01); the outline work of 1765b45 (narrower node offsets, the misshapen tomato's top ribs)
+/// moved the misshapen's p90 2.47 -> 2.75 and density 2.73 -> 3.19 (s25); 702fd08's flattened
+/// Fuji (every node widened) moved Fuji's median 1.49 -> 1.38 and density 3.98 -> 3.46 (s4).
 const KNOWN_GAPS_DEFORMITY_1: [(&str, (f64, f64, f64)); 9] = [
-    ("granny_smith", (1.29, 1.72, 3.0)),
-    ("granny_smith_growth", (1.24, 2.03, 3.0)),
-    ("fuji", (1.53, 2.41, 4.01)),
-    ("beefsteak_tomato", (1.40, 1.99, 3.09)),
-    ("beefsteak_tomato_misshapen", (1.58, 2.51, 3.0)),
+    ("granny_smith", (1.29, 1.74, 3.0)),
+    ("granny_smith_growth", (1.23, 2.02, 3.0)),
+    ("fuji", (1.41, 2.41, 3.50)),
+    ("beefsteak_tomato", (1.39, 2.02, 3.0)),
+    ("beefsteak_tomato_misshapen", (1.56, 2.78, 3.22)),
     ("orange", (1.39, 1.99, 3.64)),
     ("banana", (1.28, 2.05, 3.0)),
     ("carrot", (1.38, 2.16, 3.0)),
-    ("bell_pepper", (1.33, 1.74, 3.0)),
+    ("bell_pepper", (1.30, 1.73, 3.0)),
 ];
 
 #[test]
