@@ -503,3 +503,56 @@ fn a_flattened_fuji_has_no_rim_crease() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// An orange's protruding navel is a swelling of its blossom end, not a knob on a neck: with
+/// that malformation alone (count 1, from deformity 0) at deformity 1, seeds 0-11, the concave
+/// ring where it leaves the body (the outline's deepest waist outside the 3 mm pole zones, near
+/// 0.1 of the height) is at most 2.2 mm deep at the median and 3 mm on any seed. As a sphere of
+/// 0.3-0.35 of the body's radius near the blossom end at reach 1.1 it stood 6.7 mm out on a
+/// ring 1.7-3.9 mm deep (median 3.1: a knob in the renders at deformity 1); at 0.55-0.6 and
+/// reach 0.95, 4.5 mm out on one 0.9-2.8 mm deep (median 1.8).
+#[test]
+fn an_orange_navel_is_a_swelling_not_a_knob() {
+    let (_, text) = presets::BUILTIN
+        .iter()
+        .find(|(i, _)| *i == "orange")
+        .expect("built-in preset");
+    let mut doc: serde_json::Value = serde_json::from_str(text).expect("preset is JSON");
+    let m = &mut doc["malformations"];
+    let kinds: Vec<serde_json::Value> = m["kinds"]
+        .as_array()
+        .expect("kinds")
+        .iter()
+        .filter(|k| k["name"] == "protruding_navel")
+        .cloned()
+        .collect();
+    assert_eq!(kinds.len(), 1, "the orange has its protruding navel");
+    m["kinds"] = serde_json::Value::Array(kinds);
+    m["count"] = serde_json::json!({"min": 1, "max": 1});
+    m["onset"] = serde_json::json!({"min": 0, "max": 0});
+    let species = Species::from_json(&doc.to_string()).expect("still a valid preset");
+    let bare = without_malformations("orange");
+    let mut necks = Vec::new();
+    for seed in 0..12 {
+        let v = generate(&species, seed, 1.0).expect("generates");
+        let lod = &v.lods[0];
+        let o = outline(&lod.sub_mesh(0, lod.skin_index_count()), [POLE_ZONE_M; 2]);
+        // It protrudes: the item is taller than the same seed without it.
+        let b = generate(&bare, seed, 1.0).expect("generates");
+        let plain = b.lods[0].sub_mesh(0, b.lods[0].skin_index_count()).bounds();
+        assert!(
+            o.height_m > plain.size()[1] + 2e-3,
+            "seed {seed}: the navel stands {:.1} mm out",
+            (o.height_m - plain.size()[1]) * 1e3
+        );
+        necks.push(o.waist_m * 1e3);
+    }
+    let mut sorted = necks.clone();
+    sorted.sort_by(f32::total_cmp);
+    let (median, worst) = (sorted[sorted.len() / 2], sorted[sorted.len() - 1]);
+    eprintln!("orange navel necks, seeds 0-11: {necks:.2?} mm");
+    assert!(
+        median <= 2.2 && worst <= 3.0,
+        "the navel's neck: median {median:.2} mm, deepest {worst:.2} mm (seeds 0-11: {necks:.2?})"
+    );
+}
