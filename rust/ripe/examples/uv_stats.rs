@@ -65,7 +65,7 @@ fn main() {
     for id in ripe::presets::ids().filter(|id| only.is_empty() || only.iter().any(|o| o == id)) {
         let species = ripe::presets::builtin(id).expect("built-in preset");
         let layout = ripe::stages::shape::atlas_layout(&species.shape).expect("layout");
-        if charts && let Some(c) = layout.caps {
+        if charts && let Some(c) = &layout.caps {
             println!(
                 "{id}: cuts at arc shares {:.3} / {:.3}, cap sectors {:.3} / {:.3} of a turn",
                 c.cut[0], c.cut[1], c.sector[0], c.sector[1]

@@ -94,7 +94,7 @@ impl ChartRect {
 
 /// The atlas layout of one species: where its body chart lies (the branch slots and part regions
 /// are the same for every species), and its cap charts when it has them.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Layout {
     /// The body chart's rectangle (the band when there are caps), `u0 = v0 = 0`, inside
     /// `[0, 1] × [0, BODY_V_MAX]`.
@@ -157,7 +157,7 @@ pub enum BodyChart {
 }
 
 /// The cap charts of a measured layout and the band's arc-length map.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Caps {
     /// Meridian arc length from the root pole at sweep `v = i / ARC_SAMPLES`, as a share of the
     /// whole (`arc[0] = 0`, `arc[ARC_SAMPLES] = 1`, strictly increasing).
@@ -205,10 +205,7 @@ pub struct Caps {
 impl Caps {
     /// The arc share at sweep `v` (piecewise linear in the table).
     pub fn arc_at(&self, v: f32) -> f32 {
-        let x = v.clamp(0.0, 1.0) * ARC_SAMPLES as f32;
-        let i = (x.floor() as usize).min(ARC_SAMPLES - 1);
-        let f = x - i as f32;
-        self.arc[i] + (self.arc[i + 1] - self.arc[i]) * f
+        table_at(&self.arc, v)
     }
 
     /// The sweep `v` at arc share `a` (the inverse of [`Caps::arc_at`], clamped to `[0, 1]`).
@@ -242,11 +239,7 @@ impl Caps {
     /// wraps).
     pub fn ray_arc(&self, u: f32, v: f32) -> f32 {
         let ((j0, j1), f) = ray_pair(u);
-        let x = v.clamp(0.0, 1.0) * ARC_SAMPLES as f32;
-        let i = (x.floor() as usize).min(ARC_SAMPLES - 1);
-        let g = x - i as f32;
-        let at = |r: &[f32; ARC_SAMPLES + 1]| r[i] + (r[i + 1] - r[i]) * g;
-        let (a0, a1) = (at(&self.ray[j0]), at(&self.ray[j1]));
+        let (a0, a1) = (table_at(&self.ray[j0], v), table_at(&self.ray[j1], v));
         a0 + (a1 - a0) * f
     }
 
@@ -438,6 +431,14 @@ impl Caps {
     }
 }
 
+/// A table over the sweep's `v` ([`ARC_SAMPLES`] intervals) at `v`, clamped to `[0, 1]`:
+/// linear between its samples.
+fn table_at(table: &[f32; ARC_SAMPLES + 1], v: f32) -> f32 {
+    let x = v.clamp(0.0, 1.0) * ARC_SAMPLES as f32;
+    let i = (x.floor() as usize).min(ARC_SAMPLES - 1);
+    table[i] + (table[i + 1] - table[i]) * (x - i as f32)
+}
+
 /// Ray `j` and `j + 1` (wrapped) whose centres lie either side of turn `u`, and how far `u`
 /// lies from the first to the second.
 fn ray_pair(u: f32) -> ((usize, usize), f32) {
@@ -456,9 +457,9 @@ pub struct BodyProfile {
     pub girth: Vec<f32>,
     /// Metres of meridian per unit of `v` (`|∂p/∂v|`, median over the bin).
     pub speed: Vec<f32>,
-    /// The meridian's speed per ray: [`RAYS`] rows (ray `j` the sweep's `u` in
-    /// `[j, j + 1) / RAYS`) of one value per bin of `v`, each as `speed`'s but over that ray
-    /// only; empty, every ray runs at `speed`.
+    /// The meridian's speed per ray: [`RAYS`] rows (ray `j` the meridian at the sweep's
+    /// `u = (j + 0.5) / RAYS`) of one value per bin of `v`, each as `speed`'s but measured along
+    /// that one meridian; empty, every ray runs at `speed`.
     pub rays: Vec<Vec<f32>>,
 }
 
@@ -729,11 +730,6 @@ impl Layout {
         let band_len = total * (cut[1] - cut[0]);
         // Each cap's radius at its cut: the longest ray's arc from the pole (the table sampled
         // at the cut's bin edge).
-        let ray_to = |r: &[f32; ARC_SAMPLES + 1], v: f32| {
-            let x = v * ARC_SAMPLES as f32;
-            let i = (x.floor() as usize).min(ARC_SAMPLES - 1);
-            r[i] + (r[i + 1] - r[i]) * (x - i as f32)
-        };
         let (v0, v1) = (c0 as f32 / n as f32, c1 as f32 / n as f32);
         // Each cap's radius over its arc distance from the pole (`Caps::warp`), integrated in
         // from the cut: per sample interval, `ln ρ` falls by `m ln(r1 / r0)` where `m` is
@@ -779,11 +775,11 @@ impl Layout {
             }
         }
         let cap_len = [
-            total * ray.iter().map(|r| ray_to(r, v0)).fold(0.0f32, f32::max),
+            total * ray.iter().map(|r| table_at(r, v0)).fold(0.0f32, f32::max),
             total
                 * ray
                     .iter()
-                    .map(|r| r[ARC_SAMPLES] - ray_to(r, v1))
+                    .map(|r| r[ARC_SAMPLES] - table_at(r, v1))
                     .fold(0.0f32, f32::max),
         ];
         let (g, gap) = (GHOST, CHART_GAP);
@@ -1165,7 +1161,7 @@ mod tests {
     #[test]
     fn a_sphere_gets_a_band_and_two_round_caps_that_fit() {
         let l = Layout::for_profile(&sphere()).expect("layout");
-        let c = l.caps.expect("caps");
+        let c = l.caps.as_ref().expect("caps");
         // Symmetric cuts between 25° and 70° from each pole; the caps are sectors short of a
         // turn (a sphere's girth 2πR sin θ falls behind the disc's 2πRθ), their inner rings,
         // longer than their meridians on such a sector, opened out by the warp.
@@ -1213,7 +1209,7 @@ mod tests {
     #[test]
     fn body_points_round_trip_through_every_chart() {
         let l = Layout::for_profile(&sphere()).expect("layout");
-        let c = l.caps.unwrap();
+        let c = l.caps.as_ref().unwrap();
         for &(u, v) in &[
             (0.1f32, 0.05f32),
             (0.7, 0.2),
@@ -1254,7 +1250,7 @@ mod tests {
             .map(|j| p.speed.iter().map(|s| s * rib(j)).collect())
             .collect();
         let l = Layout::for_profile(&p).expect("layout");
-        let c = l.caps.expect("caps");
+        let c = l.caps.as_ref().expect("caps");
         let plain = Layout::for_profile(&sphere()).unwrap().caps.unwrap();
         assert_eq!(c.cut, plain.cut);
         // On a ray's centre the radius is that ray's arc: its rib's share of the median's.
@@ -1345,7 +1341,7 @@ mod tests {
     fn a_conical_end_unrolls_to_a_sector_and_a_round_one_stays_a_disc() {
         let (profile, sin_a) = cone_tipped();
         let l = Layout::for_profile(&profile).expect("layout");
-        let c = l.caps.expect("caps");
+        let c = l.caps.as_ref().expect("caps");
         // The tip's cap is the cone unrolled: a sector of sin α turns; the dome's nearly a
         // disc.
         assert!((c.sector[1] / sin_a - 1.0).abs() < 0.05, "{c:?}");

@@ -155,7 +155,7 @@ fn lesion_shares(lesion: &Lesions, metric: &SurfaceMetric, tag: &str) -> Vec<(f3
     let (v0, v1) = (body.v0 + ghost, body.v1 - ghost);
     let row = |v: f32| ((v0 + v * (v1 - v0)) * size as f32) as usize;
     let mut regions = vec![(row(0.15)..row(0.85), 0..(body.u1 * size as f32) as usize)];
-    if let Some(caps) = metric.layout.caps {
+    if let Some(caps) = &metric.layout.caps {
         for k in 0..2 {
             let rim = caps.length
                 * if k == 0 {

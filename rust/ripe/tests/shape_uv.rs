@@ -44,7 +44,9 @@ const CI_SEEDS: std::ops::Range<u64> = 0..5;
 /// (1.26 / 2.07, s15, where forks join it). History, worst of 0 and 0.5: the caps' polar
 /// coordinates sheared 19-25° on the ribs until each ray took its own meridian arc as its radius
 /// ([`atlas::Caps::ray`]; misshapen 1.50 / 2.02 -> 1.34 / 1.82, beefsteak 1.29 / 1.68 -> 1.27 /
-/// 1.67); a sector cap's blunt point had rings 2.2-2.5x longer than its meridians until the cap's
+/// 1.67; the review's per-triangle measure after it, seeds 0-2 at 0 and 0.5, area-weighted
+/// |shear| median / p90 in the caps: misshapen 6.3-7.5° / 16-18.7°, beefsteak 2.7-5.5° /
+/// 6.8-18.9°, so the typical shear is gone but its tail on the ribs' flanks is not); a sector cap's blunt point had rings 2.2-2.5x longer than its meridians until the cap's
 /// radius opened them out ([`atlas::Caps::warp`]; carrot 1.29 / 1.79 -> 1.27 / 1.72, Fuji 1.24 /
 /// 1.61 -> 1.22 / 1.60, pear 1.17 / 1.52 -> 1.15 / 1.44, banana 1.21 / 1.52 -> 1.19 / 1.47).
 const KNOWN_GAPS: [(&str, (f64, f64, f64)); 3] = [

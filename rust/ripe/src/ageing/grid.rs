@@ -120,7 +120,7 @@ impl Grid {
                 ),
             ));
         }
-        let layout = metric.layout;
+        let layout = metric.layout.clone();
         let mut ids: Vec<u16> = (0..=atlas::BRANCH_SLOTS).collect();
         if layout.caps.is_some() {
             ids.extend(atlas::CAP_CHARTS);

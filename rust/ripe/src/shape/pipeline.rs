@@ -653,7 +653,7 @@ fn run_batch(
 /// texel around as along). Built once per distinct shape spec, on the same cached base skin as
 /// [`base_reference`]; the result does not depend on the cache.
 pub fn atlas_layout(shape: &ShapeSpec) -> Result<atlas::Layout> {
-    Ok(base_shape(shape)?.layout)
+    Ok(base_shape(shape)?.layout.clone())
 }
 
 /// [`atlas_layout`] measured on a base skin (default-layout UVs) and its skeleton: the band and
