@@ -58,8 +58,8 @@ const KNOWN_GAPS: [(&str, (f64, f64, f64)); 3] = [
 /// At deformity 1, what each species reaches: the worst over [`SEEDS`] plus about 0.03 (LOD 0 skin,
 /// 2026-12-25; median / p90 / density, seed): Granny Smith 1.26 (s4) / 1.70 (s25) / 2.24, with its
 /// growth 1.20 / 1.99 (s25) / 2.18, Fuji 1.38 (s4) / 2.38 (s21) / 3.46 (s4), beefsteak 1.36 (s7) /
-/// 1.99 (s7) / 2.88 (s18), misshapen 1.53 (s5) / 2.75 (s25) / 3.19 (s25), orange 1.36 (s25) / 1.96
-/// / 3.60 (s18), banana 1.24 / 2.01 (s5) / 1.88, carrot 1.35 (s25) / 2.12 (s28) / 2.74, bell pepper
+/// 1.99 (s7) / 2.88 (s18), misshapen 1.53 (s5) / 2.75 (s25) / 3.19 (s25), orange 1.36 (s25) / 2.03
+/// (s24; 1.96 before its navel became a broad swelling, a89efae) / 3.60 (s18), banana 1.24 / 2.01 (s5) / 1.88, carrot 1.35 (s25) / 2.12 (s28) / 2.74, bell pepper
 /// 1.27 / 1.70 (s24) / 1.91; the pear (1.19 / 1.53 / 2.21) meets [`GOAL`] on all 30 seeds. Where
 /// the worst items miss it (per chart, LOD 0, worst of the 30 seeds; median / p90 / density): a
 /// spawned branch in its slot, a tube rectangle of one fixed size whatever the branch's length
@@ -81,7 +81,7 @@ const KNOWN_GAPS_DEFORMITY_1: [(&str, (f64, f64, f64)); 9] = [
     ("fuji", (1.41, 2.41, 3.50)),
     ("beefsteak_tomato", (1.39, 2.02, 3.0)),
     ("beefsteak_tomato_misshapen", (1.56, 2.78, 3.22)),
-    ("orange", (1.39, 1.99, 3.64)),
+    ("orange", (1.39, 2.06, 3.64)),
     ("banana", (1.28, 2.05, 3.0)),
     ("carrot", (1.38, 2.16, 3.0)),
     ("bell_pepper", (1.30, 1.73, 3.0)),
