@@ -1080,6 +1080,17 @@ impl SurfaceMetric {
 mod tests {
     use super::*;
 
+    /// Cap `k`'s point `p` lies at least [`GHOST`] inside its rectangle `r`.
+    fn assert_ghost_inside(k: usize, p: [f32; 2], r: ChartRect) {
+        assert!(
+            p[0] - r.u0 >= GHOST - 1e-5
+                && r.u1 - p[0] >= GHOST - 1e-5
+                && p[1] - r.v0 >= GHOST - 1e-5
+                && r.v1 - p[1] >= GHOST - 1e-5,
+            "cap {k}: {p:?} in {r:?}"
+        );
+    }
+
     #[test]
     fn charts_do_not_overlap_and_round_trip() {
         let all: Vec<u16> = (0..=BRANCH_SLOTS)
@@ -1276,13 +1287,7 @@ mod tests {
             let r = c.rect[k];
             for i in 0..256 {
                 let p = c.cap_to_atlas(k, i as f32 / 256.0, c.v_at(c.cut[k]));
-                assert!(
-                    p[0] - r.u0 >= GHOST - 1e-5
-                        && r.u1 - p[0] >= GHOST - 1e-5
-                        && p[1] - r.v0 >= GHOST - 1e-5
-                        && r.v1 - p[1] >= GHOST - 1e-5,
-                    "cap {k}: {p:?} in {r:?}"
-                );
+                assert_ghost_inside(k, p, r);
             }
         }
         // A table of the wrong shape gives no caps.
@@ -1396,13 +1401,7 @@ mod tests {
             for i in 0..=64 {
                 for &a in &[c.cut[k], if k == 0 { 0.0 } else { 1.0 }] {
                     let p = c.cap_to_atlas(k, i as f32 / 64.0, c.v_at(a));
-                    assert!(
-                        p[0] - r.u0 >= GHOST - 1e-5
-                            && r.u1 - p[0] >= GHOST - 1e-5
-                            && p[1] - r.v0 >= GHOST - 1e-5
-                            && r.v1 - p[1] >= GHOST - 1e-5,
-                        "cap {k}: {p:?} in {r:?}"
-                    );
+                    assert_ghost_inside(k, p, r);
                 }
             }
         }

@@ -38,6 +38,33 @@ fn without_malformations(id: &str) -> Species {
     Species::from_json(&doc.to_string()).expect("still a valid preset")
 }
 
+/// The preset `id` with one malformation only, the one kind whose `field` is `value`, drawn on
+/// every item (count 1) from deformity 0 (onset 0).
+fn with_one_malformation(id: &str, field: &str, value: &str) -> Species {
+    let (_, text) = presets::BUILTIN
+        .iter()
+        .find(|(i, _)| *i == id)
+        .expect("built-in preset");
+    let mut doc: serde_json::Value = serde_json::from_str(text).expect("preset is JSON");
+    let m = &mut doc["malformations"];
+    let kinds: Vec<serde_json::Value> = m["kinds"]
+        .as_array()
+        .expect("kinds")
+        .iter()
+        .filter(|k| k[field] == value)
+        .cloned()
+        .collect();
+    assert_eq!(
+        kinds.len(),
+        1,
+        "{id} has one malformation whose {field} is {value}"
+    );
+    m["kinds"] = serde_json::Value::Array(kinds);
+    m["count"] = serde_json::json!({"min": 1, "max": 1});
+    m["onset"] = serde_json::json!({"min": 0, "max": 0});
+    Species::from_json(&doc.to_string()).expect("still a valid preset")
+}
+
 /// How far below the top (`top`) or above the bottom of `skin` its cavity's rim crest reaches:
 /// around the end's axis (the vertical line through the mean of the skin's vertices within
 /// `reach` of the end's height, first through the bounds' centre), in 16 sectors of azimuth,
@@ -456,24 +483,7 @@ fn many_node_bodies_get_no_crease_from_their_nodes() {
 /// [`ROUND`] for its nine nodes' own variation.
 #[test]
 fn a_flattened_fuji_has_no_rim_crease() {
-    let (_, text) = presets::BUILTIN
-        .iter()
-        .find(|(i, _)| *i == "fuji")
-        .expect("built-in preset");
-    let mut doc: serde_json::Value = serde_json::from_str(text).expect("preset is JSON");
-    let m = &mut doc["malformations"];
-    let kinds: Vec<serde_json::Value> = m["kinds"]
-        .as_array()
-        .expect("kinds")
-        .iter()
-        .filter(|k| k["kind"] == "flattened")
-        .cloned()
-        .collect();
-    assert_eq!(kinds.len(), 1, "fuji has one flattened kind");
-    m["kinds"] = serde_json::Value::Array(kinds);
-    m["count"] = serde_json::json!({"min": 1, "max": 1});
-    m["onset"] = serde_json::json!({"min": 0, "max": 0});
-    let species = Species::from_json(&doc.to_string()).expect("still a valid preset");
+    let species = with_one_malformation("fuji", "kind", "flattened");
     let standard_fuji = presets::builtin("fuji").expect("built-in preset");
     let mut failures = Vec::new();
     for seed in 0..16 {
@@ -513,24 +523,7 @@ fn a_flattened_fuji_has_no_rim_crease() {
 /// reach 0.95, 4.5 mm out on one 0.9-2.8 mm deep (median 1.8).
 #[test]
 fn an_orange_navel_is_a_swelling_not_a_knob() {
-    let (_, text) = presets::BUILTIN
-        .iter()
-        .find(|(i, _)| *i == "orange")
-        .expect("built-in preset");
-    let mut doc: serde_json::Value = serde_json::from_str(text).expect("preset is JSON");
-    let m = &mut doc["malformations"];
-    let kinds: Vec<serde_json::Value> = m["kinds"]
-        .as_array()
-        .expect("kinds")
-        .iter()
-        .filter(|k| k["name"] == "protruding_navel")
-        .cloned()
-        .collect();
-    assert_eq!(kinds.len(), 1, "the orange has its protruding navel");
-    m["kinds"] = serde_json::Value::Array(kinds);
-    m["count"] = serde_json::json!({"min": 1, "max": 1});
-    m["onset"] = serde_json::json!({"min": 0, "max": 0});
-    let species = Species::from_json(&doc.to_string()).expect("still a valid preset");
+    let species = with_one_malformation("orange", "name", "protruding_navel");
     let bare = without_malformations("orange");
     let mut necks = Vec::new();
     for seed in 0..12 {
