@@ -89,15 +89,32 @@ impl SparseField {
 
     /// The index entry at block coordinate `b` ([`NO_BLOCK`] outside the index).
     pub fn entry(&self, b: [i32; 3]) -> u32 {
+        self.index_of(b).map_or(NO_BLOCK, |i| self.block_index[i])
+    }
+
+    /// Where block coordinate `b` sits in [`Self::block_index`] (`None` outside the index).
+    #[inline]
+    fn index_of(&self, b: [i32; 3]) -> Option<usize> {
         let mut idx = 0usize;
         for k in (0..3).rev() {
             let rel = b[k] - self.block_origin[k];
             if rel < 0 || rel as usize >= self.block_dims[k] {
-                return NO_BLOCK;
+                return None;
             }
             idx = idx * self.block_dims[k] + rel as usize;
         }
-        self.block_index[idx]
+        Some(idx)
+    }
+
+    /// The block coordinate of entry `i` of [`Self::block_index`] (x fastest, then y, then z).
+    #[inline]
+    fn coord_of(&self, i: usize) -> [i32; 3] {
+        let d = self.block_dims;
+        [
+            self.block_origin[0] + (i % d[0]) as i32,
+            self.block_origin[1] + ((i / d[0]) % d[1]) as i32,
+            self.block_origin[2] + (i / (d[0] * d[1])) as i32,
+        ]
     }
 
     /// The stored block at block coordinate `b`, if any.
@@ -807,24 +824,8 @@ fn fill_interior_with(field: &mut SparseField, iso: f32, scratch: &mut FieldScra
     const ABSENT: u64 = 1 << 63;
     let queue = &mut scratch.queue;
     queue.clear();
-    let coord_of = |i: usize| -> [i32; 3] {
-        [
-            field.block_origin[0] + (i % dims[0]) as i32,
-            field.block_origin[1] + ((i / dims[0]) % dims[1]) as i32,
-            field.block_origin[2] + (i / (dims[0] * dims[1])) as i32,
-        ]
-    };
-    let index_of = |b: [i32; 3]| -> Option<usize> {
-        let mut idx = 0usize;
-        for k in (0..3).rev() {
-            let rel = b[k] - field.block_origin[k];
-            if rel < 0 || rel as usize >= dims[k] {
-                return None;
-            }
-            idx = idx * dims[k] + rel as usize;
-        }
-        Some(idx)
-    };
+    let coord_of = |i: usize| field.coord_of(i);
+    let index_of = |b: [i32; 3]| field.index_of(b);
     // Absent blocks and stored blocks with every corner low are flooded whole ("super" nodes):
     // their corners are 6-connected, so reaching one reaches all.
     let all_low = &mut scratch.all_low;
@@ -1059,24 +1060,8 @@ mod tests {
         // entry with the top bit set.
         const ABSENT: u64 = 1 << 63;
         let mut queue: Vec<u64> = Vec::new();
-        let coord_of = |i: usize| -> [i32; 3] {
-            [
-                field.block_origin[0] + (i % dims[0]) as i32,
-                field.block_origin[1] + ((i / dims[0]) % dims[1]) as i32,
-                field.block_origin[2] + (i / (dims[0] * dims[1])) as i32,
-            ]
-        };
-        let index_of = |b: [i32; 3]| -> Option<usize> {
-            let mut idx = 0usize;
-            for k in (0..3).rev() {
-                let rel = b[k] - field.block_origin[k];
-                if rel < 0 || rel as usize >= dims[k] {
-                    return None;
-                }
-                idx = idx * dims[k] + rel as usize;
-            }
-            Some(idx)
-        };
+        let coord_of = |i: usize| field.coord_of(i);
+        let index_of = |b: [i32; 3]| field.index_of(b);
         let low = |id: usize, local: usize| field.values[id * BLOCK_CORNERS + local] <= iso;
         // Absent blocks and stored blocks with every corner low are flooded whole ("super" nodes):
         // their corners are 6-connected, so reaching one reaches all.
