@@ -199,10 +199,6 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     // sides, the others stand), then turned about +Y (`shelf_rotation`: a lying item along the
     // board, by the library's rule, `rest::shelf_facts`); the bounds of its LOD 0 so placed, so
     // no item reaches into its neighbour or the uprights.
-    let rests = variants
-        .iter()
-        .map(|v| ripe::stages::shape::rest::rest_pose(&v.lods[0]))
-        .collect::<Result<Vec<_>, _>>()?;
     let facts = variants
         .iter()
         .map(|v| ripe::stages::shape::rest::shelf_facts(&v.lods[0]))
@@ -280,7 +276,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
                 "node": name, "species": sp.id, "preset_hash": v.preset_hash, "seed": p.seed,
                 "deformity": p.deformity, "day": p.day, "size_m": size_m, "deviation": v.deviation,
                 "triangles": mesh.triangle_count(), "translation_m": translation,
-                "rotation_xyzw": rotation, "rest_down": rests[i].down,
+                "rotation_xyzw": rotation, "rest_down": facts[i].down,
                 "grade": grade_json(&grades[i]),
             }));
             let mut extras = crate::generate::item_extras(sp, v, 0);

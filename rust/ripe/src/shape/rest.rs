@@ -105,6 +105,9 @@ pub struct ShelfFacts {
     /// Rotation (x, y, z, w) of the placed rest pose ([`rest_pose`]), normalised, then, for a
     /// lying item, turned about +Y so that its length lies along +X.
     pub rotation: [f32; 4],
+    /// The rest pose's resting direction in the generated frame ([`RestPose::down`]): what
+    /// points down when the item rests, before the turn about +Y.
+    pub down: [f32; 3],
     /// The rested item lies along its length (footprint at least [`LYING_ELONGATION`] times
     /// longer than wide): `rotation` includes the turn onto +X.
     pub lying: bool,
@@ -136,7 +139,8 @@ pub struct ShelfFacts {
 /// Errors: [`Error::Geometry`] when the mesh encloses no volume or an index is past the
 /// vertices.
 pub fn shelf_facts(mesh: &Mesh) -> Result<ShelfFacts> {
-    let rest = rest_pose(mesh)?.rotation;
+    let pose = rest_pose(mesh)?;
+    let rest = pose.rotation;
     // The rest rotation in Unity's frame, normalised (ProduceItem.RestRotationOf).
     let rest = normalised([-rest[0], -rest[1], rest[2], rest[3]]);
     let p = &mesh.positions;
@@ -195,6 +199,7 @@ pub fn shelf_facts(mesh: &Mesh) -> Result<ShelfFacts> {
     // Back into the library's frame: the mirror again (x and y of the quaternion, z of the box).
     Ok(ShelfFacts {
         rotation: [-rotation[0], -rotation[1], rotation[2], rotation[3]],
+        down: pose.down,
         lying,
         rested_min: [lo[0], lo[1], -hi[2]],
         rested_max: [hi[0], hi[1], -lo[2]],
@@ -524,6 +529,11 @@ mod tests {
         );
         let n: f32 = f.rotation.iter().map(|c| c * c).sum();
         assert!((n - 1.0).abs() < 1e-6);
+        assert_eq!(
+            f.down,
+            rest_pose(&m).unwrap().down,
+            "the rest pose's own down"
+        );
     }
 
     #[test]
@@ -537,6 +547,8 @@ mod tests {
             (m.bounds().min, m.bounds().max)
         );
         assert!((f.volume_m3 - 0.1 * 0.05 * 0.08).abs() < 1e-9);
+        assert_eq!(f.down, rest_pose(&m).unwrap().down);
+        assert!(f.down[1] < -0.999, "set down on its base: {:?}", f.down);
         // Wound inward, the volume's magnitude is the same, but no rest pose exists: an error.
         let mut inward = m.clone();
         inward.indices.reverse();
