@@ -165,8 +165,8 @@ fn end_zones(species: &Species, skin: &Mesh) -> Result<[f32; 2], String> {
 ///   30 seeds at deformity 1 (0, 8, 12, 22, 29), inside its measured cavity zone (3.5-4.4 mm
 ///   there; with plain 3 mm pole zones they would fail): its lobed shoulders, seen as such in
 ///   top views;
-/// * Fuji and the orange, 0.7 mm when deformed (Fuji 0.36 / 0.39 / 0.67, orange 0.50 / 0.57 /
-///   0.44): their nine nodes, 5-10 mm apart, each draw their ±1.5 % scale and aspect, ±0.6 mm
+/// * Fuji and the orange, 0.7 mm when deformed (Fuji 0.35 / 0.39 / 0.69, orange 0.21 / 0.54 /
+///   0.47 on their 3 mm sweeps; 0.36 / 0.39 / 0.67 and 0.50 / 0.57 / 0.44 on 4 mm): their nine nodes, 5-10 mm apart, each draw their ±1.5 % scale and aspect, ±0.6 mm
 ///   offset and ±2° tilt independently, and one seed in 30 puts neighbours far enough apart for
 ///   a shallow crease (Fuji seed 16 at mid-height); halving the tilts or the scales left
 ///   0.65-0.8 mm there, so that is the nine-node body's floor, not one variation's artefact.
@@ -465,6 +465,56 @@ fn many_node_bodies_get_no_crease_from_their_nodes() {
                     o.waist_m * 1e3,
                     o.waist_at
                 ));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// Deepest waist allowed just below a cap ([`a_standard_round_body_has_no_dip_below_its_caps`]),
+/// in metres.
+const MAX_CAP_DIP_M: f32 = 2.5e-4;
+
+/// Fuji and the orange have no ring-shaped dip just below their caps: at deformity 0, seeds 0-7,
+/// the outline between each end's zone ([`end_zones`]: the pole zone or the cavity's rim) and
+/// 10 mm from that end stays within [`MAX_CAP_DIP_M`] of its concave envelope. The dip was the
+/// surface stage's, not the sweep's: on a 4 mm sweep (the presets' `edge_length` until then) the
+/// sweep's own rings had no waist there (0.016 mm at most on orange seed 10), but the metaballs
+/// laid on rings 4 mm apart cut the corner of the strongly curved shoulder where the short cap
+/// meets the tube, and the skin dipped 3-5 mm from the pole, a faint ring round the stalk in top
+/// views (seeds 0-29, the deepest of both ends: Fuji median 0.21 mm, over 0.25 mm on 10 seeds;
+/// orange median 0.27, deepest 0.50, over 0.25 on 16). A 0.5 mm sweep showed the Hermite end
+/// segment's own dip to be 0.17 mm; the natural end condition (the one-sided end slope replaced
+/// by `(3 × secant − next slope) / 2`) left 0.32 and 0.44 mm and deepened the misshapen
+/// tomato's waists at deformity 1 (0.86 → 1.26 mm), so it was not taken. On a 3 mm sweep: Fuji
+/// median 0.14, over 0.25 on 3 seeds (the deepest, 0.35 mm on seed 19, is its stem cavity's
+/// shoulder 6.8 mm below the top, as deep on the 4 mm sweep); orange median 0.13, deepest 0.21;
+/// 14 % more instructions an item. Fails on the 4 mm presets (Fuji seeds 0, 2, 3, 4: 0.26-0.36
+/// mm; orange seeds 0, 6, 7: 0.34-0.38 mm).
+#[test]
+fn a_standard_round_body_has_no_dip_below_its_caps() {
+    const BAND_M: f32 = 10e-3;
+    let mut failures = Vec::new();
+    for id in ["fuji", "orange"] {
+        let species = presets::builtin(id).expect("built-in preset");
+        for seed in 0..8 {
+            let v = generate(&species, seed, 0.0).expect("generates");
+            let lod = &v.lods[0];
+            let skin = lod.sub_mesh(0, lod.skin_index_count());
+            let height = skin.bounds().size()[1];
+            let zones = end_zones(&species, &skin).expect("an even rim");
+            for (end, exclude) in [
+                ("bottom", [zones[0], height - BAND_M]),
+                ("top", [height - BAND_M, zones[1]]),
+            ] {
+                let o = outline(&skin, exclude);
+                if o.waist_m > MAX_CAP_DIP_M {
+                    failures.push(format!(
+                        "{id} seed {seed}: a dip {:.2} mm deep below its {end} cap, at {:.2} of the height",
+                        o.waist_m * 1e3,
+                        o.waist_at
+                    ));
+                }
             }
         }
     }
