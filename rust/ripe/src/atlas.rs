@@ -1033,6 +1033,18 @@ pub fn chart_rect(chart: u16) -> ChartRect {
     }
 }
 
+/// How much of a branch slot's height a spawned branch's sweep `v` takes, as a scale of the
+/// slot's height per unit of `v` (the uv stage writes `v ∈ [0, 1]` over the whole height):
+/// `stretch` is the branch's millimetres per atlas unit around over those along in the slot
+/// as the uv stage writes it (the area-weighted median), so the scale `1 / stretch` makes its
+/// median texel as long as wide; at most `fits`, the scale at which what the branch shows
+/// still fills the slot's height. The slot's width stays the branch's whole turn (the ageing
+/// grid wraps `u` across it). The skin's branches (`shape::caps::place_body_charts`) and the
+/// ageing metric's nominal branch ([`crate::shape::surface_metric`]) both take their slots so.
+pub fn slot_scale(stretch: f64, fits: f64) -> f64 {
+    (1.0 / stretch).min(fits)
+}
+
 /// The chart (0 body, 1.. branch slots, then [`STALK_CHART`], [`CALYX_CHART`]) whose rectangle
 /// in the default [`Layout`] holds this atlas point, if any.
 pub fn chart_at(uv: [f32; 2]) -> Option<u16> {

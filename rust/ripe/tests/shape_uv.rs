@@ -28,8 +28,8 @@ const CI_SEEDS: std::ops::Range<u64> = 0..5;
 /// Where the band-and-caps layout does not reach [`GOAL`] yet at deformity 0 and 0.5, the figures
 /// it does reach: the worst over [`SEEDS`] (LOD 0 skin, 2026-12-25; median / p90 / density p99 over
 /// median, seed) plus about 0.03. Beefsteak 1.27 (s7) / 1.64 (s7) / 2.05, at 0.5 (at 0 1.15 /
-/// 1.38); misshapen 1.34 (s5) / 1.80 (s5) / 2.35 at 0.5 (at 0 1.28 / 1.64 / 2.07); carrot 1.27 /
-/// 1.72 / 2.09 (s25, at 0.5; at 0 1.21 / 1.58 / 1.83, within the goal). Every other preset meets
+/// 1.38); misshapen 1.34 (s5) / 1.80 (s5) / 2.35 at 0.5 (at 0 1.28 / 1.64 / 2.07); carrot 1.26 /
+/// 1.69 / 2.09 (s25, at 0.5; at 0 1.21 / 1.58 / 1.83, within the goal). Every other preset meets
 /// the goal on every seed: worst Granny Smith 1.13 / 1.43 / 1.88, with its growth 1.13 / 1.42 /
 /// 1.78, Fuji 1.20 / 1.58 (s4, at 0.5) / 2.37, orange 1.19 / 1.49 / 2.44, pear 1.15 / 1.44 / 2.00,
 /// banana 1.19 / 1.47 / 1.74, bell pepper 1.18 / 1.49 / 1.61.
@@ -40,8 +40,8 @@ const CI_SEEDS: std::ops::Range<u64> = 0..5;
 /// only on a rib's crest or in a groove; at 0.5 the malformations' lobes (0.16-0.25 of the radius)
 /// lie in it too. The band's `v` from the rays' own arcs, as the caps have it, would make its rings
 /// wave (the arcs differ by a tenth at the equator, where rings and rays already meet square): not
-/// built. The carrot at 0.5: its forks' slots (charts 1-4, 1.32-3.39 / 2.61-6.26) and its tip cap
-/// (1.26 / 2.07, s15, where forks join it). History, worst of 0 and 0.5: the caps' polar
+/// built. The carrot at 0.5: its forks' slots (charts 1-4, worst 1.38-3.27 / 2.50-6.04) and its
+/// tip cap (1.26 / 2.07, s15, where forks join it). History, worst of 0 and 0.5: the caps' polar
 /// coordinates sheared 19-25° on the ribs until each ray took its own meridian arc as its radius
 /// ([`atlas::Caps::ray`]; misshapen 1.50 / 2.02 -> 1.34 / 1.82, beefsteak 1.29 / 1.68 -> 1.27 /
 /// 1.67; the review's per-triangle measure after it, seeds 0-2 at 0 and 0.5, area-weighted
@@ -52,38 +52,39 @@ const CI_SEEDS: std::ops::Range<u64> = 0..5;
 const KNOWN_GAPS: [(&str, (f64, f64, f64)); 3] = [
     ("beefsteak_tomato", (1.31, 1.68, 3.0)),
     ("beefsteak_tomato_misshapen", (1.37, 1.83, 3.0)),
-    ("carrot", (1.30, 1.76, 3.0)),
+    ("carrot", (1.29, 1.73, 3.0)),
 ];
 
 /// At deformity 1, what each species reaches: the worst over [`SEEDS`] plus about 0.03 (LOD 0 skin,
 /// 2026-12-25; median / p90 / density, seed): Granny Smith 1.26 (s4) / 1.70 (s25) / 2.24, with its
-/// growth 1.20 / 1.99 (s25) / 2.18, Fuji 1.38 (s4) / 2.38 (s21) / 3.46 (s4), beefsteak 1.36 (s7) /
-/// 1.99 (s7) / 2.88 (s18), misshapen 1.53 (s5) / 2.75 (s25) / 3.19 (s25), orange 1.36 (s25) / 2.03
-/// (s24; 1.96 before its navel became a broad swelling, a89efae) / 3.60 (s18), banana 1.24 / 2.01 (s5) / 1.88, carrot 1.35 (s25) / 2.12 (s28) / 2.74, bell pepper
-/// 1.27 / 1.70 (s24) / 1.91; the pear (1.19 / 1.53 / 2.21) meets [`GOAL`] on all 30 seeds. Where
-/// the worst items miss it (per chart, LOD 0, worst of the 30 seeds; median / p90 / density): a
-/// spawned branch in its slot, a tube rectangle of one fixed size whatever the branch's length
-/// (Fuji's chart 1 2.26 / 3.30, s21 70 % above 2:1; the growth's chart 1 3.98 (s25) and chart 2
-/// 1.91 / 4.33; the banana's chart 1 3.09 / 5.50; Granny Smith's 2.31 / 3.74; the carrot's forks,
-/// charts 1-4, 1.82-1.92 / 3.77-5.72; the misshapen tomato's lobe left in its slot 2.05 / 2.69),
-/// or caps and band the deformed skin has left (Fuji's root cap 1.61 / 2.16 / 4.56, its tip cap
-/// 1.51 / 2.46 / 3.37; orange's caps 1.49-1.50 / 2.12-2.28 / 4.66-4.76; the beefsteak's root cap
-/// 1.42 / 2.14 and band 1.42 / 2.03; the misshapen's band and root cap 1.60-1.62 / 3.02-3.05, s25;
-/// the carrot's tip cap 1.62 / 5.98, s14, where a fork joins it): the layout is the species', sized
-/// on its base shape, so that the ageing grid is one per species. The rays' own arcs and the warp
-/// in the caps (above) moved these rows by -0.09 (the misshapen median) to +0.02 (the banana's p90
-/// +0.01); the outline work of 1765b45 (narrower node offsets, the misshapen tomato's top ribs)
-/// moved the misshapen's p90 2.47 -> 2.75 and density 2.73 -> 3.19 (s25); 702fd08's flattened
-/// Fuji (every node widened) moved Fuji's median 1.49 -> 1.38 and density 3.98 -> 3.46 (s4).
+/// growth 1.20 / 1.65 (s16) / 2.18, Fuji 1.38 (s4) / 2.11 (s4) / 3.46 (s4), beefsteak 1.36 (s7) /
+/// 1.99 (s7) / 2.88 (s18), misshapen 1.53 (s5) / 2.75 (s25) / 3.19 (s25), orange 1.36 (s25) /
+/// 1.96 (s18) / 3.60 (s18), banana 1.24 / 1.65 (s5) / 1.88, carrot 1.31 (s25) / 1.94 (s7) / 2.96
+/// (s19), bell pepper 1.27 / 1.70 (s24) / 1.91; the pear (1.19 / 1.53 / 2.21) meets [`GOAL`] on
+/// all 30 seeds. Where the worst items miss it (per chart, LOD 0, worst of the 30 seeds; median
+/// / p90 / density): mostly the caps and band the deformed skin has left (Fuji's root cap 1.61 /
+/// 2.16 / 4.56, its tip cap 1.51 / 2.46 / 3.37, its band's p90 2.11; the orange's caps 1.49-1.50 /
+/// 2.12-2.28 / 4.66-4.76; the beefsteak's root cap 1.42 / 2.14 and band 1.42 / 2.03 / 3.27; the
+/// misshapen's band and root cap 1.60-1.62 / 3.02-3.05, s25; the pepper's root cap 1.46 / 2.03;
+/// the carrot's tip cap 1.62 / 5.98, s14, where a fork joins it): the layout is the species',
+/// sized on its base shape, so that the ageing grid is one per species. Then the spawned
+/// branches, each in a slot of one size: a branch now takes as much of its slot's height as
+/// makes its median texel square ([`a_branch_takes_its_slot_with_square_texels`]), so what is
+/// left is the spread along it (the tip's shrinking rings, the join): Fuji's chart 1 1.49 / 3.10
+/// (s6), the growth's chart 2 1.96 / 4.97 (s18), the banana's 1.64 / 2.57, the carrot's forks
+/// 1.47-1.75 / 3.56-5.12. History: the branch slots' texels were 1.82-3.09 at the median (Fuji s21
+/// 2.26, banana s23 3.09) while every branch filled its slot's height, which took p90 from 2.38 to
+/// 2.11 (Fuji), 1.99 to 1.65 (growth), 2.01 to 1.65 (banana), 2.12 to 1.94 (carrot; its density
+/// 2.74 -> 2.96, slots lengthened by up to 1.4x, [`atlas::slot_scale`]), 2.03 to 1.96 (orange).
 const KNOWN_GAPS_DEFORMITY_1: [(&str, (f64, f64, f64)); 9] = [
-    ("granny_smith", (1.29, 1.74, 3.0)),
-    ("granny_smith_growth", (1.23, 2.02, 3.0)),
-    ("fuji", (1.41, 2.41, 3.50)),
+    ("granny_smith", (1.29, 1.73, 3.0)),
+    ("granny_smith_growth", (1.23, 1.68, 3.0)),
+    ("fuji", (1.41, 2.14, 3.50)),
     ("beefsteak_tomato", (1.39, 2.02, 3.0)),
     ("beefsteak_tomato_misshapen", (1.56, 2.78, 3.22)),
-    ("orange", (1.39, 2.06, 3.64)),
-    ("banana", (1.28, 2.05, 3.0)),
-    ("carrot", (1.38, 2.16, 3.0)),
+    ("orange", (1.39, 1.99, 3.64)),
+    ("banana", (1.28, 1.68, 3.0)),
+    ("carrot", (1.34, 1.97, 3.0)),
     ("bell_pepper", (1.30, 1.73, 3.0)),
 ];
 
@@ -224,6 +225,60 @@ fn every_variant_uses_its_species_layout_and_the_metric_agrees() {
                 );
             }
         }
+    }
+}
+
+/// Most a spawned branch's median anisotropy in its slot may be, on the items of
+/// [`a_branch_takes_its_slot_with_square_texels`]: worst 1.63 (the orange seed 24's chart 1);
+/// 1.86-3.09 on the same slots when every branch's sweep `v` filled its slot's height.
+const SLOT_ANISOTROPY_MAX: f64 = 1.66;
+
+#[test]
+fn a_branch_takes_its_slot_with_square_texels() {
+    // A slot is one size whatever the branch: a short, thick growth once had texels 2-3 times
+    // as long around as along. Each branch now takes as much of its slot's height as makes
+    // its median texel square (`caps::place_branch_slots`). (The ageing metric's nominal
+    // branch takes its slot the same way, `shape::surface_metric`; among the built-in presets
+    // only the carrot's metric has one, a long fork whose scale is 1, and every other slot
+    // takes the body's median texel, square.)
+    for (id, seed) in [
+        ("fuji", 21u64),
+        ("granny_smith_growth", 25),
+        ("banana", 23),
+        ("beefsteak_tomato_misshapen", 23),
+        ("orange", 24),
+    ] {
+        let sp = presets::builtin(id).unwrap();
+        let v = ripe::generate(&sp, seed, 1.0).unwrap();
+        let lod = &v.lods[0];
+        let skin = &lod.indices[..lod.skin_index_count()];
+        let mut slots = 0;
+        for c in 1..=atlas::BRANCH_SLOTS {
+            let rect = atlas::chart_rect(c);
+            let tris: Vec<u32> = skin
+                .chunks_exact(3)
+                .filter(|t| {
+                    let m = t.iter().fold([0.0f32; 2], |m, &i| {
+                        let uv = lod.uvs[i as usize];
+                        [m[0] + uv[0] / 3.0, m[1] + uv[1] / 3.0]
+                    });
+                    rect.contains(m)
+                })
+                .flatten()
+                .copied()
+                .collect();
+            if tris.len() < 3 * 40 {
+                continue;
+            }
+            slots += 1;
+            let s = uv_stats(lod, &tris).unwrap();
+            println!("{id} seed {seed} slot {c}: {s:?}");
+            assert!(
+                s.anisotropy_median <= SLOT_ANISOTROPY_MAX,
+                "{id} seed {seed} slot {c}: {s:?}"
+            );
+        }
+        assert!(slots > 0, "{id} seed {seed}: no branch in a slot");
     }
 }
 

@@ -23,7 +23,7 @@
 use glam::{Vec2, Vec3};
 
 use crate::Mesh;
-use crate::atlas::{BodyChart, BodyProfile, Layout, RAYS};
+use crate::atlas::{self, BodyChart, BodyProfile, Layout, RAYS};
 
 /// Bins of the sweep's `v` in a measured [`BodyProfile`].
 pub const PROFILE_BINS: usize = 64;
@@ -217,6 +217,7 @@ pub fn place_body_charts(mesh: &mut Mesh, layout: &Layout) {
     );
     let Some(caps) = &layout.caps else {
         layout.place_body(&mut mesh.uvs);
+        place_branch_slots(mesh);
         untangle(mesh, layout);
         return;
     };
@@ -281,7 +282,95 @@ pub fn place_body_charts(mesh: &mut Mesh, layout: &Layout) {
             chart_of_vertex[v] = slot(chart) as u8;
         }
     }
+    place_branch_slots(mesh);
     untangle(mesh, layout);
+}
+
+/// Most a spawned branch's median texel density may exceed the body's ([`place_branch_slots`]).
+const BRANCH_DENSITY_MAX: f64 = 1.5;
+
+/// Each spawned branch's use of its slot (a branch slot, [`atlas::chart_rect`], is one size
+/// whatever the branch): the uv stage fills the slot's height with the branch's whole sweep
+/// `v` (`0` at its root, inside its parent, to `1` at its tip), so a short, thick growth had
+/// texels 2-4 times as long around as along. Here each slot's skin keeps its full width (the
+/// ageing grid wraps `u` across it) and its `v` is mapped affinely: the skin's lowest `v` (where
+/// the branch comes out of its parent) stays where it is, so the join keeps the texels it had
+/// (lower only as far as a lengthened branch needs to stay in the slot), and the scale makes the median texel as long along as around
+/// ([`super::uv_stats::stretch_ratio`]), as far as the slot's height holds the branch and its
+/// median density stays within [`BRANCH_DENSITY_MAX`] of the body's. The map is affine and
+/// increasing, so no triangle flips and a join's copies move with their chart.
+fn place_branch_slots(mesh: &mut Mesh) {
+    let skin_end = mesh.skin_index_count();
+    let skin = &mesh.indices[..skin_end];
+    let body = atlas::ChartRect {
+        u0: 0.0,
+        v0: 0.0,
+        u1: 1.0,
+        v1: atlas::BODY_V_MAX,
+    };
+    let Some(body_density) = median_density(mesh, skin, &body) else {
+        return;
+    };
+    for c in 1..=atlas::BRANCH_SLOTS {
+        let rect = atlas::chart_rect(c);
+        let Some(ratio) = super::uv_stats::stretch_ratio(mesh, skin, &rect) else {
+            continue;
+        };
+        let Some(density) = median_density(mesh, skin, &rect) else {
+            continue;
+        };
+        let (mut lo, mut hi) = (f32::INFINITY, f32::NEG_INFINITY);
+        for uv in mesh.uvs.iter().filter(|uv| rect.contains(**uv)) {
+            lo = lo.min(uv[1]);
+            hi = hi.max(uv[1]);
+        }
+        if hi <= lo {
+            continue;
+        }
+        let fits = f64::from((rect.v1 - rect.v0) / (hi - lo));
+        let scale =
+            atlas::slot_scale(ratio, fits).min(BRANCH_DENSITY_MAX * body_density / density) as f32;
+        if !(scale.is_finite() && scale > 0.0) {
+            continue;
+        }
+        // Where the join lay, unless the stretched branch would run past the slot's top.
+        let base = lo.min(rect.v1 - (hi - lo) * scale).max(rect.v0);
+        for uv in mesh.uvs.iter_mut().filter(|uv| rect.contains(**uv)) {
+            uv[1] = (base + (uv[1] - lo) * scale).clamp(rect.v0, rect.v1);
+        }
+    }
+}
+
+/// The area-weighted median texel density (UV area over surface area) of the triangles of
+/// `indices` whose UV centroid lies in `rect`; `None` when none has both areas.
+fn median_density(mesh: &Mesh, indices: &[u32], rect: &atlas::ChartRect) -> Option<f64> {
+    let mut pairs: Vec<(f64, f64)> = Vec::new();
+    for t in indices.chunks_exact(3) {
+        let p = [0, 1, 2].map(|k| Vec3::from(mesh.positions[t[k] as usize]));
+        let q = [0, 1, 2].map(|k| Vec2::from(mesh.uvs[t[k] as usize]));
+        let c = (q[0] + q[1] + q[2]) / 3.0;
+        if !rect.contains(c.into()) {
+            continue;
+        }
+        let area = f64::from((p[1] - p[0]).cross(p[2] - p[0]).length());
+        let uv_area = f64::from((q[1] - q[0]).perp_dot(q[2] - q[0]).abs());
+        if area > 0.0 && uv_area > 0.0 {
+            pairs.push((uv_area / area, area));
+        }
+    }
+    if pairs.is_empty() {
+        return None;
+    }
+    pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let total: f64 = pairs.iter().map(|p| p.1).sum();
+    let mut acc = 0.0;
+    pairs
+        .iter()
+        .find(|p| {
+            acc += p.1;
+            acc >= 0.5 * total
+        })
+        .map(|p| p.0)
 }
 
 /// Most sweeps of [`untangle`] (the folds it meets span a few triangles and open in a handful).

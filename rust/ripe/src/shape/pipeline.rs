@@ -726,6 +726,9 @@ pub fn surface_metric_with_limits(
     let mut mm_v = vec![0.0f32; n];
     let texel = 1.0 / size as f32;
     let heights = meridian_heights(body);
+    // Every slot has one size ([`atlas::chart_rect`]), so one scale a tube.
+    let slot = atlas::chart_rect(1);
+    let scales: Vec<f32> = grids.iter().map(|g| slot_scale(g, &slot)).collect();
     let mut positions = vec![[0.0f32; 3]; if layout.caps.is_some() { n } else { 0 }];
     for y in 0..size as usize {
         for x in 0..size as usize {
@@ -755,16 +758,20 @@ pub fn surface_metric_with_limits(
                 _ if grids.len() > 1 => Some(grids.len() - 1),
                 _ => None,
             };
-            let Some(grid) = tube.map(|t| &grids[t]) else {
+            let Some(tube) = tube else {
                 mm_u[k] = median * texel * 1e3;
                 mm_v[k] = median * texel * 1e3;
                 continue;
             };
+            let grid = &grids[tube];
             let local = rect.to_local(uv);
-            let (du, dv) = bilinear(grid, local[0], local[1]);
+            // A branch takes its slot's height as the skin's do ([`atlas::slot_scale`]): the
+            // nominal one whole, from the slot's bottom.
+            let scale = if chart == 0 { 1.0 } else { scales[tube] };
+            let (du, dv) = bilinear(grid, local[0], local[1] / scale);
             // One texel step in the atlas is `texel / chart width` in chart-local units.
             mm_u[k] = (du * texel / (rect.u1 - rect.u0) * 1e3).max(1e-3);
-            mm_v[k] = (dv * texel / (rect.v1 - rect.v0) * 1e3).max(1e-3);
+            mm_v[k] = (dv * texel / ((rect.v1 - rect.v0) * scale) * 1e3).max(1e-3);
         }
     }
     Ok(SurfaceMetric {
@@ -877,6 +884,35 @@ fn derivative_grid(tube: &Tube) -> Vec<(f32, f32)> {
         }
     }
     out
+}
+
+/// The nominal branch's [`atlas::slot_scale`] in `rect` from its derivative grid: the median
+/// over the grid (weighted by area, `|∂S/∂u| · |∂S/∂v|`) of its mm per atlas unit around over
+/// along, with the whole tube in the slot's height.
+fn slot_scale(grid: &[(f32, f32)], rect: &atlas::ChartRect) -> f32 {
+    let (w, h) = (f64::from(rect.u1 - rect.u0), f64::from(rect.v1 - rect.v0));
+    let mut logs: Vec<(f64, f64)> = grid
+        .iter()
+        .filter(|g| g.0 > 0.0 && g.1 > 0.0)
+        .map(|g| {
+            let (du, dv) = (f64::from(g.0), f64::from(g.1));
+            (libm::log((du / w) / (dv / h)), du * dv)
+        })
+        .collect();
+    if logs.is_empty() {
+        return 1.0;
+    }
+    logs.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let total: f64 = logs.iter().map(|l| l.1).sum();
+    let mut acc = 0.0;
+    let median = logs
+        .iter()
+        .find(|l| {
+            acc += l.1;
+            acc >= 0.5 * total
+        })
+        .map_or(0.0, |l| l.0);
+    atlas::slot_scale(libm::exp(median), 1.0) as f32
 }
 
 fn bilinear(grid: &[(f32, f32)], u: f32, v: f32) -> (f32, f32) {
