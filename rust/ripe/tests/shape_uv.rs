@@ -31,7 +31,7 @@ const CI_SEEDS: std::ops::Range<u64> = 0..5;
 /// 1.38); misshapen 1.34 (s5) / 1.80 (s5) / 2.35 at 0.5 (at 0 1.28 / 1.64 / 2.07); carrot 1.26 /
 /// 1.69 / 2.09 (s25, at 0.5; at 0 1.21 / 1.58 / 1.83, within the goal). Every other preset meets
 /// the goal on every seed: worst Granny Smith 1.13 / 1.43 / 1.88, with its growth 1.13 / 1.42 /
-/// 1.78, Fuji 1.20 / 1.58 (s4, at 0.5) / 2.37, orange 1.19 / 1.49 / 2.44, pear 1.15 / 1.44 / 2.00,
+/// 1.78, Fuji 1.20 / 1.57 (s29, at 0.5) / 2.23, orange 1.16 / 1.40 / 2.44, pear 1.15 / 1.44 / 2.00,
 /// banana 1.19 / 1.47 / 1.74, bell pepper 1.18 / 1.49 / 1.61.
 ///
 /// Why (per chart, LOD 0, seeds 0-29): the tomatoes' band (misshapen at 0 1.38 / 1.79 against its
@@ -57,32 +57,34 @@ const KNOWN_GAPS: [(&str, (f64, f64, f64)); 3] = [
 
 /// At deformity 1, what each species reaches: the worst over [`SEEDS`] plus about 0.03 (LOD 0 skin,
 /// 2026-12-25; median / p90 / density, seed): Granny Smith 1.26 (s4) / 1.70 (s25) / 2.24, with its
-/// growth 1.20 / 1.65 (s16) / 2.18, Fuji 1.38 (s4) / 2.11 (s4) / 3.46 (s4), beefsteak 1.36 (s7) /
-/// 1.99 (s7) / 2.88 (s18), misshapen 1.53 (s5) / 2.75 (s25) / 3.19 (s25), orange 1.36 (s25) /
-/// 1.96 (s18) / 3.60 (s18), banana 1.24 / 1.65 (s5) / 1.88, carrot 1.31 (s25) / 1.94 (s7) / 2.96
+/// growth 1.20 / 1.65 (s16) / 2.18, Fuji 1.35 (s4) / 2.10 (s4) / 3.39 (s4), beefsteak 1.36 (s7) /
+/// 1.99 (s7) / 2.88 (s18), misshapen 1.53 (s5) / 2.75 (s25) / 3.19 (s25), orange 1.30 (s25) /
+/// 1.88 (s24) / 3.59 (s25), banana 1.24 / 1.65 (s5) / 1.88, carrot 1.31 (s25) / 1.94 (s7) / 2.96
 /// (s19), bell pepper 1.27 / 1.70 (s24) / 1.91; the pear (1.19 / 1.53 / 2.21) meets [`GOAL`] on
 /// all 30 seeds. Where the worst items miss it (per chart, LOD 0, worst of the 30 seeds; median
 /// / p90 / density): mostly the caps and band the deformed skin has left (Fuji's root cap 1.61 /
-/// 2.16 / 4.56, its tip cap 1.51 / 2.46 / 3.37, its band's p90 2.11; the orange's caps 1.49-1.50 /
-/// 2.12-2.28 / 4.66-4.76; the beefsteak's root cap 1.42 / 2.14 and band 1.42 / 2.03 / 3.27; the
+/// 2.20 / 4.01, its tip cap 1.48 / 2.32 / 3.30, its band's p90 2.04; the orange's caps 1.39-1.45 /
+/// 2.09-2.12 / 4.37-4.76; the beefsteak's root cap 1.42 / 2.14 and band 1.42 / 2.03 / 3.27; the
 /// misshapen's band and root cap 1.60-1.62 / 3.02-3.05, s25; the pepper's root cap 1.46 / 2.03;
 /// the carrot's tip cap 1.62 / 5.98, s14, where a fork joins it): the layout is the species',
 /// sized on its base shape, so that the ageing grid is one per species. Then the spawned
 /// branches, each in a slot of one size: a branch now takes as much of its slot's height as
 /// makes its median texel square ([`a_branch_takes_its_slot_with_square_texels`]), so what is
-/// left is the spread along it (the tip's shrinking rings, the join): Fuji's chart 1 1.49 / 3.10
-/// (s6), the growth's chart 2 1.96 / 4.97 (s18), the banana's 1.64 / 2.57, the carrot's forks
+/// left is the spread along it (the tip's shrinking rings, the join): Fuji's chart 1 1.26 / 2.76
+/// (s21), the growth's chart 2 1.96 / 4.97 (s18), the banana's 1.64 / 2.57, the carrot's forks
 /// 1.47-1.75 / 3.56-5.12. History: the branch slots' texels were 1.82-3.09 at the median (Fuji s21
 /// 2.26, banana s23 3.09) while every branch filled its slot's height, which took p90 from 2.38 to
 /// 2.11 (Fuji), 1.99 to 1.65 (growth), 2.01 to 1.65 (banana), 2.12 to 1.94 (carrot; its density
-/// 2.74 -> 2.96, slots lengthened by up to 1.4x, [`atlas::slot_scale`]), 2.03 to 1.96 (orange).
+/// 2.74 -> 2.96, slots lengthened by up to 1.4x, [`atlas::slot_scale`]), 2.03 to 1.96 (orange);
+/// Fuji and the orange swept at 3 mm since (7b0913e): 1.38 / 2.11 / 3.46 -> 1.35 / 2.10 / 3.39
+/// and 1.36 / 1.96 / 3.60 -> 1.30 / 1.88 / 3.59.
 const KNOWN_GAPS_DEFORMITY_1: [(&str, (f64, f64, f64)); 9] = [
     ("granny_smith", (1.29, 1.73, 3.0)),
     ("granny_smith_growth", (1.23, 1.68, 3.0)),
-    ("fuji", (1.41, 2.14, 3.50)),
+    ("fuji", (1.38, 2.13, 3.43)),
     ("beefsteak_tomato", (1.39, 2.02, 3.0)),
     ("beefsteak_tomato_misshapen", (1.56, 2.78, 3.22)),
-    ("orange", (1.39, 1.99, 3.64)),
+    ("orange", (1.33, 1.91, 3.62)),
     ("banana", (1.28, 1.68, 3.0)),
     ("carrot", (1.34, 1.97, 3.0)),
     ("bell_pepper", (1.30, 1.73, 3.0)),
