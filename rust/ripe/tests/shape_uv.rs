@@ -27,67 +27,67 @@ const CI_SEEDS: std::ops::Range<u64> = 0..5;
 
 /// Where the band-and-caps layout does not reach [`GOAL`] yet at deformity 0 and 0.5, the figures
 /// it does reach: the worst over [`SEEDS`] (LOD 0 skin, 2026-12-25; median / p90 / density p99 over
-/// median, seed) plus about 0.03. Beefsteak 1.27 (s7) / 1.64 (s7) / 2.05, at 0.5 (at 0 1.15 /
-/// 1.38); misshapen 1.34 (s5) / 1.80 (s5) / 2.35 at 0.5 (at 0 1.28 / 1.64 / 2.07); carrot 1.26 /
-/// 1.69 / 2.09 (s25, at 0.5; at 0 1.21 / 1.58 / 1.83, within the goal). Every other preset meets
-/// the goal on every seed: worst Granny Smith 1.13 / 1.43 / 1.88, with its growth 1.13 / 1.42 /
-/// 1.78, Fuji 1.20 / 1.57 (s29, at 0.5) / 2.23, orange 1.16 / 1.40 / 2.44, pear 1.15 / 1.44 / 2.00,
-/// banana 1.19 / 1.47 / 1.74, bell pepper 1.18 / 1.49 / 1.61.
+/// median, seed) plus about 0.03. Beefsteak 1.27 (s7) / 1.64 (s7) / 2.03, at 0.5 (at 0 1.16 /
+/// 1.37); misshapen 1.30 (s7) / 1.77 (s7) / 2.33 at 0.5 (at 0 1.27 / 1.63 / 2.08); carrot 1.26 /
+/// 1.69 / 2.08 (s25, at 0.5; at 0 1.21 / 1.58 / 1.83, within the goal). Every other preset meets
+/// the goal on every seed: worst Granny Smith 1.12 / 1.32 / 1.91, with its growth 1.12 / 1.35 /
+/// 1.76, Fuji 1.17 / 1.37 / 1.86, orange 1.13 / 1.30 / 1.76, pear 1.14 / 1.42 / 2.03, banana
+/// 1.19 / 1.47 / 1.73, bell pepper 1.16 / 1.35 / 1.61.
 ///
 /// Why (per chart, LOD 0, seeds 0-29): the tomatoes' band (misshapen at 0 1.38 / 1.79 against its
-/// caps' 1.24-1.25 / 1.55-1.59; at 0.5 1.42 / 2.04) is sheared 7-14° where the ribs' flanks cross
+/// caps' 1.23-1.24 / 1.53-1.56; at 0.5 1.42 / 2.04) is sheared 7-14° where the ribs' flanks cross
 /// its rings, which are the sweep's scaled copies of the ribbed section, square to its `u` rays
 /// only on a rib's crest or in a groove; at 0.5 the malformations' lobes (0.16-0.25 of the radius)
 /// lie in it too. The band's `v` from the rays' own arcs, as the caps have it, would make its rings
 /// wave (the arcs differ by a tenth at the equator, where rings and rays already meet square): not
 /// built. The carrot at 0.5: its forks' slots (charts 1-4, worst 1.38-3.27 / 2.50-6.04) and its
-/// tip cap (1.26 / 2.07, s15, where forks join it). History, worst of 0 and 0.5: the caps' polar
+/// tip cap (1.27 / 2.10, s15, where forks join it). History, worst of 0 and 0.5: the caps' polar
 /// coordinates sheared 19-25° on the ribs until each ray took its own meridian arc as its radius
 /// ([`atlas::Caps::ray`]; misshapen 1.50 / 2.02 -> 1.34 / 1.82, beefsteak 1.29 / 1.68 -> 1.27 /
 /// 1.67; the review's per-triangle measure after it, seeds 0-2 at 0 and 0.5, area-weighted
 /// |shear| median / p90 in the caps: misshapen 6.3-7.5° / 16-18.7°, beefsteak 2.7-5.5° /
-/// 6.8-18.9°, so the typical shear is gone but its tail on the ribs' flanks is not); a sector cap's blunt point had rings 2.2-2.5x longer than its meridians until the cap's
-/// radius opened them out ([`atlas::Caps::warp`]; carrot 1.29 / 1.79 -> 1.27 / 1.72, Fuji 1.24 /
-/// 1.61 -> 1.22 / 1.60, pear 1.17 / 1.52 -> 1.15 / 1.44, banana 1.21 / 1.52 -> 1.19 / 1.47).
+/// 6.8-18.9°, so the typical shear is gone but its tail on the ribs' flanks is not); a sector
+/// cap's blunt point had rings 2.2-2.5x longer than its meridians until the cap's radius opened
+/// them out ([`atlas::Caps::warp`]; carrot 1.29 / 1.79 -> 1.27 / 1.72, Fuji 1.24 /
+/// 1.61 -> 1.22 / 1.60, pear 1.17 / 1.52 -> 1.15 / 1.44, banana 1.21 / 1.52 -> 1.19 / 1.47); the
+/// caps' rings followed the item's own meridians inside the species' cut (misshapen 1.34 / 1.80 ->
+/// 1.30 / 1.77, Fuji 1.20 / 1.57 -> 1.17 / 1.37, orange 1.16 / 1.40 -> 1.13 / 1.30).
 const KNOWN_GAPS: [(&str, (f64, f64, f64)); 3] = [
-    ("beefsteak_tomato", (1.31, 1.68, 3.0)),
-    ("beefsteak_tomato_misshapen", (1.37, 1.83, 3.0)),
-    ("carrot", (1.29, 1.73, 3.0)),
+    ("beefsteak_tomato", (1.30, 1.67, 3.0)),
+    ("beefsteak_tomato_misshapen", (1.33, 1.80, 3.0)),
+    ("carrot", (1.29, 1.72, 3.0)),
 ];
 
 /// At deformity 1, what each species reaches: the worst over [`SEEDS`] plus about 0.03 (LOD 0 skin,
-/// 2026-12-25; median / p90 / density, seed): Granny Smith 1.26 (s4) / 1.70 (s25) / 2.24, with its
-/// growth 1.20 / 1.65 (s16) / 2.18, Fuji 1.35 (s4) / 2.10 (s4) / 3.39 (s4), beefsteak 1.36 (s7) /
-/// 1.99 (s7) / 2.88 (s18), misshapen 1.53 (s5) / 2.75 (s25) / 3.19 (s25), orange 1.30 (s25) /
-/// 1.88 (s24) / 3.59 (s25), banana 1.24 / 1.65 (s5) / 1.88, carrot 1.31 (s25) / 1.94 (s7) / 2.96
-/// (s19), bell pepper 1.27 / 1.70 (s24) / 1.91; the pear (1.19 / 1.53 / 2.21) meets [`GOAL`] on
-/// all 30 seeds. Where the worst items miss it (per chart, LOD 0, worst of the 30 seeds; median
-/// / p90 / density): mostly the caps and band the deformed skin has left (Fuji's root cap 1.61 /
-/// 2.20 / 4.01, its tip cap 1.48 / 2.32 / 3.30, its band's p90 2.04; the orange's caps 1.39-1.45 /
-/// 2.09-2.12 / 4.37-4.76; the beefsteak's root cap 1.42 / 2.14 and band 1.42 / 2.03 / 3.27; the
-/// misshapen's band and root cap 1.60-1.62 / 3.02-3.05, s25; the pepper's root cap 1.46 / 2.03;
-/// the carrot's tip cap 1.62 / 5.98, s14, where a fork joins it): the layout is the species',
-/// sized on its base shape, so that the ageing grid is one per species. Then the spawned
-/// branches, each in a slot of one size: a branch now takes as much of its slot's height as
-/// makes its median texel square ([`a_branch_takes_its_slot_with_square_texels`]), so what is
-/// left is the spread along it (the tip's shrinking rings, the join): Fuji's chart 1 1.26 / 2.76
-/// (s21), the growth's chart 2 1.96 / 4.97 (s18), the banana's 1.64 / 2.57, the carrot's forks
-/// 1.47-1.75 / 3.56-5.12. History: the branch slots' texels were 1.82-3.09 at the median (Fuji s21
-/// 2.26, banana s23 3.09) while every branch filled its slot's height, which took p90 from 2.38 to
-/// 2.11 (Fuji), 1.99 to 1.65 (growth), 2.01 to 1.65 (banana), 2.12 to 1.94 (carrot; its density
-/// 2.74 -> 2.96, slots lengthened by up to 1.4x, [`atlas::slot_scale`]), 2.03 to 1.96 (orange);
-/// Fuji and the orange swept at 3 mm since (7b0913e): 1.38 / 2.11 / 3.46 -> 1.35 / 2.10 / 3.39
-/// and 1.36 / 1.96 / 3.60 -> 1.30 / 1.88 / 3.59.
-const KNOWN_GAPS_DEFORMITY_1: [(&str, (f64, f64, f64)); 9] = [
-    ("granny_smith", (1.29, 1.73, 3.0)),
-    ("granny_smith_growth", (1.23, 1.68, 3.0)),
-    ("fuji", (1.38, 2.13, 3.43)),
+/// 2026-12-25; median / p90 / density, seed): Granny Smith 1.19 (s4) / 1.64 (s25) / 2.20, Fuji
+/// 1.26 (s6) / 1.94 (s25) / 2.16, beefsteak 1.36 (s7) / 1.99 (s7) / 2.83 (s18), misshapen 1.48
+/// (s25) / 2.62 (s25) / 2.92 (s25), banana 1.24 / 1.65 (s5) / 1.88, carrot 1.32 (s25) / 1.94 (s7)
+/// / 2.95 (s19), bell pepper 1.26 / 1.63 (s24) / 1.89; the growth (1.17 / 1.53 / 2.11), the
+/// orange (1.20 / 1.52 / 1.95) and the pear (1.18 / 1.49 / 2.20) meet [`GOAL`] on all 30 seeds.
+/// Where the worst items miss it (per chart, LOD 0, worst of the 30 seeds; median / p90 /
+/// density): the band, which keeps the species' rings while the deformed skin's lie elsewhere
+/// (Granny Smith 1.30 / 1.68, s4; Fuji's p90 2.04, s25; the beefsteak's 1.42 / 2.03 / 3.27 and its
+/// root cap 1.45 / 2.11; the misshapen's 1.62 / 3.02 / 4.64, s25, and its root cap 1.47 / 2.77;
+/// the banana's caps' p90 1.88-2.11); the spawned branches, each in a slot of one size, taking
+/// as much of its height as makes the median texel square
+/// ([`a_branch_takes_its_slot_with_square_texels`]), so what is left is the spread along it (the
+/// tip's shrinking rings, the join): Fuji's chart 1 1.26 / 2.76 (s21), the banana's 1.64 / 2.57,
+/// Granny Smith's 1.44 / 2.07, the carrot's forks 1.47-1.75 / 3.56-5.12; the carrot's tip cap
+/// where a fork joins it (1.62 / 5.98, s14). History (p90 unless said): every branch filled its
+/// slot's height (slot medians 1.82-3.09) until it took what makes its texels square (Fuji 2.38
+/// -> 2.11, growth 1.99 -> 1.65, banana 2.01 -> 1.65, carrot 2.12 -> 1.94 with density 2.74 ->
+/// 2.96, orange 2.03 -> 1.96); each cap's rings lay where the base skin's meridians put them
+/// until they followed the item's own, inside the species' cut (`caps::ItemArcs`; Fuji 1.35 /
+/// 2.10 / 3.39 -> 1.26 / 1.94 / 2.16, orange 1.30 / 1.88 / 3.59 -> 1.20 / 1.52 / 1.95, Granny
+/// Smith 1.26 / 1.70 -> 1.19 / 1.64, misshapen 1.53 / 2.75 / 3.19 -> 1.48 / 2.62 / 2.92).
+const KNOWN_GAPS_DEFORMITY_1: [(&str, (f64, f64, f64)); 7] = [
+    ("granny_smith", (1.22, 1.67, 3.0)),
+    ("fuji", (1.29, 1.97, 3.0)),
     ("beefsteak_tomato", (1.39, 2.02, 3.0)),
-    ("beefsteak_tomato_misshapen", (1.56, 2.78, 3.22)),
-    ("orange", (1.33, 1.91, 3.62)),
-    ("banana", (1.28, 1.68, 3.0)),
-    ("carrot", (1.34, 1.97, 3.0)),
-    ("bell_pepper", (1.30, 1.73, 3.0)),
+    ("beefsteak_tomato_misshapen", (1.51, 2.65, 3.0)),
+    ("banana", (1.28, 1.69, 3.0)),
+    ("carrot", (1.35, 1.97, 3.0)),
+    ("bell_pepper", (1.29, 1.66, 3.0)),
 ];
 
 #[test]

@@ -11,7 +11,10 @@
 //!
 //! 1. each body triangle goes to the chart of the mean arc share of its corners, so the cut is
 //!    a closed loop of mesh edges near the layout's cut (the charts' [`crate::atlas::GHOST`]
-//!    margins cover the few millimetres the loop strays from it);
+//!    margins cover the few millimetres the loop strays from it); in a cap, a point lies at the
+//!    share of its ray's pole-to-cut arc that the item's own skin has there (`ItemArcs`: the
+//!    layout's arcs are the base skin's, a deformed item's meridians are not), so the cut stays
+//!    where the layout and the ageing grid have it;
 //! 2. a vertex used by triangles of two charts is duplicated, one copy per chart, at the same
 //!    position and normal: the welded surface stays watertight and the cut is one more UV seam
 //!    (the decimator already keeps seams, [`super::decimate`]);
@@ -222,6 +225,15 @@ pub fn place_body_charts(mesh: &mut Mesh, layout: &Layout) {
         return;
     };
     let from = Layout::default().body;
+    // The item's own meridians, for where its caps' rings lie inside each cut.
+    let own = ItemArcs::measure(mesh, caps);
+    let place = |chart: BodyChart, u: f32, v: f32| -> [f32; 2] {
+        let v = match (chart, &own) {
+            (BodyChart::Cap(k), Some(own)) => own.cap_v(caps, k, u, v),
+            _ => v,
+        };
+        layout.body_to_atlas(chart, u, v)
+    };
     let skin_end = mesh.skin_index_count();
     let n = mesh.positions.len();
     // Per original vertex, its copies: [band, root cap, tip cap].
@@ -266,7 +278,7 @@ pub fn place_body_charts(mesh: &mut Mesh, layout: &Layout) {
                 };
                 copies[i][s] = id;
                 let l = local[k];
-                mesh.uvs[id as usize] = layout.body_to_atlas(chart, l[0], l[1]);
+                mesh.uvs[id as usize] = place(chart, l[0], l[1]);
                 id
             };
             mesh.indices[3 * t + k] = id;
@@ -278,7 +290,7 @@ pub fn place_body_charts(mesh: &mut Mesh, layout: &Layout) {
         if chart_of_vertex[v] == u8::MAX && from.contains(original_uvs[v]) {
             let l = from.to_local(original_uvs[v]);
             let chart = caps.chart_of(caps.arc_at(l[1]));
-            mesh.uvs[v] = layout.body_to_atlas(chart, l[0], l[1]);
+            mesh.uvs[v] = place(chart, l[0], l[1]);
             chart_of_vertex[v] = slot(chart) as u8;
         }
     }
@@ -371,6 +383,126 @@ fn median_density(mesh: &Mesh, indices: &[u32], rect: &atlas::ChartRect) -> Opti
             acc >= 0.5 * total
         })
         .map(|p| p.0)
+}
+
+/// An item's own meridian arcs from its root pole, per ray of `u` ([`RAYS`]) at the edges of
+/// [`PROFILE_BINS`] bins of the sweep's `v`, measured on the item's skin ([`ItemArcs::measure`];
+/// the species' [`crate::atlas::Caps::ray`] are measured once, on the base skin).
+struct ItemArcs {
+    /// `arc[j][b]`: ray `j`'s arc from the root pole to the edge `v = b / PROFILE_BINS`.
+    arc: Vec<Vec<f32>>,
+    /// Each ray's arc over each bin (`arc[j][b + 1] - arc[j][b]`).
+    speed: Vec<Vec<f32>>,
+}
+
+impl ItemArcs {
+    /// The arcs of `skin` (UVs in the default layout): per ray and bin, the chord between the
+    /// skin's points at the bin's two `v` edges on that ray (as [`measure_profile`] finds
+    /// them); a bin whose points are not both found (next to a pole, where the fans' centres
+    /// are) takes the species' own increment there ([`crate::atlas::Caps::ray`]) times the
+    /// ray's found chords over the species' increments in those bins. `None` when a ray has
+    /// no chord at all.
+    fn measure(skin: &Mesh, caps: &crate::atlas::Caps) -> Option<Self> {
+        let body = Layout::default().body;
+        let n = PROFILE_BINS;
+        let mut locate = Locate::new(n);
+        for t in skin.indices[..skin.skin_index_count()].chunks_exact(3) {
+            let uv = [t[0], t[1], t[2]].map(|i| skin.uvs[i as usize]);
+            if !uv.iter().all(|p| body.contains(*p)) {
+                continue;
+            }
+            let l = uv.map(|p| {
+                let l = body.to_local(p);
+                Vec2::new(l[0], l[1])
+            });
+            if l.iter().any(|l| l.y <= 0.0 || l.y >= 1.0) {
+                continue;
+            }
+            locate.insert(
+                l,
+                [t[0], t[1], t[2]].map(|i| Vec3::from(skin.positions[i as usize])),
+            );
+        }
+        let mut speed = Vec::with_capacity(RAYS);
+        let mut arc = Vec::with_capacity(RAYS);
+        for j in 0..RAYS {
+            let u = (j as f32 + 0.5) / RAYS as f32;
+            let points: Vec<Option<Vec3>> = (0..=n)
+                .map(|i| locate.point(Vec2::new(u, i as f32 / n as f32)))
+                .collect();
+            let base = |b: usize| {
+                let v = |i: usize| i as f32 / n as f32;
+                caps.ray_arc(u, v(b + 1)) - caps.ray_arc(u, v(b))
+            };
+            let chords: Vec<Option<f32>> = (0..n)
+                .map(|b| Some((points[b + 1]? - points[b]?).length()))
+                .collect();
+            let (mut found, mut of_base) = (0.0f32, 0.0f32);
+            for (b, c) in chords.iter().enumerate() {
+                if let Some(c) = c {
+                    found += c;
+                    of_base += base(b);
+                }
+            }
+            if !(found > 0.0 && of_base > 0.0) {
+                return None;
+            }
+            let scale = found / of_base;
+            let seg: Vec<f32> = (0..n)
+                .map(|b| chords[b].unwrap_or(base(b) * scale).max(1e-9))
+                .collect();
+            let mut at = Vec::with_capacity(n + 1);
+            at.push(0.0f32);
+            for s in &seg {
+                at.push(at.last().copied().unwrap_or(0.0) + s);
+            }
+            speed.push(seg);
+            arc.push(at);
+        }
+        Some(ItemArcs { arc, speed })
+    }
+
+    /// Ray `j`'s arc from the root pole at sweep `v`.
+    fn ray_at(&self, j: usize, v: f32) -> f32 {
+        let n = self.speed[j].len();
+        let x = v.clamp(0.0, 1.0) * n as f32;
+        let b = (x as usize).min(n - 1);
+        self.arc[j][b] + self.speed[j][b] * (x - b as f32)
+    }
+
+    /// The arc at turn `u` and sweep `v`, linear between the two nearest rays (`u` wraps).
+    fn at(&self, u: f32, v: f32) -> f32 {
+        let x = u.rem_euclid(1.0) * RAYS as f32 - 0.5;
+        let j0 = x.floor();
+        let f = x - j0;
+        let j0 = (j0 as i64).rem_euclid(RAYS as i64) as usize;
+        let j1 = (j0 + 1) % RAYS;
+        self.ray_at(j0, v) + (self.ray_at(j1, v) - self.ray_at(j0, v)) * f
+    }
+
+    /// The sweep `v` at which cap `k` of `caps` (the species' layout) places the item's point
+    /// at turn `u` and sweep `v`: the same share of the way from the pole to the cut along its
+    /// ray as the item's own arc has there (the cut stays where the species' layout and the
+    /// ageing grid have it; inside it, rings lie where the item's meridians put them, not where
+    /// the base skin's did).
+    fn cap_v(&self, caps: &crate::atlas::Caps, k: usize, u: f32, v: f32) -> f32 {
+        let cut = caps.v_at(caps.cut[k]);
+        let (own, own_cut, base_cut) = if k == 0 {
+            (self.at(u, v), self.at(u, cut), caps.ray_arc(u, cut))
+        } else {
+            let end = self.at(u, 1.0);
+            (
+                end - self.at(u, v),
+                end - self.at(u, cut),
+                caps.ray_arc(u, 1.0) - caps.ray_arc(u, cut),
+            )
+        };
+        if !(own_cut > 0.0 && base_cut > 0.0 && own.is_finite()) {
+            return v;
+        }
+        let r = base_cut * own / own_cut;
+        caps.v_on_ray(k, u, caps.length * caps.warp_of(k, r))
+    }
 }
 
 /// Most sweeps of [`untangle`] (the folds it meets span a few triangles and open in a handful).
