@@ -37,7 +37,9 @@ use super::malform;
 use super::sample::{self, Skeleton};
 use super::subdivide::subdivide;
 use super::sweep::{self, Tube};
-use super::{ShapeSpec, StageTimings, SurfaceSettings, SweepMesh, check, decimate, parts, surface};
+use super::{
+    ShapeSpec, StageTimings, SurfaceSettings, SweepMesh, check, decimate, parts, smooth, surface,
+};
 use super::{check::CheckScratch, decimate::DecimateScratch, surface::SurfaceScratch};
 use crate::atlas::{self, SurfaceMetric};
 use crate::{Error, Limits, Result, Species, Variant};
@@ -103,8 +105,8 @@ pub fn generate_with_limits(
 
 /// [`generate_with_limits`], recording each stage's duration in `timings` (stages `malform`, `sample`,
 /// `sweep`,
-/// `subdivide`, then those of [`surface::build_surface`], then `decimate`, `verify` and
-/// `deviation`).
+/// `subdivide`, then those of [`surface::build_surface`], then `tips` (the pointed ends'
+/// centre lines), `deviation`, `taper`, `decimate`, `parts` and `verify`).
 ///
 /// Every LOD is checked before it is returned ([`check::check_mesh`]): a preset whose settings
 /// give a mesh that is not one closed, outward, 2-manifold surface of sphere topology with UVs in
@@ -180,8 +182,12 @@ fn generate_impl(
 ) -> Result<Variant> {
     check_deformity(deformity)?;
     let spec = &species.shape;
-    let (mut mesh_b, skel, malformations) =
-        skin(species, seed, deformity, limits, timings, scratch)?;
+    let Skin {
+        mut mesh_b,
+        skel,
+        malformations,
+        tips,
+    } = skin(species, seed, deformity, limits, timings, scratch)?;
     // Measured before the body charts are cut: the figures do not depend on the UV layout
     // (the cut's duplicate vertices would shift the ICP's vertex samples).
     let measure = if measured {
@@ -196,6 +202,10 @@ fn generate_impl(
     // The body chart goes where the species' layout puts it: a band and two caps.
     let layout = atlas_layout(spec)?;
     super::caps::place_body_charts(&mut mesh_b, &layout);
+    // Pointed ends (`tip_taper`), drawn in after the UVs are laid out on the metaballs' round
+    // ends, so that the charts, their folds and the deviation are those of the round skin and
+    // only the positions and normals move.
+    timings.time("taper", || smooth::taper_mesh(&mut mesh_b, &tips));
     let mut lods = timings.time("decimate", || {
         // Every LOD must be of sphere topology (verify_lods).
         decimate::lod_chain_of_sphere(&mesh_b, &spec.mesh.lod_triangles, &mut scratch.decimate)
@@ -231,7 +241,7 @@ fn skin(
     limits: &Limits,
     timings: &mut StageTimings,
     scratch: &mut Scratch,
-) -> Result<(crate::Mesh, Skeleton, Vec<malform::Applied>)> {
+) -> Result<Skin> {
     let (malformed, malformations) = timings.time("malform", || {
         malform::apply(&species.shape, &species.malformations, seed, deformity)
     });
@@ -242,7 +252,22 @@ fn skin(
     let settings = surface_settings(&species.shape);
     let mesh_b =
         surface::build_surface_with(&mesh_a, &settings, limits, timings, &mut scratch.surface)?;
-    Ok((mesh_b, skel, malformations))
+    let tips = timings.time("tips", || tip_tapers(&malformed, &skel, &mesh_a))?;
+    Ok(Skin {
+        mesh_b,
+        skel,
+        malformations,
+        tips,
+    })
+}
+
+/// What [`skin`] makes: mesh-b, the skeleton it was swept from, the malformations made and the
+/// pointed ends to draw in once the UVs are laid out.
+struct Skin {
+    mesh_b: crate::Mesh,
+    skel: Skeleton,
+    malformations: Vec<malform::Applied>,
+    tips: Vec<smooth::Taper>,
 }
 
 /// The deviation figures of item `(seed, deformity)` without decimating or checking its LODs:
@@ -251,7 +276,7 @@ fn skin(
 pub fn measure(species: &Species, seed: u64, deformity: f32) -> Result<SurfaceDeviation> {
     check_deformity(deformity)?;
     let limits = Limits::default();
-    let (mesh_b, _, _) = skin(
+    let Skin { mesh_b, .. } = skin(
         species,
         seed,
         deformity,
@@ -376,6 +401,116 @@ pub fn build_mesh_a(
             limits,
         )
     })
+}
+
+/// Rings sampled along a tube's end for its [`smooth::Taper`]'s centre line.
+const TAPER_RINGS: usize = 32;
+/// Points a ring for the centre line.
+const TAPER_RING_POINTS: usize = 12;
+
+/// The pointed ends of `spec.tip_taper` (none without it): the body's tip end and every
+/// branch's outer end, each with its tube's centre line over the tapered length and the
+/// surface offset's margin behind it. An end tapers only over its free length: back from its
+/// pole as far as no other tube's mesh-a comes within the taper's reach (its reach, its fade
+/// of one surface offset, and that tube's own surface offset, beyond the tube), so the skin of a leg lying against the body, or of a
+/// spur buried in it, is not pulled; an end free for less than half the taper's length (a
+/// stub against the body, which would end in a nipple) is left round.
+fn tip_tapers(spec: &ShapeSpec, skel: &Skeleton, mesh_a: &SweepMesh) -> Result<Vec<smooth::Taper>> {
+    let Some(tt) = spec.tip_taper else {
+        return Ok(Vec::new());
+    };
+    let offset = super::field::surface_offset(&surface_settings(spec));
+    let length = tt.length_mm * 1e-3;
+    let us: Vec<f32> = (0..TAPER_RING_POINTS)
+        .map(|j| j as f32 / TAPER_RING_POINTS as f32)
+        .collect();
+    let mut ring = vec![Vec3::ZERO; TAPER_RING_POINTS];
+    let mut tips = Vec::with_capacity(skel.branches.len());
+    for b in 0..skel.branches.len() {
+        let tube = Tube::new(skel, b)?;
+        let (pole, axis) = tube.end_pole(1);
+        let m = tube.meridian_length().max(1e-6);
+        let v0 = (1.0 - (length + 2.0 * offset) / m).max(0.0);
+        let mut centre: Vec<(f32, Vec3, f32)> = (0..=TAPER_RINGS)
+            .map(|i| {
+                let v = v0 + (1.0 - v0) * i as f32 / TAPER_RINGS as f32;
+                tube.ring_points(v, &us, &mut ring);
+                let c = ring.iter().copied().sum::<Vec3>() / TAPER_RING_POINTS as f32;
+                let r = ring.iter().map(|p| p.distance(c)).sum::<f32>() / TAPER_RING_POINTS as f32;
+                ((c - pole).dot(axis), c, r)
+            })
+            .collect();
+        centre.sort_by(|a, b| a.0.total_cmp(&b.0));
+        centre.dedup_by(|a, b| a.0 <= b.0 + 1e-7);
+        // The skin near an axial position is the offset of the tube within one surface offset
+        // of it: each row's radius becomes the largest within that, so a blunt end's dome, wider
+        // than the tube's cap at the same place, is within the pull's reach.
+        let radii: Vec<f32> = centre
+            .iter()
+            .map(|&(t, _, _)| {
+                centre
+                    .iter()
+                    .filter(|e| (e.0 - t).abs() <= offset)
+                    .map(|e| e.2)
+                    .fold(0.0, f32::max)
+            })
+            .collect();
+        for (e, r) in centre.iter_mut().zip(radii) {
+            e.2 = r;
+        }
+        let reach = 1.25 * offset;
+        // Free length: the rings from the pole (and the skin's end past it) back, until another
+        // chart's mesh-a vertex comes within the pull's reach of one.
+        let chart = u16::try_from(b).unwrap_or(u16::MAX);
+        // Only other charts' vertices near the end can matter: within the farthest a ring's
+        // test reaches of the pole, and of the axis line (the rings' centres lie within `bend`
+        // of it).
+        let r_max = centre.iter().map(|e| e.2).fold(0.0, f32::max);
+        let lateral = |p: Vec3| {
+            let d = p - pole;
+            (d - axis * d.dot(axis)).length()
+        };
+        let bend = centre.iter().map(|e| lateral(e.1)).fold(0.0, f32::max);
+        let side = r_max + reach + 2.0 * offset + bend;
+        let near = (length + 2.0 * offset) + side;
+        let others: Vec<Vec3> = mesh_a
+            .positions
+            .iter()
+            .zip(&mesh_a.sweep)
+            .filter(|(p, w)| {
+                w.chart != chart && p.distance_squared(pole) < near * near && lateral(**p) < side
+            })
+            .map(|(p, _)| *p)
+            .collect();
+        let clear = |c: Vec3, r: f32| {
+            let d = r + reach + 2.0 * offset;
+            let d2 = d * d;
+            !others.iter().any(|p| p.distance_squared(c) < d2)
+        };
+        if !clear(pole + axis * (2.0 * offset), 0.0) {
+            continue;
+        }
+        let free = centre
+            .iter()
+            .rev()
+            .take_while(|&&(_, c, r)| clear(c, r))
+            .last()
+            .map_or(0.0, |e| -e.0);
+        let length = length.min(free + offset);
+        if length < 0.5 * tt.length_mm * 1e-3 {
+            continue;
+        }
+        tips.push(smooth::Taper {
+            pole,
+            axis,
+            centre,
+            length,
+            end_scale: tt.end_scale,
+            reach,
+            fade: offset,
+        });
+    }
+    Ok(tips)
 }
 
 /// The surface deviation of a skin (mesh-b, no parts) from the base skin of `spec` (see the

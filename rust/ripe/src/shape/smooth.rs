@@ -232,6 +232,166 @@ pub fn smooth_with(
     scratch.recycle(adj);
 }
 
+/// A pointed end of one tube ([`crate::shape::spec::TipTaper`]), drawn in by [`taper_mesh`] once
+/// the skin's UVs are laid out. Marching cubes over metaballs of radius `R` cannot make a point:
+/// a tube's end comes out as a round knob about `0.4 R` (the surface offset) wider than mesh-a's
+/// end. The taper moves the skin's points near the end towards the tube's centre line, which
+/// keeps the surface one closed, outward 2-manifold (see [`taper_mesh`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Taper {
+    /// Mesh-a's pole at the end.
+    pub pole: Vec3,
+    /// The end's outward axis (unit).
+    pub axis: Vec3,
+    /// The tube's centre line near the end, as `(axial position, centre, mean tube radius)` with
+    /// the axial position `(centre − pole) · axis` ascending (0 at the pole): the points are
+    /// drawn towards the centre at their own axial position, so a bent end tapers about its own
+    /// line.
+    pub centre: Vec<(f32, Vec3, f32)>,
+    /// Length of the tapered end along the axis, back from the skin's end (metres).
+    pub length: f32,
+    /// The radius factor at the skin's end, in `(0, 1]`.
+    pub end_scale: f32,
+    /// How far (metres) outside the tube a skin point may lie and still be fully this end's.
+    pub reach: f32,
+    /// Over how much farther (metres) the pull fades out, so that another branch's skin that
+    /// runs past the end is left alone: the pipeline gives one surface offset.
+    pub fade: f32,
+}
+
+impl Taper {
+    /// The centre line's point and the tube's mean radius at axial position `t` (linear between
+    /// the table's rows; past its ends straight on along the axis).
+    fn centre_at(&self, t: f32) -> (Vec3, f32) {
+        let c = &self.centre;
+        let (Some(first), Some(last)) = (c.first(), c.last()) else {
+            return (self.pole + self.axis * t, 0.0);
+        };
+        if t >= last.0 {
+            return (last.1 + self.axis * (t - last.0), last.2);
+        }
+        if t <= first.0 {
+            return (first.1 + self.axis * (t - first.0), first.2);
+        }
+        let i = c.partition_point(|e| e.0 <= t).clamp(1, c.len() - 1);
+        let (a, b) = (c[i - 1], c[i]);
+        let f = if b.0 > a.0 {
+            (t - a.0) / (b.0 - a.0)
+        } else {
+            0.0
+        };
+        (a.1.lerp(b.1, f), a.2 + (b.2 - a.2) * f)
+    }
+
+    /// Farthest axial position the skin's end is looked for at: the metaballs' skin ends about
+    /// one surface offset (`fade`) past mesh-a's pole.
+    fn end_limit(&self) -> f32 {
+        2.0 * self.fade
+    }
+
+    /// `(axial position, radial offset from the centre line, tube radius)` of point `p`.
+    fn place(&self, p: Vec3) -> (f32, Vec3, f32) {
+        let t = (p - self.pole).dot(self.axis);
+        let (c, r) = self.centre_at(t);
+        let d = p - c;
+        (t, d - self.axis * d.dot(self.axis), r)
+    }
+
+    /// How much of the pull a point at distance `r` from the centre line gets where the tube's
+    /// radius is `tube`: 1 within `tube + reach`, falling smoothly to 0 at `tube + reach + fade`.
+    fn weight(&self, r: f32, tube: f32) -> f32 {
+        let x = (r - tube - self.reach) / self.fade.max(1e-9);
+        if x <= 0.0 {
+            1.0
+        } else if x >= 1.0 {
+            0.0
+        } else {
+            1.0 - x * x * (3.0 - 2.0 * x)
+        }
+    }
+}
+
+impl Taper {
+    /// The skin's end along the axis: the farthest of `positions` within the end's reach, up to
+    /// [`Self::end_limit`] past the pole (`None` when none is).
+    fn skin_end(&self, positions: &[[f32; 3]]) -> Option<f32> {
+        let t_min = self.centre.first().map_or(0.0, |c| c.0);
+        let mut end = f32::NEG_INFINITY;
+        for &p in positions {
+            let p = Vec3::from(p);
+            let t = (p - self.pole).dot(self.axis);
+            if t < t_min || t <= end || t > self.end_limit() {
+                continue;
+            }
+            let (_, rho, tube) = self.place(p);
+            if rho.length() <= tube + self.reach {
+                end = t;
+            }
+        }
+        end.is_finite().then_some(end)
+    }
+
+    /// Where point `p` goes for a skin ending at axial position `end` (see [`taper_mesh`]).
+    fn map(&self, end: f32, p: Vec3) -> Vec3 {
+        let t = (p - self.pole).dot(self.axis);
+        let t0 = end - self.length;
+        if t <= t0 || self.length <= 0.0 {
+            return p;
+        }
+        let (_, rho, tube) = self.place(p);
+        let w = self.weight(rho.length(), tube);
+        if w <= 0.0 {
+            return p;
+        }
+        let x = ((t - t0) / self.length).min(1.0);
+        let pull = (1.0 - self.end_scale.clamp(0.0, 1.0)) * x * x * (3.0 - 2.0 * x);
+        p - rho * (w * pull)
+    }
+}
+
+/// Step of the central differences that carry a normal through [`Taper::map`] (metres).
+const TAPER_NORMAL_STEP: f32 = 1e-5;
+
+/// Draws the skin of `mesh` in at every end of `tips` ([`Taper`]), one end after the other,
+/// moving positions and normals only (the UVs and triangles stay as laid out).
+///
+/// Each end's skin end is the farthest vertex along its axis within the end's reach; over the
+/// `length` before it a point at axial position `t` keeps its axial position and has its
+/// offset `ρ` from the centre line scaled by `1 − w(|ρ|) (1 − s(t))`, where `s` falls from 1 to
+/// `end_scale` as a smoothstep over the length (C¹ where it starts) and `w` is [`Taper`]'s
+/// radial fade. The map keeps the axial position and scales each plane's offsets by a factor
+/// whose radial profile `|ρ| (1 − w (1 − s))` rises with `|ρ|` (its slope is at least `s > 0`
+/// since `w` only falls), so it is one-to-one and orientation-preserving: the skin stays one
+/// closed, outward 2-manifold of the same topology, and a vertex's copies along a seam stay
+/// together (the map is a function of the position). Each normal is carried through the map's
+/// Jacobian `J` (central differences) as `J⁻ᵀ n`. Points farther back than the length, or
+/// beyond the fade, do not move.
+pub fn taper_mesh(mesh: &mut crate::Mesh, tips: &[Taper]) {
+    for tip in tips {
+        let Some(end) = tip.skin_end(&mesh.positions) else {
+            continue;
+        };
+        for (p, n) in mesh.positions.iter_mut().zip(mesh.normals.iter_mut()) {
+            let x = Vec3::from(*p);
+            let y = tip.map(end, x);
+            if y == x {
+                continue;
+            }
+            let h = TAPER_NORMAL_STEP;
+            let col = |e: Vec3| (tip.map(end, x + e * h) - tip.map(end, x - e * h)) / (2.0 * h);
+            let j = glam::Mat3::from_cols(col(Vec3::X), col(Vec3::Y), col(Vec3::Z));
+            let m = Vec3::from(*n);
+            let carried = if j.determinant().abs() > 1e-12 {
+                (j.inverse().transpose() * m).normalize_or(m)
+            } else {
+                m
+            };
+            *p = y.to_array();
+            *n = carried.to_array();
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -300,6 +300,20 @@ fn default_smoothing() -> SmoothingMode {
     SmoothingMode::Taubin
 }
 
+/// A pointed end ([`ShapeSpec::tip_taper`]): over the skin's last `length_mm` before its end,
+/// every point's distance from the tube's centre line is scaled by a factor that falls smoothly
+/// (a smoothstep in the distance along the end's axis) from 1 to `end_scale` at the end, so the
+/// outline stays C¹ where the taper starts and the end keeps a rounded point `end_scale` times
+/// the metaballs' end.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct TipTaper {
+    /// Length of the tapered end along its axis in millimetres, in `[1, 200]`. Required.
+    pub length_mm: f32,
+    /// The radius factor at the very end, in `[0.05, 1]` (1: no taper). Required.
+    pub end_scale: f32,
+}
+
 /// The shape part of a species preset.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
 #[serde(deny_unknown_fields)]
@@ -336,6 +350,15 @@ pub struct ShapeSpec {
     /// `root_end_cap`. Absent: `end_cap`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tip_end_cap: Option<f32>,
+    /// Pointed ends: the skin's last `length_mm` at the body's tip end and at every branch's
+    /// outer end (a carrot's taproot and its forked legs) drawn in towards the tube's centre
+    /// line, down to `end_scale` of its radius at the end, where the metaballs alone leave a
+    /// round knob about a ball radius across. The UVs are laid out on the round ends first and
+    /// only positions and normals move. An end tapers over the length it is free of other
+    /// tubes, at least half the taper's: a leg lying against the body, or a stub barely out of
+    /// it, keeps its round end. Absent: rounded ends.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tip_taper: Option<TipTaper>,
     /// Mesh stage settings. Required.
     pub mesh: MeshSettings,
     /// The skeleton: node 0 is the root, then every node after its parent. Required, 1 to
@@ -379,6 +402,16 @@ impl ShapeSpec {
             if let Some(cap) = cap {
                 v.field(name, |v| v.in_range(f64::from(cap), 0.05, 4.0));
             }
+        }
+        if let Some(t) = &self.tip_taper {
+            v.field("tip_taper", |v| {
+                v.field("length_mm", |v| {
+                    v.in_range(f64::from(t.length_mm), 1.0, 200.0)
+                });
+                v.field("end_scale", |v| {
+                    v.in_range(f64::from(t.end_scale), 0.05, 1.0)
+                });
+            });
         }
         let mesh_ok = v.field("mesh", |v| self.validate_mesh(v, limits));
         let nodes_ok = v.field("nodes", |v| self.validate_nodes(v, limits));
