@@ -312,6 +312,15 @@ const BRANCH_DENSITY_MAX: f64 = 1.5;
 /// median density stays within [`BRANCH_DENSITY_MAX`] of the body's. The map is affine and
 /// increasing, so no triangle flips and a join's copies move with their chart.
 fn place_branch_slots(mesh: &mut Mesh) {
+    // Most items have no branch in a slot: nothing to measure.
+    let strip = atlas::BRANCH_V_MIN;
+    if !mesh
+        .uvs
+        .iter()
+        .any(|uv| uv[1] >= strip && uv[0] <= atlas::BRANCH_U_MAX)
+    {
+        return;
+    }
     let skin_end = mesh.skin_index_count();
     let skin = &mesh.indices[..skin_end];
     let body = atlas::ChartRect {
@@ -416,6 +425,16 @@ impl ItemArcs {
                 Vec2::new(l[0], l[1])
             });
             if l.iter().any(|l| l.y <= 0.0 || l.y >= 1.0) {
+                continue;
+            }
+            // Only the rays' points are looked up: a triangle whose `u` span (widened by far
+            // more than the lookup's tolerance) holds no ray's `u` holds none of them.
+            let (lo, hi) = (
+                l[0].x.min(l[1].x).min(l[2].x),
+                l[0].x.max(l[1].x).max(l[2].x),
+            );
+            let next_ray = ((lo - 1e-4) * RAYS as f32 - 0.5).ceil();
+            if (next_ray + 0.5) / RAYS as f32 > hi + 1e-4 {
                 continue;
             }
             locate.insert(
