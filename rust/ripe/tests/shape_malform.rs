@@ -985,3 +985,45 @@ fn a_lump_rises_through_the_skin_without_a_jump_at_its_onset() {
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
+
+/// The misshapen tomato's fused lobe does not fold into the body under it: at deformity 0.5 and
+/// 1, seeds 0-31, at most 3 lobes in 32 are left in a branch slot of the atlas. A lobe's skin
+/// takes the body's charts when it projects onto the body without folding (`shape_uv`'s
+/// `a_lump_lies_in_its_body_charts_so_lesions_cross_its_join`); one left in its slot is a lobe
+/// whose skin turned over itself where it joins the body. Set level at the widest ring (polar
+/// 90°) the lobe's underside hung below the body's flatter underside, and the folds lay there
+/// (mesh-b's sharpest concave creases within 0.9-1.5 lobe radii of its centre faced down, 0.6-1.1
+/// radii below it): 10 of 32 folded at deformity 1 (seeds 1, 8, 10, 12, 15, 16, 18, 23, 29,
+/// 30), 4 at 0.5; creases sharper than a 0.5 mm radius round the join on 13 of 32 at 1.
+/// Tilted 18° up (polar 72°): 2 and 2 (at 70° 4 and 2, at 75° 6 and 2; at 65° the lobe's top
+/// folds into the shoulder instead, 10; at 100° 9 of 16); the creases on 8 of 32. Changing the
+/// lobe's size and reach (8 variants), rounding its caps or limiting the catface left 5-16 of
+/// 16 folded. Fails on the level lobe (10 and 4).
+#[test]
+fn the_misshapen_tomatos_lobe_does_not_fold_into_its_body() {
+    let sp = presets::builtin("beefsteak_tomato_misshapen").expect("built-in preset");
+    for deformity in [0.5, 1.0] {
+        let mut folded = Vec::new();
+        for seed in 0..32 {
+            let v = generate(&sp, seed, deformity).expect("generates");
+            assert!(
+                v.malformations.iter().any(|m| m.name == "lobe_growth"),
+                "seed {seed}: the lobe is required"
+            );
+            let in_slot = v.lods.iter().any(|lod| {
+                lod.indices[..lod.skin_index_count()].iter().any(|&i| {
+                    let uv = lod.uvs[i as usize];
+                    (1..=atlas::BRANCH_SLOTS).any(|c| atlas::chart_rect(c).contains(uv))
+                })
+            });
+            if in_slot {
+                folded.push(seed);
+            }
+        }
+        assert!(
+            folded.len() <= 3,
+            "deformity {deformity}: {} of 32 lobes folded into the body (seeds {folded:?})",
+            folded.len()
+        );
+    }
+}
