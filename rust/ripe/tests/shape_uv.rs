@@ -247,7 +247,7 @@ fn a_branch_takes_its_slot_with_square_texels() {
         ("fuji", 21u64),
         ("granny_smith_growth", 25),
         ("banana", 23),
-        ("beefsteak_tomato_misshapen", 23),
+        ("beefsteak_tomato_misshapen", 16),
         ("orange", 24),
     ] {
         let sp = presets::builtin(id).unwrap();
@@ -330,13 +330,14 @@ fn branch_joins_keep_their_uv_triangles_open() {
 
 /// Least number of the misshapen tomato's lobes, of seeds 0-15 (every one has a lobe), that
 /// must lie in the body's charts at deformity 0.5
-/// ([`a_lump_lies_in_its_body_charts_so_lesions_cross_its_join`]): 15 do with the puckering
-/// catface of c5f2604 (seed 1 folds; 12 before it, seeds 1, 3, 7 and 14 folding); one may be
-/// lost to an unrelated change of the lobe's mesh.
+/// ([`a_lump_lies_in_its_body_charts_so_lesions_cross_its_join`]): 15 do with the lobe tilted
+/// 18° up (`polar_deg` 72, seed 14 folds; 15 with the level lobe too, seed 1 folding; 12 before
+/// c5f2604's catface); one may be lost to an unrelated change of the lobe's mesh.
 const LEAST_05: usize = 14;
 
-/// The same at deformity 1: 10 of 16 (seeds 2, 6, 8, 10, 12 and 15 fold; 7 before c5f2604).
-const LEAST_1: usize = 9;
+/// The same at deformity 1: 16 of 16 with the tilted lobe (10 with the level lobe, seeds 2, 6,
+/// 8, 10, 12 and 15 folding; 7 before c5f2604); one may be lost.
+const LEAST_1: usize = 15;
 
 #[test]
 fn a_lump_lies_in_its_body_charts_so_lesions_cross_its_join() {
