@@ -28,8 +28,9 @@ const CI_SEEDS: std::ops::Range<u64> = 0..5;
 /// Where the band-and-caps layout does not reach [`GOAL`] yet at deformity 0 and 0.5, the figures
 /// it does reach: the worst over [`SEEDS`] (LOD 0 skin, 2026-12-25; median / p90 / density p99 over
 /// median, seed) plus about 0.03. Beefsteak 1.27 (s7) / 1.64 (s7) / 2.03, at 0.5 (at 0 1.16 /
-/// 1.37); misshapen 1.30 (s7) / 1.77 (s7) / 2.33 at 0.5 (at 0 1.27 / 1.63 / 2.08); carrot 1.26 /
-/// 1.69 / 2.08 (s25, at 0.5; at 0 1.21 / 1.58 / 1.83, within the goal). Every other preset meets
+/// 1.37); misshapen 1.30 (s7) / 1.77 (s7) / 2.33 at 0.5 (at 0 1.27 / 1.63 / 2.08); carrot 1.27 /
+/// 1.73 / 2.09 (s25, at 0.5, with its pointed tips of 822bba1; at 0 1.21 / 1.59 / 1.84, within
+/// the goal). Every other preset meets
 /// the goal on every seed: worst Granny Smith 1.12 / 1.32 / 1.91, with its growth 1.12 / 1.35 /
 /// 1.76, Fuji 1.17 / 1.37 / 1.86, orange 1.13 / 1.30 / 1.76, pear 1.14 / 1.42 / 2.03, banana
 /// 1.19 / 1.47 / 1.73, bell pepper 1.16 / 1.35 / 1.61.
@@ -55,14 +56,14 @@ const CI_SEEDS: std::ops::Range<u64> = 0..5;
 const KNOWN_GAPS: [(&str, (f64, f64, f64)); 3] = [
     ("beefsteak_tomato", (1.30, 1.67, 3.0)),
     ("beefsteak_tomato_misshapen", (1.33, 1.80, 3.0)),
-    ("carrot", (1.29, 1.72, 3.0)),
+    ("carrot", (1.30, 1.76, 3.0)),
 ];
 
 /// At deformity 1, what each species reaches: the worst over [`SEEDS`] plus about 0.03 (LOD 0 skin,
 /// 2026-12-25; median / p90 / density, seed): Granny Smith 1.19 (s4) / 1.64 (s25) / 2.20, Fuji
 /// 1.26 (s6) / 1.94 (s25) / 2.16, beefsteak 1.36 (s7) / 1.99 (s7) / 2.83 (s18), misshapen 1.48
-/// (s25) / 2.62 (s25) / 2.92 (s25), banana 1.24 / 1.65 (s5) / 1.88, carrot 1.32 (s25) / 1.94 (s7)
-/// / 2.95 (s19), bell pepper 1.26 / 1.63 (s24) / 1.89; the growth (1.17 / 1.53 / 2.11), the
+/// (s25) / 2.62 (s25) / 2.92 (s25), banana 1.24 / 1.65 (s5) / 1.88, carrot 1.32 (s23) / 1.95 (s7)
+/// / 2.997 (s19, just within the goal's 3), bell pepper 1.26 / 1.63 (s24) / 1.89; the growth (1.17 / 1.53 / 2.11), the
 /// orange (1.20 / 1.52 / 1.95) and the pear (1.18 / 1.49 / 2.20) meet [`GOAL`] on all 30 seeds.
 /// Where the worst items miss it (per chart, LOD 0, worst of the 30 seeds; median / p90 /
 /// density): the band, which keeps the species' rings while the deformed skin's lie elsewhere
@@ -423,14 +424,18 @@ const TANGENT_ANGLE_MAX: f32 = 20.0;
 
 /// Most corners of unflipped LOD skin triangles, as a share of them, whose tangent frame
 /// disagrees with the triangle's UV directions, in one item (every LOD), all at points whose
-/// triangles do not agree ([`tangent_faults`]): worst over [`SEEDS`] 0.251 % (the carrot seed
-/// 27 at deformity 0.5; 0.23 % before the caps followed each item's own meridians), the other
-/// presets at most 0.17 % (the misshapen tomato seed 10 at 1);
-/// the carrot at 1 has its own row, [`TANGENT_FAULTS_CARROT_1`]. Before the frames followed the
+/// triangles do not agree ([`tangent_faults`]): worst over [`SEEDS`] 0.17 % (the misshapen
+/// tomato seed 10 at 1); the carrot has its own rows, [`TANGENT_FAULTS_CARROT`] and
+/// [`TANGENT_FAULTS_CARROT_1`]. Before the frames followed the
 /// final UVs, per preset and deformity over seeds 0-2 0.02-1.2 % (pear 0.60-0.65 %, carrot at
 /// 1 1.2 %), most of them at points whose triangles agree; the bar was then over all of a
 /// preset's seeds at one deformity (0.19 % on seeds 0-2, 0.16 % on 0-29 for the carrot at 1).
-const TANGENT_FAULTS_MAX: f64 = 0.0028;
+const TANGENT_FAULTS_MAX: f64 = 0.0020;
+
+/// [`TANGENT_FAULTS_MAX`] for the carrot at deformity 0 and 0.5: worst over [`SEEDS`] 0.30 %
+/// (seed 27 at 0.5; 0.23 % before the caps followed each item's own meridians, 0.25 % after
+/// them, 0.30 % with the pointed tips of 822bba1), at 0 0.20 % (seed 11).
+const TANGENT_FAULTS_CARROT: f64 = 0.0033;
 
 /// [`TANGENT_FAULTS_MAX`] for the carrot at deformity 1: its forks' poles (a fan in a branch's
 /// rectangle chart) and clamped seams; worst over [`SEEDS`] 0.49 % (seed 4).
@@ -502,10 +507,10 @@ fn check_tangents(seeds: std::ops::Range<u64>) {
                 if share > worst_share.0 {
                     worst_share = (share, seed);
                 }
-                let bar = if id == "carrot" && deformity == 1.0 {
-                    TANGENT_FAULTS_CARROT_1
-                } else {
-                    TANGENT_FAULTS_MAX
+                let bar = match (id, deformity == 1.0) {
+                    ("carrot", true) => TANGENT_FAULTS_CARROT_1,
+                    ("carrot", false) => TANGENT_FAULTS_CARROT,
+                    _ => TANGENT_FAULTS_MAX,
                 };
                 if share > bar {
                     report.push(format!(
