@@ -28,7 +28,9 @@ const CI_SEEDS: std::ops::Range<u64> = 0..5;
 /// Where the band-and-caps layout does not reach [`GOAL`] yet at deformity 0 and 0.5, the figures
 /// it does reach: the worst over [`SEEDS`] (LOD 0 skin, 2026-12-25; median / p90 / density p99 over
 /// median, seed) plus about 0.03. Beefsteak 1.27 (s7) / 1.64 (s7) / 2.03, at 0.5 (at 0 1.16 /
-/// 1.37); misshapen 1.30 (s7) / 1.77 (s7) / 2.33 at 0.5 (at 0 1.27 / 1.63 / 2.08); carrot 1.27 /
+/// 1.37); misshapen 1.32 (s25) / 1.91 (s25) / 2.49 at 0.5 (1.30 / 1.77 before the tilted lobe of
+/// cc0eb7d, which seed 25's band and tip cap now hold: band 1.38 / 2.15; at 0 1.27 / 1.63 /
+/// 2.08); carrot 1.27 /
 /// 1.73 / 2.09 (s25, at 0.5, with its pointed tips of 822bba1; at 0 1.21 / 1.59 / 1.84, within
 /// the goal). Every other preset meets
 /// the goal on every seed: worst Granny Smith 1.12 / 1.32 / 1.91, with its growth 1.12 / 1.35 /
@@ -55,14 +57,15 @@ const CI_SEEDS: std::ops::Range<u64> = 0..5;
 /// 1.30 / 1.77, Fuji 1.20 / 1.57 -> 1.17 / 1.37, orange 1.16 / 1.40 -> 1.13 / 1.30).
 const KNOWN_GAPS: [(&str, (f64, f64, f64)); 3] = [
     ("beefsteak_tomato", (1.30, 1.67, 3.0)),
-    ("beefsteak_tomato_misshapen", (1.33, 1.80, 3.0)),
+    ("beefsteak_tomato_misshapen", (1.35, 1.94, 3.0)),
     ("carrot", (1.30, 1.76, 3.0)),
 ];
 
 /// At deformity 1, what each species reaches: the worst over [`SEEDS`] plus about 0.03 (LOD 0 skin,
 /// 2026-12-25; median / p90 / density, seed): Granny Smith 1.19 (s4) / 1.64 (s25) / 2.20, Fuji
 /// 1.26 (s6) / 1.94 (s25) / 2.16, beefsteak 1.36 (s7) / 1.99 (s7) / 2.83 (s18), misshapen 1.48
-/// (s25) / 2.62 (s25) / 2.92 (s25), banana 1.24 / 1.65 (s5) / 1.88, carrot 1.32 (s23) / 1.95 (s7)
+/// (s25) / 2.62 (s25) / 3.16 (s25: 2.92 before cc0eb7d's tilted lobe, merged into its band,
+/// 1.55 / 2.80 / 4.61 there), banana 1.24 / 1.65 (s5) / 1.88, carrot 1.32 (s23) / 1.95 (s7)
 /// / 2.997 (s19, just within the goal's 3), bell pepper 1.26 / 1.63 (s24) / 1.89; the growth (1.17 / 1.53 / 2.11), the
 /// orange (1.20 / 1.52 / 1.95) and the pear (1.18 / 1.49 / 2.20) meet [`GOAL`] on all 30 seeds.
 /// Where the worst items miss it (per chart, LOD 0, worst of the 30 seeds; median / p90 /
@@ -85,7 +88,7 @@ const KNOWN_GAPS_DEFORMITY_1: [(&str, (f64, f64, f64)); 7] = [
     ("granny_smith", (1.22, 1.67, 3.0)),
     ("fuji", (1.29, 1.97, 3.0)),
     ("beefsteak_tomato", (1.39, 2.02, 3.0)),
-    ("beefsteak_tomato_misshapen", (1.51, 2.65, 3.0)),
+    ("beefsteak_tomato_misshapen", (1.51, 2.65, 3.19)),
     ("banana", (1.28, 1.69, 3.0)),
     ("carrot", (1.35, 1.97, 3.0)),
     ("bell_pepper", (1.29, 1.66, 3.0)),
