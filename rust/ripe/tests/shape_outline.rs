@@ -475,9 +475,22 @@ fn many_node_bodies_get_no_crease_from_their_nodes() {
 /// in metres.
 const MAX_CAP_DIP_M: f32 = 2.5e-4;
 
-/// Fuji and the orange have no ring-shaped dip just below their caps: at deformity 0, seeds 0-7,
+/// Items past [`MAX_CAP_DIP_M`] in that test, each with the most it may dip (the measured dip
+/// plus 0.01 mm): Fuji's top on three of 30 seeds, at 0.89-0.91 of the height (seed 12 0.251
+/// mm, 19 0.353, 25 0.270). Not its stem cavity's shoulder: with the top cavity taken out of the
+/// preset the same seeds dip 0.177, 0.355 and 0.251 mm at 0.88-0.89; it lies between the top two
+/// skeleton nodes, where the end segment's Hermite curve dips by itself (0.17 mm on a 0.5 mm
+/// sweep) and the metaballs add to it. Open (issue 10).
+const KNOWN_CAP_DIPS: [(&str, u64, f32); 3] = [
+    ("fuji", 12, 2.6e-4),
+    ("fuji", 19, 3.63e-4),
+    ("fuji", 25, 2.8e-4),
+];
+
+/// Fuji and the orange have no ring-shaped dip just below their caps: at deformity 0, seeds 0-29,
 /// the outline between each end's zone ([`end_zones`]: the pole zone or the cavity's rim) and
-/// 10 mm from that end stays within [`MAX_CAP_DIP_M`] of its concave envelope. The dip was the
+/// 10 mm from that end stays within [`MAX_CAP_DIP_M`] of its concave envelope, but for
+/// [`KNOWN_CAP_DIPS`]. The dip was the
 /// surface stage's, not the sweep's: on a 4 mm sweep (the presets' `edge_length` until then) the
 /// sweep's own rings had no waist there (0.016 mm at most on orange seed 10), but the metaballs
 /// laid on rings 4 mm apart cut the corner of the strongly curved shoulder where the short cap
@@ -487,8 +500,7 @@ const MAX_CAP_DIP_M: f32 = 2.5e-4;
 /// segment's own dip to be 0.17 mm; the natural end condition (the one-sided end slope replaced
 /// by `(3 × secant − next slope) / 2`) left 0.32 and 0.44 mm and deepened the misshapen
 /// tomato's waists at deformity 1 (0.86 → 1.26 mm), so it was not taken. On a 3 mm sweep: Fuji
-/// median 0.14, over 0.25 on 3 seeds (the deepest, 0.35 mm on seed 19, is its stem cavity's
-/// shoulder 6.8 mm below the top, as deep on the 4 mm sweep); orange median 0.13, deepest 0.21;
+/// median 0.14, over 0.25 on 3 seeds (the known dips); orange median 0.13, deepest 0.21;
 /// 14 % more instructions an item. Fails on the 4 mm presets (Fuji seeds 0, 2, 3, 4: 0.26-0.36
 /// mm; orange seeds 0, 6, 7: 0.34-0.38 mm).
 #[test]
@@ -497,7 +509,7 @@ fn a_standard_round_body_has_no_dip_below_its_caps() {
     let mut failures = Vec::new();
     for id in ["fuji", "orange"] {
         let species = presets::builtin(id).expect("built-in preset");
-        for seed in 0..8 {
+        for seed in 0..30 {
             let v = generate(&species, seed, 0.0).expect("generates");
             let lod = &v.lods[0];
             let skin = lod.sub_mesh(0, lod.skin_index_count());
@@ -508,7 +520,11 @@ fn a_standard_round_body_has_no_dip_below_its_caps() {
                 ("top", [height - BAND_M, zones[1]]),
             ] {
                 let o = outline(&skin, exclude);
-                if o.waist_m > MAX_CAP_DIP_M {
+                let most = KNOWN_CAP_DIPS
+                    .iter()
+                    .find(|k| k.0 == id && k.1 == seed && end == "top")
+                    .map_or(MAX_CAP_DIP_M, |k| k.2);
+                if o.waist_m > most {
                     failures.push(format!(
                         "{id} seed {seed}: a dip {:.2} mm deep below its {end} cap, at {:.2} of the height",
                         o.waist_m * 1e3,
