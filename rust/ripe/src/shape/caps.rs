@@ -52,19 +52,7 @@ pub fn measure_profile(skin: &Mesh) -> Option<BodyProfile> {
     // The body triangles in local (u, v), bucketed for finding the rays' points.
     let mut locate = Locate::new(n);
     let skin_end = skin.skin_index_count();
-    for t in skin.indices[..skin_end].chunks_exact(3) {
-        let uv = [t[0], t[1], t[2]].map(|i| skin.uvs[i as usize]);
-        if !uv.iter().all(|p| body.contains(*p)) {
-            continue;
-        }
-        let l = uv.map(|p| {
-            let l = body.to_local(p);
-            Vec2::new(l[0], l[1])
-        });
-        // A pole's fan (its centre at `v` 0 or 1, whose `u` means nothing) says nothing.
-        if l.iter().any(|l| l.y <= 0.0 || l.y >= 1.0) {
-            continue;
-        }
+    for (t, l) in body_triangles(skin, &body, &skin.indices[..skin_end]) {
         let p = [t[0], t[1], t[2]].map(|i| Vec3::from(skin.positions[i as usize]));
         locate.insert(l, p);
         let (e1, e2) = (p[1] - p[0], p[2] - p[0]);
@@ -151,6 +139,28 @@ pub fn measure_profile(skin: &Mesh) -> Option<BodyProfile> {
         }
     }
     Some(out)
+}
+
+/// The triangles of `indices` whose three UVs lie in the `body` chart, each with its corners in
+/// the chart's local `(u, v)`; a pole's fan (a corner at local `v` 0 or 1, the fan's centre,
+/// whose `u` means nothing) is left out. [`measure_profile`] and `ItemArcs::measure` read the
+/// body through it.
+fn body_triangles<'a>(
+    skin: &'a Mesh,
+    body: &'a atlas::ChartRect,
+    indices: &'a [u32],
+) -> impl Iterator<Item = (&'a [u32], [Vec2; 3])> + 'a {
+    indices.chunks_exact(3).filter_map(move |t| {
+        let uv = [t[0], t[1], t[2]].map(|i| skin.uvs[i as usize]);
+        if !uv.iter().all(|p| body.contains(*p)) {
+            return None;
+        }
+        let l = uv.map(|p| {
+            let l = body.to_local(p);
+            Vec2::new(l[0], l[1])
+        });
+        (!l.iter().any(|l| l.y <= 0.0 || l.y >= 1.0)).then_some((t, l))
+    })
 }
 
 /// Body triangles in the default layout's local `(u, v)`, bucketed on a square grid for
@@ -415,18 +425,7 @@ impl ItemArcs {
         let body = Layout::default().body;
         let n = PROFILE_BINS;
         let mut locate = Locate::new(n);
-        for t in skin.indices[..skin.skin_index_count()].chunks_exact(3) {
-            let uv = [t[0], t[1], t[2]].map(|i| skin.uvs[i as usize]);
-            if !uv.iter().all(|p| body.contains(*p)) {
-                continue;
-            }
-            let l = uv.map(|p| {
-                let l = body.to_local(p);
-                Vec2::new(l[0], l[1])
-            });
-            if l.iter().any(|l| l.y <= 0.0 || l.y >= 1.0) {
-                continue;
-            }
+        for (t, l) in body_triangles(skin, &body, &skin.indices[..skin.skin_index_count()]) {
             // Only the rays' points are looked up: a triangle whose `u` span (widened by far
             // more than the lookup's tolerance) holds no ray's `u` holds none of them.
             let (lo, hi) = (
