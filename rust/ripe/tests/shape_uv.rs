@@ -239,6 +239,13 @@ fn every_variant_uses_its_species_layout_and_the_metric_agrees() {
 /// 1.86-3.09 on the same slots when every branch's sweep `v` filled its slot's height.
 const SLOT_ANISOTROPY_MAX: f64 = 1.66;
 
+/// The same for the carrot's forks (seeds 0-7 at deformity 1, up to four forks each): worst
+/// 1.758 (seed 1's chart 1), the next 1.594 (seed 7's chart 1). A fork's scale is also capped
+/// by what fits its slot's height (`atlas::slot_scale`'s `fits`; the review of 2026-12-25 found
+/// lengthened forks pinned at the slot's top), so a long fork keeps texels longer along it; not
+/// traced per slot. Open (issue 10).
+const CARROT_SLOT_ANISOTROPY_MAX: f64 = 1.79;
+
 #[test]
 fn a_branch_takes_its_slot_with_square_texels() {
     // A slot is one size whatever the branch: a short, thick growth once had texels 2-3 times
@@ -253,6 +260,14 @@ fn a_branch_takes_its_slot_with_square_texels() {
         ("banana", 23),
         ("beefsteak_tomato_misshapen", 16),
         ("orange", 24),
+        ("carrot", 0),
+        ("carrot", 1),
+        ("carrot", 2),
+        ("carrot", 3),
+        ("carrot", 4),
+        ("carrot", 5),
+        ("carrot", 6),
+        ("carrot", 7),
     ] {
         let sp = presets::builtin(id).unwrap();
         let v = ripe::generate(&sp, seed, 1.0).unwrap();
@@ -278,9 +293,25 @@ fn a_branch_takes_its_slot_with_square_texels() {
             }
             slots += 1;
             let s = uv_stats(lod, &tris).unwrap();
-            println!("{id} seed {seed} slot {c}: {s:?}");
+            let (lo, hi) = tris.iter().fold((f32::MAX, f32::MIN), |(lo, hi), &i| {
+                let u = lod.uvs[i as usize][0];
+                (lo.min(u), hi.max(u))
+            });
+            println!("{id} seed {seed} slot {c}: u {lo:.4}..{hi:.4} {s:?}");
+            // The slot's full width, which the ageing grid wraps `u` across.
             assert!(
-                s.anisotropy_median <= SLOT_ANISOTROPY_MAX,
+                lo <= rect.u0 + 1e-3 && hi >= rect.u1 - 1e-3,
+                "{id} seed {seed} slot {c}: u {lo}..{hi} of {}..{}",
+                rect.u0,
+                rect.u1
+            );
+            let most = if id == "carrot" {
+                CARROT_SLOT_ANISOTROPY_MAX
+            } else {
+                SLOT_ANISOTROPY_MAX
+            };
+            assert!(
+                s.anisotropy_median <= most,
                 "{id} seed {seed} slot {c}: {s:?}"
             );
         }
