@@ -389,19 +389,7 @@ fn median_density(mesh: &Mesh, indices: &[u32], rect: &atlas::ChartRect) -> Opti
             pairs.push((uv_area / area, area));
         }
     }
-    if pairs.is_empty() {
-        return None;
-    }
-    pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let total: f64 = pairs.iter().map(|p| p.1).sum();
-    let mut acc = 0.0;
-    pairs
-        .iter()
-        .find(|p| {
-            acc += p.1;
-            acc >= 0.5 * total
-        })
-        .map(|p| p.0)
+    (!pairs.is_empty()).then(|| super::uv_stats::weighted_quantile(&mut pairs, 0.5))
 }
 
 /// An item's own meridian arcs from its root pole, per ray of `u` ([`RAYS`]) at the edges of

@@ -1037,16 +1037,7 @@ fn slot_scale(grid: &[(f32, f32)], rect: &atlas::ChartRect) -> f32 {
     if logs.is_empty() {
         return 1.0;
     }
-    logs.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let total: f64 = logs.iter().map(|l| l.1).sum();
-    let mut acc = 0.0;
-    let median = logs
-        .iter()
-        .find(|l| {
-            acc += l.1;
-            acc >= 0.5 * total
-        })
-        .map_or(0.0, |l| l.0);
+    let median = super::uv_stats::weighted_quantile(&mut logs, 0.5);
     atlas::slot_scale(libm::exp(median), 1.0) as f32
 }
 
