@@ -187,6 +187,7 @@ fn generate_impl(
         skel,
         malformations,
         tips,
+        tubes,
     } = skin(species, seed, deformity, limits, timings, scratch)?;
     // Measured before the body charts are cut: the figures do not depend on the UV layout
     // (the cut's duplicate vertices would shift the ICP's vertex samples).
@@ -215,7 +216,7 @@ fn generate_impl(
     for lod in &mut lods {
         super::caps::skin_tangents(lod, &layout);
     }
-    timings.time("parts", || add_parts(&mut lods, spec, &skel))?;
+    timings.time("parts", || add_parts(&mut lods, spec, &skel, tubes.first()))?;
     timings.time("verify", || verify_lods(&lods, spec, &mut scratch.check))?;
     Ok(Variant {
         species_id: species.id.clone(),
@@ -252,22 +253,33 @@ fn skin(
     let settings = surface_settings(&species.shape);
     let mesh_b =
         surface::build_surface_with(&mesh_a, &settings, limits, timings, &mut scratch.surface)?;
-    let tips = timings.time("tips", || tip_tapers(&malformed, &skel, &mesh_a))?;
+    // The tapers read every tube's end and the parts the body's: made once for both.
+    let (tubes, tips) = timings.time("tips", || -> Result<_> {
+        if malformed.tip_taper.is_none() {
+            return Ok((Vec::new(), Vec::new()));
+        }
+        let tubes = sweep::tubes(&skel)?;
+        let tips = tip_tapers(&malformed, &skel, &tubes, &mesh_a)?;
+        Ok((tubes, tips))
+    })?;
     Ok(Skin {
         mesh_b,
         skel,
         malformations,
         tips,
+        tubes,
     })
 }
 
-/// What [`skin`] makes: mesh-b, the skeleton it was swept from, the malformations made and the
-/// pointed ends to draw in once the UVs are laid out.
+/// What [`skin`] makes: mesh-b, the skeleton it was swept from, the malformations made, the
+/// pointed ends to draw in once the UVs are laid out, and the skeleton's tubes where the tapers
+/// made them (body first; empty without `tip_taper`).
 struct Skin {
     mesh_b: crate::Mesh,
     skel: Skeleton,
     malformations: Vec<malform::Applied>,
     tips: Vec<smooth::Taper>,
+    tubes: Vec<Tube>,
 }
 
 /// The deviation figures of item `(seed, deformity)` without decimating or checking its LODs:
@@ -287,16 +299,29 @@ pub fn measure(species: &Species, seed: u64, deformity: f32) -> Result<SurfaceDe
     measure_skin(&species.shape, &mesh_b)
 }
 
-/// Appends the skeleton's stalks and sepals to every LOD that keeps them ([`parts`]).
-fn add_parts(lods: &mut [crate::Mesh], spec: &ShapeSpec, skel: &Skeleton) -> Result<()> {
+/// Appends the skeleton's stalks and sepals to every LOD that keeps them ([`parts`]); `body` is
+/// the skeleton's body tube where the caller has it (made here otherwise).
+fn add_parts(
+    lods: &mut [crate::Mesh],
+    spec: &ShapeSpec,
+    skel: &Skeleton,
+    body: Option<&Tube>,
+) -> Result<()> {
     if skel.parts.is_empty() {
         return Ok(());
     }
-    let body = Tube::new(skel, 0)?;
+    let made;
+    let body = match body {
+        Some(b) => b,
+        None => {
+            made = Tube::new(skel, 0)?;
+            &made
+        }
+    };
     for (k, lod) in lods.iter_mut().enumerate() {
         let target = spec.mesh.lod_triangles.get(k).copied().unwrap_or(0);
         let skin = (lod.positions.as_slice(), lod.indices.as_slice());
-        let meshes = parts::build_parts(skel, &body, parts::Detail::for_lod(k, target), skin)?;
+        let meshes = parts::build_parts(skel, body, parts::Detail::for_lod(k, target), skin)?;
         parts::append_parts(lod, &meshes);
     }
     Ok(())
@@ -415,7 +440,12 @@ const TAPER_RING_POINTS: usize = 12;
 /// of one surface offset, and that tube's own surface offset, beyond the tube), so the skin of a leg lying against the body, or of a
 /// spur buried in it, is not pulled; an end free for less than half the taper's length (a
 /// stub against the body, which would end in a nipple) is left round.
-fn tip_tapers(spec: &ShapeSpec, skel: &Skeleton, mesh_a: &SweepMesh) -> Result<Vec<smooth::Taper>> {
+fn tip_tapers(
+    spec: &ShapeSpec,
+    skel: &Skeleton,
+    tubes: &[Tube],
+    mesh_a: &SweepMesh,
+) -> Result<Vec<smooth::Taper>> {
     let Some(tt) = spec.tip_taper else {
         return Ok(Vec::new());
     };
@@ -426,8 +456,7 @@ fn tip_tapers(spec: &ShapeSpec, skel: &Skeleton, mesh_a: &SweepMesh) -> Result<V
         .collect();
     let mut ring = vec![Vec3::ZERO; TAPER_RING_POINTS];
     let mut tips = Vec::with_capacity(skel.branches.len());
-    for b in 0..skel.branches.len() {
-        let tube = Tube::new(skel, b)?;
+    for (b, tube) in tubes.iter().enumerate() {
         let (pole, axis) = tube.end_pole(1);
         let m = tube.meridian_length().max(1e-6);
         let v0 = (1.0 - (length + 2.0 * offset) / m).max(0.0);
