@@ -112,8 +112,64 @@ pub fn build_parts(
     detail: Detail,
     skin: (&[[f32; 3]], &[u32]),
 ) -> Result<Vec<PartMesh>> {
+    build_parts_with(skel, body, detail, skin, &mut PartsMemo::default())
+}
+
+/// What [`build_parts_with`] keeps from one LOD of an item to the next: each sepal's points on
+/// the body tube, which do not depend on the LOD (only their shift onto the LOD's skin does).
+#[derive(Debug, Default)]
+pub struct PartsMemo {
+    /// Per calyx (by its index in the skeleton's parts) and sepal, [`sepal_points`].
+    sepals: Vec<(usize, Vec<Vec<Placed>>)>,
+}
+
+/// [`build_parts`] for one LOD of an item whose other LODs pass the same `memo` (made empty
+/// for the item, with the same skeleton and body): the same meshes.
+pub fn build_parts_with(
+    skel: &Skeleton,
+    body: &Tube,
+    detail: Detail,
+    skin: (&[[f32; 3]], &[u32]),
+    memo: &mut PartsMemo,
+) -> Result<Vec<PartMesh>> {
+    // Every part's skin patch on this LOD, found in one pass over the skin.
+    let mut specs = Vec::new();
+    let patch_of: Vec<usize> = skel
+        .parts
+        .iter()
+        .map(|part| {
+            let spec = match *part {
+                SampledPart::Cavity { .. } => None,
+                SampledPart::Stalk {
+                    end, count, spread, ..
+                } => {
+                    let (pole, axis) = body.end_pole(end);
+                    // Two lines a stalk: testing them against every patch triangle costs less
+                    // than gridding the patch, unless there are many stalks.
+                    let gridded = 2 * count as usize >= GRID_MIN_LINES;
+                    Some((pole, spread + STALK_PATCH, axis, gridded))
+                }
+                SampledPart::Calyx {
+                    end,
+                    count,
+                    length,
+                    start,
+                    ..
+                } => detail.sepals.then(|| {
+                    let (pole, axis) = body.end_pole(end);
+                    let gridded = SEPAL_RINGS * count as usize >= GRID_MIN_LINES;
+                    (pole, start + length + 0.02, axis, gridded)
+                }),
+            };
+            spec.map_or(usize::MAX, |spec| {
+                specs.push(spec);
+                specs.len() - 1
+            })
+        })
+        .collect();
+    let mut patches = SkinPatch::around_all(skin, &specs);
     let mut out = Vec::new();
-    for part in &skel.parts {
+    for (index, part) in skel.parts.iter().enumerate() {
         match *part {
             SampledPart::Cavity { .. } => {}
             SampledPart::Stalk {
@@ -130,7 +186,7 @@ pub fn build_parts(
             } => {
                 let (pole, axis) = body.end_pole(end);
                 let (e1, e2) = axis.any_orthonormal_pair();
-                let near = SkinPatch::around(skin, pole, spread + STALK_PATCH, axis);
+                let near = std::mem::take(&mut patches[patch_of[index]]);
                 for k in 0..count {
                     let az = azimuth + k as f32 * std::f32::consts::TAU / count as f32;
                     let side = e1 * libm::cosf(az) + e2 * libm::sinf(az);
@@ -165,19 +221,31 @@ pub fn build_parts(
                 if !detail.sepals {
                     continue;
                 }
-                let (pole, axis) = body.end_pole(end);
-                let near = SkinPatch::around(skin, pole, start + length + 0.02, axis);
-                for k in 0..count {
-                    let u = (phase / std::f32::consts::TAU + k as f32 / count as f32).fract();
-                    let shape = SepalShape {
-                        length,
-                        width,
-                        thickness,
-                        curl,
-                        start,
-                        converge,
-                    };
-                    let rings = sepal_rings(body, &near, end, u, &shape);
+                let near = std::mem::take(&mut patches[patch_of[index]]);
+                let shape = SepalShape {
+                    length,
+                    width,
+                    thickness,
+                    curl,
+                    start,
+                    converge,
+                };
+                let at = match memo.sepals.iter().position(|(i, _)| *i == index) {
+                    Some(at) => at,
+                    None => {
+                        let points = (0..count)
+                            .map(|k| {
+                                let u = (phase / std::f32::consts::TAU + k as f32 / count as f32)
+                                    .fract();
+                                sepal_points(body, end, u, &shape)
+                            })
+                            .collect();
+                        memo.sepals.push((index, points));
+                        memo.sepals.len() - 1
+                    }
+                };
+                for placed in &memo.sepals[at].1 {
+                    let rings = sepal_rings(body, &near, end, placed, &shape);
                     out.push(tube_mesh(&rings, 6, PartKind::Calyx)?);
                 }
             }
@@ -244,22 +312,27 @@ struct SepalShape {
     converge: bool,
 }
 
-/// Rings of one sepal on the skin at azimuth `u` (see the module doc).
-fn sepal_rings(body: &Tube, skin: &SkinPatch, end: usize, u: f32, s: &SepalShape) -> Vec<Ring> {
+/// Rings a sepal has (its base, its tip and the points between).
+const SEPAL_RINGS: usize = 9;
+
+/// A sepal's ring on the body tube: the point, the direction base to tip, the tube's direction
+/// around and the outward normal.
+type Placed = (Vec3, Vec3, Vec3, Vec3);
+
+/// The points of one sepal at azimuth `u` on the body tube, base to tip ([`SEPAL_RINGS`]).
+fn sepal_points(body: &Tube, end: usize, u: f32, s: &SepalShape) -> Vec<Placed> {
     let SepalShape {
         length,
-        width,
-        thickness,
-        curl,
         start,
         converge,
+        ..
     } = *s;
     let total = body.meridian_length().max(1e-6);
     let v_at = |d: f32| {
         let f = (d / total).clamp(0.0, 0.49);
         if end == 0 { f } else { 1.0 - f }
     };
-    let n = 8usize;
+    let n = SEPAL_RINGS - 1;
     let du = 1e-3f32;
     // The point on the tube, the meridian direction and the outward normal at fraction `f`.
     let place = |f: f32| {
@@ -280,12 +353,31 @@ fn sepal_rings(body: &Tube, skin: &SkinPatch, end: usize, u: f32, s: &SepalShape
         let along = if converge { -outward } else { outward };
         (p, along, around, around.cross(e_v).normalize_or(Vec3::Y))
     };
+    (0..=n).map(|i| place(i as f32 / n as f32)).collect()
+}
+
+/// Rings of one sepal on the skin, from its points on the body tube ([`sepal_points`]; see the
+/// module doc).
+fn sepal_rings(
+    body: &Tube,
+    skin: &SkinPatch,
+    end: usize,
+    placed: &[Placed],
+    s: &SepalShape,
+) -> Vec<Ring> {
+    let SepalShape {
+        length,
+        width,
+        thickness,
+        curl,
+        ..
+    } = *s;
+    let n = placed.len() - 1;
     // One shift for the whole sepal, along the end's axis: the median over its rings of how far
     // the skin lies above the tube that way. A rigid shift keeps the sepal's tube as regular as
     // on the tube; offsets along the normals of a basin narrower than the offset crossed and
     // turned sepals inside out.
     let axis = body.end_pole(end).1;
-    let placed: Vec<_> = (0..=n).map(|i| place(i as f32 / n as f32)).collect();
     let mut heights: Vec<f32> = placed.iter().map(|&(p, ..)| skin.height(p, axis)).collect();
     heights.sort_by(f32::total_cmp);
     let shift = axis * heights[n / 2];
@@ -316,45 +408,94 @@ fn sepal_rings(body: &Tube, skin: &SkinPatch, end: usize, u: f32, s: &SepalShape
 
 /// The skin triangles near a part, for finding where the skin lies above the body tube along
 /// the end's axis.
+#[derive(Default)]
 struct SkinPatch {
     triangles: Vec<[Vec3; 3]>,
     /// The axis every ray of this part runs along (either way).
     axis: Vec3,
-    grid: LineGrid,
+    /// The triangles gridded across `axis` (none: every line tests every triangle).
+    grid: Option<LineGrid>,
 }
 
+/// Lines along a patch's axis from which gridding the patch ([`LineGrid`], about as much work
+/// as testing four lines against every triangle) costs less than testing each against every
+/// triangle: a stalk casts two, a calyx [`SEPAL_RINGS`] a sepal.
+const GRID_MIN_LINES: usize = 8;
+
 impl SkinPatch {
-    /// The triangles of `skin` with a corner within `radius` of `centre`, gridded across `axis`.
-    fn around(skin: (&[[f32; 3]], &[u32]), centre: Vec3, radius: f32, axis: Vec3) -> SkinPatch {
+    /// The triangles of `skin` with a corner within `radius` of `centre`, gridded across `axis`
+    /// when `gridded` (the crossings are the same either way).
+    #[cfg(test)]
+    fn around(
+        skin: (&[[f32; 3]], &[u32]),
+        centre: Vec3,
+        radius: f32,
+        axis: Vec3,
+        gridded: bool,
+    ) -> SkinPatch {
+        let mut patches = Self::around_all(skin, &[(centre, radius, axis, gridded)]);
+        patches.pop().unwrap_or_default()
+    }
+
+    /// [`Self::around`] for each `(centre, radius, axis, gridded)` of `specs`, in one pass over
+    /// the skin's vertices and one over its triangles (each patch's triangles in the skin's
+    /// order).
+    fn around_all(
+        skin: (&[[f32; 3]], &[u32]),
+        specs: &[(Vec3, f32, Vec3, bool)],
+    ) -> Vec<SkinPatch> {
         let (positions, indices) = skin;
         let at = |i: u32| {
             positions
                 .get(i as usize)
                 .map_or(Vec3::splat(f32::INFINITY), |p| Vec3::from(*p))
         };
-        // Each vertex's distance once (a vertex has about six triangles).
-        let near: Vec<bool> = positions
-            .iter()
-            .map(|&p| Vec3::from(p).distance(centre) <= radius)
-            .collect();
-        let is_near = |i: u32| near.get(i as usize).copied().unwrap_or(false);
-        let triangles: Vec<[Vec3; 3]> = indices
-            .chunks_exact(3)
-            .filter(|t| t.iter().any(|&i| is_near(i)))
-            .map(|t| [at(t[0]), at(t[1]), at(t[2])])
-            .collect();
-        let grid = LineGrid::new(&triangles, axis);
-        SkinPatch {
-            triangles,
-            axis,
-            grid,
+        // Room for an eighth of the skin each (a patch grows by copies past that).
+        let room = indices.len() / 24;
+        let mut triangles: Vec<Vec<[Vec3; 3]>> =
+            specs.iter().map(|_| Vec::with_capacity(room)).collect();
+        // Up to 32 patches a pass: per vertex, a bit for each patch it lies within (each
+        // vertex's distances once; a vertex has about six triangles).
+        let mut near: Vec<u32> = Vec::new();
+        for (group, specs) in specs.chunks(32).enumerate() {
+            near.clear();
+            near.extend(positions.iter().map(|&p| {
+                let p = Vec3::from(p);
+                specs
+                    .iter()
+                    .enumerate()
+                    .fold(0u32, |m, (j, &(centre, radius, ..))| {
+                        m | u32::from(p.distance(centre) <= radius) << j
+                    })
+            }));
+            let near_of = |i: u32| near.get(i as usize).copied().unwrap_or(0);
+            for t in indices.chunks_exact(3) {
+                let mut m = near_of(t[0]) | near_of(t[1]) | near_of(t[2]);
+                while m != 0 {
+                    let j = m.trailing_zeros() as usize;
+                    m &= m - 1;
+                    triangles[32 * group + j].push([at(t[0]), at(t[1]), at(t[2])]);
+                }
+            }
         }
+        triangles
+            .into_iter()
+            .zip(specs)
+            .map(|(triangles, &(_, _, axis, gridded))| {
+                let grid = gridded.then(|| LineGrid::new(&triangles, axis));
+                SkinPatch {
+                    triangles,
+                    axis,
+                    grid,
+                }
+            })
+            .collect()
     }
 
     /// Calls `hit` with the signed distance along `d` from `o` of every crossing of that line
-    /// with a patch triangle ([`ray_triangle`]). A line along the patch's axis tests only the
-    /// triangles [`LineGrid`] keeps at its foot (the same crossings: the others miss it); any
-    /// other line tests every triangle. Callers fold the crossings with `min` / `max`, so their
+    /// with a patch triangle ([`ray_triangle`]). A line along the axis of a gridded patch tests
+    /// only the triangles [`LineGrid`] keeps at its foot (the same crossings: the others miss
+    /// it); any other line tests every triangle. Callers fold the crossings with `min` / `max`, so their
     /// order does not matter.
     fn crossings(&self, o: Vec3, d: Vec3, mut hit: impl FnMut(f32)) {
         let mut test = |t: &[Vec3; 3]| {
@@ -362,11 +503,11 @@ impl SkinPatch {
                 hit(h);
             }
         };
-        if d == self.axis || d == -self.axis {
-            self.grid
-                .candidates(o, |i| test(&self.triangles[i as usize]));
-        } else {
-            self.triangles.iter().for_each(test);
+        match &self.grid {
+            Some(grid) if d == self.axis || d == -self.axis => {
+                grid.candidates(o, |i| test(&self.triangles[i as usize]));
+            }
+            _ => self.triangles.iter().for_each(test),
         }
     }
 
@@ -731,10 +872,16 @@ mod tests {
         let axes = [Vec3::Y, -Vec3::Y, Vec3::new(0.3, 0.9, -0.2).normalize()];
         let mut crossed = 0;
         for axis in axes {
-            let patch =
-                SkinPatch::around((&skin.positions, &skin.indices), axis * 0.04, 0.03, axis);
+            let patch = SkinPatch::around(
+                (&skin.positions, &skin.indices),
+                axis * 0.04,
+                0.03,
+                axis,
+                true,
+            );
             assert!(patch.triangles.len() > 50, "{}", patch.triangles.len());
-            assert!(!patch.grid.always.is_empty(), "some triangles edge-on");
+            let grid = patch.grid.as_ref().expect("gridded");
+            assert!(!grid.always.is_empty(), "some triangles edge-on");
             let mut feet: Vec<Vec3> = skin.positions.iter().map(|&p| Vec3::from(p)).collect();
             for t in skin.indices.chunks_exact(3) {
                 let (p, q) = (
@@ -785,7 +932,7 @@ mod tests {
                 .map(|_| rng.random_range(0..positions.len() as u32))
                 .chain([0, 8, 9])
                 .collect();
-            let patch = SkinPatch::around((&positions, &indices), Vec3::ZERO, 1.0, Vec3::Y);
+            let patch = SkinPatch::around((&positions, &indices), Vec3::ZERO, 1.0, Vec3::Y, true);
             for _ in 0..200 {
                 let o = Vec3::new(
                     rng.random_range(-0.012..0.012),

@@ -318,10 +318,13 @@ fn add_parts(
             &made
         }
     };
+    // The sepals' points on the body tube are made for the first LOD and kept for the others.
+    let mut memo = parts::PartsMemo::default();
     for (k, lod) in lods.iter_mut().enumerate() {
         let target = spec.mesh.lod_triangles.get(k).copied().unwrap_or(0);
         let skin = (lod.positions.as_slice(), lod.indices.as_slice());
-        let meshes = parts::build_parts(skel, body, parts::Detail::for_lod(k, target), skin)?;
+        let detail = parts::Detail::for_lod(k, target);
+        let meshes = parts::build_parts_with(skel, body, detail, skin, &mut memo)?;
         parts::append_parts(lod, &meshes);
     }
     Ok(())
