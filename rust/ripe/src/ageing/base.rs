@@ -14,6 +14,17 @@
 //! body's axis ([`super::spec::SurfaceField::Pole`]). No paint reads a body texel's atlas
 //! position or a chart's rectangle, so it holds for any chart layout.
 //!
+//! **Branches.** A spawned branch (a growth, a twin fruit, a tomato's lobe, a carrot's fork) is
+//! the body's own skin. Its slot's texels take the gradient and the masks at the body-local `v`
+//! where branches join (the base's `branch_v`), not at their own `v` from the branch's root,
+//! which painted an apple's growth with its stem end's green and no blush. Their surface
+//! patterns are evaluated at the slot's own place, so noise and lenticels keep their size in mm.
+//! Streaks are spaced and faded for the body's radius at that `v`: as many a mm around as the
+//! body has, and as strong, not merged and faded as at a pole of the slot's small radius. The
+//! base stays one texture per species: an item's branch joins its body at its own place (which
+//! node, which azimuth), and the slot shows the body's skin at the species' join `v`, the same
+//! blush, stripes and lenticels, not the very stripe that runs into the join.
+//!
 //! The gutters (texels outside every chart and part region) are not painted: each copies the
 //! painted texel nearest to it in the atlas (a breadth-first flood from the painted texels, 4
 //! neighbours, in index order), which is what filtering and mipmaps bleed into them.
@@ -84,7 +95,10 @@ pub fn render(
             layers,
             roughness,
             parts,
+            branch_v,
         } => {
+            let branch_v = branch_v.unwrap_or(super::spec::DEFAULT_BRANCH_V);
+            let join_r = body_radius_at(grid, branch_v);
             let painters = [
                 PartPainter::new(crate::PartKind::Stalk, &parts.stalk, 11, limits)?,
                 PartPainter::new(crate::PartKind::Calyx, &parts.calyx, 12, limits)?,
@@ -96,14 +110,17 @@ pub fn render(
                     (s + f64::from(grid.edge[i][0].max(grid.edge[i][1])), c + 1)
                 });
             let texel_mm = (sum / count.max(1) as f64) as f32;
+            let around = join_ring(grid, branch_v);
             let compiled: Vec<(Compiled, Option<CompiledSurface>, &BaseLayer)> = layers
                 .iter()
                 .map(|l| {
                     Ok((
                         Compiled::new(&l.mask, 0, limits)?,
-                        l.surface
-                            .as_ref()
-                            .map(|f| CompiledSurface::for_grid(f, texel_mm, n)),
+                        l.surface.as_ref().map(|f| {
+                            let mut c = CompiledSurface::for_grid(f, texel_mm, n);
+                            c.for_branches(grid, &around, BRANCH_PATCH * join_r);
+                            c
+                        }),
                         l,
                     ))
                 })
@@ -131,10 +148,15 @@ pub fn render(
                     continue;
                 }
                 let (u, v) = grid.local_uv(i);
-                let pt = if on_surface {
-                    SurfacePoint::at_texel(grid, i)
-                } else {
+                // A branch slot's texel wears the body's skin where the branch joins it.
+                let branch = is_branch(grid, i);
+                let v = if branch { branch_v } else { v };
+                let pt = if !on_surface {
                     SurfacePoint::new(0.0, 0.0, 0.0, 0)
+                } else if branch && join_r > 0.0 {
+                    SurfacePoint::at_texel(grid, i).on_branch(join_r)
+                } else {
+                    SurfacePoint::at_texel(grid, i)
                 };
                 let mut c = [0.0f32; 3];
                 for (ch, c) in c.iter_mut().enumerate() {
@@ -195,6 +217,41 @@ pub fn render(
         albedo: out,
         height,
     })
+}
+
+/// Whether texel `i` lies in a branch slot (a spawned branch's chart).
+fn is_branch(grid: &Grid, i: usize) -> bool {
+    let c = grid.chart[i];
+    c != super::grid::NO_CHART && (1..super::grid::CAP_INDEX).contains(&usize::from(c))
+}
+
+/// A noise of cells at least this many times the body's radius at the join wide is a patch
+/// pattern (a blush): a branch takes its mean around the join ([`CompiledSurface::for_branches`]).
+const BRANCH_PATCH: f32 = 0.25;
+
+/// The body texels (owned, band or caps) within 0.05 of body-local `v` (the whole body's if none
+/// lies there): the ring where branches join.
+fn join_ring(grid: &Grid, v: f32) -> Vec<usize> {
+    let on_body = |i: usize| {
+        let c = grid.chart[i];
+        c != super::grid::NO_CHART && !is_branch(grid, i) && grid.is_owned(i)
+    };
+    let near: Vec<usize> = (0..grid.len())
+        .filter(|&i| on_body(i) && (grid.local_uv(i).1 - v).abs() <= 0.05)
+        .collect();
+    if near.is_empty() {
+        (0..grid.len()).filter(|&i| on_body(i)).collect()
+    } else {
+        near
+    }
+}
+
+/// The body's median radius in mm ([`Grid::radius`]) over the ring [`join_ring`] gives: what a
+/// branch joining it there has around it.
+fn body_radius_at(grid: &Grid, v: f32) -> f32 {
+    let mut near: Vec<f32> = join_ring(grid, v).iter().map(|&i| grid.radius[i]).collect();
+    near.sort_by(f32::total_cmp);
+    near.get(near.len() / 2).copied().unwrap_or(0.0)
 }
 
 /// Gives every gutter texel (`gutter[i]`) the albedo and height of the painted texel nearest to

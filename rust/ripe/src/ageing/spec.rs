@@ -25,6 +25,9 @@ pub const MAX_PSYSTEMS: usize = 16;
 pub const MAX_STEPS: u64 = 1_000_000;
 /// Perceptual roughness (glTF §3.9.2) of a skin whose preset names none: a satin dielectric.
 pub const DEFAULT_ROUGHNESS: f32 = 0.5;
+/// Body-local `v` where spawned branches join, when a procedural base names none
+/// ([`BaseTexture::Procedural`]'s `branch_v`).
+pub const DEFAULT_BRANCH_V: f32 = 0.5;
 /// Largest base-layer relief, in mm either way (a lenticel bump, a pore, a ridge): finer detail
 /// than the lesions' `height_mm`, which the height map's full scale also bounds.
 pub const MAX_RELIEF_MM: f32 = 1.0;
@@ -131,6 +134,14 @@ pub enum BaseTexture {
         /// Default value: a woody stalk and a green calyx (see [`PartPaints`]).
         #[serde(default)]
         parts: PartPaints,
+        /// Body-local `v` (`[0, 1]`, root to tip) where spawned branches (growths, twin
+        /// fruits, lobes, forks) join the body: a branch slot's texels take the gradient's and
+        /// the masks' values there, so a branch wears the body's skin instead of the gradient
+        /// from the root's colour that its own `v` would give; its surface patterns keep their
+        /// size in mm, and streaks their spacing and strength from the body's radius at that
+        /// `v` (see [`super::base`]). Default value: 0.5 (the body's middle, where growths sit).
+        #[serde(default, skip_serializing_if = "Option::is_none")]
+        branch_v: Option<f32>,
     },
     /// An embedded PNG in the species' atlas layout, resampled (nearest) to the texture size:
     /// since the cap charts that layout is measured per species (a band and two caps, see
@@ -153,6 +164,7 @@ impl Default for BaseTexture {
             layers: Vec::new(),
             roughness: DEFAULT_ROUGHNESS,
             parts: PartPaints::default(),
+            branch_v: None,
         }
     }
 }
@@ -1056,8 +1068,12 @@ impl BaseTexture {
                 layers,
                 roughness,
                 parts,
+                branch_v,
             } => {
                 v.field("roughness", |v| unit(v, *roughness));
+                if let Some(b) = branch_v {
+                    v.field("branch_v", |v| unit(v, *b));
+                }
                 v.field("gradient", |v| gradient(v, keys, 0));
                 v.field("parts", |v| {
                     v.field("stalk", |v| parts.stalk.validate(v));

@@ -44,6 +44,13 @@ pub struct SurfacePoint {
     pub z: f32,
     /// Radius of the body at the texel, in mm.
     pub r: f32,
+    /// The radius in mm that meridian patterns (streaks) are spaced and faded for: `r` on the
+    /// body; on a branch slot's texel, the body's radius where the branch joins
+    /// ([`SurfacePoint::on_branch`]), so a branch has the body's streaks, as many a mm around
+    /// and as strong, not the faded, merged ones of a pole of radius `r`.
+    pub body_r: f32,
+    /// Whether the texel lies in a branch slot ([`SurfacePoint::on_branch`]).
+    pub branch: bool,
 }
 
 impl SurfacePoint {
@@ -72,6 +79,18 @@ impl SurfacePoint {
             turn,
             z,
             r,
+            body_r: r,
+            branch: false,
+        }
+    }
+
+    /// This point as a spawned branch's, whose body has radius `body_r` mm where the branch
+    /// joins it ([`SurfacePoint::body_r`]).
+    pub fn on_branch(self, body_r: f32) -> SurfacePoint {
+        SurfacePoint {
+            body_r,
+            branch: true,
+            ..self
         }
     }
 }
@@ -95,6 +114,10 @@ enum Node {
         high: f32,
         /// Where the noise is smooth over many texels: sampled on a lattice (see [`Lattice`]).
         lattice: Option<Lattice>,
+        /// The value a branch's texels take ([`CompiledSurface::for_branches`]): the noise's
+        /// mean around the body where branches join, for a noise of patches (a blush) wider
+        /// than a branch's join; `None`: evaluated at the branch's own place.
+        on_branch: Option<f32>,
     },
     Speckles {
         inv_spacing: f32,
@@ -171,6 +194,44 @@ impl CompiledSurface {
         }
     }
 
+    /// Sets what a branch slot's texels ([`SurfacePoint::on_branch`]) take from each noise of
+    /// cells at least `min_cell_mm` wide (a blush's patches, wider than a branch's join): its
+    /// mean over the body texels `around` (those where branches join), evaluated exactly there.
+    /// Which part of that ring an item's branch joins is the item's, and the base is the
+    /// species': the ring's mean is the value nearest the body's at every join, on average.
+    /// Finer noise (grain, pores) stays evaluated at the branch's own place.
+    pub fn for_branches(&mut self, grid: &Grid, around: &[usize], min_cell_mm: f32) {
+        fn set(node: &mut Node, grid: &Grid, around: &[usize], min_cell_mm: f32) {
+            match node {
+                Node::Noise {
+                    inv_cell,
+                    keys,
+                    low,
+                    high,
+                    on_branch,
+                    ..
+                } if *inv_cell * min_cell_mm <= 1.0 && !around.is_empty() => {
+                    let sum: f64 = around
+                        .iter()
+                        .map(|&i| {
+                            let p = SurfacePoint::at_texel(grid, i).p;
+                            f64::from(noise(*inv_cell, keys, *low, *high, p))
+                        })
+                        .sum();
+                    *on_branch = Some((sum / around.len() as f64) as f32);
+                }
+                Node::Product(of) | Node::Max(of) => {
+                    for n in of {
+                        set(n, grid, around, min_cell_mm);
+                    }
+                }
+                Node::Invert(of) => set(of, grid, around, min_cell_mm),
+                _ => {}
+            }
+        }
+        set(&mut self.node, grid, around, min_cell_mm);
+    }
+
     /// The value at `pt`, whose body-local `v` is `v` (which end a pole cap is on), in
     /// `[0, 1]`.
     pub fn eval(&self, pt: &SurfacePoint, v: f32) -> f32 {
@@ -233,6 +294,7 @@ fn compile(f: &SurfaceField, grid: Option<(f32, usize)>) -> Node {
                 low: *low,
                 high: *high,
                 lattice,
+                on_branch: None,
             }
         }
         SurfaceField::Speckles {
@@ -395,11 +457,15 @@ fn lattice_noise(l: &Lattice, grid: &Grid, i: usize, exact: impl Fn(&SurfacePoin
 fn eval(node: &Node, pt: &SurfacePoint, v: f32, texel: Option<(&Grid, usize)>) -> f32 {
     match node {
         Node::Noise {
+            on_branch: Some(m), ..
+        } if pt.branch => *m,
+        Node::Noise {
             inv_cell,
             keys,
             low,
             high,
             lattice,
+            ..
         } => match (lattice, texel) {
             (Some(l), Some((grid, i))) => {
                 lattice_noise(l, grid, i, |q| noise(*inv_cell, keys, *low, *high, q.p))
@@ -420,9 +486,16 @@ fn eval(node: &Node, pt: &SurfacePoint, v: f32, texel: Option<(&Grid, usize)>) -
             fade_mm,
             key,
         } => {
-            let s = streaks(pt, *count, *width_mm, *jitter, *breaks, *key);
+            // On a branch, as many streaks around as keep the body's spacing in mm, as strong
+            // as the body's where the branch joins.
+            let count = if pt.branch {
+                ((*count as f32 * pt.r / pt.body_r).round() as u32).max(1)
+            } else {
+                *count
+            };
+            let s = streaks(pt, count, *width_mm, *jitter, *breaks, *key);
             if *fade_mm > 0.0 {
-                s * smooth(pt.r / fade_mm)
+                s * smooth(pt.body_r / fade_mm)
             } else {
                 s
             }

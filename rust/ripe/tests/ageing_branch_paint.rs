@@ -1,0 +1,359 @@
+//! A spawned branch's skin (a growth, a twin fruit, a tomato's lobe, a carrot's fork) wears the
+//! body's paint where it joins the body: measured on generated items, their day-0 base albedo
+//! sampled at the LOD 0 skin's UVs on each side of the join.
+
+use ripe::presets;
+use ripe::stages::atlas;
+
+/// The texture edge the join is measured at.
+const SIZE: u32 = 256;
+/// How far from the join (mm, to the other side's nearest vertex) a triangle counts.
+const BAND_MM: f32 = 3.0;
+
+/// One side of a join: area-weighted mean sRGB (0–1) and the luma's standard deviation.
+#[derive(Debug, Clone, Copy)]
+struct Side {
+    rgb: [f64; 3],
+    luma_sd: f64,
+    area_mm2: f64,
+}
+
+/// The join of one item: the body side and the branch side within [`BAND_MM`] of it.
+#[derive(Debug, Clone, Copy)]
+struct Join {
+    body: Side,
+    branch: Side,
+}
+
+impl Join {
+    /// Largest difference of the sides' mean sRGB channels, in 0–255 steps.
+    fn rgb_gap(&self) -> f64 {
+        (0..3)
+            .map(|c| (self.body.rgb[c] - self.branch.rgb[c]).abs() * 255.0)
+            .fold(0.0, f64::max)
+    }
+
+    /// CIE76 ΔE between the sides' mean colours.
+    fn delta_e(&self) -> f64 {
+        let (a, b) = (lab(self.body.rgb), lab(self.branch.rgb));
+        let d = [0, 1, 2].map(|k| a[k] - b[k]);
+        (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()
+    }
+}
+
+/// CIE L*a*b* (D65) of an sRGB colour in `[0, 1]`.
+fn lab(rgb: [f64; 3]) -> [f64; 3] {
+    let lin = rgb.map(|c| {
+        if c <= 0.04045 {
+            c / 12.92
+        } else {
+            libm::pow((c + 0.055) / 1.055, 2.4)
+        }
+    });
+    let x = (0.4124 * lin[0] + 0.3576 * lin[1] + 0.1805 * lin[2]) / 0.95047;
+    let y = 0.2126 * lin[0] + 0.7152 * lin[1] + 0.0722 * lin[2];
+    let z = (0.0193 * lin[0] + 0.1192 * lin[1] + 0.9505 * lin[2]) / 1.08883;
+    let f = |t: f64| {
+        if t > 0.008856 {
+            libm::cbrt(t)
+        } else {
+            7.787 * t + 16.0 / 116.0
+        }
+    };
+    let (fx, fy, fz) = (f(x), f(y), f(z));
+    [116.0 * fy - 16.0, 500.0 * (fx - fy), 200.0 * (fy - fz)]
+}
+
+/// Bilinear sample of an RGBA8 `SIZE²` albedo at atlas `uv` (texel centres at `(k + ½) / SIZE`).
+fn sample(albedo: &[u8], uv: [f32; 2]) -> [f64; 3] {
+    let s = SIZE as usize;
+    let x = (f64::from(uv[0]) * s as f64 - 0.5).clamp(0.0, s as f64 - 1.0);
+    let y = (f64::from(uv[1]) * s as f64 - 0.5).clamp(0.0, s as f64 - 1.0);
+    let (x0, y0) = (x.floor() as usize, y.floor() as usize);
+    let (x1, y1) = ((x0 + 1).min(s - 1), (y0 + 1).min(s - 1));
+    let (fx, fy) = (x - x0 as f64, y - y0 as f64);
+    let at = |x: usize, y: usize, c: usize| f64::from(albedo[(y * s + x) * 4 + c]) / 255.0;
+    [0, 1, 2].map(|c| {
+        let lo = at(x0, y0, c) * (1.0 - fx) + at(x1, y0, c) * fx;
+        let hi = at(x0, y1, c) * (1.0 - fx) + at(x1, y1, c) * fx;
+        lo * (1.0 - fy) + hi * fy
+    })
+}
+
+/// A skin triangle: in a branch slot or not, its centroid (mm), UV centroid, area (mm²) and
+/// corners.
+type Tri = (bool, [f32; 3], [f32; 2], f32, [u32; 3]);
+
+/// Whether an atlas point lies in a branch slot.
+fn in_slot(uv: [f32; 2]) -> bool {
+    (1..=atlas::BRANCH_SLOTS).any(|c| atlas::chart_rect(c).contains(uv))
+}
+
+/// The join of item `seed` of `id` at `deformity`, or `None` when it has no branch skin.
+fn join(id: &str, seed: u64, deformity: f32, albedo: &[u8]) -> Option<Join> {
+    let sp = presets::builtin(id).unwrap();
+    let v = ripe::generate(&sp, seed, deformity).unwrap();
+    let lod = &v.lods[0];
+    let skin = &lod.indices[..lod.skin_index_count()];
+    // Per triangle: branch or body, centroid (mm), UV centroid, area (mm²), corners.
+    let tris: Vec<Tri> = skin
+        .chunks_exact(3)
+        .map(|t| {
+            let p = [0, 1, 2].map(|k| lod.positions[t[k] as usize].map(|x| x * 1e3));
+            let q = [0, 1, 2].map(|k| lod.uvs[t[k] as usize]);
+            let c = [0, 1, 2].map(|a| (p[0][a] + p[1][a] + p[2][a]) / 3.0);
+            let m = [0, 1].map(|a| (q[0][a] + q[1][a] + q[2][a]) / 3.0);
+            let e1 = [0, 1, 2].map(|a| p[1][a] - p[0][a]);
+            let e2 = [0, 1, 2].map(|a| p[2][a] - p[0][a]);
+            let cr = [
+                e1[1] * e2[2] - e1[2] * e2[1],
+                e1[2] * e2[0] - e1[0] * e2[2],
+                e1[0] * e2[1] - e1[1] * e2[0],
+            ];
+            let area = 0.5 * (cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]).sqrt();
+            (in_slot(m), c, m, area, [t[0], t[1], t[2]])
+        })
+        .collect();
+    if !tris.iter().any(|t| t.0) {
+        return None;
+    }
+    // Each side's vertices (mm), hashed into cells of BAND_MM.
+    let key = |p: [f32; 3]| p.map(|x| (x / BAND_MM).floor() as i32);
+    let mut cells: [std::collections::HashMap<[i32; 3], Vec<[f32; 3]>>; 2] = Default::default();
+    for t in &tris {
+        for &k in &t.4 {
+            let p = lod.positions[k as usize].map(|x| x * 1e3);
+            cells[usize::from(t.0)].entry(key(p)).or_default().push(p);
+        }
+    }
+    let near = |side: usize, c: [f32; 3]| -> bool {
+        let k = key(c);
+        for dx in -1..=1 {
+            for dy in -1..=1 {
+                for dz in -1..=1 {
+                    if let Some(ps) = cells[side].get(&[k[0] + dx, k[1] + dy, k[2] + dz]) {
+                        if ps.iter().any(|p| {
+                            let d = [0, 1, 2].map(|a| p[a] - c[a]);
+                            d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < BAND_MM * BAND_MM
+                        }) {
+                            return true;
+                        }
+                    }
+                }
+            }
+        }
+        false
+    };
+    let side = |branch: bool| -> Side {
+        let (mut sum, mut sq, mut luma, mut w) = ([0.0f64; 3], 0.0f64, 0.0f64, 0.0f64);
+        for t in tris.iter().filter(|t| t.0 == branch) {
+            if !near(usize::from(!branch), t.1) {
+                continue;
+            }
+            let c = sample(albedo, t.2);
+            let a = f64::from(t.3);
+            let y = 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+            for k in 0..3 {
+                sum[k] += a * c[k];
+            }
+            luma += a * y;
+            sq += a * y * y;
+            w += a;
+        }
+        let w1 = w.max(1e-12);
+        let mean = luma / w1;
+        Side {
+            rgb: sum.map(|s| s / w1),
+            luma_sd: (sq / w1 - mean * mean).max(0.0).sqrt(),
+            area_mm2: w,
+        }
+    };
+    Some(Join {
+        body: side(false),
+        branch: side(true),
+    })
+}
+
+fn base_albedo(id: &str) -> Vec<u8> {
+    let sp = presets::builtin(id).unwrap();
+    let metric = ripe::stages::shape::surface_metric(&sp.shape, SIZE).unwrap();
+    let prep = ripe::PreparedAgeing::new(&sp.ageing, &metric, &ripe::Limits::default()).unwrap();
+    prep.base().albedo.clone()
+}
+
+/// The items the join is measured on: every species with spawned branches, seeds 11–13 and 21
+/// at deformity 1.
+const ITEMS: [&str; 5] = [
+    "fuji",
+    "granny_smith",
+    "granny_smith_growth",
+    "beefsteak_tomato_misshapen",
+    "carrot",
+];
+
+/// The items whose branch lies in a slot at deformity 1 among seeds 11-13 and 21 (Fuji s21, its
+/// twin fruit; Granny Smith s21; carrot s11-s13) and the other such seeds of Fuji and Granny
+/// Smith among 0-31 whose branch joins near the species' join `v` (Fuji s31; Granny Smith s14,
+/// s18, s25), and an orange's navel (s11). Fuji s7 and s18, whose growths join at body `v` 0.97
+/// and 0.06 (past the species' join `v` 0.5, where the body's paint is another), are left out:
+/// see [`ripe::stages::ageing::base`].
+const JOINS: [(&str, u64); 9] = [
+    ("fuji", 21),
+    ("fuji", 31),
+    ("granny_smith", 14),
+    ("granny_smith", 18),
+    ("granny_smith", 21),
+    ("granny_smith", 25),
+    ("orange", 11),
+    ("carrot", 11),
+    ("carrot", 13),
+];
+
+#[test]
+fn a_branch_wears_the_bodys_colour_where_it_joins() {
+    // Before the branch slots took the body's paint at its join: Fuji s21 ΔE 16.9, s31 13.8,
+    // Granny Smith 5.1-6.4 (the slot's gradient from the stem end's green and yellow, no
+    // stripes, a blush of its own).
+    let mut albedo = std::collections::HashMap::new();
+    for (id, seed) in JOINS {
+        let a = albedo.entry(id).or_insert_with(|| base_albedo(id));
+        let j = join(id, seed, 1.0, a).expect("the item has a branch in a slot");
+        assert!(
+            j.delta_e() <= 5.0 && j.body.area_mm2 > 10.0 && j.branch.area_mm2 > 10.0,
+            "{id} s{seed}: ΔE {:.1} across the join ({} body side {:?}, branch side {:?})",
+            j.delta_e(),
+            BAND_MM,
+            j.body,
+            j.branch
+        );
+    }
+}
+
+#[test]
+fn every_branch_slot_has_the_bodys_mean_colour_at_the_join() {
+    // Per species, each branch slot's mean base colour against the body's around its join `v`
+    // (texels within 0.05 of it): a slot is the body's skin there, not a gradient of its own.
+    use ripe::stages::ageing::grid::{Grid, NO_CHART};
+    use ripe::stages::ageing::spec::{BaseTexture, DEFAULT_BRANCH_V};
+    for id in presets::ids() {
+        let sp = presets::builtin(id).unwrap();
+        let BaseTexture::Procedural { branch_v, .. } = &sp.ageing.base else {
+            continue;
+        };
+        let at = branch_v.unwrap_or(DEFAULT_BRANCH_V);
+        let metric = ripe::stages::shape::surface_metric(&sp.shape, SIZE).unwrap();
+        let grid = Grid::new(&metric).unwrap();
+        let albedo = base_albedo(id);
+        let mean = |keep: &dyn Fn(usize) -> bool| {
+            let (mut sum, mut n) = ([0.0f64; 3], 0usize);
+            for i in (0..grid.len()).filter(|&i| keep(i)) {
+                for c in 0..3 {
+                    sum[c] += f64::from(albedo[i * 4 + c]) / 255.0;
+                }
+                n += 1;
+            }
+            sum.map(|s| s / n.max(1) as f64)
+        };
+        let slots = 1..=atlas::BRANCH_SLOTS as u8;
+        let ring = mean(&|i| {
+            let c = grid.chart[i];
+            c != NO_CHART
+                && !slots.contains(&c)
+                && grid.is_owned(i)
+                && (grid.local_uv(i).1 - at).abs() <= 0.05
+        });
+        for c in slots.clone() {
+            let slot = mean(&|i| grid.chart[i] == c);
+            let j = Join {
+                body: Side {
+                    rgb: ring,
+                    luma_sd: 0.0,
+                    area_mm2: 0.0,
+                },
+                branch: Side {
+                    rgb: slot,
+                    luma_sd: 0.0,
+                    area_mm2: 0.0,
+                },
+            };
+            assert!(
+                j.delta_e() <= 3.0,
+                "{id} slot {c}: ΔE {:.1} from the body at v {at} (body {ring:?}, slot {slot:?})",
+                j.delta_e()
+            );
+        }
+    }
+}
+
+#[test]
+#[ignore = "prints the join colours of every branch item; run with --ignored --nocapture"]
+fn print_join_colours() {
+    let seeds: Vec<u64> = match std::env::var("JOIN_SEEDS") {
+        Ok(n) => (0..n.parse().unwrap()).collect(),
+        Err(_) => vec![11, 12, 13, 21],
+    };
+    let all: Vec<&str> = presets::ids().collect();
+    let ids: Vec<&str> = if std::env::var("JOIN_ALL").is_ok() {
+        all
+    } else {
+        ITEMS.to_vec()
+    };
+    for id in ids {
+        let albedo = base_albedo(id);
+        if let Ok(dir) = std::env::var("JOIN_PPM") {
+            let mut f = format!("P6 {SIZE} {SIZE} 255\n").into_bytes();
+            // Rows top-down as v decreases, so the body's root sits at the bottom.
+            for y in (0..SIZE as usize).rev() {
+                for x in 0..SIZE as usize {
+                    let i = y * SIZE as usize + x;
+                    f.extend_from_slice(&albedo[i * 4..i * 4 + 3]);
+                }
+            }
+            std::fs::write(format!("{dir}/{id}.ppm"), f).unwrap();
+        }
+        for &seed in &seeds {
+            match join(id, seed, 1.0, &albedo) {
+                None => println!("{id} s{seed}: no branch"),
+                Some(j) => println!(
+                    "{id} s{seed}: dE {:.1} gap {:.0}/255 body {:?} sd {:.3} ({:.0} mm2) branch {:?} sd {:.3} ({:.0} mm2)",
+                    j.delta_e(),
+                    j.rgb_gap(),
+                    j.body.rgb.map(|c| (c * 255.0).round()),
+                    j.body.luma_sd,
+                    j.body.area_mm2,
+                    j.branch.rgb.map(|c| (c * 255.0).round()),
+                    j.branch.luma_sd,
+                    j.branch.area_mm2,
+                ),
+            }
+        }
+    }
+}
+
+#[test]
+fn the_join_v_is_validated_by_json_path() {
+    use ripe::stages::ageing::spec::BaseTexture;
+    for bad in [-0.1f32, 1.5, f32::NAN] {
+        let mut spec = presets::builtin("fuji").unwrap().ageing;
+        if let BaseTexture::Procedural { branch_v, .. } = &mut spec.base {
+            *branch_v = Some(bad);
+        }
+        let mut v = ripe::stages::validate::Validator::new();
+        v.field("ageing", |v| spec.validate(v, &ripe::Limits::default()));
+        let errs: Vec<String> = v.errors().iter().map(|e| e.to_string()).collect();
+        assert!(
+            errs.iter().any(|e| e.starts_with("ageing.base.branch_v:")),
+            "{bad}: {errs:?}"
+        );
+    }
+    // And from the JSON text, with its path.
+    let text = presets::BUILTIN
+        .iter()
+        .find(|(id, _)| *id == "granny_smith")
+        .unwrap()
+        .1
+        .replace("\"branch_v\": 0.93", "\"branch_v\": 2");
+    assert!(text.contains("\"branch_v\": 2"));
+    let err = ripe::Species::from_json(&text).unwrap_err().to_string();
+    assert!(err.contains("ageing.base.branch_v"), "{err}");
+}
