@@ -939,16 +939,23 @@ impl Layout {
     pub fn body_to_atlas(&self, chart: BodyChart, u: f32, v: f32) -> [f32; 2] {
         match (&self.caps, chart) {
             (None, _) => self.body.to_atlas(u, v),
-            (Some(c), BodyChart::Band) => {
-                let a = c.arc_at(v);
-                let l = (a - c.band_arc[0]) / (c.band_arc[1] - c.band_arc[0]);
-                [
-                    self.body.u0 + (self.body.u1 - self.body.u0) * u.clamp(0.0, 1.0),
-                    self.body.v0 + (self.body.v1 - self.body.v0) * l,
-                ]
-            }
+            (Some(c), BodyChart::Band) => self.band_at_arc(u, c.arc_at(v)),
             (Some(c), BodyChart::Cap(k)) => c.cap_to_atlas(k, u, v),
         }
+    }
+
+    /// The band's atlas point at turn `u` and arc share `a` ([`Caps::arc`]'s unit; the band
+    /// rectangle spans [`Caps::band_arc`] in `v`, linearly). Without caps, the body rectangle at
+    /// local `(u, a)`.
+    pub fn band_at_arc(&self, u: f32, a: f32) -> [f32; 2] {
+        let Some(c) = &self.caps else {
+            return self.body.to_atlas(u, a);
+        };
+        let l = (a - c.band_arc[0]) / (c.band_arc[1] - c.band_arc[0]);
+        [
+            self.body.u0 + (self.body.u1 - self.body.u0) * u.clamp(0.0, 1.0),
+            self.body.v0 + (self.body.v1 - self.body.v0) * l,
+        ]
     }
 
     /// The body point `(u, v)` at atlas point `uv` of a body chart (`0` or a cap id), with

@@ -27,71 +27,66 @@ const CI_SEEDS: std::ops::Range<u64> = 0..5;
 
 /// Where the band-and-caps layout does not reach [`GOAL`] yet at deformity 0 and 0.5, the figures
 /// it does reach: the worst over [`SEEDS`] (LOD 0 skin, 2026-12-25; median / p90 / density p99 over
-/// median, seed) plus about 0.03. Beefsteak 1.27 (s7) / 1.64 (s7) / 2.03, at 0.5 (at 0 1.16 /
-/// 1.37); misshapen 1.32 (s25) / 1.91 (s25) / 2.49 at 0.5 (1.30 / 1.77 before the tilted lobe of
-/// cc0eb7d, which seed 25's band and tip cap now hold: band 1.38 / 2.15; at 0 1.27 / 1.63 /
-/// 2.08); carrot 1.27 /
-/// 1.73 / 2.09 (s25, at 0.5, with its pointed tips of 822bba1; at 0 1.21 / 1.59 / 1.84, within
-/// the goal). Every other preset meets
-/// the goal on every seed: worst Granny Smith 1.12 / 1.32 / 1.91, with its growth 1.12 / 1.35 /
-/// 1.76, Fuji 1.17 / 1.37 / 1.86, orange 1.13 / 1.30 / 1.76, pear 1.14 / 1.42 / 2.03, banana
-/// 1.19 / 1.47 / 1.73, bell pepper 1.16 / 1.35 / 1.61.
+/// median, seed) plus about 0.03. Beefsteak 1.26 (s7) / 1.62 (s7) / 2.04, at 0.5 (at 0 1.15 /
+/// 1.34); misshapen 1.32 (s25) / 1.92 (s25) / 2.45 at 0.5 (seed 25's band and tip cap hold its
+/// tilted lobe, cc0eb7d; at 0 1.25 / 1.58 / 2.05); carrot 1.26 / 1.70 / 1.93 (s25, at 0.5; at 0
+/// 1.21 / 1.59 / 1.84, within the goal). Every other preset meets the goal on every seed: worst
+/// Granny Smith 1.12 / 1.30 / 1.91, with its growth 1.12 / 1.32 / 1.75, Fuji 1.16 / 1.32 / 1.85,
+/// orange 1.12 / 1.26 / 1.74, pear 1.14 / 1.36 / 1.76, banana 1.19 / 1.47 / 1.75, bell pepper
+/// 1.16 / 1.36 / 1.61.
 ///
-/// Why (per chart, LOD 0, seeds 0-29): the tomatoes' band (misshapen at 0 1.38 / 1.79 against its
-/// caps' 1.23-1.24 / 1.53-1.56; at 0.5 1.42 / 2.04) is sheared 7-14° where the ribs' flanks cross
-/// its rings, which are the sweep's scaled copies of the ribbed section, square to its `u` rays
-/// only on a rib's crest or in a groove; at 0.5 the malformations' lobes (0.16-0.25 of the radius)
-/// lie in it too. The band's `v` from the rays' own arcs, as the caps have it, would make its rings
-/// wave (the arcs differ by a tenth at the equator, where rings and rays already meet square): not
-/// built. The carrot at 0.5: its forks' slots (charts 1-4, worst 1.38-3.27 / 2.50-6.04) and its
-/// tip cap (1.27 / 2.10, s15, where forks join it). History, worst of 0 and 0.5: the caps' polar
-/// coordinates sheared 19-25° on the ribs until each ray took its own meridian arc as its radius
-/// ([`atlas::Caps::ray`]; misshapen 1.50 / 2.02 -> 1.34 / 1.82, beefsteak 1.29 / 1.68 -> 1.27 /
-/// 1.67; the review's per-triangle measure after it, seeds 0-2 at 0 and 0.5, area-weighted
-/// |shear| median / p90 in the caps: misshapen 6.3-7.5° / 16-18.7°, beefsteak 2.7-5.5° /
-/// 6.8-18.9°, so the typical shear is gone but its tail on the ribs' flanks is not); a sector
-/// cap's blunt point had rings 2.2-2.5x longer than its meridians until the cap's radius opened
-/// them out ([`atlas::Caps::warp`]; carrot 1.29 / 1.79 -> 1.27 / 1.72, Fuji 1.24 /
-/// 1.61 -> 1.22 / 1.60, pear 1.17 / 1.52 -> 1.15 / 1.44, banana 1.21 / 1.52 -> 1.19 / 1.47); the
-/// caps' rings followed the item's own meridians inside the species' cut (misshapen 1.34 / 1.80 ->
-/// 1.30 / 1.77, Fuji 1.20 / 1.57 -> 1.17 / 1.37, orange 1.16 / 1.40 -> 1.13 / 1.30).
+/// Why (per chart, LOD 0, seeds 0-29): the tomatoes' band (misshapen at 0 1.32 / 1.69 against its
+/// caps' 1.23-1.24 / 1.53-1.56; at 0.5 1.39 / 2.15) is sheared where the ribs' flanks cross its
+/// rings, which are the sweep's scaled copies of the ribbed section, square to its `u` rays only
+/// on a rib's crest or in a groove; at 0.5 the malformations' lobes (0.16-0.25 of the radius) lie
+/// in it too. The carrot at 0.5: its forks' slots (charts 1-4, worst 1.38-3.27 / 2.50-6.04) and
+/// its tip cap (1.30 / 2.03, s15, where forks join it). History, worst of 0 and 0.5: each cap
+/// ray's radius became its own meridian arc ([`atlas::Caps::ray`]; misshapen 1.50 / 2.02 -> 1.34
+/// / 1.82); a sector cap's blunt point opened out ([`atlas::Caps::warp`]; carrot 1.29 / 1.79 ->
+/// 1.27 / 1.72); the caps' rings followed the item's own meridians (misshapen 1.34 / 1.80 -> 1.30
+/// / 1.77, Fuji 1.20 / 1.57 -> 1.17 / 1.37); so did the band's, half each ray's own and half the
+/// rays' mean (`caps::BAND_OWN`; misshapen 1.27 / 1.63 -> 1.25 / 1.58 at 0, carrot 1.27 / 1.73 /
+/// 2.09 -> 1.26 / 1.70 / 1.93, Fuji 1.17 / 1.37 -> 1.16 / 1.32, pear 1.14 / 1.42 / 2.03 -> 1.14 /
+/// 1.36 / 1.76).
 const KNOWN_GAPS: [(&str, (f64, f64, f64)); 3] = [
-    ("beefsteak_tomato", (1.30, 1.67, 3.0)),
-    ("beefsteak_tomato_misshapen", (1.35, 1.94, 3.0)),
-    ("carrot", (1.30, 1.76, 3.0)),
+    ("beefsteak_tomato", (1.29, 1.65, 3.0)),
+    ("beefsteak_tomato_misshapen", (1.35, 1.95, 3.0)),
+    ("carrot", (1.29, 1.73, 3.0)),
 ];
 
 /// At deformity 1, what each species reaches: the worst over [`SEEDS`] plus about 0.03 (LOD 0 skin,
-/// 2026-12-25; median / p90 / density, seed): Granny Smith 1.19 (s4) / 1.64 (s25) / 2.20, Fuji
-/// 1.26 (s6) / 1.94 (s25) / 2.16, beefsteak 1.36 (s7) / 1.99 (s7) / 2.83 (s18), misshapen 1.48
-/// (s25) / 2.62 (s25) / 3.16 (s25: 2.92 before cc0eb7d's tilted lobe, merged into its band,
-/// 1.55 / 2.80 / 4.61 there), banana 1.24 / 1.65 (s5) / 1.88, carrot 1.32 (s23) / 1.95 (s7)
-/// / 2.997 (s19, just within the goal's 3), bell pepper 1.26 / 1.63 (s24) / 1.89; the growth (1.17 / 1.53 / 2.11), the
-/// orange (1.20 / 1.52 / 1.95) and the pear (1.18 / 1.49 / 2.20) meet [`GOAL`] on all 30 seeds.
-/// Where the worst items miss it (per chart, LOD 0, worst of the 30 seeds; median / p90 /
-/// density): the band, which keeps the species' rings while the deformed skin's lie elsewhere
-/// (Granny Smith 1.30 / 1.68, s4; Fuji's p90 2.04, s25; the beefsteak's 1.42 / 2.03 / 3.27 and its
-/// root cap 1.45 / 2.11; the misshapen's 1.62 / 3.02 / 4.64, s25, and its root cap 1.47 / 2.77;
-/// the banana's caps' p90 1.88-2.11); the spawned branches, each in a slot of one size, taking
-/// as much of its height as makes the median texel square
-/// ([`a_branch_takes_its_slot_with_square_texels`]), so what is left is the spread along it (the
-/// tip's shrinking rings, the join): Fuji's chart 1 1.26 / 2.76 (s21), the banana's 1.64 / 2.57,
-/// Granny Smith's 1.44 / 2.07, the carrot's forks 1.47-1.75 / 3.56-5.12; the carrot's tip cap
-/// where a fork joins it (1.62 / 5.98, s14). History (p90 unless said): every branch filled its
-/// slot's height (slot medians 1.82-3.09) until it took what makes its texels square (Fuji 2.38
-/// -> 2.11, growth 1.99 -> 1.65, banana 2.01 -> 1.65, carrot 2.12 -> 1.94 with density 2.74 ->
-/// 2.96, orange 2.03 -> 1.96); each cap's rings lay where the base skin's meridians put them
-/// until they followed the item's own, inside the species' cut (`caps::ItemArcs`; Fuji 1.35 /
-/// 2.10 / 3.39 -> 1.26 / 1.94 / 2.16, orange 1.30 / 1.88 / 3.59 -> 1.20 / 1.52 / 1.95, Granny
-/// Smith 1.26 / 1.70 -> 1.19 / 1.64, misshapen 1.53 / 2.75 / 3.19 -> 1.48 / 2.62 / 2.92).
+/// 2026-12-25; median / p90 / density, seed): Granny Smith 1.17 (s4) / 1.63 (s25) / 2.07, Fuji
+/// 1.26 (s6) / 1.90 (s25) / 2.14, beefsteak 1.35 (s7) / 1.97 (s7) / 2.81 (s18), misshapen 1.45
+/// (s25) / 2.49 (s25) / 3.17 (s25), banana 1.24 / 1.65 (s5) / 1.90, carrot 1.31 (s25) / 1.92
+/// (s28) / 3.00 (s19, at the goal's 3), bell pepper 1.24 / 1.62 (s24) / 1.82; the growth (1.16 /
+/// 1.53 / 2.03), the orange (1.19 / 1.48 / 1.95) and the pear (1.17 / 1.44 / 1.98) meet [`GOAL`]
+/// on all 30 seeds. Where the worst items miss it (per chart, LOD 0, worst of the 30 seeds;
+/// median / p90 / density): the band, whose rings follow the item's meridians only between the
+/// species' cuts (Granny Smith 1.25 / 1.65, s0/s25; Fuji's p90 1.93, s25; the beefsteak's 1.39 /
+/// 1.99 / 3.22; the misshapen's 1.56 / 2.72 / 4.54, s25, where its lobe merged); the caps, whose
+/// rings follow the item's meridians inside the same cuts (the beefsteak's root cap 1.45 / 2.11,
+/// the misshapen's 1.42-1.47 / 2.42, Fuji's root cap 1.35 / 1.97, the banana's p90 1.88-2.11);
+/// the spawned branches, each in a slot of one size taking as much of its height as makes the
+/// median texel square ([`a_branch_takes_its_slot_with_square_texels`]), so what is left is the
+/// spread along it (the tip's shrinking rings, the join): Fuji's chart 1 1.26 / 2.76 (s21), the
+/// banana's 1.64 / 2.57, Granny Smith's 1.44 / 2.07, the carrot's forks 1.47-1.75 / 3.56-5.12;
+/// the carrot's tip cap where a fork joins it (1.56 / 5.57, s14). History (p90 unless said):
+/// every branch filled its slot's height until it took what makes its texels square (Fuji 2.38 ->
+/// 2.11, banana 2.01 -> 1.65, carrot 2.12 -> 1.94); each cap's rings followed the item's own
+/// meridians (`caps::ItemArcs`; Fuji 1.35 / 2.10 / 3.39 -> 1.26 / 1.94 / 2.16, orange 1.30 / 1.88
+/// / 3.59 -> 1.20 / 1.52 / 1.95); so did the band's, half each ray's own and half the rays' mean
+/// (`caps::BAND_OWN`; band: Granny Smith 1.30 / 1.68 / 2.31 -> 1.25 / 1.65 / 1.58, Fuji 1.32 /
+/// 2.04 -> 1.30 / 1.93, misshapen 1.62 / 2.80 / 4.61 -> 1.56 / 2.72 / 4.54, carrot 1.30 / 1.85 /
+/// 2.51 -> 1.30 / 1.70 / 2.06; each ray's own arc alone tilted a bent tube's rings, banana 1.25 ->
+/// 1.28, carrot 1.30 -> 1.37).
 const KNOWN_GAPS_DEFORMITY_1: [(&str, (f64, f64, f64)); 7] = [
-    ("granny_smith", (1.22, 1.67, 3.0)),
-    ("fuji", (1.29, 1.97, 3.0)),
-    ("beefsteak_tomato", (1.39, 2.02, 3.0)),
-    ("beefsteak_tomato_misshapen", (1.51, 2.65, 3.19)),
-    ("banana", (1.28, 1.69, 3.0)),
-    ("carrot", (1.35, 1.97, 3.0)),
-    ("bell_pepper", (1.29, 1.66, 3.0)),
+    ("granny_smith", (1.20, 1.66, 3.0)),
+    ("fuji", (1.29, 1.93, 3.0)),
+    ("beefsteak_tomato", (1.38, 2.00, 3.0)),
+    ("beefsteak_tomato_misshapen", (1.48, 2.52, 3.20)),
+    ("banana", (1.27, 1.68, 3.0)),
+    ("carrot", (1.34, 1.95, 3.03)),
+    ("bell_pepper", (1.27, 1.65, 3.0)),
 ];
 
 #[test]

@@ -14,7 +14,10 @@
 //!    margins cover the few millimetres the loop strays from it); in a cap, a point lies at the
 //!    share of its ray's pole-to-cut arc that the item's own skin has there (`ItemArcs`: the
 //!    layout's arcs are the base skin's, a deformed item's meridians are not), so the cut stays
-//!    where the layout and the ageing grid have it;
+//!    where the layout and the ageing grid have it; in the band, a point lies at the share of
+//!    the cut-to-cut arc that the item's skin has there, along a blend of its ray's own
+//!    meridian and the mean of the item's rays (`ItemArcs::band_arc`), so the band's rings too
+//!    lie where the item's meridians put them, not the base skin's;
 //! 2. a vertex used by triangles of two charts is duplicated, one copy per chart, at the same
 //!    position and normal: the welded surface stays watertight and the cut is one more UV seam
 //!    (the decimator already keeps seams, [`super::decimate`]);
@@ -238,11 +241,13 @@ pub fn place_body_charts(mesh: &mut Mesh, layout: &Layout) {
     // The item's own meridians, for where its caps' rings lie inside each cut.
     let own = ItemArcs::measure(mesh, caps);
     let place = |chart: BodyChart, u: f32, v: f32| -> [f32; 2] {
-        let v = match (chart, &own) {
-            (BodyChart::Cap(k), Some(own)) => own.cap_v(caps, k, u, v),
-            _ => v,
-        };
-        layout.body_to_atlas(chart, u, v)
+        match (chart, &own) {
+            (BodyChart::Cap(k), Some(own)) => {
+                layout.body_to_atlas(chart, u, own.cap_v(caps, k, u, v))
+            }
+            (BodyChart::Band, Some(own)) => layout.band_at_arc(u, own.band_arc(caps, u, v)),
+            _ => layout.body_to_atlas(chart, u, v),
+        }
     };
     let skin_end = mesh.skin_index_count();
     let n = mesh.positions.len();
@@ -392,6 +397,16 @@ fn median_density(mesh: &Mesh, indices: &[u32], rect: &atlas::ChartRect) -> Opti
     (!pairs.is_empty()).then(|| super::uv_stats::weighted_quantile(&mut pairs, 0.5))
 }
 
+/// How much of the band's rings follows each ray's own arc, against the mean of the item's
+/// rays ([`ItemArcs::band`]). Each ray's own (1) makes a deformed round item's band squarest
+/// but tilts the rings of a bent tube, which the sweep's rings already cut square; the mean (0)
+/// keeps the sweep's rings and only spaces them by the item's meridians. Worst of seeds 0-29
+/// at deformity 1, band median / p90 (the species' rings, own, mean, half): Granny Smith
+/// 1.30 / 1.68, 1.25 / 1.63, 1.25 / 1.68, 1.25 / 1.65; Fuji p90 2.04, 1.87, 1.99, 1.93; banana
+/// 1.25 / 1.57, 1.28 / 1.60, 1.25 / 1.58, 1.25 / 1.56; carrot 1.30 / 1.85, 1.37 / 1.86,
+/// 1.30 / 1.85, 1.30 / 1.70.
+const BAND_OWN: f32 = 0.5;
+
 /// An item's own meridian arcs from its root pole, per ray of `u` ([`RAYS`]) at the edges of
 /// [`PROFILE_BINS`] bins of the sweep's `v`, measured on the item's skin ([`ItemArcs::measure`];
 /// the species' [`crate::atlas::Caps::ray`] are measured once, on the base skin).
@@ -400,6 +415,12 @@ struct ItemArcs {
     arc: Vec<Vec<f32>>,
     /// Each ray's arc over each bin (`arc[j][b + 1] - arc[j][b]`).
     speed: Vec<Vec<f32>>,
+    /// `band[j][b]`: the band's arc along ray `j` to the edge `v = b / PROFILE_BINS`, a blend of
+    /// the ray's own and the mean over the rays ([`BAND_OWN`]).
+    band: Vec<Vec<f32>>,
+    /// Each ray's `band` arc at the species' two cuts (sweep `v` of
+    /// [`crate::atlas::Caps::cut`]).
+    cuts: Vec<[f32; 2]>,
 }
 
 impl ItemArcs {
@@ -465,7 +486,62 @@ impl ItemArcs {
             speed.push(seg);
             arc.push(at);
         }
-        Some(ItemArcs { arc, speed })
+        // The band's rings: per bin, half the ray's own arc and half the mean over the rays
+        // (module doc, step 1).
+        let band: Vec<Vec<f32>> = (0..RAYS)
+            .map(|j| {
+                let mut at = Vec::with_capacity(n + 1);
+                at.push(0.0f32);
+                for b in 0..n {
+                    let mean = speed.iter().map(|s| s[b]).sum::<f32>() / RAYS as f32;
+                    at.push(at[b] + BAND_OWN * speed[j][b] + (1.0 - BAND_OWN) * mean);
+                }
+                at
+            })
+            .collect();
+        let mut out = ItemArcs {
+            arc,
+            speed,
+            band,
+            cuts: Vec::new(),
+        };
+        let cut_v = caps.cut.map(|a| caps.v_at(a));
+        out.cuts = (0..RAYS)
+            .map(|j| cut_v.map(|v| out.band_at(j, v)))
+            .collect();
+        Some(out)
+    }
+
+    /// Ray `j`'s band arc ([`ItemArcs::band`]) at sweep `v`.
+    fn band_at(&self, j: usize, v: f32) -> f32 {
+        let t = &self.band[j];
+        let n = t.len() - 1;
+        let x = v.clamp(0.0, 1.0) * n as f32;
+        let b = (x as usize).min(n - 1);
+        t[b] + (t[b + 1] - t[b]) * (x - b as f32)
+    }
+
+    /// The arc share at which the band places the item's point at turn `u` and sweep `v`: its
+    /// share of the way from the root cut to the tip cut along each of the two nearest rays'
+    /// band arcs ([`ItemArcs::band`]; linear between them in `u`), as a share of the species'
+    /// cut-to-cut arc. The cuts stay where the species' layout and the ageing grid have them;
+    /// between them, rings lie where the item's meridians put them. Each ray's share increases
+    /// with `v`, and so does their blend, so no band triangle flips along `v`.
+    fn band_arc(&self, caps: &crate::atlas::Caps, u: f32, v: f32) -> f32 {
+        let x = u.rem_euclid(1.0) * RAYS as f32 - 0.5;
+        let j0 = x.floor();
+        let f = x - j0;
+        let j0 = (j0 as i64).rem_euclid(RAYS as i64) as usize;
+        let j1 = (j0 + 1) % RAYS;
+        let share = |j: usize| {
+            let [a, b] = self.cuts[j];
+            (self.band_at(j, v) - a) / (b - a)
+        };
+        let s = share(j0) + (share(j1) - share(j0)) * f;
+        if !s.is_finite() {
+            return caps.arc_at(v);
+        }
+        caps.cut[0] + (caps.cut[1] - caps.cut[0]) * s
     }
 
     /// Ray `j`'s arc from the root pole at sweep `v`.
