@@ -453,7 +453,8 @@ fn compact(mesh: &Mesh, indices: &[u32], remap: &mut Vec<u32>, firsts: &mut Vec<
     remap.clear();
     remap.resize(mesh.positions.len(), u32::MAX);
     firsts.clear();
-    let mut new_indices = Vec::with_capacity(indices.len());
+    // With room for the parts' triangles the pipeline appends, as the attributes below.
+    let mut new_indices = Vec::with_capacity(indices.len() + indices.len() / 4 + 64);
     for &i in indices {
         let r = &mut remap[i as usize];
         if *r == u32::MAX {

@@ -54,6 +54,9 @@ pub struct Scratch {
     surface: SurfaceScratch,
     decimate: DecimateScratch,
     check: CheckScratch,
+    /// The parts' checks, apart from the skins' so that each small part's check clears small
+    /// buffers (the weld's table and the buckets) instead of ones sized for LOD 0's skin.
+    check_parts: CheckScratch,
 }
 
 impl Scratch {
@@ -67,7 +70,10 @@ impl Scratch {
     /// this reads roughly a fifth low for the maps' share (an estimate from hashbrown's layout:
     /// buckets about 8/7 of the capacity, one control byte each).
     pub fn heap_bytes(&self) -> usize {
-        self.surface.heap_bytes() + self.decimate.heap_bytes() + self.check.heap_bytes()
+        self.surface.heap_bytes()
+            + self.decimate.heap_bytes()
+            + self.check.heap_bytes()
+            + self.check_parts.heap_bytes()
     }
 }
 
@@ -217,7 +223,9 @@ fn generate_impl(
         super::caps::skin_tangents(lod, &layout);
     }
     timings.time("parts", || add_parts(&mut lods, spec, &skel, tubes.first()))?;
-    timings.time("verify", || verify_lods(&lods, spec, &mut scratch.check))?;
+    timings.time("verify", || {
+        verify_lods(&lods, spec, &mut scratch.check, &mut scratch.check_parts)
+    })?;
     Ok(Variant {
         species_id: species.id.clone(),
         preset_hash: preset_hash.map_or_else(|| species.content_hash(), str::to_owned),
@@ -332,14 +340,20 @@ fn add_parts(
 
 /// Fails when the skin of a LOD, or one of its parts, is not a watertight surface of sphere
 /// topology (see [`generate_timed`]).
-fn verify_lods(lods: &[crate::Mesh], spec: &ShapeSpec, scratch: &mut CheckScratch) -> Result<()> {
+/// `scratch` is for the skins, `parts_scratch` for the parts.
+fn verify_lods(
+    lods: &[crate::Mesh],
+    spec: &ShapeSpec,
+    scratch: &mut CheckScratch,
+    parts_scratch: &mut CheckScratch,
+) -> Result<()> {
     for (k, lod) in lods.iter().enumerate() {
         for (i, p) in lod.parts.iter().enumerate() {
             let r = check::check_sub_mesh_with(
                 lod,
                 p.first_index as usize,
                 p.index_count as usize,
-                scratch,
+                parts_scratch,
             );
             if !r.is_watertight_sphere() {
                 return Err(Error::Geometry(format!(
