@@ -174,6 +174,41 @@ fn ball_weights_into(mesh_a: &SweepMesh, radius: f32, area: &mut Vec<f64>, out: 
             area[i as usize] += third;
         }
     }
+    weights_of_areas(area, radius, out);
+}
+
+/// [`ball_weights_into`] and [`ball_normals_into`] in one pass over mesh-a's triangles (the
+/// same sums in the same order: the same weights and normals).
+fn ball_weights_and_normals_into(
+    mesh_a: &SweepMesh,
+    radius: f32,
+    area: &mut Vec<f64>,
+    weights: &mut Vec<f32>,
+    normals: &mut Vec<Vec3>,
+) {
+    let n = mesh_a.positions.len();
+    area.clear();
+    area.resize(n, 0.0);
+    normals.clear();
+    normals.resize(n, Vec3::ZERO);
+    for t in &mesh_a.triangles {
+        let [a, b, c] = t.map(|i| mesh_a.positions[i as usize]);
+        let f = (b - a).cross(c - a);
+        let [ad, bd, cd] = [a, b, c].map(|p| p.as_dvec3());
+        let third = (bd - ad).cross(cd - ad).length() / 6.0;
+        for &i in t {
+            area[i as usize] += third;
+            normals[i as usize] += f;
+        }
+    }
+    for v in normals.iter_mut() {
+        *v = v.try_normalize().unwrap_or(Vec3::Y);
+    }
+    weights_of_areas(area, radius, weights);
+}
+
+/// The ball weights from each vertex's share of the area (see [`ball_weights`]).
+fn weights_of_areas(area: &[f64], radius: f32, out: &mut Vec<f32>) {
     // The used vertices' areas summed in vertex order (as a collected list would be).
     let (mut sum, mut used) = (0.0f64, 0usize);
     for &a in area.iter().filter(|&&a| a > 0.0) {
@@ -250,8 +285,13 @@ pub(crate) fn solid_of_mesh_a(
         std::mem::take(&mut scratch.weights),
         std::mem::take(&mut scratch.normals),
     );
-    ball_weights_into(mesh_a, radius, &mut scratch.area, &mut weights);
-    ball_normals_into(mesh_a, &mut normals);
+    ball_weights_and_normals_into(
+        mesh_a,
+        radius,
+        &mut scratch.area,
+        &mut weights,
+        &mut normals,
+    );
     let f = evaluate_solid_with(
         &mesh_a.positions,
         &weights,
@@ -1003,6 +1043,33 @@ fn fill_interior_with(field: &mut SparseField, iso: f32, scratch: &mut FieldScra
 
 #[cfg(test)]
 mod tests {
+    /// The one pass over mesh-a's triangles gives [`super::ball_weights`] and
+    /// [`super::ball_normals`] bit for bit, on an ellipsoid's sweep and on one with a vertex in
+    /// no triangle (the mean weight, the +Y normal).
+    #[test]
+    fn one_pass_weights_and_normals_are_the_separate_ones() {
+        use super::{ball_normals, ball_weights, ball_weights_and_normals_into};
+        use crate::shape::surface::synthetic::ellipsoid;
+        use glam::Vec3;
+        let mut a = ellipsoid(Vec3::ZERO, Vec3::new(0.03, 0.04, 0.035), 40, 20, 0);
+        for lonely in [false, true] {
+            if lonely {
+                a.positions.push(Vec3::new(0.1, 0.0, 0.0));
+                a.sweep.push(a.sweep[0]);
+            }
+            let (mut area, mut w, mut n) = (Vec::new(), Vec::new(), Vec::new());
+            ball_weights_and_normals_into(&a, 0.005, &mut area, &mut w, &mut n);
+            let bits = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&w), bits(&ball_weights(&a, 0.005)), "lonely {lonely}");
+            let flat = |v: &[Vec3]| v.iter().flat_map(|p| p.to_array()).collect::<Vec<_>>();
+            assert_eq!(
+                bits(&flat(&n)),
+                bits(&flat(&ball_normals(&a))),
+                "lonely {lonely}"
+            );
+        }
+    }
+
     /// The lattice bounds without libm agree with `floor` / `ceil` then `as i64` everywhere:
     /// integers, halves, values a bit either side of an integer, both signs, zeros, beyond
     /// 2^23 (already integral) and past `i64`'s range (saturated), infinities and NaN.
