@@ -246,8 +246,9 @@ fn a_branch_takes_its_slot_with_square_texels() {
     // A slot is one size whatever the branch: a short, thick growth once had texels 2-3 times
     // as long around as along. Each branch now takes as much of its slot's height as makes
     // its median texel square (`caps::place_branch_slots`). (The ageing metric's nominal
-    // branch takes its slot the same way, `shape::surface_metric`; among the built-in presets
-    // only the carrot's metric has one, a long fork whose scale is 1, and every other slot
+    // branch takes its slot by the same rule, `shape::surface_metric`; among the built-in
+    // presets only the carrot's metric has one,
+    // [`the_carrot_metric_measures_its_forks_as_the_skin_maps_them`], and every other slot
     // takes the body's median texel, square.)
     for (id, seed) in [
         ("fuji", 21u64),
@@ -561,4 +562,125 @@ fn check_tangents(seeds: std::ops::Range<u64>) {
         }
     }
     assert!(report.is_empty(), "tangents off their UVs: {report:#?}");
+}
+
+/// Per branch slot of `lod`'s skin with triangles in it: the slot and the median mm per texel
+/// along `u` and along `v` at a `size²` texture, weighted by atlas area.
+fn slot_texels(lod: &ripe::Mesh, size: u32) -> Vec<(u16, f64, f64)> {
+    let skin = &lod.indices[..lod.skin_index_count()];
+    let mut out = Vec::new();
+    for c in 1..=atlas::BRANCH_SLOTS {
+        let rect = atlas::chart_rect(c);
+        let (mut us, mut vs) = (Vec::new(), Vec::new());
+        for t in skin.chunks_exact(3) {
+            let q = [0, 1, 2].map(|k| glam::Vec2::from(lod.uvs[t[k] as usize]));
+            if !rect.contains(((q[0] + q[1] + q[2]) / 3.0).into()) {
+                continue;
+            }
+            let p = [0, 1, 2].map(|k| glam::Vec3::from(lod.positions[t[k] as usize]));
+            let (e1, e2) = (p[1] - p[0], p[2] - p[0]);
+            let (d1, d2) = (q[1] - q[0], q[2] - q[0]);
+            let det = d1.perp_dot(d2);
+            let area = f64::from(e1.cross(e2).length());
+            if det.abs() < 1e-12 || area <= 0.0 {
+                continue;
+            }
+            let du = (e1 * d2.y - e2 * d1.y) / det;
+            let dv = (e2 * d1.x - e1 * d2.x) / det;
+            let mm = |d: glam::Vec3| f64::from(d.length()) * 1e3 / f64::from(size);
+            // Weighted by atlas area, as the metric's texels are.
+            let w = f64::from(det.abs());
+            us.push((mm(du), w));
+            vs.push((mm(dv), w));
+        }
+        if us.is_empty() {
+            continue;
+        }
+        out.push((c, weighted_median(&mut us), weighted_median(&mut vs)));
+    }
+    out
+}
+
+/// The median of `(value, weight)` pairs, weighted.
+fn weighted_median(s: &mut [(f64, f64)]) -> f64 {
+    s.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let half = s.iter().map(|x| x.1).sum::<f64>() * 0.5;
+    let mut acc = 0.0;
+    for &(x, w) in s.iter() {
+        acc += w;
+        if acc >= half {
+            return x;
+        }
+    }
+    s.last().map_or(0.0, |x| x.0)
+}
+
+/// Most the carrot's ageing metric may differ from its skin's forks in mm per texel along a
+/// fork (`v`), per slot, as a share of the skin's: worst measured 0.116 (the metric 1.196 mm
+/// against the skin's 1.072-1.250 in slots 1-4 at 256², seeds 0-7 at deformity 1). Before the
+/// metric took its nominal fork's slot by the skin's rule (what shows of it, from where it leaves
+/// the body, lengthened as far as its texels are square or it fills the slot), 1.463 (0.36 off
+/// slot 4's): spots on a fork came out 20-25 % short along it.
+const CARROT_FORK_V_GAP: f64 = 0.15;
+
+/// The same around a fork (`u`), over every slot's forks at once: worst measured 0.37 (the
+/// metric 1.196 mm against the skin's 0.872; per slot 0.794-1.177). The rule does not set it (a
+/// slot's width is its fork's whole turn): the metric's nominal fork (mid radius) is thicker
+/// than the median fork at deformity 1, 4 % of it the pointed tips (`shape.tip_taper`, after the
+/// UVs: 0.906 without), the rest not traced. Open (issue 10).
+const CARROT_FORK_U_GAP: f64 = 0.42;
+
+#[test]
+fn the_carrot_metric_measures_its_forks_as_the_skin_maps_them() {
+    // Per slot, the skin's forks' median mm per texel (by atlas area, as the metric's texels
+    // count) over seeds 0-7 at deformity 1 against the metric's median over the slot.
+    let sp = presets::builtin("carrot").unwrap();
+    let size = 256;
+    let metric = surface_metric(&sp.shape, size).unwrap();
+    let mut skin: Vec<(Vec<f64>, Vec<f64>)> = vec![(Vec::new(), Vec::new()); 4];
+    for seed in 0..8u64 {
+        let v = ripe::generate(&sp, seed, 1.0).unwrap();
+        for (c, u, w) in slot_texels(&v.lods[0], size) {
+            skin[usize::from(c) - 1].0.push(u);
+            skin[usize::from(c) - 1].1.push(w);
+        }
+    }
+    let med = |s: &mut Vec<f64>| {
+        s.sort_by(f64::total_cmp);
+        s[s.len() / 2]
+    };
+    let (mut all_u, mut metric_u) = (Vec::new(), 0.0);
+    for c in 1..=atlas::BRANCH_SLOTS {
+        let (su, sv) = &mut skin[usize::from(c) - 1];
+        assert!(su.len() >= 3, "slot {c}: {} forks", su.len());
+        all_u.extend_from_slice(su);
+        let (su, sv) = (med(su), med(sv));
+        let rect = atlas::chart_rect(c);
+        let (mut mu, mut mv) = (Vec::new(), Vec::new());
+        for y in 0..size {
+            for x in 0..size {
+                let uv = [
+                    (x as f32 + 0.5) / size as f32,
+                    (y as f32 + 0.5) / size as f32,
+                ];
+                if rect.contains(uv) {
+                    let k = (y * size + x) as usize;
+                    mu.push(f64::from(metric.mm_per_texel_u[k]));
+                    mv.push(f64::from(metric.mm_per_texel_v[k]));
+                }
+            }
+        }
+        let (mu, mv) = (med(&mut mu), med(&mut mv));
+        metric_u = mu;
+        println!("slot {c}: metric {mu:.3} / {mv:.3}, skin {su:.3} / {sv:.3} mm per texel");
+        assert!(
+            (mv - sv).abs() <= CARROT_FORK_V_GAP * sv,
+            "slot {c} along: metric {mv} against the skin's {sv}"
+        );
+    }
+    let su = med(&mut all_u);
+    assert!(
+        (metric_u - su).abs() <= CARROT_FORK_U_GAP * su,
+        "around: metric {metric_u} against the skin's {su}"
+    );
 }

@@ -313,8 +313,9 @@ pub fn place_body_charts(mesh: &mut Mesh, layout: &Layout) {
     untangle(mesh, layout);
 }
 
-/// Most a spawned branch's median texel density may exceed the body's ([`place_branch_slots`]).
-const BRANCH_DENSITY_MAX: f64 = 1.5;
+/// Most a spawned branch's median texel density may exceed the body's ([`place_branch_slots`];
+/// the ageing metric's nominal branch takes its slot by the same rule, `shape::surface_metric`).
+pub(crate) const BRANCH_DENSITY_MAX: f64 = 1.5;
 
 /// Each spawned branch's use of its slot (a branch slot, [`atlas::chart_rect`], is one size
 /// whatever the branch): the uv stage fills the slot's height with the branch's whole sweep

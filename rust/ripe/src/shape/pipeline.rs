@@ -889,10 +889,15 @@ pub fn surface_metric_with_limits(
     }
     let base = sample::nominal_skeleton(shape)?;
     let mut tubes: Vec<Tube> = sweep::tubes(&base)?;
+    // Per tube, its parent's (the body has none).
+    let mut parents: Vec<Option<usize>> = (0..tubes.len())
+        .map(|b| parent_branch(&base.branches, b))
+        .collect();
     let layout = atlas_layout(shape)?;
     if let Some(spawned) = sample::nominal_spawned_skeleton(shape)? {
         if let Some(b) = spawned.branches.len().checked_sub(1) {
             tubes.push(Tube::new(&spawned, b)?);
+            parents.push(parent_branch(&spawned.branches, b));
         }
     }
     // Metres per unit of chart-local u and v, on a coarse grid per tube.
@@ -907,9 +912,23 @@ pub fn surface_metric_with_limits(
     let mut mm_v = vec![0.0f32; n];
     let texel = 1.0 / size as f32;
     let heights = meridian_heights(body);
-    // Every slot has one size ([`atlas::chart_rect`]), so one scale a tube.
+    // Every slot has one size ([`atlas::chart_rect`]), so one placing a tube.
     let slot = atlas::chart_rect(1);
-    let scales: Vec<f32> = grids.iter().map(|g| slot_scale(g, &slot)).collect();
+    // The body's density only where a branch needs it (most species have none).
+    let body_density = if tubes.len() > 1 {
+        body_density(&layout, size, body)
+    } else {
+        f64::INFINITY
+    };
+    let places: Vec<SlotPlace> = (0..tubes.len())
+        .map(|t| match parents[t] {
+            Some(p) => {
+                let from = visible_from(&tubes[t], &tubes[p]);
+                slot_place(&grids[t], &slot, from, body_density)
+            }
+            None => SlotPlace::WHOLE,
+        })
+        .collect();
     let mut positions = vec![[0.0f32; 3]; if layout.caps.is_some() { n } else { 0 }];
     for y in 0..size as usize {
         for x in 0..size as usize {
@@ -946,10 +965,14 @@ pub fn surface_metric_with_limits(
             };
             let grid = &grids[tube];
             let local = rect.to_local(uv);
-            // A branch takes its slot's height as the skin's do ([`atlas::slot_scale`]): the
-            // nominal one whole, from the slot's bottom.
-            let scale = if chart == 0 { 1.0 } else { scales[tube] };
-            let (du, dv) = bilinear(grid, local[0], local[1] / scale);
+            // A branch takes its slot's height as the skin's do ([`SlotPlace`]).
+            let place = if chart == 0 {
+                SlotPlace::WHOLE
+            } else {
+                places[tube]
+            };
+            let scale = place.scale;
+            let (du, dv) = bilinear(grid, local[0], place.v_at(local[1]));
             // One texel step in the atlas is `texel / chart width` in chart-local units.
             mm_u[k] = (du * texel / (rect.u1 - rect.u0) * 1e3).max(1e-3);
             mm_v[k] = (dv * texel / ((rect.v1 - rect.v0) * scale) * 1e3).max(1e-3);
@@ -1067,24 +1090,177 @@ fn derivative_grid(tube: &Tube) -> Vec<(f32, f32)> {
     out
 }
 
-/// The nominal branch's [`atlas::slot_scale`] in `rect` from its derivative grid: the median
-/// over the grid (weighted by area, `|∂S/∂u| · |∂S/∂v|`) of its mm per atlas unit around over
-/// along, with the whole tube in the slot's height.
-fn slot_scale(grid: &[(f32, f32)], rect: &atlas::ChartRect) -> f32 {
-    let (w, h) = (f64::from(rect.u1 - rect.u0), f64::from(rect.v1 - rect.v0));
-    let mut logs: Vec<(f64, f64)> = grid
-        .iter()
-        .filter(|g| g.0 > 0.0 && g.1 > 0.0)
-        .map(|g| {
-            let (du, dv) = (f64::from(g.0), f64::from(g.1));
-            (libm::log((du / w) / (dv / h)), du * dv)
-        })
-        .collect();
-    if logs.is_empty() {
-        return 1.0;
+/// Where a branch's sweep `v` lies in its slot, in slot-local `v` (`0` the slot's bottom, `1`
+/// its top): `v` is `from` at `base`, and runs at `scale` slot heights per unit.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct SlotPlace {
+    /// The sweep `v` where the branch comes out of its parent.
+    from: f32,
+    /// The slot-local `v` at which `from` lies.
+    base: f32,
+    /// Slot heights per unit of the sweep's `v`.
+    scale: f32,
+}
+
+impl SlotPlace {
+    /// The whole tube over the whole height (the body's rectangle without caps).
+    const WHOLE: SlotPlace = SlotPlace {
+        from: 0.0,
+        base: 0.0,
+        scale: 1.0,
+    };
+
+    /// The sweep `v` at slot-local `v` `local`.
+    fn v_at(&self, local: f32) -> f32 {
+        self.from + (local - self.base) / self.scale
     }
-    let median = super::uv_stats::weighted_quantile(&mut logs, 0.5);
-    atlas::slot_scale(libm::exp(median), 1.0) as f32
+}
+
+/// The body charts' area-weighted median texel density, in atlas units² per m² (as the skin's
+/// is measured, `caps::place_branch_slots`), from the body's derivative grid: the body's texel
+/// sizes at a `size²` texture over its charts' texels.
+fn body_density(layout: &atlas::Layout, size: u32, body: &[(f32, f32)]) -> f64 {
+    let texel = 1.0 / size as f32;
+    let mut pairs: Vec<(f64, f64)> = Vec::new();
+    // About 64 texels of each axis are enough for a median.
+    let step = (size as usize / 64).max(1);
+    for y in (0..size as usize).step_by(step) {
+        for x in (0..size as usize).step_by(step) {
+            let uv = [(x as f32 + 0.5) * texel, (y as f32 + 0.5) * texel];
+            let Some(chart) = layout
+                .chart_at(uv)
+                .filter(|&c| c == 0 || atlas::CAP_CHARTS.contains(&c))
+            else {
+                continue;
+            };
+            let area = if layout.caps.is_some() {
+                let (du, dv) = body_steps(layout, chart, uv, texel, body);
+                f64::from(du) * f64::from(dv)
+            } else {
+                let rect = layout.chart_rect(0);
+                let local = rect.to_local(uv);
+                let (du, dv) = bilinear(body, local[0], local[1]);
+                f64::from(du * texel / (rect.u1 - rect.u0))
+                    * f64::from(dv * texel / (rect.v1 - rect.v0))
+            };
+            if area > 0.0 && area.is_finite() {
+                pairs.push((f64::from(texel * texel) / area, area));
+            }
+        }
+    }
+    if pairs.is_empty() {
+        return f64::INFINITY;
+    }
+    super::uv_stats::weighted_quantile(&mut pairs, 0.5)
+}
+
+/// The sweep `v` at which branch tube `tube` comes out of its parent tube `parent`: the least
+/// `v` (to 1/128) at which a point of its ring lies outside the parent's surface
+/// (beyond the nearest of the parent's sample points along that point's outward direction
+/// from its ring's centre), where the skin's lowest `v` in the slot lies (the transfer gives
+/// a point the branch's coordinates once the branch's tube is the nearer). 0 if the ring starts
+/// outside, 1 if it never leaves.
+fn visible_from(tube: &Tube, parent: &Tube) -> f32 {
+    const RING: usize = 16;
+    let g = METRIC_GRID;
+    let us: Vec<f32> = (0..g).map(|i| (i as f32 + 0.5) / g as f32).collect();
+    // The parent's points with their outward directions (from each ring's centre).
+    let mut samples: Vec<(Vec3, Vec3)> = Vec::with_capacity(g * g);
+    let mut ring = vec![Vec3::ZERO; g];
+    for j in 0..g {
+        parent.ring_points((j as f32 + 0.5) / g as f32, &us, &mut ring);
+        let centre = ring.iter().copied().sum::<Vec3>() / g as f32;
+        samples.extend(ring.iter().map(|&p| (p, (p - centre).normalize_or_zero())));
+    }
+    let ring_us: Vec<f32> = (0..RING).map(|i| (i as f32 + 0.5) / RING as f32).collect();
+    let mut out = vec![Vec3::ZERO; RING];
+    let mut outside = |v: f32| {
+        tube.ring_points(v, &ring_us, &mut out);
+        out.iter().any(|&x| {
+            samples
+                .iter()
+                .min_by(|a, b| a.0.distance_squared(x).total_cmp(&b.0.distance_squared(x)))
+                .is_some_and(|(s, n)| (x - *s).dot(*n) > 0.0)
+        })
+    };
+    // The first of 32 steps outside, then two halvings of the step before it (a ring a quarter
+    // step apart lies within a few tenths of a millimetre of the next on a 50 mm fork).
+    const STEPS: usize = 32;
+    let Some(k) = (0..=STEPS).find(|&k| outside(k as f32 / STEPS as f32)) else {
+        return 1.0;
+    };
+    if k == 0 {
+        return 0.0;
+    }
+    let (mut lo, mut hi) = ((k - 1) as f32 / STEPS as f32, k as f32 / STEPS as f32);
+    for _ in 0..2 {
+        let mid = 0.5 * (lo + hi);
+        if outside(mid) {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    hi
+}
+
+/// The branch (other than `b`) whose chain holds the node branch `b` starts at: its parent.
+fn parent_branch(branches: &[Vec<usize>], b: usize) -> Option<usize> {
+    let first = *branches.get(b)?.first()?;
+    (b > 0).then(|| {
+        branches
+            .iter()
+            .position(|c| c.contains(&first))
+            .filter(|&p| p != b)
+            .unwrap_or(0)
+    })
+}
+
+/// The nominal branch's place in a slot of `rect`'s size, by the skin's rule
+/// (`caps::place_branch_slots`): what shows of it (sweep `v` from `from`, where it comes out
+/// of its parent, to 1) runs from `from`'s place in the slot (the uv stage writes `v` over the
+/// whole height) at [`atlas::slot_scale`]'s scale, from the median over the grid's shown rows
+/// (weighted by area, `|∂S/∂u| · |∂S/∂v|`) of its mm per atlas unit around over along, at most
+/// what fits the slot's height and keeps its median texel density within
+/// [`super::caps::BRANCH_DENSITY_MAX`] of the body's (`body_density`); lower in the slot only as far as it
+/// needs to stay in it.
+fn slot_place(
+    grid: &[(f32, f32)],
+    rect: &atlas::ChartRect,
+    from: f32,
+    body_density: f64,
+) -> SlotPlace {
+    let g = METRIC_GRID;
+    let (w, h) = (f64::from(rect.u1 - rect.u0), f64::from(rect.v1 - rect.v0));
+    let shown = |k: usize| (k / g) as f32 + 0.5 >= from * g as f32;
+    let cells = || {
+        grid.iter()
+            .enumerate()
+            .filter(|&(k, c)| shown(k) && c.0 > 0.0 && c.1 > 0.0)
+            .map(|(_, c)| (f64::from(c.0), f64::from(c.1)))
+    };
+    let mut logs: Vec<(f64, f64)> = cells()
+        .map(|(du, dv)| (libm::log((du / w) / (dv / h)), du * dv))
+        .collect();
+    let mut density: Vec<(f64, f64)> = cells()
+        .map(|(du, dv)| (w * h / (du * dv), du * dv))
+        .collect();
+    if logs.is_empty() || from >= 1.0 {
+        return SlotPlace::WHOLE;
+    }
+    let stretch = libm::exp(super::uv_stats::weighted_quantile(&mut logs, 0.5));
+    let density = super::uv_stats::weighted_quantile(&mut density, 0.5);
+    let fits = 1.0 / f64::from(1.0 - from);
+    let scale = atlas::slot_scale(stretch, fits)
+        .min(super::caps::BRANCH_DENSITY_MAX * body_density / density) as f32;
+    if !(scale.is_finite() && scale > 0.0) {
+        return SlotPlace::WHOLE;
+    }
+    SlotPlace {
+        from,
+        base: from.min(1.0 - (1.0 - from) * scale).max(0.0),
+        scale,
+    }
 }
 
 fn bilinear(grid: &[(f32, f32)], u: f32, v: f32) -> (f32, f32) {
