@@ -361,14 +361,18 @@ fn branch_joins_keep_their_uv_triangles_open() {
 
 /// Least number of the misshapen tomato's lobes, of seeds 0-15 (every one has a lobe), that
 /// must lie in the body's charts at deformity 0.5
-/// ([`a_lump_lies_in_its_body_charts_so_lesions_cross_its_join`]): 15 do with the lobe tilted
-/// 18° up (`polar_deg` 72, seed 14 folds; 15 with the level lobe too, seed 1 folding; 12 before
-/// c5f2604's catface); one may be lost to an unrelated change of the lobe's mesh.
-const LEAST_05: usize = 14;
+/// ([`a_lump_lies_in_its_body_charts_so_lesions_cross_its_join`]): all 16 since `merge_lumps`
+/// tries a patch again with more relaxed rings or about the pole when its first try leaves a few
+/// triangles flipped (seed 14 kept 1 of 655 flipped and folded before; over seeds 0-63, 0 fold
+/// now, 4 did: 14, 16, 46, 52).
+const LEAST_05: usize = 16;
 
-/// The same at deformity 1: 16 of 16 with the tilted lobe (10 with the level lobe, seeds 2, 6,
-/// 8, 10, 12 and 15 folding; 7 before c5f2604); one may be lost.
-const LEAST_1: usize = 15;
+/// The same at deformity 1: 16 of 16 (16 before too). Over seeds 0-63, 5 still fold (16, 37,
+/// 50, 52, 59; 8 before, 23, 49 and 51 now merge): a few triangles flipped that neither more
+/// rings nor the polar plane open (16: 2 of 1,697 within about 10 mm of the top pole; 52: 5 of
+/// 1,976), 2 past the density limit (37), or a lobe over the pole (50, 59: 19 and 3 of its
+/// triangles reach the pole, which the merge refuses, and dozens flip).
+const LEAST_1: usize = 16;
 
 #[test]
 fn a_lump_lies_in_its_body_charts_so_lesions_cross_its_join() {

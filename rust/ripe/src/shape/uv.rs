@@ -605,15 +605,17 @@ const NONE: u32 = u32::MAX;
 /// taken alone (a buried tube's chart also wins small islands where the body dips below it): its
 /// vertices start from their nearest point on the parent's own tube, as a join's foreign
 /// corners do ([`foreign_coords`]), and are relaxed with the parent's vertices around them
-/// ([`relax`]). A patch is merged only when every triangle touching what moved keeps its
+/// ([`relax`], tried again with a larger region or about the pole where it nearly fits,
+/// [`RELAX_TRIES`]). A patch is merged only when every triangle touching what moved keeps its
 /// orientation in the parent's chart (`u` unwrapped), none reaches a pole, and none is more than
 /// [`LUMP_DENSITY`] times as dense as the parent's median; otherwise (a leg or fork, a carrot's,
 /// folds onto its join) it keeps its own chart. Charts and patches in ascending order (a lump on
 /// a merged lump follows it into the body).
 ///
 /// Cost: a patch visits only the triangles around it (per-vertex triangle rows), the parent's
-/// lookup is built once ([`ChartLookups`]), and the parent's median density is computed again
-/// only after a merge has changed the coordinates.
+/// lookup is built once ([`ChartLookups`]), the parent's median density is computed again
+/// only after a merge has changed the coordinates, and a patch whose first try misses by more
+/// than [`RETRY_MOST`] triangles (a fork) gets no other.
 fn merge_lumps(
     positions: &[Vec3],
     triangles: &[[u32; 3]],
@@ -666,50 +668,68 @@ fn merge_lumps(
             let Some(lookup) = lookups.get(parent)? else {
                 continue;
             };
-            let mut moved: Vec<(u32, SweepCoord)> = patch
+            let start: Vec<(u32, SweepCoord)> = patch
                 .iter()
                 .map(|&i| (i, lookup.coord_at(positions[i as usize])))
                 .collect();
-            for &(i, _) in &moved {
-                local[i as usize] = 0;
-            }
-            // The parent's vertices within RELAX_RINGS edges of the patch move too: next to
-            // the crease their own coordinates fold as well.
-            for _ in 0..RELAX_RINGS {
-                around(&mut moved.iter().map(|m| m.0), &mut tris);
-                let mut ring: Vec<u32> = Vec::new();
-                for &t in &tris {
-                    for i in triangles[t as usize] {
-                        let c = &coords[i as usize];
-                        if local[i as usize] == NONE && c.chart == parent && !is_pole(c) {
-                            ring.push(i);
-                        }
-                    }
-                }
-                ring.sort_unstable();
-                ring.dedup();
-                for i in ring {
-                    local[i as usize] = 0;
-                    moved.push((i, coords[i as usize]));
-                }
-            }
-            moved.sort_unstable_by_key(|m| m.0);
-            for (k, &(i, _)) in moved.iter().enumerate() {
-                local[i as usize] = k as u32;
-            }
-            around(&mut moved.iter().map(|m| m.0), &mut tris);
-            relax(positions, triangles, &tris, coords, &mut moved, &mut local);
             let parent_stats = *stats
                 .entry(parent)
                 .or_insert_with(|| chart_stats(positions, triangles, coords, parent));
-            let merged = parent_stats.is_some_and(|s| {
-                fits(
-                    positions, triangles, &tris, coords, &moved, &local, parent, s,
-                )
-            });
-            for &t in &tris {
-                for i in triangles[t as usize] {
-                    local[i as usize] = NONE;
+            let mut merged = false;
+            let mut moved = Vec::new();
+            let mean_v = start.iter().map(|m| m.1.v).sum::<f32>() / start.len().max(1) as f32;
+            for (n, &(rings, polar)) in RELAX_TRIES.iter().enumerate() {
+                let plane = if polar {
+                    Plane::Polar(mean_v > 0.5)
+                } else {
+                    Plane::Chart
+                };
+                moved.clear();
+                moved.extend_from_slice(&start);
+                for &(i, _) in &moved {
+                    local[i as usize] = 0;
+                }
+                // The parent's vertices within `rings` edges of the patch move too: next to
+                // the crease their own coordinates fold as well.
+                for _ in 0..rings {
+                    around(&mut moved.iter().map(|m| m.0), &mut tris);
+                    let mut ring: Vec<u32> = Vec::new();
+                    for &t in &tris {
+                        for i in triangles[t as usize] {
+                            let c = &coords[i as usize];
+                            if local[i as usize] == NONE && c.chart == parent && !is_pole(c) {
+                                ring.push(i);
+                            }
+                        }
+                    }
+                    ring.sort_unstable();
+                    ring.dedup();
+                    for i in ring {
+                        local[i as usize] = 0;
+                        moved.push((i, coords[i as usize]));
+                    }
+                }
+                moved.sort_unstable_by_key(|m| m.0);
+                for (k, &(i, _)) in moved.iter().enumerate() {
+                    local[i as usize] = k as u32;
+                }
+                around(&mut moved.iter().map(|m| m.0), &mut tris);
+                relax(
+                    positions, triangles, &tris, coords, &mut moved, &mut local, plane,
+                );
+                let bad = parent_stats.map_or(usize::MAX, |s| {
+                    misfits(
+                        positions, triangles, &tris, coords, &moved, &local, parent, s,
+                    )
+                });
+                merged = bad == 0;
+                for &t in &tris {
+                    for i in triangles[t as usize] {
+                        local[i as usize] = NONE;
+                    }
+                }
+                if merged || (n == 0 && bad > RETRY_MOST) {
+                    break;
                 }
             }
             if merged {
@@ -754,7 +774,7 @@ fn patches(triangles: &[[u32; 3]], coords: &[SweepCoord], chart: u16) -> Vec<Vec
     out.into_values().collect()
 }
 
-/// A chart's orientation and density over mesh-b's triangles in it, for [`fits`].
+/// A chart's orientation and density over mesh-b's triangles in it, for [`misfits`].
 #[derive(Debug, Clone, Copy)]
 struct ChartStats {
     /// The sign most of the chart's triangles have in UV (`u` unwrapped).
@@ -812,12 +832,12 @@ fn chart_stats(
     })
 }
 
-/// Whether the `moved` coordinates (in chart `parent`; `local` gives each moved vertex's index
-/// in `moved`) leave every triangle of `tris` (those touching them) oriented as the parent's own
-/// triangles are, off the poles and at most [`LUMP_DENSITY`] times as dense as the parent's
-/// median triangle.
+/// How many triangles of `tris` (those touching the `moved` coordinates, in chart `parent`;
+/// `local` gives each moved vertex's index in `moved`) the moved coordinates leave flipped
+/// against the parent's own triangles, on a pole or more than [`LUMP_DENSITY`] times as dense
+/// as the parent's median triangle (0: the patch fits).
 #[allow(clippy::too_many_arguments)]
-fn fits(
+fn misfits(
     positions: &[Vec3],
     triangles: &[[u32; 3]],
     tris: &[u32],
@@ -826,23 +846,82 @@ fn fits(
     local: &[u32],
     parent: u16,
     stats: ChartStats,
-) -> bool {
+) -> usize {
     let at = |i: u32| match moved.get(local[i as usize] as usize) {
         Some(&(_, c)) => c,
         None => coords[i as usize],
     };
-    tris.iter().all(|&t| {
-        let t = &triangles[t as usize];
-        signed_area(positions, t.map(at), t, parent)
-            .is_some_and(|(uv, area)| uv * stats.sign > 0.0 && area / uv.abs() <= stats.limit)
-    })
+    tris.iter()
+        .filter(|&&t| {
+            let t = &triangles[t as usize];
+            !signed_area(positions, t.map(at), t, parent)
+                .is_some_and(|(uv, area)| uv * stats.sign > 0.0 && area / uv.abs() <= stats.limit)
+        })
+        .count()
 }
 
 /// Gauss–Seidel sweeps of [`relax`] (a lump has a few hundred vertices, about 15 across).
 const RELAX_SWEEPS: usize = 400;
 
-/// Rings of the parent's vertices around a lump that [`relax`] moves with it.
-const RELAX_RINGS: usize = 2;
+/// The tries [`merge_lumps`] relaxes a patch in, in order, until one fits: how many rings of
+/// the parent's vertices around it move with it, and whether [`relax`] averages in the
+/// azimuthal [`Plane`] about the nearer pole instead of the chart's `(u, v)`. Only a patch the
+/// first try leaves with at most [`RETRY_MOST`] misfit triangles gets the others. The first
+/// alone left the misshapen tomato's lobe in its own chart on 4 of seeds 0-63 at deformity
+/// 0.5 and 8 at 1, each with 1-5 triangles still flipped where the fixed ring ran too close to
+/// the crease (more rings open them: seeds 14, 16, 46, 52 at 0.5, 49, 51 at 1), or near a pole
+/// where a row of `u` is a few millimetres around (the polar plane: seed 23 at 1).
+const RELAX_TRIES: [(usize, bool); 6] = [
+    (2, false),
+    (4, false),
+    (6, false),
+    (2, true),
+    (4, true),
+    (6, true),
+];
+
+/// Most triangles that may misfit after [`merge_lumps`]' first try for it to try again with
+/// more rings or in the polar plane ([`RELAX_TRIES`]): a lobe that nearly fits leaves 1-5, a
+/// carrot's fork folding onto its join hundreds (which keeps its own chart at the cost of one
+/// try, as before).
+const RETRY_MOST: usize = 8;
+
+/// The plane [`relax`] averages in: the chart's own `(u, v)` (`u` unwrapped), or an azimuthal
+/// one about a pole (`v`'s distance from it as the radius, `u` a turn around it), where rings
+/// close to the pole are short instead of a whole row of `u` wide.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Plane {
+    /// `(u, v)` as they are.
+    Chart,
+    /// About the pole at `v` = 0 (`false`) or 1 (`true`).
+    Polar(bool),
+}
+
+impl Plane {
+    /// `(u, v)` (`u` unwrapped) to the plane.
+    fn to(self, u: f32, v: f32) -> Vec2 {
+        match self {
+            Plane::Chart => Vec2::new(u, v),
+            Plane::Polar(top) => {
+                let r = if top { 1.0 - v } else { v };
+                let (s, c) = libm::sincosf(std::f32::consts::TAU * u);
+                Vec2::new(r * c, r * s)
+            }
+        }
+    }
+
+    /// The plane back to `(u, v)` (`u` in any turn).
+    fn from(self, q: Vec2) -> Vec2 {
+        match self {
+            Plane::Chart => q,
+            Plane::Polar(top) => {
+                let r = q.length();
+                let u = libm::atan2f(q.y, q.x) / std::f32::consts::TAU;
+                Vec2::new(u, if top { 1.0 - r } else { r })
+            }
+        }
+    }
+}
 
 /// Untangles a lump's nearest-point projection into its parent's chart with the local
 /// averaging of Tutte's embedding (Tutte 1963; Floater 1997): the parent's vertices around the
@@ -852,7 +931,9 @@ const RELAX_RINGS: usize = 2;
 /// [`merge_lumps`] checks the result). Only where the projection went wrong: each sweep moves
 /// the free corners of the triangles that are flipped or more than half [`LUMP_DENSITY`] times
 /// as dense as the region's median, with two rings of free neighbours around them, until none
-/// is left or [`RELAX_SWEEPS`] have run.
+/// is left or [`RELAX_SWEEPS`] have run. The averaging is in `plane` (the chart's `(u, v)`, or
+/// the azimuthal plane about a pole, where a vertex near it has neighbours on every side
+/// instead of across a whole row of `u`).
 ///
 /// `moved` is sorted by vertex, `local` holds each moved vertex's index in it, and `tris` are
 /// the triangles touching them in ascending order; the fixed corners get the next indices in
@@ -864,15 +945,14 @@ fn relax(
     coords: &[SweepCoord],
     moved: &mut [(u32, SweepCoord)],
     local: &mut [u32],
+    plane: Plane,
 ) {
     let Some(&(_, first)) = moved.first() else {
         return;
     };
+    let to_plane = |c: &SweepCoord| plane.to(unwrap(c.u, first.u), c.v);
     // Free vertices (the lump's) first, then the fixed ring, each with its neighbours.
-    let mut uv: Vec<Vec2> = moved
-        .iter()
-        .map(|(_, c)| Vec2::new(unwrap(c.u, first.u), c.v))
-        .collect();
+    let mut uv: Vec<Vec2> = moved.iter().map(|(_, c)| to_plane(c)).collect();
     let free = uv.len();
     let mut edges: Vec<(usize, usize)> = Vec::with_capacity(3 * tris.len());
     let mut region: Vec<[usize; 3]> = Vec::with_capacity(tris.len());
@@ -883,7 +963,7 @@ fn relax(
             if local[i as usize] == NONE {
                 let c = coords[i as usize];
                 local[i as usize] = uv.len() as u32;
-                uv.push(Vec2::new(unwrap(c.u, first.u), c.v));
+                uv.push(to_plane(&c));
             }
             local[i as usize] as usize
         });
@@ -912,7 +992,7 @@ fn relax(
         .map(|t| area(&uv, t).signum())
         .sum::<f32>()
         .signum();
-    // Too dense: past half the limit [`fits`] holds a merged lump to, against the median here.
+    // Too dense: past half the limit [`misfits`] holds a merged lump to, against the median here.
     let mut density: Vec<f32> = region
         .iter()
         .zip(&areas)
@@ -956,6 +1036,7 @@ fn relax(
         }
     }
     for ((_, c), q) in moved.iter_mut().zip(&uv) {
+        let q = plane.from(*q);
         c.u = q.x.rem_euclid(1.0).min(1.0 - f32::EPSILON);
         c.v = q.y.clamp(0.0, 1.0);
     }
@@ -1305,6 +1386,26 @@ mod tests {
 
     /// [`round`] is `f32::round` bit for bit: halves both ways, values either side of them,
     /// signed zeros, tiny and huge values, infinities and NaN.
+    #[test]
+    fn the_polar_plane_maps_back_to_its_coordinates() {
+        for top in [false, true] {
+            let plane = Plane::Polar(top);
+            for (u, v) in [(0.1f32, 0.05f32), (0.6, 0.3), (-0.2, 0.97), (0.95, 0.5)] {
+                let q = plane.to(u, v);
+                let r = if top { 1.0 - v } else { v };
+                assert!((q.length() - r).abs() < 1e-6, "{u} {v} {top}: {q}");
+                let back = plane.from(q);
+                let du = (back.x - u).rem_euclid(1.0);
+                assert!(du.min(1.0 - du) < 1e-5, "{u} {v} {top}: {back}");
+                assert!((back.y - v).abs() < 1e-6, "{u} {v} {top}: {back}");
+            }
+        }
+        assert_eq!(
+            Plane::Chart.from(Plane::Chart.to(0.3, 0.4)),
+            Vec2::new(0.3, 0.4)
+        );
+    }
+
     #[test]
     fn round_matches_std() {
         let mut xs: Vec<f32> = vec![
