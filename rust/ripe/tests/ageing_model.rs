@@ -68,6 +68,33 @@ fn spontaneous_emission_counts_follow_the_rate_and_window() {
     assert_eq!(white as u64, n);
 }
 
+/// Spontaneous particles land at their rate with none lost, whatever the atlas size: on a
+/// species' own charts (the carrot's and the apple's caps, whose pole texels measure up to 44×
+/// the median texel at 256² and 324× at 512²) the particles landed over the window are the
+/// Poisson mean at 64² and at 512² alike (a texel accepted with probability its area over the
+/// largest texel's lost 85 % of the carrot's at 512², 30 % at 256²).
+#[test]
+fn spontaneous_particles_land_at_their_rate_at_any_atlas_size() {
+    let spec = parse(DOTS);
+    for id in ["carrot", "granny_smith"] {
+        let sp = ripe::presets::builtin(id).unwrap();
+        for size in [64u32, 512] {
+            let metric = ripe::stages::shape::surface_metric(&sp.shape, size).unwrap();
+            let mut n = 0usize;
+            for seed in 1..=2u64 {
+                let mut m = Manager::from_spec(&spec, seed, size, &metric).unwrap();
+                m.seek(3.0).unwrap();
+                n += m.particle_count(0);
+            }
+            // 200 a day over 2 days, 2 seeds: Poisson mean 800, σ 28; 4 σ.
+            assert!(
+                n.abs_diff(800) <= 113,
+                "{id} at {size}²: {n} spontaneous particles landed, expected 800 ± 113"
+            );
+        }
+    }
+}
+
 #[test]
 fn emission_and_propagation_masks_are_respected() {
     let json = r#"{

@@ -2,8 +2,10 @@
 //!
 //! In a step `(t0, t1]` overlapping the p-system's active window by `(a, b]`:
 //! `n_s ~ Poisson(spontaneous_per_day · (b − a))` particles appear anywhere the emission mask ×
-//! probability map allows, uniformly per unit *area* (texels are accepted with probability
-//! `texel area / largest texel area × map`); `n_p ~ Poisson(rate_per_day · particles · (b − a))`
+//! probability map allows, uniformly per unit *area*: each try draws an owned texel with
+//! probability its area over the owned surface's ([`Grid::texel_by_area`], so neither the atlas
+//! size nor a texel far larger than the rest loses a particle) and keeps it with the map's
+//! probability; `n_p ~ Poisson(rate_per_day · particles · (b − a))`
 //! are emitted by existing particles chosen uniformly, landing uniformly in a disc of
 //! `distance_mm` on the surface around the parent (converted to texels with the parent's metric,
 //! wrapping around `u` within the chart) and kept with the map's probability. Each new particle is
@@ -13,7 +15,7 @@
 
 use crate::rng::{RngCore, unit_f32};
 
-use super::grid::{Grid, NO_CHART};
+use super::grid::Grid;
 use super::psystem::PSystem;
 
 /// Tries a spontaneous or initial particle gets to land on an allowed texel.
@@ -90,18 +92,16 @@ impl PSystem {
     }
 
     fn spawn_anywhere(&mut self, grid: &Grid, birth: f32) {
-        let s = grid.size;
         for _ in 0..SPONTANEOUS_TRIES {
-            let x = self.rng.next_u32() % s;
-            let y = self.rng.next_u32() % s;
-            let i = y as usize * s as usize + x as usize;
+            // 53 bits: a uniform fraction of the owned area.
+            let x = (self.rng.next_u64() >> 11) as f64 * (1.0 / 9_007_199_254_740_992.0);
             let r = unit_f32(&mut self.rng);
-            // Only where a chart owns the surface: a cut's ghosts are the other chart's texels.
-            if grid.chart[i] == NO_CHART || !grid.is_owned(i) {
+            // Only where a chart owns the surface (a cut's ghosts are the other chart's texels),
+            // by area.
+            let Some(i) = grid.texel_by_area(x) else {
                 continue;
-            }
-            let area = grid.area(i) / grid.max_area;
-            if r < area * self.emit_weight(grid, i) {
+            };
+            if r < self.emit_weight(grid, i) {
                 let id = self.new_id();
                 let ray = self.landing_ray(grid, i, id);
                 if self.queue(i, birth, 0.0, ray, id, 255) {

@@ -65,8 +65,10 @@ pub struct Grid {
     /// Per texel: mm per step around `u` (clamped near poles) and along `v`, side by side (one
     /// load serves a texel's whole neighbourhood).
     pub edge: Vec<[f32; 2]>,
-    /// Largest `mm_u · mm_v` (texel area), for area-uniform sampling.
-    pub max_area: f32,
+    /// Per texel, in texel order: the running sum in mm² (`f64`, added one texel after the
+    /// other) of the areas ([`Grid::area`]) of the owned texels up to and including it, for
+    /// area-uniform sampling ([`Grid::texel_by_area`]); a texel that is not owned adds nothing.
+    pub area_cum: Vec<f64>,
     /// Per texel: its position in mm on the surface of revolution recovered from the metric
     /// (see the module doc); charts are set 1 m apart so that their noise differs.
     pub pos: Vec<[f32; 3]>,
@@ -181,7 +183,8 @@ impl Grid {
         let s = size as usize;
         let mut local = vec![[0.0f32; 2]; n];
         let mut owned = vec![false; n];
-        let mut max_area = 0.0f32;
+        let mut area_cum = Vec::with_capacity(n);
+        let mut total = 0.0f64;
         for i in 0..n {
             let uv = [
                 ((i % s) as f32 + 0.5) / s as f32,
@@ -212,8 +215,9 @@ impl Grid {
             // Over the texels particles land on: a ghost's sizes can be wild (the midline of a
             // sector cap's wedge, where the turn jumps), and it never takes a particle.
             if owned[i] {
-                max_area = max_area.max(edge[i][0] * edge[i][1]);
+                total += f64::from(edge[i][0] * edge[i][1]);
             }
+            area_cum.push(total);
         }
         if let Some(body) = &metric.body_positions {
             for i in 0..n {
@@ -230,7 +234,7 @@ impl Grid {
             chart,
             charts,
             edge,
-            max_area,
+            area_cum,
             pos,
             layout,
             local,
@@ -336,6 +340,24 @@ impl Grid {
     #[inline]
     pub fn area(&self, i: usize) -> f32 {
         self.edge[i][0] * self.edge[i][1]
+    }
+
+    /// Total area in mm² of the owned texels (the last of [`Grid::area_cum`]).
+    pub fn owned_area(&self) -> f64 {
+        self.area_cum.last().copied().unwrap_or(0.0)
+    }
+
+    /// The owned texel at fraction `x ∈ [0, 1)` of the owned texels' area in texel order: for
+    /// `x` uniform, every owned texel with probability its area over the owned area (area-uniform
+    /// sampling of the surface, whatever the texels' sizes), by binary search in
+    /// [`Grid::area_cum`]. `None` when no texel is owned, or `x` is out of range.
+    #[inline]
+    pub fn texel_by_area(&self, x: f64) -> Option<usize> {
+        let at = x * self.owned_area();
+        // The first texel whose running sum passes `at`: a texel that adds nothing repeats the
+        // sum before it, so it is never the first to pass.
+        let k = self.area_cum.partition_point(|&c| c <= at);
+        (k < self.area_cum.len() && x >= 0.0).then_some(k)
     }
 
     /// Number of texels.
@@ -637,6 +659,38 @@ mod tests {
         let p = g.pos[i];
         let r = (p[0] * p[0] + p[1] * p[1]).sqrt();
         assert!((r - w as f32 / std::f32::consts::TAU).abs() < 1e-3, "{r}");
+    }
+
+    #[test]
+    fn texels_by_area_follow_their_areas_whatever_the_largest() {
+        // One texel 500 times the others' area (a cap's pole at 512²), in an atlas whose
+        // texels outside every chart and ghosts add nothing.
+        let mut m = SurfaceMetric::uniform(32, 1.0, 1.0);
+        let big = 20 * 32 + 7;
+        m.mm_per_texel_u[big] = 500.0;
+        let g = Grid::new(&m).unwrap();
+        assert!(g.is_owned(big));
+        let owned: Vec<usize> = (0..g.len()).filter(|&i| g.is_owned(i)).collect();
+        let total: f64 = owned.iter().map(|&i| f64::from(g.area(i))).sum();
+        assert!((g.owned_area() - total).abs() < 1e-9 * total);
+        // Evenly spread fractions: each owned texel takes its share of them, none is lost.
+        let n = 1_000_000usize;
+        let mut hits = vec![0usize; g.len()];
+        for k in 0..n {
+            let i = g.texel_by_area((k as f64 + 0.5) / n as f64).unwrap();
+            assert!(g.is_owned(i), "texel {i} is not owned");
+            hits[i] += 1;
+        }
+        for &i in &owned {
+            let want = n as f64 * f64::from(g.area(i)) / total;
+            assert!(
+                (hits[i] as f64 - want).abs() <= 1.0,
+                "texel {i}: {} of {n}, want {want}",
+                hits[i]
+            );
+        }
+        assert_eq!(g.texel_by_area(1.0), None);
+        assert_eq!(g.texel_by_area(-0.1), None);
     }
 
     #[test]
