@@ -195,8 +195,8 @@ const ITEMS: [&str; 5] = [
 /// twin fruit; Granny Smith s21; carrot s11-s13) and the other such seeds of Fuji and Granny
 /// Smith among 0-31 whose branch joins near the species' join `v` (Fuji s31; Granny Smith s14,
 /// s18, s25), and an orange's navel (s11). Fuji s7 and s18, whose growths join at body `v` 0.97
-/// and 0.06 (past the species' join `v` 0.5, where the body's paint is another), are left out:
-/// see [`ripe::stages::ageing::base`].
+/// and 0.06 (past the species' join `v` 0.5, where the body's paint is another), are held to
+/// ceilings of their own ([`KNOWN_JOINS`]).
 const JOINS: [(&str, u64); 9] = [
     ("fuji", 21),
     ("fuji", 31),
@@ -208,6 +208,14 @@ const JOINS: [(&str, u64); 9] = [
     ("carrot", 11),
     ("carrot", 13),
 ];
+
+/// Joins the species' one base texture cannot match, each with the most ΔE it may show (measured
+/// 2026-12-25 plus about 0.5): Fuji s7 (9.6; 21.0 before the branch slots took the body's paint)
+/// and s18 (24.0; 10.2 before: its growth joins at the calyx end, body `v` 0.06, where the body is
+/// yellower than at the species' join `v`). Open (issue 10): matching a join wherever it lies
+/// needs a base per item, which `Bake::new` (species, seed, size) cannot build; see
+/// [`ripe::stages::ageing::base`]. Held here so they cannot get worse unseen.
+const KNOWN_JOINS: [(&str, u64, f64); 2] = [("fuji", 7, 10.0), ("fuji", 18, 24.5)];
 
 #[test]
 fn a_branch_wears_the_bodys_colour_where_it_joins() {
@@ -225,6 +233,15 @@ fn a_branch_wears_the_bodys_colour_where_it_joins() {
             BAND_MM,
             j.body,
             j.branch
+        );
+    }
+    for (id, seed, most) in KNOWN_JOINS {
+        let a = albedo.entry(id).or_insert_with(|| base_albedo(id));
+        let j = join(id, seed, 1.0, a).expect("the item has a branch in a slot");
+        assert!(
+            j.delta_e() <= most,
+            "{id} s{seed}: ΔE {:.1} across the join, past its known {most}",
+            j.delta_e()
         );
     }
 }

@@ -149,12 +149,13 @@ fn check_uv_figures(seeds: std::ops::Range<u64>) {
 }
 
 /// Most of the LOD 0 skin (by area) whose UVs may be flipped, per preset, where
-/// [`FLIPPED_MAX`] is not reached: the carrot (over [`SEEDS`] 0.33 % at deformity 1, seed 4,
-/// and 0.17 % at 0.5, seed 26; 0.18 % at 1 on seeds 0-2; 0.41 % before the untangling, 0.30 %
+/// [`FLIPPED_MAX`] is not reached: the carrot (over [`SEEDS`] 0.265 % at deformity 1, seed 16,
+/// 2026-12-25 review; 0.33 % at seed 4 before the band rings followed the item's meridians;
+/// 0.17 % at 0.5, seed 26; 0.41 % before the untangling, 0.30 %
 /// while a join's copies were held in its forks' slots), whose folds left lie in its forks'
 /// slots (branch charts 1-4) next to their joins, most of them zero-area triangles on a slot's
 /// `u` seam (copies that move only along it) or made of join copies in the body's charts.
-const FLIPPED_GAPS: [(&str, f64); 1] = [("carrot", 0.0036)];
+const FLIPPED_GAPS: [(&str, f64); 1] = [("carrot", 0.0030)];
 
 /// Most of the LOD 0 skin (by area) whose UVs may be flipped (worst measured over [`SEEDS`]
 /// 0.154 %, the pear seed 8 at deformity 0.5, then the orange 0.145 %, seed 28 at 1; on
