@@ -139,7 +139,8 @@ pub enum BaseTexture {
         /// the masks' values there, so a branch wears the body's skin instead of the gradient
         /// from the root's colour that its own `v` would give; its surface patterns keep their
         /// size in mm, and streaks their spacing and strength from the body's radius at that
-        /// `v` (see [`super::base`]). Default value: 0.5 (the body's middle, where growths sit).
+        /// `v` (the base texture's rules for branches). Default value: 0.5, the body's middle
+        /// (Granny Smith sets 0.93 and the orange 0.2, where their branches join).
         #[serde(default, skip_serializing_if = "Option::is_none")]
         branch_v: Option<f32>,
     },
