@@ -628,12 +628,12 @@ fn weighted_median(s: &mut [(f64, f64)]) -> f64 {
 /// slot 4's): spots on a fork came out 20-25 % short along it.
 const CARROT_FORK_V_GAP: f64 = 0.15;
 
-/// The same around a fork (`u`), over every slot's forks at once: worst measured 0.37 (the
+/// The same around a fork (`u`), over every slot's forks at once: worst measured 0.37 (bound 0.40; the
 /// metric 1.196 mm against the skin's 0.872; per slot 0.794-1.177). The rule does not set it (a
 /// slot's width is its fork's whole turn): the metric's nominal fork (mid radius) is thicker
 /// than the median fork at deformity 1, 4 % of it the pointed tips (`shape.tip_taper`, after the
 /// UVs: 0.906 without), the rest not traced. Open (issue 10).
-const CARROT_FORK_U_GAP: f64 = 0.42;
+const CARROT_FORK_U_GAP: f64 = 0.40;
 
 #[test]
 fn the_carrot_metric_measures_its_forks_as_the_skin_maps_them() {
