@@ -74,17 +74,10 @@ pub fn measure_profile(skin: &Mesh) -> Option<BodyProfile> {
         let b = ((v.clamp(0.0, 1.0) * n as f32) as usize).min(n - 1);
         bins[b].push((du.length(), dv.length(), f64::from(det.abs())));
     }
-    let median = |s: &mut Vec<(f32, f64)>| -> f32 {
-        s.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let half = s.iter().map(|x| x.1).sum::<f64>() * 0.5;
-        let mut acc = 0.0;
-        for &(x, w) in s.iter() {
-            acc += w;
-            if acc >= half {
-                return x;
-            }
-        }
-        s.last().map_or(0.0, |x| x.0)
+    // The UV-area-weighted median (exact for f32 values carried as f64).
+    let median = |s: Vec<(f64, f64)>| -> f32 {
+        let mut s = s;
+        super::uv_stats::weighted_quantile(&mut s, 0.5) as f32
     };
     let mut girth = vec![f32::NAN; n];
     let mut speed = vec![f32::NAN; n];
@@ -95,8 +88,8 @@ pub fn measure_profile(skin: &Mesh) -> Option<BodyProfile> {
         if samples.is_empty() || b == 0 || b == n - 1 {
             continue;
         }
-        girth[b] = median(&mut samples.iter().map(|s| (s.0, s.2)).collect());
-        speed[b] = median(&mut samples.iter().map(|s| (s.1, s.2)).collect());
+        girth[b] = median(samples.iter().map(|s| (f64::from(s.0), s.2)).collect());
+        speed[b] = median(samples.iter().map(|s| (f64::from(s.1), s.2)).collect());
     }
     let filled: Vec<usize> = (0..n).filter(|&b| girth[b].is_finite()).collect();
     if filled.is_empty() {
