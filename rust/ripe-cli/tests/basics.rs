@@ -85,6 +85,56 @@ fn validate_accepts_a_builtin_and_lists_every_error() {
     );
 }
 
+/// An error inside a tagged object (`"kind"`) names the field and gives that field's hint, not
+/// the object's: `"branch_v": "half"` in Fuji's base was `ageing.base: invalid type … at line
+/// 865 column 3` with the hint of `ageing.base`.
+#[test]
+fn validate_names_a_field_inside_a_tagged_object() {
+    let dir = scratch("validate_tagged");
+    let (_, fuji) = ripe::presets::BUILTIN
+        .iter()
+        .find(|(id, _)| *id == "fuji")
+        .unwrap();
+    let mut doc: serde_json::Value = serde_json::from_str(fuji).unwrap();
+    doc["ageing"]["base"]["branch_v"] = "half".into();
+    doc["shape"]["parts"][1]["radius_mm"]["min"] = "thin".into();
+    let bad = dir.join("bad.json");
+    std::fs::write(&bad, serde_json::to_string_pretty(&doc).unwrap()).unwrap();
+    let o = ripe(&["validate", bad.to_str().unwrap()]);
+    let (out, _) = text(&o);
+    assert_fails(&o, 1, "1 error");
+    let mut lines = out.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        format!(
+            "{}: error: ageing.base.branch_v: invalid type: string \"half\", expected f32",
+            bad.display()
+        ),
+        "{out}"
+    );
+    let hint = lines.next().unwrap();
+    assert!(
+        hint.starts_with("  hint: `ageing.base.branch_v` expects number or null: Body-local `v`"),
+        "{out}"
+    );
+
+    // The next error, once the first is fixed: inside a part (a tagged enum of newtypes).
+    doc["ageing"]["base"]["branch_v"] = 0.5.into();
+    std::fs::write(&bad, serde_json::to_string_pretty(&doc).unwrap()).unwrap();
+    let o = ripe(&["validate", bad.to_str().unwrap()]);
+    let (out, _) = text(&o);
+    assert!(
+        out.contains(
+            "error: shape.parts[1].radius_mm.min: invalid type: string \"thin\", expected f32\n"
+        ),
+        "{out}"
+    );
+    assert!(
+        out.contains("  hint: `shape.parts[1].radius_mm.min` expects number"),
+        "{out}"
+    );
+}
+
 #[test]
 fn schema_is_json_schema_of_species() {
     let o = ripe(&["schema"]);

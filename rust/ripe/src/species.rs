@@ -7,7 +7,7 @@ use sha2::{Digest, Sha256};
 use crate::ageing::AgeingSpec;
 use crate::shape::ShapeSpec;
 use crate::shape::malform::MalformationSpec;
-use crate::validate::{MAX_TEXT_BYTES, Validator, clip};
+use crate::validate::{self, MAX_TEXT_BYTES, Validator, clip};
 use crate::{Error, Limits, Result};
 
 /// Largest preset document accepted, in bytes.
@@ -56,10 +56,21 @@ impl Species {
         let species: Species = serde_path_to_error::deserialize(&mut de).map_err(|e| {
             let path = e.path().to_string();
             let path = if path == "." { String::new() } else { path };
+            let e = e.into_inner();
+            let text = e.to_string();
+            // An error inside a tagged enum carries the path below it (`validate::tagged`); the
+            // parser's position is then the end of the enum's object, not the value's: dropped.
+            let (path, message) = validate::unmark(&path, &text);
+            let message = if message.len() < text.len() && e.line() > 0 {
+                let at = format!(" at line {} column {}", e.line(), e.column());
+                message.strip_suffix(&at).unwrap_or(&message).to_owned()
+            } else {
+                message
+            };
             // Both may echo the input (a key, an unknown variant): keep them short.
             Error::Json {
                 path: clip(&path, MAX_TEXT_BYTES),
-                message: clip(&e.into_inner().to_string(), MAX_TEXT_BYTES),
+                message: clip(&message, MAX_TEXT_BYTES),
             }
         })?;
         de.end().map_err(|e| Error::Json {

@@ -51,6 +51,275 @@ pub fn clip(text: &str, max: usize) -> String {
     format!("{}… ({} more bytes)", &text[..end], text.len() - end)
 }
 
+/// Marks an error message raised inside an internally tagged enum ([`tagged`]) with the JSON
+/// path below the enum at which it was raised: `MARK path MARK message`. The parser that tracks
+/// the outer path (`Species::from_json`) joins the two with [`unmark`].
+const MARK: char = '\u{1}';
+
+/// `path` followed by `sub` (a path below it: `key…` or `[i]…`), either may be empty.
+fn join_path(path: &str, sub: &str) -> String {
+    if path.is_empty() {
+        sub.to_owned()
+    } else if sub.is_empty() {
+        path.to_owned()
+    } else if sub.starts_with('[') {
+        format!("{path}{sub}")
+    } else {
+        format!("{path}.{sub}")
+    }
+}
+
+/// Splits a parse error raised at `path` into the full path of the offending value and its
+/// message: a message from inside a tagged enum carries the path below the enum (see [`tagged`]);
+/// any other message is returned as it is.
+pub(crate) fn unmark(path: &str, message: &str) -> (String, String) {
+    match message
+        .strip_prefix(MARK)
+        .and_then(|rest| rest.split_once(MARK))
+    {
+        Some((sub, message)) => (join_path(path, sub), message.to_owned()),
+        None => (path.to_owned(), message.to_owned()),
+    }
+}
+
+/// Deserialises an internally tagged enum (`{"kind": "noise", "cells_u": 4, …}`) through `S`,
+/// its externally tagged twin (`{"noise": {"cells_u": 4, …}}`, see [`tagged_enum`]), so that an
+/// error inside the variant names the field it is at.
+///
+/// Serde's derived code for `#[serde(tag = "kind")]` buffers the object, then reads the chosen
+/// variant from the buffer, out of sight of `serde_path_to_error`: a wrong type two levels inside
+/// was reported at the enum's own path. Here the object is buffered as `(key, value)` pairs
+/// (duplicate keys kept, so a repeated field is still an error), the tag taken out, and the
+/// variant read from the pairs under a path tracker of its own; an error comes back as a custom
+/// error whose message carries the path below the enum ([`unmark`] joins it to the outer path).
+/// An unknown or mistyped tag is reported at `…kind`.
+pub(crate) fn tagged<'de, D, S>(deserializer: D, tag: &'static str) -> Result<S, D::Error>
+where
+    D: serde::Deserializer<'de>,
+    S: serde::de::DeserializeOwned,
+{
+    use serde::de::Error as _;
+    let mut entries = deserializer.deserialize_map(Entries)?;
+    let mut tags = entries.iter().enumerate().filter(|(_, (k, _))| k == tag);
+    let Some((at, _)) = tags.next() else {
+        // Marked (with no path below) so that the parser's position, the object's end, is dropped.
+        return Err(D::Error::custom(format!(
+            "{MARK}{MARK}missing field `{tag}`"
+        )));
+    };
+    if tags.next().is_some() {
+        return Err(D::Error::custom(format!(
+            "{MARK}{tag}{MARK}duplicate field `{tag}`"
+        )));
+    }
+    let kind = entries.remove(at).1;
+    let mut track = serde_path_to_error::Track::new();
+    let content = serde_path_to_error::Deserializer::new(Tagged { kind, entries }, &mut track);
+    S::deserialize(content).map_err(|e| {
+        let path = track.path();
+        let mut segments = path.iter().peekable();
+        // The twin's variant segment stands for the tag's value, not a key: drop it. An error
+        // before it (no segment at all) is the tag's own: an unknown or mistyped kind.
+        let sub = match segments.next() {
+            None => tag.to_owned(),
+            Some(_) => {
+                let mut sub = String::new();
+                for s in segments {
+                    use serde_path_to_error::Segment as P;
+                    match s {
+                        P::Seq { index } => sub.push_str(&format!("[{index}]")),
+                        P::Map { key } => {
+                            if !sub.is_empty() {
+                                sub.push('.');
+                            }
+                            sub.push_str(key);
+                        }
+                        P::Enum { .. } | P::Unknown => {}
+                    }
+                }
+                sub
+            }
+        };
+        let (sub, message) = unmark(&sub, &e.to_string());
+        D::Error::custom(format!("{MARK}{sub}{MARK}{message}"))
+    })
+}
+
+/// Collects an object's members in order.
+struct Entries;
+
+impl<'de> serde::de::Visitor<'de> for Entries {
+    type Value = Vec<(String, serde_json::Value)>;
+
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("an object with a `kind`")
+    }
+
+    fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> Result<Self::Value, A::Error> {
+        let mut out = Vec::with_capacity(map.size_hint().unwrap_or(0).min(64));
+        while let Some(entry) = map.next_entry::<String, serde_json::Value>()? {
+            out.push(entry);
+        }
+        Ok(out)
+    }
+}
+
+/// A buffered tagged object seen as an externally tagged enum: the tag's value names the
+/// variant, the other members are its fields.
+struct Tagged {
+    kind: serde_json::Value,
+    entries: Vec<(String, serde_json::Value)>,
+}
+
+impl<'de> serde::Deserializer<'de> for Tagged {
+    type Error = serde_json::Error;
+
+    fn deserialize_any<V: serde::de::Visitor<'de>>(self, v: V) -> Result<V::Value, Self::Error> {
+        v.visit_enum(self)
+    }
+
+    serde::forward_to_deserialize_any! {
+        bool i8 i16 i32 i64 i128 u8 u16 u32 u64 u128 f32 f64 char str string bytes byte_buf
+        option unit unit_struct newtype_struct seq tuple tuple_struct map struct enum
+        identifier ignored_any
+    }
+}
+
+impl<'de> serde::de::EnumAccess<'de> for Tagged {
+    type Error = serde_json::Error;
+    type Variant = Fields;
+
+    fn variant_seed<V: serde::de::DeserializeSeed<'de>>(
+        self,
+        seed: V,
+    ) -> Result<(V::Value, Fields), Self::Error> {
+        let variant = seed.deserialize(self.kind)?;
+        Ok((variant, Fields(self.entries)))
+    }
+}
+
+/// The fields of a [`Tagged`] object's variant.
+struct Fields(Vec<(String, serde_json::Value)>);
+
+impl Fields {
+    fn map<'de>(self) -> serde::de::value::MapDeserializer<'de, FieldIter, serde_json::Error> {
+        serde::de::value::MapDeserializer::new(self.0.into_iter())
+    }
+}
+
+type FieldIter = std::vec::IntoIter<(String, serde_json::Value)>;
+
+impl<'de> serde::de::VariantAccess<'de> for Fields {
+    type Error = serde_json::Error;
+
+    fn unit_variant(self) -> Result<(), Self::Error> {
+        // Every member left after the tag is a field the variant does not have.
+        match self.0.first() {
+            None => Ok(()),
+            Some((k, _)) => Err(serde::de::Error::unknown_field(k, &[])),
+        }
+    }
+
+    fn newtype_variant_seed<T: serde::de::DeserializeSeed<'de>>(
+        self,
+        seed: T,
+    ) -> Result<T::Value, Self::Error> {
+        seed.deserialize(self.map())
+    }
+
+    fn tuple_variant<V: serde::de::Visitor<'de>>(
+        self,
+        _len: usize,
+        visitor: V,
+    ) -> Result<V::Value, Self::Error> {
+        serde::Deserializer::deserialize_any(self.map(), visitor)
+    }
+
+    fn struct_variant<V: serde::de::Visitor<'de>>(
+        self,
+        _fields: &'static [&'static str],
+        visitor: V,
+    ) -> Result<V::Value, Self::Error> {
+        serde::Deserializer::deserialize_any(self.map(), visitor)
+    }
+}
+
+/// Defines an internally tagged enum (`#[serde(tag = "kind")]`, given in its attributes with
+/// `rename_all = "snake_case"`) whose `Deserialize` goes through [`tagged`], so that errors inside
+/// a variant keep their JSON path. Struct variants (`struct { … }`, the enum denying unknown
+/// fields) or newtype variants (`newtype { … }`) only; the attributes must not derive
+/// `Deserialize` themselves. The macro writes the enum as given and a private externally tagged
+/// twin with the same variants, fields and field attributes, which serde derives.
+macro_rules! tagged_enum {
+    (
+        struct {
+            $(#[$meta:meta])*
+            $vis:vis enum $name:ident {
+                $(
+                    $(#[$vmeta:meta])*
+                    $variant:ident {
+                        $( $(#[$fmeta:meta])* $field:ident : $fty:ty ),* $(,)?
+                    }
+                ),* $(,)?
+            }
+        }
+    ) => {
+        $(#[$meta])*
+        $vis enum $name {
+            $(
+                $(#[$vmeta])*
+                $variant { $( $(#[$fmeta])* $field : $fty ),* }
+            ),*
+        }
+
+        const _: () = {
+            #[derive(serde::Deserialize)]
+            #[serde(rename_all = "snake_case", deny_unknown_fields)]
+            enum Twin {
+                $( $variant { $( $(#[$fmeta])* $field : $fty ),* } ),*
+            }
+
+            impl<'de> serde::Deserialize<'de> for $name {
+                fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+                    Ok(match $crate::stages::validate::tagged::<D, Twin>(d, "kind")? {
+                        $( Twin::$variant { $($field),* } => $name::$variant { $($field),* } ),*
+                    })
+                }
+            }
+        };
+    };
+    (
+        newtype {
+            $(#[$meta:meta])*
+            $vis:vis enum $name:ident {
+                $( $(#[$vmeta:meta])* $variant:ident ( $ty:ty ) ),* $(,)?
+            }
+        }
+    ) => {
+        $(#[$meta])*
+        $vis enum $name {
+            $( $(#[$vmeta])* $variant ( $ty ) ),*
+        }
+
+        const _: () = {
+            #[derive(serde::Deserialize)]
+            #[serde(rename_all = "snake_case")]
+            enum Twin {
+                $( $variant ( $ty ) ),*
+            }
+
+            impl<'de> serde::Deserialize<'de> for $name {
+                fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+                    Ok(match $crate::stages::validate::tagged::<D, Twin>(d, "kind")? {
+                        $( Twin::$variant(x) => $name::$variant(x) ),*
+                    })
+                }
+            }
+        };
+    };
+}
+pub(crate) use tagged_enum;
+
 #[derive(Debug, Clone)]
 enum Segment {
     Key(String),

@@ -113,8 +113,10 @@ impl Default for AgeingSpec {
     }
 }
 
+// Deserialize: `tagged_enum!` (errors inside a variant keep their JSON path).
+crate::validate::tagged_enum! { struct {
 /// The base texture under the p-systems.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum BaseTexture {
     /// A colour gradient along `v`, with layers of colour blended through [`Field`] masks
@@ -157,6 +159,7 @@ pub enum BaseTexture {
         roughness: f32,
     },
 }
+} }
 
 impl Default for BaseTexture {
     fn default() -> Self {
@@ -337,13 +340,15 @@ pub struct BaseLayer {
 /// Largest length of a [`SurfaceField`] (a cell, a spacing, a width), in mm.
 pub const MAX_SURFACE_MM: f32 = 1000.0;
 
+// Deserialize: `tagged_enum!` (errors inside a variant keep their JSON path).
+crate::validate::tagged_enum! { struct {
 /// A scalar pattern on the skin in millimetres, values in `[0, 1]`, for base layers
 /// ([`BaseLayer::surface`]). Each texel is placed on the surface of revolution recovered from
 /// the metric ([`super::grid::Grid::pos`]): its angle `θ` around the body, its distance `z` in
 /// mm along it from the chart's start (pole) and its radius `r` in mm, so a pattern has the same
 /// size in mm everywhere and closes around the body. Keyed by `salt` only (every item of a
 /// species shares its base texture).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum SurfaceField {
     /// Fractal value noise over the surface (blush patches, mottling, fine relief), remapped by
@@ -476,6 +481,7 @@ pub enum SurfaceField {
         of: Box<SurfaceField>,
     },
 }
+} }
 
 fn two_octaves() -> u32 {
     2
@@ -621,10 +627,12 @@ impl SurfaceField {
     }
 }
 
+// Deserialize: `tagged_enum!` (errors inside a variant keep their JSON path).
+crate::validate::tagged_enum! { struct {
 /// A scalar function of chart-local `(u, v)` with values in `[0, 1]`: a mask, a probability map
 /// or a base-texture layer. Noise in p-system maps is seeded by the item's seed (every item
 /// differs); noise in the base texture only by `salt` (the species' look).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+#[derive(Debug, Clone, PartialEq, Serialize, schemars::JsonSchema)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum Field {
     /// The same value everywhere.
@@ -739,6 +747,7 @@ pub enum Field {
         of: Box<Field>,
     },
 }
+} }
 
 /// A texture axis.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, schemars::JsonSchema)]

@@ -133,8 +133,10 @@ pub struct CalyxSpec {
     pub converge: bool,
 }
 
+// Deserialize: `tagged_enum!` (errors inside a variant keep their JSON path).
+crate::validate::tagged_enum! { newtype {
 /// One part of a preset (`"kind"` names which).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, schemars::JsonSchema)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, schemars::JsonSchema)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum PartSpec {
     /// A bowl in the skin.
@@ -144,6 +146,7 @@ pub enum PartSpec {
     /// Sepals on the skin around an end.
     Calyx(CalyxSpec),
 }
+} }
 
 impl PartSpec {
     /// The body node the part attaches to.
