@@ -10,7 +10,8 @@ const SIZE: u32 = 256;
 /// How far from the join (mm, to the other side's nearest vertex) a triangle counts.
 const BAND_MM: f32 = 3.0;
 
-/// One side of a join: area-weighted mean sRGB (0–1) and the luma's standard deviation.
+/// One side of a join: area-weighted mean sRGB (0–1, each triangle's mean over 10 points inside
+/// it) and the standard deviation of the luma at the triangles' centroids.
 #[derive(Debug, Clone, Copy)]
 struct Side {
     rgb: [f64; 3],
@@ -93,7 +94,11 @@ fn in_slot(uv: [f32; 2]) -> bool {
 fn join(id: &str, seed: u64, deformity: f32, albedo: &[u8]) -> Option<Join> {
     let sp = presets::builtin(id).unwrap();
     let v = ripe::generate(&sp, seed, deformity).unwrap();
-    let lod = &v.lods[0];
+    join_on(&v.lods[0], albedo)
+}
+
+/// The join of an item's LOD 0 mesh `lod` painted with `albedo`.
+fn join_on(lod: &ripe::Mesh, albedo: &[u8]) -> Option<Join> {
     let skin = &lod.indices[..lod.skin_index_count()];
     // Per triangle: branch or body, centroid (mm), UV centroid, area (mm²), corners.
     let tris: Vec<Tri> = skin
@@ -153,8 +158,21 @@ fn join(id: &str, seed: u64, deformity: f32, albedo: &[u8]) -> Option<Join> {
             let c = sample(albedo, t.2);
             let a = f64::from(t.3);
             let y = 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+            // The mean over the triangle: 10 points of a barycentric lattice inside it (a few
+            // centroids alone on a small branch are a few lenticels, hit or missed).
+            let q = t.4.map(|k| lod.uvs[k as usize]);
+            let mut m = [0.0f64; 3];
+            for (b0, b1) in (0..4).flat_map(|i| (0..4 - i).map(move |j| (i, j))) {
+                let (w0, w1) = ((b0 as f32 + 0.5) / 4.5, (b1 as f32 + 0.5) / 4.5);
+                let w2 = 1.0 - w0 - w1;
+                let uv = [0, 1].map(|x| w0 * q[0][x] + w1 * q[1][x] + w2 * q[2][x]);
+                let c = sample(albedo, uv);
+                for k in 0..3 {
+                    m[k] += c[k] / 10.0;
+                }
+            }
             for k in 0..3 {
-                sum[k] += a * c[k];
+                sum[k] += a * m[k];
             }
             luma += a * y;
             sq += a * y * y;
@@ -175,10 +193,36 @@ fn join(id: &str, seed: u64, deformity: f32, albedo: &[u8]) -> Option<Join> {
 }
 
 fn base_albedo(id: &str) -> Vec<u8> {
+    prepared(id).base().albedo.clone()
+}
+
+fn prepared(id: &str) -> std::sync::Arc<ripe::PreparedAgeing> {
     let sp = presets::builtin(id).unwrap();
     let metric = ripe::stages::shape::surface_metric(&sp.shape, SIZE).unwrap();
-    let prep = ripe::PreparedAgeing::new(&sp.ageing, &metric, &ripe::Limits::default()).unwrap();
-    prep.base().albedo.clone()
+    ripe::PreparedAgeing::new(&sp.ageing, &metric, &ripe::Limits::default()).unwrap()
+}
+
+/// Item `seed` of `id` at `deformity`: its join painted with the species' base and with its own
+/// ([`ripe::PreparedAgeing::item_base`]), and its branch joins.
+fn both_joins(
+    prep: &ripe::PreparedAgeing,
+    id: &str,
+    seed: u64,
+    deformity: f32,
+) -> (
+    Option<Join>,
+    Option<Join>,
+    Vec<ripe::stages::ageing::base::BranchJoin>,
+) {
+    let sp = presets::builtin(id).unwrap();
+    let v = ripe::generate(&sp, seed, deformity).unwrap();
+    let joins = prep.branch_joins(&v.lods[0]);
+    let own = prep.item_base(&joins).unwrap();
+    (
+        join_on(&v.lods[0], &prep.base().albedo),
+        join_on(&v.lods[0], &own.albedo),
+        joins,
+    )
 }
 
 /// The items the join is measured on: every species with spawned branches, seeds 11–13 and 21
@@ -209,41 +253,141 @@ const JOINS: [(&str, u64); 9] = [
     ("carrot", 13),
 ];
 
-/// Joins the species' one base texture cannot match, each with the most ΔE it may show (measured
-/// 2026-12-25 plus about 0.5): Fuji s7 (9.6; 21.0 before the branch slots took the body's paint)
-/// and s18 (24.0; 10.2 before: its growth joins at the calyx end, body `v` 0.06, where the body is
-/// yellower than at the species' join `v`). Open (issue 10): matching a join wherever it lies
-/// needs a base per item, which `Bake::new` (species, seed, size) cannot build; see
-/// [`ripe::stages::ageing::base`]. Held here so they cannot get worse unseen.
-const KNOWN_JOINS: [(&str, u64, f64); 2] = [("fuji", 7, 10.0), ("fuji", 18, 24.5)];
+/// Joins the species' one base texture cannot match, each with the most ΔE its own base
+/// ([`ripe::PreparedAgeing::item_base`]) may show (measured 2026-12-25 plus 0.5): Fuji s7 (1.3;
+/// 9.8 on the species' base, 21.0 before the branch slots took the body's paint) and s18 (0.7;
+/// 23.8 on the species' base: its growth joins at the calyx end, body `v` 0.04, where the body
+/// is yellower than at the species' join `v`).
+const KNOWN_JOINS: [(&str, u64, f64); 2] = [("fuji", 7, 1.8), ("fuji", 18, 1.2)];
 
 #[test]
 fn a_branch_wears_the_bodys_colour_where_it_joins() {
     // Before the branch slots took the body's paint at its join: Fuji s21 ΔE 16.9, s31 13.8,
     // Granny Smith 5.1-6.4 (the slot's gradient from the stem end's green and yellow, no
-    // stripes, a blush of its own).
-    let mut albedo = std::collections::HashMap::new();
+    // stripes, a blush of its own). The species' base still holds them (within 5); each item's
+    // own base holds them and the joins it alone can match.
+    let mut preps = std::collections::HashMap::new();
     for (id, seed) in JOINS {
-        let a = albedo.entry(id).or_insert_with(|| base_albedo(id));
-        let j = join(id, seed, 1.0, a).expect("the item has a branch in a slot");
-        assert!(
-            j.delta_e() <= 5.0 && j.body.area_mm2 > 10.0 && j.branch.area_mm2 > 10.0,
-            "{id} s{seed}: ΔE {:.1} across the join ({} body side {:?}, branch side {:?})",
-            j.delta_e(),
-            BAND_MM,
-            j.body,
-            j.branch
-        );
+        let prep = preps.entry(id).or_insert_with(|| prepared(id));
+        let (shared, own, _) = both_joins(prep, id, seed, 1.0);
+        for (which, j) in [("species'", shared), ("own", own)] {
+            let j = j.expect("the item has a branch in a slot");
+            assert!(
+                j.delta_e() <= 5.0 && j.body.area_mm2 > 10.0 && j.branch.area_mm2 > 10.0,
+                "{id} s{seed}, {which} base: ΔE {:.1} across the join ({} body side {:?}, branch side {:?})",
+                j.delta_e(),
+                BAND_MM,
+                j.body,
+                j.branch
+            );
+        }
     }
     for (id, seed, most) in KNOWN_JOINS {
-        let a = albedo.entry(id).or_insert_with(|| base_albedo(id));
-        let j = join(id, seed, 1.0, a).expect("the item has a branch in a slot");
+        let prep = preps.entry(id).or_insert_with(|| prepared(id));
+        let (shared, own, joins) = both_joins(prep, id, seed, 1.0);
+        let (shared, own) = (shared.unwrap(), own.unwrap());
         assert!(
-            j.delta_e() <= most,
-            "{id} s{seed}: ΔE {:.1} across the join, past its known {most}",
-            j.delta_e()
+            own.delta_e() <= most && shared.delta_e() > 2.0 * most,
+            "{id} s{seed}: ΔE {:.1} across the join on its own base (at most {most}), {:.1} on \
+             the species' ({joins:?})",
+            own.delta_e(),
+            shared.delta_e()
         );
     }
+}
+
+#[test]
+fn a_twin_keeps_the_bodys_spread_of_luma() {
+    // Fuji s21's twin fruit: luma sd 0.016 at its join on its own base (0.015 on the species'),
+    // the body's 0.066 there. The body's streaks near that join lie where their 40 mm noise is
+    // on; at the join itself it is off, so the twin, continuing the body's paint from there,
+    // has few: the spread is held where it is measured, not where it should be (issue 10).
+    let prep = prepared("fuji");
+    let (_, own, _) = both_joins(&prep, "fuji", 21, 1.0);
+    let own = own.unwrap();
+    assert!(
+        own.branch.luma_sd >= 0.012 && own.body.luma_sd > own.branch.luma_sd,
+        "Fuji s21's twin: luma sd {:.3} against the body's {:.3}",
+        own.branch.luma_sd,
+        own.body.luma_sd
+    );
+}
+
+#[test]
+fn an_item_without_a_branch_keeps_the_species_base() {
+    // Deformity 0: no spawned branch, so no join and the shared maps themselves (the same
+    // allocation: same bytes, no copy); and an item with one repaints its slots only.
+    let prep = prepared("fuji");
+    let sp = presets::builtin("fuji").unwrap();
+    let plain = ripe::generate(&sp, 7, 0.0).unwrap();
+    assert!(prep.branch_joins(&plain.lods[0]).is_empty());
+    let shared = prep.item_base_for_mesh(&plain.lods[0]).unwrap();
+    assert!(std::ptr::eq(&*shared, prep.base()));
+    let grown = ripe::generate(&sp, 18, 1.0).unwrap();
+    let joins = prep.branch_joins(&grown.lods[0]);
+    assert_eq!(joins.iter().map(|j| j.slot).collect::<Vec<_>>(), [1]);
+    let own = prep.item_base(&joins).unwrap();
+    let metric = ripe::stages::shape::surface_metric(&sp.shape, SIZE).unwrap();
+    let grid = ripe::stages::ageing::grid::Grid::new(&metric).unwrap();
+    let mut changed = 0;
+    for i in 0..grid.len() {
+        if own.albedo[i * 4..i * 4 + 4] != prep.base().albedo[i * 4..i * 4 + 4] {
+            changed += 1;
+            let c = grid.chart[i];
+            assert!(
+                c == 1 || c == ripe::stages::ageing::grid::NO_CHART,
+                "texel {i} of chart {c} changed"
+            );
+        }
+    }
+    assert!(changed > 500, "{changed} texels repainted");
+    // Bad joins: a slot or texel the grid lacks.
+    let mut bad = joins.clone();
+    bad[0].slot = 0;
+    assert!(prep.item_base(&bad).is_err());
+    let mut bad = joins.clone();
+    bad[0].texel = u32::MAX;
+    let err = prep.item_base(&bad).unwrap_err().to_string();
+    assert!(err.contains("joins"), "{err}");
+}
+
+#[test]
+fn an_items_own_base_ages_live_as_baked() {
+    let sp = presets::builtin("fuji").unwrap();
+    let v = ripe::generate(&sp, 18, 1.0).unwrap();
+    let size = 64;
+    let metric = ripe::stages::shape::surface_metric(&sp.shape, size).unwrap();
+    let prep = ripe::PreparedAgeing::new(&sp.ageing, &metric, &ripe::Limits::default()).unwrap();
+    let base = prep.item_base_for_mesh(&v.lods[0]).unwrap();
+    assert!(!std::ptr::eq(&*base, prep.base()));
+    let bake = ripe::Bake::from_prepared_with_base(&prep, 18, base.clone()).unwrap();
+    let mut live = ripe::AgeingManager::from_prepared_with_base(&prep, 18, base.clone()).unwrap();
+    assert_eq!(live.albedo(), &base.albedo[..], "day 0 is the item's base");
+    let n = (size * size) as usize;
+    let (mut a, mut h) = (vec![0u8; n * 4], vec![0u16; n]);
+    for t in [0.0f32, 3.0, 9.5] {
+        live.seek(t).unwrap();
+        bake.composite(live.sim_time(), &mut a, &mut h).unwrap();
+        assert_eq!(live.albedo(), &a[..], "albedo at day {t}");
+        assert_eq!(live.height(), &h[..], "height at day {t}");
+    }
+    // The same through the species-level constructors.
+    let b2 = ripe::Bake::new_for_item(&sp, 18, size, &v.lods[0]).unwrap();
+    assert_eq!(b2.base_albedo(), &base.albedo[..]);
+    let m2 = ripe::AgeingManager::new_for_item(&sp, 18, size, &v.lods[0]).unwrap();
+    assert_eq!(m2.base().albedo, base.albedo);
+    // A base of another size is refused.
+    let err = ripe::Bake::from_prepared_with_base(&prep, 18, prep_base_of(&sp, 128)).unwrap_err();
+    assert!(err.to_string().contains("base"), "{err}");
+}
+
+fn prep_base_of(
+    sp: &ripe::Species,
+    size: u32,
+) -> std::sync::Arc<ripe::stages::ageing::base::BaseMaps> {
+    let metric = ripe::stages::shape::surface_metric(&sp.shape, size).unwrap();
+    let prep = ripe::PreparedAgeing::new(&sp.ageing, &metric, &ripe::Limits::default()).unwrap();
+    std::sync::Arc::new(prep.base().clone())
 }
 
 #[test]
@@ -348,6 +492,44 @@ fn print_join_colours() {
 }
 
 #[test]
+#[ignore = "prints each item's join with the species' base and its own; run with --ignored --nocapture"]
+fn print_item_joins() {
+    let n: u64 = std::env::var("JOIN_SEEDS").map_or(32, |n| n.parse().unwrap());
+    let d: f32 = std::env::var("JOIN_DEFORMITY").map_or(1.0, |d| d.parse().unwrap());
+    let ids: Vec<String> = std::env::var("JOIN_IDS").map_or_else(
+        |_| ITEMS.iter().map(|s| s.to_string()).collect(),
+        |s| s.split(',').map(str::to_string).collect(),
+    );
+    for id in &ids {
+        let prep = prepared(id);
+        for seed in 0..n {
+            let (shared, own, joins) = both_joins(&prep, id, seed, d);
+            let (Some(a), Some(b)) = (shared, own) else {
+                continue;
+            };
+            let js: Vec<String> = joins
+                .iter()
+                .map(|j| {
+                    format!(
+                        "slot {} u {:.2} v {:.2} r {:.1} root {:.1}",
+                        j.slot, j.u, j.v, j.radius_mm, j.root_mm
+                    )
+                })
+                .collect();
+            println!(
+                "{id} s{seed}: dE {:.1} -> {:.1}  luma sd body {:.3} branch {:.3} -> {:.3}  [{}]",
+                a.delta_e(),
+                b.delta_e(),
+                b.body.luma_sd,
+                a.branch.luma_sd,
+                b.branch.luma_sd,
+                js.join("; ")
+            );
+        }
+    }
+}
+
+#[test]
 fn the_join_v_is_validated_by_json_path() {
     use ripe::stages::ageing::spec::BaseTexture;
     for bad in [-0.1f32, 1.5, f32::NAN] {
@@ -373,4 +555,44 @@ fn the_join_v_is_validated_by_json_path() {
     assert!(text.contains("\"branch_v\": 2"));
     let err = ripe::Species::from_json(&text).unwrap_err().to_string();
     assert!(err.contains("ageing.base.branch_v"), "{err}");
+}
+
+#[test]
+#[ignore = "times an item's own base against the species' base render; run with --ignored --nocapture"]
+fn time_item_base() {
+    use ripe::stages::ageing::{base, grid::Grid};
+    for (id, seed) in [("fuji", 18u64), ("fuji", 21), ("carrot", 13)] {
+        let sp = presets::builtin(id).unwrap();
+        let metric = ripe::stages::shape::surface_metric(&sp.shape, SIZE).unwrap();
+        let grid = Grid::new(&metric).unwrap();
+        let prep = prepared(id);
+        let v = ripe::generate(&sp, seed, 1.0).unwrap();
+        let units = 32767.0 / sp.ageing.height_scale_mm;
+        let lim = ripe::Limits::default();
+        let median = |f: &dyn Fn()| {
+            let mut t: Vec<f64> = (0..7)
+                .map(|_| {
+                    let s = std::time::Instant::now();
+                    f();
+                    s.elapsed().as_secs_f64() * 1e3
+                })
+                .collect();
+            t.sort_by(f64::total_cmp);
+            t[3]
+        };
+        let shared = median(&|| {
+            base::render(&sp.ageing.base, &grid, units, &lim).unwrap();
+        });
+        let joins = median(&|| {
+            prep.branch_joins(&v.lods[0]);
+        });
+        let j = prep.branch_joins(&v.lods[0]);
+        let own = median(&|| {
+            prep.item_base(&j).unwrap();
+        });
+        println!(
+            "{id} s{seed} {SIZE}²: species' base {shared:.1} ms, joins {joins:.1} ms, item's base {own:.1} ms ({} slots)",
+            j.len()
+        );
+    }
 }

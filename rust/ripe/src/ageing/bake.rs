@@ -33,6 +33,9 @@ pub const NEVER_U16: u16 = u16::MAX;
 #[derive(Debug, Clone)]
 pub struct Bake {
     prep: Arc<Prepared>,
+    /// The item's base maps: the shared [`Prepared::base`] or its own
+    /// ([`Bake::from_prepared_with_base`]).
+    base: Arc<super::base::BaseMaps>,
     seed: u64,
     /// The p-system each layer belongs to.
     layer_psystem: Vec<usize>,
@@ -47,6 +50,21 @@ impl Bake {
     /// Bakes `species` for item `seed` at `size × size` texels on its base shape's metric.
     pub fn new(species: &Species, seed: u64, size: u32) -> Result<Bake> {
         Self::new_with_limits(species, seed, size, &Limits::default())
+    }
+
+    /// [`Bake::new`] for a generated item, `mesh` its LOD 0 (see
+    /// [`super::Manager::new_for_item`]): its spawned branches wear the body's skin where they
+    /// join it; an item without a branch gets [`Bake::new`]'s bytes.
+    pub fn new_for_item(
+        species: &Species,
+        seed: u64,
+        size: u32,
+        mesh: &crate::Mesh,
+    ) -> Result<Bake> {
+        let metric = species_metric(species, size, &Limits::default())?;
+        let prep = Prepared::new(&species.ageing, &metric, &Limits::default())?;
+        let base = prep.item_base_for_mesh(mesh)?;
+        Self::from_prepared_with_base(&prep, seed, base)
     }
 
     /// [`Bake::new`] under the caller's `limits` (see [`super::Manager::new_with_limits`]).
@@ -86,6 +104,33 @@ impl Bake {
         Ok(Self::finish(m))
     }
 
+    /// [`Bake::from_prepared`] for one item whose base maps are `base` ([`Prepared::item_base`]:
+    /// its own where a spawned branch joins its body). Errors: [`Error::Argument`] `base` of
+    /// another texel count.
+    pub fn from_prepared_with_base(
+        prep: &Arc<Prepared>,
+        seed: u64,
+        base: Arc<super::base::BaseMaps>,
+    ) -> Result<Bake> {
+        Self::from_prepared_with_base_and_progress(prep, seed, base, &|_, _| true)
+    }
+
+    /// [`Bake::from_prepared_with_base`] with progress and cancellation, as
+    /// [`Bake::from_prepared_with_progress`].
+    pub fn from_prepared_with_base_and_progress(
+        prep: &Arc<Prepared>,
+        seed: u64,
+        base: Arc<super::base::BaseMaps>,
+        progress: &dyn Fn(u64, u64) -> bool,
+    ) -> Result<Bake> {
+        prep.check_base(&base)?;
+        let mut m = Manager::unrendered(prep, seed)?;
+        m.run_to_end_with(progress)?;
+        let mut b = Self::finish(m);
+        b.base = base;
+        Ok(b)
+    }
+
     /// [`Bake::from_prepared`] with progress and cancellation: `progress(steps_done,
     /// total_steps)` is called on this thread before the first simulation step and after each
     /// one (`total_steps` is [`Prepared::total_steps`], the same in every call); returning
@@ -113,6 +158,7 @@ impl Bake {
     fn finish(mut m: Manager) -> Bake {
         m.run_to_end();
         let prep = Arc::clone(m.prepared());
+        let base = Arc::clone(m.base());
         let seed = m.seed();
         let s = prep.grid.size as usize;
         let (mut arrival, mut departure, mut coverage) = (Vec::new(), Vec::new(), Vec::new());
@@ -130,6 +176,7 @@ impl Bake {
             .collect();
         Bake {
             prep,
+            base,
             seed,
             layer_psystem,
             ramps,
@@ -177,6 +224,11 @@ impl Bake {
         self.arrival.len() > self.prep.spec.psystems.len()
     }
 
+    /// The base maps the item starts from (see [`Bake::from_prepared_with_base`]).
+    pub fn base(&self) -> &Arc<super::base::BaseMaps> {
+        &self.base
+    }
+
     /// The item seed the run was made for.
     pub fn seed(&self) -> u64 {
         self.seed
@@ -197,13 +249,13 @@ impl Bake {
 
     /// The base texture, RGBA8 (alpha: smoothness, see [`super::base`]).
     pub fn base_albedo(&self) -> &[u8] {
-        &self.prep.base.albedo
+        &self.base.albedo
     }
 
     /// The skin's relief before any ageing (`size²` values, encoded as [`Manager::height`]):
     /// what a composite shows where no p-system covers a texel.
     pub fn base_height(&self) -> &[u16] {
-        &self.prep.base.height
+        &self.base.height
     }
 
     /// Arrival time in days per texel of p-system `k` (`f32::INFINITY`: never). Panics never;
@@ -295,13 +347,8 @@ impl Bake {
         for y in y0..y1 {
             for x in x0..x1 {
                 let i = y * s + x;
-                let (h, _) = composite::texel(
-                    &self.prep.base,
-                    &layers,
-                    i,
-                    t,
-                    &mut albedo[i * 4..i * 4 + 4],
-                );
+                let (h, _) =
+                    composite::texel(&self.base, &layers, i, t, &mut albedo[i * 4..i * 4 + 4]);
                 height[i] = h;
             }
         }
@@ -387,7 +434,7 @@ impl Bake {
         let rows_per = s.div_ceil(threads);
         if threads == 1 {
             composite::rows(
-                &self.prep.base,
+                &self.base,
                 &layers,
                 Some(&self.tiles),
                 s,
@@ -412,7 +459,7 @@ impl Bake {
                 .enumerate()
             {
                 let layers = &layers;
-                let base = &self.prep.base;
+                let base = &self.base;
                 let tiles = &self.tiles;
                 let y0 = c * rows_per;
                 let y1 = (y0 + rows_per).min(s);

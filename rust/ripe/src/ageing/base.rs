@@ -20,10 +20,16 @@
 //! which painted an apple's growth with its stem end's green and no blush. Their surface
 //! patterns are evaluated at the slot's own place, so noise and lenticels keep their size in mm.
 //! Streaks are spaced and faded for the body's radius at that `v`: as many a mm around as the
-//! body has, and as strong, not merged and faded as at a pole of the slot's small radius. The
-//! base stays one texture per species: an item's branch joins its body at its own place (which
-//! node, which azimuth), and the slot shows the body's skin at the species' join `v`, the same
-//! blush, stripes and lenticels, not the very stripe that runs into the join.
+//! body has, and as strong, not merged and faded as at a pole of the slot's small radius. This
+//! shared base is one texture per species, and an item's branch joins its body at its own place
+//! (which node, which azimuth): the slot shows the body's skin at the species' join `v`.
+//!
+//! **An item's own base** ([`render_item`], issue 10): where an item's branch joins its body
+//! far from the species' join `v` (a growth at the stem or calyx end), its slot is repainted
+//! with the body's paint at its own join, read off its mesh ([`branch_joins`]): the gradient and
+//! masks at the join's body-local `(u, v)`, and the patch patterns (blush, streaks under it)
+//! continued from the body's point there over the branch's own radius and length on the mesh.
+//! Items without a branch keep the species' maps themselves.
 //!
 //! The gutters (texels outside every chart and part region) are not painted: each copies the
 //! painted texel nearest to it in the atlas (a breadth-first flood from the painted texels, 4
@@ -90,45 +96,8 @@ pub fn render(
     let mut out = vec![0u8; n * 4];
     let mut height = vec![super::composite::HEIGHT_ZERO; n];
     match base {
-        BaseTexture::Procedural {
-            gradient,
-            layers,
-            roughness,
-            parts,
-            branch_v,
-        } => {
-            let branch_v = branch_v.unwrap_or(super::spec::DEFAULT_BRANCH_V);
-            let join_r = body_radius_at(grid, branch_v);
-            let painters = [
-                PartPainter::new(crate::PartKind::Stalk, &parts.stalk, 11, limits)?,
-                PartPainter::new(crate::PartKind::Calyx, &parts.calyx, 12, limits)?,
-            ];
-            // The mean of each chart texel's longer side: which noises a lattice samples.
-            let (sum, count) = (0..n)
-                .filter(|&i| grid.chart[i] != super::grid::NO_CHART)
-                .fold((0.0f64, 0usize), |(s, c), i| {
-                    (s + f64::from(grid.edge[i][0].max(grid.edge[i][1])), c + 1)
-                });
-            let texel_mm = (sum / count.max(1) as f64) as f32;
-            let around = join_ring(grid, branch_v);
-            let compiled: Vec<(Compiled, Option<CompiledSurface>, &BaseLayer)> = layers
-                .iter()
-                .map(|l| {
-                    Ok((
-                        Compiled::new(&l.mask, 0, limits)?,
-                        l.surface.as_ref().map(|f| {
-                            let mut c = CompiledSurface::for_grid(f, texel_mm, n);
-                            c.for_branches(grid, &around, BRANCH_PATCH * join_r);
-                            c
-                        }),
-                        l,
-                    ))
-                })
-                .collect::<Result<_, String>>()?;
-            let on_surface = compiled.iter().any(|c| c.1.is_some());
-            let chans: Vec<Vec<[f32; 2]>> = (0..3)
-                .map(|c| gradient.iter().map(|k| [k.at, k.rgb[c]]).collect())
-                .collect();
+        BaseTexture::Procedural { .. } => {
+            let p = Painter::new(base, grid, limits)?;
             let s = grid.size as usize;
             let mut gutter = vec![false; n];
             for i in 0..n {
@@ -137,8 +106,8 @@ pub fn render(
                         ((i % s) as f32 + 0.5) / s as f32,
                         ((i / s) as f32 + 0.5) / s as f32,
                     ];
-                    if let Some(p) = painters.iter().find(|p| p.rect.contains(uv)) {
-                        let (rgba, h) = p.paint(uv);
+                    if let Some(pp) = p.parts.iter().find(|pp| pp.rect.contains(uv)) {
+                        let (rgba, h) = pp.paint(uv);
                         out[i * 4..i * 4 + 4].copy_from_slice(&rgba);
                         height[i] = encode_height(h * height_units_per_mm);
                         continue;
@@ -150,50 +119,16 @@ pub fn render(
                 let (u, v) = grid.local_uv(i);
                 // A branch slot's texel wears the body's skin where the branch joins it.
                 let branch = is_branch(grid, i);
-                let v = if branch { branch_v } else { v };
-                let pt = if !on_surface {
+                let v = if branch { p.branch_v } else { v };
+                let pt = if !p.on_surface {
                     SurfacePoint::new(0.0, 0.0, 0.0, 0)
-                } else if branch && join_r > 0.0 {
-                    SurfacePoint::at_texel(grid, i).on_branch(join_r)
+                } else if branch && p.join_r > 0.0 {
+                    SurfacePoint::at_texel(grid, i).on_branch(p.join_r)
                 } else {
                     SurfacePoint::at_texel(grid, i)
                 };
-                let mut c = [0.0f32; 3];
-                for (ch, c) in c.iter_mut().enumerate() {
-                    *c = if gradient.is_empty() {
-                        DEFAULT_RGB[ch]
-                    } else {
-                        super::field::piecewise(&chans[ch], v)
-                    };
-                }
-                let (mut r, mut h) = (*roughness, 0.0f32);
-                for (mask, surface, layer) in &compiled {
-                    let mut m = mask.eval(u, v);
-                    if m <= 0.0 {
-                        continue;
-                    }
-                    if let Some(sf) = surface {
-                        m *= sf.eval_texel(grid, i, &pt, v);
-                        if m <= 0.0 {
-                            continue;
-                        }
-                    }
-                    let a = layer.opacity * m;
-                    if a > 0.0 {
-                        for (c, l) in c.iter_mut().zip(layer.rgb) {
-                            *c += (l - *c) * a;
-                        }
-                    }
-                    h += layer.height_mm * m;
-                    if let Some(lr) = layer.roughness {
-                        r += (lr - r) * m;
-                    }
-                }
-                let o = &mut out[i * 4..i * 4 + 4];
-                for ch in 0..3 {
-                    o[ch] = (c[ch].clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
-                }
-                o[3] = roughness_to_smoothness(r);
+                let (rgba, h) = p.texel(grid, i, (u, v), &pt, None);
+                out[i * 4..i * 4 + 4].copy_from_slice(&rgba);
                 height[i] = encode_height(h * height_units_per_mm);
             }
             fill_gutters(&mut out, &mut height, s, &gutter);
@@ -217,6 +152,469 @@ pub fn render(
         albedo: out,
         height,
     })
+}
+
+/// Where one item's spawned branch meets its body, read off the item's mesh
+/// ([`branch_joins`]): the branch slot and the body point at the join.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BranchJoin {
+    /// The branch's chart (a slot, `1..=`[`atlas::BRANCH_SLOTS`]).
+    pub slot: u8,
+    /// Body-local turn `u` of the join (circular mean over the join's body vertices).
+    pub u: f32,
+    /// Body-local `v` of the join (median over the join's body vertices).
+    pub v: f32,
+    /// The body texel at the join: of the join's body vertices' texels, the one nearest
+    /// `(u, v)`.
+    pub texel: u32,
+    /// The body's radius there in mm ([`Grid::radius`] of `texel`).
+    pub radius_mm: f32,
+    /// The branch's radius where it joins, in mm, measured on the mesh: the mean distance of
+    /// the slot's root-ring vertices from their centroid (0 when unknown).
+    pub root_mm: f32,
+    /// The branch's profile on the mesh, root first: per band of the slot's local `v`
+    /// ([`PROFILE_BANDS`] bands, those the mesh uses), `[v, radius_mm, along_mm]`: the band's
+    /// mean local `v`, the mean distance of its vertices from their centroid, and the length
+    /// of the polyline through the bands' centroids from the root's. Empty: the slot's own
+    /// radii scaled to `root_mm`.
+    pub profile: Vec<[f32; 3]>,
+}
+
+impl BranchJoin {
+    /// The branch's radius and distance from its root in mm at the slot's local `v`, linear
+    /// between the profile's bands (clamped at its ends); `None` with no profile.
+    pub fn at(&self, v: f32) -> Option<(f32, f32)> {
+        let p = &self.profile;
+        let (first, last) = (p.first()?, p.last()?);
+        if v <= first[0] {
+            return Some((first[1], first[2]));
+        }
+        if v >= last[0] {
+            return Some((last[1], last[2]));
+        }
+        let k = p.windows(2).position(|w| v <= w[1][0])?;
+        let (a, b) = (p[k], p[k + 1]);
+        let t = if b[0] > a[0] {
+            (v - a[0]) / (b[0] - a[0])
+        } else {
+            0.0
+        };
+        Some((a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t))
+    }
+}
+
+/// Bands of a slot's local `v` a [`BranchJoin::profile`] is measured in.
+pub const PROFILE_BANDS: usize = 20;
+
+/// How far above its lowest skin vertex, in the slot's local `v`, a branch slot's vertex counts
+/// as lying on the branch's root ring (where it meets the body).
+const ROOT_RING_V: f32 = 0.04;
+
+/// The joins of an item's spawned branches, one per branch slot its skin uses, in slot order
+/// (none for an item without a branch). Read off the item's mesh, LOD 0 (the finest, whose
+/// UVs and positions the others are cut from): the skin vertices of slot `k` on its root ring
+/// (local `v` within [`ROOT_RING_V`] of the slot's lowest), each paired with the nearest body
+/// vertex (band or cap chart) in 3D; the body-local `(u, v)` of those vertices' texels give
+/// the join. The mesh's UVs must be in `grid`'s atlas (the same species and layout); vertices
+/// whose UVs fall outside every chart are skipped.
+///
+/// Why the mesh and not the skeleton: the mesh is what the texture is drawn on, so the join
+/// read off it is where the two charts really meet, wherever the shape stage placed, bent and
+/// welded the branch (a skeleton's node and azimuth say where the branch starts inside the
+/// body, not which body texels its skin meets), and every caller that shows an item holds its
+/// mesh (Unity's spawn, the CLI, a `RipeMesh` handle).
+pub fn branch_joins(grid: &Grid, mesh: &crate::Mesh) -> Vec<BranchJoin> {
+    let skin = &mesh.indices[..mesh.skin_index_count().min(mesh.indices.len())];
+    let nv = mesh.positions.len().min(mesh.uvs.len());
+    let mut used = vec![false; nv];
+    for &k in skin {
+        if let Some(u) = used.get_mut(k as usize) {
+            *u = true;
+        }
+    }
+    // Per skin vertex: its texel and chart.
+    let mut body: Vec<(usize, usize)> = Vec::new();
+    let mut slots: Vec<Vec<(usize, usize)>> = vec![Vec::new(); super::grid::CAP_INDEX];
+    for k in (0..nv).filter(|&k| used[k]) {
+        let [u, v] = mesh.uvs[k];
+        if !(u.is_finite() && v.is_finite() && mesh.positions[k].iter().all(|x| x.is_finite())) {
+            continue;
+        }
+        let Some(t) = grid.texel_at(u.clamp(0.0, 1.0), v.clamp(0.0, 1.0)) else {
+            continue;
+        };
+        if is_branch(grid, t) {
+            slots[usize::from(grid.chart[t])].push((k, t));
+        } else {
+            body.push((k, t));
+        }
+    }
+    let mut joins = Vec::new();
+    if body.is_empty() {
+        return joins;
+    }
+    for (slot, verts) in slots.iter().enumerate().skip(1) {
+        let Some(low) = verts
+            .iter()
+            .map(|&(_, t)| grid.local_uv(t).1)
+            .min_by(f32::total_cmp)
+        else {
+            continue;
+        };
+        let ring: Vec<usize> = verts
+            .iter()
+            .filter(|&&(_, t)| grid.local_uv(t).1 <= low + ROOT_RING_V)
+            .map(|&(k, _)| k)
+            .collect();
+        let centre = ring.iter().fold([0.0f64; 3], |c, &k| {
+            [0, 1, 2].map(|a| c[a] + f64::from(mesh.positions[k][a]) / ring.len() as f64)
+        });
+        let root_m = ring
+            .iter()
+            .map(|&k| {
+                let d = [0, 1, 2].map(|a| f64::from(mesh.positions[k][a]) - centre[a]);
+                (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()
+            })
+            .sum::<f64>()
+            / ring.len().max(1) as f64;
+        // The body texel nearest (in 3D) each root-ring vertex of the slot.
+        let mut at: Vec<usize> = ring
+            .iter()
+            .map(|&k| {
+                let p = mesh.positions[k];
+                let d2 = |q: [f32; 3]| (0..3).map(|a| (q[a] - p[a]) * (q[a] - p[a])).sum::<f32>();
+                body.iter()
+                    .min_by(|a, b| d2(mesh.positions[a.0]).total_cmp(&d2(mesh.positions[b.0])))
+                    .map_or(0, |b| b.1)
+            })
+            .collect();
+        at.sort_unstable();
+        at.dedup();
+        let (mut sx, mut sy) = (0.0f64, 0.0f64);
+        let mut vs: Vec<f32> = Vec::with_capacity(at.len());
+        for &t in &at {
+            let (u, v) = grid.local_uv(t);
+            let (s, c) = libm::sincos(std::f64::consts::TAU * f64::from(u));
+            sx += c;
+            sy += s;
+            vs.push(v);
+        }
+        vs.sort_by(f32::total_cmp);
+        let v = vs[vs.len() / 2];
+        let u = (libm::atan2(sy, sx) / std::f64::consts::TAU).rem_euclid(1.0) as f32;
+        let near = |t: usize| {
+            let (tu, tv) = grid.local_uv(t);
+            let du = (tu - u).abs();
+            let du = du.min(1.0 - du);
+            du * du + (tv - v) * (tv - v)
+        };
+        let Some(&texel) = at.iter().min_by(|&&a, &&b| near(a).total_cmp(&near(b))) else {
+            continue;
+        };
+        // The profile: per band of local v, the centroid and mean radius of its vertices.
+        let mut bands = vec![(0usize, 0.0f64, [0.0f64; 3]); PROFILE_BANDS];
+        for &(k, t) in verts {
+            let b = ((grid.local_uv(t).1 * PROFILE_BANDS as f32) as usize).min(PROFILE_BANDS - 1);
+            let e = &mut bands[b];
+            e.0 += 1;
+            e.1 += f64::from(grid.local_uv(t).1);
+            for a in 0..3 {
+                e.2[a] += f64::from(mesh.positions[k][a]) * 1000.0;
+            }
+        }
+        let mut profile: Vec<[f32; 3]> = Vec::new();
+        let mut last: Option<[f64; 3]> = None;
+        let mut along = 0.0f64;
+        for (b, &(n, sv, sp)) in bands.iter().enumerate() {
+            if n == 0 {
+                continue;
+            }
+            let c = sp.map(|x| x / n as f64);
+            let r = verts
+                .iter()
+                .filter(|&&(_, t)| {
+                    ((grid.local_uv(t).1 * PROFILE_BANDS as f32) as usize).min(PROFILE_BANDS - 1)
+                        == b
+                })
+                .map(|&(k, _)| {
+                    let d = [0, 1, 2].map(|a| f64::from(mesh.positions[k][a]) * 1000.0 - c[a]);
+                    (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()
+                })
+                .sum::<f64>()
+                / n as f64;
+            if let Some(l) = last {
+                along += (0..3)
+                    .map(|a| (c[a] - l[a]) * (c[a] - l[a]))
+                    .sum::<f64>()
+                    .sqrt();
+            }
+            last = Some(c);
+            profile.push([(sv / n as f64) as f32, r as f32, along as f32]);
+        }
+        joins.push(BranchJoin {
+            profile,
+            slot: slot as u8,
+            u,
+            v,
+            texel: texel as u32,
+            radius_mm: grid.radius[texel],
+            root_mm: (root_m * 1000.0) as f32,
+        });
+    }
+    joins
+}
+
+/// One item's base maps: the species' `shared` maps ([`render`]) with the branch slots of
+/// `joins` repainted at the item's own joins, the gutters refilled. Each such slot's texels
+/// take the gradient and masks at the join's body-local `(u, v)`, and their surface patterns
+/// are the body's around the join: evaluated at the body's point there ([`BranchJoin::texel`])
+/// offset by the texel's place on the branch (its radius around, its distance along), so a
+/// blush runs on from the body into the branch and varies over it as over the body, and
+/// grain, lenticels and speckles keep their size in mm. Streaks keep one count a slot, the
+/// body's spacing at the slot's root radius (`count × root radius / join radius`), converging
+/// towards the branch's end as meridians do at a pole. Pole caps stay the body's (a branch's
+/// end is no pole). Slots the item does not use, every body texel, the parts and an embedded
+/// PNG base keep `shared`'s bytes; with no join, the result is `shared`.
+pub fn render_item(
+    base: &BaseTexture,
+    grid: &Grid,
+    height_units_per_mm: f32,
+    limits: &Limits,
+    shared: &BaseMaps,
+    joins: &[BranchJoin],
+) -> Result<BaseMaps, String> {
+    let mut out = shared.clone();
+    if joins.is_empty() || !matches!(base, BaseTexture::Procedural { .. }) {
+        return Ok(out);
+    }
+    let n = grid.len();
+    if shared.albedo.len() != n * 4 || shared.height.len() != n {
+        return Err(format!(
+            "the shared base maps are for {} texels, the grid has {n}",
+            shared.height.len()
+        ));
+    }
+    let p = Painter::new(base, grid, limits)?;
+    for j in joins {
+        if !(1..super::grid::CAP_INDEX).contains(&usize::from(j.slot))
+            || j.texel as usize >= n
+            || !(j.u.is_finite() && j.v.is_finite() && j.root_mm.is_finite())
+            || j.profile.iter().flatten().any(|x| !x.is_finite())
+        {
+            return Err(format!(
+                "branch join {j:?}: slot must be in 1..={}, texel below {n}",
+                atlas::BRANCH_SLOTS
+            ));
+        }
+        let texels: Vec<usize> = (0..n)
+            .filter(|&i| usize::from(grid.chart[i]) == usize::from(j.slot))
+            .collect();
+        // The slot's radius on its root ring: the streak count it keeps all along.
+        let mut root: Vec<f32> = texels
+            .iter()
+            .filter(|&&i| grid.local_uv(i).1 <= ROOT_RING_V)
+            .map(|&i| grid.radius[i])
+            .collect();
+        root.sort_by(f32::total_cmp);
+        let root_r = root.get(root.len() / 2).copied().unwrap_or(j.radius_mm);
+        // The slot's chart is drawn for the species' branch; this item's is `root_mm` around
+        // its root: its texels' places are scaled to it, so patterns keep their size in mm on
+        // this item's branch and its root ring lies within its own radius of the join.
+        let k = if j.root_mm > 0.0 && root_r > 0.0 {
+            (j.root_mm / root_r).clamp(0.02, 50.0)
+        } else {
+            1.0
+        };
+        let at = SurfacePoint::at_texel(grid, j.texel as usize).p;
+        for i in texels {
+            let own = SurfacePoint::at_texel(grid, i);
+            let shared_pt = own.on_branch(p.join_r);
+            // Where the texel lies on this item's branch: its radius and distance from the
+            // root on the mesh's profile (or the slot's own, scaled to the root's radius).
+            let (r, z) = j.at(grid.local_uv(i).1).unwrap_or((k * own.r, k * own.z));
+            let (sn, cs) = libm::sincosf(std::f32::consts::TAU * own.turn);
+            let pt = SurfacePoint {
+                p: [at[0] + r * cs, at[1] + r * sn, at[2] + z],
+                r: j.profile.first().map_or(k * root_r, |f| f[1]),
+                z,
+                ..own.on_branch(j.radius_mm)
+            };
+            let shared_pt = if p.join_r > 0.0 { shared_pt } else { own };
+            let (rgba, h) = p.texel(grid, i, (j.u, j.v), &shared_pt, Some(&pt));
+            out.albedo[i * 4..i * 4 + 4].copy_from_slice(&rgba);
+            out.height[i] = encode_height(h * height_units_per_mm);
+        }
+    }
+    let s = grid.size as usize;
+    let gutter: Vec<bool> = (0..n)
+        .map(|i| {
+            grid.chart[i] == super::grid::NO_CHART && {
+                let uv = [
+                    ((i % s) as f32 + 0.5) / s as f32,
+                    ((i / s) as f32 + 0.5) / s as f32,
+                ];
+                !p.parts.iter().any(|pp| pp.rect.contains(uv))
+            }
+        })
+        .collect();
+    fill_gutters(&mut out.albedo, &mut out.height, s, &gutter);
+    Ok(out)
+}
+
+/// A procedural base texture compiled for one grid: what paints each texel.
+struct Painter<'a> {
+    parts: [PartPainter<'a>; 2],
+    /// Per layer: its mask, its surface pattern for the shared path (lattice noise, a branch's
+    /// blush at its ring mean) and exact (for an item's own join, [`render_item`]), the layer.
+    layers: Vec<Layer<'a>>,
+    chans: Vec<Vec<[f32; 2]>>,
+    gradient_empty: bool,
+    roughness: f32,
+    on_surface: bool,
+    branch_v: f32,
+    join_r: f32,
+}
+
+/// One compiled base layer of a [`Painter`].
+type Layer<'a> = (
+    Compiled,
+    Option<CompiledSurface>,
+    Option<CompiledSurface>,
+    &'a BaseLayer,
+);
+
+impl<'a> Painter<'a> {
+    /// Compiles a procedural `base` (an embedded PNG paints nothing here) for `grid`.
+    fn new(base: &'a BaseTexture, grid: &Grid, limits: &Limits) -> Result<Painter<'a>, String> {
+        let BaseTexture::Procedural {
+            gradient,
+            layers,
+            roughness,
+            parts,
+            branch_v,
+        } = base
+        else {
+            return Err("an embedded PNG base has no procedural paint".into());
+        };
+        let n = grid.len();
+        let branch_v = branch_v.unwrap_or(super::spec::DEFAULT_BRANCH_V);
+        let join_r = body_radius_at(grid, branch_v);
+        let painters = [
+            PartPainter::new(crate::PartKind::Stalk, &parts.stalk, 11, limits)?,
+            PartPainter::new(crate::PartKind::Calyx, &parts.calyx, 12, limits)?,
+        ];
+        // The mean of each chart texel's longer side: which noises a lattice samples.
+        let (sum, count) = (0..n)
+            .filter(|&i| grid.chart[i] != super::grid::NO_CHART)
+            .fold((0.0f64, 0usize), |(s, c), i| {
+                (s + f64::from(grid.edge[i][0].max(grid.edge[i][1])), c + 1)
+            });
+        let texel_mm = (sum / count.max(1) as f64) as f32;
+        let around = join_ring(grid, branch_v);
+        let compiled: Vec<Layer<'a>> = layers
+            .iter()
+            .map(|l| {
+                Ok((
+                    Compiled::new(&l.mask, 0, limits)?,
+                    l.surface.as_ref().map(|f| {
+                        let mut c = CompiledSurface::for_grid(f, texel_mm, n);
+                        c.for_branches(grid, &around, BRANCH_PATCH * join_r);
+                        c
+                    }),
+                    l.surface
+                        .as_ref()
+                        .filter(|f| is_patch(f, BRANCH_PATCH * join_r))
+                        .map(CompiledSurface::new),
+                    l,
+                ))
+            })
+            .collect::<Result<_, String>>()?;
+        Ok(Painter {
+            parts: painters,
+            on_surface: compiled.iter().any(|c| c.1.is_some()),
+            layers: compiled,
+            chans: (0..3)
+                .map(|c| gradient.iter().map(|k| [k.at, k.rgb[c]]).collect())
+                .collect(),
+            gradient_empty: gradient.is_empty(),
+            roughness: *roughness,
+            branch_v,
+            join_r,
+        })
+    }
+
+    /// The albedo (alpha = smoothness) and relief in mm of chart texel `i`, painted with the
+    /// gradient and masks at body-local `(u, v)` and the surface patterns at `own_pt` (the
+    /// shared path's point); with `join_pt` (an item's own join, [`render_item`]), the patch
+    /// patterns ([`is_patch`]) are evaluated exactly there instead.
+    fn texel(
+        &self,
+        grid: &Grid,
+        i: usize,
+        (u, v): (f32, f32),
+        own_pt: &SurfacePoint,
+        join_pt: Option<&SurfacePoint>,
+    ) -> ([u8; 4], f32) {
+        let (exact, pt) = match join_pt {
+            Some(p) => (true, p),
+            None => (false, own_pt),
+        };
+        let mut c = [0.0f32; 3];
+        for (ch, c) in c.iter_mut().enumerate() {
+            *c = if self.gradient_empty {
+                DEFAULT_RGB[ch]
+            } else {
+                super::field::piecewise(&self.chans[ch], v)
+            };
+        }
+        let (mut r, mut h) = (self.roughness, 0.0f32);
+        for (mask, shared, own, layer) in &self.layers {
+            let mut m = mask.eval(u, v);
+            if m <= 0.0 {
+                continue;
+            }
+            let sf = match (exact, own) {
+                (true, Some(own)) => Some((own, pt)),
+                _ => shared.as_ref().map(|s| (s, own_pt)),
+            };
+            if let Some((sf, pt)) = sf {
+                m *= sf.eval_texel(grid, i, pt, v);
+                if m <= 0.0 {
+                    continue;
+                }
+            }
+            let a = layer.opacity * m;
+            if a > 0.0 {
+                for (c, l) in c.iter_mut().zip(layer.rgb) {
+                    *c += (l - *c) * a;
+                }
+            }
+            h += layer.height_mm * m;
+            if let Some(lr) = layer.roughness {
+                r += (lr - r) * m;
+            }
+        }
+        let mut o = [0u8; 4];
+        for ch in 0..3 {
+            o[ch] = (c[ch].clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
+        }
+        o[3] = roughness_to_smoothness(r);
+        (o, h)
+    }
+}
+
+/// Whether a layer's surface pattern holds a patch pattern (a noise of cells at least
+/// `min_cell_mm` wide, a blush, or streaks under one): what an item's branch continues from the
+/// body around its join ([`render_item`]); finer patterns (grain, lenticels) are painted as on
+/// the species' base.
+fn is_patch(f: &super::spec::SurfaceField, min_cell_mm: f32) -> bool {
+    use super::spec::SurfaceField as F;
+    match f {
+        F::Noise { cell_mm, .. } => *cell_mm >= min_cell_mm,
+        F::Product { of } | F::Max { of } => of.iter().any(|f| is_patch(f, min_cell_mm)),
+        F::Invert { of } => is_patch(of, min_cell_mm),
+        _ => false,
+    }
 }
 
 /// Whether texel `i` lies in a branch slot (a spawned branch's chart).

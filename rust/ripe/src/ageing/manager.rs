@@ -90,7 +90,7 @@ pub struct Prepared {
     pub(crate) spec: AgeingSpec,
     pub(crate) limits: Limits,
     pub(crate) grid: Grid,
-    pub(crate) base: super::base::BaseMaps,
+    pub(crate) base: Arc<super::base::BaseMaps>,
     pub(crate) ramps: Vec<Ramp>,
     pub(crate) order: Vec<usize>,
     pub(crate) total_steps: u64,
@@ -156,12 +156,12 @@ impl Prepared {
             })
             .collect();
         Ok(Arc::new(Prepared {
+            base: Arc::new(base),
             rough_noise,
             fresh_times: vec![f32::INFINITY; grid.len()],
             spec: spec.clone(),
             limits: *limits,
             grid,
-            base,
             ramps,
             order,
             total_steps,
@@ -179,9 +179,64 @@ impl Prepared {
         Prepared::new(spec, metric, &Limits::default())
     }
 
-    /// The base maps every item starts from: albedo (alpha = smoothness) and relief.
+    /// The base maps every item starts from: albedo (alpha = smoothness) and relief. An item
+    /// with a spawned branch may have its own ([`Prepared::item_base`]).
     pub fn base(&self) -> &super::base::BaseMaps {
         &self.base
+    }
+
+    /// The joins of an item's spawned branches, read off the item's LOD 0 mesh
+    /// ([`super::base::branch_joins`]): none for an item without a branch. The mesh must be
+    /// of this spec's species (its UVs in this grid's atlas).
+    pub fn branch_joins(&self, mesh: &crate::Mesh) -> Vec<super::base::BranchJoin> {
+        super::base::branch_joins(&self.grid, mesh)
+    }
+
+    /// The base maps of one item whose branches meet its body at `joins`
+    /// ([`super::base::render_item`]): the shared [`Prepared::base`] itself (the same
+    /// allocation, the same bytes) when `joins` is empty or the base is an embedded PNG.
+    /// Errors: [`Error::Argument`] `joins` naming a slot or texel this grid lacks.
+    pub fn item_base(
+        &self,
+        joins: &[super::base::BranchJoin],
+    ) -> Result<Arc<super::base::BaseMaps>> {
+        if joins.is_empty()
+            || !matches!(self.spec.base, super::spec::BaseTexture::Procedural { .. })
+        {
+            return Ok(Arc::clone(&self.base));
+        }
+        let units = 32767.0 / self.spec.height_scale_mm;
+        super::base::render_item(
+            &self.spec.base,
+            &self.grid,
+            units,
+            &self.limits,
+            &self.base,
+            joins,
+        )
+        .map(Arc::new)
+        .map_err(|m| Error::argument("joins", m))
+    }
+
+    /// [`Prepared::item_base`] at the joins of `mesh` ([`Prepared::branch_joins`]).
+    pub fn item_base_for_mesh(&self, mesh: &crate::Mesh) -> Result<Arc<super::base::BaseMaps>> {
+        self.item_base(&self.branch_joins(mesh))
+    }
+
+    /// Checks that `base` has this grid's texel count (the base of one of its items).
+    pub(crate) fn check_base(&self, base: &super::base::BaseMaps) -> Result<()> {
+        let n = self.grid.len();
+        if base.albedo.len() != n * 4 || base.height.len() != n {
+            return Err(Error::argument(
+                "base",
+                format!(
+                    "base maps of {} texels for a {}² grid ({n} texels)",
+                    base.height.len(),
+                    self.grid.size
+                ),
+            ));
+        }
+        Ok(())
     }
 
     /// The spec this was built from.
@@ -340,6 +395,9 @@ fn transition_order(spec: &AgeingSpec) -> Vec<usize> {
 #[derive(Debug)]
 pub struct Manager {
     prep: Arc<Prepared>,
+    /// The base maps this item starts from: the shared [`Prepared::base`] or the item's own
+    /// ([`Manager::from_prepared_with_base`]).
+    base: Arc<super::base::BaseMaps>,
     seed: u64,
     pub(super) sched: Group,
     session: Option<Group>,
@@ -369,6 +427,21 @@ impl Manager {
     /// own errors.
     pub fn new(species: &Species, seed: u64, size: u32) -> Result<Manager> {
         Self::new_with_limits(species, seed, size, &Limits::default())
+    }
+
+    /// [`Manager::new`] for a generated item, `mesh` its LOD 0: where its spawned branches
+    /// join its body, their slots wear the body's skin there ([`Prepared::item_base`]); an item
+    /// without a branch gets [`Manager::new`]'s bytes.
+    pub fn new_for_item(
+        species: &Species,
+        seed: u64,
+        size: u32,
+        mesh: &crate::Mesh,
+    ) -> Result<Manager> {
+        let metric = species_metric(species, size, &Limits::default())?;
+        let prep = Prepared::new(&species.ageing, &metric, &Limits::default())?;
+        let base = prep.item_base_for_mesh(mesh)?;
+        Self::from_prepared_with_base(&prep, seed, base)
     }
 
     /// [`Manager::new`] under the caller's `limits`: `size` is bounded by
@@ -408,10 +481,24 @@ impl Manager {
 
     /// Live ageing over shared [`Prepared`] data (cheap per item on a shelf).
     pub fn from_prepared(prep: &Arc<Prepared>, seed: u64) -> Result<Manager> {
+        Self::from_prepared_with_base(prep, seed, Arc::clone(&prep.base))
+    }
+
+    /// [`Manager::from_prepared`] for one item whose base maps are `base` (its own, from
+    /// [`Prepared::item_base`], where a spawned branch joins its body; the shared
+    /// [`Prepared::base`] gives [`Manager::from_prepared`]'s bytes). Errors:
+    /// [`Error::Argument`] `base` of another texel count.
+    pub fn from_prepared_with_base(
+        prep: &Arc<Prepared>,
+        seed: u64,
+        base: Arc<super::base::BaseMaps>,
+    ) -> Result<Manager> {
+        prep.check_base(&base)?;
         let mut m = Self::unrendered(prep, seed)?;
+        m.base = base;
         // The base, then the words a layer has reached blended over it.
-        m.albedo = prep.base.albedo.clone();
-        m.height = prep.base.height.clone();
+        m.albedo = m.base.albedo.clone();
+        m.height = m.base.height.clone();
         m.defect = vec![0; prep.grid.len()];
         m.composite(true);
         Ok(m)
@@ -421,6 +508,7 @@ impl Manager {
     pub(crate) fn unrendered(prep: &Arc<Prepared>, seed: u64) -> Result<Manager> {
         Ok(Manager {
             prep: Arc::clone(prep),
+            base: Arc::clone(&prep.base),
             seed,
             sched: Group::scheduled(prep, seed)?,
             session: None,
@@ -440,6 +528,11 @@ impl Manager {
     /// The shared data.
     pub fn prepared(&self) -> &Arc<Prepared> {
         &self.prep
+    }
+
+    /// The base maps this item starts from (see [`Manager::from_prepared_with_base`]).
+    pub fn base(&self) -> &Arc<super::base::BaseMaps> {
+        &self.base
     }
 
     /// The item's seed.
@@ -720,6 +813,7 @@ impl Manager {
     /// A fresh manager over the same data and seed with this one's recorded seeds.
     pub(crate) fn replica(&self) -> Result<Manager> {
         let mut m = Manager::unrendered(&self.prep, self.seed)?;
+        m.base = Arc::clone(&self.base);
         m.seeds = self.seeds.clone();
         // Seeds recorded before any step apply at once.
         for ev in m.seeds.clone().into_iter().filter(|e| e.step == 0) {
@@ -833,7 +927,7 @@ impl Manager {
         let bounds = &mut self.dirty;
         {
             let layers = all_layers(&self.prep, &self.sched, self.session.as_ref());
-            let base = &self.prep.base;
+            let base = &self.base;
             let chart = &self.prep.grid.chart;
             let mut out = composite::Outputs {
                 albedo: &mut self.albedo,
@@ -908,7 +1002,7 @@ impl Manager {
         if layers.is_empty() {
             // No p-system has an arrival (a new manager): every texel shows the base.
             if !over_base {
-                let base = &self.prep.base;
+                let base = &self.base;
                 out.albedo.copy_from_slice(&base.albedo);
                 out.height.copy_from_slice(&base.height);
                 out.defect.fill(0);
@@ -919,15 +1013,7 @@ impl Manager {
         }
         let mut scratch = Vec::with_capacity(layers.len());
         for w in 0..n.div_ceil(composite::WORD) {
-            composite::whole_word(
-                &self.prep.base,
-                &layers,
-                w,
-                t,
-                over_base,
-                &mut out,
-                &mut scratch,
-            );
+            composite::whole_word(&self.base, &layers, w, t, over_base, &mut out, &mut scratch);
         }
         self.touched.clear();
         self.dirty_all = true;

@@ -322,7 +322,7 @@ impl Session {
         if let Some(g) = &self.group {
             layers.extend(g.layers(prep));
         }
-        let base = &prep.base;
+        let base = &**self.bake.base();
         let scratch = &mut self.scratch;
         for (&index, buf) in &mut self.tiles {
             let (x0, y0) = ((index % n) * TILE_SIZE, (index / n) * TILE_SIZE);
