@@ -945,6 +945,86 @@ static void *generate_job(void *arg) {
     return NULL;
 }
 
+/* A manager and a bake for one generated item (ripe_ageing_new_for_item,
+ * ripe_bake_new_for_item): a Fuji whose growth joins its body at the calyx end (seed 18,
+ * deformity 1) gets its own base texture there; the same seed at deformity 0 (no branch) gets
+ * the species' base; live equals baked; bad handles, a mesh of another preset and NULL outputs
+ * are refused. */
+static void test_ageing_for_item(void) {
+    enum { SZ = 64 };
+    const size_t n = (size_t)SZ * SZ;
+    RipePreset fuji = {0}, granny = {0};
+    EXPECT(ripe_preset_load_builtin("fuji", 4, &fuji), RIPE_STATUS_OK);
+    EXPECT(ripe_preset_load_builtin("granny_smith", 12, &granny), RIPE_STATUS_OK);
+    RipeAgeingPrep prep = {0};
+    EXPECT(ripe_ageing_prep_new(fuji, SZ, &prep), RIPE_STATUS_OK);
+    RipeMesh grown = {0}, plain = {0}, other = {0};
+    EXPECT(ripe_mesh_generate(fuji, 18, 1.0f, 0, &grown), RIPE_STATUS_OK);
+    EXPECT(ripe_mesh_generate(fuji, 18, 0.0f, 0, &plain), RIPE_STATUS_OK);
+    EXPECT(ripe_mesh_generate(granny, 18, 1.0f, 0, &other), RIPE_STATUS_OK);
+    RipeBake shared = {0}, own = {0}, flat = {0};
+    EXPECT(ripe_bake_new_from_prep(prep, 5, &shared), RIPE_STATUS_OK);
+    EXPECT(ripe_bake_new_for_item(prep, grown, 5, NULL, NULL, &own), RIPE_STATUS_OK);
+    EXPECT(ripe_bake_new_for_item(prep, plain, 5, NULL, NULL, &flat), RIPE_STATUS_OK);
+    RipeAgeing live = {0};
+    EXPECT(ripe_ageing_new_for_item(prep, grown, 5, &live), RIPE_STATUS_OK);
+    uint8_t *a = (uint8_t *)malloc(4 * n), *b = (uint8_t *)malloc(4 * n),
+            *c = (uint8_t *)malloc(4 * n);
+    uint16_t *h = (uint16_t *)malloc(2 * n);
+    if (a && b && c && h) {
+        EXPECT(ripe_bake_copy_base_albedo(shared, a, 4 * n), RIPE_STATUS_OK);
+        EXPECT(ripe_bake_copy_base_albedo(own, b, 4 * n), RIPE_STATUS_OK);
+        EXPECT(ripe_bake_copy_base_albedo(flat, c, 4 * n), RIPE_STATUS_OK);
+        size_t differ = 0;
+        for (size_t i = 0; i < 4 * n; i++) differ += a[i] != b[i];
+        CHECK(differ > 0);
+        CHECK(memcmp(a, c, 4 * n) == 0);
+        EXPECT(ripe_ageing_seek(live, 4.0f), RIPE_STATUS_OK);
+        RipeAgeingInfo info = {0};
+        EXPECT(ripe_ageing_info(live, &info), RIPE_STATUS_OK);
+        EXPECT(ripe_ageing_copy_albedo(live, NULL, a, 4 * n), RIPE_STATUS_OK);
+        EXPECT(ripe_bake_composite(own, info.sim_time_days, b, 4 * n, h, n, NULL, 0),
+               RIPE_STATUS_OK);
+        CHECK(memcmp(a, b, 4 * n) == 0);
+    } else {
+        failed++;
+    }
+    free(a);
+    free(b);
+    free(c);
+    free(h);
+    /* Bad input: NULL outputs, null and stale handles, a mesh of another preset. */
+    RipeBake none = {77};
+    RipeAgeing nolive = {78};
+    EXPECT(ripe_bake_new_for_item(prep, grown, 5, NULL, NULL, NULL), RIPE_STATUS_NULL_POINTER);
+    EXPECT(ripe_ageing_new_for_item(prep, grown, 5, NULL), RIPE_STATUS_NULL_POINTER);
+    EXPECT(ripe_bake_new_for_item((RipeAgeingPrep){0}, grown, 5, NULL, NULL, &none),
+           RIPE_STATUS_INVALID_HANDLE);
+    EXPECT(ripe_bake_new_for_item(prep, (RipeMesh){0}, 5, NULL, NULL, &none),
+           RIPE_STATUS_INVALID_HANDLE);
+    EXPECT(ripe_ageing_new_for_item(prep, (RipeMesh){0}, 5, &nolive), RIPE_STATUS_INVALID_HANDLE);
+    EXPECT(ripe_bake_new_for_item(prep, other, 5, NULL, NULL, &none),
+           RIPE_STATUS_INVALID_ARGUMENT);
+    CHECK(last_error_contains("preset"));
+    EXPECT(ripe_ageing_new_for_item(prep, other, 5, &nolive), RIPE_STATUS_INVALID_ARGUMENT);
+    CHECK(none.id == 77 && nolive.id == 78);
+    EXPECT(ripe_mesh_free(grown), RIPE_STATUS_OK);
+    EXPECT(ripe_bake_new_for_item(prep, grown, 5, NULL, NULL, &none), RIPE_STATUS_INVALID_HANDLE);
+    EXPECT(ripe_ageing_new_for_item(prep, grown, 5, &nolive), RIPE_STATUS_INVALID_HANDLE);
+    EXPECT(ripe_ageing_prep_free(prep), RIPE_STATUS_OK);
+    EXPECT(ripe_bake_new_for_item(prep, plain, 5, NULL, NULL, &none), RIPE_STATUS_INVALID_HANDLE);
+    EXPECT(ripe_ageing_new_for_item(prep, plain, 5, &nolive), RIPE_STATUS_INVALID_HANDLE);
+    CHECK(none.id == 77 && nolive.id == 78);
+    EXPECT(ripe_ageing_free(live), RIPE_STATUS_OK);
+    EXPECT(ripe_bake_free(shared), RIPE_STATUS_OK);
+    EXPECT(ripe_bake_free(own), RIPE_STATUS_OK);
+    EXPECT(ripe_bake_free(flat), RIPE_STATUS_OK);
+    EXPECT(ripe_mesh_free(plain), RIPE_STATUS_OK);
+    EXPECT(ripe_mesh_free(other), RIPE_STATUS_OK);
+    EXPECT(ripe_preset_free(fuji), RIPE_STATUS_OK);
+    EXPECT(ripe_preset_free(granny), RIPE_STATUS_OK);
+}
+
 static void test_threads(RipePreset preset) {
     enum { JOBS = 3 };
     GenJob jobs[JOBS];
@@ -1179,6 +1259,7 @@ int main(int argc, char **argv) {
     test_preset_json(first);
     test_levels_and_grades();
     test_astc();
+    test_ageing_for_item();
     if (first.id != 0) {
         test_mesh(first);
         test_batch(first);

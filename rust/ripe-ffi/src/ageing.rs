@@ -94,7 +94,42 @@ type Live = Exclusive<Manager>;
 
 pub(crate) static MANAGERS: Registry<Live> = Registry::new(3, "ageing manager");
 pub(crate) static BAKES: Registry<Bake> = Registry::new(4, "bake");
-pub(crate) static PREPS: Registry<Arc<Prepared>> = Registry::new(5, "ageing prep");
+pub(crate) static PREPS: Registry<PrepEntry> = Registry::new(5, "ageing prep");
+
+/// A registered prep and the content hash of the preset it was made from (which an item's mesh
+/// must share, `ripe_bake_new_for_item`).
+pub(crate) struct PrepEntry {
+    pub prep: Arc<Prepared>,
+    pub preset_hash: String,
+}
+
+/// The prep of `handle`.
+fn prep_of(handle: RipeAgeingPrep) -> FfiResult<Arc<Prepared>> {
+    Ok(Arc::clone(&PREPS.get(handle.id)?.prep))
+}
+
+/// The prep of `prep` and the base maps of the item whose mesh is `mesh` (its own where a
+/// spawned branch joins its body, else the prep's shared maps): the shared step of the calls
+/// that make a manager or bake for an item.
+fn item_base(
+    prep: RipeAgeingPrep,
+    mesh: crate::mesh::RipeMesh,
+) -> FfiResult<(Arc<Prepared>, Arc<ripe::stages::ageing::base::BaseMaps>)> {
+    let entry = PREPS.get(prep.id)?;
+    let m = crate::mesh::entry(mesh)?;
+    if *m.preset_hash != *entry.preset_hash {
+        return Err(Failure::argument(
+            "mesh",
+            format!(
+                "the mesh is of another preset (content hash {}…) than the prep's ({}…)",
+                m.preset_hash.get(..12).unwrap_or(&m.preset_hash),
+                entry.preset_hash.get(..12).unwrap_or(&entry.preset_hash)
+            ),
+        ));
+    }
+    let base = entry.prep.item_base_for_mesh(&m.mesh)?;
+    Ok((Arc::clone(&entry.prep), base))
+}
 
 fn manager(handle: RipeAgeing) -> FfiResult<Arc<Live>> {
     MANAGERS.get(handle.id)
@@ -190,7 +225,10 @@ pub unsafe extern "C" fn ripe_ageing_prep_new(
         }
         let metric = ripe::stages::shape::surface_metric(&species.shape, size)?;
         let prep = Prepared::new(&species.ageing, &metric, &limits)?;
-        let id = PREPS.insert(prep)?;
+        let id = PREPS.insert(PrepEntry {
+            prep,
+            preset_hash: species.content_hash(),
+        })?;
         // SAFETY: checked by `out_ptr`.
         unsafe { args::write(out, RipeAgeingPrep { id }) };
         Ok(())
@@ -214,7 +252,7 @@ pub unsafe extern "C" fn ripe_ageing_new_from_prep(
 ) -> RipeStatus {
     guard(|| {
         new_manager(out_ageing, || {
-            let prep = PREPS.get(prep.id)?;
+            let prep = prep_of(prep)?;
             Ok(Manager::from_prepared(&prep, seed)?)
         })
     })
@@ -237,7 +275,7 @@ pub unsafe extern "C" fn ripe_bake_new_from_prep(
 ) -> RipeStatus {
     guard(|| {
         new_bake(out_bake, || {
-            let prep = PREPS.get(prep.id)?;
+            let prep = prep_of(prep)?;
             Ok(Bake::from_prepared(&prep, seed)?)
         })
     })
@@ -273,10 +311,80 @@ pub unsafe extern "C" fn ripe_bake_new_from_prep_with_progress(
 ) -> RipeStatus {
     guard(|| {
         new_bake(out_bake, || {
-            let prep = PREPS.get(prep.id)?;
+            let prep = prep_of(prep)?;
             let total = u32::try_from(prep.total_steps()).unwrap_or(u32::MAX);
             let bake = crate::batch::with_progress(total, progress, user_data, |report| {
                 Bake::from_prepared_with_progress(&prep, seed, &|done, _| {
+                    report(usize::try_from(done).unwrap_or(usize::MAX))
+                })
+            })?;
+            Ok(bake)
+        })
+    })
+}
+
+/// Creates a live ageing manager for one generated item, `mesh` (a `RipeMesh` of it, best its
+/// LOD 0, the finest), from shared ageing data, and writes its handle to `*out_ageing`; the
+/// caller owns it. Where the item's spawned branches (a growth, a twin, a tomato's lobe, a
+/// carrot's fork) join its body, their slots of the base texture wear the body's skin at that
+/// place, read off the mesh (`ripe::PreparedAgeing::item_base`); an item without a branch gets
+/// `ripe_ageing_new_from_prep`'s bytes. The manager keeps what it needs: `mesh` may be freed
+/// after. Costs a repaint of the branch slots (a few ms at 256²) for an item with branches.
+///
+/// Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE` (`prep`, `mesh`); `INVALID_ARGUMENT`
+/// (`mesh` generated from another preset than the prep); `LIMIT`.
+///
+/// Thread safety: may be called from any number of threads at once, on the same prep and mesh
+/// too.
+///
+/// # Safety
+/// `out_ageing` must be NULL or writable.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn ripe_ageing_new_for_item(
+    prep: RipeAgeingPrep,
+    mesh: crate::mesh::RipeMesh,
+    seed: u64,
+    out_ageing: *mut RipeAgeing,
+) -> RipeStatus {
+    guard(|| {
+        new_manager(out_ageing, || {
+            let (prep, base) = item_base(prep, mesh)?;
+            Ok(Manager::from_prepared_with_base(&prep, seed, base)?)
+        })
+    })
+}
+
+/// Bakes one generated item, `mesh` (see `ripe_ageing_new_for_item`: its branch slots wear the
+/// body's skin where they join it), from shared ageing data, with progress and cancellation as
+/// `ripe_bake_new_from_prep_with_progress` (`progress` NULL: none), and writes the handle to
+/// `*out_bake`; the caller owns it. An item without a branch gets `ripe_bake_new_from_prep`'s
+/// bytes. The bake equals the live manager of `ripe_ageing_new_for_item` (same prep, mesh and
+/// seed) composited at the same time, byte for byte. `mesh` may be freed after.
+///
+/// Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE` (`prep`, `mesh`); `INVALID_ARGUMENT`
+/// (`mesh` generated from another preset than the prep); `CANCELLED`; `LIMIT`.
+///
+/// Thread safety: may be called from any number of threads at once, on the same prep and mesh
+/// too.
+///
+/// # Safety
+/// `out_bake` must be NULL or writable; `progress`, when not NULL, must be a function of that
+/// signature, which must not unwind or `longjmp` out.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn ripe_bake_new_for_item(
+    prep: RipeAgeingPrep,
+    mesh: crate::mesh::RipeMesh,
+    seed: u64,
+    progress: crate::batch::RipeProgressFn,
+    user_data: *mut libc::c_void,
+    out_bake: *mut RipeBake,
+) -> RipeStatus {
+    guard(|| {
+        new_bake(out_bake, || {
+            let (prep, base) = item_base(prep, mesh)?;
+            let total = u32::try_from(prep.total_steps()).unwrap_or(u32::MAX);
+            let bake = crate::batch::with_progress(total, progress, user_data, |report| {
+                Bake::from_prepared_with_base_and_progress(&prep, seed, base, &|done, _| {
                     report(usize::try_from(done).unwrap_or(usize::MAX))
                 })
             })?;

@@ -99,6 +99,9 @@ pub(crate) struct MeshEntry {
     pub mesh: Mesh,
     pub info: RipeMeshInfo,
     pub deviation: Arc<Deviation>,
+    /// The content hash of the preset the variant was generated from (what
+    /// `ripe_bake_new_for_item` checks the prep's against).
+    pub preset_hash: Arc<str>,
 }
 
 /// A variant's shape deviation, shared by its LODs and measured when first asked for
@@ -157,7 +160,7 @@ impl Deviation {
 
 pub(crate) static MESHES: Registry<MeshEntry> = Registry::new(2, "mesh");
 
-fn entry(handle: RipeMesh) -> FfiResult<Arc<MeshEntry>> {
+pub(crate) fn entry(handle: RipeMesh) -> FfiResult<Arc<MeshEntry>> {
     MESHES.get(handle.id)
 }
 
@@ -192,6 +195,7 @@ pub(crate) fn split_lods(
         deviation: f32::NAN,
     };
     let deviation = Deviation::of(&variant, species);
+    let preset_hash: Arc<str> = Arc::from(variant.preset_hash.as_str());
     let infos: Vec<RipeMeshInfo> = (0..lod_count).map(info).collect();
     Ok(variant
         .lods
@@ -202,6 +206,7 @@ pub(crate) fn split_lods(
             mesh,
             info,
             deviation: Arc::clone(&deviation),
+            preset_hash: Arc::clone(&preset_hash),
         })
         .collect())
 }

@@ -31,6 +31,7 @@ fn register(mesh: ripe::Mesh) -> RipeMesh {
                 mesh,
                 info,
                 deviation: Deviation::known(info.deviation),
+                preset_hash: std::sync::Arc::from("synthetic"),
             })
             .expect("insert"),
     }
