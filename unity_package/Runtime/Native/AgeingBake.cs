@@ -234,6 +234,31 @@ namespace Ripe
             return bake;
         }
 
+        /// <summary>Bakes one generated item, <paramref name="mesh"/> (best its LOD 0), from its
+        /// species' shared preparation (ripe_bake_new_for_item): where the item's spawned
+        /// branches (a growth, a twin, a tomato's lobe, a carrot's fork) join its body, their
+        /// slots of the base texture wear the body's skin at that place. An item without a
+        /// branch gets <see cref="Create(AgeingPreparation, ulong)"/>'s bytes. The bake equals a
+        /// live <see cref="AgeingManager(AgeingPreparation, ProduceMesh, ulong)"/> of the same
+        /// item at the same time, byte for byte. <paramref name="mesh"/> may be disposed
+        /// after.</summary>
+        /// <exception cref="RipeException">InvalidHandle (a disposed preparation or mesh),
+        /// InvalidArgument (a mesh of another preset than the preparation's), Limit.</exception>
+        public static AgeingBake Create(AgeingPreparation prep, ProduceMesh mesh, ulong seed)
+        {
+            if (prep == null) throw new ArgumentNullException("prep");
+            if (mesh == null) throw new ArgumentNullException("mesh");
+            var bake = new AgeingBake();
+            RipeBake handle;
+            using (var use = prep.Handle.Use("AgeingPreparation"))
+            using (var m = mesh.Handle.Use("ProduceMesh"))
+                NativeCall.Check(NativeMethods.ripe_bake_new_for_item(new RipeAgeingPrep { id = use.Id },
+                    new RipeMesh { id = m.Id }, seed, IntPtr.Zero, null, &handle));
+            bake.Handle.Adopt(handle.id);
+            bake.ReadInfo();
+            return bake;
+        }
+
         private sealed class ProgressState
         {
             public Func<int, int, bool> Callback;

@@ -57,6 +57,27 @@ namespace Ripe
             ReadInfo();
         }
 
+        /// <summary>A manager for one generated item, <paramref name="mesh"/> (best its LOD 0),
+        /// from its species' shared preparation (ripe_ageing_new_for_item): its spawned
+        /// branches' slots wear the body's skin where they join it, as
+        /// <see cref="AgeingBake.Create(AgeingPreparation, ProduceMesh, ulong)"/>; an item
+        /// without a branch gets the <see cref="AgeingManager(AgeingPreparation, ulong)"/>
+        /// bytes. <paramref name="mesh"/> may be disposed after.</summary>
+        /// <exception cref="RipeException">InvalidHandle (a disposed preparation or mesh),
+        /// InvalidArgument (a mesh of another preset than the preparation's), Limit.</exception>
+        public AgeingManager(AgeingPreparation prep, ProduceMesh mesh, ulong seed)
+        {
+            if (prep == null) throw new ArgumentNullException("prep");
+            if (mesh == null) throw new ArgumentNullException("mesh");
+            RipeAgeing handle;
+            using (var use = prep.Handle.Use("AgeingPreparation"))
+            using (var m = mesh.Handle.Use("ProduceMesh"))
+                NativeCall.Check(NativeMethods.ripe_ageing_new_for_item(new RipeAgeingPrep { id = use.Id },
+                    new RipeMesh { id = m.Id }, seed, &handle));
+            Handle.Adopt(handle.id);
+            ReadInfo();
+        }
+
         private void ReadInfo()
         {
             RipeAgeingInfo info;

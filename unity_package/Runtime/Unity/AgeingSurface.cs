@@ -90,6 +90,30 @@ namespace Ripe
         /// in baked mode, of this seed and size; the surface takes ownership. Null: made here.</summary>
         public void Initialise(Preset preset, ulong seed, int size, float startDay, AgeingMode mode, Renderer[] renderers, System.IDisposable premade)
         {
+            Initialise(preset, seed, size, startDay, mode, renderers, premade, null);
+        }
+
+        /// <summary>As <see cref="Initialise(Preset, ulong, int, float, AgeingMode, Renderer[], System.IDisposable)"/>
+        /// for the generated item <paramref name="item"/> (a mesh of it, best LOD 0): an ageing object
+        /// made here is the item's own (<see cref="AgeingBake.Create(AgeingPreparation, ProduceMesh, ulong)"/>,
+        /// <see cref="AgeingManager(AgeingPreparation, ProduceMesh, ulong)"/>), whose spawned branches wear
+        /// the body's skin where they join it. Null: the species' base, as the overload without it. The
+        /// caller keeps <paramref name="item"/>; it is read here only.</summary>
+        public void Initialise(Preset preset, ulong seed, int size, float startDay, AgeingMode mode, Renderer[] renderers, System.IDisposable premade, ProduceMesh item)
+        {
+            _item = item;
+            try
+            {
+                InitialiseTaking(preset, seed, size, startDay, mode, renderers, premade);
+            }
+            finally
+            {
+                _item = null;
+            }
+        }
+
+        void InitialiseTaking(Preset preset, ulong seed, int size, float startDay, AgeingMode mode, Renderer[] renderers, System.IDisposable premade)
+        {
             // A spawn's bake may come with its base's ASTC blocks, encoded on the worker that made
             // it (BakeWithAstcBase): the surface takes the bake and only loads the blocks.
             byte[] astcBase = null;
@@ -114,6 +138,10 @@ namespace Ripe
             if (premade != null && !ReferenceEquals(premade, _manager) && !ReferenceEquals(premade, _bake)) premade.Dispose();
         }
 
+        // The item whose mesh an ageing object made here is built for (Initialise; null: the
+        // species' base), only while Initialise runs.
+        ProduceMesh _item;
+
         unsafe void InitialiseOwned(Preset preset, ulong seed, int size, float startDay, AgeingMode mode, Renderer[] renderers, System.IDisposable premade, byte[] astcBase)
         {
             Release();
@@ -122,7 +150,9 @@ namespace Ripe
             _renderers = renderers;
             if (mode == AgeingMode.Baked || mode == AgeingMode.Hybrid)
             {
-                _bake = premade as AgeingBake ?? AgeingBake.Create(RipeSession.Preparation(preset, size), seed);
+                _bake = premade as AgeingBake ?? (_item != null
+                    ? AgeingBake.Create(RipeSession.Preparation(preset, size), _item, seed)
+                    : AgeingBake.Create(RipeSession.Preparation(preset, size), seed));
                 // The shaders composite four layers a region: say so when this bake has more.
                 if (!_bake.ShaderShowsEveryLayer)
                     Debug.LogWarning("Ripe: " + name + "'s bake covers some atlas region with more than four layers; layer(s) "
@@ -179,7 +209,9 @@ namespace Ripe
                 if (mode == AgeingMode.Hybrid) RegisterHybrid();
                 return;
             }
-            _manager = premade as AgeingManager ?? new AgeingManager(RipeSession.Preparation(preset, size), seed);
+            _manager = premade as AgeingManager ?? (_item != null
+                ? new AgeingManager(RipeSession.Preparation(preset, size), _item, seed)
+                : new AgeingManager(RipeSession.Preparation(preset, size), seed));
             if (_manager.Size != size)
                 throw new System.ArgumentException("the premade manager is " + _manager.Size + "² texels, the item's texture " + size + "²", "premade");
             _tracker = new LiveAgeingTracker(startDay, _manager.StartDay, _manager.EndDay, _manager.TimeStep);

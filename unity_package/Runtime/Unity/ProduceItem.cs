@@ -484,7 +484,7 @@ namespace Ripe
             if (_surface == null) _surface = gameObject.AddComponent<AgeingSurface>();
             System.IDisposable premade = _premade;
             _premade = null; // Initialise owns it on every path, throwing or not
-            _surface.Initialise(_preset, seed, textureSize, startDay, ageing, renderers.ToArray(), premade);
+            _surface.Initialise(_preset, seed, textureSize, startDay, ageing, renderers.ToArray(), premade, sources[0]);
             if (facts == null) facts = FactsOf(sources[0]);
             AddPhysics(_meshes[_meshes.Count - 1], facts.Volume);
             _restRotation = facts.Rest;

@@ -217,7 +217,9 @@ namespace Ripe
                         t0 = System.Diagnostics.Stopwatch.GetTimestamp();
                         if (_baked)
                         {
-                            AgeingBake bake = AgeingBake.Create(_prep, seeds[j]);
+                            // The item's own base: its spawned branches wear the body's skin
+                            // where they join it (the species' base for an item without one).
+                            AgeingBake bake = AgeingBake.Create(_prep, item.Lods[0], seeds[j]);
                             item.Ageing = bake;
                             if (_astcBase)
                             {
@@ -231,7 +233,7 @@ namespace Ripe
                         }
                         else
                         {
-                            var manager = new AgeingManager(_prep, seeds[j]);
+                            var manager = new AgeingManager(_prep, item.Lods[0], seeds[j]);
                             item.Ageing = manager;
                             AgeingSurface.SeekToFirstDay(manager, _startDays[lo + j], _sceneDay);
                         }

@@ -1,0 +1,74 @@
+// An item's own base texture (ripe_bake_new_for_item, ripe_ageing_new_for_item): a Fuji whose
+// growth joins its body at the calyx end (seed 18, deformity 1) bakes over its own base, which
+// differs from the species' in its branch slot; the same seed at deformity 0 (no branch) gets the
+// species' bytes; the live manager equals the bake;
+// bad input (null, disposed, another preset's mesh) is refused with the library's error.
+using System;
+using NUnit.Framework;
+using Ripe;
+using Ripe.Native;
+
+namespace Ripe.Tests.Lifecycle
+{
+    [TestFixture]
+    public unsafe class ItemBaseThroughTheNativeLayer
+    {
+        const int Size = 64;
+
+        static byte[] Base(AgeingBake bake)
+        {
+            var b = new byte[4 * bake.Size * bake.Size];
+            fixed (byte* p = b) bake.CopyBase(p, b.Length);
+            return b;
+        }
+
+        [Test]
+        public void AnItemWithABranchBakesOverItsOwnBaseAndLiveEqualsBaked()
+        {
+            using (Preset fuji = Preset.Builtin("fuji"))
+            using (var prep = new AgeingPreparation(fuji, Size))
+            using (ProduceMesh grown = ProduceMesh.Generate(fuji, 18, 1f))
+            using (ProduceMesh plain = ProduceMesh.Generate(fuji, 18, 0f))
+            using (AgeingBake shared = AgeingBake.Create(prep, 5))
+            using (AgeingBake own = AgeingBake.Create(prep, grown, 5))
+            using (AgeingBake flat = AgeingBake.Create(prep, plain, 5))
+            using (var live = new AgeingManager(prep, grown, 5))
+            {
+                byte[] s = Base(shared), o = Base(own);
+                int differ = 0;
+                for (int i = 0; i < s.Length; i++) if (s[i] != o[i]) differ++;
+                Assert.Greater(differ, 0, "the growth's slot is repainted");
+                CollectionAssert.AreEqual(s, Base(flat), "no branch: the species' base");
+                live.Seek(4.0);
+                var a = new byte[4 * Size * Size];
+                fixed (byte* p = a) live.CopyAlbedo(p, a.Length);
+                byte[] b;
+                ushort[] h;
+                own.Composite(live.ShownDay, out b, out h);
+                CollectionAssert.AreEqual(a, b, "live == baked on the item's own base");
+            }
+        }
+
+        [Test]
+        public void BadInputIsRefused()
+        {
+            using (Preset fuji = Preset.Builtin("fuji"))
+            using (Preset granny = Preset.Builtin("granny_smith"))
+            using (var prep = new AgeingPreparation(fuji, Size))
+            using (ProduceMesh other = ProduceMesh.Generate(granny, 18, 1f))
+            {
+                Assert.Throws<ArgumentNullException>(() => AgeingBake.Create(prep, (ProduceMesh)null, 5));
+                Assert.Throws<ArgumentNullException>(() => new AgeingManager(prep, (ProduceMesh)null, 5));
+                Assert.Throws<ArgumentNullException>(() => AgeingBake.Create((AgeingPreparation)null, other, 5));
+                var e = Assert.Throws<RipeException>(() => AgeingBake.Create(prep, other, 5));
+                Assert.AreEqual(RipeError.InvalidArgument, e.Error);
+                StringAssert.Contains("preset", e.Message);
+                e = Assert.Throws<RipeException>(() => new AgeingManager(prep, other, 5));
+                Assert.AreEqual(RipeError.InvalidArgument, e.Error);
+                ProduceMesh gone = ProduceMesh.Generate(fuji, 18, 1f);
+                gone.Dispose();
+                Assert.Throws<ObjectDisposedException>(() => AgeingBake.Create(prep, gone, 5));
+            }
+        }
+    }
+}
