@@ -144,7 +144,9 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         }
         let files = parallel_map(&variants, a.threads, |k, v| {
             check_interrupt()?;
-            let live = prep.start(v.seed)?;
+            // Over the item's own base: its spawned branches wear the body's skin where they
+            // join it.
+            let live = prep.start(v.seed, &v.lods[0])?;
             let look = live.look();
             // The item's grade at the day its textures show (the start of its ageing), measured
             // on the LOD 0 skin at the texture's size.

@@ -177,7 +177,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     let bar = Progress::new("textures", plan.len());
     let done = std::sync::atomic::AtomicUsize::new(0);
     let materials = parallel_map(&plan, a.threads, |i, p| {
-        let baked = preps[p.species].baked(p.seed)?;
+        let baked = preps[p.species].baked(p.seed, &variants[i].lods[0])?;
         let look = baked.at(p.day)?;
         let grade = baked.grade(&species[p.species], &variants[i], p.day)?;
         let mm = produce::mm_per_texel(&variants[i].lods[0], size);

@@ -45,19 +45,24 @@ impl Prep {
         Ok(Prep { prepared, size })
     }
 
-    /// The live ageing of item `seed` at its start (its base albedo: [`Live::look`]).
-    pub fn start(&self, seed: u64) -> Result<Live, Failure> {
-        let manager = ripe::AgeingManager::from_prepared(&self.prepared, seed)?;
+    /// The live ageing of item `seed`, whose LOD 0 mesh is `mesh`, at its start (its base
+    /// albedo: [`Live::look`]): over the item's own base where a spawned branch joins its body
+    /// ([`ripe::PreparedAgeing::item_base`]), the species' otherwise.
+    pub fn start(&self, seed: u64, mesh: &Mesh) -> Result<Live, Failure> {
+        let base = self.prepared.item_base_for_mesh(mesh)?;
+        let manager = ripe::AgeingManager::from_prepared_with_base(&self.prepared, seed, base)?;
         Ok(Live {
             manager,
             size: self.size,
         })
     }
 
-    /// The baked ageing of item `seed`.
-    pub fn baked(&self, seed: u64) -> Result<Baked, Failure> {
+    /// The baked ageing of item `seed`, whose LOD 0 mesh is `mesh` (over its own base, as
+    /// [`Prep::start`]).
+    pub fn baked(&self, seed: u64, mesh: &Mesh) -> Result<Baked, Failure> {
+        let base = self.prepared.item_base_for_mesh(mesh)?;
         Ok(Baked {
-            bake: ripe::Bake::from_prepared(&self.prepared, seed)?,
+            bake: ripe::Bake::from_prepared_with_base(&self.prepared, seed, base)?,
             size: self.size,
         })
     }
