@@ -369,10 +369,26 @@ fn branch_joins_keep_their_uv_triangles_open() {
 const LEAST_05: usize = 16;
 
 /// The same at deformity 1: 16 of 16 (16 before too). Over seeds 0-63, 5 still fold (16, 37,
-/// 50, 52, 59; 8 before, 23, 49 and 51 now merge): a few triangles flipped that neither more
-/// rings nor the polar plane open (16: 2 of 1,697 within about 10 mm of the top pole; 52: 5 of
-/// 1,976), 2 past the density limit (37), or a lobe over the pole (50, 59: 19 and 3 of its
-/// triangles reach the pole, which the merge refuses, and dozens flip).
+/// 50, 52, 59; 8 before, 23, 49 and 51 now merge). Each of their lobes' charts spans nearly the
+/// item's height (533-948 vertices; 16: y −3 to 55.5 mm of the skin's −11 to 55.5, 52: all of
+/// −11 to 49): the branch's tube starts at its body node on the axis with the lobe's radius, so
+/// its buried start cap is the nearest sweep surface for skin close to the axis in the stem
+/// scar and at the blossom end (islands of its chart lie there). What misfits
+/// (each try of `merge_lumps`, 2026-12-25): 16 misfits 1-4 triangles in every try, 1-3 of them
+/// flipped (the first try's 2 within 11 mm of the axis in the stem scar, y 51-52 mm); 52 1-232
+/// (best: 1 flipped, 3 mm from the axis at the blossom end, polar plane, 2 rings); 37 keeps 2-4
+/// triangles past the density limit in every try; 50 and 59 miss by more than `RETRY_MOST` on
+/// the first try and get no other: 44 and 11 flipped (at the blossom end, y −11 to −9 mm; in
+/// the stem scar, 8 mm from the axis), and 19 and 3 touch islands of the lobe's own chart (18
+/// vertices at the blossom end, within 8 mm of the axis; 4 in the stem scar), which count as
+/// off its parent's chart (these were the
+/// "triangles reaching the pole" of the older note: none of the misfits is a pole triangle).
+/// Left in its own slot such a lobe shows at day 20 (512², the item's own base or the
+/// species'; seeds 16 and 59): a jagged colour step along its triangle-stepped join, where the
+/// merged seed 15 shows none; at day 0 none shows. A lead, not taken
+/// (it moves every growth item's skin: 10 golden rows of 6 species): the tube's first section at
+/// 0.9 of the lobe's radius (the lobe itself as before) left 3 of seeds 0-127 folded at 1
+/// instead of 11, and 0 instead of 2 at 0.5; at 0.3 of it, 14 of seeds 0-63 folded.
 const LEAST_1: usize = 16;
 
 #[test]
