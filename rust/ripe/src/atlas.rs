@@ -128,6 +128,25 @@ pub const ARC_SAMPLES: usize = 64;
 /// Rays of the sweep's `u` in a cap layout's per-ray arc-length table ([`Caps::ray`]) and in a
 /// measured [`BodyProfile::rays`]: ray `j` is the meridian at `u = (j + 0.5) / RAYS`.
 pub const RAYS: usize = 32;
+/// Turns of `u` in the band's ring-square table ([`Caps::band_u`] and
+/// [`BodyProfile::turn`]): trajectory `j` leaves the band's reference ring at `u = j / TURNS`.
+pub const TURNS: usize = 128;
+/// How much of its way to the ring-square trajectory each of the band's `u` lines takes
+/// ([`Caps::band_u`]): 1 runs them square to every ring (no shear across a rib's flank), but
+/// crowds them towards a rib's crest or groove the farther a ring lies from the reference ring
+/// (texels squeezed along the ring); 0 keeps the sweep's rays. The band's worst median / p90
+/// over seeds 0-29 at deformity 0 (misshapen tomato; beefsteak) for 0, 0.35, 0.5, 0.75, 1:
+/// 1.33 / 1.69, 1.26 / 1.60, 1.24 / 1.58, 1.21 / 1.56, 1.19 / 1.57; 1.18 / 1.39, 1.15 / 1.38,
+/// 1.14 / 1.38, 1.14 / 1.40, 1.15 / 1.43 (at deformity 1 the beefsteak's 1.39 / 1.99 -> 1.40 /
+/// 1.99, 1.41 / 2.01, 1.44 / 2.04 past 0.5), measured before the slopes were smoothed
+/// (`shape::caps`); with them, 0.5 gives 1.25 / 1.58 and 1.14 / 1.38 (1.40 / 1.98 at 1).
+pub const BAND_SQUARE: f32 = 0.5;
+/// The least turn (a share of a full one) that some band `u` line must take from its ray for
+/// [`Caps::band_u`] to be kept: below it the lines follow the base skin's noise (the round
+/// species' largest turn 0.0004-0.0012, 0.1-0.3 mm, against the tomatoes' 0.0069-0.0116, the
+/// pepper's 0.0081, the banana's 0.0098 and the carrot's 0.0065), which moved the round
+/// species' band p90 by up to 0.005 either way for nothing.
+pub const BAND_SHIFT_MIN: f32 = 0.002;
 /// How far every body chart extends past its cut, in atlas units (3 texels at 128²).
 pub const GHOST: f32 = 3.0 / 128.0;
 /// Gap between two body charts in the atlas (2 texels at 128²).
@@ -200,9 +219,66 @@ pub struct Caps {
     /// the cut, so the stretch falls to `x^(1 - CAP_CONFORMAL)` and the inner rings open out
     /// (denser texels there: the conformal map's price, paid in part).
     pub warp: [[f32; ARC_SAMPLES + 1]; 2],
+    /// The band's `u` lines: per sample `i` of the sweep's `v` (`ARC_SAMPLES + 1` rows), the
+    /// sweep's `u` at band turn `j / TURNS` (`TURNS + 1` values, `0` and `1` at the ends, so the
+    /// band's `u` seam is the sweep's, increasing). A band turn's line leaves the band's widest
+    /// ring at that sweep `u` and runs square to the rings (the constant-`v` rings of the base
+    /// skin, along which a ribbed section's scaled copies slide across a rib's flank: `∂p/∂v ·
+    /// ∂p/∂u = s s' r r'`) [`BAND_SQUARE`] of the way ([`BodyProfile::turn`]); empty: the band's
+    /// `u` is the sweep's.
+    pub band_u: Vec<[f32; TURNS + 1]>,
 }
 
 impl Caps {
+    /// The band's turn at sweep `u` and `v` ([`Caps::band_u`] inverted along its row; the
+    /// identity without a table).
+    pub fn band_turn(&self, u: f32, v: f32) -> f32 {
+        let u = u.clamp(0.0, 1.0);
+        if self.band_u.len() != ARC_SAMPLES + 1 {
+            return u;
+        }
+        let x = v.clamp(0.0, 1.0) * ARC_SAMPLES as f32;
+        let i = (x.floor() as usize).min(ARC_SAMPLES - 1);
+        let f = x - i as f32;
+        let (r0, r1) = (&self.band_u[i], &self.band_u[i + 1]);
+        let at = |j: usize| r0[j] + (r1[j] - r0[j]) * f;
+        // Last turn at or below `u` (each blended row increases from 0 to 1).
+        let (mut lo, mut hi) = (0usize, TURNS);
+        while hi - lo > 1 {
+            let mid = (lo + hi) / 2;
+            if at(mid) <= u {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let (a, b) = (at(lo), at(hi));
+        let g = if b > a {
+            ((u - a) / (b - a)).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        (lo as f32 + g) / TURNS as f32
+    }
+
+    /// The sweep's `u` at band turn `w` and sweep `v` (the inverse of [`Caps::band_turn`]:
+    /// [`Caps::band_u`] linear in both).
+    pub fn sweep_turn(&self, w: f32, v: f32) -> f32 {
+        let w = w.clamp(0.0, 1.0);
+        if self.band_u.len() != ARC_SAMPLES + 1 {
+            return w;
+        }
+        let x = v.clamp(0.0, 1.0) * ARC_SAMPLES as f32;
+        let i = (x.floor() as usize).min(ARC_SAMPLES - 1);
+        let f = x - i as f32;
+        let y = w * TURNS as f32;
+        let j = (y.floor() as usize).min(TURNS - 1);
+        let g = y - j as f32;
+        let row = |r: &[f32; TURNS + 1]| r[j] + (r[j + 1] - r[j]) * g;
+        let (a, b) = (row(&self.band_u[i]), row(&self.band_u[i + 1]));
+        a + (b - a) * f
+    }
+
     /// The arc share at sweep `v` (piecewise linear in the table).
     pub fn arc_at(&self, v: f32) -> f32 {
         table_at(&self.arc, v)
@@ -431,6 +507,73 @@ impl Caps {
     }
 }
 
+/// The band's `u` lines ([`Caps::band_u`]) from a profile's ring-square slopes `turn`
+/// ([`BodyProfile::turn`]): per turn `j`, the line through `u = j / TURNS` on row `reference`
+/// integrated row by row (Heun's steps, the slope linear in `u` between turns) up and down to
+/// `rows`, held past them; each row's lines then shifted by its seam line's (so the band's `u`
+/// seam stays the sweep's) and taken [`BAND_SQUARE`] of their way from the sweep's rays, and
+/// kept increasing. Empty (the sweep's rays) where no line would turn [`BAND_SHIFT_MIN`].
+fn band_lines(turn: &[Vec<f32>], rows: [usize; 2], reference: usize) -> Vec<[f32; TURNS + 1]> {
+    let t = TURNS as f32;
+    let h = 1.0 / ARC_SAMPLES as f32;
+    let slope = |i: usize, u: f32| {
+        let x = u.rem_euclid(1.0) * t;
+        let j = (x.floor() as usize).min(TURNS - 1);
+        let f = x - j as f32;
+        let r = &turn[i];
+        r[j] + (r[(j + 1) % TURNS] - r[j]) * f
+    };
+    let start: [f32; TURNS] = std::array::from_fn(|j| j as f32 / t);
+    let mut lines = vec![start; ARC_SAMPLES + 1];
+    let reference = reference.clamp(rows[0], rows[1]);
+    for up in [true, false] {
+        let mut i = reference;
+        loop {
+            let next = if up { i + 1 } else { i.wrapping_sub(1) };
+            if next < rows[0] || next > rows[1] {
+                break;
+            }
+            let step = if up { h } else { -h };
+            let mut row = lines[i];
+            for u in &mut row {
+                let k1 = slope(i, *u);
+                let k2 = slope(next, *u + step * k1);
+                *u += 0.5 * step * (k1 + k2);
+            }
+            lines[next] = row;
+            i = next;
+        }
+    }
+    for i in 0..=ARC_SAMPLES {
+        lines[i] = lines[i.clamp(rows[0], rows[1])];
+    }
+    let eps = 1e-3 / t;
+    let shift = lines
+        .iter()
+        .flat_map(|l| {
+            l.iter()
+                .enumerate()
+                .map(move |(j, u)| (u - l[0] - j as f32 / t).abs())
+        })
+        .fold(0.0f32, f32::max);
+    if BAND_SQUARE * shift < BAND_SHIFT_MIN {
+        return Vec::new();
+    }
+    lines
+        .iter()
+        .map(|line| {
+            let mut row = [0.0f32; TURNS + 1];
+            for j in 1..TURNS {
+                let w = j as f32 / t;
+                let u = w + BAND_SQUARE * (line[j] - line[0] - w);
+                row[j] = u.max(row[j - 1] + eps).min(1.0 - (TURNS - j) as f32 * eps);
+            }
+            row[TURNS] = 1.0;
+            row
+        })
+        .collect()
+}
+
 /// A table over the sweep's `v` ([`ARC_SAMPLES`] intervals) at `v`, clamped to `[0, 1]`:
 /// linear between its samples.
 fn table_at(table: &[f32; ARC_SAMPLES + 1], v: f32) -> f32 {
@@ -461,6 +604,10 @@ pub struct BodyProfile {
     /// `u = (j + 0.5) / RAYS`) of one value per bin of `v`, each as `speed`'s but measured along
     /// that one meridian; empty, every ray runs at `speed`.
     pub rays: Vec<Vec<f32>>,
+    /// Per bin edge `i` of `v` (`n + 1` rows, `v = i / n`), per turn `j` ([`TURNS`] values,
+    /// `u = j / TURNS`): `du/dv` of the line square to the ring `v` there, `-(∂p/∂u · ∂p/∂v) /
+    /// |∂p/∂u|²` (0 where unmeasured), what [`Caps::band_u`] integrates; empty, none.
+    pub turn: Vec<Vec<f32>>,
 }
 
 impl Layout {
@@ -534,6 +681,16 @@ impl Layout {
                     .rays
                     .iter()
                     .any(|r| r.len() != n || !r.iter().all(ok)))
+        {
+            return None;
+        }
+        if !profile.turn.is_empty()
+            && (n != ARC_SAMPLES
+                || profile.turn.len() != n + 1
+                || profile
+                    .turn
+                    .iter()
+                    .any(|r| r.len() != TURNS || !r.iter().all(|x| x.is_finite())))
         {
             return None;
         }
@@ -880,6 +1037,22 @@ impl Layout {
         });
         let length = k * total;
         let ghost_arc = g / length;
+        let band_arc = [cut[0] - ghost_arc, cut[1] + ghost_arc];
+        // The band's `u` lines over the rows its rectangle spans, from its widest ring.
+        let band_u = if profile.turn.is_empty() {
+            Vec::new()
+        } else {
+            let lo = arc.iter().rposition(|&a| a <= band_arc[0]).unwrap_or(0);
+            let hi = arc
+                .iter()
+                .position(|&a| a >= band_arc[1])
+                .unwrap_or(ARC_SAMPLES);
+            let edge_girth = |i: usize| profile.girth[i - 1] + profile.girth[i.min(n - 1)];
+            let reference = (c0.max(1)..=c1.min(n - 1))
+                .max_by(|&a, &b| edge_girth(a).total_cmp(&edge_girth(b)).then(b.cmp(&a)))
+                .unwrap_or(c0);
+            band_lines(&profile.turn, [lo, hi], reference)
+        };
         Some(Layout {
             body: ChartRect {
                 u0: 0.0,
@@ -891,13 +1064,14 @@ impl Layout {
                 arc,
                 length,
                 cut,
-                band_arc: [cut[0] - ghost_arc, cut[1] + ghost_arc],
+                band_arc,
                 sector,
                 turn0: boxes.map(|b| b.1),
                 centre,
                 rect,
                 ray,
                 warp,
+                band_u,
             }),
         })
     }
@@ -952,8 +1126,13 @@ impl Layout {
             return self.body.to_atlas(u, a);
         };
         let l = (a - c.band_arc[0]) / (c.band_arc[1] - c.band_arc[0]);
+        let w = if c.band_u.is_empty() {
+            u.clamp(0.0, 1.0)
+        } else {
+            c.band_turn(u, c.v_at(a))
+        };
         [
-            self.body.u0 + (self.body.u1 - self.body.u0) * u.clamp(0.0, 1.0),
+            self.body.u0 + (self.body.u1 - self.body.u0) * w,
             self.body.v0 + (self.body.v1 - self.body.v0) * l,
         ]
     }
@@ -972,7 +1151,8 @@ impl Layout {
                 let l = self.body.to_local(uv);
                 let a = c.band_arc[0] + (c.band_arc[1] - c.band_arc[0]) * l[1];
                 let owned = a >= c.cut[0] && a <= c.cut[1];
-                Some((l[0].clamp(0.0, 1.0), c.v_at(a), owned))
+                let v = c.v_at(a);
+                Some((c.sweep_turn(l[0], v), v, owned))
             }
             Some(c) => {
                 let k = CAP_CHARTS.iter().position(|&id| id == chart)?;
@@ -1185,6 +1365,7 @@ mod tests {
                 .collect(),
             speed: vec![std::f32::consts::PI * r; n],
             rays: Vec::new(),
+            turn: Vec::new(),
         }
     }
 
@@ -1316,6 +1497,57 @@ mod tests {
     }
 
     #[test]
+    fn the_band_u_lines_turn_with_the_slopes_keep_the_seam_and_round_trip() {
+        // Slopes of eight ribs' flanks, growing away from the equator (as `s'` does).
+        let mut p = sphere();
+        p.turn = (0..=64)
+            .map(|i| {
+                (0..TURNS)
+                    .map(|j| {
+                        let u = j as f32 / TURNS as f32;
+                        0.3 * (i as f32 - 32.0) / 32.0 * libm::sinf(8.0 * std::f32::consts::TAU * u)
+                    })
+                    .collect()
+            })
+            .collect();
+        let l = Layout::for_profile(&p).expect("layout");
+        let c = l.caps.as_ref().unwrap();
+        let plain = Layout::for_profile(&sphere()).unwrap();
+        assert_eq!(c.cut, plain.caps.as_ref().unwrap().cut);
+        assert!(plain.caps.unwrap().band_u.is_empty());
+        assert_eq!(c.band_u.len(), ARC_SAMPLES + 1);
+        for row in &c.band_u {
+            assert_eq!((row[0], row[TURNS]), (0.0, 1.0));
+            assert!(row.windows(2).all(|w| w[1] > w[0]), "{row:?}");
+        }
+        // The seam stays on the band's edges; off the widest ring the lines have turned.
+        let (lo, hi) = (c.v_at(c.cut[0]), c.v_at(c.cut[1]));
+        let mut moved = 0.0f32;
+        for v in [lo, 0.5 * (lo + hi), hi] {
+            let a = c.arc_at(v);
+            assert_eq!(l.band_at_arc(0.0, a)[0], l.body.u0);
+            assert_eq!(l.band_at_arc(1.0, a)[0], l.body.u1);
+            for k in 0..40 {
+                let u = (k as f32 + 0.3) / 40.0;
+                moved = moved.max((c.band_turn(u, v) - u).abs());
+                let uv = l.body_to_atlas(BodyChart::Band, u, v);
+                let (u2, v2, owned) = l.atlas_to_body(0, uv).unwrap();
+                assert!(owned, "({u}, {v})");
+                assert!(
+                    (u2 - u).abs() < 1e-4 && (v2 - v).abs() < 1e-4,
+                    "({u}, {v}) -> ({u2}, {v2})"
+                );
+                assert!((c.sweep_turn(c.band_turn(u, v), v) - u).abs() < 1e-5);
+            }
+        }
+        assert!(moved > 1e-3, "{moved}");
+        // A table of the wrong shape gives no caps.
+        let mut bad = p.clone();
+        bad.turn[3].pop();
+        assert_eq!(Layout::for_profile(&bad), None);
+    }
+
+    #[test]
     fn both_caps_keep_the_band_winding() {
         // A small counter-clockwise (u, v) triangle stays counter-clockwise in every chart.
         let l = Layout::for_profile(&sphere()).expect("layout");
@@ -1356,6 +1588,7 @@ mod tests {
                 girth,
                 speed: vec![total; n],
                 rays: Vec::new(),
+                turn: Vec::new(),
             },
             sin_a,
         )
@@ -1461,11 +1694,13 @@ mod tests {
             girth: vec![0.0; 64],
             speed: vec![0.0; 64],
             rays: Vec::new(),
+            turn: Vec::new(),
         };
         let tiny = BodyProfile {
             girth: vec![1.0; 2],
             speed: vec![1.0; 2],
             rays: Vec::new(),
+            turn: Vec::new(),
         };
         for p in [nan, short, zero, tiny] {
             assert_eq!(Layout::for_profile(&p), None, "{p:?}");

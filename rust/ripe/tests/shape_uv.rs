@@ -27,19 +27,24 @@ const CI_SEEDS: std::ops::Range<u64> = 0..5;
 
 /// Where the band-and-caps layout does not reach [`GOAL`] yet at deformity 0 and 0.5, the figures
 /// it does reach: the worst over [`SEEDS`] (LOD 0 skin, 2026-12-25; median / p90 / density p99 over
-/// median, seed) plus about 0.03. Beefsteak 1.26 (s7) / 1.62 (s7) / 2.04, at 0.5 (at 0 1.15 /
-/// 1.34); misshapen 1.32 (s25) / 1.92 (s25) / 2.45 at 0.5 (seed 25's band and tip cap hold its
-/// tilted lobe, cc0eb7d; at 0 1.25 / 1.58 / 2.05); carrot 1.26 / 1.70 / 1.93 (s25, at 0.5; at 0
-/// 1.21 / 1.59 / 1.84, within the goal). Every other preset meets the goal on every seed: worst
-/// Granny Smith 1.12 / 1.30 / 1.91, with its growth 1.12 / 1.32 / 1.75, Fuji 1.16 / 1.32 / 1.85,
-/// orange 1.12 / 1.26 / 1.74, pear 1.14 / 1.36 / 1.76, banana 1.19 / 1.47 / 1.75, bell pepper
-/// 1.16 / 1.36 / 1.61.
+/// median, seed) plus about 0.03. Beefsteak 1.26 (s7) / 1.62 (s7) / 2.00, at 0.5 (at 0 1.13 /
+/// 1.34); misshapen 1.30 (s25) / 1.90 (s25) / 2.37 at 0.5 (seed 25's band and tip cap hold its
+/// tilted lobe, cc0eb7d; at 0 1.23 / 1.54 / 1.97, within the goal); carrot 1.26 / 1.70 / 1.93
+/// (s25, at 0.5; at 0 1.21 / 1.59 / 1.84, within the goal). Every other preset meets the goal on
+/// every seed: worst Granny Smith 1.12 / 1.30 / 1.91, with its growth 1.12 / 1.32 / 1.75, Fuji
+/// 1.16 / 1.32 / 1.85, orange 1.12 / 1.26 / 1.74, pear 1.14 / 1.36 / 1.76, banana 1.18 / 1.46 /
+/// 1.70, bell pepper 1.15 / 1.35 / 1.63.
 ///
-/// Why (per chart, LOD 0, seeds 0-29): the tomatoes' band (misshapen at 0 1.32 / 1.69 against its
-/// caps' 1.23-1.24 / 1.53-1.56; at 0.5 1.39 / 2.15) is sheared where the ribs' flanks cross its
-/// rings, which are the sweep's scaled copies of the ribbed section, square to its `u` rays only
-/// on a rib's crest or in a groove; at 0.5 the malformations' lobes (0.16-0.25 of the radius) lie
-/// in it too. The carrot at 0.5: its forks' slots (charts 1-4, worst 1.38-3.27 / 2.50-6.04) and
+/// Why (per chart, LOD 0, seeds 0-29): at 0.5 the beefsteak's root cap (1.30 / 1.66, s7) and
+/// the misshapen's band and tip cap (1.32 / 2.08 and 1.31 / 2.01), which hold the malformations'
+/// lobes (0.16-0.25 of the radius); the band's shear across the ribs' flanks, where its rings
+/// (the sweep's scaled copies of the ribbed section) crossed its `u` rays, is taken half-way out
+/// by `u` lines that turn towards the rings' normals (`atlas::Caps::band_u`; band at 0:
+/// misshapen 1.33 / 1.69 -> 1.25 / 1.58, beefsteak 1.18 / 1.39 -> 1.14 / 1.38; at 0.5 1.39 /
+/// 2.15 -> 1.32 / 2.08 and 1.28 / 1.65 -> 1.27 / 1.63; whole skin: misshapen 1.32 / 1.92 ->
+/// 1.30 / 1.90, beefsteak 1.26 / 1.62 -> 1.26 / 1.62, so its row stays; the pepper's band 1.10
+/// / 1.23 -> 1.08 / 1.21 at 0, the banana's 1.18 / 1.45 -> 1.18 / 1.44 at 0.5). The carrot at
+/// 0.5: its forks' slots (charts 1-4, worst 1.38-3.27 / 2.50-6.04) and
 /// its tip cap (1.30 / 2.03, s15, where forks join it). History, worst of 0 and 0.5: each cap
 /// ray's radius became its own meridian arc ([`atlas::Caps::ray`]; misshapen 1.50 / 2.02 -> 1.34
 /// / 1.82); a sector cap's blunt point opened out ([`atlas::Caps::warp`]; carrot 1.29 / 1.79 ->
@@ -47,23 +52,24 @@ const CI_SEEDS: std::ops::Range<u64> = 0..5;
 /// / 1.77, Fuji 1.20 / 1.57 -> 1.17 / 1.37); so did the band's, half each ray's own and half the
 /// rays' mean (`caps::BAND_OWN`; misshapen 1.27 / 1.63 -> 1.25 / 1.58 at 0, carrot 1.27 / 1.73 /
 /// 2.09 -> 1.26 / 1.70 / 1.93, Fuji 1.17 / 1.37 -> 1.16 / 1.32, pear 1.14 / 1.42 / 2.03 -> 1.14 /
-/// 1.36 / 1.76).
+/// 1.36 / 1.76); the band's `u` lines turned half-way square to its rings (misshapen 1.32 / 1.92
+/// / 2.44 -> 1.30 / 1.90 / 2.37).
 const KNOWN_GAPS: [(&str, (f64, f64, f64)); 3] = [
     ("beefsteak_tomato", (1.29, 1.65, 3.0)),
-    ("beefsteak_tomato_misshapen", (1.35, 1.95, 3.0)),
+    ("beefsteak_tomato_misshapen", (1.33, 1.93, 3.0)),
     ("carrot", (1.29, 1.73, 3.0)),
 ];
 
 /// At deformity 1, what each species reaches: the worst over [`SEEDS`] plus about 0.03 (LOD 0 skin,
 /// 2026-12-25; median / p90 / density, seed): Granny Smith 1.17 (s4) / 1.63 (s25) / 2.07, Fuji
-/// 1.26 (s6) / 1.90 (s25) / 2.14, beefsteak 1.35 (s7) / 1.97 (s7) / 2.81 (s18), misshapen 1.45
-/// (s25) / 2.49 (s25) / 3.17 (s25), banana 1.24 / 1.65 (s5) / 1.90, carrot 1.31 (s25) / 1.92
-/// (s28) / 3.00 (s19, at the goal's 3), bell pepper 1.24 / 1.62 (s24) / 1.82; the growth (1.16 /
+/// 1.26 (s6) / 1.90 (s25) / 2.14, beefsteak 1.35 (s7) / 1.97 (s7) / 2.77 (s19), misshapen 1.44
+/// (s25) / 2.47 (s25) / 3.12 (s25), banana 1.24 / 1.65 (s5) / 1.87, carrot 1.31 (s25) / 1.92
+/// (s28) / 3.00 (s19, at the goal's 3), bell pepper 1.24 / 1.61 (s24) / 1.79; the growth (1.16 /
 /// 1.53 / 2.03), the orange (1.19 / 1.48 / 1.95) and the pear (1.17 / 1.44 / 1.98) meet [`GOAL`]
 /// on all 30 seeds. Where the worst items miss it (per chart, LOD 0, worst of the 30 seeds;
 /// median / p90 / density): the band, whose rings follow the item's meridians only between the
-/// species' cuts (Granny Smith 1.25 / 1.65, s0/s25; Fuji's p90 1.93, s25; the beefsteak's 1.39 /
-/// 1.99 / 3.22; the misshapen's 1.56 / 2.72 / 4.54, s25, where its lobe merged); the caps, whose
+/// species' cuts (Granny Smith 1.25 / 1.65, s0/s25; Fuji's p90 1.93, s25; the beefsteak's 1.40 /
+/// 1.98 / 3.09; the misshapen's 1.53 / 2.68 / 4.55, s25, where its lobe merged); the caps, whose
 /// rings follow the item's meridians inside the same cuts (the beefsteak's root cap 1.45 / 2.11,
 /// the misshapen's 1.42-1.47 / 2.42, Fuji's root cap 1.35 / 1.97, the banana's p90 1.88-2.11);
 /// the spawned branches, each in a slot of one size taking as much of its height as makes the
@@ -78,15 +84,18 @@ const KNOWN_GAPS: [(&str, (f64, f64, f64)); 3] = [
 /// (`caps::BAND_OWN`; band: Granny Smith 1.30 / 1.68 / 2.31 -> 1.25 / 1.65 / 1.58, Fuji 1.32 /
 /// 2.04 -> 1.30 / 1.93, misshapen 1.62 / 2.80 / 4.61 -> 1.56 / 2.72 / 4.54, carrot 1.30 / 1.85 /
 /// 2.51 -> 1.30 / 1.70 / 2.06; each ray's own arc alone tilted a bent tube's rings, banana 1.25 ->
-/// 1.28, carrot 1.30 -> 1.37).
+/// 1.28, carrot 1.30 -> 1.37); the band's `u` lines turned half-way square to its rings
+/// (`atlas::Caps::band_u`; whole skin: misshapen 1.45 / 2.49 / 3.17 -> 1.44 / 2.47 / 3.12, bell
+/// pepper p90 1.62 -> 1.61; band: misshapen 1.56 / 2.72 -> 1.53 / 2.68, beefsteak 1.39 / 1.99 /
+/// 3.22 -> 1.40 / 1.98 / 3.09).
 const KNOWN_GAPS_DEFORMITY_1: [(&str, (f64, f64, f64)); 7] = [
     ("granny_smith", (1.20, 1.66, 3.0)),
     ("fuji", (1.29, 1.93, 3.0)),
     ("beefsteak_tomato", (1.38, 2.00, 3.0)),
-    ("beefsteak_tomato_misshapen", (1.48, 2.52, 3.20)),
+    ("beefsteak_tomato_misshapen", (1.47, 2.50, 3.15)),
     ("banana", (1.27, 1.68, 3.0)),
     ("carrot", (1.34, 1.95, 3.03)),
-    ("bell_pepper", (1.27, 1.65, 3.0)),
+    ("bell_pepper", (1.27, 1.64, 3.0)),
 ];
 
 #[test]

@@ -29,7 +29,7 @@
 use glam::{Vec2, Vec3};
 
 use crate::Mesh;
-use crate::atlas::{self, BodyChart, BodyProfile, Layout, RAYS};
+use crate::atlas::{self, BodyChart, BodyProfile, Layout, RAYS, TURNS};
 
 /// Bins of the sweep's `v` in a measured [`BodyProfile`].
 pub const PROFILE_BINS: usize = 64;
@@ -99,7 +99,10 @@ pub fn measure_profile(skin: &Mesh) -> Option<BodyProfile> {
         girth: vec![0.0; n],
         speed: vec![0.0; n],
         rays: Vec::with_capacity(RAYS),
+        turn: Vec::new(),
     };
+    let grid = turn_grid(&locate, n);
+    out.turn = ring_square_slopes(&grid, n);
     for b in 0..n {
         let src = *filled
             .iter()
@@ -134,7 +137,149 @@ pub fn measure_profile(skin: &Mesh) -> Option<BodyProfile> {
             ray[b] = out.speed[b] * c / mean;
         }
     }
+    // The band's `u` lines stay only where they make the base skin's band squarer.
+    if let Some(layout) = Layout::for_profile(&out) {
+        if !band_lines_pay(&grid, &layout) {
+            out.turn.clear();
+        }
+    }
     Some(out)
+}
+
+/// The skin's points at `u = j / TURNS`, `v = i / n` (`grid[i][j]`, `None` where no body
+/// triangle of `locate` holds the point).
+fn turn_grid(locate: &Locate, n: usize) -> Vec<Vec<Option<Vec3>>> {
+    (0..=n)
+        .map(|i| {
+            (0..TURNS)
+                .map(|j| locate.point(Vec2::new(j as f32 / TURNS as f32, i as f32 / n as f32)))
+                .collect()
+        })
+        .collect()
+}
+
+/// Whether `layout`'s band `u` lines ([`atlas::Caps::band_u`]) make the base skin's band texels
+/// squarer than the sweep's rays would: the area-weighted mean of `ln(anisotropy)²` over the
+/// band's owned cells of `grid` ([`turn_grid`]), each cell's map from the skin to the atlas
+/// from central differences, at most [`BAND_LINES_GAIN`] of what it is without them.
+fn band_lines_pay(grid: &[Vec<Option<Vec3>>], layout: &Layout) -> bool {
+    let Some(caps) = &layout.caps else {
+        return false;
+    };
+    if caps.band_u.is_empty() {
+        return false;
+    }
+    let (n, t) = (grid.len() - 1, TURNS);
+    let width = layout.body.u1 - layout.body.u0;
+    let height = (layout.body.v1 - layout.body.v0) / (caps.band_arc[1] - caps.band_arc[0]);
+    let (mut with, mut without, mut area) = (0.0f64, 0.0f64, 0.0f64);
+    for i in 1..n {
+        let v = |i: usize| i as f32 / n as f32;
+        let a = caps.arc_at(v(i));
+        if a < caps.cut[0] || a > caps.cut[1] {
+            continue;
+        }
+        let dv = 2.0 / n as f32;
+        let da = (caps.arc_at(v(i + 1)) - caps.arc_at(v(i - 1))) / dv * height;
+        for j in 0..t {
+            let (jm, jp) = ((j + t - 1) % t, (j + 1) % t);
+            let around = (grid[i][jm], grid[i][jp]);
+            let along = (grid[i - 1][j], grid[i + 1][j]);
+            let ((Some(p0), Some(p1)), (Some(q0), Some(q1))) = (around, along) else {
+                continue;
+            };
+            let du = 2.0 / t as f32;
+            let (pu, pv) = ((p1 - p0) / du, (q1 - q0) / dv);
+            let g = [pu.dot(pu), pu.dot(pv), pv.dot(pv)];
+            let det = g[0] * g[2] - g[1] * g[1];
+            if det.is_nan() || det <= 0.0 {
+                continue;
+            }
+            let cell = f64::from(det.sqrt());
+            let u = |j: usize| j as f32 / t as f32;
+            // The band turn's derivatives, `u` unwrapped across the seam.
+            let w = |j: usize, i: usize| caps.band_turn(u(j), v(i));
+            let mut wu = w(jp, i) - w(jm, i);
+            wu -= wu.round();
+            let wv = (w(j, i + 1) - w(j, i - 1)) / dv;
+            let aniso = |wu: f32, wv: f32| -> f64 {
+                // J = [[wu, wv], [0, da]] (atlas per sweep unit), M = J G⁻¹ Jᵀ.
+                let (j00, j01, j11) = (wu * width, wv * width, da);
+                let gi = [g[2] / det, -g[1] / det, g[0] / det];
+                let m00 = j00 * j00 * gi[0] + 2.0 * j00 * j01 * gi[1] + j01 * j01 * gi[2];
+                let m01 = j00 * j11 * gi[1] + j01 * j11 * gi[2];
+                let m11 = j11 * j11 * gi[2];
+                let (tr, dt) = (f64::from(m00 + m11), f64::from(m00 * m11 - m01 * m01));
+                let disc = (0.25 * tr * tr - dt).max(0.0).sqrt();
+                let (hi, lo) = (0.5 * tr + disc, 0.5 * tr - disc);
+                if lo > 0.0 {
+                    0.5 * libm::log(hi / lo)
+                } else {
+                    0.0
+                }
+            };
+            let l1 = aniso(wu / du, wv);
+            let l0 = aniso(1.0, 0.0);
+            with += cell * l1 * l1;
+            without += cell * l0 * l0;
+            area += cell;
+        }
+    }
+    area > 0.0 && with < BAND_LINES_GAIN * without
+}
+
+/// How much of the base band's mean `ln(anisotropy)²` its `u` lines must keep at most to stay
+/// ([`band_lines_pay`]): the misshapen tomato's 0.50 (0.030 against 0.060 along the sweep's
+/// rays), the beefsteak's 0.60, the pepper's 0.65, the banana's 0.94; the carrot's 0.98 is
+/// its thin tube's facets, not its shape (its band's p90 went 1.70 -> 1.71 at deformity 1 with
+/// the lines).
+const BAND_LINES_GAIN: f64 = 0.95;
+
+/// Per bin edge `i` of `n` (`v = i / n`) and turn `j` of [`TURNS`] (`u = j / TURNS`), the slope
+/// `du/dv` of the line square to the skin's ring `v` there, `-(∂p/∂u · ∂p/∂v) / |∂p/∂u|²`
+/// ([`BodyProfile::turn`]), from central differences of the skin's points on that grid
+/// ([`turn_grid`]; 0 on the poles' rows and where a point is not found), smoothed.
+fn ring_square_slopes(grid: &[Vec<Option<Vec3>>], n: usize) -> Vec<Vec<f32>> {
+    let t = TURNS;
+    let raw: Vec<Vec<f32>> = (0..=n)
+        .map(|i| {
+            (0..t)
+                .map(|j| {
+                    if i == 0 || i == n {
+                        return 0.0;
+                    }
+                    let around = (grid[i][(j + t - 1) % t], grid[i][(j + 1) % t]);
+                    let along = (grid[i - 1][j], grid[i + 1][j]);
+                    let ((Some(a), Some(b)), (Some(c), Some(d))) = (around, along) else {
+                        return 0.0;
+                    };
+                    let pu = (b - a) * (0.5 * t as f32);
+                    let pv = (d - c) * (0.5 * n as f32);
+                    let q = pu.length_squared();
+                    if q > 0.0 { -pu.dot(pv) / q } else { 0.0 }
+                })
+                .collect()
+        })
+        .collect();
+    // The differences of a piecewise-flat skin scatter from one grid point to the next (a
+    // round body's slopes are mostly that): smoothed by [1, 2, 1] / 4 twice around (a rib of
+    // the beefsteak's eight keeps 93 % of its slope) and once along.
+    let around = |r: &[f32]| -> Vec<f32> {
+        (0..t)
+            .map(|j| 0.25 * (r[(j + t - 1) % t] + 2.0 * r[j] + r[(j + 1) % t]))
+            .collect()
+    };
+    let rows: Vec<Vec<f32>> = raw.iter().map(|r| around(&around(r))).collect();
+    (0..=n)
+        .map(|i| {
+            if i == 0 || i == n {
+                return rows[i].clone();
+            }
+            (0..t)
+                .map(|j| 0.25 * (rows[i - 1][j] + 2.0 * rows[i][j] + rows[i + 1][j]))
+                .collect()
+        })
+        .collect()
 }
 
 /// The triangles of `indices` whose three UVs lie in the `body` chart, each with its corners in
@@ -1260,6 +1405,53 @@ mod tests {
     use super::*;
     use crate::shape::uv_stats::tangent_faults;
     use crate::shape::uv_stats::tests::framed_grid;
+
+    /// The band's `u` lines ([`atlas::Caps::band_u`]) where a section has ribs, lobes or ridges
+    /// (the tomatoes, the pepper, the banana) and the sweep's rays on the round species and the
+    /// carrot ([`band_lines_pay`]); on the misshapen tomato at deformity 0, seeds 0-2, its band
+    /// (chart 0) at worst 1.246 / 1.582 (median / p90 anisotropy, seed 1) against 1.325 /
+    /// 1.686 along the rays.
+    #[test]
+    fn ribbed_bands_run_their_u_lines_square_to_their_rings() {
+        for (id, lines) in [
+            ("beefsteak_tomato", true),
+            ("beefsteak_tomato_misshapen", true),
+            ("bell_pepper", true),
+            ("banana", true),
+            ("granny_smith", false),
+            ("orange", false),
+            ("carrot", false),
+        ] {
+            let sp = crate::presets::builtin(id).unwrap();
+            let layout = crate::shape::atlas_layout(&sp.shape).unwrap();
+            let caps = layout.caps.as_ref().unwrap();
+            assert_eq!(!caps.band_u.is_empty(), lines, "{id}");
+        }
+        let sp = crate::presets::builtin("beefsteak_tomato_misshapen").unwrap();
+        let layout = crate::shape::atlas_layout(&sp.shape).unwrap();
+        for seed in 0..3 {
+            let v = crate::generate(&sp, seed, 0.0).unwrap();
+            let lod = &v.lods[0];
+            let band: Vec<u32> = lod.indices[..lod.skin_index_count()]
+                .chunks_exact(3)
+                .filter(|t| {
+                    let c = t
+                        .iter()
+                        .map(|&i| Vec2::from(lod.uvs[i as usize]))
+                        .sum::<Vec2>()
+                        / 3.0;
+                    layout.chart_at(c.into()) == Some(0)
+                })
+                .flatten()
+                .copied()
+                .collect();
+            let s = crate::shape::uv_stats::uv_stats(lod, &band).unwrap();
+            assert!(
+                s.anisotropy_median <= 1.28 && s.anisotropy_p90 <= 1.61,
+                "seed {seed}: {s:?}"
+            );
+        }
+    }
 
     /// From tangents turned every way, [`skin_tangents`] gives every vertex the frame of its UVs:
     /// the grid's own, the vertex without UV area beside it its neighbours', and the sliver of
