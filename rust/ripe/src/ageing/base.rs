@@ -26,9 +26,10 @@
 //!
 //! **An item's own base** ([`render_item`], issue 10): where an item's branch joins its body
 //! far from the species' join `v` (a growth at the stem or calyx end), its slot is repainted
-//! with the body's paint at its own join, read off its mesh ([`branch_joins`]): the gradient and
-//! masks at the join's body-local `(u, v)`, and the patch patterns (blush, streaks under it)
-//! continued from the body's point there over the branch's own radius and length on the mesh.
+//! with the body's paint where it meets the body, read off its mesh ([`branch_joins`]: the
+//! seam's body texels turn by turn): the gradient and masks there, and the patch patterns
+//! (blush, streaks under it) continued from the body's points along the branch's length on the
+//! mesh.
 //! Items without a branch keep the species' maps themselves.
 //!
 //! The gutters (texels outside every chart and part region) are not painted: each copies the
@@ -178,6 +179,12 @@ pub struct BranchJoin {
     /// of the polyline through the bands' centroids from the root's. Empty: the slot's own
     /// radii scaled to `root_mm`.
     pub profile: Vec<[f32; 3]>,
+    /// Where the branch meets the body, around it: `(turn, texel, v)` for each slot vertex on
+    /// the seam (a body vertex within [`SEAM_MM`] of it; the root ring's, paired with their
+    /// nearest body vertices, where none is): its slot-local turn, the body texel there and its
+    /// slot-local `v`; sorted by turn. Empty: the whole root meets the body at
+    /// [`BranchJoin::texel`].
+    pub around: Vec<(f32, u32, f32)>,
 }
 
 impl BranchJoin {
@@ -202,6 +209,61 @@ impl BranchJoin {
         Some((a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t))
     }
 }
+
+impl BranchJoin {
+    /// The body-local `(u, v)`, surface point in mm ([`SurfacePoint::p`]) and slot-local `v`
+    /// of the seam nearest the slot's point `(turn, v)`: the three [`around`] entries nearest it
+    /// (turn wrapping), blended by inverse squared distance (`u` the nearest one's); the join's
+    /// texel with no entries.
+    ///
+    /// [`around`]: BranchJoin::around
+    pub fn body_at(&self, grid: &Grid, turn: f32, v: f32) -> ((f32, f32), [f32; 3], f32) {
+        let one = |t: u32| {
+            let t = (t as usize).min(grid.len().saturating_sub(1));
+            (grid.local_uv(t), SurfacePoint::at_texel(grid, t).p)
+        };
+        if self.around.is_empty() {
+            let (uv, p) = one(self.texel);
+            return (uv, p, 0.0);
+        }
+        let d2 = |e: &(f32, u32, f32)| {
+            let du = (e.0 - turn).rem_euclid(1.0);
+            let du = du.min(1.0 - du);
+            du * du + (e.2 - v) * (e.2 - v)
+        };
+        let mut best: [(f32, usize); 3] = [(f32::INFINITY, usize::MAX); 3];
+        for (k, e) in self.around.iter().enumerate() {
+            let d = d2(e);
+            if d < best[2].0 {
+                best[2] = (d, k);
+                best.sort_by(|a, b| a.0.total_cmp(&b.0));
+            }
+        }
+        let (mut w, mut bv, mut sv, mut p) = (0.0f32, 0.0f32, 0.0f32, [0.0f32; 3]);
+        let mut u = 0.0;
+        for (n, &(d, k)) in best.iter().enumerate() {
+            if k == usize::MAX {
+                continue;
+            }
+            let e = self.around[k];
+            let ((eu, ev), ep) = one(e.1);
+            if n == 0 {
+                u = eu;
+            }
+            let wk = 1.0 / (d + 1e-6);
+            w += wk;
+            bv += wk * ev;
+            sv += wk * e.2;
+            for c in 0..3 {
+                p[c] += wk * ep[c];
+            }
+        }
+        ((u, bv / w), p.map(|x| x / w), sv / w)
+    }
+}
+
+/// How near (mm) a body vertex must be to a slot vertex for both to lie on the seam.
+pub const SEAM_MM: f32 = 0.05;
 
 /// Bands of a slot's local `v` a [`BranchJoin::profile`] is measured in.
 pub const PROFILE_BANDS: usize = 20;
@@ -253,6 +315,29 @@ pub fn branch_joins(grid: &Grid, mesh: &crate::Mesh) -> Vec<BranchJoin> {
     if body.is_empty() {
         return joins;
     }
+    // The body's vertices hashed into cells of SEAM_MM: a slot vertex with a body vertex within
+    // SEAM_MM lies on the seam where the charts meet (the mesh splits its vertices there).
+    let cell = |p: [f32; 3]| p.map(|x| (x * 1000.0 / SEAM_MM).floor() as i32);
+    let mut cells: std::collections::HashMap<[i32; 3], Vec<usize>> =
+        std::collections::HashMap::new();
+    for (b, &(k, _)) in body.iter().enumerate() {
+        cells.entry(cell(mesh.positions[k])).or_default().push(b);
+    }
+    let on_seam = |p: [f32; 3]| -> Option<usize> {
+        let c = cell(p);
+        let mut best: Option<(f32, usize)> = None;
+        for d in 0..27 {
+            let q = [c[0] + d % 3 - 1, c[1] + d / 3 % 3 - 1, c[2] + d / 9 - 1];
+            for &b in cells.get(&q).into_iter().flatten() {
+                let o = mesh.positions[body[b].0];
+                let d2: f32 = (0..3).map(|a| (o[a] - p[a]) * (o[a] - p[a])).sum();
+                if d2 * 1e6 <= SEAM_MM * SEAM_MM && best.is_none_or(|(e, _)| d2 < e) {
+                    best = Some((d2, body[b].1));
+                }
+            }
+        }
+        best.map(|b| b.1)
+    };
     for (slot, verts) in slots.iter().enumerate().skip(1) {
         let Some(low) = verts
             .iter()
@@ -261,33 +346,56 @@ pub fn branch_joins(grid: &Grid, mesh: &crate::Mesh) -> Vec<BranchJoin> {
         else {
             continue;
         };
-        let ring: Vec<usize> = verts
+        let ring: Vec<(usize, usize)> = verts
             .iter()
             .filter(|&&(_, t)| grid.local_uv(t).1 <= low + ROOT_RING_V)
-            .map(|&(k, _)| k)
+            .copied()
             .collect();
-        let centre = ring.iter().fold([0.0f64; 3], |c, &k| {
+        let centre = ring.iter().fold([0.0f64; 3], |c, &(k, _)| {
             [0, 1, 2].map(|a| c[a] + f64::from(mesh.positions[k][a]) / ring.len() as f64)
         });
         let root_m = ring
             .iter()
-            .map(|&k| {
+            .map(|&(k, _)| {
                 let d = [0, 1, 2].map(|a| f64::from(mesh.positions[k][a]) - centre[a]);
                 (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()
             })
             .sum::<f64>()
             / ring.len().max(1) as f64;
-        // The body texel nearest (in 3D) each root-ring vertex of the slot.
-        let mut at: Vec<usize> = ring
+        // The body texel nearest (in 3D) each root-ring vertex of the slot, by the vertex's turn
+        // around the slot.
+        // The seam: the slot's vertices with a body vertex on them, wherever the cut runs
+        // along the slot's v; a slot whose seam is not welded so falls back on its root ring,
+        // each vertex paired with the body vertex nearest it.
+        let mut around: Vec<(f32, u32, f32)> = verts
             .iter()
-            .map(|&k| {
-                let p = mesh.positions[k];
-                let d2 = |q: [f32; 3]| (0..3).map(|a| (q[a] - p[a]) * (q[a] - p[a])).sum::<f32>();
-                body.iter()
-                    .min_by(|a, b| d2(mesh.positions[a.0]).total_cmp(&d2(mesh.positions[b.0])))
-                    .map_or(0, |b| b.1)
+            .filter_map(|&(k, t)| {
+                on_seam(mesh.positions[k])
+                    .map(|b| (grid.local_uv(t).0, b as u32, grid.local_uv(t).1))
             })
             .collect();
+        if around.len() < 3 {
+            around = ring
+                .iter()
+                .map(|&(k, t)| {
+                    let p = mesh.positions[k];
+                    let d2 =
+                        |q: [f32; 3]| (0..3).map(|a| (q[a] - p[a]) * (q[a] - p[a])).sum::<f32>();
+                    let b = body
+                        .iter()
+                        .min_by(|a, b| d2(mesh.positions[a.0]).total_cmp(&d2(mesh.positions[b.0])))
+                        .map_or(0, |b| b.1);
+                    (grid.local_uv(t).0, b as u32, grid.local_uv(t).1)
+                })
+                .collect();
+        }
+        around.sort_by(|a, b| {
+            a.0.total_cmp(&b.0)
+                .then(a.1.cmp(&b.1))
+                .then(a.2.total_cmp(&b.2))
+        });
+        around.dedup();
+        let mut at: Vec<usize> = around.iter().map(|a| a.1 as usize).collect();
         at.sort_unstable();
         at.dedup();
         let (mut sx, mut sy) = (0.0f64, 0.0f64);
@@ -352,6 +460,7 @@ pub fn branch_joins(grid: &Grid, mesh: &crate::Mesh) -> Vec<BranchJoin> {
             profile.push([(sv / n as f64) as f32, r as f32, along as f32]);
         }
         joins.push(BranchJoin {
+            around,
             profile,
             slot: slot as u8,
             u,
@@ -365,16 +474,19 @@ pub fn branch_joins(grid: &Grid, mesh: &crate::Mesh) -> Vec<BranchJoin> {
 }
 
 /// One item's base maps: the species' `shared` maps ([`render`]) with the branch slots of
-/// `joins` repainted at the item's own joins, the gutters refilled. Each such slot's texels
-/// take the gradient and masks at the join's body-local `(u, v)`, and their surface patterns
-/// are the body's around the join: evaluated at the body's point there ([`BranchJoin::texel`])
-/// offset by the texel's place on the branch (its radius around, its distance along), so a
-/// blush runs on from the body into the branch and varies over it as over the body, and
-/// grain, lenticels and speckles keep their size in mm. Streaks keep one count a slot, the
-/// body's spacing at the slot's root radius (`count × root radius / join radius`), converging
-/// towards the branch's end as meridians do at a pole. Pole caps stay the body's (a branch's
-/// end is no pole). Slots the item does not use, every body texel, the parts and an embedded
-/// PNG base keep `shared`'s bytes; with no join, the result is `shared`.
+/// `joins` repainted at the item's own joins, the gutters refilled. Each slot texel takes the
+/// body's paint where the branch meets the body nearest it ([`BranchJoin::body_at`]: the seam's
+/// points around it in the slot's `(turn, v)`, blended): the gradient and masks at that body
+/// point's `(u, v)`, and the patch patterns (blush, streaks under it) evaluated at the body's
+/// point there carried outwards by the texel's distance from the seam along the branch (on the
+/// mesh's profile), so at the seam the branch is the body's paint turn by turn and a blush runs
+/// on into it and varies over it as over the body. Finer patterns (grain, lenticels) are
+/// painted as on the species' base. Streaks keep one count a slot, the body's spacing at the
+/// branch's root radius (`count × root radius / join radius`), converging towards its end as
+/// meridians do at a pole. Pole caps stay the body's (a branch's end is no pole). Slots the
+/// item does not use, every body texel, the parts and an embedded PNG base keep `shared`'s
+/// bytes; with no join, the result is `shared`. A branch that grows on another branch (Fuji
+/// s31's growth on its growth) is anchored at the few points where it touches the body.
 pub fn render_item(
     base: &BaseTexture,
     grid: &Grid,
@@ -400,6 +512,9 @@ pub fn render_item(
             || j.texel as usize >= n
             || !(j.u.is_finite() && j.v.is_finite() && j.root_mm.is_finite())
             || j.profile.iter().flatten().any(|x| !x.is_finite())
+            || j.around
+                .iter()
+                .any(|a| !(a.0.is_finite() && a.2.is_finite()) || a.1 as usize >= n)
         {
             return Err(format!(
                 "branch join {j:?}: slot must be in 1..={}, texel below {n}",
@@ -425,22 +540,33 @@ pub fn render_item(
         } else {
             1.0
         };
-        let at = SurfacePoint::at_texel(grid, j.texel as usize).p;
         for i in texels {
             let own = SurfacePoint::at_texel(grid, i);
             let shared_pt = own.on_branch(p.join_r);
             // Where the texel lies on this item's branch: its radius and distance from the
             // root on the mesh's profile (or the slot's own, scaled to the root's radius).
-            let (r, z) = j.at(grid.local_uv(i).1).unwrap_or((k * own.r, k * own.z));
-            let (sn, cs) = libm::sincosf(std::f32::consts::TAU * own.turn);
+            let lv = grid.local_uv(i).1;
+            let z_of = |v: f32| j.at(v).map_or(k * own.z, |a| a.1);
+            // The body where the branch meets it nearest this texel (the seam's points around
+            // it, blended): the paint there, carried along the branch from the seam.
+            let ((bu, bv), at, seam_v) = j.body_at(grid, own.turn, lv);
+            let z = (z_of(lv) - z_of(seam_v)).max(0.0);
+            // Away from the body: outwards from its axis at the join.
+            let away = {
+                let l = (at[0] * at[0] + at[1] * at[1]).sqrt();
+                if l > 1e-3 {
+                    [at[0] / l, at[1] / l]
+                } else {
+                    [1.0, 0.0]
+                }
+            };
             let pt = SurfacePoint {
-                p: [at[0] + r * cs, at[1] + r * sn, at[2] + z],
+                p: [at[0] + z * away[0], at[1] + z * away[1], at[2]],
                 r: j.profile.first().map_or(k * root_r, |f| f[1]),
-                z,
+                z: z_of(lv),
                 ..own.on_branch(j.radius_mm)
             };
-            let shared_pt = if p.join_r > 0.0 { shared_pt } else { own };
-            let (rgba, h) = p.texel(grid, i, (j.u, j.v), &shared_pt, Some(&pt));
+            let (rgba, h) = p.texel(grid, i, (bu, bv), &shared_pt, Some(&pt));
             out.albedo[i * 4..i * 4 + 4].copy_from_slice(&rgba);
             out.height[i] = encode_height(h * height_units_per_mm);
         }
