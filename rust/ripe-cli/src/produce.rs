@@ -39,7 +39,7 @@ pub struct Prep {
 impl Prep {
     /// Prepares the ageing of `species` at `size` texels.
     pub fn new(species: &Species, size: u32) -> Result<Prep, Failure> {
-        let metric = ripe::stages::shape::surface_metric(&species.shape, size)?;
+        let metric = ripe::stages::shape::surface_metric(species, size)?;
         let prepared =
             ripe::PreparedAgeing::new(&species.ageing, &metric, &ripe::Limits::default())?;
         Ok(Prep { prepared, size })

@@ -223,7 +223,7 @@ pub unsafe extern "C" fn ripe_ageing_prep_new(
                 format!("must be at most {} (got {size})", limits.max_texture_size),
             ));
         }
-        let metric = ripe::stages::shape::surface_metric(&species.shape, size)?;
+        let metric = ripe::stages::shape::surface_metric(&species, size)?;
         let prep = Prepared::new(&species.ageing, &metric, &limits)?;
         let id = PREPS.insert(PrepEntry {
             prep,

@@ -47,7 +47,7 @@ fn mib(b: f64) -> f64 {
 }
 
 fn bench(species: &Species, size: u32) -> ripe::Result<()> {
-    let metric = surface_metric(&species.shape, size)?;
+    let metric = surface_metric(species, size)?;
     let prep: Arc<Prepared> = Prepared::new(&species.ageing, &metric, &Limits::default())?;
     let n = (20 * 256 * 256 / (size as usize * size as usize)).clamp(4, 40);
     // Warm-up (allocator, caches).

@@ -125,7 +125,7 @@ fn main() {
     let size: u32 = args.get(1).map_or(256, |a| a.parse().expect("size"));
     let day: f32 = args.get(2).map_or(40.0, |a| a.parse().expect("day"));
     let sp = presets::builtin(id).expect("a built-in species");
-    let metric = ripe::stages::shape::surface_metric(&sp.shape, size).expect("metric");
+    let metric = ripe::stages::shape::surface_metric(&sp, size).expect("metric");
     let grid = Grid::new(&metric).expect("grid");
     let mut m = Manager::new(&sp, 3, size).expect("manager");
     report(&format!("{id} {size}² day 0"), &grid, m.albedo());

@@ -20,7 +20,7 @@ fn main() -> ripe::Result<()> {
     let (spec, metric) = match args.get(2) {
         Some(id) => {
             let sp = ripe::presets::builtin(id)?;
-            let metric = ripe::stages::shape::surface_metric(&sp.shape, size)?;
+            let metric = ripe::stages::shape::surface_metric(&sp, size)?;
             (sp.ageing, metric)
         }
         None => (

@@ -120,7 +120,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             r.volume_m3.to_bits()
         );
     }
-    let metric = surface_metric(&species.shape, 256)?;
+    let metric = surface_metric(&species, 256)?;
     let prep = Prepared::new(&species.ageing, &metric, &Limits::default())?;
     drop(Manager::from_prepared(&prep, 6)?);
     let managers = std::hint::black_box(ageing(&prep, &seeds)?);

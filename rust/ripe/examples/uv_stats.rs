@@ -64,7 +64,7 @@ fn main() {
     );
     for id in ripe::presets::ids().filter(|id| only.is_empty() || only.iter().any(|o| o == id)) {
         let species = ripe::presets::builtin(id).expect("built-in preset");
-        let layout = ripe::stages::shape::atlas_layout(&species.shape).expect("layout");
+        let layout = ripe::stages::shape::atlas_layout(&species).expect("layout");
         if charts && let Some(c) = &layout.caps {
             println!(
                 "{id}: cuts at arc shares {:.3} / {:.3}, cap sectors {:.3} / {:.3} of a turn",

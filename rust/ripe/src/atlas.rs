@@ -3,8 +3,18 @@
 //! UVs come from the sweep: `u` runs around the cross-section (periodic, counter-clockwise seen
 //! looking down the skeleton's tangent), `v` along the skeleton from the root (`v = 0`) to the tip
 //! of a chart's chain (`v = 1`). The body (chart 0) takes a rectangle in the lower part of the
-//! texture; up to [`BRANCH_SLOTS`] spawned branches (growths, forks) get their own slots in a
-//! strip above it, and the parts their regions at the strip's right.
+//! texture; spawned branches (growths, forks) get their own slots in a strip above it, and the
+//! parts their regions at the strip's right.
+//!
+//! **Branch slots per species.** The strip `[0, BRANCH_U_MAX] × [BRANCH_V_MIN, 1]` holds
+//! [`Layout::slots`] slots side by side, each [`Layout::slot_pitch`] wide: as many as a variant
+//! of the species can have spawned branches (node spawns and the malformations that add
+//! branches, [`crate::shape::branch_bound`]), at most [`BRANCH_SLOTS`] (a species without
+//! branches keeps the default four), as wide as the strip shares among them where the branches
+//! are lumps (a growth, a navel: up to [`LUMP_SLOT_PITCH`]), and the default quarter where one
+//! can be a tube longer than its girth (a leg, a fork), whose texels the slot's height squares
+//! already ([`slot_scale`]; a wider slot would only stretch them around). A growth half the
+//! body's girth thus has 2.25-2.5 times the texels around it had in a quarter of the strip.
 //!
 //! **Layout per species.** The body's rectangle is sized to the species' base shape
 //! ([`Layout::for_body`]): on a long body (banana, carrot, pear) its width over its height is the
@@ -31,7 +41,10 @@
 //! row 0 is the first row in memory. Both glTF (first image row at `v = 0`) and Unity
 //! (`GetPixelData` row 0 at `v = 0`) then agree with no flip.
 
-/// Number of branch slots in the atlas strip; branch `i` (0-based) uses slot `i % BRANCH_SLOTS`.
+/// Most branch slots in the atlas strip (the default layout's count): the uv stage writes branch
+/// `i` (0-based) into slot `i % BRANCH_SLOTS` of the default layout ([`chart_rect`]); a species
+/// layout with fewer [`Layout::slots`] moves default slot `d` into its slot `d % slots`
+/// ([`Layout::slot_from_default`]).
 pub const BRANCH_SLOTS: u16 = 4;
 /// Top of the body chart in atlas `v`.
 pub const BODY_V_MAX: f32 = 0.78;
@@ -92,8 +105,8 @@ impl ChartRect {
     }
 }
 
-/// The atlas layout of one species: where its body chart lies (the branch slots and part regions
-/// are the same for every species), and its cap charts when it has them.
+/// The atlas layout of one species: where its body chart lies, its cap charts when it has them,
+/// and how many branch slots share the strip (the part regions are the same for every species).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Layout {
     /// The body chart's rectangle (the band when there are caps), `u0 = v0 = 0`, inside
@@ -102,7 +115,23 @@ pub struct Layout {
     /// The cap charts and the band's arc-length map; `None`: the body is one rectangle whose
     /// `v` is the sweep's `v` (the default layout, and the form the uv stage writes).
     pub caps: Option<Caps>,
+    /// Branch slots in the strip, `1..=BRANCH_SLOTS`: chart `1 + i` for `i < slots`
+    /// ([`Layout::chart_rect`]).
+    pub slots: u16,
+    /// Each branch slot's share of the strip's width, gutters included (slot `i` spans
+    /// `[i p + SLOT_GUTTER, (i + 1) p - SLOT_GUTTER]`); `slots × slot_pitch <= BRANCH_U_MAX`.
+    pub slot_pitch: f32,
 }
+
+/// The default layout's branch slot pitch: a quarter of the strip.
+pub const SLOT_PITCH: f32 = BRANCH_U_MAX / BRANCH_SLOTS as f32;
+
+/// The widest slot pitch a species whose branches are all lumps gives each (half the strip):
+/// a lump (growth, twin fruit, navel) is about twice as long around as along what shows of it,
+/// so at the slot's height it keeps square texels up to about this width, and its density
+/// reaches the body's there (`shape::caps::BRANCH_DENSITY_MAX` caps it past that, stretching its
+/// texels around instead).
+pub const LUMP_SLOT_PITCH: f32 = 0.5 * BRANCH_U_MAX;
 
 impl Default for Layout {
     /// The body over the whole lower part, `[0, 1] × [0, BODY_V_MAX]`, no caps.
@@ -115,6 +144,8 @@ impl Default for Layout {
                 v1: BODY_V_MAX,
             },
             caps: None,
+            slots: BRANCH_SLOTS,
+            slot_pitch: SLOT_PITCH,
         }
     }
 }
@@ -635,6 +666,8 @@ impl Layout {
                 v1: BODY_V_MAX,
             },
             caps: None,
+            slots: BRANCH_SLOTS,
+            slot_pitch: SLOT_PITCH,
         }
     }
 
@@ -1073,26 +1106,68 @@ impl Layout {
                 warp,
                 band_u,
             }),
+            slots: BRANCH_SLOTS,
+            slot_pitch: SLOT_PITCH,
         })
     }
 
+    /// This layout with room for `branches` spawned branches: that many slots of the strip, at
+    /// most [`BRANCH_SLOTS`] (more branches than slots share them, as they wrap in the default
+    /// layout), each the default quarter of the strip wide where one of them can be a tube
+    /// (`lumps` false), else an equal share of the strip up to [`LUMP_SLOT_PITCH`]. A species
+    /// with no branches keeps the default slots (nothing of its items maps there; its ageing
+    /// texture stays as it was, byte for byte).
+    pub fn with_branches(mut self, branches: usize, lumps: bool) -> Layout {
+        if branches == 0 {
+            self.slots = BRANCH_SLOTS;
+            self.slot_pitch = SLOT_PITCH;
+            return self;
+        }
+        self.slots = branches.min(usize::from(BRANCH_SLOTS)) as u16;
+        self.slot_pitch = if lumps {
+            (BRANCH_U_MAX / f32::from(self.slots)).min(LUMP_SLOT_PITCH)
+        } else {
+            SLOT_PITCH
+        };
+        self
+    }
+
+    /// The slot chart (`1..=slots`) of this layout that holds what the uv stage wrote into
+    /// default slot chart `chart` (`1..=BRANCH_SLOTS`, [`chart_rect`]): default slot `d` goes to
+    /// slot `d % slots`. Other ids are returned as they are.
+    pub fn slot_from_default(&self, chart: u16) -> u16 {
+        if (1..=BRANCH_SLOTS).contains(&chart) {
+            (chart - 1) % self.slots.clamp(1, BRANCH_SLOTS) + 1
+        } else {
+            chart
+        }
+    }
+
     /// The rectangle of `chart` in this layout (see [`chart_rect`] for the ids; a cap id is its
-    /// square here, or the default's empty square at the origin without caps).
+    /// square here, or an empty square at the origin without caps). Branch slot `1 + i` is the
+    /// `i`-th of [`Layout::slots`] equal slots of the strip for `i < slots`, and an empty
+    /// square at the origin for a slot the species does not have (`slots < i + 1 <=
+    /// BRANCH_SLOTS`); ids past [`BRANCH_SLOTS`] wrap as in [`chart_rect`].
     pub fn chart_rect(&self, chart: u16) -> ChartRect {
+        const EMPTY: ChartRect = ChartRect {
+            u0: 0.0,
+            v0: 0.0,
+            u1: 0.0,
+            v1: 0.0,
+        };
         if chart == 0 {
             self.body
         } else if let Some(k) = CAP_CHARTS.iter().position(|&c| c == chart) {
-            self.caps.as_ref().map_or(
-                ChartRect {
-                    u0: 0.0,
-                    v0: 0.0,
-                    u1: 0.0,
-                    v1: 0.0,
-                },
-                |c| c.rect[k],
-            )
-        } else {
+            self.caps.as_ref().map_or(EMPTY, |c| c.rect[k])
+        } else if chart == STALK_CHART || chart == CALYX_CHART {
             chart_rect(chart)
+        } else {
+            let slot = (chart - 1) % BRANCH_SLOTS;
+            if slot < self.slots {
+                slot_rect(slot, self.slot_pitch)
+            } else {
+                EMPTY
+            }
         }
     }
 
@@ -1210,8 +1285,11 @@ pub fn chart_rect(chart: u16) -> ChartRect {
             v1: BODY_V_MAX,
         };
     }
-    let slot = (chart - 1) % BRANCH_SLOTS;
-    let w = BRANCH_U_MAX / f32::from(BRANCH_SLOTS);
+    slot_rect((chart - 1) % BRANCH_SLOTS, SLOT_PITCH)
+}
+
+/// Slot `slot` (0-based) of the branch strip cut into slots `w` wide.
+fn slot_rect(slot: u16, w: f32) -> ChartRect {
     ChartRect {
         u0: f32::from(slot) * w + SLOT_GUTTER,
         v0: BRANCH_V_MIN,
@@ -1222,11 +1300,14 @@ pub fn chart_rect(chart: u16) -> ChartRect {
 
 /// How much of a branch slot's height a spawned branch's sweep `v` takes, as a scale of the
 /// slot's height per unit of `v` (the uv stage writes `v ∈ [0, 1]` over the whole height):
-/// `stretch` is the branch's millimetres per atlas unit around over those along in the slot
-/// as the uv stage writes it (the area-weighted median), so the scale `1 / stretch` makes its
-/// median texel as long as wide; at most `fits`, the scale at which what the branch shows
-/// still fills the slot's height. The slot's width stays the branch's whole turn (the ageing
-/// grid wraps `u` across it). The skin's branches (`shape::caps::place_body_charts`) and the
+/// `stretch` is the branch's millimetres per atlas unit around over those along in its
+/// species' slot ([`Layout::chart_rect`]) as the uv stage writes it, moved there from its
+/// default slot (the area-weighted median), so the scale `1 / stretch` makes its median texel
+/// as long as wide; at most `fits`, the scale at which what the branch shows still fills the
+/// slot's height. A branch too long for that takes the whole height with texels longer along
+/// it than around: the slot's width stays the branch's whole turn (the ageing grid wraps `u`
+/// across it), which is why a species whose branches can be tubes keeps the default quarter of
+/// the strip ([`Layout::with_branches`]). The skin's branches (`shape::caps::place_body_charts`) and the
 /// ageing metric's nominal branch ([`crate::shape::surface_metric`]) both take their slots so.
 pub fn slot_scale(stretch: f64, fits: f64) -> f64 {
     (1.0 / stretch).min(fits)
@@ -1310,6 +1391,54 @@ mod tests {
             }
         }
         assert_eq!(chart_rect(1), chart_rect(1 + BRANCH_SLOTS));
+    }
+
+    #[test]
+    fn species_slots_share_the_strip_and_take_the_default_slots() {
+        // (branches, lumps) -> (slots, pitch).
+        for (branches, lumps, slots, pitch) in [
+            (0usize, true, 4u16, SLOT_PITCH),
+            (1, true, 1, LUMP_SLOT_PITCH),
+            (2, true, 2, 0.36),
+            (3, true, 3, 0.24),
+            (12, true, 4, SLOT_PITCH),
+            (1, false, 1, SLOT_PITCH),
+            (12, false, 4, SLOT_PITCH),
+        ] {
+            let l = Layout::default().with_branches(branches, lumps);
+            assert_eq!(l.slots, slots, "{branches} {lumps}");
+            assert!(
+                (l.slot_pitch - pitch).abs() < 1e-6,
+                "{branches} {lumps}: {l:?}"
+            );
+            let rects: Vec<ChartRect> = (1..=l.slots).map(|c| l.chart_rect(c)).collect();
+            for (k, r) in rects.iter().enumerate() {
+                // Inside the strip, clear of the body and the parts, disjoint from each other.
+                assert!(r.u0 >= 0.0 && r.u1 <= BRANCH_U_MAX && r.v0 >= BRANCH_V_MIN && r.v1 <= 1.0);
+                assert!(r.u1 - r.u0 > 0.1, "{r:?}");
+                assert!(r.u1 < part_rect(crate::PartKind::Stalk).u0);
+                for o in &rects[k + 1..] {
+                    assert!(r.u1 <= o.u0 || o.u1 <= r.u0, "{r:?} {o:?}");
+                }
+                assert_eq!(l.chart_at(r.to_atlas(0.5, 0.5)), Some(k as u16 + 1));
+            }
+            // The slots the species does not have hold nothing.
+            for c in l.slots + 1..=BRANCH_SLOTS {
+                let r = l.chart_rect(c);
+                assert!(r.u1 <= r.u0 && r.v1 <= r.v0, "{r:?}");
+                assert_eq!(l.slot_from_default(c), (c - 1) % l.slots + 1);
+            }
+            for c in 1..=l.slots {
+                assert_eq!(l.slot_from_default(c), c);
+            }
+            assert_eq!(l.slot_from_default(0), 0);
+            assert_eq!(l.slot_from_default(STALK_CHART), STALK_CHART);
+        }
+        // The default layout's slots are the default ids' rectangles.
+        let d = Layout::default();
+        for c in 1..=BRANCH_SLOTS {
+            assert_eq!(d.chart_rect(c), chart_rect(c));
+        }
     }
 
     #[test]

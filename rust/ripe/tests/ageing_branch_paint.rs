@@ -87,7 +87,9 @@ type Tri = (bool, [f32; 3], [f32; 2], f32, [u32; 3]);
 
 /// Whether an atlas point lies in a branch slot.
 fn in_slot(uv: [f32; 2]) -> bool {
-    (1..=atlas::BRANCH_SLOTS).any(|c| atlas::chart_rect(c).contains(uv))
+    // In any species' layout: its slots split the strip left of the parts, and no UV lies in
+    // their gutters.
+    uv[1] >= atlas::BRANCH_V_MIN && uv[0] <= atlas::BRANCH_U_MAX
 }
 
 /// The join of item `seed` of `id` at `deformity`, or `None` when it has no branch skin.
@@ -198,7 +200,7 @@ fn base_albedo(id: &str) -> Vec<u8> {
 
 fn prepared(id: &str) -> std::sync::Arc<ripe::PreparedAgeing> {
     let sp = presets::builtin(id).unwrap();
-    let metric = ripe::stages::shape::surface_metric(&sp.shape, SIZE).unwrap();
+    let metric = ripe::stages::shape::surface_metric(&sp, SIZE).unwrap();
     ripe::PreparedAgeing::new(&sp.ageing, &metric, &ripe::Limits::default()).unwrap()
 }
 
@@ -339,7 +341,7 @@ fn an_item_without_a_branch_keeps_the_species_base() {
     let joins = prep.branch_joins(&grown.lods[0]);
     assert_eq!(joins.iter().map(|j| j.slot).collect::<Vec<_>>(), [1]);
     let own = prep.item_base(&joins).unwrap();
-    let metric = ripe::stages::shape::surface_metric(&sp.shape, SIZE).unwrap();
+    let metric = ripe::stages::shape::surface_metric(&sp, SIZE).unwrap();
     let grid = ripe::stages::ageing::grid::Grid::new(&metric).unwrap();
     let mut changed = 0;
     for i in 0..grid.len() {
@@ -368,7 +370,7 @@ fn an_items_own_base_ages_live_as_baked() {
     let sp = presets::builtin("fuji").unwrap();
     let v = ripe::generate(&sp, 18, 1.0).unwrap();
     let size = 64;
-    let metric = ripe::stages::shape::surface_metric(&sp.shape, size).unwrap();
+    let metric = ripe::stages::shape::surface_metric(&sp, size).unwrap();
     let prep = ripe::PreparedAgeing::new(&sp.ageing, &metric, &ripe::Limits::default()).unwrap();
     let base = prep.item_base_for_mesh(&v.lods[0]).unwrap();
     assert!(!std::ptr::eq(&*base, prep.base()));
@@ -397,7 +399,7 @@ fn prep_base_of(
     sp: &ripe::Species,
     size: u32,
 ) -> std::sync::Arc<ripe::stages::ageing::base::BaseMaps> {
-    let metric = ripe::stages::shape::surface_metric(&sp.shape, size).unwrap();
+    let metric = ripe::stages::shape::surface_metric(&sp, size).unwrap();
     let prep = ripe::PreparedAgeing::new(&sp.ageing, &metric, &ripe::Limits::default()).unwrap();
     std::sync::Arc::new(prep.base().clone())
 }
@@ -414,7 +416,7 @@ fn every_branch_slot_has_the_bodys_mean_colour_at_the_join() {
             continue;
         };
         let at = branch_v.unwrap_or(DEFAULT_BRANCH_V);
-        let metric = ripe::stages::shape::surface_metric(&sp.shape, SIZE).unwrap();
+        let metric = ripe::stages::shape::surface_metric(&sp, SIZE).unwrap();
         let grid = Grid::new(&metric).unwrap();
         let albedo = base_albedo(id);
         let mean = |keep: &dyn Fn(usize) -> bool| {
@@ -435,7 +437,8 @@ fn every_branch_slot_has_the_bodys_mean_colour_at_the_join() {
                 && grid.is_owned(i)
                 && (grid.local_uv(i).1 - at).abs() <= 0.05
         });
-        for c in slots.clone() {
+        // The species' own slots (the rest of the strip is no chart).
+        for c in 1..=metric.layout.slots as u8 {
             let slot = mean(&|i| grid.chart[i] == c);
             let j = Join {
                 body: Side {
@@ -575,7 +578,7 @@ fn time_item_base() {
     use ripe::stages::ageing::{base, grid::Grid};
     for (id, seed) in [("fuji", 18u64), ("fuji", 21), ("carrot", 13)] {
         let sp = presets::builtin(id).unwrap();
-        let metric = ripe::stages::shape::surface_metric(&sp.shape, SIZE).unwrap();
+        let metric = ripe::stages::shape::surface_metric(&sp, SIZE).unwrap();
         let grid = Grid::new(&metric).unwrap();
         let prep = prepared(id);
         let v = ripe::generate(&sp, seed, 1.0).unwrap();

@@ -19,7 +19,7 @@ fn inside(r: &Rect, x: u32, y: u32) -> bool {
 fn a_bruise_at_a_cut_reports_a_rectangle_per_chart() {
     const SIZE: u32 = 128;
     let sp = presets::builtin("granny_smith").unwrap();
-    let metric = ripe::stages::shape::surface_metric(&sp.shape, SIZE).unwrap();
+    let metric = ripe::stages::shape::surface_metric(&sp, SIZE).unwrap();
     let grid = Grid::new(&metric).unwrap();
     let mut m = Manager::new(&sp, 3, SIZE).unwrap();
     assert_eq!(m.max_dirty_rects(), 2 * grid.charts.len() + 1);
@@ -115,7 +115,7 @@ fn a_bruise_at_a_cut_reports_a_rectangle_per_chart() {
 fn a_bruise_on_the_bands_seam_reports_its_two_sides() {
     const SIZE: u32 = 128;
     let sp = presets::builtin("granny_smith").unwrap();
-    let metric = ripe::stages::shape::surface_metric(&sp.shape, SIZE).unwrap();
+    let metric = ripe::stages::shape::surface_metric(&sp, SIZE).unwrap();
     let grid = Grid::new(&metric).unwrap();
     let band = grid.charts[0];
     assert!(band.wraps, "the band wraps around u");

@@ -49,7 +49,7 @@ fn every_shipped_species_ages_on_its_own_surface() {
 fn manager_and_bake_run_on_the_real_surface_metric() {
     let species = ripe::presets::builtin("banana").unwrap();
     let size = 64;
-    let metric = ripe::stages::shape::surface_metric(&species.shape, size).unwrap();
+    let metric = ripe::stages::shape::surface_metric(&species, size).unwrap();
     let mut m = ripe::stages::ageing::Manager::new(&species, 3, size).unwrap();
     m.seek(8.0).unwrap();
     let bake = ripe::stages::ageing::Bake::new(&species, 3, size).unwrap();

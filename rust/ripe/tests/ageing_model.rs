@@ -79,7 +79,7 @@ fn spontaneous_particles_land_at_their_rate_at_any_atlas_size() {
     for id in ["carrot", "granny_smith"] {
         let sp = ripe::presets::builtin(id).unwrap();
         for size in [64u32, 512] {
-            let metric = ripe::stages::shape::surface_metric(&sp.shape, size).unwrap();
+            let metric = ripe::stages::shape::surface_metric(&sp, size).unwrap();
             let mut n = 0usize;
             for seed in 1..=2u64 {
                 let mut m = Manager::from_spec(&spec, seed, size, &metric).unwrap();

@@ -58,6 +58,7 @@ fn every_deformity_one_item_of_a_growth_species_has_its_growth() {
             continue;
         }
         checked += 1;
+        let layout = ripe::stages::shape::atlas_layout(&s).expect("layout");
         for seed in 0..SEEDS {
             let v = generate(&s, seed, 1.0).expect("generate");
             for k in &required {
@@ -72,7 +73,11 @@ fn every_deformity_one_item_of_a_growth_species_has_its_growth() {
             let in_branch = v.lods[0]
                 .uvs
                 .iter()
-                .filter(|uv| atlas::chart_at(**uv).is_some_and(|c| c >= 1))
+                .filter(|uv| {
+                    layout
+                        .chart_at(**uv)
+                        .is_some_and(|c| c >= 1 && !atlas::CAP_CHARTS.contains(&c))
+                })
                 .count();
             assert!(
                 in_branch > 20,
@@ -1002,6 +1007,7 @@ fn a_lump_rises_through_the_skin_without_a_jump_at_its_onset() {
 #[test]
 fn the_misshapen_tomatos_lobe_does_not_fold_into_its_body() {
     let sp = presets::builtin("beefsteak_tomato_misshapen").expect("built-in preset");
+    let layout = ripe::stages::shape::atlas_layout(&sp).expect("layout");
     for deformity in [0.5, 1.0] {
         let mut folded = Vec::new();
         for seed in 0..32 {
@@ -1013,7 +1019,7 @@ fn the_misshapen_tomatos_lobe_does_not_fold_into_its_body() {
             let in_slot = v.lods.iter().any(|lod| {
                 lod.indices[..lod.skin_index_count()].iter().any(|&i| {
                     let uv = lod.uvs[i as usize];
-                    (1..=atlas::BRANCH_SLOTS).any(|c| atlas::chart_rect(c).contains(uv))
+                    (1..=layout.slots).any(|c| layout.chart_rect(c).contains(uv))
                 })
             });
             if in_slot {

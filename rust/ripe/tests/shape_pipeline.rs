@@ -456,7 +456,7 @@ fn batch_progress_and_cancel() {
 fn surface_metric_measures_the_base_shape() {
     for species in all_presets() {
         let size = 128u32;
-        let m = surface_metric(&species.shape, size).expect("metric");
+        let m = surface_metric(&species, size).expect("metric");
         assert_eq!(m.mm_per_texel_u.len(), (size * size) as usize);
         assert!(
             m.mm_per_texel_u
@@ -502,7 +502,7 @@ fn surface_metric_measures_the_base_shape() {
     }
     let s = presets::builtin("orange").expect("preset");
     assert!(matches!(
-        surface_metric(&s.shape, 0),
+        surface_metric(&s, 0),
         Err(Error::Argument { name: "size", .. })
     ));
 }

@@ -118,7 +118,7 @@ fn check_uv_figures(seeds: std::ops::Range<u64>) {
     let mut report = Vec::new();
     for id in presets::ids() {
         let sp = presets::builtin(id).unwrap();
-        let layout = atlas_layout(&sp.shape).unwrap();
+        let layout = atlas_layout(&sp).unwrap();
         assert!(layout.caps.is_some(), "{id}: no cap charts in {layout:?}");
         for seed in seeds.clone() {
             for deformity in [0.0, 0.5, 1.0] {
@@ -220,9 +220,9 @@ fn check_folds(seeds: std::ops::Range<u64>) {
 fn every_variant_uses_its_species_layout_and_the_metric_agrees() {
     for id in presets::ids() {
         let sp = presets::builtin(id).unwrap();
-        let layout = atlas_layout(&sp.shape).unwrap();
+        let layout = atlas_layout(&sp).unwrap();
         // The ageing texture is measured in the same layout the meshes use.
-        let metric = surface_metric(&sp.shape, 64).unwrap();
+        let metric = surface_metric(&sp, 64).unwrap();
         assert_eq!(metric.layout, layout, "{id}");
         let v = ripe::generate(&sp, 3, 1.0).unwrap();
         for lod in &v.lods {
@@ -235,6 +235,72 @@ fn every_variant_uses_its_species_layout_and_the_metric_agrees() {
                     "{id}: skin UV {uv:?} outside the body and branch charts of {layout:?}"
                 );
             }
+        }
+    }
+}
+
+/// Each species' slots (count, pitch) as its layout has them: as many as its items can have
+/// branches (at most 4), half the strip each at most where they are all lumps, the default
+/// quarter where one can be a tube; a species without branches keeps the default four.
+const SPECIES_SLOTS: [(&str, u16, f32); 10] = [
+    ("granny_smith", 2, 0.36),
+    ("granny_smith_growth", 2, 0.36),
+    ("fuji", 2, 0.36),
+    ("beefsteak_tomato", 4, 0.18),
+    ("beefsteak_tomato_misshapen", 1, 0.36),
+    ("orange", 1, 0.36),
+    ("pear", 1, 0.36),
+    ("banana", 1, 0.18),
+    ("carrot", 4, 0.18),
+    ("bell_pepper", 4, 0.18),
+];
+
+#[test]
+fn every_species_has_a_slot_for_each_branch_its_items_can_have() {
+    // The bound holds on every item (seeds 0-199 at deformity 0.5 and 1, sampled skeletons),
+    // and the slots are what it gives; only the carrot's items can have more branches than its
+    // four slots (up to 12: two spawning nodes down to depth 4, and four legs), and share them.
+    let limits = ripe::Limits::default();
+    for id in presets::ids() {
+        let sp = presets::builtin(id).unwrap();
+        let bound = ripe::stages::shape::branch_bound(&sp);
+        let layout = atlas_layout(&sp).unwrap();
+        let want = SPECIES_SLOTS
+            .iter()
+            .find(|r| r.0 == id)
+            .expect("a row per preset");
+        assert_eq!(layout.slots, want.1, "{id}: bound {bound}");
+        assert!(
+            (layout.slot_pitch - want.2).abs() < 1e-6,
+            "{id}: {layout:?}"
+        );
+        let (mut most, mut over) = (0usize, 0usize);
+        for seed in 0..200u64 {
+            for deformity in [0.5f32, 1.0] {
+                let (shape, _) = ripe::stages::shape::malform::apply(
+                    &sp.shape,
+                    &sp.malformations,
+                    seed,
+                    deformity,
+                );
+                let skel =
+                    ripe::stages::shape::sample::sample(&shape, seed, deformity, &limits).unwrap();
+                let branches = skel.branches.len() - 1;
+                assert!(
+                    branches <= bound,
+                    "{id} seed {seed} at {deformity}: {branches} branches past the bound {bound}"
+                );
+                most = most.max(branches);
+                over += usize::from(branches > usize::from(layout.slots));
+            }
+        }
+        println!(
+            "{id}: bound {bound}, {} slots of {}; most {most} branches, {over} of 400 items with \
+             more than the slots",
+            layout.slots, layout.slot_pitch
+        );
+        if id != "carrot" {
+            assert_eq!(over, 0, "{id}");
         }
     }
 }
@@ -276,12 +342,13 @@ fn a_branch_takes_its_slot_with_square_texels() {
         ("carrot", 7),
     ] {
         let sp = presets::builtin(id).unwrap();
+        let layout = atlas_layout(&sp).unwrap();
         let v = ripe::generate(&sp, seed, 1.0).unwrap();
         let lod = &v.lods[0];
         let skin = &lod.indices[..lod.skin_index_count()];
         let mut slots = 0;
-        for c in 1..=atlas::BRANCH_SLOTS {
-            let rect = atlas::chart_rect(c);
+        for c in 1..=layout.slots {
+            let rect = layout.chart_rect(c);
             let tris: Vec<u32> = skin
                 .chunks_exact(3)
                 .filter(|t| {
@@ -422,6 +489,7 @@ fn a_lump_lies_in_its_body_charts_so_lesions_cross_its_join() {
     // texels into the body's chart; opening it needs a larger relaxed region (more rings) or
     // the untangling after the charts are placed (`caps::untangle`) to take the few flips left.
     let sp = presets::builtin("beefsteak_tomato_misshapen").unwrap();
+    let layout = atlas_layout(&sp).unwrap();
     for (deformity, least) in [(0.5, LEAST_05), (1.0, LEAST_1)] {
         let (mut merged, mut lumps) = (Vec::new(), 0);
         for seed in 0..16 {
@@ -438,7 +506,7 @@ fn a_lump_lies_in_its_body_charts_so_lesions_cross_its_join() {
                         .iter()
                         .filter(|&&i| {
                             let uv = lod.uvs[i as usize];
-                            (1..=atlas::BRANCH_SLOTS).any(|c| atlas::chart_rect(c).contains(uv))
+                            (1..=layout.slots).any(|c| layout.chart_rect(c).contains(uv))
                         })
                         .count()
                 })
@@ -531,7 +599,7 @@ fn check_tangents(seeds: std::ops::Range<u64>) {
     let mut report = Vec::new();
     for id in presets::ids() {
         let sp = presets::builtin(id).unwrap();
-        let layout = atlas_layout(&sp.shape).unwrap();
+        let layout = atlas_layout(&sp).unwrap();
         for deformity in [0.0, 0.5, 1.0] {
             let (mut corners, mut faults, mut lonely) = (0usize, 0usize, 0usize);
             let (mut worst, mut lonely_worst, mut worst_share) = (0.0f32, 0.0f32, (0.0f64, 0));
@@ -596,11 +664,11 @@ fn check_tangents(seeds: std::ops::Range<u64>) {
 
 /// Per branch slot of `lod`'s skin with triangles in it: the slot and the median mm per texel
 /// along `u` and along `v` at a `size²` texture, weighted by atlas area.
-fn slot_texels(lod: &ripe::Mesh, size: u32) -> Vec<(u16, f64, f64)> {
+fn slot_texels(lod: &ripe::Mesh, layout: &atlas::Layout, size: u32) -> Vec<(u16, f64, f64)> {
     let skin = &lod.indices[..lod.skin_index_count()];
     let mut out = Vec::new();
-    for c in 1..=atlas::BRANCH_SLOTS {
-        let rect = atlas::chart_rect(c);
+    for c in 1..=layout.slots {
+        let rect = layout.chart_rect(c);
         let (mut us, mut vs) = (Vec::new(), Vec::new());
         for t in skin.chunks_exact(3) {
             let q = [0, 1, 2].map(|k| glam::Vec2::from(lod.uvs[t[k] as usize]));
@@ -665,12 +733,18 @@ fn the_carrot_metric_measures_its_forks_as_the_skin_maps_them() {
     // Per slot, the skin's forks' median mm per texel (by atlas area, as the metric's texels
     // count) over seeds 0-7 at deformity 1 against the metric's median over the slot.
     let sp = presets::builtin("carrot").unwrap();
+    let layout = atlas_layout(&sp).unwrap();
+    assert_eq!(
+        layout.slots,
+        atlas::BRANCH_SLOTS,
+        "up to 12 forks: every slot"
+    );
     let size = 256;
-    let metric = surface_metric(&sp.shape, size).unwrap();
+    let metric = surface_metric(&sp, size).unwrap();
     let mut skin: Vec<(Vec<f64>, Vec<f64>)> = vec![(Vec::new(), Vec::new()); 4];
     for seed in 0..8u64 {
         let v = ripe::generate(&sp, seed, 1.0).unwrap();
-        for (c, u, w) in slot_texels(&v.lods[0], size) {
+        for (c, u, w) in slot_texels(&v.lods[0], &layout, size) {
             skin[usize::from(c) - 1].0.push(u);
             skin[usize::from(c) - 1].1.push(w);
         }
@@ -680,12 +754,12 @@ fn the_carrot_metric_measures_its_forks_as_the_skin_maps_them() {
         s[s.len() / 2]
     };
     let (mut all_u, mut metric_u) = (Vec::new(), 0.0);
-    for c in 1..=atlas::BRANCH_SLOTS {
+    for c in 1..=layout.slots {
         let (su, sv) = &mut skin[usize::from(c) - 1];
         assert!(su.len() >= 3, "slot {c}: {} forks", su.len());
         all_u.extend_from_slice(su);
         let (su, sv) = (med(su), med(sv));
-        let rect = atlas::chart_rect(c);
+        let rect = layout.chart_rect(c);
         let (mut mu, mut mv) = (Vec::new(), Vec::new());
         for y in 0..size {
             for x in 0..size {
@@ -790,6 +864,7 @@ fn check_branch_density(seeds: std::ops::Range<u64>) {
     let mut report = Vec::new();
     for id in presets::ids() {
         let sp = presets::builtin(id).unwrap();
+        let layout = atlas_layout(&sp).unwrap();
         let least = BRANCH_DENSITY_GAPS
             .iter()
             .find(|g| g.0 == id)
@@ -798,8 +873,8 @@ fn check_branch_density(seeds: std::ops::Range<u64>) {
             let v = ripe::generate(&sp, seed, 1.0).unwrap();
             let lod = &v.lods[0];
             let b = median_density(lod, &body).unwrap();
-            for c in 1..=atlas::BRANCH_SLOTS {
-                let Some(d) = median_density(lod, &atlas::chart_rect(c)) else {
+            for c in 1..=layout.slots {
+                let Some(d) = median_density(lod, &layout.chart_rect(c)) else {
                     continue;
                 };
                 println!(

@@ -329,7 +329,7 @@ pub(crate) fn species_metric(
     limits: &Limits,
 ) -> Result<SurfaceMetric> {
     check_size(size, limits)?;
-    crate::shape::surface_metric_with_limits(&species.shape, size, limits)
+    crate::shape::surface_metric_with_limits(species, size, limits)
 }
 
 /// Checks a texture size against `[MIN_TEXTURE_SIZE, limits.max_texture_size]`, naming the

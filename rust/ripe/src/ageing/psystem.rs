@@ -652,7 +652,7 @@ mod tests {
     fn a_fresh_manager_holds_few_cells() {
         let species = crate::presets::builtin("granny_smith").unwrap();
         let size = 128;
-        let metric = crate::shape::surface_metric(&species.shape, size).unwrap();
+        let metric = crate::shape::surface_metric(&species, size).unwrap();
         let prep =
             super::super::Prepared::new(&species.ageing, &metric, &Limits::default()).unwrap();
         let mut m = super::super::Manager::from_prepared(&prep, 3).unwrap();

@@ -371,7 +371,7 @@ pub fn place_body_charts(mesh: &mut Mesh, layout: &Layout) {
     );
     let Some(caps) = &layout.caps else {
         layout.place_body(&mut mesh.uvs);
-        place_branch_slots(mesh);
+        place_branch_slots(mesh, layout);
         untangle(mesh, layout);
         return;
     };
@@ -447,7 +447,7 @@ pub fn place_body_charts(mesh: &mut Mesh, layout: &Layout) {
             chart_of_vertex[v] = slot(chart) as u8;
         }
     }
-    place_branch_slots(mesh);
+    place_branch_slots(mesh, layout);
     untangle(mesh, layout);
 }
 
@@ -455,8 +455,12 @@ pub fn place_body_charts(mesh: &mut Mesh, layout: &Layout) {
 /// the ageing metric's nominal branch takes its slot by the same rule, `shape::surface_metric`).
 pub(crate) const BRANCH_DENSITY_MAX: f64 = 1.5;
 
-/// Each spawned branch's use of its slot (a branch slot, [`atlas::chart_rect`], is one size
-/// whatever the branch): the uv stage fills the slot's height with the branch's whole sweep
+/// Each spawned branch into its species' slot and its use of it. The uv stage writes branch `i`
+/// into default slot `i % BRANCH_SLOTS` ([`atlas::chart_rect`], a quarter of the strip); the
+/// species' layout has [`Layout::slots`] slots, as many as its items can have branches, so the
+/// default slot's skin is first mapped affinely onto the species' slot
+/// ([`Layout::slot_from_default`]: the whole strip for a species with one branch, 4.5 times as
+/// wide). The uv stage fills the slot's height with the branch's whole sweep
 /// `v` (`0` at its root, inside its parent, to `1` at its tip), so a short, thick growth had
 /// texels 2-4 times as long around as along. Here each slot's skin keeps its full width (the
 /// ageing grid wraps `u` across it) and its `v` is mapped affinely: the skin's lowest `v` (where
@@ -465,7 +469,7 @@ pub(crate) const BRANCH_DENSITY_MAX: f64 = 1.5;
 /// ([`super::uv_stats::stretch_ratio`]), as far as the slot's height holds the branch and its
 /// median density stays within [`BRANCH_DENSITY_MAX`] of the body's. The map is affine and
 /// increasing, so no triangle flips and a join's copies move with their chart.
-fn place_branch_slots(mesh: &mut Mesh) {
+fn place_branch_slots(mesh: &mut Mesh, layout: &Layout) {
     // Most items have no branch in a slot: nothing to measure.
     let strip = atlas::BRANCH_V_MIN;
     if !mesh
@@ -474,6 +478,27 @@ fn place_branch_slots(mesh: &mut Mesh) {
         .any(|uv| uv[1] >= strip && uv[0] <= atlas::BRANCH_U_MAX)
     {
         return;
+    }
+    // From the default slots into the species' (the parts, which lie right of the strip, come
+    // later; every branch UV lies inside its default slot). A slot that stays where it was is
+    // not touched (the round trip would move its UVs by an ulp).
+    let moves: Vec<(atlas::ChartRect, atlas::ChartRect)> = (1..=atlas::BRANCH_SLOTS)
+        .map(|c| {
+            (
+                atlas::chart_rect(c),
+                layout.chart_rect(layout.slot_from_default(c)),
+            )
+        })
+        .collect();
+    if moves.iter().any(|(from, to)| from != to) {
+        for uv in mesh.uvs.iter_mut().filter(|uv| uv[1] >= strip) {
+            if let Some((from, to)) = moves.iter().find(|(from, _)| from.contains(*uv))
+                && from != to
+            {
+                let l = from.to_local(*uv);
+                *uv = to.to_atlas(l[0], l[1]);
+            }
+        }
     }
     let skin_end = mesh.skin_index_count();
     let skin = &mesh.indices[..skin_end];
@@ -486,8 +511,8 @@ fn place_branch_slots(mesh: &mut Mesh) {
     let Some(body_density) = median_density(mesh, skin, &body) else {
         return;
     };
-    for c in 1..=atlas::BRANCH_SLOTS {
-        let rect = atlas::chart_rect(c);
+    for c in 1..=layout.slots {
+        let rect = layout.chart_rect(c);
         let Some(ratio) = super::uv_stats::stretch_ratio(mesh, skin, &rect) else {
             continue;
         };

@@ -41,8 +41,9 @@ pub mod uv;
 pub mod uv_stats;
 
 pub use pipeline::{
-    atlas_layout, generate, generate_batch, generate_batch_with_limits, generate_timed,
-    generate_with_limits, surface_metric, surface_metric_with_limits,
+    atlas_layout, branch_bound, branches_are_lumps, generate, generate_batch,
+    generate_batch_with_limits, generate_timed, generate_with_limits, surface_metric,
+    surface_metric_with_limits,
 };
 pub use spec::ShapeSpec;
 

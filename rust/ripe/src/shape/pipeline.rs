@@ -206,8 +206,9 @@ fn generate_impl(
             scale: f32::NAN,
         }
     };
-    // The body chart goes where the species' layout puts it: a band and two caps.
-    let layout = atlas_layout(spec)?;
+    // The body chart goes where the species' layout puts it: a band and two caps; its branches
+    // into the species' slots.
+    let layout = atlas_layout(species)?;
     super::caps::place_body_charts(&mut mesh_b, &layout);
     // Pointed ends (`tip_taper`), drawn in after the UVs are laid out on the metaballs' round
     // ends, so that the charts, their folds and the deviation are those of the round skin and
@@ -826,15 +827,84 @@ fn run_batch(
 }
 
 /// The species' atlas layout ([`atlas::Layout::for_body`]) from its base shape (every variation
-/// neutral, no spawned nodes): the same for every variant, so one ageing texture fits them all.
+/// neutral, no spawned nodes), with as many branch slots as a variant can have branches
+/// ([`branch_bound`], [`atlas::Layout::with_branches`]): the same for every variant, so one
+/// ageing texture fits them all.
 ///
 /// The proportions are measured on the base skin (mesh-b) with its UVs in the default layout:
 /// the area-weighted median of `ln(|∂p/∂u| / |∂p/∂v|)` over the body chart's triangles says how
 /// much wider than tall the rectangle must be for that median to be 0 (as many millimetres per
 /// texel around as along). Built once per distinct shape spec, on the same cached base skin as
 /// [`base_reference`]; the result does not depend on the cache.
-pub fn atlas_layout(shape: &ShapeSpec) -> Result<atlas::Layout> {
-    Ok(base_shape(shape)?.layout.clone())
+pub fn atlas_layout(species: &Species) -> Result<atlas::Layout> {
+    Ok(base_shape(&species.shape)?
+        .layout
+        .clone()
+        .with_branches(branch_bound(species), branches_are_lumps(species)))
+}
+
+/// Whether every spawned branch a variant of `species` can have is a lump (a growth
+/// malformation), none a tube (a preset side branch, a spawn, a leg): what
+/// [`atlas::Layout::with_branches`] sizes its slots by.
+pub fn branches_are_lumps(species: &Species) -> bool {
+    let nodes = &species.shape.nodes;
+    let mut seen = vec![false; nodes.len()];
+    for n in nodes {
+        if let Some(p) = n.parent.filter(|&p| p < nodes.len()) {
+            if seen[p] {
+                return false;
+            }
+            seen[p] = true;
+        }
+    }
+    !nodes.iter().any(|n| n.spawn.probability > 0.0)
+        && !species
+            .malformations
+            .kinds
+            .iter()
+            .any(|k| k.kind == malform::MalformationKind::Branch)
+}
+
+/// The most spawned branches (charts of their own in the atlas's branch strip) a variant of
+/// `species` can have at any seed and deformity: the preset's own side branches (a node that is
+/// not its parent's first child); per node that can spawn, one a spawn down to
+/// [`Limits::DEFAULT_MAX_SPAWN_DEPTH`] (every spawned node starts a branch, and its child inherits
+/// the chance); and the malformations that add nodes (`shape::malform`: a growth one branch, legs
+/// `count` rounded up to its bound, each at most 8), the required kinds with the rest of as many
+/// as an item picks, the largest first. A growth merged into its parent's charts
+/// (`shape::uv`'s lumps) still counts. A caller's larger `max_spawn_depth` can give an item more
+/// branches than this; they share slots ([`atlas::Layout::slot_from_default`]).
+pub fn branch_bound(species: &Species) -> usize {
+    let nodes = &species.shape.nodes;
+    let mut seen = vec![false; nodes.len()];
+    let mut side = 0usize;
+    for n in nodes {
+        if let Some(p) = n.parent.filter(|&p| p < nodes.len()) {
+            if seen[p] {
+                side += 1;
+            }
+            seen[p] = true;
+        }
+    }
+    let spawning = nodes.iter().filter(|n| n.spawn.probability > 0.0).count();
+    let spawned = spawning * Limits::DEFAULT_MAX_SPAWN_DEPTH;
+    let m = &species.malformations;
+    let adds = |k: &malform::KindSpec| match k.kind {
+        malform::MalformationKind::Growth => 1usize,
+        malform::MalformationKind::Branch => {
+            libm::roundf(k.count.max.max(k.count.min)).clamp(1.0, 8.0) as usize
+        }
+        _ => 0,
+    };
+    let required: Vec<usize> = m.kinds.iter().filter(|k| k.required).map(adds).collect();
+    let picks = (libm::roundf(m.count.max.max(m.count.min)).max(0.0) as usize)
+        .max(required.len())
+        .min(m.kinds.len());
+    let mut rest: Vec<usize> = m.kinds.iter().filter(|k| !k.required).map(adds).collect();
+    rest.sort_unstable_by(|a, b| b.cmp(a));
+    let malformed: usize =
+        required.iter().sum::<usize>() + rest.iter().take(picks - required.len()).sum::<usize>();
+    side + spawned + malformed
 }
 
 /// [`atlas_layout`] measured on a base skin (default-layout UVs) and its skeleton: the band and
@@ -868,16 +938,17 @@ const METRIC_GRID: usize = 48;
 /// else a nominal spawned branch (mid radius, weight and angle at the first node that can spawn),
 /// else the body's median. Texels outside every chart get the body's median. Values are at least
 /// 0.001 mm (the poles' `u` step would be 0).
-pub fn surface_metric(shape: &ShapeSpec, size: u32) -> Result<SurfaceMetric> {
-    surface_metric_with_limits(shape, size, &Limits::default())
+pub fn surface_metric(species: &Species, size: u32) -> Result<SurfaceMetric> {
+    surface_metric_with_limits(species, size, &Limits::default())
 }
 
 /// [`surface_metric`] with `size` bounded by the caller's `limits.max_texture_size`.
 pub fn surface_metric_with_limits(
-    shape: &ShapeSpec,
+    species: &Species,
     size: u32,
     limits: &Limits,
 ) -> Result<SurfaceMetric> {
+    let shape = &species.shape;
     if size == 0 || size > limits.max_texture_size {
         return Err(Error::argument(
             "size",
@@ -893,7 +964,7 @@ pub fn surface_metric_with_limits(
     let mut parents: Vec<Option<usize>> = (0..tubes.len())
         .map(|b| parent_branch(&base.branches, b))
         .collect();
-    let layout = atlas_layout(shape)?;
+    let layout = atlas_layout(species)?;
     if let Some(spawned) = sample::nominal_spawned_skeleton(shape)? {
         if let Some(b) = spawned.branches.len().checked_sub(1) {
             tubes.push(Tube::new(&spawned, b)?);
@@ -912,8 +983,9 @@ pub fn surface_metric_with_limits(
     let mut mm_v = vec![0.0f32; n];
     let texel = 1.0 / size as f32;
     let heights = meridian_heights(body);
-    // Every slot has one size ([`atlas::chart_rect`]), so one placing a tube.
-    let slot = atlas::chart_rect(1);
+    // Every slot of the species has one size ([`atlas::Layout::chart_rect`]), so one placing a
+    // tube.
+    let slot = layout.chart_rect(1);
     // The body's density only where a branch needs it (most species have none).
     let body_density = if tubes.len() > 1 {
         body_density(&layout, size, body)

@@ -19,7 +19,9 @@
 //!    point on that chart's own tube (a duplicate vertex), so the piece keeps its shape in the
 //!    atlas instead of collapsing onto a line; a cut point of another chart takes the mean of
 //!    the piece's other points. Chart coordinates go to the atlas with
-//!    [`crate::atlas::chart_rect`], so every UV lies in `[0, 1]`. A branch that is a lump on
+//!    [`crate::atlas::chart_rect`] (the default layout: the pipeline moves the body into its
+//!    species' charts and each branch into its species' slot, `caps::place_body_charts`), so
+//!    every UV lies in `[0, 1]`. A branch that is a lump on
 //!    its parent (a growth) and projects onto it without folding is first moved into the
 //!    parent's chart ([`merge_lumps`]), so lesions run across its join.
 //! 4. **Normals and tangents** are accumulated on the welded topology (area-weighted face
