@@ -815,27 +815,22 @@ const BRANCH_DENSITY_GOAL: f64 = 1.0 / 3.0;
 
 /// Where branches miss [`BRANCH_DENSITY_GOAL`]: the least share over [`SEEDS`] at deformity 1
 /// (2026-12-25, seed and chart; slots with a branch in 30 items) less about a tenth. Granny
-/// Smith 0.057 (s21 chart 1; 4 slots), its growth 0.087 (s25 chart 2; 4), Fuji 0.069 (s21
-/// chart 1; 3), misshapen tomato 0.127 (s23; 2), orange 0.115 (s10; 18), banana 0.216 (s25;
-/// 7), carrot 0.255 (s2; 73). Why: a slot is one width (0.16 of the atlas against the body
-/// band's whole turn), so a branch's texels around are its girth over that width (a growth half
-/// the body's girth: 3 times the body's millimetres per texel around), and each branch takes
-/// as much of the slot's height as makes its median texel square
-/// ([`a_branch_takes_its_slot_with_square_texels`]): a short, thick branch uses 19-40 % of the
-/// height. Square texels win the conflict (the issue names anisotropy per species); filling the
-/// height as well would gain at most 2.5-5 times the density (Granny Smith's 0.057 to 0.14-0.28,
-/// still short) for texels 2.5-5 times as long around as along. What would give is the slot's
-/// width: most items have one branch, and a branch given the whole strip of four slots (4.5
-/// times the width) would reach it with square texels (density about 11-20 times, capped by the
-/// height where it no longer fits); the ageing grid, which wraps `u`
-/// across a slot, and the metric's nominal branch would have to follow. Not built (open, issue
-/// 10).
-const BRANCH_DENSITY_GAPS: [(&str, f64); 7] = [
-    ("granny_smith", 0.051),
-    ("granny_smith_growth", 0.078),
-    ("fuji", 0.062),
-    ("beefsteak_tomato_misshapen", 0.114),
-    ("orange", 0.104),
+/// Smith 0.257 (s21 chart 1; 4 slots), Fuji 0.310 (s21 chart 1; 3), banana 0.216 (s25; 7),
+/// carrot 0.255 (s2; 73); Granny Smith's growth (0.391, s25), the orange (0.521, s10) and the
+/// misshapen tomato (0.688, s16) meet the goal. Since each species' slots are as many as its
+/// items can have branches (`atlas::Layout::slots`; the apples 2 slots of 0.36 of the atlas,
+/// the orange, pear and misshapen tomato 1 of 0.36, against 4 of 0.18 before: Granny Smith
+/// 0.057, its growth 0.087, Fuji 0.069, orange 0.115, misshapen 0.152), a lump has 2.25 times
+/// the texels around and, as long as it fits the slot's height, as many more along
+/// ([`a_branch_takes_its_slot_with_square_texels`]). What is left: the apples' slimmest
+/// branches in their half of the strip (Granny Smith s21, Fuji s21's twin fruit); the banana's
+/// twin finger
+/// and the carrot's forks, tubes longer than the slot's height allows square texels for at
+/// the default width (a wider slot only stretches them around: the banana's finger 11:1 in the
+/// whole strip), so they keep the quarter and the height binds. Open (issue 10).
+const BRANCH_DENSITY_GAPS: [(&str, f64); 4] = [
+    ("granny_smith", 0.23),
+    ("fuji", 0.28),
     ("banana", 0.195),
     ("carrot", 0.229),
 ];
