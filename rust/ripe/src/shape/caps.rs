@@ -1448,12 +1448,12 @@ mod tests {
             ("carrot", false),
         ] {
             let sp = crate::presets::builtin(id).unwrap();
-            let layout = crate::shape::atlas_layout(&sp.shape).unwrap();
+            let layout = crate::shape::atlas_layout(&sp).unwrap();
             let caps = layout.caps.as_ref().unwrap();
             assert_eq!(!caps.band_u.is_empty(), lines, "{id}");
         }
         let sp = crate::presets::builtin("beefsteak_tomato_misshapen").unwrap();
-        let layout = crate::shape::atlas_layout(&sp.shape).unwrap();
+        let layout = crate::shape::atlas_layout(&sp).unwrap();
         for seed in 0..3 {
             let v = crate::generate(&sp, seed, 0.0).unwrap();
             let lod = &v.lods[0];
