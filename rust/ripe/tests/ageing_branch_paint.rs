@@ -282,12 +282,11 @@ fn a_branch_wears_the_bodys_colour_where_it_joins() {
             .iter()
             .find(|k| (k.0, k.1) == (id, seed))
             .map_or(5.0, |k| k.2);
-        for (which, j, most) in [("species'", shared, 5.0), ("own", own, most)] {
+        // The species' base: 5.2, Fuji s21's twin at 5.1 (from 5.0) since the species' slots
+        // are 2.25 times as wide (its slot's texels, the body's median size, now span about its
+        // girth, and its noise is sampled on that).
+        for (which, j, most) in [("species'", shared, 5.2), ("own", own, most)] {
             let j = j.expect("the item has a branch in a slot");
-            // The species' base: 5.2, Fuji s21's twin at 5.1 (from 5.0) since the species'
-            // slots are 2.25 times as wide (its slot's texels, the body's median size, now
-            // span about its girth, and its noise is sampled on that).
-            let most = if which == "own" { 5.0 } else { 5.2 };
             assert!(
                 j.delta_e() <= most && j.body.area_mm2 > 10.0 && j.branch.area_mm2 > 10.0,
                 "{id} s{seed}, {which} base: ΔE {:.1} across the join ({} body side {:?}, branch side {:?})",
