@@ -14,7 +14,8 @@
 //! are lumps (a growth, a navel: up to [`LUMP_SLOT_PITCH`]), and the default quarter where one
 //! can be a tube longer than its girth (a leg, a fork), whose texels the slot's height squares
 //! already ([`slot_scale`]; a wider slot would only stretch them around). A growth half the
-//! body's girth thus has 2.25-2.5 times the texels around it had in a quarter of the strip.
+//! body's girth thus has 2.1 times the texels around it had in a quarter of the strip (a slot
+//! 0.34 of the atlas wide between its gutters against 0.16).
 //!
 //! **Layout per species.** The body's rectangle is sized to the species' base shape
 //! ([`Layout::for_body`]): on a long body (banana, carrot, pear) its width over its height is the

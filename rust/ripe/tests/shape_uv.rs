@@ -820,8 +820,8 @@ const BRANCH_DENSITY_GOAL: f64 = 1.0 / 3.0;
 /// misshapen tomato (0.688, s16) meet the goal. Since each species' slots are as many as its
 /// items can have branches (`atlas::Layout::slots`; the apples 2 slots of 0.36 of the atlas,
 /// the orange, pear and misshapen tomato 1 of 0.36, against 4 of 0.18 before: Granny Smith
-/// 0.057, its growth 0.087, Fuji 0.069, orange 0.115, misshapen 0.152), a lump has 2.25 times
-/// the texels around and, as long as it fits the slot's height, as many more along
+/// 0.057, its growth 0.087, Fuji 0.069, orange 0.115, misshapen 0.152), a lump has 2.1 times
+/// the texels around (0.34 of the atlas between the gutters against 0.16) and, as long as it fits the slot's height, as many more along
 /// ([`a_branch_takes_its_slot_with_square_texels`]). What is left: the apples' slimmest
 /// branches in their half of the strip (Granny Smith s21, Fuji s21's twin fruit); the banana's
 /// twin finger
