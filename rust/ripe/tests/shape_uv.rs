@@ -31,7 +31,8 @@ const CI_SEEDS: std::ops::Range<u64> = 0..5;
 /// 1.34); misshapen 1.30 (s25) / 1.90 (s25) / 2.37 at 0.5 (seed 25's band and tip cap hold its
 /// tilted lobe, cc0eb7d; at 0 1.23 / 1.54 / 1.97, within the goal); carrot 1.26 / 1.70 / 1.93
 /// (s25, at 0.5; at 0 1.21 / 1.59 / 1.84, within the goal). Every other preset meets the goal on
-/// every seed: worst Granny Smith 1.12 / 1.30 / 1.91, with its growth 1.12 / 1.32 / 1.75, Fuji
+/// every seed: worst Granny Smith 1.12 / 1.30 / 1.91, with its growth 1.12 / 1.32 / 2.20 (1.75 before its
+/// lumps' slot widened, a17685c), Fuji
 /// 1.16 / 1.32 / 1.85, orange 1.12 / 1.26 / 1.74, pear 1.14 / 1.36 / 1.76, banana 1.18 / 1.46 /
 /// 1.70, bell pepper 1.15 / 1.35 / 1.63.
 ///
@@ -65,7 +66,7 @@ const KNOWN_GAPS: [(&str, (f64, f64, f64)); 3] = [
 /// 1.26 (s6) / 1.90 (s25) / 2.14, beefsteak 1.35 (s7) / 1.97 (s7) / 2.77 (s19), misshapen 1.44
 /// (s25) / 2.47 (s25) / 3.12 (s25), banana 1.24 / 1.65 (s5) / 1.87, carrot 1.31 (s25) / 1.92
 /// (s28) / 3.00 (s19, at the goal's 3), bell pepper 1.24 / 1.61 (s24) / 1.79; the growth (1.16 /
-/// 1.53 / 2.03), the orange (1.19 / 1.48 / 1.95) and the pear (1.17 / 1.44 / 1.98) meet [`GOAL`]
+/// 1.53 / 2.14, 2.03 before its slot widened), the orange (1.19 / 1.48 / 1.95) and the pear (1.17 / 1.44 / 1.98) meet [`GOAL`]
 /// on all 30 seeds. Where the worst items miss it (per chart, LOD 0, worst of the 30 seeds;
 /// median / p90 / density): the band, whose rings follow the item's meridians only between the
 /// species' cuts (Granny Smith 1.25 / 1.65, s0/s25; Fuji's p90 1.93, s25; the beefsteak's 1.40 /
