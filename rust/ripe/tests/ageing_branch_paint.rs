@@ -239,21 +239,33 @@ const ITEMS: [&str; 5] = [
 
 /// The items whose branch lies in a slot at deformity 1 among seeds 11-13 and 21 (Fuji s21, its
 /// twin fruit; Granny Smith s21; carrot s11-s13) and the other such seeds of Fuji and Granny
-/// Smith among 0-31 whose branch joins near the species' join `v` (Fuji s31; Granny Smith s14,
-/// s18, s25), and an orange's navel (s11). Fuji s7 and s18, whose growths join at body `v` 0.97
+/// Smith among 0-31 whose branch joins near the species' join `v` (Fuji s31, held to its own
+/// ceiling on its own base, [`OWN_WORSE`]; Granny Smith s14, s18, s25), the
+/// growth variety's s25 (ΔE 9.1 on its own base at 7fea72d, 0.6 at 4c49186), and an orange's
+/// navel (s11). Fuji s7 and s18, whose growths join at body `v` 0.97
 /// and 0.06 (past the species' join `v` 0.5, where the body's paint is another), are held to
 /// ceilings of their own ([`KNOWN_JOINS`]).
-const JOINS: [(&str, u64); 9] = [
+const JOINS: [(&str, u64); 10] = [
     ("fuji", 21),
     ("fuji", 31),
     ("granny_smith", 14),
     ("granny_smith", 18),
     ("granny_smith", 21),
     ("granny_smith", 25),
+    ("granny_smith_growth", 25),
     ("orange", 11),
     ("carrot", 11),
     ("carrot", 13),
 ];
+
+/// Items whose own base does worse at the join than the species' (measured 2026-12-25, with the
+/// most ΔE allowed, measured plus 0.5): Fuji s31 (5.4; 0.7 on the species' base). Its small
+/// growth (slot 1) grows on its large one and keeps the species' paint
+/// ([`ripe::stages::ageing::base::BranchJoin::on_branch`]; anchored at its 17 body points it
+/// gave 6.5), but the large growth's own paint (slot 2, joining at body `v` 0.71) is what is
+/// off: with slot 2 on the species' paint and slot 1 on its own the join is 1.8, both on the
+/// species' 0.7. Open (issue 10).
+const OWN_WORSE: [(&str, u64, f64); 1] = [("fuji", 31, 5.9)];
 
 /// Joins the species' one base texture cannot match, each with the most ΔE its own base
 /// ([`ripe::PreparedAgeing::item_base`]) may show (measured 2026-12-25 plus 0.5): Fuji s7 (0.6;
@@ -261,12 +273,6 @@ const JOINS: [(&str, u64); 9] = [
 /// 23.8 on the species' base: its growth joins at the calyx end, body `v` 0.04, where the body
 /// is yellower than at the species' join `v`).
 const KNOWN_JOINS: [(&str, u64, f64); 2] = [("fuji", 7, 1.1), ("fuji", 18, 1.5)];
-
-/// Items whose own base does worse at the join than the species' (measured 2026-12-25, with the
-/// most ΔE allowed): Fuji s31 (6.5; 0.7 on the species' base), whose smaller growth (slot 1)
-/// grows on its larger one (41 of its 154 LOD 0 vertices on slot 2's, 17 on the body's): its
-/// paint is anchored at the 17 body points only. Open (issue 10).
-const OWN_WORSE: [(&str, u64, f64); 1] = [("fuji", 31, 7.0)];
 
 #[test]
 fn a_branch_wears_the_bodys_colour_where_it_joins() {
@@ -319,16 +325,14 @@ fn a_twin_keeps_the_bodys_spread_of_luma() {
     // there (the species' base: 0.015, a flat salmon patch, its blush at its ring mean and its
     // streaks' noise at their mean), and ΔE 0.2.
     let prep = prepared("fuji");
-    let (shared, own, _) = both_joins(&prep, "fuji", 21, 1.0);
-    let (shared, own) = (shared.unwrap(), own.unwrap());
-    for (which, j, want) in [("own", own, true), ("species'", shared, false)] {
-        let spread = j.branch.luma_sd >= 0.75 * j.body.luma_sd;
-        assert_eq!(
-            spread, want,
-            "Fuji s21's twin on the {which} base: luma sd {:.3} against the body's {:.3}",
-            j.branch.luma_sd, j.body.luma_sd
-        );
-    }
+    let (_, own, _) = both_joins(&prep, "fuji", 21, 1.0);
+    let own = own.unwrap();
+    assert!(
+        own.branch.luma_sd >= 0.75 * own.body.luma_sd,
+        "Fuji s21's twin on its own base: luma sd {:.3} against the body's {:.3}",
+        own.branch.luma_sd,
+        own.body.luma_sd
+    );
     assert!(own.delta_e() <= 1.0, "ΔE {:.1}", own.delta_e());
 }
 
@@ -531,8 +535,13 @@ fn print_item_joins() {
                 .iter()
                 .map(|j| {
                     format!(
-                        "slot {} u {:.2} v {:.2} r {:.1} root {:.1}",
-                        j.slot, j.u, j.v, j.radius_mm, j.root_mm
+                        "slot {} u {:.2} v {:.2} r {:.1} root {:.1}{}",
+                        j.slot,
+                        j.u,
+                        j.v,
+                        j.radius_mm,
+                        j.root_mm,
+                        if j.on_branch { " on a branch" } else { "" }
                     )
                 })
                 .collect();

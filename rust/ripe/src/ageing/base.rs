@@ -185,6 +185,10 @@ pub struct BranchJoin {
     /// slot-local `v`; sorted by turn. Empty: the whole root meets the body at
     /// [`BranchJoin::texel`].
     pub around: Vec<(f32, u32, f32)>,
+    /// Whether the branch grows on another branch (Fuji s31's small growth on its large one):
+    /// fewer of its vertices lie on the body's seam than share a position (within
+    /// [`SEAM_MM`]) with another slot's. [`render_item`] keeps the species' paint for its slot.
+    pub on_branch: bool,
 }
 
 impl BranchJoin {
@@ -338,6 +342,29 @@ pub fn branch_joins(grid: &Grid, mesh: &crate::Mesh) -> Vec<BranchJoin> {
         }
         best.map(|b| b.1)
     };
+    // Every slot's vertices, hashed the same way: a slot vertex another slot's vertex lies on
+    // is where one branch grows on another.
+    let mut slot_cells: std::collections::HashMap<[i32; 3], Vec<(usize, usize)>> =
+        std::collections::HashMap::new();
+    for (slot, verts) in slots.iter().enumerate().skip(1) {
+        for &(k, _) in verts {
+            slot_cells
+                .entry(cell(mesh.positions[k]))
+                .or_default()
+                .push((slot, k));
+        }
+    }
+    let on_other_slot = |slot: usize, p: [f32; 3]| -> bool {
+        let c = cell(p);
+        (0..27).any(|d| {
+            let q = [c[0] + d % 3 - 1, c[1] + d / 3 % 3 - 1, c[2] + d / 9 - 1];
+            slot_cells.get(&q).into_iter().flatten().any(|&(s, k)| {
+                let o = mesh.positions[k];
+                let d2: f32 = (0..3).map(|a| (o[a] - p[a]) * (o[a] - p[a])).sum();
+                s != slot && d2 * 1e6 <= SEAM_MM * SEAM_MM
+            })
+        })
+    };
     for (slot, verts) in slots.iter().enumerate().skip(1) {
         let Some(low) = verts
             .iter()
@@ -374,6 +401,11 @@ pub fn branch_joins(grid: &Grid, mesh: &crate::Mesh) -> Vec<BranchJoin> {
                     .map(|b| (grid.local_uv(t).0, b as u32, grid.local_uv(t).1))
             })
             .collect();
+        let shared_with_slot = verts
+            .iter()
+            .filter(|&&(k, _)| on_other_slot(slot, mesh.positions[k]))
+            .count();
+        let on_branch = around.len() < shared_with_slot;
         if around.len() < 3 {
             around = ring
                 .iter()
@@ -461,13 +493,17 @@ pub fn branch_joins(grid: &Grid, mesh: &crate::Mesh) -> Vec<BranchJoin> {
         }
         joins.push(BranchJoin {
             around,
+            on_branch,
             profile,
             slot: slot as u8,
             u,
             v,
             texel: texel as u32,
             radius_mm: grid.radius[texel],
-            root_mm: (root_m * 1000.0) as f32,
+            // Branches sharing a slot (a carrot's forks) merge into one ring about a centroid
+            // between them (carrot s19 slot 1: 43.1 mm on a 10.6 mm body radius): a branch is
+            // never wider than the body where it joins.
+            root_mm: ((root_m * 1000.0) as f32).min(grid.radius[texel]),
         });
     }
     joins
@@ -485,8 +521,10 @@ pub fn branch_joins(grid: &Grid, mesh: &crate::Mesh) -> Vec<BranchJoin> {
 /// branch's root radius (`count × root radius / join radius`), converging towards its end as
 /// meridians do at a pole. Pole caps stay the body's (a branch's end is no pole). Slots the
 /// item does not use, every body texel, the parts and an embedded PNG base keep `shared`'s
-/// bytes; with no join, the result is `shared`. A branch that grows on another branch (Fuji
-/// s31's growth on its growth) is anchored at the few points where it touches the body.
+/// bytes; with no join, the result is `shared`. A branch that grows on another branch
+/// ([`BranchJoin::on_branch`]: Fuji s31's small growth on its large one, 17 seam points on the
+/// body and 41 on the other slot) keeps `shared`'s bytes too: the species' paint at its join `v`
+/// (Fuji s31's join ΔE 6.5 -> 5.4 with it; the rest is its large growth's own paint, open).
 pub fn render_item(
     base: &BaseTexture,
     grid: &Grid,
@@ -520,6 +558,9 @@ pub fn render_item(
                 "branch join {j:?}: slot must be in 1..={}, texel below {n}",
                 atlas::BRANCH_SLOTS
             ));
+        }
+        if j.on_branch {
+            continue;
         }
         let texels: Vec<usize> = (0..n)
             .filter(|&i| usize::from(grid.chart[i]) == usize::from(j.slot))
