@@ -11,7 +11,9 @@
 //! the middle day of the preset's ageing, and the bake's composite of the same day; and each
 //! variant's grade under its species' standard on the ageing's first day and on that middle day
 //! (size in mm, size, shape, skin and overall class, as values), so that a change to grading (such as `grading::centre_line_mm`)
-//! changes the table, and with it `ripe::output_version()`, as a study's records would.
+//! changes the table, and with it `ripe::output_version()`, as a study's records would. And
+//! the own base of items with a spawned branch ([`ITEM_BASES`]: the day-0 albedo and height an
+//! item ages from, its branch slots repainted at its joins), which no species' row covers.
 //!
 //! A change that alters output bytes on purpose regenerates the table, in its own commit that
 //! says why:
@@ -29,6 +31,10 @@ use sha2::{Digest, Sha256};
 
 /// `(seed, deformity)` of each variant in the table: standard, middling, most misshapen.
 const CASES: &[(u64, f32)] = &[(1, 0.0), (7, 0.5), (42, 1.0)];
+
+/// `(preset, seed, deformity)` of the items whose own base (`PreparedAgeing::item_base_for_mesh`
+/// of their LOD 0) has rows: Fuji s18 at deformity 1, a growth at its calyx end.
+const ITEM_BASES: &[(&str, u64, f32)] = &[("fuji", 18, 1.0)];
 
 /// Texture edge of the ageing rows: small, so the whole table takes a few seconds.
 const SIZE: u32 = 64;
@@ -155,6 +161,27 @@ fn compute() -> BTreeMap<String, String> {
     for id in presets::ids() {
         let species = presets::builtin(id).unwrap();
         rows(id, &species, &mut out);
+    }
+    for &(id, seed, deformity) in ITEM_BASES {
+        let species = presets::builtin(id).unwrap();
+        let v = ripe::generate(&species, seed, deformity).unwrap();
+        let metric = ripe::stages::shape::surface_metric(&species, SIZE).unwrap();
+        let prep = ripe::PreparedAgeing::new(&species.ageing, &metric, &ripe::Limits::default())
+            .unwrap_or_else(|e| panic!("{id} prep: {e}"));
+        let base = prep
+            .item_base_for_mesh(&v.lods[0])
+            .unwrap_or_else(|e| panic!("{id} seed {seed} item base: {e}"));
+        assert_ne!(
+            base.albedo,
+            prep.base().albedo,
+            "{id} s{seed} d{deformity}: its own base is the species'"
+        );
+        let key = |item: &str| format!("{id} {seed} {deformity:.2} - item.base.{item}");
+        out.insert(key("albedo"), sha(base.albedo.iter().copied()));
+        out.insert(
+            key("height"),
+            sha(base.height.iter().flat_map(|h| h.to_le_bytes())),
+        );
     }
     out
 }
