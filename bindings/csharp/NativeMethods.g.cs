@@ -127,8 +127,8 @@ namespace Ripe.Native
         internal static extern RipeStatus ripe_bake_new_from_prep_with_progress(RipeAgeingPrep prep, ulong seed, IntPtr progress, void* user_data, RipeBake* out_bake);
 
         /// <summary>
-        ///  Creates a live ageing manager for one generated item, `mesh` (a `RipeMesh` of it, best its
-        ///  LOD 0, the finest), from shared ageing data, and writes its handle to `*out_ageing`; the
+        ///  Creates a live ageing manager for one generated item, `mesh` (the `RipeMesh` of its LOD 0,
+        ///  the finest: a coarser LOD finds other joins, so it is refused), from shared ageing data, and writes its handle to `*out_ageing`; the
         ///  caller owns it. Where the item's spawned branches (a growth, a twin, a tomato's lobe, a
         ///  carrot's fork) join its body, their slots of the base texture wear the body's skin at that
         ///  place, read off the mesh (`ripe::PreparedAgeing::item_base`); an item without a branch gets
@@ -136,7 +136,7 @@ namespace Ripe.Native
         ///  after. Costs a repaint of the branch slots (a few ms at 256²) for an item with branches.
         ///
         ///  Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE` (`prep`, `mesh`); `INVALID_ARGUMENT`
-        ///  (`mesh` generated from another preset than the prep); `LIMIT`.
+        ///  (`mesh` generated from another preset than the prep, or not LOD 0 of its item); `LIMIT`.
         ///
         ///  Thread safety: may be called from any number of threads at once, on the same prep and mesh
         ///  too.
@@ -148,15 +148,16 @@ namespace Ripe.Native
         internal static extern RipeStatus ripe_ageing_new_for_item(RipeAgeingPrep prep, RipeMesh mesh, ulong seed, RipeAgeing* out_ageing);
 
         /// <summary>
-        ///  Bakes one generated item, `mesh` (see `ripe_ageing_new_for_item`: its branch slots wear the
-        ///  body's skin where they join it), from shared ageing data, with progress and cancellation as
+        ///  Bakes one generated item, `mesh` (its LOD 0, see `ripe_ageing_new_for_item`: its branch
+        ///  slots wear the body's skin where they join it), from shared ageing data, with progress and cancellation as
         ///  `ripe_bake_new_from_prep_with_progress` (`progress` NULL: none), and writes the handle to
         ///  `*out_bake`; the caller owns it. An item without a branch gets `ripe_bake_new_from_prep`'s
         ///  bytes. The bake equals the live manager of `ripe_ageing_new_for_item` (same prep, mesh and
         ///  seed) composited at the same time, byte for byte. `mesh` may be freed after.
         ///
         ///  Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE` (`prep`, `mesh`); `INVALID_ARGUMENT`
-        ///  (`mesh` generated from another preset than the prep); `CANCELLED`; `LIMIT`.
+        ///  (`mesh` generated from another preset than the prep, or not LOD 0 of its item); `CANCELLED`;
+        ///  `LIMIT`.
         ///
         ///  Thread safety: may be called from any number of threads at once, on the same prep and mesh
         ///  too.

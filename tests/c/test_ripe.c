@@ -948,8 +948,8 @@ static void *generate_job(void *arg) {
 /* A manager and a bake for one generated item (ripe_ageing_new_for_item,
  * ripe_bake_new_for_item): a Fuji whose growth joins its body at the calyx end (seed 18,
  * deformity 1) gets its own base texture there; the same seed at deformity 0 (no branch) gets
- * the species' base; live equals baked; bad handles, a mesh of another preset and NULL outputs
- * are refused. */
+ * the species' base; live equals baked; progress reports and cancels; bad handles, a mesh of
+ * another preset or of LOD 1 and NULL outputs are refused. */
 static void test_ageing_for_item(void) {
     enum { SZ = 64 };
     const size_t n = (size_t)SZ * SZ;
@@ -1008,6 +1008,39 @@ static void test_ageing_for_item(void) {
     CHECK(last_error_contains("preset"));
     EXPECT(ripe_ageing_new_for_item(prep, other, 5, &nolive), RIPE_STATUS_INVALID_ARGUMENT);
     CHECK(none.id == 77 && nolive.id == 78);
+    /* LOD 1 of the same item finds other joins than LOD 0: refused, naming the LOD. */
+    RipeMesh coarse = {0};
+    EXPECT(ripe_mesh_generate(fuji, 18, 1.0f, 1, &coarse), RIPE_STATUS_OK);
+    EXPECT(ripe_bake_new_for_item(prep, coarse, 5, NULL, NULL, &none),
+           RIPE_STATUS_INVALID_ARGUMENT);
+    CHECK(last_error_contains("LOD 1"));
+    EXPECT(ripe_ageing_new_for_item(prep, coarse, 5, &nolive), RIPE_STATUS_INVALID_ARGUMENT);
+    CHECK(last_error_contains("LOD 0"));
+    CHECK(none.id == 77 && nolive.id == 78);
+    EXPECT(ripe_mesh_free(coarse), RIPE_STATUS_OK);
+    /* With progress: 0 first, `total` last, the same bytes as without; 0 from the first
+     * callback cancels with no handle. */
+    {
+        ProgressLog log = {0, 0, 0, 1, 0};
+        RipeBake pb = {0};
+        EXPECT(ripe_bake_new_for_item(prep, grown, 5, on_progress, &log, &pb), RIPE_STATUS_OK);
+        CHECK(log.monotonic && log.calls >= 2 && log.total > 10 && log.last_done == log.total);
+        uint8_t *x = (uint8_t *)malloc(4 * n), *y = (uint8_t *)malloc(4 * n);
+        if (x && y) {
+            EXPECT(ripe_bake_copy_base_albedo(own, x, 4 * n), RIPE_STATUS_OK);
+            EXPECT(ripe_bake_copy_base_albedo(pb, y, 4 * n), RIPE_STATUS_OK);
+            CHECK(memcmp(x, y, 4 * n) == 0);
+        } else {
+            failed++;
+        }
+        free(x);
+        free(y);
+        EXPECT(ripe_bake_free(pb), RIPE_STATUS_OK);
+        ProgressLog stop = {0, 0, 0, 1, 1};
+        EXPECT(ripe_bake_new_for_item(prep, grown, 5, on_progress, &stop, &none),
+               RIPE_STATUS_CANCELLED);
+        CHECK(none.id == 77 && stop.calls == 1 && stop.last_done == 0);
+    }
     EXPECT(ripe_mesh_free(grown), RIPE_STATUS_OK);
     EXPECT(ripe_bake_new_for_item(prep, grown, 5, NULL, NULL, &none), RIPE_STATUS_INVALID_HANDLE);
     EXPECT(ripe_ageing_new_for_item(prep, grown, 5, &nolive), RIPE_STATUS_INVALID_HANDLE);

@@ -2,7 +2,7 @@
 // growth joins its body at the calyx end (seed 18, deformity 1) bakes over its own base, which
 // differs from the species' in its branch slot; the same seed at deformity 0 (no branch) gets the
 // species' bytes; the live manager equals the bake;
-// bad input (null, disposed, another preset's mesh) is refused with the library's error.
+// bad input (null, disposed, another preset's mesh, a LOD 1 mesh) is refused with the library's error.
 using System;
 using NUnit.Framework;
 using Ripe;
@@ -65,6 +65,14 @@ namespace Ripe.Tests.Lifecycle
                 StringAssert.Contains("preset", e.Message);
                 e = Assert.Throws<RipeException>(() => new AgeingManager(prep, other, 5));
                 Assert.AreEqual(RipeError.InvalidArgument, e.Error);
+                using (ProduceMesh coarse = ProduceMesh.Generate(fuji, 18, 1f, 1))
+                {
+                    e = Assert.Throws<RipeException>(() => AgeingBake.Create(prep, coarse, 5));
+                    Assert.AreEqual(RipeError.InvalidArgument, e.Error);
+                    StringAssert.Contains("LOD 1", e.Message);
+                    e = Assert.Throws<RipeException>(() => new AgeingManager(prep, coarse, 5));
+                    Assert.AreEqual(RipeError.InvalidArgument, e.Error);
+                }
                 ProduceMesh gone = ProduceMesh.Generate(fuji, 18, 1f);
                 gone.Dispose();
                 Assert.Throws<ObjectDisposedException>(() => AgeingBake.Create(prep, gone, 5));

@@ -234,7 +234,7 @@ namespace Ripe
             return bake;
         }
 
-        /// <summary>Bakes one generated item, <paramref name="mesh"/> (best its LOD 0), from its
+        /// <summary>Bakes one generated item, <paramref name="mesh"/> (its LOD 0), from its
         /// species' shared preparation (ripe_bake_new_for_item): where the item's spawned
         /// branches (a growth, a twin, a tomato's lobe, a carrot's fork) join its body, their
         /// slots of the base texture wear the body's skin at that place. An item without a
@@ -243,7 +243,7 @@ namespace Ripe
         /// item at the same time, byte for byte. <paramref name="mesh"/> may be disposed
         /// after.</summary>
         /// <exception cref="RipeException">InvalidHandle (a disposed preparation or mesh),
-        /// InvalidArgument (a mesh of another preset than the preparation's), Limit.</exception>
+        /// InvalidArgument (a mesh of another preset than the preparation's, or not LOD 0), Limit.</exception>
         public static AgeingBake Create(AgeingPreparation prep, ProduceMesh mesh, ulong seed)
         {
             if (prep == null) throw new ArgumentNullException("prep");

@@ -57,14 +57,14 @@ namespace Ripe
             ReadInfo();
         }
 
-        /// <summary>A manager for one generated item, <paramref name="mesh"/> (best its LOD 0),
+        /// <summary>A manager for one generated item, <paramref name="mesh"/> (its LOD 0),
         /// from its species' shared preparation (ripe_ageing_new_for_item): its spawned
         /// branches' slots wear the body's skin where they join it, as
         /// <see cref="AgeingBake.Create(AgeingPreparation, ProduceMesh, ulong)"/>; an item
         /// without a branch gets the <see cref="AgeingManager(AgeingPreparation, ulong)"/>
         /// bytes. <paramref name="mesh"/> may be disposed after.</summary>
         /// <exception cref="RipeException">InvalidHandle (a disposed preparation or mesh),
-        /// InvalidArgument (a mesh of another preset than the preparation's), Limit.</exception>
+        /// InvalidArgument (a mesh of another preset than the preparation's, or not LOD 0), Limit.</exception>
         public AgeingManager(AgeingPreparation prep, ProduceMesh mesh, ulong seed)
         {
             if (prep == null) throw new ArgumentNullException("prep");

@@ -94,7 +94,7 @@ namespace Ripe
         }
 
         /// <summary>As <see cref="Initialise(Preset, ulong, int, float, AgeingMode, Renderer[], System.IDisposable)"/>
-        /// for the generated item <paramref name="item"/> (a mesh of it, best LOD 0): an ageing object
+        /// for the generated item <paramref name="item"/> (its LOD 0): an ageing object
         /// made here is the item's own (<see cref="AgeingBake.Create(AgeingPreparation, ProduceMesh, ulong)"/>,
         /// <see cref="AgeingManager(AgeingPreparation, ProduceMesh, ulong)"/>), whose spawned branches wear
         /// the body's skin where they join it. Null: the species' base, as the overload without it. The
