@@ -1,6 +1,7 @@
 // Generation for the editor over the runtime's .NET layer: Preset.FromJson, ProduceMesh.Generate
 // and ProduceMeshBuilder.Build for meshes; AgeingManager.Seek for an albedo at a day; AgeingBake for
-// the baked maps (base, arrival and departure times, colour ramps) the baked-ageing shader reads.
+// the baked maps (base, arrival and departure times, colour ramps) the baked-ageing shader reads;
+// both are the item's own (AgeingPreparation with the item's LOD 0), as a runtime spawn makes them.
 using System;
 using System.Collections.Generic;
 using Ripe.Layout;
@@ -43,7 +44,13 @@ namespace Ripe.Editing
             try
             {
                 var p = Load(preset, stimulus);
-                using (var manager = new AgeingManager(p, stimulus.Seed, size))
+                // The item's own base (its branch slots wear the body's skin where they join it),
+                // read off its LOD 0, as a runtime spawn of the stimulus paints it.
+                AgeingManager made;
+                using (var source = ProduceMesh.Generate(p, stimulus.Seed, stimulus.Deformity, 0))
+                using (var prep = new AgeingPreparation(p, size))
+                    made = new AgeingManager(prep, source, stimulus.Seed);
+                using (var manager = made)
                 {
                     manager.Seek(day);
                     var tex = new Texture2D(size, size, TextureFormat.RGBA32, false, false);
@@ -69,6 +76,8 @@ namespace Ripe.Editing
             var stimulus = job.Stimulus;
             var p = Load(preset, stimulus);
             var v = new BakedVariant { PresetHash = stimulus.PresetHash, Seed = stimulus.Seed, Deformity = stimulus.Deformity, OutputVersion = RipeLibrary.OutputVersion };
+            int size = job.TextureSize;
+            AgeingBake made;
             using (var source = ProduceMesh.Generate(p, stimulus.Seed, stimulus.Deformity, 0))
             {
                 v.Mesh = ProduceMeshBuilder.Build(source);
@@ -76,12 +85,15 @@ namespace Ripe.Editing
                 v.RestRotation = ProduceItem.ShelfRestRotationOf(source, out lying);
                 v.LiesAlongBoard = lying;
                 v.RestedBounds = ProduceItem.RotatedBounds(v.Mesh, v.RestRotation);
+                // The item's own bake, read off LOD 0 (its branch slots wear the body's skin where
+                // they join it), as AgeingSurface makes it for a spawned item.
+                using (var prep = new AgeingPreparation(p, size))
+                    made = AgeingBake.Create(prep, source, stimulus.Seed);
             }
             v.Mesh.name = BakePlanner.BaseName(stimulus);
-            int size = job.TextureSize;
             // The same textures, formats and parameters as AgeingSurface's baked mode, so a baked
             // variant drives the baked shader exactly as a live bake would.
-            using (var bake = AgeingBake.Create(p, stimulus.Seed, size))
+            using (var bake = made)
             {
                 v.Albedo = NewTexture(size, size, TextureFormat.RGBA32, v.Mesh.name + " base");
                 var basePixels = v.Albedo.GetPixelData<byte>(0);
