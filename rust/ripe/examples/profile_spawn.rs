@@ -14,8 +14,11 @@
 //! from its LOD 0 (`rest_poses`: the placed rest pose, the turn along the board, the rested
 //! bounds and the volume, `ripe_mesh_shelf_facts`, which the Unity spawner asks for; collect it
 //! with `--toggle-collect='profile_spawn::rest_poses'`); then each item's live ageing as a spawn's
-//! worker makes it at 256² (a manager from the species' shared preparation, sought to day 8, the
-//! spawn benchmark's day; `--toggle-collect='profile_spawn::ageing'`).
+//! worker makes it at 256² (a manager from the species' shared preparation over the item's own
+//! base, `item_base_for_mesh` of its LOD 0, as the Unity spawn now does, sought to day 8, the
+//! spawn benchmark's day; `--toggle-collect='profile_spawn::ageing'`). `RIPE_PROFILE_SPECIES_BASE=1`
+//! ages every item over the species' base instead (the spawn before issue 10's item base), for
+//! comparison.
 //!
 //! `profile_spawn PRESET N --spawn-like M` then also makes `M` items (seeds 1000..) as a spawn's
 //! two workers do (each takes the next two items and makes them in one single-thread batch; the
@@ -61,14 +64,27 @@ fn rest_poses(variants: &[Variant]) -> ripe::Result<Vec<ShelfFacts>> {
     variants.iter().map(|v| shelf_facts(&v.lods[0])).collect()
 }
 
-/// Each item's live manager made from the shared preparation and sought to day 8, as a spawn's
-/// worker does (`AgeingSurface.SeekToFirstDay` for an item that starts at day 0).
+/// Each item's live manager made from the shared preparation over the item's own base (the
+/// species' with `species_base`) and sought to day 8, as a spawn's worker does
+/// (`AgeingSurface.Initialise` with the item's LOD 0, then `SeekToFirstDay` for an item that
+/// starts at day 0).
 #[inline(never)]
-fn ageing(prep: &Arc<Prepared>, seeds: &[(u64, f32)]) -> ripe::Result<Vec<Manager>> {
+fn ageing(
+    prep: &Arc<Prepared>,
+    seeds: &[(u64, f32)],
+    variants: &[Variant],
+    species_base: bool,
+) -> ripe::Result<Vec<Manager>> {
     seeds
         .iter()
-        .map(|&(seed, _)| {
-            let mut m = Manager::from_prepared(prep, seed)?;
+        .zip(variants)
+        .map(|(&(seed, _), v)| {
+            let mut m = if species_base {
+                Manager::from_prepared(prep, seed)?
+            } else {
+                let base = prep.item_base_for_mesh(&v.lods[0])?;
+                Manager::from_prepared_with_base(prep, seed, base)?
+            };
             m.seek(8.0)?;
             Ok(m)
         })
@@ -123,7 +139,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let metric = surface_metric(&species, 256)?;
     let prep = Prepared::new(&species.ageing, &metric, &Limits::default())?;
     drop(Manager::from_prepared(&prep, 6)?);
-    let managers = std::hint::black_box(ageing(&prep, &seeds)?);
+    let species_base = std::env::var_os("RIPE_PROFILE_SPECIES_BASE").is_some();
+    let managers = std::hint::black_box(ageing(&prep, &seeds, &variants, species_base)?);
     let albedo: u64 = managers
         .iter()
         .flat_map(|m| m.albedo().iter().map(|&b| u64::from(b)))

@@ -239,8 +239,9 @@ const ITEMS: [&str; 5] = [
 
 /// The items whose branch lies in a slot at deformity 1 among seeds 11-13 and 21 (Fuji s21, its
 /// twin fruit; Granny Smith s21; carrot s11-s13) and the other such seeds of Fuji and Granny
-/// Smith among 0-31 whose branch joins near the species' join `v` (Fuji s31, held to its own
-/// ceiling on its own base, [`OWN_WORSE`]; Granny Smith s14, s18, s25), the
+/// Smith among 0-31 whose branch joins near the species' join `v` (Fuji s31, ΔE 3.3 on its own
+/// base, 0.5 on the species': its small growth grows on its large one and keeps the species'
+/// paint, [`ripe::stages::ageing::base::BranchJoin::on_branch`]; Granny Smith s14, s18, s25), the
 /// growth variety's s25 (ΔE 9.1 on its own base at 7fea72d, 0.6 at 4c49186), and an orange's
 /// navel (s11). Fuji s7 and s18, whose growths join at body `v` 0.97
 /// and 0.06 (past the species' join `v` 0.5, where the body's paint is another), are held to
@@ -257,15 +258,6 @@ const JOINS: [(&str, u64); 10] = [
     ("carrot", 11),
     ("carrot", 13),
 ];
-
-/// Items whose own base does worse at the join than the species' (measured 2026-12-25, with the
-/// most ΔE allowed, measured plus 0.5): Fuji s31 (5.4; 0.7 on the species' base). Its small
-/// growth (slot 1) grows on its large one and keeps the species' paint
-/// ([`ripe::stages::ageing::base::BranchJoin::on_branch`]; anchored at its 17 body points it
-/// gave 6.5), but the large growth's own paint (slot 2, joining at body `v` 0.71) is what is
-/// off: with slot 2 on the species' paint and slot 1 on its own the join is 1.8, both on the
-/// species' 0.7. Open (issue 10).
-const OWN_WORSE: [(&str, u64, f64); 1] = [("fuji", 31, 5.9)];
 
 /// Joins the species' one base texture cannot match, each with the most ΔE its own base
 /// ([`ripe::PreparedAgeing::item_base`]) may show (measured 2026-12-25 plus 0.5): Fuji s7 (0.6;
@@ -284,14 +276,10 @@ fn a_branch_wears_the_bodys_colour_where_it_joins() {
     for (id, seed) in JOINS {
         let prep = preps.entry(id).or_insert_with(|| prepared(id));
         let (shared, own, _) = both_joins(prep, id, seed, 1.0);
-        let most = OWN_WORSE
-            .iter()
-            .find(|k| (k.0, k.1) == (id, seed))
-            .map_or(5.0, |k| k.2);
         // The species' base: 5.2, Fuji s21's twin at 5.1 (from 5.0) since the species' slots
         // are 2.25 times as wide (its slot's texels, the body's median size, now span about its
         // girth, and its noise is sampled on that).
-        for (which, j, most) in [("species'", shared, 5.2), ("own", own, most)] {
+        for (which, j, most) in [("species'", shared, 5.2), ("own", own, 5.0)] {
             let j = j.expect("the item has a branch in a slot");
             assert!(
                 j.delta_e() <= most && j.body.area_mm2 > 10.0 && j.branch.area_mm2 > 10.0,

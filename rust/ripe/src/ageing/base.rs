@@ -316,7 +316,8 @@ pub fn branch_joins(grid: &Grid, mesh: &crate::Mesh) -> Vec<BranchJoin> {
         }
     }
     let mut joins = Vec::new();
-    if body.is_empty() {
+    // No skin in a branch slot (most items): nothing to hash.
+    if body.is_empty() || slots.iter().all(Vec::is_empty) {
         return joins;
     }
     // The body's vertices hashed into cells of SEAM_MM: a slot vertex with a body vertex within
@@ -524,7 +525,8 @@ pub fn branch_joins(grid: &Grid, mesh: &crate::Mesh) -> Vec<BranchJoin> {
 /// bytes; with no join, the result is `shared`. A branch that grows on another branch
 /// ([`BranchJoin::on_branch`]: Fuji s31's small growth on its large one, 17 seam points on the
 /// body and 41 on the other slot) keeps `shared`'s bytes too: the species' paint at its join `v`
-/// (Fuji s31's join ΔE 6.5 -> 5.4 with it; the rest is its large growth's own paint, open).
+/// (Fuji s31's join ΔE 6.5 -> 5.4 with it before the per-species slots, 3.3 after; 0.5 on the
+/// species' base).
 pub fn render_item(
     base: &BaseTexture,
     grid: &Grid,
