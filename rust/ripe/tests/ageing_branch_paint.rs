@@ -276,10 +276,12 @@ fn a_branch_wears_the_bodys_colour_where_it_joins() {
     for (id, seed) in JOINS {
         let prep = preps.entry(id).or_insert_with(|| prepared(id));
         let (shared, own, _) = both_joins(prep, id, seed, 1.0);
-        // The species' base: 5.2, Fuji s21's twin at 5.1 (from 5.0) since the species' slots
-        // are 2.25 times as wide (its slot's texels, the body's median size, now span about its
-        // girth, and its noise is sampled on that).
-        for (which, j, most) in [("species'", shared, 5.2), ("own", own, 5.0)] {
+        // The species' base within 5.0, but for Fuji s21's twin, held at its own 5.2 (measured
+        // 5.1; 4.9 before the species' slots widened 2.1 times, a17685c: its slot's texels, the
+        // body's median size, now span about its girth, and its noise is sampled on that). Its
+        // own base shows 0.5.
+        let species_most = if (id, seed) == ("fuji", 21) { 5.2 } else { 5.0 };
+        for (which, j, most) in [("species'", shared, species_most), ("own", own, 5.0)] {
             let j = j.expect("the item has a branch in a slot");
             assert!(
                 j.delta_e() <= most && j.body.area_mm2 > 10.0 && j.branch.area_mm2 > 10.0,
