@@ -124,9 +124,7 @@ impl Bake {
         progress: &dyn Fn(u64, u64) -> bool,
     ) -> Result<Bake> {
         prep.check_base(&base)?;
-        let mut m = Manager::unrendered(prep, seed)?;
-        m.run_to_end_with(progress)?;
-        let mut b = Self::finish(m);
+        let mut b = Self::from_prepared_with_progress(prep, seed, progress)?;
         b.base = base;
         Ok(b)
     }
