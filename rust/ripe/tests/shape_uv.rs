@@ -232,7 +232,7 @@ fn every_variant_uses_its_species_layout_and_the_metric_agrees() {
                 let uv = lod.uvs[i as usize];
                 let chart = layout.chart_at(uv);
                 assert!(
-                    chart.is_some_and(|c| c <= atlas::BRANCH_SLOTS || atlas::CAP_CHARTS.contains(&c)),
+                    chart.is_some_and(|c| c <= layout.slots || atlas::CAP_CHARTS.contains(&c)),
                     "{id}: skin UV {uv:?} outside the body and branch charts of {layout:?}"
                 );
             }
