@@ -1035,42 +1035,49 @@ fn the_misshapen_tomatos_lobe_does_not_fold_into_its_body() {
 }
 
 /// Counts the misshapen tomato's lobes that keep their own chart (any skin corner of any LOD in
-/// a branch slot) over seeds 0-127 at deformity 0.5 and 1, and prints the seeds (issue 10; a
-/// measurement, not a bar: `shape_uv`'s `LEAST_05` and `LEAST_1` hold the bar on seeds 0-15).
+/// one of the species' branch slots) over seeds 0-127 and 128-255 at deformity 0.5 and 1, and
+/// prints the seeds (issue 10; a measurement, not a bar: `shape_uv`'s `LEAST_05` and `LEAST_1`
+/// hold the bar on seeds 0-15). With the lobe's tube started at 0.65 of its radius
+/// (`root_radius`, 2026-12-25): 0 / 4 of seeds 0-127 at 0.5 / 1 (at full radius 2 / 11; 0.5: 0 /
+/// 5; 0.8: 2 / 5).
 /// `cargo test --release -p ripe --test shape_malform -- --ignored --nocapture unmerged`
 #[test]
-#[ignore = "a measurement over 256 items: run by hand"]
-fn unmerged_lobes_over_seeds_0_to_127() {
+#[ignore = "a measurement over 512 items: run by hand"]
+fn unmerged_lobes_over_seeds_0_to_255() {
     let sp = presets::builtin("beefsteak_tomato_misshapen").expect("preset");
-    for deformity in [0.5f32, 1.0] {
-        let unmerged: Vec<u64> = std::thread::scope(|sc| {
-            let jobs: Vec<_> = (0..2u64)
-                .map(|half| {
-                    let sp = &sp;
-                    sc.spawn(move || {
-                        (half * 64..half * 64 + 64)
-                            .filter(|&seed| {
-                                let v = generate(sp, seed, deformity).expect("generate");
-                                v.malformations.iter().any(|m| m.name == "lobe_growth")
-                                    && v.lods.iter().any(|lod| {
-                                        lod.indices[..lod.skin_index_count()].iter().any(|&i| {
-                                            let uv = lod.uvs[i as usize];
-                                            (1..=atlas::BRANCH_SLOTS)
-                                                .any(|c| atlas::chart_rect(c).contains(uv))
+    let layout = ripe::stages::shape::atlas_layout(&sp).expect("layout");
+    for first in [0u64, 128] {
+        for deformity in [0.5f32, 1.0] {
+            let unmerged: Vec<u64> = std::thread::scope(|sc| {
+                let jobs: Vec<_> = (0..2u64)
+                    .map(|half| {
+                        let (sp, layout) = (&sp, &layout);
+                        sc.spawn(move || {
+                            (first + half * 64..first + half * 64 + 64)
+                                .filter(|&seed| {
+                                    let v = generate(sp, seed, deformity).expect("generate");
+                                    v.malformations.iter().any(|m| m.name == "lobe_growth")
+                                        && v.lods.iter().any(|lod| {
+                                            lod.indices[..lod.skin_index_count()].iter().any(|&i| {
+                                                let uv = lod.uvs[i as usize];
+                                                (1..=layout.slots)
+                                                    .any(|c| layout.chart_rect(c).contains(uv))
+                                            })
                                         })
-                                    })
-                            })
-                            .collect::<Vec<_>>()
+                                })
+                                .collect::<Vec<_>>()
+                        })
                     })
-                })
-                .collect();
-            jobs.into_iter()
-                .flat_map(|j| j.join().expect("thread"))
-                .collect()
-        });
-        println!(
-            "deformity {deformity}: {} of seeds 0-127 keep their own chart: {unmerged:?}",
-            unmerged.len()
-        );
+                    .collect();
+                jobs.into_iter()
+                    .flat_map(|j| j.join().expect("thread"))
+                    .collect()
+            });
+            println!(
+                "deformity {deformity}: {} of seeds {first}-{} keep their own chart: {unmerged:?}",
+                unmerged.len(),
+                first + 127
+            );
+        }
     }
 }

@@ -28,8 +28,8 @@ const CI_SEEDS: std::ops::Range<u64> = 0..5;
 /// Where the band-and-caps layout does not reach [`GOAL`] yet at deformity 0 and 0.5, the figures
 /// it does reach: the worst over [`SEEDS`] (LOD 0 skin, 2026-12-25; median / p90 / density p99 over
 /// median, seed) plus about 0.03. Beefsteak 1.26 (s7) / 1.62 (s7) / 2.00, at 0.5 (at 0 1.13 /
-/// 1.34); misshapen 1.30 (s25) / 1.90 (s25) / 2.37 at 0.5 (seed 25's band and tip cap hold its
-/// tilted lobe, cc0eb7d; at 0 1.23 / 1.54 / 1.97, within the goal); carrot 1.26 / 1.70 / 1.93
+/// 1.34); misshapen 1.30 (s25) / 1.93 (s25) / 2.29 at 0.5 (seed 25's band and tip cap hold its
+/// tilted lobe, cc0eb7d; 1.90 / 2.37 before the lobe's tube started at 0.65 of its radius; at 0 1.23 / 1.54 / 1.97, within the goal); carrot 1.26 / 1.70 / 1.93
 /// (s25, at 0.5; at 0 1.21 / 1.59 / 1.84, within the goal). Every other preset meets the goal on
 /// every seed: worst Granny Smith 1.12 / 1.30 / 1.91, with its growth 1.12 / 1.32 / 2.20 (1.75 before its
 /// lumps' slot widened, a17685c), Fuji
@@ -57,14 +57,14 @@ const CI_SEEDS: std::ops::Range<u64> = 0..5;
 /// / 2.44 -> 1.30 / 1.90 / 2.37).
 const KNOWN_GAPS: [(&str, (f64, f64, f64)); 3] = [
     ("beefsteak_tomato", (1.29, 1.65, 3.0)),
-    ("beefsteak_tomato_misshapen", (1.33, 1.93, 3.0)),
+    ("beefsteak_tomato_misshapen", (1.33, 1.96, 3.0)),
     ("carrot", (1.29, 1.73, 3.0)),
 ];
 
 /// At deformity 1, what each species reaches: the worst over [`SEEDS`] plus about 0.03 (LOD 0 skin,
 /// 2026-12-25; median / p90 / density, seed): Granny Smith 1.17 (s4) / 1.63 (s25) / 2.07, Fuji
 /// 1.26 (s6) / 1.90 (s25) / 2.14, beefsteak 1.35 (s7) / 1.97 (s7) / 2.77 (s19), misshapen 1.44
-/// (s25) / 2.47 (s25) / 3.12 (s25), banana 1.24 / 1.65 (s5) / 1.87, carrot 1.31 (s25) / 1.92
+/// (s25) / 2.45 (s25) / 2.82 (s25; 3.12 before the lobe's `root_radius`), banana 1.24 / 1.65 (s5) / 1.87, carrot 1.31 (s25) / 1.92
 /// (s28) / 3.00 (s19, at the goal's 3), bell pepper 1.24 / 1.61 (s24) / 1.79; the growth (1.16 /
 /// 1.53 / 2.14, 2.03 before its slot widened), the orange (1.19 / 1.48 / 1.95) and the pear (1.17 / 1.44 / 1.98) meet [`GOAL`]
 /// on all 30 seeds. Where the worst items miss it (per chart, LOD 0, worst of the 30 seeds;
@@ -93,7 +93,7 @@ const KNOWN_GAPS_DEFORMITY_1: [(&str, (f64, f64, f64)); 7] = [
     ("granny_smith", (1.20, 1.66, 3.0)),
     ("fuji", (1.29, 1.93, 3.0)),
     ("beefsteak_tomato", (1.38, 2.00, 3.0)),
-    ("beefsteak_tomato_misshapen", (1.47, 2.50, 3.15)),
+    ("beefsteak_tomato_misshapen", (1.47, 2.50, 3.0)),
     ("banana", (1.27, 1.68, 3.0)),
     ("carrot", (1.34, 1.95, 3.03)),
     ("bell_pepper", (1.27, 1.64, 3.0)),
@@ -331,7 +331,7 @@ fn a_branch_takes_its_slot_with_square_texels() {
         ("fuji", 21u64),
         ("granny_smith_growth", 25),
         ("banana", 23),
-        ("beefsteak_tomato_misshapen", 16),
+        ("beefsteak_tomato_misshapen", 37),
         ("orange", 24),
         ("carrot", 0),
         ("carrot", 1),
@@ -445,27 +445,21 @@ fn branch_joins_keep_their_uv_triangles_open() {
 /// now, 4 did: 14, 16, 46, 52).
 const LEAST_05: usize = 16;
 
-/// The same at deformity 1: 16 of 16 (16 before too). Over seeds 0-63, 5 still fold (16, 37,
-/// 50, 52, 59; 8 before, 23, 49 and 51 now merge). Each of their lobes' charts spans nearly the
+/// The same at deformity 1: 16 of 16 (16 before too). Over seeds 0-63, 2 still fold (24, 37;
+/// 16, 37, 50, 52, 59 before the lobe's `root_radius`). Those lobes' charts spanned nearly the
 /// item's height (533-948 vertices; 16: y −3 to 55.5 mm of the skin's −11 to 55.5, 52: all of
-/// −11 to 49): the branch's tube starts at its body node on the axis with the lobe's radius, so
-/// its buried start cap is the nearest sweep surface for skin close to the axis in the stem
-/// scar and at the blossom end (islands of its chart lie there). What misfits
-/// (each try of `merge_lumps`, 2026-12-25): 16 misfits 1-4 triangles in every try, 1-3 of them
-/// flipped (the first try's 2 within 11 mm of the axis in the stem scar, y 51-52 mm); 52 1-232
-/// (best: 1 flipped, 3 mm from the axis at the blossom end, polar plane, 2 rings); 37 keeps 2-4
-/// triangles past the density limit in every try; 50 and 59 miss by more than `RETRY_MOST` on
-/// the first try and get no other: 44 and 11 flipped (at the blossom end, y −11 to −9 mm; in
-/// the stem scar, 8 mm from the axis), and 19 and 3 touch islands of the lobe's own chart (18
-/// vertices at the blossom end, within 8 mm of the axis; 4 in the stem scar), which count as
-/// off its parent's chart (these were the
-/// "triangles reaching the pole" of the older note: none of the misfits is a pole triangle).
-/// Left in its own slot such a lobe shows at day 20 (512², the item's own base or the
-/// species'; seeds 16 and 59): a jagged colour step along its triangle-stepped join, where the
-/// merged seed 15 shows none; at day 0 none shows. A lead, not taken
-/// (it moves every growth item's skin: 10 golden rows of 6 species): the tube's first section at
-/// 0.9 of the lobe's radius (the lobe itself as before) left 3 of seeds 0-127 folded at 1
-/// instead of 11, and 0 instead of 2 at 0.5; at 0.3 of it, 14 of seeds 0-63 folded.
+/// −11 to 49): the branch's tube started at its body node on the axis with the lobe's radius, so
+/// its buried start cap was the nearest sweep surface for skin close to the axis in the stem
+/// scar and at the blossom end, and islands of its chart lay there (18 vertices at the blossom
+/// end within 8 mm of the axis for seed 50, 4 in the stem scar), which count as off its
+/// parent's chart in `merge_lumps`. The preset now starts the lobe's tube at 0.65 of its radius
+/// (`root_radius`; every other growth keeps 1: at 0.65 for every growth the orange's navel
+/// grew a 1.2-3.4 mm neck and Fuji s21's twin merged into the body's chart): unmerged over
+/// seeds 0-127 at 0.5 / 1, 2 / 11 -> 0 / 4, over 128-255 0 / 14 -> 1 / 4 (0.5 of the radius 0 /
+/// 5, 0.8 2 / 5; `unmerged_lobes_over_seeds_0_to_255` in shape_malform). Left in its own slot
+/// such a lobe shows at day 20 (512², the item's own base or the species'; seeds 16 and 59
+/// before): a jagged colour step along its triangle-stepped join, where a merged lobe shows
+/// none; at day 0 none shows.
 const LEAST_1: usize = 16;
 
 #[test]

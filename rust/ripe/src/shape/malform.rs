@@ -160,6 +160,22 @@ pub struct KindSpec {
     /// stays lost among a tomato's ribs at half its full strength). Default 1 (linear).
     #[serde(default = "one")]
     pub response: f32,
+    /// Growth: the radius its tube starts with at the body node it grows from, relative to the
+    /// lump's own, in `[0.3, 1]`. Default 1: one radius from the body's axis out. Below 1 the
+    /// tube narrows towards the axis, so its buried start stays clear of the skin near the body's
+    /// poles (a flattened body is thin along its axis): the misshapen tomato's lobe, started at
+    /// full radius on the axis, was the nearest tube for pieces of the stem scar and the blossom
+    /// end, which then took the lobe's chart and left it unmerged from the body's (11 of seeds
+    /// 0-127 at deformity 1). A lump whose start shows at the surface (an end node's navel) gets a
+    /// neck from it, so only a side growth buried deep in its body wants it.
+    #[serde(default = "one", skip_serializing_if = "is_one")]
+    pub root_radius: f32,
+}
+
+/// Whether `x` is the default 1 (fields left out of a preset's canonical JSON, so the hashes of
+/// presets that don't set them stay as they were).
+fn is_one(x: &f32) -> bool {
+    *x == 1.0
 }
 
 /// The preset section `malformations`.
@@ -340,6 +356,9 @@ impl KindSpec {
         v.field("chance", |v| v.in_range(f64::from(self.chance), 0.0, 1.0));
         v.field("response", |v| {
             v.in_range(f64::from(self.response), 0.25, 4.0)
+        });
+        v.field("root_radius", |v| {
+            v.in_range(f64::from(self.root_radius), 0.3, 1.0)
         });
     }
 }
@@ -758,7 +777,17 @@ fn edit(shape: &mut ShapeSpec, ks: &KindSpec, a: f32, d: &[f32; 8]) {
             };
             // Measured from the surface as on a node of radius `r` (0 but at an end).
             let dist = dist + shift;
-            shape.nodes.push(plain_node(at, dir * dist, radius));
+            if ks.root_radius < 1.0 {
+                // A node on the body node itself, narrower: the sweep merges the coincident
+                // pair into the tube's start with this section (see `root_radius`).
+                shape
+                    .nodes
+                    .push(plain_node(at, Vec3::ZERO, radius * ks.root_radius));
+                let root = shape.nodes.len() - 1;
+                shape.nodes.push(plain_node(root, dir * dist, radius));
+            } else {
+                shape.nodes.push(plain_node(at, dir * dist, radius));
+            }
         }
         MalformationKind::Branch => {
             let legs = lerp(&ks.count, d[2]).round().clamp(1.0, 8.0) as usize;
