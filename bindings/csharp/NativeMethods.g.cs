@@ -131,9 +131,13 @@ namespace Ripe.Native
         ///  the finest: a coarser LOD finds other joins, so it is refused), from shared ageing data, and writes its handle to `*out_ageing`; the
         ///  caller owns it. Where the item's spawned branches (a growth, a twin, a tomato's lobe, a
         ///  carrot's fork) join its body, their slots of the base texture wear the body's skin at that
-        ///  place, read off the mesh (`ripe::PreparedAgeing::item_base`); an item without a branch gets
-        ///  `ripe_ageing_new_from_prep`'s bytes. The manager keeps what it needs: `mesh` may be freed
-        ///  after. Costs a repaint of the branch slots (a few ms at 256²) for an item with branches.
+        ///  place, read off the mesh (`ripe::PreparedAgeing::item_base`; an item without a branch has
+        ///  the prep's base). Its spots land on its own skin only, by the mesh's area (the texels its
+        ///  UVs cover, not the branch slots it leaves empty), at the spec's rate for its body plus its
+        ///  branches' share by area (`ripe::stages::ageing::emission::Landing`), so its bytes differ
+        ///  from `ripe_ageing_new_from_prep`'s, a species' run that has no mesh. The manager keeps what
+        ///  it needs: `mesh` may be freed after. Costs a repaint of the branch slots (a few ms at 256²)
+        ///  for an item with branches, and a pass over its LOD 0's triangles.
         ///
         ///  Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE` (`prep`, `mesh`); `INVALID_ARGUMENT`
         ///  (`mesh` generated from another preset than the prep, or not LOD 0 of its item); `LIMIT`.
@@ -151,9 +155,11 @@ namespace Ripe.Native
         ///  Bakes one generated item, `mesh` (its LOD 0, see `ripe_ageing_new_for_item`: its branch
         ///  slots wear the body's skin where they join it), from shared ageing data, with progress and cancellation as
         ///  `ripe_bake_new_from_prep_with_progress` (`progress` NULL: none), and writes the handle to
-        ///  `*out_bake`; the caller owns it. An item without a branch gets `ripe_bake_new_from_prep`'s
-        ///  bytes. The bake equals the live manager of `ripe_ageing_new_for_item` (same prep, mesh and
-        ///  seed) composited at the same time, byte for byte. `mesh` may be freed after.
+        ///  `*out_bake`; the caller owns it. Its spots land on the item's own skin, as the live
+        ///  manager's. The bake equals the live manager of `ripe_ageing_new_for_item` (same prep, mesh
+        ///  and seed) composited at the same time, byte for byte, and a shelf over it
+        ///  (`ripe_shelf_new`) lands its seeds' children on the item's skin as that manager does.
+        ///  `mesh` may be freed after.
         ///
         ///  Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE` (`prep`, `mesh`); `INVALID_ARGUMENT`
         ///  (`mesh` generated from another preset than the prep, or not LOD 0 of its item); `CANCELLED`;

@@ -47,10 +47,11 @@ impl Prep {
 
     /// The live ageing of item `seed`, whose LOD 0 mesh is `mesh`, at its start (its base
     /// albedo: [`Live::look`]): over the item's own base where a spawned branch joins its body
-    /// ([`ripe::PreparedAgeing::item_base`]), the species' otherwise.
+    /// ([`ripe::PreparedAgeing::item_base`]), the species' otherwise, with its spots on its own
+    /// skin ([`ripe::PreparedAgeing::item_skin`]).
     pub fn start(&self, seed: u64, mesh: &Mesh) -> Result<Live, Failure> {
-        let base = self.prepared.item_base_for_mesh(mesh)?;
-        let manager = ripe::AgeingManager::from_prepared_with_base(&self.prepared, seed, base)?;
+        let item = self.prepared.item_skin(mesh)?;
+        let manager = ripe::AgeingManager::from_prepared_for_item(&self.prepared, seed, &item)?;
         Ok(Live {
             manager,
             size: self.size,
@@ -60,9 +61,9 @@ impl Prep {
     /// The baked ageing of item `seed`, whose LOD 0 mesh is `mesh` (over its own base, as
     /// [`Prep::start`]).
     pub fn baked(&self, seed: u64, mesh: &Mesh) -> Result<Baked, Failure> {
-        let base = self.prepared.item_base_for_mesh(mesh)?;
+        let item = self.prepared.item_skin(mesh)?;
         Ok(Baked {
-            bake: ripe::Bake::from_prepared_with_base(&self.prepared, seed, base)?,
+            bake: ripe::Bake::from_prepared_for_item(&self.prepared, seed, &item)?,
             size: self.size,
         })
     }

@@ -9,6 +9,7 @@ use libc::c_char;
 use std::borrow::Cow;
 use std::sync::Arc;
 
+use ripe::stages::ageing::manager::ItemSkin;
 use ripe::stages::ageing::{Shelf, ShelfTile};
 use ripe::{AgeingManager as Manager, Bake, PreparedAgeing as Prepared};
 
@@ -108,13 +109,13 @@ fn prep_of(handle: RipeAgeingPrep) -> FfiResult<Arc<Prepared>> {
     Ok(Arc::clone(&PREPS.get(handle.id)?.prep))
 }
 
-/// The prep of `prep` and the base maps of the item whose mesh is `mesh` (its own where a
-/// spawned branch joins its body, else the prep's shared maps): the shared step of the calls
-/// that make a manager or bake for an item.
-fn item_base(
+/// The prep of `prep` and the skin of the item whose mesh is `mesh` (its base maps, its own
+/// where a spawned branch joins its body, else the prep's shared maps; and where its particles
+/// land): the shared step of the calls that make a manager or bake for an item.
+fn item_skin(
     prep: RipeAgeingPrep,
     mesh: crate::mesh::RipeMesh,
-) -> FfiResult<(Arc<Prepared>, Arc<ripe::stages::ageing::base::BaseMaps>)> {
+) -> FfiResult<(Arc<Prepared>, ItemSkin)> {
     let entry = PREPS.get(prep.id)?;
     let m = crate::mesh::entry(mesh)?;
     if *m.preset_hash != *entry.preset_hash {
@@ -139,8 +140,24 @@ fn item_base(
             ),
         ));
     }
-    let base = entry.prep.item_base_for_mesh(&m.mesh)?;
-    Ok((Arc::clone(&entry.prep), base))
+    let item = entry.prep.item_skin(&m.mesh)?;
+    Ok((Arc::clone(&entry.prep), item))
+}
+
+/// A bake made by `run` with `progress` (and `user_data`) reporting its steps on this thread
+/// as `ripe_bake_new_from_prep_with_progress` documents: the shared body of the calls that
+/// bake with progress.
+fn bake_with_progress(
+    prep: &Prepared,
+    progress: crate::batch::RipeProgressFn,
+    user_data: *mut libc::c_void,
+    run: impl FnOnce(&dyn Fn(u64, u64) -> bool) -> ripe::Result<Bake> + Send,
+) -> FfiResult<Bake> {
+    let total = u32::try_from(prep.total_steps()).unwrap_or(u32::MAX);
+    let bake = crate::batch::with_progress(total, progress, user_data, |report| {
+        run(&|done, _| report(usize::try_from(done).unwrap_or(usize::MAX)))
+    })?;
+    Ok(bake)
 }
 
 fn manager(handle: RipeAgeing) -> FfiResult<Arc<Live>> {
@@ -324,13 +341,9 @@ pub unsafe extern "C" fn ripe_bake_new_from_prep_with_progress(
     guard(|| {
         new_bake(out_bake, || {
             let prep = prep_of(prep)?;
-            let total = u32::try_from(prep.total_steps()).unwrap_or(u32::MAX);
-            let bake = crate::batch::with_progress(total, progress, user_data, |report| {
-                Bake::from_prepared_with_progress(&prep, seed, &|done, _| {
-                    report(usize::try_from(done).unwrap_or(usize::MAX))
-                })
-            })?;
-            Ok(bake)
+            bake_with_progress(&prep, progress, user_data, |p| {
+                Bake::from_prepared_with_progress(&prep, seed, p)
+            })
         })
     })
 }
@@ -339,9 +352,13 @@ pub unsafe extern "C" fn ripe_bake_new_from_prep_with_progress(
 /// the finest: a coarser LOD finds other joins, so it is refused), from shared ageing data, and writes its handle to `*out_ageing`; the
 /// caller owns it. Where the item's spawned branches (a growth, a twin, a tomato's lobe, a
 /// carrot's fork) join its body, their slots of the base texture wear the body's skin at that
-/// place, read off the mesh (`ripe::PreparedAgeing::item_base`); an item without a branch gets
-/// `ripe_ageing_new_from_prep`'s bytes. The manager keeps what it needs: `mesh` may be freed
-/// after. Costs a repaint of the branch slots (a few ms at 256²) for an item with branches.
+/// place, read off the mesh (`ripe::PreparedAgeing::item_base`; an item without a branch has
+/// the prep's base). Its spots land on its own skin only, by the mesh's area (the texels its
+/// UVs cover, not the branch slots it leaves empty), at the spec's rate for its body plus its
+/// branches' share by area (`ripe::stages::ageing::emission::Landing`), so its bytes differ
+/// from `ripe_ageing_new_from_prep`'s, a species' run that has no mesh. The manager keeps what
+/// it needs: `mesh` may be freed after. Costs a repaint of the branch slots (a few ms at 256²)
+/// for an item with branches, and a pass over its LOD 0's triangles.
 ///
 /// Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE` (`prep`, `mesh`); `INVALID_ARGUMENT`
 /// (`mesh` generated from another preset than the prep, or not LOD 0 of its item); `LIMIT`.
@@ -360,8 +377,8 @@ pub unsafe extern "C" fn ripe_ageing_new_for_item(
 ) -> RipeStatus {
     guard(|| {
         new_manager(out_ageing, || {
-            let (prep, base) = item_base(prep, mesh)?;
-            Ok(Manager::from_prepared_with_base(&prep, seed, base)?)
+            let (prep, item) = item_skin(prep, mesh)?;
+            Ok(Manager::from_prepared_for_item(&prep, seed, &item)?)
         })
     })
 }
@@ -369,9 +386,11 @@ pub unsafe extern "C" fn ripe_ageing_new_for_item(
 /// Bakes one generated item, `mesh` (its LOD 0, see `ripe_ageing_new_for_item`: its branch
 /// slots wear the body's skin where they join it), from shared ageing data, with progress and cancellation as
 /// `ripe_bake_new_from_prep_with_progress` (`progress` NULL: none), and writes the handle to
-/// `*out_bake`; the caller owns it. An item without a branch gets `ripe_bake_new_from_prep`'s
-/// bytes. The bake equals the live manager of `ripe_ageing_new_for_item` (same prep, mesh and
-/// seed) composited at the same time, byte for byte. `mesh` may be freed after.
+/// `*out_bake`; the caller owns it. Its spots land on the item's own skin, as the live
+/// manager's. The bake equals the live manager of `ripe_ageing_new_for_item` (same prep, mesh
+/// and seed) composited at the same time, byte for byte, and a shelf over it
+/// (`ripe_shelf_new`) lands its seeds' children on the item's skin as that manager does.
+/// `mesh` may be freed after.
 ///
 /// Statuses: `OK`; `NULL_POINTER`; `INVALID_HANDLE` (`prep`, `mesh`); `INVALID_ARGUMENT`
 /// (`mesh` generated from another preset than the prep, or not LOD 0 of its item); `CANCELLED`;
@@ -394,14 +413,10 @@ pub unsafe extern "C" fn ripe_bake_new_for_item(
 ) -> RipeStatus {
     guard(|| {
         new_bake(out_bake, || {
-            let (prep, base) = item_base(prep, mesh)?;
-            let total = u32::try_from(prep.total_steps()).unwrap_or(u32::MAX);
-            let bake = crate::batch::with_progress(total, progress, user_data, |report| {
-                Bake::from_prepared_with_base_and_progress(&prep, seed, base, &|done, _| {
-                    report(usize::try_from(done).unwrap_or(usize::MAX))
-                })
-            })?;
-            Ok(bake)
+            let (prep, item) = item_skin(prep, mesh)?;
+            bake_with_progress(&prep, progress, user_data, |p| {
+                Bake::from_prepared_for_item_with_progress(&prep, seed, &item, p)
+            })
         })
     })
 }

@@ -15,7 +15,7 @@
 //! bounds and the volume, `ripe_mesh_shelf_facts`, which the Unity spawner asks for; collect it
 //! with `--toggle-collect='profile_spawn::rest_poses'`); then each item's live ageing as a spawn's
 //! worker makes it at 256² (a manager from the species' shared preparation over the item's own
-//! base, `item_base_for_mesh` of its LOD 0, as the Unity spawn now does, sought to day 8, the
+//! base and landing, `item_skin` of its LOD 0, as the Unity spawn now does, sought to day 8, the
 //! spawn benchmark's day; `--toggle-collect='profile_spawn::ageing'`). `RIPE_PROFILE_SPECIES_BASE=1`
 //! ages every item over the species' base instead (the spawn before issue 10's item base), for
 //! comparison.
@@ -82,8 +82,8 @@ fn ageing(
             let mut m = if species_base {
                 Manager::from_prepared(prep, seed)?
             } else {
-                let base = prep.item_base_for_mesh(&v.lods[0])?;
-                Manager::from_prepared_with_base(prep, seed, base)?
+                let item = prep.item_skin(&v.lods[0])?;
+                Manager::from_prepared_for_item(prep, seed, &item)?
             };
             m.seek(8.0)?;
             Ok(m)

@@ -10,6 +10,19 @@ using Ripe.Native;
 
 namespace Ripe.Tests.Lifecycle
 {
+    /// <summary>The native ageing a spawned item shows: its own manager, made from its LOD 0 as
+    /// the spawn makes it (its spots land on its own skin, so a species' manager of its seed is
+    /// not its texture).</summary>
+    static class ItemAgeing
+    {
+        public static AgeingManager Manager(ProduceItem item, int size)
+        {
+            Preset preset = RipeSession.Builtin(item.PresetId);
+            using (ProduceMesh lod0 = ProduceMesh.Generate(preset, item.Seed, item.Deformity))
+                return new AgeingManager(RipeSession.Preparation(preset, size), lod0, item.Seed);
+        }
+    }
+
     [TestFixture]
     public unsafe class ItemBaseThroughTheNativeLayer
     {

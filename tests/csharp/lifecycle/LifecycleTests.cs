@@ -402,7 +402,7 @@ namespace Ripe.Tests.Lifecycle
         static void AssertShown(ProduceItem item, int size, double bruiseDay = -1, Vector2 bruiseUv = default(Vector2))
         {
             AgeingSurface surface = item.Surface;
-            using (var m = new AgeingManager(RipeSession.Builtin(item.PresetId), item.Seed, size))
+            using (var m = ItemAgeing.Manager(item, size))
             {
                 if (bruiseDay >= 0)
                 {

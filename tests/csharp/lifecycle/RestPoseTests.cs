@@ -288,8 +288,8 @@ namespace Ripe.Tests.Lifecycle
             Assert.IsTrue(banana.StartBruiseAt(hand, Radius), "the squeeze finds the skin");
             for (int f = 0; f < 3; f++) StandIn.Frame();
             Assert.Greater(banana.Surface.ShownDay, bruiseDay, "the clock aged the item");
-            using (var m = new AgeingManager(RipeSession.Builtin("banana"), banana.Seed, Size))
-            using (var unbruised = new AgeingManager(RipeSession.Builtin("banana"), banana.Seed, Size))
+            using (var m = ItemAgeing.Manager(banana, Size))
+            using (var unbruised = ItemAgeing.Manager(banana, Size))
             {
                 m.Seek(bruiseDay);
                 m.SeedParticles(AgeingManager.BruisePSystem, uv.x, uv.y, Radius);

@@ -23,7 +23,8 @@ use crate::atlas::SurfaceMetric;
 use crate::{Error, Limits, Result, Species};
 
 use super::composite::{self, LayerView};
-use super::manager::{Manager, Prepared, species_metric};
+use super::emission::Landing;
+use super::manager::{ItemSkin, Manager, Prepared, species_metric};
 use super::maturation::Ramp;
 
 /// Quantised time meaning "never".
@@ -36,6 +37,9 @@ pub struct Bake {
     /// The item's base maps: the shared [`Prepared::base`] or its own
     /// ([`Bake::from_prepared_with_base`]).
     base: Arc<super::base::BaseMaps>,
+    /// The item's skin its particles landed on ([`Bake::from_prepared_for_item`]), which a
+    /// [`super::Session`]'s particles land on too.
+    land: Option<Arc<Landing>>,
     seed: u64,
     /// The p-system each layer belongs to.
     layer_psystem: Vec<usize>,
@@ -54,17 +58,15 @@ impl Bake {
 
     /// [`Bake::new`] for a generated item, `mesh` its LOD 0 (see
     /// [`super::Manager::new_for_item`]): its spawned branches wear the body's skin where they
-    /// join it; an item without a branch gets [`Bake::new`]'s bytes.
+    /// join it, and its particles land on its own skin.
     pub fn new_for_item(
         species: &Species,
         seed: u64,
         size: u32,
         mesh: &crate::Mesh,
     ) -> Result<Bake> {
-        let metric = species_metric(species, size, &Limits::default())?;
-        let prep = Prepared::new(&species.ageing, &metric, &Limits::default())?;
-        let base = prep.item_base_for_mesh(mesh)?;
-        Self::from_prepared_with_base(&prep, seed, base)
+        let (prep, item) = Prepared::for_item(species, size, mesh)?;
+        Self::from_prepared_for_item(&prep, seed, &item)
     }
 
     /// [`Bake::new`] under the caller's `limits` (see [`super::Manager::new_with_limits`]).
@@ -100,8 +102,31 @@ impl Bake {
 
     /// Bakes over shared [`Prepared`] data.
     pub fn from_prepared(prep: &Arc<Prepared>, seed: u64) -> Result<Bake> {
-        let m = Manager::unrendered(prep, seed)?;
-        Ok(Self::finish(m))
+        Self::from_prepared_with_progress(prep, seed, &|_, _| true)
+    }
+
+    /// Bakes one generated item over shared [`Prepared`] data: its own base and its particles
+    /// on its own skin (`item`, from [`Prepared::item_skin`] of the same `prep`), the bytes of
+    /// [`super::Manager::from_prepared_for_item`]. Errors: [`Error::Argument`] `base` of
+    /// another texel count.
+    pub fn from_prepared_for_item(
+        prep: &Arc<Prepared>,
+        seed: u64,
+        item: &ItemSkin,
+    ) -> Result<Bake> {
+        Self::from_prepared_for_item_with_progress(prep, seed, item, &|_, _| true)
+    }
+
+    /// [`Bake::from_prepared_for_item`] with progress and cancellation, as
+    /// [`Bake::from_prepared_with_progress`].
+    pub fn from_prepared_for_item_with_progress(
+        prep: &Arc<Prepared>,
+        seed: u64,
+        item: &ItemSkin,
+        progress: &dyn Fn(u64, u64) -> bool,
+    ) -> Result<Bake> {
+        let land = Some(Arc::clone(&item.landing));
+        Self::run(prep, seed, Arc::clone(&item.base), land, progress)
     }
 
     /// [`Bake::from_prepared`] for one item whose base maps are `base` ([`Prepared::item_base`]:
@@ -123,10 +148,7 @@ impl Bake {
         base: Arc<super::base::BaseMaps>,
         progress: &dyn Fn(u64, u64) -> bool,
     ) -> Result<Bake> {
-        prep.check_base(&base)?;
-        let mut b = Self::from_prepared_with_progress(prep, seed, progress)?;
-        b.base = base;
-        Ok(b)
+        Self::run(prep, seed, base, None, progress)
     }
 
     /// [`Bake::from_prepared`] with progress and cancellation: `progress(steps_done,
@@ -143,7 +165,18 @@ impl Bake {
         seed: u64,
         progress: &dyn Fn(u64, u64) -> bool,
     ) -> Result<Bake> {
-        let mut m = Manager::unrendered(prep, seed)?;
+        Self::run(prep, seed, Arc::clone(&prep.base), None, progress)
+    }
+
+    /// The run of item `seed` over `base`, landing on `land`, with progress.
+    fn run(
+        prep: &Arc<Prepared>,
+        seed: u64,
+        base: Arc<super::base::BaseMaps>,
+        land: Option<Arc<Landing>>,
+        progress: &dyn Fn(u64, u64) -> bool,
+    ) -> Result<Bake> {
+        let mut m = Manager::unrendered_for(prep, seed, base, land)?;
         m.run_to_end_with(progress)?;
         Ok(Self::finish(m))
     }
@@ -157,6 +190,7 @@ impl Bake {
         m.run_to_end();
         let prep = Arc::clone(m.prepared());
         let base = Arc::clone(m.base());
+        let land = m.landing().cloned();
         let seed = m.seed();
         let s = prep.grid.size as usize;
         let (mut arrival, mut departure, mut coverage) = (Vec::new(), Vec::new(), Vec::new());
@@ -175,6 +209,7 @@ impl Bake {
         Bake {
             prep,
             base,
+            land,
             seed,
             layer_psystem,
             ramps,
@@ -225,6 +260,12 @@ impl Bake {
     /// The base maps the item starts from (see [`Bake::from_prepared_with_base`]).
     pub fn base(&self) -> &Arc<super::base::BaseMaps> {
         &self.base
+    }
+
+    /// The item's skin its particles landed on ([`Bake::from_prepared_for_item`]); `None` for
+    /// a species' run.
+    pub fn landing(&self) -> Option<&Arc<Landing>> {
+        self.land.as_ref()
     }
 
     /// The item seed the run was made for.

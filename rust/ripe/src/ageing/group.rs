@@ -24,6 +24,7 @@ use crate::rng::{self, mix64};
 use crate::{Error, Result};
 
 use super::composite::LayerView;
+use super::emission::Landing;
 use super::manager::Prepared;
 use super::propagation::Departure;
 use super::psystem::PSystem;
@@ -50,35 +51,45 @@ pub(crate) struct Group {
     seed: u64,
     session: bool,
     departures: Vec<Departure>,
+    /// The item's skin its p-systems land on (`None`: a species' run).
+    land: Option<Arc<Landing>>,
 }
 
 impl Group {
-    /// The scheduled ageing of item `seed` (the initial phase already run).
-    pub fn scheduled(prep: &Arc<Prepared>, seed: u64) -> Result<Group> {
-        let mut g = Self::build(prep, seed, false)?;
+    /// The scheduled ageing of item `seed` (the initial phase already run), landing on `land`
+    /// where given.
+    pub fn scheduled(prep: &Arc<Prepared>, seed: u64, land: Option<Arc<Landing>>) -> Result<Group> {
+        let mut g = Self::build(prep, seed, false, land)?;
         g.init_phase(prep);
         Ok(g)
     }
 
     /// An empty session group of item `seed` (its p-systems are made by [`Group::ensure`]).
-    pub fn session(prep: &Arc<Prepared>, seed: u64) -> Group {
+    pub fn session(prep: &Arc<Prepared>, seed: u64, land: Option<Arc<Landing>>) -> Group {
         Group {
             ps: (0..prep.spec.psystems.len()).map(|_| None).collect(),
             seed,
             session: true,
             departures: Vec::new(),
+            land,
         }
     }
 
-    fn build(prep: &Arc<Prepared>, seed: u64, session: bool) -> Result<Group> {
+    fn build(
+        prep: &Arc<Prepared>,
+        seed: u64,
+        session: bool,
+        land: Option<Arc<Landing>>,
+    ) -> Result<Group> {
         let ps = (0..prep.spec.psystems.len())
-            .map(|k| make(prep, seed, k, session).map(Some))
+            .map(|k| make(prep, seed, k, session, land.as_ref()).map(Some))
             .collect::<Result<Vec<_>>>()?;
         Ok(Group {
             ps,
             seed,
             session,
             departures: Vec::new(),
+            land,
         })
     }
 
@@ -105,7 +116,7 @@ impl Group {
             if self.ps[k].is_some() {
                 break;
             }
-            let mut p = make(prep, self.seed, k, self.session)?;
+            let mut p = make(prep, self.seed, k, self.session, self.land.as_ref())?;
             let mut sink = Vec::new();
             let t = prep.step_time(0);
             step_alone(&mut p, prep, t, t, &mut sink);
@@ -230,8 +241,14 @@ impl Group {
     }
 }
 
-/// P-system `k` of item `seed`, scheduled or session flavour.
-fn make(prep: &Prepared, seed: u64, k: usize, session: bool) -> Result<PSystem> {
+/// P-system `k` of item `seed`, scheduled or session flavour, landing on `land` where given.
+fn make(
+    prep: &Prepared,
+    seed: u64,
+    k: usize,
+    session: bool,
+    land: Option<&Arc<Landing>>,
+) -> Result<PSystem> {
     let noise = prep.rough_noise[k].clone();
     let mut p =
         PSystem::new(&prep.spec, k, seed, &prep.grid, &prep.limits, noise).map_err(|m| {
@@ -240,6 +257,7 @@ fn make(prep: &Prepared, seed: u64, k: usize, session: bool) -> Result<PSystem> 
                 message: m,
             }])
         })?;
+    p.land = land.cloned();
     if session {
         p.initial = 0;
         p.spontaneous = 0.0;

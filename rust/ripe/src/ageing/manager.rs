@@ -30,6 +30,7 @@ use crate::atlas::SurfaceMetric;
 use crate::{Error, Limits, Result, Species};
 
 use super::composite::{self, LayerView};
+use super::emission::Landing;
 use super::grid::Grid;
 use super::group::{Group, SeedEvent};
 use super::maturation::Ramp;
@@ -223,6 +224,31 @@ impl Prepared {
         self.item_base(&self.branch_joins(mesh))
     }
 
+    /// What item `mesh` (its LOD 0, of this spec's species) brings to its ageing: its base maps
+    /// ([`Prepared::item_base_for_mesh`]) and its skin, where its particles land
+    /// ([`Landing`]). Errors: those of [`Prepared::item_base`].
+    pub fn item_skin(&self, mesh: &crate::Mesh) -> Result<ItemSkin> {
+        Ok(ItemSkin {
+            base: self.item_base_for_mesh(mesh)?,
+            landing: Arc::new(Landing::new(&self.grid, mesh)),
+        })
+    }
+
+    /// The prepared data of `species` at `size` texels under the default limits, and item
+    /// `mesh`'s skin on it: the shared step of [`Manager::new_for_item`] and
+    /// [`super::Bake::new_for_item`].
+    pub(crate) fn for_item(
+        species: &Species,
+        size: u32,
+        mesh: &crate::Mesh,
+    ) -> Result<(Arc<Prepared>, ItemSkin)> {
+        let limits = Limits::default();
+        let metric = species_metric(species, size, &limits)?;
+        let prep = Prepared::new(&species.ageing, &metric, &limits)?;
+        let item = prep.item_skin(mesh)?;
+        Ok((prep, item))
+    }
+
     /// Checks that `base` has this grid's texel count (the base of one of its items).
     pub(crate) fn check_base(&self, base: &super::base::BaseMaps) -> Result<()> {
         let n = self.grid.len();
@@ -320,6 +346,31 @@ impl Prepared {
     }
 }
 
+/// One generated item's own inputs to its ageing, read off its LOD 0 ([`Prepared::item_skin`]):
+/// give it to [`Manager::from_prepared_for_item`] and [`super::Bake::from_prepared_for_item`]
+/// (the same item's live and baked runs are the same bytes).
+#[derive(Debug, Clone)]
+pub struct ItemSkin {
+    /// The item's base maps ([`Prepared::item_base_for_mesh`]: the shared ones without a
+    /// branch).
+    pub base: Arc<super::base::BaseMaps>,
+    /// Where its particles land, and its branches' share of its skin ([`Landing`]).
+    pub landing: Arc<Landing>,
+}
+
+impl ItemSkin {
+    /// Bytes the item holds of its own on the heap: its landing, and its base maps unless they
+    /// are `prep`'s shared ones.
+    pub fn heap_bytes(&self, prep: &Prepared) -> usize {
+        let base = if std::ptr::eq(&*self.base, prep.base()) {
+            0
+        } else {
+            self.base.albedo.capacity() + self.base.height.capacity() * 2
+        };
+        self.landing.heap_bytes() + base
+    }
+}
+
 /// The surface metric of `species`' base shape at `size` texels, `size` checked against
 /// `limits` first: the shared step of [`Manager::new_with_limits`] and
 /// [`super::Bake::new_with_limits`].
@@ -398,6 +449,9 @@ pub struct Manager {
     /// The base maps this item starts from: the shared [`Prepared::base`] or the item's own
     /// ([`Manager::from_prepared_with_base`]).
     base: Arc<super::base::BaseMaps>,
+    /// The item's skin its particles land on ([`Manager::from_prepared_for_item`]; `None`: a
+    /// species' run).
+    land: Option<Arc<Landing>>,
     seed: u64,
     pub(super) sched: Group,
     session: Option<Group>,
@@ -429,19 +483,18 @@ impl Manager {
         Self::new_with_limits(species, seed, size, &Limits::default())
     }
 
-    /// [`Manager::new`] for a generated item, `mesh` its LOD 0: where its spawned branches
-    /// join its body, their slots wear the body's skin there ([`Prepared::item_base`]); an item
-    /// without a branch gets [`Manager::new`]'s bytes.
+    /// [`Manager::new`] for a generated item, `mesh` its LOD 0 ([`Prepared::item_skin`]): where
+    /// its spawned branches join its body, their slots wear the body's skin there
+    /// ([`Prepared::item_base`]; an item without a branch has the species' base), and its
+    /// particles land on its own skin ([`Landing`]).
     pub fn new_for_item(
         species: &Species,
         seed: u64,
         size: u32,
         mesh: &crate::Mesh,
     ) -> Result<Manager> {
-        let metric = species_metric(species, size, &Limits::default())?;
-        let prep = Prepared::new(&species.ageing, &metric, &Limits::default())?;
-        let base = prep.item_base_for_mesh(mesh)?;
-        Self::from_prepared_with_base(&prep, seed, base)
+        let (prep, item) = Prepared::for_item(species, size, mesh)?;
+        Self::from_prepared_for_item(&prep, seed, &item)
     }
 
     /// [`Manager::new`] under the caller's `limits`: `size` is bounded by
@@ -493,9 +546,29 @@ impl Manager {
         seed: u64,
         base: Arc<super::base::BaseMaps>,
     ) -> Result<Manager> {
-        prep.check_base(&base)?;
-        let mut m = Self::unrendered(prep, seed)?;
-        m.base = base;
+        Self::rendered(Self::unrendered_for(prep, seed, base, None)?)
+    }
+
+    /// Live ageing of one generated item over shared [`Prepared`] data: its own base and its
+    /// particles on its own skin (`item`, from [`Prepared::item_skin`] of the same `prep`).
+    /// Errors: [`Error::Argument`] `base` of another texel count.
+    pub fn from_prepared_for_item(
+        prep: &Arc<Prepared>,
+        seed: u64,
+        item: &ItemSkin,
+    ) -> Result<Manager> {
+        let land = Some(Arc::clone(&item.landing));
+        Self::rendered(Self::unrendered_for(
+            prep,
+            seed,
+            Arc::clone(&item.base),
+            land,
+        )?)
+    }
+
+    /// A new manager's outputs: its base with what the initial phase covered over it.
+    fn rendered(mut m: Manager) -> Result<Manager> {
+        let prep = Arc::clone(&m.prep);
         // The base, then the words a layer has reached blended over it.
         m.albedo = m.base.albedo.clone();
         m.height = m.base.height.clone();
@@ -504,13 +577,21 @@ impl Manager {
         Ok(m)
     }
 
-    /// A manager whose outputs are not composited yet (for baking).
-    pub(crate) fn unrendered(prep: &Arc<Prepared>, seed: u64) -> Result<Manager> {
+    /// A manager whose outputs are not composited yet (for baking), over `base` (checked
+    /// against the grid), landing on `land` (`None`: a species' run).
+    pub(crate) fn unrendered_for(
+        prep: &Arc<Prepared>,
+        seed: u64,
+        base: Arc<super::base::BaseMaps>,
+        land: Option<Arc<Landing>>,
+    ) -> Result<Manager> {
+        prep.check_base(&base)?;
         Ok(Manager {
             prep: Arc::clone(prep),
-            base: Arc::clone(&prep.base),
+            base,
+            sched: Group::scheduled(prep, seed, land.clone())?,
+            land,
             seed,
-            sched: Group::scheduled(prep, seed)?,
             session: None,
             steps_done: 0,
             time: f64::from(prep.spec.start_days),
@@ -533,6 +614,12 @@ impl Manager {
     /// The base maps this item starts from (see [`Manager::from_prepared_with_base`]).
     pub fn base(&self) -> &Arc<super::base::BaseMaps> {
         &self.base
+    }
+
+    /// The item's skin its particles land on ([`Manager::from_prepared_for_item`]); `None` for
+    /// a species' run, whose particles land on every owned texel.
+    pub fn landing(&self) -> Option<&Arc<Landing>> {
+        self.land.as_ref()
     }
 
     /// The item's seed.
@@ -676,7 +763,7 @@ impl Manager {
 
     /// Bytes this manager holds on the heap (its own, not the shared [`Prepared`]): the
     /// capacities of its outputs (albedo, height, defect mask), its p-systems' per-texel state
-    /// and queues, scheduled and session, and its scratch. What a shelf of live items costs in
+    /// and queues, scheduled and session, its scratch and its landing. What a shelf of live items costs in
     /// CPU memory is about this times the items (plus one [`Prepared`] a species).
     pub fn heap_bytes(&self) -> usize {
         use std::mem::size_of;
@@ -688,6 +775,7 @@ impl Manager {
             + self.touched.capacity() * size_of::<u32>()
             + self.touched_bits.capacity() * size_of::<u64>()
             + self.dirty.capacity() * size_of::<[u32; 4]>()
+            + self.land.as_ref().map_or(0, |l| l.heap_bytes())
     }
 
     /// The p-systems' names, in layer order (bottom first).
@@ -812,8 +900,12 @@ impl Manager {
 
     /// A fresh manager over the same data and seed with this one's recorded seeds.
     pub(crate) fn replica(&self) -> Result<Manager> {
-        let mut m = Manager::unrendered(&self.prep, self.seed)?;
-        m.base = Arc::clone(&self.base);
+        let mut m = Manager::unrendered_for(
+            &self.prep,
+            self.seed,
+            Arc::clone(&self.base),
+            self.land.clone(),
+        )?;
         m.seeds = self.seeds.clone();
         // Seeds recorded before any step apply at once.
         for ev in m.seeds.clone().into_iter().filter(|e| e.step == 0) {
@@ -884,7 +976,7 @@ impl Manager {
         let t = self.prep.step_time(ev.step);
         let g = self
             .session
-            .get_or_insert_with(|| Group::session(&self.prep, self.seed));
+            .get_or_insert_with(|| Group::session(&self.prep, self.seed, self.land.clone()));
         g.ensure(&self.prep, ev.k, self.steps_done)?;
         g.apply_seed(&self.prep, ev, t, &mut self.touched);
         if render {

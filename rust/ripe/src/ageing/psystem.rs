@@ -243,6 +243,9 @@ pub(crate) struct PSystem {
     pub rough_noise: std::sync::Arc<super::field::SharedNoise>,
     pub transition_key: u64,
     pub covered: u64,
+    /// The item's skin, where its particles land ([`super::emission::Landing`]); `None` for a
+    /// species' run without an item (every owned texel, by the grid's area).
+    pub land: Option<std::sync::Arc<super::emission::Landing>>,
 }
 
 impl PSystem {
@@ -317,6 +320,7 @@ impl PSystem {
             rough_noise,
             transition_key: mix64(key ^ 0x7472_616e),
             covered: 0,
+            land: None,
         })
     }
 

@@ -200,9 +200,10 @@ impl Session {
         };
         let prep = Arc::clone(self.bake.prepared());
         let seed = self.bake.seed();
+        let land = self.bake.landing().cloned();
         let g = self
             .group
-            .get_or_insert_with(|| Group::session(&prep, seed));
+            .get_or_insert_with(|| Group::session(&prep, seed, land));
         g.ensure(&prep, k, self.steps_done)?;
         self.events.push(ev);
         self.apply(ev);
