@@ -2,7 +2,9 @@
 //!
 //! Random sequences of preset, mesh, ageing (live managers, shared preps) and bake calls over a
 //! small pool of handles that are live, freed, zero or made up (a handle of one kind passed as
-//! another too); buffers that are right, one short, empty or NULL; seeds, deformities (NaN,
+//! another too); managers and bakes of one item (`ripe_ageing_new_for_item`,
+//! `ripe_bake_new_for_item`) from a prep and a mesh that match, are of other species, are a
+//! coarser LOD, or are null or stale, bakes cancelled part-way; buffers that are right, one short, empty or NULL; seeds, deformities (NaN,
 //! infinities, out of range) and LODs at random. The oracle, after every call: no panic crossed
 //! the boundary (never `RIPE_STATUS_PANIC`), every status is a known one, a failed call left its
 //! output untouched, and the last error message is set exactly when the call failed.
@@ -51,6 +53,9 @@ struct State {
     /// Preps made once for the whole run (making one costs a base-shape generation): in `preps`
     /// of every sequence, never freed by one.
     warm: Vec<RipeAgeingPrep>,
+    /// Meshes made once for the whole run, never freed by a sequence: LOD 0 of each warm prep's
+    /// preset (in its order), then a LOD 1 of the first.
+    warm_meshes: Vec<RipeMesh>,
     log: Vec<String>,
 }
 
@@ -174,7 +179,7 @@ fn step(s: &mut State, r: &mut Rng) -> Result<(), String> {
     // SAFETY (every call below): each buffer is a live Vec or local of at least the length
     // passed, NULL only with the lengths the header allows or tests; handles are plain values.
     unsafe {
-        match r.below(26) {
+        match r.below(28) {
             0 => {
                 let ids: Vec<&str> = ripe::presets::ids().collect();
                 let name = match r.below(4) {
@@ -469,6 +474,52 @@ fn step(s: &mut State, r: &mut Rng) -> Result<(), String> {
                 ));
                 sts.iter().try_for_each(|&st| check(st, true))
             }
+            25 | 26 => {
+                // Half the time a warm prep and a warm mesh (of its species at LOD 0, of the
+                // other species, or its LOD 1), else whatever the pools give (null, stale, made
+                // up, another kind's).
+                let (prep, mesh) = if r.below(2) == 0 && !s.warm_meshes.is_empty() {
+                    let prep = s.warm[r.below(s.warm.len())];
+                    (prep, s.warm_meshes[r.below(s.warm_meshes.len())])
+                } else {
+                    (s.prep(r), s.mesh(r))
+                };
+                let seed = r.next() % 4;
+                if r.below(2) == 0 {
+                    let mut out = RipeAgeing { id: SENTINEL };
+                    let st = ripe_ageing_new_for_item(prep, mesh, seed, &mut out);
+                    s.log.push(format!(
+                        "ageing_new_for_item({}, {}, {seed}) -> {st:?}",
+                        prep.id, mesh.id
+                    ));
+                    if st == RipeStatus::Ok {
+                        s.ageings.push(out);
+                    }
+                    check(st, out.id == SENTINEL)
+                } else {
+                    let mut out = RipeBake { id: SENTINEL };
+                    let at = r.below(40);
+                    let progress = (r.below(2) == 0).then_some(cancel_sometimes as _);
+                    let st = ripe_bake_new_for_item(
+                        prep,
+                        mesh,
+                        seed,
+                        progress,
+                        at as *mut libc::c_void,
+                        &mut out,
+                    );
+                    s.log.push(format!(
+                        "bake_new_for_item({}, {}, {seed}, cancel at {:?}) -> {st:?}",
+                        prep.id,
+                        mesh.id,
+                        progress.map(|_| at)
+                    ));
+                    if st == RipeStatus::Ok {
+                        s.bakes.push(out);
+                    }
+                    check(st, out.id == SENTINEL)
+                }
+            }
             _ => {
                 let p = s.preset(r);
                 let st = ripe_preset_free(p);
@@ -494,9 +545,11 @@ fn fuzz_call_sequences_for_a_time_budget() {
     let mut r = Rng(seed);
     let mut calls = 0u64;
     let mut sequences = 0u64;
+    let mut warm_meshes = Vec::new();
     let warm: Vec<RipeAgeingPrep> = ["banana", "orange"]
         .iter()
-        .map(|name| {
+        .enumerate()
+        .map(|(k, name)| {
             let mut p = RipePreset::default();
             let mut prep = RipeAgeingPrep::default();
             // SAFETY: live text, writable outputs.
@@ -511,11 +564,18 @@ fn fuzz_call_sequences_for_a_time_budget() {
                     "{}",
                     last_error()
                 );
+                for lod in 0..=u32::from(k == 0) {
+                    let mut m = RipeMesh::default();
+                    assert_eq!(ripe_mesh_generate(p, 3, 1.0, lod, &mut m), RipeStatus::Ok);
+                    warm_meshes.push(m);
+                }
             }
             ripe_preset_free(p);
             prep
         })
         .collect();
+    // LOD 0 of each prep's preset first, then the banana's LOD 1 (made second above).
+    warm_meshes.swap(1, 2);
     // Calls that succeeded, by name: the run must reach the live paths, not only the refusals.
     let mut ok: std::collections::BTreeMap<String, u64> = std::collections::BTreeMap::new();
     while start.elapsed() < Duration::from_secs(secs) {
@@ -523,6 +583,7 @@ fn fuzz_call_sequences_for_a_time_budget() {
         let mut s = State {
             preps: warm.clone(),
             warm: warm.clone(),
+            warm_meshes: warm_meshes.clone(),
             ..State::default()
         };
         for _ in 0..1 + r.below(60) {
@@ -563,6 +624,9 @@ fn fuzz_call_sequences_for_a_time_budget() {
     for p in warm {
         ripe_ageing_prep_free(p);
     }
+    for m in warm_meshes {
+        ripe_mesh_free(m);
+    }
     assert!(calls > 0);
     // With enough calls every kind of work has succeeded at least once (a short run on a loaded
     // machine may make too few calls to say).
@@ -574,6 +638,8 @@ fn fuzz_call_sequences_for_a_time_budget() {
             "bake_new_from_prep",
             "bake_composite",
             "generate",
+            "ageing_new_for_item",
+            "bake_new_for_item",
         ] {
             assert!(
                 ok.contains_key(name),
