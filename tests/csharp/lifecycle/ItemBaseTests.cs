@@ -1,8 +1,10 @@
 // An item's own base texture (ripe_bake_new_for_item, ripe_ageing_new_for_item): a Fuji whose
 // growth joins its body at the calyx end (seed 18, deformity 1) bakes over its own base, which
 // differs from the species' in its branch slot; the same seed at deformity 0 (no branch) gets the
-// species' bytes; the live manager equals the bake;
-// bad input (null, disposed, another preset's mesh, a LOD 1 mesh) is refused with the library's error.
+// species' base; the live manager equals the bake;
+// bad input (null or disposed preparation or mesh, another preset's mesh, a LOD 1 mesh) is
+// refused: ArgumentNullException / ObjectDisposedException naming the parameter / type, or the
+// library's error.
 using System;
 using NUnit.Framework;
 using Ripe;
@@ -70,9 +72,15 @@ namespace Ripe.Tests.Lifecycle
             using (var prep = new AgeingPreparation(fuji, Size))
             using (ProduceMesh other = ProduceMesh.Generate(granny, 18, 1f))
             {
-                Assert.Throws<ArgumentNullException>(() => AgeingBake.Create(prep, (ProduceMesh)null, 5));
-                Assert.Throws<ArgumentNullException>(() => new AgeingManager(prep, (ProduceMesh)null, 5));
-                Assert.Throws<ArgumentNullException>(() => AgeingBake.Create((AgeingPreparation)null, other, 5));
+                // Null arguments: ArgumentNullException naming the parameter.
+                var n = Assert.Throws<ArgumentNullException>(() => AgeingBake.Create(prep, (ProduceMesh)null, 5));
+                Assert.AreEqual("mesh", n.ParamName);
+                n = Assert.Throws<ArgumentNullException>(() => new AgeingManager(prep, (ProduceMesh)null, 5));
+                Assert.AreEqual("mesh", n.ParamName);
+                n = Assert.Throws<ArgumentNullException>(() => AgeingBake.Create((AgeingPreparation)null, other, 5));
+                Assert.AreEqual("prep", n.ParamName);
+                n = Assert.Throws<ArgumentNullException>(() => new AgeingManager((AgeingPreparation)null, other, 5));
+                Assert.AreEqual("prep", n.ParamName);
                 var e = Assert.Throws<RipeException>(() => AgeingBake.Create(prep, other, 5));
                 Assert.AreEqual(RipeError.InvalidArgument, e.Error);
                 StringAssert.Contains("preset", e.Message);
@@ -86,9 +94,20 @@ namespace Ripe.Tests.Lifecycle
                     e = Assert.Throws<RipeException>(() => new AgeingManager(prep, coarse, 5));
                     Assert.AreEqual(RipeError.InvalidArgument, e.Error);
                 }
+                // Disposed arguments: ObjectDisposedException naming the disposed object's type,
+                // as every wrapper's handle lease does.
                 ProduceMesh gone = ProduceMesh.Generate(fuji, 18, 1f);
                 gone.Dispose();
-                Assert.Throws<ObjectDisposedException>(() => AgeingBake.Create(prep, gone, 5));
+                var d = Assert.Throws<ObjectDisposedException>(() => AgeingBake.Create(prep, gone, 5));
+                Assert.AreEqual("ProduceMesh", d.ObjectName);
+                d = Assert.Throws<ObjectDisposedException>(() => new AgeingManager(prep, gone, 5));
+                Assert.AreEqual("ProduceMesh", d.ObjectName);
+                var closed = new AgeingPreparation(fuji, Size);
+                closed.Dispose();
+                d = Assert.Throws<ObjectDisposedException>(() => AgeingBake.Create(closed, other, 5));
+                Assert.AreEqual("AgeingPreparation", d.ObjectName);
+                d = Assert.Throws<ObjectDisposedException>(() => new AgeingManager(closed, other, 5));
+                Assert.AreEqual("AgeingPreparation", d.ObjectName);
             }
         }
     }

@@ -237,13 +237,16 @@ namespace Ripe
         /// <summary>Bakes one generated item, <paramref name="mesh"/> (its LOD 0), from its
         /// species' shared preparation (ripe_bake_new_for_item): where the item's spawned
         /// branches (a growth, a twin, a tomato's lobe, a carrot's fork) join its body, their
-        /// slots of the base texture wear the body's skin at that place. An item without a
-        /// branch gets <see cref="Create(AgeingPreparation, ulong)"/>'s bytes. The bake equals a
-        /// live <see cref="AgeingManager(AgeingPreparation, ProduceMesh, ulong)"/> of the same
-        /// item at the same time, byte for byte. <paramref name="mesh"/> may be disposed
-        /// after.</summary>
-        /// <exception cref="RipeException">InvalidHandle (a disposed preparation or mesh),
-        /// InvalidArgument (a mesh of another preset than the preparation's, or not LOD 0), Limit.</exception>
+        /// slots of the base texture wear the body's skin at that place, and its spots land on
+        /// its own skin only (so an item without a branch differs from
+        /// <see cref="Create(AgeingPreparation, ulong)"/>'s bytes, a species' run with no mesh).
+        /// The bake equals a live <see cref="AgeingManager(AgeingPreparation, ProduceMesh, ulong)"/>
+        /// of the same item at the same time, byte for byte. <paramref name="mesh"/> may be
+        /// disposed after.</summary>
+        /// <exception cref="ArgumentNullException"><paramref name="prep"/> or <paramref name="mesh"/> is null (named).</exception>
+        /// <exception cref="ObjectDisposedException">The preparation or the mesh is disposed (named by its type).</exception>
+        /// <exception cref="RipeException">InvalidArgument (a mesh of another preset than the
+        /// preparation's, or not LOD 0), Limit.</exception>
         public static AgeingBake Create(AgeingPreparation prep, ProduceMesh mesh, ulong seed)
         {
             if (prep == null) throw new ArgumentNullException("prep");

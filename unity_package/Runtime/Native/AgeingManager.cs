@@ -60,11 +60,15 @@ namespace Ripe
         /// <summary>A manager for one generated item, <paramref name="mesh"/> (its LOD 0),
         /// from its species' shared preparation (ripe_ageing_new_for_item): its spawned
         /// branches' slots wear the body's skin where they join it, as
-        /// <see cref="AgeingBake.Create(AgeingPreparation, ProduceMesh, ulong)"/>; an item
-        /// without a branch gets the <see cref="AgeingManager(AgeingPreparation, ulong)"/>
-        /// bytes. <paramref name="mesh"/> may be disposed after.</summary>
-        /// <exception cref="RipeException">InvalidHandle (a disposed preparation or mesh),
-        /// InvalidArgument (a mesh of another preset than the preparation's, or not LOD 0), Limit.</exception>
+        /// <see cref="AgeingBake.Create(AgeingPreparation, ProduceMesh, ulong)"/>, and its spots
+        /// land on its own skin only (the texels its UVs cover), at the species' rate for its body
+        /// plus its branches' share by area; so even an item without a branch differs from the
+        /// <see cref="AgeingManager(AgeingPreparation, ulong)"/> bytes, a species' run with no
+        /// mesh. <paramref name="mesh"/> may be disposed after.</summary>
+        /// <exception cref="ArgumentNullException"><paramref name="prep"/> or <paramref name="mesh"/> is null (named).</exception>
+        /// <exception cref="ObjectDisposedException">The preparation or the mesh is disposed (named by its type).</exception>
+        /// <exception cref="RipeException">InvalidArgument (a mesh of another preset than the
+        /// preparation's, or not LOD 0), Limit.</exception>
         public AgeingManager(AgeingPreparation prep, ProduceMesh mesh, ulong seed)
         {
             if (prep == null) throw new ArgumentNullException("prep");

@@ -97,22 +97,10 @@ namespace Ripe
         /// for the generated item <paramref name="item"/> (its LOD 0): an ageing object
         /// made here is the item's own (<see cref="AgeingBake.Create(AgeingPreparation, ProduceMesh, ulong)"/>,
         /// <see cref="AgeingManager(AgeingPreparation, ProduceMesh, ulong)"/>), whose spawned branches wear
-        /// the body's skin where they join it. Null: the species' base, as the overload without it. The
-        /// caller keeps <paramref name="item"/>; it is read here only.</summary>
+        /// the body's skin where they join it and whose spots land on its own skin. Null: the species'
+        /// run, as the overload without it. The caller keeps <paramref name="item"/>; it is read here
+        /// only.</summary>
         public void Initialise(Preset preset, ulong seed, int size, float startDay, AgeingMode mode, Renderer[] renderers, System.IDisposable premade, ProduceMesh item)
-        {
-            _item = item;
-            try
-            {
-                InitialiseTaking(preset, seed, size, startDay, mode, renderers, premade);
-            }
-            finally
-            {
-                _item = null;
-            }
-        }
-
-        void InitialiseTaking(Preset preset, ulong seed, int size, float startDay, AgeingMode mode, Renderer[] renderers, System.IDisposable premade)
         {
             // A spawn's bake may come with its base's ASTC blocks, encoded on the worker that made
             // it (BakeWithAstcBase): the surface takes the bake and only loads the blocks.
@@ -127,7 +115,7 @@ namespace Ripe
             // live surface) is disposed, and a failure releases whatever was set up.
             try
             {
-                InitialiseOwned(preset, seed, size, startDay, mode, renderers, premade, astcBase);
+                InitialiseOwned(preset, seed, size, startDay, mode, renderers, premade, astcBase, item);
             }
             catch
             {
@@ -138,11 +126,9 @@ namespace Ripe
             if (premade != null && !ReferenceEquals(premade, _manager) && !ReferenceEquals(premade, _bake)) premade.Dispose();
         }
 
-        // The item whose mesh an ageing object made here is built for (Initialise; null: the
-        // species' base), only while Initialise runs.
-        ProduceMesh _item;
-
-        unsafe void InitialiseOwned(Preset preset, ulong seed, int size, float startDay, AgeingMode mode, Renderer[] renderers, System.IDisposable premade, byte[] astcBase)
+        // item: the generated item (its LOD 0) an ageing object made here is built for; null: the
+        // species' run.
+        unsafe void InitialiseOwned(Preset preset, ulong seed, int size, float startDay, AgeingMode mode, Renderer[] renderers, System.IDisposable premade, byte[] astcBase, ProduceMesh item)
         {
             Release();
             _mode = mode;
@@ -150,8 +136,8 @@ namespace Ripe
             _renderers = renderers;
             if (mode == AgeingMode.Baked || mode == AgeingMode.Hybrid)
             {
-                _bake = premade as AgeingBake ?? (_item != null
-                    ? AgeingBake.Create(RipeSession.Preparation(preset, size), _item, seed)
+                _bake = premade as AgeingBake ?? (item != null
+                    ? AgeingBake.Create(RipeSession.Preparation(preset, size), item, seed)
                     : AgeingBake.Create(RipeSession.Preparation(preset, size), seed));
                 // The shaders composite four layers a region: say so when this bake has more.
                 if (!_bake.ShaderShowsEveryLayer)
@@ -209,8 +195,8 @@ namespace Ripe
                 if (mode == AgeingMode.Hybrid) RegisterHybrid();
                 return;
             }
-            _manager = premade as AgeingManager ?? (_item != null
-                ? new AgeingManager(RipeSession.Preparation(preset, size), _item, seed)
+            _manager = premade as AgeingManager ?? (item != null
+                ? new AgeingManager(RipeSession.Preparation(preset, size), item, seed)
                 : new AgeingManager(RipeSession.Preparation(preset, size), seed));
             if (_manager.Size != size)
                 throw new System.ArgumentException("the premade manager is " + _manager.Size + "² texels, the item's texture " + size + "²", "premade");
