@@ -7,22 +7,34 @@
 //! frames follow its UVs ([`ripe::stages::shape::uv_stats::tangent_faults`] at a bar of
 //! `--bar` degrees, 20 unless given): the worst angle where a point's triangles agree (with its
 //! seed), the corners past the bar, the vertices without UV area and how far they lie off the
-//! frame standing in for theirs, and those left without a frame.
+//! frame standing in for theirs, and those left without a frame. `--where` adds, per item (each
+//! seed and deformity; `--deformity D` keeps one), where on each body chart its texels are
+//! stretched ([`ripe::stages::shape::uv_stats::chart_points`]): binned by how far out they lie
+//! (a cap's UV radius over its radius at the cut on that turn, past 1 its ghosts; the band's arc
+//! share from the root cut to the tip cut) and, separately, by turn around the body, the area
+//! share, the share of the skin's texels stretched past 1.6:1 that lie there (`bad`), the
+//! median and p90 anisotropy, the median ratio of the millimetres an atlas unit covers outwards
+//! to around (`out/ar`: above 1 stretched along the meridians), the median of the shear's size
+//! (degrees off square between those two directions on the surface) and the median density
+//! over the skin's.
 //!
 //! ```text
 //! cargo run --release -p ripe --example uv_stats -- [--seeds N] [--first S] [--lods]
-//!     [--charts] [--tangents] [--bar DEG] [PRESET_ID...]
+//!     [--charts] [--tangents] [--bar DEG] [--where] [--deformity D] [PRESET_ID...]
 //! ```
 
-use ripe::stages::shape::uv_stats::{TangentFaults, UvStats, tangent_faults, uv_stats};
+use ripe::stages::shape::uv_stats::{
+    ChartPoint, TangentFaults, UvStats, chart_points, tangent_faults, uv_stats,
+};
 
 fn main() {
     let (mut seeds, mut first, mut charts, mut lods, mut tangents, mut bar) =
         (3u64, 0u64, false, false, false, 20.0f32);
+    let (mut wheres, mut only_deformity) = (false, None::<f32>);
     let mut only = Vec::new();
     let mut args = std::env::args().skip(1);
     let usage = "usage: uv_stats [--seeds N (1..=1000)] [--first S] [--lods] [--charts] \
-                 [--tangents] [--bar DEG] [PRESET_ID...]";
+                 [--tangents] [--bar DEG] [--where] [--deformity D] [PRESET_ID...]";
     let fail = |what: &str, got: Option<String>| -> ! {
         eprintln!("uv_stats: {what} (got {got:?})\n{usage}");
         std::process::exit(2);
@@ -41,6 +53,11 @@ fn main() {
                 Some(Ok(d)) if (0.0..=180.0).contains(&d) => bar = d,
                 _ => fail("--bar needs degrees from 0 to 180", None),
             },
+            "--deformity" => match args.next().map(|s| s.parse::<f32>()) {
+                Some(Ok(d)) if (0.0..=1.0).contains(&d) => only_deformity = Some(d),
+                _ => fail("--deformity needs a number from 0 to 1", None),
+            },
+            "--where" => wheres = true,
             "--charts" => charts = true,
             "--lods" => lods = true,
             "--tangents" => tangents = true,
@@ -71,7 +88,10 @@ fn main() {
                 c.cut[0], c.cut[1], c.sector[0], c.sector[1]
             );
         }
-        for deformity in [0.0f32, 0.5, 1.0] {
+        for deformity in [0.0f32, 0.5, 1.0]
+            .into_iter()
+            .filter(|d| only_deformity.is_none_or(|o| o == *d))
+        {
             // Per LOD: the worst figures (with seeds), per chart, and the tangent figures.
             let mut worst: Vec<Option<Worst>> = Vec::new();
             let mut per_chart: Vec<(u16, Worst)> = Vec::new();
@@ -87,6 +107,12 @@ fn main() {
                 let count = if lods || tangents { v.lods.len() } else { 1 };
                 worst.resize(worst.len().max(count), None);
                 tan.resize(tan.len().max(count), TangentRow::default());
+                if wheres {
+                    let lod = &v.lods[0];
+                    let skin = &lod.indices[..lod.skin_index_count()];
+                    let s = uv_stats(lod, skin).expect("skin has area");
+                    print_where(id, seed, deformity, &s, &chart_points(lod, skin, &layout));
+                }
                 for (l, lod) in v.lods.iter().take(count).enumerate() {
                     let skin = &lod.indices[..lod.skin_index_count()];
                     let s = uv_stats(lod, skin).expect("skin has area");
@@ -236,4 +262,108 @@ fn print_row(id: &str, deformity: f32, tag: &str, w: &Worst) {
         100.0 * w.flipped.0,
         w.flipped.1,
     );
+}
+
+/// Texels stretched past this count as `bad` in the `--where` table (issue 10's p90 goal).
+const WHERE_BAD: f64 = 1.6;
+
+/// The `--where` table of one item: per body chart, its points binned by how far out they lie
+/// and by turn.
+fn print_where(id: &str, seed: u64, deformity: f32, s: &UvStats, points: &[ChartPoint]) {
+    println!(
+        "{id} s{seed} d{deformity}: skin {:.3} / {:.3} / {:.3}; where (chart, bin: area %, \
+         bad % of the skin's > {WHERE_BAD}:1, aniso 50 / 90, out/ar 50, |shear| 50 deg, \
+         density / skin's 50)",
+        s.anisotropy_median, s.anisotropy_p90, s.density_p99_over_median
+    );
+    let total: f64 = points.iter().map(|p| p.area).sum();
+    let bad_total: f64 = points
+        .iter()
+        .filter(|p| p.anisotropy > WHERE_BAD)
+        .map(|p| p.area)
+        .sum();
+    let mut charts: Vec<u16> = points.iter().map(|p| p.chart).collect();
+    charts.sort_unstable();
+    charts.dedup();
+    let radii = [0.0, 0.2, 0.4, 0.6, 0.8, 0.9, 1.0, f64::INFINITY];
+    const TURNS: usize = 8;
+    for chart in charts {
+        let name = match chart {
+            0 => "band".to_owned(),
+            c => format!(
+                "cap {}",
+                if c == ripe::stages::atlas::CAP_CHARTS[0] {
+                    "root"
+                } else {
+                    "tip"
+                }
+            ),
+        };
+        let of: Vec<&ChartPoint> = points.iter().filter(|p| p.chart == chart).collect();
+        let row = |label: String, bin: Vec<&ChartPoint>| {
+            if bin.is_empty() {
+                return;
+            }
+            let area: f64 = bin.iter().map(|p| p.area).sum();
+            let bad: f64 = bin
+                .iter()
+                .filter(|p| p.anisotropy > WHERE_BAD)
+                .map(|p| p.area)
+                .sum();
+            let q = |f: &dyn Fn(&ChartPoint) -> f64, at: f64| {
+                let mut v: Vec<(f64, f64)> = bin.iter().map(|p| (f(p), p.area)).collect();
+                quantile(&mut v, at)
+            };
+            println!(
+                "  {name:<8} {label:<11} {:>5.1} {:>5.1}  {:>5.3} {:>5.3}  {:>5.3} {:>5.1}  {:>5.3}",
+                100.0 * area / total,
+                if bad_total > 0.0 {
+                    100.0 * bad / bad_total
+                } else {
+                    0.0
+                },
+                q(&|p| p.anisotropy, 0.5),
+                q(&|p| p.anisotropy, 0.9),
+                libm::exp(q(&|p| libm::log(p.out_over_around), 0.5)),
+                q(&|p| p.shear_deg.abs(), 0.5),
+                q(&|p| p.density, 0.5) / s.density_median,
+            );
+        };
+        for w in radii.windows(2) {
+            let bin = of
+                .iter()
+                .copied()
+                .filter(|p| p.radius >= w[0] && p.radius < w[1])
+                .collect();
+            let label = if w[1].is_finite() {
+                format!("r {:.1}-{:.1}", w[0], w[1])
+            } else {
+                format!("r {:.1}+", w[0])
+            };
+            row(label, bin);
+        }
+        for t in 0..TURNS {
+            let (lo, hi) = (t as f64 / TURNS as f64, (t + 1) as f64 / TURNS as f64);
+            let bin = of
+                .iter()
+                .copied()
+                .filter(|p| p.turn >= lo && p.turn < hi)
+                .collect();
+            row(format!("u {lo:.3}-{hi:.3}"), bin);
+        }
+    }
+}
+
+/// The area-weighted `q`-quantile of `(value, weight)` pairs (NaN when there are none).
+fn quantile(pairs: &mut [(f64, f64)], q: f64) -> f64 {
+    pairs.sort_by(|x, y| x.0.total_cmp(&y.0));
+    let goal = q * pairs.iter().map(|p| p.1).sum::<f64>();
+    let mut acc = 0.0;
+    for &(v, w) in pairs.iter() {
+        acc += w;
+        if acc >= goal {
+            return v;
+        }
+    }
+    pairs.last().map_or(f64::NAN, |p| p.0)
 }

@@ -37,6 +37,110 @@ pub struct UvStats {
     pub flipped: f64,
 }
 
+/// Where on a body chart one skin triangle lies and how its texels are stretched there
+/// ([`chart_points`]): what the `--where` table of the `uv_stats` example bins.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ChartPoint {
+    /// The body chart its UV centroid lies in: 0 the band, else a cap's id
+    /// ([`crate::atlas::CAP_CHARTS`]).
+    pub chart: u16,
+    /// How far out it lies: on a cap, its UV distance from the pole over the cap's radius at
+    /// the cut on its turn (0 the pole, 1 the cut ring, past 1 the cap's ghosts); on the band,
+    /// its arc share from the root cut (0) to the tip cut (1).
+    pub radius: f64,
+    /// Its turn around the body, the sweep's `u` in `[0, 1)` (a cap's sector unrolled).
+    pub turn: f64,
+    /// Surface area in m².
+    pub area: f64,
+    /// Anisotropy `σ₁ / σ₂` (as [`uv_stats`]).
+    pub anisotropy: f64,
+    /// Millimetres one atlas unit covers outwards (a cap's radial direction in the atlas, the
+    /// band's `v`) over those it covers around (square to it): above 1 the texels are
+    /// stretched outwards on the surface (along the meridians), below 1 around the rings.
+    pub out_over_around: f64,
+    /// How far from square (degrees, signed) the surface images of the atlas's outward and
+    /// around directions meet: the shear part of the anisotropy.
+    pub shear_deg: f64,
+    /// Texel density `1 / (σ₁σ₂)` (as [`uv_stats`]).
+    pub density: f64,
+}
+
+/// Per skin triangle of `indices` whose UV centroid lies in a body chart of `layout` (the band
+/// or a cap; branch slots and parts skipped) with surface and UV area: where it lies on that
+/// chart and how its texels are stretched there ([`ChartPoint`]). Empty without cap charts or
+/// when an index is out of range or the count is not a multiple of 3.
+pub fn chart_points(
+    mesh: &Mesh,
+    indices: &[u32],
+    layout: &crate::atlas::Layout,
+) -> Vec<ChartPoint> {
+    use crate::atlas::CAP_CHARTS;
+    let Some(caps) = &layout.caps else {
+        return Vec::new();
+    };
+    let n = mesh.positions.len().min(mesh.uvs.len());
+    if indices.len() % 3 != 0 || indices.iter().any(|&i| i as usize >= n) {
+        return Vec::new();
+    }
+    let cut_v = caps.cut.map(|a| caps.v_at(a));
+    let body = layout.body;
+    let mut out = Vec::with_capacity(indices.len() / 3);
+    for t in indices.chunks_exact(3) {
+        let p = [0, 1, 2].map(|k| DVec3::from(mesh.positions[t[k] as usize].map(f64::from)));
+        let q = [0, 1, 2].map(|k| DVec2::from(mesh.uvs[t[k] as usize].map(f64::from)));
+        let c = (q[0] + q[1] + q[2]) / 3.0;
+        let cf = [c.x as f32, c.y as f32];
+        let Some(chart) = layout.chart_at(cf) else {
+            continue;
+        };
+        let (radius, turn, out_dir) = if chart == 0 {
+            let l = body.to_local(cf);
+            let a = caps.band_arc[0] + (caps.band_arc[1] - caps.band_arc[0]) * l[1];
+            let share = (a - caps.cut[0]) / (caps.cut[1] - caps.cut[0]);
+            (f64::from(share), f64::from(l[0]), DVec2::Y)
+        } else if let Some(k) = CAP_CHARTS.iter().position(|&id| id == chart) {
+            let d = c - DVec2::from(caps.centre[k].map(f64::from));
+            let rho = d.length();
+            let (u, _) = caps.cap_from_atlas(k, cf);
+            let rim = f64::from(caps.cap_radius(k, u, cut_v[k]));
+            if rho <= 0.0 || rim <= 0.0 {
+                continue;
+            }
+            (rho / rim, f64::from(u), d / rho)
+        } else {
+            continue;
+        };
+        let (area, anisotropy, density, signed) = triangle_figures(p, q);
+        if area.is_nan() || area <= 0.0 || signed == 0.0 {
+            continue;
+        }
+        let (e1, e2) = (p[1] - p[0], p[2] - p[0]);
+        let (d1, d2) = (q[1] - q[0], q[2] - q[0]);
+        let det = d1.perp_dot(d2);
+        let ju = (e1 * d2.y - e2 * d1.y) / det;
+        let jv = (e2 * d1.x - e1 * d2.x) / det;
+        let around_dir = out_dir.perp();
+        let along = ju * out_dir.x + jv * out_dir.y;
+        let around = ju * around_dir.x + jv * around_dir.y;
+        let (lo, la) = (along.length(), around.length());
+        if lo * la <= 0.0 {
+            continue;
+        }
+        let cos = (along.dot(around) / (lo * la)).clamp(-1.0, 1.0);
+        out.push(ChartPoint {
+            chart,
+            radius,
+            turn,
+            area,
+            anisotropy,
+            out_over_around: lo / la,
+            shear_deg: 90.0 - libm::acos(cos).to_degrees(),
+            density,
+        });
+    }
+    out
+}
+
 /// Per-triangle figures: `(surface area m², anisotropy, density, signed UV area)`.
 fn triangle_figures(p: [DVec3; 3], q: [DVec2; 3]) -> (f64, f64, f64, f64) {
     let (e1, e2) = (p[1] - p[0], p[2] - p[0]);
