@@ -27,73 +27,88 @@ const CI_SEEDS: std::ops::Range<u64> = 0..5;
 
 /// Where the band-and-caps layout does not reach [`GOAL`] yet at deformity 0 and 0.5, the figures
 /// it does reach: the worst over [`SEEDS`] (LOD 0 skin, 2026-12-25; median / p90 / density p99 over
-/// median, seed) plus about 0.03. Beefsteak 1.26 (s7) / 1.62 (s7) / 2.00, at 0.5 (at 0 1.13 /
-/// 1.34); misshapen 1.30 (s25) / 1.93 (s25) / 2.29 at 0.5 (seed 25's band and tip cap hold its
-/// tilted lobe, cc0eb7d; 1.90 / 2.37 before the lobe's tube started at 0.65 of its radius; at 0 1.23 / 1.54 / 1.97, within the goal); carrot 1.26 / 1.70 / 1.93
-/// (s25, at 0.5; at 0 1.21 / 1.59 / 1.84, within the goal). Every other preset meets the goal on
-/// every seed: worst Granny Smith 1.12 / 1.30 / 1.91, with its growth 1.12 / 1.32 / 2.20 (1.75 before its
-/// lumps' slot widened, a17685c), Fuji
-/// 1.16 / 1.32 / 1.85, orange 1.12 / 1.26 / 1.74, pear 1.14 / 1.36 / 1.76, banana 1.18 / 1.46 /
-/// 1.70, bell pepper 1.15 / 1.35 / 1.63.
+/// median, seed) plus about 0.03. Misshapen 1.27 (s1) / 1.75 (s25) / 1.99 at 0.5 (seed 25's
+/// band and tip cap hold its tilted lobe, cc0eb7d; at 0 1.23 / 1.50 / 1.80, within the goal);
+/// carrot 1.26 / 1.70 / 1.95 (s25, at 0.5; at 0 1.21 / 1.58 / 1.84, within the goal). Every
+/// other preset meets the goal on every seed: worst beefsteak 1.22 (s7) / 1.57 (s7) / 1.79 at
+/// 0.5 (1.26 / 1.62 / 2.00 before each item's turn followed its rings, `caps::ItemArcs::turn`;
+/// at 0 1.13 / 1.34), Granny Smith 1.12 / 1.29 / 1.89, with its growth 1.12 / 1.32 / 2.24 (1.75
+/// before its lumps' slot widened, a17685c), Fuji 1.16 / 1.32 / 1.85, orange 1.12 / 1.26 /
+/// 1.74, pear 1.14 / 1.36 / 1.75, banana 1.17 / 1.46 / 1.80, bell pepper 1.15 / 1.36 / 1.64.
 ///
-/// Why (per chart, LOD 0, seeds 0-29): at 0.5 the beefsteak's root cap (1.30 / 1.66, s7) and
-/// the misshapen's band and tip cap (1.32 / 2.08 and 1.31 / 2.01), which hold the malformations'
-/// lobes (0.16-0.25 of the radius); the band's shear across the ribs' flanks, where its rings
-/// (the sweep's scaled copies of the ribbed section) crossed its `u` rays, is taken half-way out
-/// by `u` lines that turn towards the rings' normals (`atlas::Caps::band_u`; band at 0:
-/// misshapen 1.33 / 1.69 -> 1.25 / 1.58, beefsteak 1.18 / 1.39 -> 1.14 / 1.38; at 0.5 1.39 /
-/// 2.15 -> 1.32 / 2.08 and 1.28 / 1.65 -> 1.27 / 1.63; whole skin: misshapen 1.32 / 1.92 ->
-/// 1.30 / 1.90, beefsteak 1.26 / 1.62 -> 1.26 / 1.62, so its row stays; the pepper's band 1.10
-/// / 1.23 -> 1.08 / 1.21 at 0, the banana's 1.18 / 1.45 -> 1.18 / 1.44 at 0.5). The carrot at
-/// 0.5: its forks' slots (charts 1-4, worst 1.38-3.27 / 2.50-6.04) and
-/// its tip cap (1.30 / 2.03, s15, where forks join it). History, worst of 0 and 0.5: each cap
-/// ray's radius became its own meridian arc ([`atlas::Caps::ray`]; misshapen 1.50 / 2.02 -> 1.34
-/// / 1.82); a sector cap's blunt point opened out ([`atlas::Caps::warp`]; carrot 1.29 / 1.79 ->
-/// 1.27 / 1.72); the caps' rings followed the item's own meridians (misshapen 1.34 / 1.80 -> 1.30
-/// / 1.77, Fuji 1.20 / 1.57 -> 1.17 / 1.37); so did the band's, half each ray's own and half the
-/// rays' mean (`caps::BAND_OWN`; misshapen 1.27 / 1.63 -> 1.25 / 1.58 at 0, carrot 1.27 / 1.73 /
-/// 2.09 -> 1.26 / 1.70 / 1.93, Fuji 1.17 / 1.37 -> 1.16 / 1.32, pear 1.14 / 1.42 / 2.03 -> 1.14 /
-/// 1.36 / 1.76); the band's `u` lines turned half-way square to its rings (misshapen 1.32 / 1.92
-/// / 2.44 -> 1.30 / 1.90 / 2.37).
-const KNOWN_GAPS: [(&str, (f64, f64, f64)); 3] = [
-    ("beefsteak_tomato", (1.29, 1.65, 3.0)),
-    ("beefsteak_tomato_misshapen", (1.33, 1.96, 3.0)),
+/// Why (per chart, LOD 0, seeds 0-29): at 0.5 the misshapen's band and tip cap (1.31 / 1.88
+/// and 1.28 / 1.88, s25), which hold the malformations' lobes (0.16-0.25 of the radius); the
+/// band's shear across the ribs' flanks, where its rings (the sweep's scaled copies of the
+/// ribbed section) crossed its `u` rays, is taken half-way out by `u` lines that turn towards
+/// the rings' normals (`atlas::Caps::band_u`; band at 0: misshapen 1.33 / 1.69 -> 1.25 / 1.58,
+/// beefsteak 1.18 / 1.39 -> 1.14 / 1.38; at 0.5 1.39 / 2.15 -> 1.32 / 2.08 and 1.28 / 1.65 ->
+/// 1.27 / 1.63; whole skin: misshapen 1.32 / 1.92 -> 1.30 / 1.90, beefsteak 1.26 / 1.62 -> 1.26
+/// / 1.62; the pepper's band 1.10 / 1.23 -> 1.08 / 1.21 at 0, the banana's 1.18 / 1.45 -> 1.18
+/// / 1.44 at 0.5). The carrot at 0.5: its forks' slots (charts 1-4, worst 1.38-3.27 /
+/// 2.50-6.04) and its tip cap (1.30 / 2.04, s15, where forks join it). Where the beefsteak's
+/// row was (`uv_stats --where`): seed 7's band next to the root cut and its root cap at every
+/// radius, stretched around the rings (outward / around 0.83-0.96) and sheared 8-13°, on one
+/// half of the turn; its root cap is still 1.30 / 1.66 (s7, s27), the shear left. History,
+/// worst of 0 and 0.5: each cap ray's radius became its own meridian arc
+/// ([`atlas::Caps::ray`]; misshapen 1.50 / 2.02 -> 1.34 / 1.82); a sector cap's blunt point
+/// opened out ([`atlas::Caps::warp`]; carrot 1.29 / 1.79 -> 1.27 / 1.72); the caps' rings
+/// followed the item's own meridians (misshapen 1.34 / 1.80 -> 1.30 / 1.77, Fuji 1.20 / 1.57
+/// -> 1.17 / 1.37); so did the band's, half each ray's own and half the rays' mean
+/// (`caps::BAND_OWN`; misshapen 1.27 / 1.63 -> 1.25 / 1.58 at 0, carrot 1.27 / 1.73 / 2.09 ->
+/// 1.26 / 1.70 / 1.93, Fuji 1.17 / 1.37 -> 1.16 / 1.32, pear 1.14 / 1.42 / 2.03 -> 1.14 / 1.36
+/// / 1.76); the band's `u` lines turned half-way square to its rings (misshapen 1.32 / 1.92 /
+/// 2.44 -> 1.30 / 1.90 / 2.37); each item's turn became its share of its rings' arc in every
+/// body chart (`caps::ItemArcs::turn`; beefsteak 1.26 / 1.62 / 2.00 -> 1.22 / 1.57 / 1.79, its
+/// row dropped; misshapen 1.30 / 1.90 / 2.37 -> 1.27 / 1.75 / 1.99; band at 0.5: beefsteak
+/// 1.27 / 1.63 / 2.14 -> 1.24 / 1.62 / 1.83, misshapen 1.32 / 2.08 -> 1.31 / 1.88; tip cap:
+/// misshapen 1.31 / 2.01 -> 1.28 / 1.88).
+const KNOWN_GAPS: [(&str, (f64, f64, f64)); 2] = [
+    ("beefsteak_tomato_misshapen", (1.30, 1.78, 3.0)),
     ("carrot", (1.29, 1.73, 3.0)),
 ];
 
 /// At deformity 1, what each species reaches: the worst over [`SEEDS`] plus about 0.03 (LOD 0 skin,
-/// 2026-12-25; median / p90 / density, seed): Granny Smith 1.17 (s4) / 1.63 (s25) / 2.07, Fuji
-/// 1.26 (s6) / 1.90 (s25) / 2.14, beefsteak 1.35 (s7) / 1.97 (s7) / 2.77 (s19), misshapen 1.44
-/// (s25) / 2.45 (s25) / 2.82 (s25; 3.12 before the lobe's `root_radius`), banana 1.24 / 1.65 (s5) / 1.87, carrot 1.31 (s25) / 1.92
-/// (s28) / 3.00 (s19, at the goal's 3), bell pepper 1.24 / 1.61 (s24) / 1.79; the growth (1.16 /
-/// 1.53 / 2.14, 2.03 before its slot widened), the orange (1.19 / 1.48 / 1.95) and the pear (1.17 / 1.44 / 1.98) meet [`GOAL`]
-/// on all 30 seeds. Where the worst items miss it (per chart, LOD 0, worst of the 30 seeds;
+/// 2026-12-25; median / p90 / density, seed): Fuji 1.26 (s6) / 1.75 (s25) / 2.15, beefsteak 1.29
+/// (s7) / 1.94 (s7) / 2.38 (s13), misshapen 1.37 (s21) / 2.08 (s25) / 2.68 (s25), banana 1.23 /
+/// 1.65 (s5) / 1.97, carrot 1.31 (s25) / 1.92 (s28) / 2.99 (s19, at the goal's 3), bell pepper
+/// 1.24 / 1.61 (s24) / 1.83; Granny Smith (1.16 / 1.59 / 2.01; 1.17 / 1.63 / 2.07 before each
+/// item's turn followed its rings), the growth (1.16 / 1.52 / 2.15, 2.03 before its slot
+/// widened), the orange (1.19 / 1.48 / 1.95) and the pear (1.17 / 1.43 / 1.98) meet [`GOAL`] on
+/// all 30 seeds. Where the worst items miss it (per chart, LOD 0, worst of the 30 seeds;
 /// median / p90 / density): the band, whose rings follow the item's meridians only between the
-/// species' cuts (Granny Smith 1.25 / 1.65, s0/s25; Fuji's p90 1.93, s25; the beefsteak's 1.40 /
-/// 1.98 / 3.09; the misshapen's 1.53 / 2.68 / 4.55, s25, where its lobe merged); the caps, whose
-/// rings follow the item's meridians inside the same cuts (the beefsteak's root cap 1.45 / 2.11,
-/// the misshapen's 1.42-1.47 / 2.42, Fuji's root cap 1.35 / 1.97, the banana's p90 1.88-2.11);
-/// the spawned branches, each in a slot of one size taking as much of its height as makes the
-/// median texel square ([`a_branch_takes_its_slot_with_square_texels`]), so what is left is the
-/// spread along it (the tip's shrinking rings, the join): Fuji's chart 1 1.26 / 2.76 (s21), the
-/// banana's 1.64 / 2.57, Granny Smith's 1.44 / 2.07, the carrot's forks 1.47-1.75 / 3.56-5.12;
-/// the carrot's tip cap where a fork joins it (1.56 / 5.57, s14). History (p90 unless said):
-/// every branch filled its slot's height until it took what makes its texels square (Fuji 2.38 ->
-/// 2.11, banana 2.01 -> 1.65, carrot 2.12 -> 1.94); each cap's rings followed the item's own
-/// meridians (`caps::ItemArcs`; Fuji 1.35 / 2.10 / 3.39 -> 1.26 / 1.94 / 2.16, orange 1.30 / 1.88
-/// / 3.59 -> 1.20 / 1.52 / 1.95); so did the band's, half each ray's own and half the rays' mean
+/// species' cuts (Fuji's p90 1.72, s25; the beefsteak's 1.35 / 1.98 / 2.70, s7; the misshapen's
+/// 1.46 / 2.10 / 3.66, s5/s25, where its lobe merged); the caps, whose rings follow the item's
+/// meridians inside the same cuts (the beefsteak's root cap 1.45 / 2.11, s7, sheared 15-18° at
+/// every radius on its sweep's `u` rays, `uv_stats --where`; the misshapen's 1.34-1.37 / 2.03-2.13,
+/// Fuji's root cap 1.35 / 1.84, the banana's p90 1.85-2.07); the spawned branches, each in a
+/// slot of one size taking as much of its height as makes the median texel square
+/// ([`a_branch_takes_its_slot_with_square_texels`]), so what is left is the spread along it
+/// (the tip's shrinking rings, the join): Fuji's chart 1 1.26 / 2.76 (s21), the banana's 1.64 /
+/// 2.57, Granny Smith's 1.44 / 2.07, the carrot's forks 1.51-1.76 / 3.56-5.12; the carrot's tip
+/// cap where a fork joins it (1.56 / 5.32, s14). History (p90 unless said): every branch filled
+/// its slot's height until it took what makes its texels square (Fuji 2.38 -> 2.11, banana
+/// 2.01 -> 1.65, carrot 2.12 -> 1.94); each cap's rings followed the item's own meridians
+/// (`caps::ItemArcs`; Fuji 1.35 / 2.10 / 3.39 -> 1.26 / 1.94 / 2.16, orange 1.30 / 1.88 / 3.59
+/// -> 1.20 / 1.52 / 1.95); so did the band's, half each ray's own and half the rays' mean
 /// (`caps::BAND_OWN`; band: Granny Smith 1.30 / 1.68 / 2.31 -> 1.25 / 1.65 / 1.58, Fuji 1.32 /
-/// 2.04 -> 1.30 / 1.93, misshapen 1.62 / 2.80 / 4.61 -> 1.56 / 2.72 / 4.54, carrot 1.30 / 1.85 /
-/// 2.51 -> 1.30 / 1.70 / 2.06; each ray's own arc alone tilted a bent tube's rings, banana 1.25 ->
-/// 1.28, carrot 1.30 -> 1.37); the band's `u` lines turned half-way square to its rings
+/// 2.04 -> 1.30 / 1.93, misshapen 1.62 / 2.80 / 4.61 -> 1.56 / 2.72 / 4.54, carrot 1.30 / 1.85
+/// / 2.51 -> 1.30 / 1.70 / 2.06; each ray's own arc alone tilted a bent tube's rings, banana
+/// 1.25 -> 1.28, carrot 1.30 -> 1.37); the band's `u` lines turned half-way square to its rings
 /// (`atlas::Caps::band_u`; whole skin: misshapen 1.45 / 2.49 / 3.17 -> 1.44 / 2.47 / 3.12, bell
 /// pepper p90 1.62 -> 1.61; band: misshapen 1.56 / 2.72 -> 1.53 / 2.68, beefsteak 1.39 / 1.99 /
-/// 3.22 -> 1.40 / 1.98 / 3.09).
-const KNOWN_GAPS_DEFORMITY_1: [(&str, (f64, f64, f64)); 7] = [
-    ("granny_smith", (1.20, 1.66, 3.0)),
-    ("fuji", (1.29, 1.93, 3.0)),
-    ("beefsteak_tomato", (1.38, 2.00, 3.0)),
-    ("beefsteak_tomato_misshapen", (1.47, 2.50, 3.0)),
+/// 3.22 -> 1.40 / 1.98 / 3.09); each item's turn became its share of its rings' arc in every body
+/// chart, where a bulge or lobe had stretched the rings on one side (`caps::ItemArcs::turn`;
+/// whole skin: Granny Smith 1.17 / 1.63 -> 1.16 / 1.59, its row dropped; Fuji 1.26 / 1.90 ->
+/// 1.26 / 1.75; beefsteak 1.35 / 1.97 / 2.77 -> 1.29 / 1.94 / 2.38; misshapen 1.44 / 2.47 / 3.12
+/// -> 1.37 / 2.08 / 2.68; band: Fuji p90 1.93 -> 1.72, beefsteak 1.40 / 1.98 / 3.09 -> 1.35 /
+/// 1.98 / 2.70, misshapen 1.53 / 2.68 / 4.55 -> 1.46 / 2.10 / 3.66; caps: Fuji's root p90 1.97
+/// -> 1.84, the misshapen's 1.42-1.47 / 2.42 -> 1.34-1.37 / 2.03-2.13, the banana's p90
+/// 1.88-2.11 -> 1.85-2.07; the beefsteak's root cap, whose fault is the shear, 1.45 / 2.11 ->
+/// 1.45 / 2.11).
+const KNOWN_GAPS_DEFORMITY_1: [(&str, (f64, f64, f64)); 6] = [
+    ("fuji", (1.29, 1.78, 3.0)),
+    ("beefsteak_tomato", (1.32, 1.97, 3.0)),
+    ("beefsteak_tomato_misshapen", (1.40, 2.11, 3.0)),
     ("banana", (1.27, 1.68, 3.0)),
     ("carrot", (1.34, 1.95, 3.03)),
     ("bell_pepper", (1.27, 1.64, 3.0)),
@@ -168,7 +183,8 @@ fn check_uv_figures(seeds: std::ops::Range<u64>) {
 const FLIPPED_GAPS: [(&str, f64); 1] = [("carrot", 0.0030)];
 
 /// Most of the LOD 0 skin (by area) whose UVs may be flipped (worst measured over [`SEEDS`]
-/// 0.154 %, the pear seed 8 at deformity 0.5, then the orange 0.145 %, seed 28 at 1; on
+/// 0.146 %, the orange seed 23 at deformity 1, then the pear 0.138 %, seed 1 at 0; 0.154 %, the
+/// pear seed 8 at 0.5, before each item's turn followed its rings, `caps::ItemArcs::turn`; on
 /// seeds 0-2 0.11 %; before the untangling 0.03-0.41 %, over 0.15 % on Granny Smith, the
 /// orange, the beefsteak and the carrot).
 const FLIPPED_MAX: f64 = 0.0018;
@@ -331,7 +347,7 @@ fn a_branch_takes_its_slot_with_square_texels() {
         ("fuji", 21u64),
         ("granny_smith_growth", 25),
         ("banana", 23),
-        ("beefsteak_tomato_misshapen", 37),
+        ("beefsteak_tomato_misshapen", 16),
         ("orange", 24),
         ("carrot", 0),
         ("carrot", 1),
@@ -445,21 +461,27 @@ fn branch_joins_keep_their_uv_triangles_open() {
 /// now, 4 did: 14, 16, 46, 52).
 const LEAST_05: usize = 16;
 
-/// The same at deformity 1: 16 of 16 (16 before too). Over seeds 0-63, 2 still fold (24, 37;
-/// 16, 37, 50, 52, 59 before the lobe's `root_radius`). Those lobes' charts spanned nearly the
+/// The same at deformity 1: 16 of 16 (16 before too). Over seeds 0-63, 5 still fold (16, 37,
+/// 50, 52, 59; 8 before, 23, 49 and 51 now merge). Each of their lobes' charts spans nearly the
 /// item's height (533-948 vertices; 16: y −3 to 55.5 mm of the skin's −11 to 55.5, 52: all of
-/// −11 to 49): the branch's tube started at its body node on the axis with the lobe's radius, so
-/// its buried start cap was the nearest sweep surface for skin close to the axis in the stem
-/// scar and at the blossom end, and islands of its chart lay there (18 vertices at the blossom
-/// end within 8 mm of the axis for seed 50, 4 in the stem scar), which count as off its
-/// parent's chart in `merge_lumps`. The preset now starts the lobe's tube at 0.65 of its radius
-/// (`root_radius`; every other growth keeps 1: at 0.65 for every growth the orange's navel
-/// grew a 1.2-3.4 mm neck and Fuji s21's twin merged into the body's chart): unmerged over
-/// seeds 0-127 at 0.5 / 1, 2 / 11 -> 0 / 4, over 128-255 0 / 14 -> 1 / 4 (0.5 of the radius 0 /
-/// 5, 0.8 2 / 5; `unmerged_lobes_over_seeds_0_to_255` in shape_malform). Left in its own slot
-/// such a lobe shows at day 20 (512², the item's own base or the species'; seeds 16 and 59
-/// before): a jagged colour step along its triangle-stepped join, where a merged lobe shows
-/// none; at day 0 none shows.
+/// −11 to 49): the branch's tube starts at its body node on the axis with the lobe's radius, so
+/// its buried start cap is the nearest sweep surface for skin close to the axis in the stem
+/// scar and at the blossom end (islands of its chart lie there). What misfits
+/// (each try of `merge_lumps`, 2026-12-25): 16 misfits 1-4 triangles in every try, 1-3 of them
+/// flipped (the first try's 2 within 11 mm of the axis in the stem scar, y 51-52 mm); 52 1-232
+/// (best: 1 flipped, 3 mm from the axis at the blossom end, polar plane, 2 rings); 37 keeps 2-4
+/// triangles past the density limit in every try; 50 and 59 miss by more than `RETRY_MOST` on
+/// the first try and get no other: 44 and 11 flipped (at the blossom end, y −11 to −9 mm; in
+/// the stem scar, 8 mm from the axis), and 19 and 3 touch islands of the lobe's own chart (18
+/// vertices at the blossom end, within 8 mm of the axis; 4 in the stem scar), which count as
+/// off its parent's chart (these were the
+/// "triangles reaching the pole" of the older note: none of the misfits is a pole triangle).
+/// Left in its own slot such a lobe shows at day 20 (512², the item's own base or the
+/// species'; seeds 16 and 59): a jagged colour step along its triangle-stepped join, where the
+/// merged seed 15 shows none; at day 0 none shows. A lead, not taken
+/// (it moves every growth item's skin: 10 golden rows of 6 species): the tube's first section at
+/// 0.9 of the lobe's radius (the lobe itself as before) left 3 of seeds 0-127 folded at 1
+/// instead of 11, and 0 instead of 2 at 0.5; at 0.3 of it, 14 of seeds 0-63 folded.
 const LEAST_1: usize = 16;
 
 #[test]

@@ -17,7 +17,9 @@
 //!    where the layout and the ageing grid have it; in the band, a point lies at the share of
 //!    the cut-to-cut arc that the item's skin has there, along a blend of its ray's own
 //!    meridian and the mean of the item's rays (`ItemArcs::band_arc`), so the band's rings too
-//!    lie where the item's meridians put them, not the base skin's;
+//!    lie where the item's meridians put them, not the base skin's; in every body chart, a
+//!    point's turn is its share of the item's rings' arc round the body (`ItemArcs::turn`), so
+//!    a side a deformity bulged out gets more of the turn;
 //! 2. a vertex used by triangles of two charts is duplicated, one copy per chart, at the same
 //!    position and normal: the welded surface stays watertight and the cut is one more UV seam
 //!    (the decimator already keeps seams, [`super::decimate`]);
@@ -381,9 +383,12 @@ pub fn place_body_charts(mesh: &mut Mesh, layout: &Layout) {
     let place = |chart: BodyChart, u: f32, v: f32| -> [f32; 2] {
         match (chart, &own) {
             (BodyChart::Cap(k), Some(own)) => {
-                layout.body_to_atlas(chart, u, own.cap_v(caps, k, u, v))
+                let (w, v) = own.cap_v(caps, k, u, v);
+                layout.body_to_atlas(chart, w, v)
             }
-            (BodyChart::Band, Some(own)) => layout.band_at_arc(u, own.band_arc(caps, u, v)),
+            (BodyChart::Band, Some(own)) => {
+                layout.band_at_arc(own.turn(u), own.band_arc(caps, u, v))
+            }
             _ => layout.body_to_atlas(chart, u, v),
         }
     };
@@ -586,6 +591,9 @@ struct ItemArcs {
     /// Each ray's `band` arc at the species' two cuts (sweep `v` of
     /// [`crate::atlas::Caps::cut`]).
     cuts: Vec<[f32; 2]>,
+    /// `ring[j]`: the item's rings' arc from `u = 0` to ray `j` as a share of the whole ring, the
+    /// mean over the rings at the bins' edges ([`ring_shares`]; increasing in `j`, in `(0, 1)`).
+    ring: [f32; RAYS],
 }
 
 impl ItemArcs {
@@ -617,11 +625,17 @@ impl ItemArcs {
         }
         let mut speed = Vec::with_capacity(RAYS);
         let mut arc = Vec::with_capacity(RAYS);
-        for j in 0..RAYS {
+        let grid: Vec<Vec<Option<Vec3>>> = (0..RAYS)
+            .map(|j| {
+                let u = (j as f32 + 0.5) / RAYS as f32;
+                (0..=n)
+                    .map(|i| locate.point(Vec2::new(u, i as f32 / n as f32)))
+                    .collect()
+            })
+            .collect();
+        let ring = ring_shares(&grid, n);
+        for (j, points) in grid.iter().enumerate() {
             let u = (j as f32 + 0.5) / RAYS as f32;
-            let points: Vec<Option<Vec3>> = (0..=n)
-                .map(|i| locate.point(Vec2::new(u, i as f32 / n as f32)))
-                .collect();
             let base = |b: usize| {
                 let v = |i: usize| i as f32 / n as f32;
                 caps.ray_arc(u, v(b + 1)) - caps.ray_arc(u, v(b))
@@ -669,12 +683,35 @@ impl ItemArcs {
             speed,
             band,
             cuts: Vec::new(),
+            ring,
         };
         let cut_v = caps.cut.map(|a| caps.v_at(a));
         out.cuts = (0..RAYS)
             .map(|j| cut_v.map(|v| out.band_at(j, v)))
             .collect();
         Some(out)
+    }
+
+    /// The turn at which the charts place the item's points at turn `u` (any sweep `v`): `u`
+    /// moved [`RING_OWN`] of its way to its share of the item's ring ([`ItemArcs::ring`],
+    /// linear between the rays, 0 and 1 at the `u` seam), so where a deformed item's rings are
+    /// longer on one side than the sweep's even turns give them (a bulge, a lopsided lobe), that
+    /// side gets more of the turn in every chart. One map for every `v`: the band's and the
+    /// caps' copies of a cut vertex stay at the one turn the ageing grid ties them at, and the
+    /// charts' `u` lines stay the item's meridians (a map that changed along `v` would tilt
+    /// them: per ring, Granny Smith's worst median at deformity 1 rose 1.17 -> 1.22).
+    fn turn(&self, u: f32) -> f32 {
+        let r = &self.ring;
+        let y = u.clamp(0.0, 1.0) * RAYS as f32 - 0.5;
+        let share = if y < 0.0 {
+            r[0] * (y + 0.5) * 2.0
+        } else if y >= (RAYS - 1) as f32 {
+            r[RAYS - 1] + (1.0 - r[RAYS - 1]) * (y - (RAYS - 1) as f32) * 2.0
+        } else {
+            let j = y as usize;
+            r[j] + (r[j + 1] - r[j]) * (y - j as f32)
+        };
+        (u + RING_OWN * (share - u)).clamp(0.0, 1.0)
     }
 
     /// Ray `j`'s band arc ([`ItemArcs::band`]) at sweep `v`.
@@ -732,7 +769,8 @@ impl ItemArcs {
     /// ray as the item's own arc has there (the cut stays where the species' layout and the
     /// ageing grid have it; inside it, rings lie where the item's meridians put them, not where
     /// the base skin's did).
-    fn cap_v(&self, caps: &crate::atlas::Caps, k: usize, u: f32, v: f32) -> f32 {
+    fn cap_v(&self, caps: &crate::atlas::Caps, k: usize, u: f32, v: f32) -> (f32, f32) {
+        let w = self.turn(u);
         let cut = caps.v_at(caps.cut[k]);
         let (own, own_cut, base_cut) = if k == 0 {
             (self.at(u, v), self.at(u, cut), caps.ray_arc(u, cut))
@@ -745,11 +783,56 @@ impl ItemArcs {
             )
         };
         if !(own_cut > 0.0 && base_cut > 0.0 && own.is_finite()) {
-            return v;
+            return (w, v);
         }
+        let base_cut = if k == 0 {
+            caps.ray_arc(w, cut)
+        } else {
+            caps.ray_arc(w, 1.0) - caps.ray_arc(w, cut)
+        };
         let r = base_cut * own / own_cut;
-        caps.v_on_ray(k, u, caps.length * caps.warp_of(k, r))
+        (w, caps.v_on_ray(k, w, caps.length * caps.warp_of(k, r)))
     }
+}
+
+/// How far each point's turn moves from the sweep's towards its share of its item's ring
+/// ([`ItemArcs::turn`]). Worst of seeds 0-29 at deformity 1 (whole skin, median / p90) for
+/// 0, 0.5, 0.75, 1: Granny Smith 1.169 / 1.631, 1.165 / 1.599, 1.164 / 1.589, 1.163 / 1.594;
+/// Fuji 1.262 / 1.896, 1.262 / 1.816, 1.263 / 1.780, 1.261 / 1.753; beefsteak 1.347 / 1.969,
+/// 1.310 / 1.949, 1.294 / 1.939, 1.285 / 1.940 (at 0.5: 1.256 / 1.616, 1.235 / 1.581, 1.227 /
+/// 1.576, 1.219 / 1.570); misshapen 1.441 / 2.468, 1.380 / 2.245, 1.372 / 2.155, 1.371 /
+/// 2.082; banana 1.239 / 1.648, 1.234 / 1.644, 1.230 / 1.643, 1.228 / 1.648; the rest within
+/// 0.005. Each ring's own shares (at 0.5) tilted the `u` lines instead: Granny Smith 1.217 /
+/// 1.664, bell pepper 1.272 / 1.645.
+const RING_OWN: f32 = 1.0;
+
+/// The mean over the rings of `grid` (`grid[j][b]`: ray `j`'s point at `v = b / n`) of each
+/// ray's arc from `u = 0` as a share of its ring ([`ItemArcs::ring`]): per ring, the chords
+/// between the rays' points, half the seam's chord before ray 0; rings with a point not found
+/// (next to a pole) or no length left out. With none left, the rays' own turns.
+fn ring_shares(grid: &[Vec<Option<Vec3>>], n: usize) -> [f32; RAYS] {
+    let mut sum = [0.0f64; RAYS];
+    let mut rings = 0usize;
+    for b in 0..=n {
+        let Some(p) = grid.iter().map(|r| r[b]).collect::<Option<Vec<Vec3>>>() else {
+            continue;
+        };
+        let chord = |j: usize| (p[(j + 1) % RAYS] - p[j]).length();
+        let total: f32 = (0..RAYS).map(chord).sum();
+        if total.is_nan() || total <= 0.0 {
+            continue;
+        }
+        let mut acc = 0.5 * chord(RAYS - 1);
+        for (j, s) in sum.iter_mut().enumerate() {
+            *s += f64::from(acc / total);
+            acc += chord(j);
+        }
+        rings += 1;
+    }
+    if rings == 0 {
+        return std::array::from_fn(|j| (j as f32 + 0.5) / RAYS as f32);
+    }
+    sum.map(|s| (s / rings as f64) as f32)
 }
 
 /// Most sweeps of [`untangle`] (the folds it meets span a few triangles and open in a handful).
@@ -1477,6 +1560,71 @@ mod tests {
                 "seed {seed}: {s:?}"
             );
         }
+    }
+
+    /// A sphere of radius 40 mm in the default layout's body chart, `rings` × `cols` quads
+    /// (`v` from the root pole at `-y`, the pole rows collapsed onto the poles), whose sweep `u`
+    /// runs unevenly round it: the azimuth at `u` is `2πu + a sin 2πu`, so its rings are
+    /// `1 + a` times longer per unit of `u` on one side than the even sphere's and `1 - a` on
+    /// the other (a deformed item's lopsided bulge).
+    fn uneven_sphere(rings: u32, cols: u32, a: f32) -> Mesh {
+        use std::f32::consts::{PI, TAU};
+        let body = Layout::default().body;
+        let mut m = Mesh::default();
+        for i in 0..=rings {
+            let v = i as f32 / rings as f32;
+            let (st, ct) = libm::sincosf(PI * v);
+            for j in 0..=cols {
+                let u = j as f32 / cols as f32;
+                let (sp, cp) = libm::sincosf(TAU * u + a * libm::sinf(TAU * u));
+                let n = [st * cp, -ct, -st * sp];
+                m.positions.push(n.map(|x| 0.04 * x));
+                m.normals.push(n);
+                m.tangents.push([0.0, 0.0, 0.0, 1.0]);
+                m.uvs.push(body.to_atlas(u, v));
+            }
+        }
+        for i in 0..rings {
+            for j in 0..cols {
+                let a = i * (cols + 1) + j;
+                let (b, c) = (a + 1, a + cols + 1);
+                m.indices.extend([a, b, c + 1, a, c + 1, c]);
+            }
+        }
+        m
+    }
+
+    /// A deformed item whose rings are longer on one side than its sweep's even turns give them
+    /// gets more of the turn there ([`ItemArcs::turn`]): on a sphere whose `u` runs 1.3 times
+    /// as fast round it on one side as on the other, laid out in the even sphere's charts, the
+    /// skin's texels stay square and even (median / p90 anisotropy 1.03 / 1.08, density p99 /
+    /// median 1.11; before, at the sweep's turns, 1.23 / 1.37 and 1.66), in the body's charts
+    /// and unfolded; the even sphere keeps its own figures (p90 1.08).
+    #[test]
+    fn a_lopsided_item_spreads_its_turn_by_its_rings() {
+        let base = uneven_sphere(48, 96, 0.0);
+        let layout = Layout::for_profile(&measure_profile(&base).unwrap()).unwrap();
+        let mut m = uneven_sphere(48, 96, 0.3);
+        place_body_charts(&mut m, &layout);
+        let s = crate::shape::uv_stats::uv_stats(&m, &m.indices).unwrap();
+        assert!(
+            s.anisotropy_median <= 1.06
+                && s.anisotropy_p90 <= 1.12
+                && s.density_p99_over_median <= 1.25
+                && s.flipped < 1e-3,
+            "{s:?}"
+        );
+        for (i, &uv) in m.uvs.iter().enumerate() {
+            assert!(
+                matches!(layout.chart_at(uv), Some(c) if c == 0 || atlas::CAP_CHARTS.contains(&c)),
+                "vertex {i} at {uv:?}"
+            );
+        }
+        // The even sphere stays where the sweep puts it.
+        let mut e = base.clone();
+        place_body_charts(&mut e, &layout);
+        let s = crate::shape::uv_stats::uv_stats(&e, &e.indices).unwrap();
+        assert!(s.anisotropy_p90 <= 1.1, "{s:?}");
     }
 
     /// From tangents turned every way, [`skin_tangents`] gives every vertex the frame of its UVs:
