@@ -13,7 +13,10 @@
 //! (size in mm, size, shape, skin and overall class, as values), so that a change to grading (such as `grading::centre_line_mm`)
 //! changes the table, and with it `ripe::output_version()`, as a study's records would. And
 //! the own base of items with a spawned branch ([`ITEM_BASES`]: the day-0 albedo and height an
-//! item ages from, its branch slots repainted at its joins), which no species' row covers.
+//! item ages from, its branch slots repainted at its joins), which no species' row covers; and
+//! the ageing of items made from their meshes ([`ITEM_AGEING`]: `Manager::new_for_item` and
+//! `Bake::new_for_item`, whose spots land on the item's own skin), live and baked, on the middle
+//! day.
 //!
 //! A change that alters output bytes on purpose regenerates the table, in its own commit that
 //! says why:
@@ -35,6 +38,12 @@ const CASES: &[(u64, f32)] = &[(1, 0.0), (7, 0.5), (42, 1.0)];
 /// `(preset, seed, deformity)` of the items whose own base (`PreparedAgeing::item_base_for_mesh`
 /// of their LOD 0) has rows: Fuji s18 at deformity 1, a growth at its calyx end.
 const ITEM_BASES: &[(&str, u64, f32)] = &[("fuji", 18, 1.0)];
+
+/// `(preset, seed, deformity)` of the items aged from their own LOD 0 (base and landing,
+/// `PreparedAgeing::item_skin`), which the species' rows (`Manager::new`, no mesh) do not cover:
+/// Fuji s18 at deformity 1 (a growth) and s1 at deformity 0 (no branch: its spots still land
+/// only where its skin is).
+const ITEM_AGEING: &[(&str, u64, f32)] = &[("fuji", 18, 1.0), ("fuji", 1, 0.0)];
 
 /// Texture edge of the ageing rows: small, so the whole table takes a few seconds.
 const SIZE: u32 = 64;
@@ -181,6 +190,40 @@ fn compute() -> BTreeMap<String, String> {
         out.insert(
             key("height"),
             sha(base.height.iter().flat_map(|h| h.to_le_bytes())),
+        );
+    }
+    for &(id, seed, deformity) in ITEM_AGEING {
+        let species = presets::builtin(id).unwrap();
+        let v = ripe::generate(&species, seed, deformity).unwrap();
+        let mut m = Manager::new_for_item(&species, seed, SIZE, &v.lods[0])
+            .unwrap_or_else(|e| panic!("{id} seed {seed} item manager: {e}"));
+        let day = middle_day(&m);
+        m.seek(day)
+            .unwrap_or_else(|e| panic!("{id} seed {seed} item seek {day}: {e}"));
+        let bake = Bake::new_for_item(&species, seed, SIZE, &v.lods[0])
+            .unwrap_or_else(|e| panic!("{id} seed {seed} item bake: {e}"));
+        let n = (SIZE * SIZE) as usize;
+        let (mut albedo, mut height) = (vec![0u8; 4 * n], vec![0u16; n]);
+        bake.composite(day, &mut albedo, &mut height)
+            .unwrap_or_else(|e| panic!("{id} seed {seed} item composite {day}: {e}"));
+        let species_live = Manager::new(&species, seed, SIZE)
+            .and_then(|mut s| s.seek(day).map(|()| s.albedo().to_vec()))
+            .unwrap_or_else(|e| panic!("{id} seed {seed} manager: {e}"));
+        assert_ne!(
+            m.albedo(),
+            &species_live[..],
+            "{id} s{seed} d{deformity}: its ageing is the species'"
+        );
+        let key = |item: &str| format!("{id} {seed} {deformity:.2} {day:.2} item.{item}");
+        out.insert(key("live.albedo"), sha(m.albedo().iter().copied()));
+        out.insert(
+            key("live.height"),
+            sha(m.height().iter().flat_map(|h| h.to_le_bytes())),
+        );
+        out.insert(key("bake.albedo"), sha(albedo));
+        out.insert(
+            key("bake.height"),
+            sha(height.iter().flat_map(|h| h.to_le_bytes())),
         );
     }
     out

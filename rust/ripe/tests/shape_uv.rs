@@ -347,7 +347,7 @@ fn a_branch_takes_its_slot_with_square_texels() {
         ("fuji", 21u64),
         ("granny_smith_growth", 25),
         ("banana", 23),
-        ("beefsteak_tomato_misshapen", 16),
+        ("beefsteak_tomato_misshapen", 37),
         ("orange", 24),
         ("carrot", 0),
         ("carrot", 1),
