@@ -122,6 +122,7 @@ fn bad_sections_are_refused_by_path() {
     doc["malformations"]["kinds"][0]["strength"] = serde_json::json!({"min": 0.5, "max": 0.1});
     doc["malformations"]["kinds"][1]["name"] = serde_json::json!("Bad Name");
     doc["malformations"]["onset"] = serde_json::json!({"min": 0, "max": 1.5});
+    doc["malformations"]["kinds"][2]["root_radius"] = serde_json::json!(0.1);
     let e = Species::from_json(&doc.to_string()).unwrap_err();
     let Error::Invalid(errs) = e else {
         panic!("{e}")
@@ -131,8 +132,22 @@ fn bad_sections_are_refused_by_path() {
         "malformations.kinds[0].strength.max",
         "malformations.kinds[1].name",
         "malformations.onset.max",
+        "malformations.kinds[2].root_radius",
     ] {
         assert!(paths.contains(&p), "{p} not in {paths:?}");
+    }
+    // A tube that starts wider than its lump, or no number at all.
+    for bad in [serde_json::json!(1.5), serde_json::json!("wide")] {
+        let mut doc = doc.clone();
+        doc["malformations"]["kinds"][0] = serde_json::json!({"name": "lump", "kind": "growth"});
+        doc["malformations"]["kinds"][0]["root_radius"] = bad.clone();
+        let e = Species::from_json(&doc.to_string())
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("malformations.kinds[0].root_radius"),
+            "{bad}: {e}"
+        );
     }
     doc["malformations"]["kinds"][0]["kind"] = serde_json::json!("wobbly");
     let e = Species::from_json(&doc.to_string())
