@@ -615,3 +615,303 @@ fn time_item_base() {
         );
     }
 }
+
+/// Steps in a branch's paint between texels that are neighbours on the item's surface, measured
+/// on its LOD 0 mesh: pairs of skin vertices at one position (within 0.05 mm) with UVs apart,
+/// each side's colour the per-channel median of the texels within 2 of its UV in its own chart.
+#[derive(Debug, Default, Clone, Copy)]
+struct Steps {
+    /// Mean and largest ΔE across the branch chart's own `u` seam (turn 0 against turn 1).
+    u_seam: (f64, f64, usize),
+    /// Mean and largest ΔE across the seam where the branch meets the body.
+    join: (f64, f64, usize),
+    /// Mean and largest ΔE between texels on the branch's last rows (its tip, within 3 mm of
+    /// its end on the mesh) and the tip's mean.
+    tip: (f64, f64, usize),
+}
+
+fn steps_on(grid: &ripe::stages::ageing::grid::Grid, lod: &ripe::Mesh, albedo: &[u8]) -> Steps {
+    use ripe::stages::ageing::grid::NO_CHART;
+    let s = grid.size as usize;
+    let slot = |c: u8| (1..=atlas::BRANCH_SLOTS as u8).contains(&c);
+    // The colour (Lab) of the texels within 2 of atlas `uv` in the chart there.
+    let patch = |uv: [f32; 2]| -> Option<([f64; 3], u8)> {
+        let t = grid.texel_at(uv[0].clamp(0.0, 1.0), uv[1].clamp(0.0, 1.0))?;
+        let c = grid.chart[t];
+        let body = |k: u8| k != NO_CHART && !slot(k);
+        let same = |k: u8| if slot(c) { k == c } else { body(k) };
+        let (x, y) = ((t % s) as i64, (t / s) as i64);
+        // Per channel, the median of those texels: a lenticel or two in the patch (a dot
+        // here and none across the seam) does not move it.
+        let mut ch: [Vec<f64>; 3] = Default::default();
+        for dy in -2..=2i64 {
+            for dx in -2..=2i64 {
+                let (xx, yy) = (x + dx, y + dy);
+                if xx < 0 || yy < 0 || xx >= s as i64 || yy >= s as i64 {
+                    continue;
+                }
+                let i = yy as usize * s + xx as usize;
+                if !same(grid.chart[i]) {
+                    continue;
+                }
+                for (k, c) in ch.iter_mut().enumerate() {
+                    c.push(f64::from(albedo[i * 4 + k]) / 255.0);
+                }
+            }
+        }
+        if ch[0].is_empty() {
+            return None;
+        }
+        let rgb = ch.map(|mut c| {
+            c.sort_by(f64::total_cmp);
+            c[c.len() / 2]
+        });
+        Some((lab(rgb), c))
+    };
+    let de = |a: [f64; 3], b: [f64; 3]| {
+        ((a[0] - b[0]) * (a[0] - b[0])
+            + (a[1] - b[1]) * (a[1] - b[1])
+            + (a[2] - b[2]) * (a[2] - b[2]))
+            .sqrt()
+    };
+    let skin = &lod.indices[..lod.skin_index_count()];
+    let mut used = vec![false; lod.positions.len()];
+    for &k in skin {
+        used[k as usize] = true;
+    }
+    let verts: Vec<usize> = (0..lod.positions.len()).filter(|&k| used[k]).collect();
+    let cell = |p: [f32; 3]| p.map(|x| (x * 1e3 / 0.05).floor() as i64);
+    let mut cells: std::collections::HashMap<[i64; 3], Vec<usize>> = Default::default();
+    for &k in &verts {
+        cells.entry(cell(lod.positions[k])).or_default().push(k);
+    }
+    let mut out = Steps::default();
+    let add = |acc: &mut (f64, f64, usize), d: f64| {
+        acc.0 += d;
+        acc.1 = acc.1.max(d);
+        acc.2 += 1;
+    };
+    for &a in &verts {
+        let pa = lod.positions[a];
+        let Some((la, ca)) = patch(lod.uvs[a]) else {
+            continue;
+        };
+        if !slot(ca) {
+            continue;
+        }
+        let c = cell(pa);
+        let mut seen = std::collections::HashSet::new();
+        for d in 0..27i64 {
+            let q = [c[0] + d % 3 - 1, c[1] + d / 3 % 3 - 1, c[2] + d / 9 - 1];
+            for &b in cells.get(&q).into_iter().flatten() {
+                let pb = lod.positions[b];
+                let d2: f32 = (0..3).map(|k| (pa[k] - pb[k]) * (pa[k] - pb[k])).sum();
+                if b == a || d2 * 1e6 > 0.05 * 0.05 || !seen.insert(b) {
+                    continue;
+                }
+                let (ua, ub) = (lod.uvs[a], lod.uvs[b]);
+                if (ua[0] - ub[0]).abs() + (ua[1] - ub[1]).abs() < 2.0 / s as f32 {
+                    continue;
+                }
+                let Some((lb, cb)) = patch(ub) else {
+                    continue;
+                };
+                if cb == ca {
+                    // The chart's own u seam (once a pair).
+                    if a < b {
+                        add(&mut out.u_seam, de(la, lb));
+                    }
+                } else if !slot(cb) {
+                    add(&mut out.join, de(la, lb));
+                }
+            }
+        }
+    }
+    // The tip: slot vertices within 3 mm of the slot's farthest-v vertex.
+    let mut by_slot: std::collections::HashMap<u8, Vec<usize>> = Default::default();
+    for &k in &verts {
+        if let Some(t) = grid.texel_at(lod.uvs[k][0].clamp(0.0, 1.0), lod.uvs[k][1].clamp(0.0, 1.0))
+        {
+            if slot(grid.chart[t]) {
+                by_slot.entry(grid.chart[t]).or_default().push(k);
+            }
+        }
+    }
+    for ks in by_slot.values() {
+        let end = *ks
+            .iter()
+            .max_by(|&&a, &&b| lod.uvs[a][1].total_cmp(&lod.uvs[b][1]))
+            .unwrap();
+        let pe = lod.positions[end];
+        let near: Vec<[f64; 3]> = ks
+            .iter()
+            .filter(|&&k| {
+                let p = lod.positions[k];
+                (0..3).map(|a| (p[a] - pe[a]) * (p[a] - pe[a])).sum::<f32>() * 1e6 < 9.0
+            })
+            .filter_map(|&k| patch(lod.uvs[k]).map(|x| x.0))
+            .collect();
+        if near.len() < 2 {
+            continue;
+        }
+        let mean = [0, 1, 2].map(|c| near.iter().map(|x| x[c]).sum::<f64>() / near.len() as f64);
+        for x in &near {
+            add(&mut out.tip, de(*x, mean));
+        }
+    }
+    for acc in [&mut out.u_seam, &mut out.join, &mut out.tip] {
+        acc.0 /= acc.2.max(1) as f64;
+    }
+    out
+}
+
+#[test]
+#[ignore = "prints the steps across each branch's seams; run with --ignored --nocapture"]
+fn print_branch_steps() {
+    let items: Vec<(String, u64)> = match std::env::var("STEP_ITEMS") {
+        Ok(s) => s
+            .split(',')
+            .map(|x| {
+                let (id, seed) = x.split_once(':').unwrap();
+                (id.to_string(), seed.parse().unwrap())
+            })
+            .collect(),
+        Err(_) => JOINS
+            .iter()
+            .chain(
+                KNOWN_JOINS
+                    .iter()
+                    .map(|(id, s, _)| (id, s))
+                    .collect::<Vec<_>>()
+                    .iter()
+                    .map(|x| (*x.0, *x.1))
+                    .collect::<Vec<_>>()
+                    .iter(),
+            )
+            .map(|(id, s)| (id.to_string(), *s))
+            .collect(),
+    };
+    for (id, seed) in items {
+        let sp = presets::builtin(&id).unwrap();
+        let metric = ripe::stages::shape::surface_metric(&sp, SIZE).unwrap();
+        let grid = ripe::stages::ageing::grid::Grid::new(&metric).unwrap();
+        let prep = prepared(&id);
+        let v = ripe::generate(&sp, seed, 1.0).unwrap();
+        let own = prep.item_base_for_mesh(&v.lods[0]).unwrap();
+        let a = steps_on(&grid, &v.lods[0], &prep.base().albedo);
+        let b = steps_on(&grid, &v.lods[0], &own.albedo);
+        let f = |x: (f64, f64, usize)| format!("{:.1}/{:.1} ({})", x.0, x.1, x.2);
+        println!(
+            "{id} s{seed}: u seam {} -> {}  join {} -> {}  tip {} -> {}",
+            f(a.u_seam),
+            f(b.u_seam),
+            f(a.join),
+            f(b.join),
+            f(a.tip),
+            f(b.tip)
+        );
+    }
+}
+
+/// The median ratio, over the LOD 0 skin's edges in slot `j.slot` near the branch's tip (local
+/// `v` above 0.8), of an edge's length where the item's own base paints it
+/// ([`ripe::stages::ageing::base::BranchJoin::surface_mm`]) to its length on the mesh; and the
+/// same ratio for the slot's nominal surface ([`ripe::stages::ageing::grid::Grid::pos`]), what
+/// the species' base paints at.
+fn tip_scale(
+    grid: &ripe::stages::ageing::grid::Grid,
+    lod: &ripe::Mesh,
+    j: &ripe::stages::ageing::base::BranchJoin,
+) -> (f64, f64, usize) {
+    let rect = grid.layout.chart_rect(u16::from(j.slot));
+    let skin = &lod.indices[..lod.skin_index_count()];
+    let (mut own, mut nominal) = (Vec::new(), Vec::new());
+    let len = |a: [f32; 3], b: [f32; 3]| {
+        f64::from(
+            (0..3)
+                .map(|k| (a[k] - b[k]) * (a[k] - b[k]))
+                .sum::<f32>()
+                .sqrt(),
+        )
+    };
+    for t in skin.chunks_exact(3) {
+        for e in 0..3 {
+            let (a, b) = (t[e] as usize, t[(e + 1) % 3] as usize);
+            let (la, lb) = (rect.to_local(lod.uvs[a]), rect.to_local(lod.uvs[b]));
+            let inside = |l: [f32; 2]| (0.0..=1.0).contains(&l[0]) && (0.0..=1.0).contains(&l[1]);
+            if !(inside(la) && inside(lb)) || la[1] + lb[1] < 1.6 {
+                continue;
+            }
+            let mesh = len(lod.positions[a], lod.positions[b]) * 1e3;
+            if mesh < 1e-3 {
+                continue;
+            }
+            own.push(len(j.surface_mm(la[0], la[1]), j.surface_mm(lb[0], lb[1])) / mesh);
+            let texel = |uv: [f32; 2]| grid.texel_at(uv[0], uv[1]);
+            if let (Some(ta), Some(tb)) = (texel(lod.uvs[a]), texel(lod.uvs[b])) {
+                let pos =
+                    |t: usize| ripe::stages::ageing::surface::SurfacePoint::at_texel(grid, t).p;
+                nominal.push(len(pos(ta), pos(tb)) / mesh);
+            }
+        }
+    }
+    let median = |mut x: Vec<f64>| {
+        x.sort_by(f64::total_cmp);
+        x.get(x.len() / 2).copied().unwrap_or(f64::NAN)
+    };
+    let n = own.len();
+    (median(own), median(nominal), n)
+}
+
+/// The items a branch's own seams are measured on ([`steps_on`]): Fuji s21's twin, the growth
+/// variety's s25 growth and two carrots' forks, at deformity 1.
+const SEAM_ITEMS: [(&str, u64); 4] = [
+    ("fuji", 21),
+    ("granny_smith_growth", 25),
+    ("carrot", 11),
+    ("carrot", 13),
+];
+
+#[test]
+fn a_branch_is_one_skin_across_its_own_seams_and_at_its_tip() {
+    // On each item's own base, texels that are neighbours on the mesh: across the branch
+    // chart's u seam (turn 0 against 1) and around its tip (largest ΔE), and across the join
+    // (mean). Before the seam's paint was blended smoothly in mm on the branch (3 nearest seam
+    // points by chart (turn, v), which stepped wherever the three changed, and painted each
+    // turn of the closed tip another colour): u seam / tip at most Fuji s21 5.0 / 4.1 (now
+    // 0.0 / 0.4), the growth 1.0 / 1.6 (1.9 / 1.4), carrot s11 2.1 / 2.1 (0.0 / 0.9), carrot
+    // s13 2.1 / 2.2 (0.8 / 1.3); Fuji s21's join 1.8 on average (1.1).
+    for (id, seed) in SEAM_ITEMS {
+        let sp = presets::builtin(id).unwrap();
+        let metric = ripe::stages::shape::surface_metric(&sp, SIZE).unwrap();
+        let grid = ripe::stages::ageing::grid::Grid::new(&metric).unwrap();
+        let prep = prepared(id);
+        let v = ripe::generate(&sp, seed, 1.0).unwrap();
+        let joins = prep.branch_joins(&v.lods[0]);
+        let own = prep.item_base(&joins).unwrap();
+        let st = steps_on(&grid, &v.lods[0], &own.albedo);
+        assert!(
+            st.u_seam.2 >= 4 && st.u_seam.1 <= 2.0 && st.tip.2 >= 5 && st.tip.1 <= 1.5,
+            "{id} s{seed}: {st:?}"
+        );
+        if (id, seed) == ("fuji", 21) {
+            assert!(st.join.0 <= 1.4, "{id} s{seed}: {st:?}");
+        }
+        // Lenticels and grain at their size on the mesh near the tip: the paint's lengths there
+        // against the mesh's, 0.96-1.06 (the slot's nominal surface, which the species' base
+        // and the old own base painted them at, printed for comparison: Fuji s21 and the
+        // growth 0.44, so dots 2.3 times their size, stretched into a starburst at the tip).
+        for j in joins.iter().filter(|j| !j.on_branch) {
+            let (own, nominal, n) = tip_scale(&grid, &v.lods[0], j);
+            println!(
+                "{id} s{seed} slot {}: tip scale {own:.2} (nominal {nominal:.2}, {n} edges)",
+                j.slot
+            );
+            assert!(
+                n >= 10 && (0.67..=1.5).contains(&own),
+                "{id} s{seed} slot {}: tip scale {own:.2} over {n} edges",
+                j.slot
+            );
+        }
+    }
+}

@@ -28,8 +28,9 @@
 //! far from the species' join `v` (a growth at the stem or calyx end), its slot is repainted
 //! with the body's paint where it meets the body, read off its mesh ([`branch_joins`]: the
 //! seam's body texels turn by turn): the gradient and masks there, and the patch patterns
-//! (blush, streaks under it) continued from the body's points along the branch's length on the
-//! mesh.
+//! (blush, streaks under it) continued from the body's points along the branch, blended
+//! smoothly between the seam's points in mm on the branch; its fine patterns (lenticels) at
+//! their size in mm on the mesh.
 //! Items without a branch keep the species' maps themselves.
 //!
 //! The gutters (texels outside every chart and part region) are not painted: each copies the
@@ -189,11 +190,19 @@ pub struct BranchJoin {
     /// fewer of its vertices lie on the body's seam than share a position (within
     /// [`SEAM_MM`]) with another slot's. [`render_item`] keeps the species' paint for its slot.
     pub on_branch: bool,
+    /// How many mm on the mesh a mm of the profile's surface ([`BranchJoin::surface_mm`])
+    /// spans: the median over the slot's skin edges of their length on the mesh over their
+    /// length there (1 when the profile fits; Granny Smith s25's growth, 6 vertices in 3 bands,
+    /// is no surface of revolution).
+    pub scale: f32,
 }
 
 impl BranchJoin {
     /// The branch's radius and distance from its root in mm at the slot's local `v`, linear
-    /// between the profile's bands (clamped at its ends); `None` with no profile.
+    /// between the profile's bands, clamped before the first; past the last band, the radius
+    /// runs on along the last two bands' slope down to 0 at most (a branch's chart closes at
+    /// its tip, `v = 1`, where the profile's last band still has a ring of some radius) and
+    /// the distance along with it. `None` with no profile.
     pub fn at(&self, v: f32) -> Option<(f32, f32)> {
         let p = &self.profile;
         let (first, last) = (p.first()?, p.last()?);
@@ -201,7 +210,18 @@ impl BranchJoin {
             return Some((first[1], first[2]));
         }
         if v >= last[0] {
-            return Some((last[1], last[2]));
+            let prev = p.len().checked_sub(2).map(|k| p[k]);
+            return Some(match prev {
+                Some(a) if last[0] - a[0] > 1e-4 => {
+                    let dv = v - last[0];
+                    let s = dv / (last[0] - a[0]);
+                    (
+                        (last[1] + (last[1] - a[1]) * s).clamp(0.0, last[1]),
+                        last[2] + (last[2] - a[2]).max(0.0) * s,
+                    )
+                }
+                _ => (last[1], last[2]),
+            });
         }
         let k = p.windows(2).position(|w| v <= w[1][0])?;
         let (a, b) = (p[k], p[k + 1]);
@@ -212,58 +232,152 @@ impl BranchJoin {
         };
         Some((a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t))
     }
+
+    /// The branch's radius and distance along in mm at slot-local `v`: [`BranchJoin::at`], or
+    /// with no profile a round lump of the root's radius (`r sin πv`, `π r v` along).
+    fn ring_at(&self, v: f32) -> (f32, f32) {
+        self.at(v).unwrap_or_else(|| {
+            let r = self.root_mm.max(1.0);
+            let v = v.clamp(0.0, 1.0);
+            (
+                r * libm::sinf(std::f32::consts::PI * v),
+                std::f32::consts::PI * r * v,
+            )
+        })
+    }
+
+    /// Where slot-local `(turn, v)` lies on this item's branch, in mm: on the surface of
+    /// revolution of its measured profile ([`BranchJoin::at`]), `(r cos θ, r sin θ, along)`
+    /// with `θ = 2π turn`, times [`BranchJoin::scale`]. Texels on the chart's `u` seam (turns 0 and 1) and along its closed
+    /// tip (radius 0) land on one point, as they do on the mesh; distances between points are
+    /// about those on the branch's skin. What an item's own base paints its fine patterns
+    /// (lenticels, grain) at and measures its distances to the seam in ([`render_item`]).
+    pub fn surface_mm(&self, turn: f32, v: f32) -> [f32; 3] {
+        let (r, along) = self.ring_at(v);
+        let (s, c) = libm::sincosf(std::f32::consts::TAU * turn);
+        [r * c, r * s, along].map(|x| x * self.scale)
+    }
 }
 
-impl BranchJoin {
-    /// The body-local `(u, v)`, surface point in mm ([`SurfacePoint::p`]) and slot-local `v`
-    /// of the seam nearest the slot's point `(turn, v)`: the three [`around`] entries nearest it
-    /// (turn wrapping), blended by inverse squared distance (`u` the nearest one's); the join's
-    /// texel with no entries.
-    ///
-    /// [`around`]: BranchJoin::around
-    pub fn body_at(&self, grid: &Grid, turn: f32, v: f32) -> ((f32, f32), [f32; 3], f32) {
-        let one = |t: u32| {
-            let t = (t as usize).min(grid.len().saturating_sub(1));
-            (grid.local_uv(t), SurfacePoint::at_texel(grid, t).p)
-        };
-        if self.around.is_empty() {
-            let (uv, p) = one(self.texel);
-            return (uv, p, 0.0);
-        }
-        let d2 = |e: &(f32, u32, f32)| {
-            let du = (e.0 - turn).rem_euclid(1.0);
-            let du = du.min(1.0 - du);
-            du * du + (e.2 - v) * (e.2 - v)
-        };
-        let mut best: [(f32, usize); 3] = [(f32::INFINITY, usize::MAX); 3];
-        for (k, e) in self.around.iter().enumerate() {
-            let d = d2(e);
-            if d < best[2].0 {
-                best[2] = (d, k);
-                best.sort_by(|a, b| a.0.total_cmp(&b.0));
-            }
-        }
-        let (mut w, mut bv, mut sv, mut p) = (0.0f32, 0.0f32, 0.0f32, [0.0f32; 3]);
-        let mut u = 0.0;
-        for (n, &(d, k)) in best.iter().enumerate() {
-            if k == usize::MAX {
-                continue;
-            }
-            let e = self.around[k];
-            let ((eu, ev), ep) = one(e.1);
-            if n == 0 {
-                u = eu;
-            }
-            let wk = 1.0 / (d + 1e-6);
-            w += wk;
-            bv += wk * ev;
-            sv += wk * e.2;
-            for c in 0..3 {
-                p[c] += wk * ep[c];
-            }
-        }
-        ((u, bv / w), p.map(|x| x / w), sv / w)
+/// One point of a join's seam, ready for [`blend_seam`]: where it lies on the branch
+/// ([`BranchJoin::surface_mm`]), the body's turn (as a unit vector) and `v` there, the body's
+/// point in mm ([`SurfacePoint::p`]) and the direction away from the body's axis there.
+#[derive(Debug, Clone, Copy)]
+struct SeamPoint {
+    at: [f32; 3],
+    turn: [f32; 2],
+    v: f32,
+    p: [f32; 3],
+    away: [f32; 2],
+}
+
+/// The seam point at branch point `at` (mm) whose body texel is `t`.
+fn seam_point(grid: &Grid, t: usize, at: [f32; 3]) -> SeamPoint {
+    let t = t.min(grid.len().saturating_sub(1));
+    let (u, v) = grid.local_uv(t);
+    let p = SurfacePoint::at_texel(grid, t).p;
+    let l = (p[0] * p[0] + p[1] * p[1]).sqrt();
+    let (s, c) = libm::sincosf(std::f32::consts::TAU * u);
+    SeamPoint {
+        at,
+        turn: [c, s],
+        v,
+        p,
+        // Away from the body: outwards from its axis there.
+        away: if l > 1e-3 {
+            [p[0] / l, p[1] / l]
+        } else {
+            [1.0, 0.0]
+        },
     }
+}
+
+/// The fewest bands a [`BranchJoin::profile`] has for [`render_item`] to paint a branch's fine
+/// patterns on it.
+const MIN_PROFILE_BANDS: usize = 5;
+
+/// How many seam points paint a branch texel ([`blend_seam`]).
+const SEAM_NEIGHBOURS: usize = 8;
+
+/// The body's paint inputs at branch point `e` (mm, [`BranchJoin::surface_mm`]), from the seam
+/// points nearest it: body-local `(u, v)` and the body's point carried away from the body by the
+/// distance from each seam point (so that a blush goes on varying over the branch as over the
+/// body). Modified Shepard interpolation: the [`SEAM_NEIGHBOURS`] nearest weigh
+/// `(1/d − 1/d₊)²`, `d₊` the distance of the next nearest, which is continuous wherever the
+/// nearest set changes (a plain k-nearest blend steps there: the edges the old paint drew
+/// across a twin) and exact on the seam. With no more points than that, all of them weigh
+/// `1/d²`.
+fn blend_seam(seam: &[SeamPoint], e: [f32; 3]) -> ((f32, f32), [f32; 3]) {
+    const K: usize = SEAM_NEIGHBOURS;
+    let mut best = [(f32::INFINITY, usize::MAX); K + 1];
+    for (k, s) in seam.iter().enumerate() {
+        let d2 = (0..3)
+            .map(|a| (s.at[a] - e[a]) * (s.at[a] - e[a]))
+            .sum::<f32>();
+        if d2 < best[K].0 {
+            let mut j = K;
+            while j > 0 && best[j - 1].0 > d2 {
+                best[j] = best[j - 1];
+                j -= 1;
+            }
+            best[j] = (d2, k);
+        }
+    }
+    let cut = if best[K].1 == usize::MAX {
+        0.0
+    } else {
+        1.0 / best[K].0.sqrt().max(1e-6)
+    };
+    // Each neighbour's weight and distance.
+    let mut wd = [(0.0f32, 0.0f32); K];
+    let mut on_seam = None;
+    for (slot, &(d2, k)) in wd.iter_mut().zip(best.iter().take(K)) {
+        if k == usize::MAX {
+            continue;
+        }
+        let d = d2.sqrt();
+        if d < 1e-4 {
+            on_seam = Some(k);
+            break;
+        }
+        let wk = if cut > 0.0 {
+            let x = (1.0 / d - cut).max(0.0);
+            x * x
+        } else {
+            1.0 / d2
+        };
+        *slot = (wk, d);
+    }
+    if let Some(k) = on_seam {
+        // On a seam point: its paint.
+        wd = [(0.0, 0.0); K];
+        wd[0] = (1.0, 0.0);
+        best[0] = (0.0, k);
+    } else if wd.iter().all(|x| x.0 <= 0.0) {
+        // Every neighbour as far as the next (a tie): equal weights.
+        for (x, b) in wd.iter_mut().zip(&best) {
+            if b.1 != usize::MAX {
+                *x = (1.0, b.0.sqrt());
+            }
+        }
+    }
+    let (mut w, mut tc, mut ts, mut v, mut p) = (0.0f32, 0.0f32, 0.0f32, 0.0f32, [0.0f32; 3]);
+    for (&(wk, d), &(_, k)) in wd.iter().zip(&best) {
+        if wk <= 0.0 {
+            continue;
+        }
+        let s = &seam[k];
+        w += wk;
+        tc += wk * s.turn[0];
+        ts += wk * s.turn[1];
+        v += wk * s.v;
+        p[0] += wk * (s.p[0] + d * s.away[0]);
+        p[1] += wk * (s.p[1] + d * s.away[1]);
+        p[2] += wk * s.p[2];
+    }
+    let w = w.max(1e-12);
+    let u = (libm::atan2f(ts, tc) / std::f32::consts::TAU).rem_euclid(1.0);
+    ((u, v / w), p.map(|x| x / w))
 }
 
 /// How near (mm) a body vertex must be to a slot vertex for both to lie on the seam.
@@ -319,6 +433,12 @@ pub fn branch_joins(grid: &Grid, mesh: &crate::Mesh) -> Vec<BranchJoin> {
     // No skin in a branch slot (most items): nothing to hash.
     if body.is_empty() || slots.iter().all(Vec::is_empty) {
         return joins;
+    }
+    let mut slot_of = vec![0u8; nv];
+    for (slot, verts) in slots.iter().enumerate().skip(1) {
+        for &(k, _) in verts {
+            slot_of[k] = slot as u8;
+        }
     }
     // The body's vertices hashed into cells of SEAM_MM: a slot vertex with a body vertex within
     // SEAM_MM lies on the seam where the charts meet (the mesh splits its vertices there).
@@ -463,26 +583,30 @@ pub fn branch_joins(grid: &Grid, mesh: &crate::Mesh) -> Vec<BranchJoin> {
                 e.2[a] += f64::from(mesh.positions[k][a]) * 1000.0;
             }
         }
+        // Each band's mean distance of its vertices from its centroid: one more pass.
+        let band_of = |t: usize| {
+            ((grid.local_uv(t).1 * PROFILE_BANDS as f32) as usize).min(PROFILE_BANDS - 1)
+        };
+        let centres: Vec<[f64; 3]> = bands
+            .iter()
+            .map(|&(n, _, sp)| sp.map(|x| x / n.max(1) as f64))
+            .collect();
+        let mut spread = [0.0f64; PROFILE_BANDS];
+        for &(k, t) in verts {
+            let b = band_of(t);
+            let c = centres[b];
+            let d = [0, 1, 2].map(|a| f64::from(mesh.positions[k][a]) * 1000.0 - c[a]);
+            spread[b] += (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt();
+        }
         let mut profile: Vec<[f32; 3]> = Vec::new();
         let mut last: Option<[f64; 3]> = None;
         let mut along = 0.0f64;
-        for (b, &(n, sv, sp)) in bands.iter().enumerate() {
+        for (b, &(n, sv, _)) in bands.iter().enumerate() {
             if n == 0 {
                 continue;
             }
-            let c = sp.map(|x| x / n as f64);
-            let r = verts
-                .iter()
-                .filter(|&&(_, t)| {
-                    ((grid.local_uv(t).1 * PROFILE_BANDS as f32) as usize).min(PROFILE_BANDS - 1)
-                        == b
-                })
-                .map(|&(k, _)| {
-                    let d = [0, 1, 2].map(|a| f64::from(mesh.positions[k][a]) * 1000.0 - c[a]);
-                    (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()
-                })
-                .sum::<f64>()
-                / n as f64;
+            let c = centres[b];
+            let r = spread[b] / n as f64;
             if let Some(l) = last {
                 along += (0..3)
                     .map(|a| (c[a] - l[a]) * (c[a] - l[a]))
@@ -505,22 +629,81 @@ pub fn branch_joins(grid: &Grid, mesh: &crate::Mesh) -> Vec<BranchJoin> {
             // between them (carrot s19 slot 1: 43.1 mm on a 10.6 mm body radius): a branch is
             // never wider than the body where it joins.
             root_mm: ((root_m * 1000.0) as f32).min(grid.radius[texel]),
+            scale: 1.0,
         });
+        // The profile's surface against the mesh, edge by edge: its scale.
+        let j = joins.last_mut().expect("just pushed");
+        j.scale = surface_scale(grid, mesh, skin, &slot_of, j);
     }
     joins
 }
 
+/// The median, over the skin's edges inside slot `j.slot`, of an edge's length on the mesh over
+/// its length on `j`'s profile surface ([`BranchJoin::surface_mm`] at scale 1), clamped to
+/// `[0.1, 10]`; 1 with no such edge. `slot_of`: each vertex's slot (0: none).
+fn surface_scale(
+    grid: &Grid,
+    mesh: &crate::Mesh,
+    skin: &[u32],
+    slot_of: &[u8],
+    j: &BranchJoin,
+) -> f32 {
+    let rect = grid.layout.chart_rect(u16::from(j.slot));
+    let unit = BranchJoin {
+        scale: 1.0,
+        ..j.clone()
+    };
+    let mut ratios: Vec<f32> = Vec::new();
+    for t in skin.chunks_exact(3) {
+        if !t.iter().all(|&k| slot_of.get(k as usize) == Some(&j.slot)) {
+            continue;
+        }
+        for e in 0..3 {
+            let (a, b) = (t[e] as usize, t[(e + 1) % 3] as usize);
+            // Each edge once (it has two triangles).
+            if a > b {
+                continue;
+            }
+            let (la, lb) = (rect.to_local(mesh.uvs[a]), rect.to_local(mesh.uvs[b]));
+            let (pa, pb) = (unit.surface_mm(la[0], la[1]), unit.surface_mm(lb[0], lb[1]));
+            let on_profile = (0..3)
+                .map(|c| (pa[c] - pb[c]) * (pa[c] - pb[c]))
+                .sum::<f32>()
+                .sqrt();
+            let (qa, qb) = (mesh.positions[a], mesh.positions[b]);
+            let on_mesh = (0..3)
+                .map(|c| (qa[c] - qb[c]) * (qa[c] - qb[c]))
+                .sum::<f32>()
+                .sqrt()
+                * 1000.0;
+            if on_profile > 1e-3 && on_mesh > 1e-3 {
+                ratios.push(on_mesh / on_profile);
+            }
+        }
+    }
+    if ratios.is_empty() {
+        return 1.0;
+    }
+    let mid = ratios.len() / 2;
+    let (_, m, _) = ratios.select_nth_unstable_by(mid, f32::total_cmp);
+    m.clamp(0.1, 10.0)
+}
+
 /// One item's base maps: the species' `shared` maps ([`render`]) with the branch slots of
-/// `joins` repainted at the item's own joins, the gutters refilled. Each slot texel takes the
-/// body's paint where the branch meets the body nearest it ([`BranchJoin::body_at`]: the seam's
-/// points around it in the slot's `(turn, v)`, blended): the gradient and masks at that body
-/// point's `(u, v)`, and the patch patterns (blush, streaks under it) evaluated at the body's
-/// point there carried outwards by the texel's distance from the seam along the branch (on the
-/// mesh's profile), so at the seam the branch is the body's paint turn by turn and a blush runs
-/// on into it and varies over it as over the body. Finer patterns (grain, lenticels) are
-/// painted as on the species' base. Streaks keep one count a slot, the body's spacing at the
-/// branch's root radius (`count × root radius / join radius`), converging towards its end as
-/// meridians do at a pole. Pole caps stay the body's (a branch's end is no pole). Slots the
+/// `joins` repainted at the item's own joins, the gutters refilled. Each slot texel is placed
+/// on the item's branch in mm ([`BranchJoin::surface_mm`]: the surface of revolution of its
+/// profile on the mesh, so the chart's `u` seam and its closed tip are one point each, as on
+/// the mesh) and takes the body's paint from the seam points nearest it there, blended smoothly
+/// ([`blend_seam`]: continuous wherever the nearest points change, exact on the seam): the
+/// gradient and masks at the body's `(u, v)`, and the patch patterns (blush, streaks under it)
+/// at the body's points carried outwards by the texel's distance from them, so at the seam the
+/// branch is the body's paint point by point and a blush runs on into it and varies over it
+/// as over the body. Finer patterns (grain, lenticels) are painted at the texel's place on the
+/// branch, at their size in mm on the mesh (on the slot's nominal surface they were 2.3 times
+/// it near a twin's tip, a starburst; a profile of fewer than [`MIN_PROFILE_BANDS`] bands keeps
+/// the nominal surface). Streaks are the branch's meridians: as many as keep the body's
+/// spacing at the branch's widest ring, converging and fading towards its ends as the body's
+/// do at its poles. Pole caps stay the body's (a branch's end is no pole). Slots the
 /// item does not use, every body texel, the parts and an embedded PNG base keep `shared`'s
 /// bytes; with no join, the result is `shared`. A branch that grows on another branch
 /// ([`BranchJoin::on_branch`]: Fuji s31's small growth on its large one, 17 seam points on the
@@ -551,65 +734,70 @@ pub fn render_item(
         if !(1..super::grid::CAP_INDEX).contains(&usize::from(j.slot))
             || j.texel as usize >= n
             || !(j.u.is_finite() && j.v.is_finite() && j.root_mm.is_finite())
+            || !(j.scale.is_finite() && j.scale > 0.0)
             || j.profile.iter().flatten().any(|x| !x.is_finite())
             || j.around
                 .iter()
                 .any(|a| !(a.0.is_finite() && a.2.is_finite()) || a.1 as usize >= n)
         {
             return Err(format!(
-                "branch join {j:?}: slot must be in 1..={}, texel below {n}",
+                "branch join {j:?}: slot must be in 1..={}, texel below {n}, scale above 0",
                 atlas::BRANCH_SLOTS
             ));
         }
         if j.on_branch {
             continue;
         }
-        let texels: Vec<usize> = (0..n)
-            .filter(|&i| usize::from(grid.chart[i]) == usize::from(j.slot))
-            .collect();
-        // The slot's radius on its root ring: the streak count it keeps all along.
-        let mut root: Vec<f32> = texels
-            .iter()
-            .filter(|&&i| grid.local_uv(i).1 <= ROOT_RING_V)
-            .map(|&i| grid.radius[i])
-            .collect();
-        root.sort_by(f32::total_cmp);
-        let root_r = root.get(root.len() / 2).copied().unwrap_or(j.radius_mm);
-        // The slot's chart is drawn for the species' branch; this item's is `root_mm` around
-        // its root: its texels' places are scaled to it, so patterns keep their size in mm on
-        // this item's branch and its root ring lies within its own radius of the join.
-        let k = if j.root_mm > 0.0 && root_r > 0.0 {
-            (j.root_mm / root_r).clamp(0.02, 50.0)
+        // The body where the branch meets it, point by point around the seam.
+        let seam: Vec<SeamPoint> = if j.around.is_empty() {
+            vec![seam_point(grid, j.texel as usize, j.surface_mm(0.0, 0.0))]
+        } else {
+            j.around
+                .iter()
+                .map(|&(turn, t, v)| seam_point(grid, t as usize, j.surface_mm(turn, v)))
+                .collect()
+        };
+        // Streaks: as many around the branch's widest ring as keep the body's spacing there.
+        let widest = j.profile.iter().map(|b| b[1]).fold(0.0f32, f32::max) * j.scale;
+        let widest = if widest > 0.0 { widest } else { j.root_mm };
+        let meridians = if j.radius_mm > 0.0 && widest > 0.0 {
+            (widest / j.radius_mm).clamp(1e-3, 1e3)
         } else {
             1.0
         };
-        for i in texels {
-            let own = SurfacePoint::at_texel(grid, i);
-            let shared_pt = own.on_branch(p.join_r);
-            // Where the texel lies on this item's branch: its radius and distance from the
-            // root on the mesh's profile (or the slot's own, scaled to the root's radius).
-            let lv = grid.local_uv(i).1;
-            let z_of = |v: f32| j.at(v).map_or(k * own.z, |a| a.1);
-            // The body where the branch meets it nearest this texel (the seam's points around
-            // it, blended): the paint there, carried along the branch from the seam.
-            let ((bu, bv), at, seam_v) = j.body_at(grid, own.turn, lv);
-            let z = (z_of(lv) - z_of(seam_v)).max(0.0);
-            // Away from the body: outwards from its axis at the join.
-            let away = {
-                let l = (at[0] * at[0] + at[1] * at[1]).sqrt();
-                if l > 1e-3 {
-                    [at[0] / l, at[1] / l]
-                } else {
-                    [1.0, 0.0]
-                }
+        let offset = f32::from(j.slot) * 1000.0;
+        for i in (0..n).filter(|&i| usize::from(grid.chart[i]) == usize::from(j.slot)) {
+            let (turn, lv) = grid.local_uv(i);
+            // Where the texel lies on this item's branch (in mm, on its measured profile):
+            // what its fine patterns are painted at, at their size on the mesh.
+            let e = j.surface_mm(turn, lv);
+            let (r, along) = j.ring_at(lv);
+            let (r, along) = (r * j.scale, along * j.scale);
+            let own = SurfacePoint {
+                p: [e[0] + offset, e[1], e[2]],
+                turn,
+                z: along,
+                r,
+                body_r: r,
+                branch: true,
+                meridians: Some(meridians),
             };
+            // A profile of a few bands is no surface (Granny Smith s25's growth: 6 vertices
+            // in 3): its fine patterns are painted where the species' base paints them.
+            let fine = if j.profile.len() >= MIN_PROFILE_BANDS {
+                own
+            } else {
+                SurfacePoint::at_texel(grid, i).on_branch(p.join_r)
+            };
+            // The body's paint where the seam is nearest, blended smoothly between its points,
+            // and its patches carried on from there.
+            let ((bu, bv), carried) = blend_seam(&seam, e);
             let pt = SurfacePoint {
-                p: [at[0] + z * away[0], at[1] + z * away[1], at[2]],
-                r: j.profile.first().map_or(k * root_r, |f| f[1]),
-                z: z_of(lv),
-                ..own.on_branch(j.radius_mm)
+                p: carried,
+                body_r: j.radius_mm,
+                ..own
             };
-            let (rgba, h) = p.texel(grid, i, (bu, bv), &shared_pt, Some(&pt));
+            let (rgba, h) = p.texel(grid, i, (bu, bv), &fine, Some(&pt));
             out.albedo[i * 4..i * 4 + 4].copy_from_slice(&rgba);
             out.height[i] = encode_height(h * height_units_per_mm);
         }
@@ -644,11 +832,12 @@ struct Painter<'a> {
     join_r: f32,
 }
 
-/// One compiled base layer of a [`Painter`].
+/// One compiled base layer of a [`Painter`]: its mask, its surface pattern for the shared path
+/// and exact with whether it is a patch pattern ([`is_patch`]), the layer.
 type Layer<'a> = (
     Compiled,
     Option<CompiledSurface>,
-    Option<CompiledSurface>,
+    Option<(CompiledSurface, bool)>,
     &'a BaseLayer,
 );
 
@@ -692,8 +881,7 @@ impl<'a> Painter<'a> {
                     }),
                     l.surface
                         .as_ref()
-                        .filter(|f| is_patch(f, BRANCH_PATCH * join_r))
-                        .map(CompiledSurface::new),
+                        .map(|f| (CompiledSurface::new(f), is_patch(f, BRANCH_PATCH * join_r))),
                     l,
                 ))
             })
@@ -714,8 +902,9 @@ impl<'a> Painter<'a> {
 
     /// The albedo (alpha = smoothness) and relief in mm of chart texel `i`, painted with the
     /// gradient and masks at body-local `(u, v)` and the surface patterns at `own_pt` (the
-    /// shared path's point); with `join_pt` (an item's own join, [`render_item`]), the patch
-    /// patterns ([`is_patch`]) are evaluated exactly there instead.
+    /// shared path's point); with `join_pt` (an item's own join, [`render_item`]), every
+    /// pattern is evaluated exactly (no lattice, no ring mean): the patch patterns
+    /// ([`is_patch`]) at `join_pt`, the finer ones at `own_pt`.
     fn texel(
         &self,
         grid: &Grid,
@@ -743,7 +932,8 @@ impl<'a> Painter<'a> {
                 continue;
             }
             let sf = match (exact, own) {
-                (true, Some(own)) => Some((own, pt)),
+                (true, Some((own, true))) => Some((own, pt)),
+                (true, Some((own, false))) => Some((own, own_pt)),
                 _ => shared.as_ref().map(|s| (s, own_pt)),
             };
             if let Some((sf, pt)) = sf {

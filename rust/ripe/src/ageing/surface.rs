@@ -51,6 +51,12 @@ pub struct SurfacePoint {
     pub body_r: f32,
     /// Whether the texel lies in a branch slot ([`SurfacePoint::on_branch`]).
     pub branch: bool,
+    /// On an item's own branch ([`super::base::render_item`]): the factor its streaks' count
+    /// is scaled by (the branch's widest radius over the body's at the join, so that they are
+    /// as many a mm around there as the body's), spaced at `r` and faded for `r` as the body's
+    /// are at its poles: meridians of the branch converging at its tip. `None`: the count
+    /// follows `r / body_r` and fades for `body_r` ([`SurfacePoint::body_r`]).
+    pub meridians: Option<f32>,
 }
 
 impl SurfacePoint {
@@ -81,6 +87,7 @@ impl SurfacePoint {
             r,
             body_r: r,
             branch: false,
+            meridians: None,
         }
     }
 
@@ -487,15 +494,18 @@ fn eval(node: &Node, pt: &SurfacePoint, v: f32, texel: Option<(&Grid, usize)>) -
             key,
         } => {
             // On a branch, as many streaks around as keep the body's spacing in mm, as strong
-            // as the body's where the branch joins.
-            let count = if pt.branch {
-                ((*count as f32 * pt.r / pt.body_r).round() as u32).max(1)
-            } else {
-                *count
+            // as the body's where the branch joins; on an item's own branch, its meridians.
+            let (count, fade_r) = match pt.meridians {
+                Some(k) => (((*count as f32 * k).round() as u32).max(1), pt.r),
+                None if pt.branch => (
+                    ((*count as f32 * pt.r / pt.body_r).round() as u32).max(1),
+                    pt.body_r,
+                ),
+                None => (*count, pt.body_r),
             };
             let s = streaks(pt, count, *width_mm, *jitter, *breaks, *key);
             if *fade_mm > 0.0 {
-                s * smooth(pt.body_r / fade_mm)
+                s * smooth(fade_r / fade_mm)
             } else {
                 s
             }
