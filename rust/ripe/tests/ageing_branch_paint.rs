@@ -354,6 +354,21 @@ fn an_item_without_a_branch_keeps_the_species_base() {
         }
     }
     assert!(changed > 500, "{changed} texels repainted");
+    // The preparation's cached paint (built on its first item) paints the same bytes as a
+    // fresh render.
+    let direct = ripe::stages::ageing::base::render_item(
+        &sp.ageing.base,
+        &grid,
+        32767.0 / sp.ageing.height_scale_mm,
+        &ripe::Limits::default(),
+        prep.base(),
+        &joins,
+    )
+    .unwrap();
+    assert!(
+        direct == *own,
+        "the cached item paint differs from a fresh one"
+    );
     // Bad joins: a slot or texel the grid lacks.
     let mut bad = joins.clone();
     bad[0].slot = 0;
@@ -610,8 +625,9 @@ fn time_item_base() {
             prep.item_base(&j).unwrap();
         });
         println!(
-            "{id} s{seed} {SIZE}²: species' base {shared:.1} ms, joins {joins:.1} ms, item's base {own:.1} ms ({} slots)",
-            j.len()
+            "{id} s{seed} {SIZE}²: species' base {shared:.1} ms, joins {joins:.1} ms, item's base {own:.1} ms ({} slots); the species' item paint cache {} KiB",
+            j.len(),
+            base::ItemPaint::new(&sp.ageing.base, &grid).heap_bytes() / 1024
         );
     }
 }

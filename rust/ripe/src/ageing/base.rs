@@ -718,9 +718,101 @@ pub fn render_item(
     shared: &BaseMaps,
     joins: &[BranchJoin],
 ) -> Result<BaseMaps, String> {
-    let mut out = shared.clone();
     if joins.is_empty() || !matches!(base, BaseTexture::Procedural { .. }) {
-        return Ok(out);
+        return Ok(shared.clone());
+    }
+    let cache = ItemPaint::new(base, grid);
+    render_item_with(
+        base,
+        grid,
+        height_units_per_mm,
+        limits,
+        shared,
+        joins,
+        &cache,
+    )
+}
+
+/// What every item's own base ([`render_item`]) of one species at one size needs and the
+/// species' base already knew: the body's radius at the species' join `v` (which patterns are
+/// patches), each branch slot's texels, and each gutter texel's nearest painted texel (what
+/// [`fill_gutters`] copies into it, for the gutters beside a slot). Built once per species ([`ItemPaint::new`]: one pass over
+/// the grid and the gutters' flood; the ageing's preparation keeps one, built on its first
+/// item with a branch), then [`render_item_with`] touches only the slots' texels and their
+/// gutters.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ItemPaint {
+    join_r: f32,
+    /// Per chart id below [`super::grid::CAP_INDEX`] (slot `k` at `k`; 0, the body, empty):
+    /// its texels in index order.
+    slot_texels: Vec<Vec<u32>>,
+    /// `[gutter, source]` for every gutter texel the flood fills from a slot texel, in index
+    /// order.
+    gutter_from: Vec<[u32; 2]>,
+}
+
+impl ItemPaint {
+    /// The cache for `base` on `grid` (empty for an embedded PNG base, which [`render_item`]
+    /// does not repaint).
+    pub fn new(base: &BaseTexture, grid: &Grid) -> ItemPaint {
+        let BaseTexture::Procedural { branch_v, .. } = base else {
+            return ItemPaint {
+                join_r: 0.0,
+                slot_texels: Vec::new(),
+                gutter_from: Vec::new(),
+            };
+        };
+        let n = grid.len();
+        let s = grid.size as usize;
+        let mut slot_texels = vec![Vec::new(); super::grid::CAP_INDEX];
+        let rects = [crate::PartKind::Stalk, crate::PartKind::Calyx].map(atlas::part_rect);
+        let mut gutter = vec![false; n];
+        for (i, g) in gutter.iter_mut().enumerate() {
+            let c = grid.chart[i];
+            if c == super::grid::NO_CHART {
+                let uv = [
+                    ((i % s) as f32 + 0.5) / s as f32,
+                    ((i / s) as f32 + 0.5) / s as f32,
+                ];
+                *g = !rects.iter().any(|r| r.contains(uv));
+            } else if is_branch(grid, i) {
+                slot_texels[usize::from(c)].push(i as u32);
+            }
+        }
+        // Only the gutters a slot bleeds into can change with an item.
+        let mut gutter_from: Vec<[u32; 2]> = gutter_sources(s, &gutter);
+        gutter_from.retain(|&[_, from]| is_branch(grid, from as usize));
+        gutter_from.shrink_to_fit();
+        ItemPaint {
+            join_r: body_radius_at(grid, branch_v.unwrap_or(super::spec::DEFAULT_BRANCH_V)),
+            slot_texels,
+            gutter_from,
+        }
+    }
+
+    /// The bytes it holds on the heap.
+    pub fn heap_bytes(&self) -> usize {
+        self.slot_texels
+            .iter()
+            .map(|t| t.capacity() * 4 + std::mem::size_of::<Vec<u32>>())
+            .sum::<usize>()
+            + self.gutter_from.capacity() * 8
+    }
+}
+
+/// [`render_item`] with the species' [`ItemPaint`] (built for the same `base` and `grid`): the
+/// same bytes.
+pub fn render_item_with(
+    base: &BaseTexture,
+    grid: &Grid,
+    height_units_per_mm: f32,
+    limits: &Limits,
+    shared: &BaseMaps,
+    joins: &[BranchJoin],
+    cache: &ItemPaint,
+) -> Result<BaseMaps, String> {
+    if joins.is_empty() || !matches!(base, BaseTexture::Procedural { .. }) {
+        return Ok(shared.clone());
     }
     let n = grid.len();
     if shared.albedo.len() != n * 4 || shared.height.len() != n {
@@ -729,7 +821,18 @@ pub fn render_item(
             shared.height.len()
         ));
     }
-    let p = Painter::new(base, grid, limits)?;
+    if cache.slot_texels.len() != super::grid::CAP_INDEX
+        || cache.slot_texels.iter().flatten().any(|&i| i as usize >= n)
+        || cache
+            .gutter_from
+            .iter()
+            .any(|&[g, f]| g as usize >= n || !is_branch(grid, f as usize))
+    {
+        return Err("the item paint cache is for another grid".into());
+    }
+    let mut out = shared.clone();
+    let p = Painter::for_items(base, cache.join_r, limits)?;
+    let mut repainted = [false; super::grid::CAP_INDEX];
     for j in joins {
         if !(1..super::grid::CAP_INDEX).contains(&usize::from(j.slot))
             || j.texel as usize >= n
@@ -748,6 +851,7 @@ pub fn render_item(
         if j.on_branch {
             continue;
         }
+        repainted[usize::from(j.slot)] = true;
         // The body where the branch meets it, point by point around the seam.
         let seam: Vec<SeamPoint> = if j.around.is_empty() {
             vec![seam_point(grid, j.texel as usize, j.surface_mm(0.0, 0.0))]
@@ -766,7 +870,8 @@ pub fn render_item(
             1.0
         };
         let offset = f32::from(j.slot) * 1000.0;
-        for i in (0..n).filter(|&i| usize::from(grid.chart[i]) == usize::from(j.slot)) {
+        for &i in &cache.slot_texels[usize::from(j.slot)] {
+            let i = i as usize;
             let (turn, lv) = grid.local_uv(i);
             // Where the texel lies on this item's branch (in mm, on its measured profile):
             // what its fine patterns are painted at, at their size on the mesh.
@@ -802,19 +907,15 @@ pub fn render_item(
             out.height[i] = encode_height(h * height_units_per_mm);
         }
     }
-    let s = grid.size as usize;
-    let gutter: Vec<bool> = (0..n)
-        .map(|i| {
-            grid.chart[i] == super::grid::NO_CHART && {
-                let uv = [
-                    ((i % s) as f32 + 0.5) / s as f32,
-                    ((i / s) as f32 + 0.5) / s as f32,
-                ];
-                !p.parts.iter().any(|pp| pp.rect.contains(uv))
-            }
-        })
-        .collect();
-    fill_gutters(&mut out.albedo, &mut out.height, s, &gutter);
+    // The gutters the repainted slots bleed into take their sources' new paint (the rest
+    // already hold the shared maps' copies of unchanged texels).
+    for &[g, from] in &cache.gutter_from {
+        let (g, from) = (g as usize, from as usize);
+        if repainted[usize::from(grid.chart[from])] {
+            out.albedo.copy_within(from * 4..from * 4 + 4, g * 4);
+            out.height[g] = out.height[from];
+        }
+    }
     Ok(out)
 }
 
@@ -896,6 +997,55 @@ impl<'a> Painter<'a> {
             gradient_empty: gradient.is_empty(),
             roughness: *roughness,
             branch_v,
+            join_r,
+        })
+    }
+
+    /// A painter for items' own branches only ([`render_item_with`]: `texel` with a join point):
+    /// the masks, the gradient and every layer's exact surface pattern, none of the shared
+    /// path's lattices and ring means; `join_r` the body's radius at the species' join `v`
+    /// ([`ItemPaint`]), which patterns are patches.
+    fn for_items(
+        base: &'a BaseTexture,
+        join_r: f32,
+        limits: &Limits,
+    ) -> Result<Painter<'a>, String> {
+        let BaseTexture::Procedural {
+            gradient,
+            layers,
+            roughness,
+            parts,
+            branch_v,
+        } = base
+        else {
+            return Err("an embedded PNG base has no procedural paint".into());
+        };
+        let compiled: Vec<Layer<'a>> = layers
+            .iter()
+            .map(|l| {
+                Ok((
+                    Compiled::new(&l.mask, 0, limits)?,
+                    None,
+                    l.surface
+                        .as_ref()
+                        .map(|f| (CompiledSurface::new(f), is_patch(f, BRANCH_PATCH * join_r))),
+                    l,
+                ))
+            })
+            .collect::<Result<_, String>>()?;
+        Ok(Painter {
+            parts: [
+                PartPainter::new(crate::PartKind::Stalk, &parts.stalk, 11, limits)?,
+                PartPainter::new(crate::PartKind::Calyx, &parts.calyx, 12, limits)?,
+            ],
+            on_surface: compiled.iter().any(|c| c.2.is_some()),
+            layers: compiled,
+            chans: (0..3)
+                .map(|c| gradient.iter().map(|k| [k.at, k.rgb[c]]).collect())
+                .collect(),
+            gradient_empty: gradient.is_empty(),
+            roughness: *roughness,
+            branch_v: branch_v.unwrap_or(super::spec::DEFAULT_BRANCH_V),
             join_r,
         })
     }
@@ -1016,6 +1166,16 @@ fn body_radius_at(grid: &Grid, v: f32) -> f32 {
 /// texels that touch a gutter, in index order, so the result is deterministic. It needs no
 /// chart rectangle: whatever lies beside a gutter is what it repeats.
 fn fill_gutters(out: &mut [u8], height: &mut [u16], size: usize, gutter: &[bool]) {
+    for [i, j] in gutter_sources(size, gutter) {
+        let (i, j) = (i as usize, j as usize);
+        out.copy_within(j * 4..j * 4 + 4, i * 4);
+        height[i] = height[j];
+    }
+}
+
+/// `[gutter, source]` for every gutter texel the flood of [`fill_gutters`] reaches, in index
+/// order: the painted texel it copies.
+fn gutter_sources(size: usize, gutter: &[bool]) -> Vec<[u32; 2]> {
     let n = gutter.len();
     let mut from = vec![u32::MAX; n];
     let near = |i: usize, f: &mut dyn FnMut(usize)| {
@@ -1051,11 +1211,10 @@ fn fill_gutters(out: &mut [u8], height: &mut [u16], size: usize, gutter: &[bool]
             }
         });
     }
-    for i in (0..n).filter(|&i| gutter[i] && from[i] != u32::MAX) {
-        let j = from[i] as usize;
-        out.copy_within(j * 4..j * 4 + 4, i * 4);
-        height[i] = height[j];
-    }
+    (0..n)
+        .filter(|&i| gutter[i] && from[i] != u32::MAX)
+        .map(|i| [i as u32, from[i]])
+        .collect()
 }
 
 /// The fibre noise of a part region (24 cells around the part, 3 along): what its paint streaks

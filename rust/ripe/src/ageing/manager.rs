@@ -100,6 +100,9 @@ pub struct Prepared {
     /// `f32::INFINITY` for every texel: the arrival (or departure) map of a p-system that has
     /// covered (or passed on) nothing yet, shared so that such a p-system holds none.
     pub(crate) fresh_times: Vec<f32>,
+    /// What items' own bases share ([`super::base::ItemPaint`]), built on the first
+    /// [`Prepared::item_base`] with a join (a species without branches never holds it).
+    pub(crate) item_paint: std::sync::OnceLock<super::base::ItemPaint>,
 }
 
 impl Prepared {
@@ -160,6 +163,7 @@ impl Prepared {
             base: Arc::new(base),
             rough_noise,
             fresh_times: vec![f32::INFINITY; grid.len()],
+            item_paint: std::sync::OnceLock::new(),
             spec: spec.clone(),
             limits: *limits,
             grid,
@@ -207,13 +211,17 @@ impl Prepared {
             return Ok(Arc::clone(&self.base));
         }
         let units = 32767.0 / self.spec.height_scale_mm;
-        super::base::render_item(
+        let cache = self
+            .item_paint
+            .get_or_init(|| super::base::ItemPaint::new(&self.spec.base, &self.grid));
+        super::base::render_item_with(
             &self.spec.base,
             &self.grid,
             units,
             &self.limits,
             &self.base,
             joins,
+            cache,
         )
         .map(Arc::new)
         .map_err(|m| Error::argument("joins", m))
