@@ -48,7 +48,9 @@ pub struct ChartPoint {
     /// the cut on its turn (0 the pole, 1 the cut ring, past 1 the cap's ghosts); on the band,
     /// its arc share from the root cut (0) to the tip cut (1).
     pub radius: f64,
-    /// Its turn around the body, the sweep's `u` in `[0, 1)` (a cap's sector unrolled).
+    /// Its turn around the body in the atlas, `[0, 1)` (a cap's sector unrolled): the item's
+    /// own turn, which differs from the sweep's `u` where `caps::ItemArcs::turn` spreads it by
+    /// the item's rings.
     pub turn: f64,
     /// Surface area in m².
     pub area: f64,
