@@ -24,7 +24,7 @@
 //! ```
 
 use ripe::stages::shape::uv_stats::{
-    ChartPoint, TangentFaults, UvStats, chart_points, tangent_faults, uv_stats,
+    ChartPoint, TangentFaults, UvStats, chart_points, tangent_faults, uv_stats, weighted_quantile,
 };
 
 fn main() {
@@ -312,7 +312,7 @@ fn print_where(id: &str, seed: u64, deformity: f32, s: &UvStats, points: &[Chart
                 .sum();
             let q = |f: &dyn Fn(&ChartPoint) -> f64, at: f64| {
                 let mut v: Vec<(f64, f64)> = bin.iter().map(|p| (f(p), p.area)).collect();
-                quantile(&mut v, at)
+                weighted_quantile(&mut v, at)
             };
             println!(
                 "  {name:<8} {label:<11} {:>5.1} {:>5.1}  {:>5.3} {:>5.3}  {:>5.3} {:>5.1}  {:>5.3}",
@@ -352,18 +352,4 @@ fn print_where(id: &str, seed: u64, deformity: f32, s: &UvStats, points: &[Chart
             row(format!("u {lo:.3}-{hi:.3}"), bin);
         }
     }
-}
-
-/// The area-weighted `q`-quantile of `(value, weight)` pairs (NaN when there are none).
-fn quantile(pairs: &mut [(f64, f64)], q: f64) -> f64 {
-    pairs.sort_by(|x, y| x.0.total_cmp(&y.0));
-    let goal = q * pairs.iter().map(|p| p.1).sum::<f64>();
-    let mut acc = 0.0;
-    for &(v, w) in pairs.iter() {
-        acc += w;
-        if acc >= goal {
-            return v;
-        }
-    }
-    pairs.last().map_or(f64::NAN, |p| p.0)
 }

@@ -4,7 +4,7 @@
 
 use ripe::presets;
 use ripe::stages::atlas;
-use ripe::stages::shape::uv_stats::{tangent_faults, uv_stats};
+use ripe::stages::shape::uv_stats::{tangent_faults, uv_stats, weighted_quantile};
 use ripe::stages::shape::{atlas_layout, surface_metric};
 
 /// Issue 10's goals for the skin's UV Jacobian: median anisotropy, its 90th percentile, and
@@ -711,23 +711,13 @@ fn slot_texels(lod: &ripe::Mesh, layout: &atlas::Layout, size: u32) -> Vec<(u16,
         if us.is_empty() {
             continue;
         }
-        out.push((c, weighted_median(&mut us), weighted_median(&mut vs)));
+        out.push((
+            c,
+            weighted_quantile(&mut us, 0.5),
+            weighted_quantile(&mut vs, 0.5),
+        ));
     }
     out
-}
-
-/// The median of `(value, weight)` pairs, weighted.
-fn weighted_median(s: &mut [(f64, f64)]) -> f64 {
-    s.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let half = s.iter().map(|x| x.1).sum::<f64>() * 0.5;
-    let mut acc = 0.0;
-    for &(x, w) in s.iter() {
-        acc += w;
-        if acc >= half {
-            return x;
-        }
-    }
-    s.last().map_or(0.0, |x| x.0)
 }
 
 /// Most the carrot's ageing metric may differ from its skin's forks in mm per texel along a
@@ -823,7 +813,7 @@ fn median_density(lod: &ripe::Mesh, rect: &atlas::ChartRect) -> Option<f64> {
             s.push((uv_area / area, area));
         }
     }
-    (!s.is_empty()).then(|| weighted_median(&mut s))
+    (!s.is_empty()).then(|| weighted_quantile(&mut s, 0.5))
 }
 
 /// Least a spawned branch's median texel density in its slot may be, as a share of the body's

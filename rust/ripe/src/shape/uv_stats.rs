@@ -172,7 +172,7 @@ fn triangle_figures(p: [DVec3; 3], q: [DVec2; 3]) -> (f64, f64, f64, f64) {
 
 /// The area-weighted `q`-quantile of `(value, weight)` pairs (sorted here): the smallest value
 /// at which the cumulative weight reaches `q` of the total; NaN when there are none.
-pub(crate) fn weighted_quantile(pairs: &mut [(f64, f64)], q: f64) -> f64 {
+pub fn weighted_quantile(pairs: &mut [(f64, f64)], q: f64) -> f64 {
     pairs.sort_by(|x, y| x.0.total_cmp(&y.0));
     let total: f64 = pairs.iter().map(|p| p.1).sum();
     let goal = q * total;
