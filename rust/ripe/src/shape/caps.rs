@@ -114,14 +114,7 @@ pub fn measure_profile(skin: &Mesh) -> Option<BodyProfile> {
         out.speed[b] = speed[src];
     }
     // Per ray, its points at the bins' edges; per bin, each ray's chord over their mean.
-    let points: Vec<Vec<Option<Vec3>>> = (0..RAYS)
-        .map(|j| {
-            let u = (j as f32 + 0.5) / RAYS as f32;
-            (0..=n)
-                .map(|i| locate.point(Vec2::new(u, i as f32 / n as f32)))
-                .collect()
-        })
-        .collect();
+    let points = ray_grid(&locate, n);
     out.rays = vec![out.speed.clone(); RAYS];
     for b in 0..n {
         let chords: Option<Vec<f32>> = points
@@ -146,6 +139,19 @@ pub fn measure_profile(skin: &Mesh) -> Option<BodyProfile> {
         }
     }
     Some(out)
+}
+
+/// The skin's points along each ray, at `u = (j + 0.5) / RAYS`, `v = i / n` (`grid[j][i]`,
+/// `None` where no body triangle of `locate` holds the point).
+fn ray_grid(locate: &Locate, n: usize) -> Vec<Vec<Option<Vec3>>> {
+    (0..RAYS)
+        .map(|j| {
+            let u = (j as f32 + 0.5) / RAYS as f32;
+            (0..=n)
+                .map(|i| locate.point(Vec2::new(u, i as f32 / n as f32)))
+                .collect()
+        })
+        .collect()
 }
 
 /// The skin's points at `u = j / TURNS`, `v = i / n` (`grid[i][j]`, `None` where no body
@@ -625,14 +631,7 @@ impl ItemArcs {
         }
         let mut speed = Vec::with_capacity(RAYS);
         let mut arc = Vec::with_capacity(RAYS);
-        let grid: Vec<Vec<Option<Vec3>>> = (0..RAYS)
-            .map(|j| {
-                let u = (j as f32 + 0.5) / RAYS as f32;
-                (0..=n)
-                    .map(|i| locate.point(Vec2::new(u, i as f32 / n as f32)))
-                    .collect()
-            })
-            .collect();
+        let grid = ray_grid(&locate, n);
         let ring = ring_shares(&grid, n);
         for (j, points) in grid.iter().enumerate() {
             let u = (j as f32 + 0.5) / RAYS as f32;
