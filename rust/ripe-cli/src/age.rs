@@ -1,8 +1,11 @@
 //! `ripe age`: the texture of one item at each day of a range (paper §III-B, the live manager
 //! stepping its p-systems in fixed steps), as RGBA8 albedo PNGs and 16-bit height PNGs, and one
 //! strip image that shows the whole ripening at a glance: the item rendered with each day's
-//! texture above the flat texture atlas of that day. The manifest grades the item (its standard
-//! shape) at each day under its species' standard, as `ripe generate` and `market` do.
+//! texture above the flat texture atlas of that day. The item is `ripe generate`'s item of the
+//! same seed and deformity (standard shape by default), aged as `generate`, `market` and the Unity
+//! spawner age it: over its own base where a spawned branch joins its body, with its spots
+//! landing on its own skin ([`crate::produce::Prep::start`]). The manifest grades the item at
+//! each day under its species' standard, as `ripe generate` and `market` do.
 
 use std::path::PathBuf;
 
@@ -19,6 +22,8 @@ pub struct Args {
     pub preset: String,
     /// Seed of the item (shape and ageing).
     pub seed: u64,
+    /// Deformity of the item's shape in `[0, 1]` (0: the standard shape).
+    pub deformity: f32,
     /// `START:END:STEP` in days, or `None` for the preset's whole range in steps of one day.
     pub days: Option<String>,
     /// Texture edge in texels.
@@ -98,7 +103,19 @@ pub fn day_text(t: f32) -> String {
 /// Runs `ripe age`.
 pub fn run(a: &Args) -> Result<(), Failure> {
     let species = load_species(&a.preset)?;
-    let mut manager = produce::Live::new(&species, a.seed, a.size)?;
+    if !(0.0..=1.0).contains(&a.deformity) {
+        return Err(Failure::new(format!(
+            "--deformity {}: must be in [0, 1]",
+            a.deformity
+        )));
+    }
+    // The item whose ripening the strip shows, aged on its own skin as `generate` ages it.
+    let variant = produce::variants(&species, &[(a.seed, a.deformity)], 1, &|_, _| true)?.remove(0);
+    let mesh = variant
+        .lods
+        .first()
+        .ok_or_else(|| Failure::new("the shape pipeline returned no mesh"))?;
+    let mut manager = produce::Prep::new(&species, a.size)?.start(a.seed, mesh)?;
     let (t0, t1) = (manager.start_time(), manager.end_time());
     let days = match &a.days {
         Some(d) => parse_days(d)?,
@@ -136,13 +153,6 @@ pub fn run(a: &Args) -> Result<(), Failure> {
     names.push("strip.png".into());
     names.push("manifest.json".into());
     out.claim_all(&names)?;
-
-    // The item whose ripening the strip shows (standard shape).
-    let variant = produce::variants(&species, &[(a.seed, 0.0)], 1, &|_, _| true)?.remove(0);
-    let mesh = variant
-        .lods
-        .first()
-        .ok_or_else(|| Failure::new("the shape pipeline returned no mesh"))?;
 
     let mm = produce::mm_per_texel(mesh, a.size);
     let thumb = (4096 / days.len() as u32).clamp(32, 160);
@@ -207,6 +217,7 @@ pub fn run(a: &Args) -> Result<(), Failure> {
         "species": species.id,
         "preset_hash": species.content_hash(),
         "seed": a.seed,
+        "deformity": a.deformity,
         "texture_size": a.size,
         "ageing_days": [t0, t1],
         "height_encoding": "16-bit PNG, ripe::ageing encoding (32768 = no relief)",

@@ -121,6 +121,10 @@ enum Command {
         /// Seed of the item.
         #[arg(long, default_value_t = 1)]
         seed: u64,
+        /// Deformity of the item's shape in [0, 1] (as `generate`): 0 standard, 1 very misshapen.
+        /// A spawned branch (a growth, a twin, a fork) is aged with its body, on its own skin.
+        #[arg(long, default_value_t = 0.0, value_parser = common::parse_unit)]
+        deformity: f32,
         /// Days as START:END:STEP (default: the preset's whole ageing, one day apart).
         #[arg(long)]
         days: Option<String>,
@@ -277,6 +281,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
         Command::Age {
             preset,
             seed,
+            deformity,
             days,
             size,
             out,
@@ -284,6 +289,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
         } => age::run(&age::Args {
             preset,
             seed,
+            deformity,
             days,
             size,
             out,

@@ -386,6 +386,75 @@ fn generate_errors() {
     );
 }
 
+/// The library's bake of item `seed` whose LOD 0 mesh is `mesh`, on its own skin at `size`.
+fn item_bake(species: &ripe::Species, seed: u64, mesh: &ripe::Mesh, size: u32) -> ripe::Bake {
+    let metric = ripe::stages::shape::surface_metric(species, size).unwrap();
+    let prepared =
+        ripe::PreparedAgeing::new(&species.ageing, &metric, &ripe::Limits::default()).unwrap();
+    let item = prepared.item_skin(mesh).unwrap();
+    ripe::Bake::from_prepared_for_item(&prepared, seed, &item).unwrap()
+}
+
+#[test]
+fn age_shows_the_item_generate_makes_at_its_deformity() {
+    // Fuji s18 at deformity 1 has a growth (the golden's item ageing row): `ripe age` ages that
+    // item, branch and all, on its own skin, as `generate`, `market` and the Unity spawner do;
+    // before, it aged the species' texture and showed the standard shape whatever was asked.
+    let species = ripe::presets::builtin("fuji").unwrap();
+    let v = ripe::generate(&species, 18, 1.0).unwrap();
+    let d = scratch("age-deformity");
+    let o = ripe(&[
+        "age",
+        "fuji",
+        "--seed",
+        "18",
+        "--deformity",
+        "1",
+        "--days",
+        "0:12:12",
+        "--size",
+        "32",
+        "--out",
+        d.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{:?}", text(&o));
+    let m: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(d.join("manifest.json")).unwrap()).unwrap();
+    assert_eq!(m["deformity"], 1.0);
+    let bake = item_bake(&species, 18, &v.lods[0], 32);
+    let species_bake = ripe::Bake::new(&species, 18, 32).unwrap();
+    let albedo_at = |b: &ripe::Bake, day: f32| {
+        let (mut albedo, mut height) = (vec![0u8; 32 * 32 * 4], vec![0u16; 32 * 32]);
+        b.composite(day, &mut albedo, &mut height).unwrap();
+        ripe::export::png::opaque_albedo(&albedo)
+    };
+    for day in [0.0f32, 12.0] {
+        let png = image::open(d.join(format!("albedo_day{day:06.2}.png")))
+            .unwrap()
+            .to_rgba8();
+        assert!(
+            png.as_raw() == &albedo_at(&bake, day),
+            "day {day}: the item's own ageing"
+        );
+        assert!(
+            png.as_raw() != &albedo_at(&species_bake, day),
+            "day {day}: not the species' ageing"
+        );
+    }
+    assert_fails(
+        &ripe(&[
+            "age",
+            "fuji",
+            "--deformity",
+            "1.5",
+            "--out",
+            d.to_str().unwrap(),
+        ]),
+        2,
+        "must be in [0, 1]",
+    );
+}
+
 #[test]
 fn age_writes_days_heights_and_a_strip() {
     let preset = first_preset();
@@ -422,7 +491,8 @@ fn age_writes_days_heights_and_a_strip() {
     assert_eq!(m["frames"].as_array().unwrap().len(), 3);
     assert_no_temporaries(&d);
 
-    // Each day is graded as the library grades the item (standard shape) with its bake.
+    // Each day is graded as the library grades the item (standard shape) with its bake, the
+    // item's own (its spots on its own skin), as `generate` ages it.
     let d2 = scratch("age-grade");
     let o = ripe(&[
         "age",
@@ -442,7 +512,7 @@ fn age_writes_days_heights_and_a_strip() {
     let species = ripe::presets::builtin("banana").unwrap();
     let standard = ripe::grading::standard_for(&species, None).unwrap();
     let v = ripe::generate(&species, 3, 0.0).unwrap();
-    let bake = ripe::Bake::new(&species, 3, 32).unwrap();
+    let bake = item_bake(&species, 3, &v.lods[0], 32);
     let frames = m["frames"].as_array().unwrap();
     let days: Vec<f32> = frames
         .iter()
