@@ -6,16 +6,23 @@
 //! texture; spawned branches (growths, forks) get their own slots in a strip above it, and the
 //! parts their regions at the strip's right.
 //!
-//! **Branch slots per species.** The strip `[0, BRANCH_U_MAX] × [BRANCH_V_MIN, 1]` holds
-//! [`Layout::slots`] slots side by side, each [`Layout::slot_pitch`] wide: as many as a variant
-//! of the species can have spawned branches (node spawns and the malformations that add
-//! branches, [`crate::shape::branch_bound`]), at most [`BRANCH_SLOTS`] (a species without
-//! branches keeps the default four), as wide as the strip shares among them where the branches
-//! are lumps (a growth, a navel: up to [`LUMP_SLOT_PITCH`]), and the default quarter where one
-//! can be a tube longer than its girth (a leg, a fork), whose texels the slot's height squares
-//! already ([`slot_scale`]; a wider slot would only stretch them around). A growth half the
-//! body's girth thus has 2.1 times the texels around it had in a quarter of the strip (a slot
-//! 0.34 of the atlas wide between its gutters against 0.16).
+//! **Branch slots per species.** A species has [`Layout::slots`] slots, all of one size
+//! ([`Layout::slot_rects`]): as many as a variant of the species can have spawned branches
+//! (node spawns and the malformations that add branches, [`crate::shape::branch_bound`]), at
+//! most [`BRANCH_SLOTS`] (a species without branches keeps the default four). By default they
+//! lie side by side in the strip `[0, BRANCH_U_MAX] × [BRANCH_V_MIN, 1]`: as wide as the strip
+//! shares among them where the branches are lumps (a growth, a navel: up to
+//! [`LUMP_SLOT_PITCH`]), and the default quarter where one can be a tube longer than its girth
+//! (a leg, a fork). Where the species' band and caps leave room in the atlas (a round body's
+//! caps leave a second strip above them, a long body's a tall corner above its caps), the
+//! slots go there instead when that makes them at least [`SLOT_GAIN`] times as wide at square
+//! texels for the species' nominal branch ([`Layout::with_branches`], sized by
+//! `shape::branch_proportions`: how long it shows against its girth, and how thick it is
+//! against the body): the banana's twin finger (2.4 times as long as round) takes a slot 0.21
+//! by 0.59 of the atlas above its caps instead of the strip's quarter, 0.16 by 0.2, in which
+//! it was squeezed along its length; the apples' lumps two slots 0.38 wide, one in the strip
+//! and one above the caps. Each branch takes as much of its slot's height as makes its texels
+//! square ([`slot_scale`]).
 //!
 //! **Layout per species.** The body's rectangle is sized to the species' base shape
 //! ([`Layout::for_body`]): on a long body (banana, carrot, pear) its width over its height is the
@@ -107,7 +114,7 @@ impl ChartRect {
 }
 
 /// The atlas layout of one species: where its body chart lies, its cap charts when it has them,
-/// and how many branch slots share the strip (the part regions are the same for every species).
+/// and where its branch slots lie (the part regions are the same for every species).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Layout {
     /// The body chart's rectangle (the band when there are caps), `u0 = v0 = 0`, inside
@@ -119,9 +126,10 @@ pub struct Layout {
     /// Branch slots in the strip, `1..=BRANCH_SLOTS`: chart `1 + i` for `i < slots`
     /// ([`Layout::chart_rect`]).
     pub slots: u16,
-    /// Each branch slot's share of the strip's width, gutters included (slot `i` spans
-    /// `[i p + SLOT_GUTTER, (i + 1) p - SLOT_GUTTER]`); `slots × slot_pitch <= BRANCH_U_MAX`.
-    pub slot_pitch: f32,
+    /// Each branch slot's rectangle (slot `i`, chart `1 + i`, for `i < slots`; the rest are
+    /// the default layout's and hold nothing): all of one size, disjoint, clear of the body's
+    /// charts and the part regions ([`Layout::with_branches`]).
+    pub slot_rects: [ChartRect; BRANCH_SLOTS as usize],
 }
 
 /// The default layout's branch slot pitch: a quarter of the strip.
@@ -133,6 +141,16 @@ pub const SLOT_PITCH: f32 = BRANCH_U_MAX / BRANCH_SLOTS as f32;
 /// reaches the body's there (`shape::caps::BRANCH_DENSITY_MAX` caps it past that, stretching its
 /// texels around instead).
 pub const LUMP_SLOT_PITCH: f32 = 0.5 * BRANCH_U_MAX;
+
+/// A lump's nominal aspect, what shows of it along over its girth ([`Layout::with_branches`]):
+/// about twice as long around as along (Fuji seed 21's twin fruit 0.46 at deformity 1).
+pub const LUMP_ASPECT: f32 = 0.5;
+
+/// How much wider (between their gutters, at square texels for the nominal branch) the slots
+/// laid in the atlas's free room must be than the strip's for a species to take them
+/// ([`Layout::with_branches`]): below it the strip's are kept (a few per cent would move every
+/// item's branch texels for nothing).
+pub const SLOT_GAIN: f32 = 1.1;
 
 impl Default for Layout {
     /// The body over the whole lower part, `[0, 1] × [0, BODY_V_MAX]`, no caps.
@@ -146,7 +164,7 @@ impl Default for Layout {
             },
             caps: None,
             slots: BRANCH_SLOTS,
-            slot_pitch: SLOT_PITCH,
+            slot_rects: default_slot_rects(),
         }
     }
 }
@@ -668,7 +686,7 @@ impl Layout {
             },
             caps: None,
             slots: BRANCH_SLOTS,
-            slot_pitch: SLOT_PITCH,
+            slot_rects: default_slot_rects(),
         }
     }
 
@@ -1108,29 +1126,192 @@ impl Layout {
                 band_u,
             }),
             slots: BRANCH_SLOTS,
-            slot_pitch: SLOT_PITCH,
+            slot_rects: default_slot_rects(),
         })
     }
 
-    /// This layout with room for `branches` spawned branches: that many slots of the strip, at
-    /// most [`BRANCH_SLOTS`] (more branches than slots share them, as they wrap in the default
-    /// layout), each the default quarter of the strip wide where one of them can be a tube
-    /// (`lumps` false), else an equal share of the strip up to [`LUMP_SLOT_PITCH`]. A species
-    /// with no branches keeps the default slots (nothing of its items maps there; its ageing
-    /// texture stays as it was, byte for byte).
-    pub fn with_branches(mut self, branches: usize, lumps: bool) -> Layout {
+    /// This layout with room for `branches` spawned branches whose nominal branch shows
+    /// `aspect` times as long as it is round (what shows of it out of its parent, along its
+    /// length over its girth) and is `girth` times as thick around as the body: that many slots, at most [`BRANCH_SLOTS`] (more branches than
+    /// slots share them, as they wrap in the default layout), all of one size. A species with
+    /// no branches keeps the default slots (nothing of its items maps there; its ageing texture
+    /// stays as it was, byte for byte).
+    ///
+    /// The slots lie where the atlas is free ([`Layout::free_rects`]: the strip above the body,
+    /// and whatever the body's band and caps leave of the body area, such as the corner above a
+    /// long body's caps or a round body's top), each as wide as makes the nominal branch's
+    /// texels square at the slot's height (`aspect` times the width), and no wider than gives
+    /// it the body's density (`girth` times the body rectangle's width, which is the body's
+    /// reference girth: wider, `shape::caps::BRANCH_DENSITY_MAX` would stretch its texels
+    /// around), the widest such slots that [`Layout::pack_slots`] fits `slots` of. They replace the strip's slots
+    /// ([`Layout::strip_slots`]: an equal share of the strip up to [`LUMP_SLOT_PITCH`] for
+    /// lumps, else the default quarter) only where they are at least [`SLOT_GAIN`] times as
+    /// wide between their gutters as those, measured the same way.
+    pub fn with_branches(mut self, branches: usize, aspect: f32, girth: f32) -> Layout {
         if branches == 0 {
             self.slots = BRANCH_SLOTS;
-            self.slot_pitch = SLOT_PITCH;
+            self.slot_rects = std::array::from_fn(|i| slot_rect(i as u16, SLOT_PITCH));
             return self;
         }
-        self.slots = branches.min(usize::from(BRANCH_SLOTS)) as u16;
-        self.slot_pitch = if lumps {
-            (BRANCH_U_MAX / f32::from(self.slots)).min(LUMP_SLOT_PITCH)
+        let n = branches.min(usize::from(BRANCH_SLOTS)) as u16;
+        self.slots = n;
+        let aspect = if aspect.is_finite() && aspect > 0.0 {
+            aspect
+        } else {
+            1.0
+        };
+        let strip = self.strip_slots(n, aspect <= LUMP_ASPECT);
+        // The strip's slots' width at square texels for the nominal branch.
+        let square = |r: &ChartRect| (r.u1 - r.u0).min((r.v1 - r.v0) / aspect);
+        let strip_w = square(&strip[0]);
+        let widest = if girth.is_finite() && girth > 0.0 {
+            girth * (self.body.u1 - self.body.u0)
+        } else {
+            f32::INFINITY
+        };
+        self.slot_rects = match self.pack_slots(n, aspect, widest) {
+            Some(rects) if square(&rects[0]) >= SLOT_GAIN * strip_w => rects,
+            _ => strip,
+        };
+        self
+    }
+
+    /// The branch strip's slots: `slots` side by side in `[0, BRANCH_U_MAX] × [BRANCH_V_MIN, 1]`,
+    /// an equal share of it up to [`LUMP_SLOT_PITCH`] each where the branches are all `lumps`,
+    /// else the default quarter (unused entries: the default slots').
+    pub fn strip_slots(&self, slots: u16, lumps: bool) -> [ChartRect; BRANCH_SLOTS as usize] {
+        let pitch = if lumps {
+            (BRANCH_U_MAX / f32::from(slots.max(1))).min(LUMP_SLOT_PITCH)
         } else {
             SLOT_PITCH
         };
-        self
+        std::array::from_fn(|i| {
+            if i < usize::from(slots) {
+                slot_rect(i as u16, pitch)
+            } else {
+                slot_rect(i as u16, SLOT_PITCH)
+            }
+        })
+    }
+
+    /// The free rectangles of the atlas a slot's cell (the slot and [`SLOT_GUTTER`] round it)
+    /// may lie in: inside `[0, 1]²`, clear of the body's charts (band and caps) and the part
+    /// regions by [`BRANCH_V_MIN`] `-` [`BODY_V_MAX`] less the gutter (so a slot lies as far
+    /// from them as the strip's do). Each is bounded by the atlas's edges and those of the
+    /// charts (every rectangle whose sides lie on such edges and that no chart overlaps).
+    pub fn free_rects(&self) -> Vec<ChartRect> {
+        let pad = BRANCH_V_MIN - BODY_V_MAX - SLOT_GUTTER;
+        let mut blocks = vec![self.body];
+        if let Some(c) = &self.caps {
+            blocks.extend(c.rect);
+        }
+        let parts = ChartRect {
+            u0: part_rect(crate::PartKind::Stalk).u0,
+            v0: BRANCH_V_MIN,
+            u1: 1.0,
+            v1: 1.0,
+        };
+        blocks.push(parts);
+        let blocks: Vec<ChartRect> = blocks
+            .iter()
+            .filter(|b| b.u1 > b.u0 && b.v1 > b.v0)
+            .map(|b| ChartRect {
+                u0: b.u0 - pad,
+                v0: b.v0 - pad,
+                u1: b.u1 + pad,
+                v1: b.v1 + pad,
+            })
+            .collect();
+        let clamp = |x: f32| x.clamp(0.0, 1.0);
+        let mut us0 = vec![0.0f32];
+        let mut us1 = vec![1.0f32];
+        let mut vs0 = vec![0.0f32];
+        let mut vs1 = vec![1.0f32];
+        for b in &blocks {
+            us0.push(clamp(b.u1));
+            us1.push(clamp(b.u0));
+            vs0.push(clamp(b.v1));
+            vs1.push(clamp(b.v0));
+        }
+        let overlaps = |a: &ChartRect, b: &ChartRect| {
+            a.u0 < b.u1 - 1e-6 && b.u0 < a.u1 - 1e-6 && a.v0 < b.v1 - 1e-6 && b.v0 < a.v1 - 1e-6
+        };
+        let mut out: Vec<ChartRect> = Vec::new();
+        for &u0 in &us0 {
+            for &u1 in &us1 {
+                for &v0 in &vs0 {
+                    for &v1 in &vs1 {
+                        let r = ChartRect { u0, v0, u1, v1 };
+                        if u1 - u0 < 2.0 * SLOT_GUTTER
+                            || v1 - v0 < 2.0 * SLOT_GUTTER
+                            || blocks.iter().any(|b| overlaps(&r, b))
+                            || out.contains(&r)
+                        {
+                            continue;
+                        }
+                        out.push(r);
+                    }
+                }
+            }
+        }
+        // Only the maximal ones: a rectangle inside another adds no room.
+        let inside = |a: &ChartRect, b: &ChartRect| {
+            a != b && a.u0 >= b.u0 && a.u1 <= b.u1 && a.v0 >= b.v0 && a.v1 <= b.v1
+        };
+        let all = out.clone();
+        out.retain(|r| !all.iter().any(|o| inside(r, o)));
+        out
+    }
+
+    /// `slots` slots of one size in the atlas's free rectangles ([`Layout::free_rects`]), the
+    /// widest (between their gutters) that fit, each as tall as its rectangle's share of rows
+    /// and at most `1 / aspect` of that as wide (square texels for a nominal branch `aspect`
+    /// times as long as round at the slot's full height) and `widest`. Every size a free rectangle cut into
+    /// `r` rows and `c` columns gives (`r, c` up to `slots`) is tried; its slots are laid
+    /// rectangle by rectangle (the one holding most first, ties the higher then the left),
+    /// row by row from the rectangle's top-left, each clear of those laid before. `None` where
+    /// no size fits them all. Ties keep the taller slots.
+    pub fn pack_slots(
+        &self,
+        slots: u16,
+        aspect: f32,
+        widest: f32,
+    ) -> Option<[ChartRect; BRANCH_SLOTS as usize]> {
+        let n = usize::from(slots.clamp(1, BRANCH_SLOTS));
+        let free = self.free_rects();
+        let g = SLOT_GUTTER;
+        let mut best: Option<(f32, f32, Vec<ChartRect>)> = None;
+        for f in &free {
+            for rows in 1..=n {
+                for cols in 1..=n {
+                    let ch = (f.v1 - f.v0) / rows as f32;
+                    let h = ch - 2.0 * g;
+                    let w = ((f.u1 - f.u0) / cols as f32 - 2.0 * g)
+                        .min(h / aspect)
+                        .min(widest);
+                    if w <= 0.0 || h <= 0.0 {
+                        continue;
+                    }
+                    if best.as_ref().is_some_and(|b| (w, h) <= (b.0, b.1)) {
+                        continue;
+                    }
+                    if let Some(cells) = place_cells(&free, n, w + 2.0 * g, ch) {
+                        best = Some((w, h, cells));
+                    }
+                }
+            }
+        }
+        let (_, _, cells) = best?;
+        let mut out = self.strip_slots(slots, false);
+        for (k, c) in cells.iter().enumerate() {
+            out[k] = ChartRect {
+                u0: c.u0 + g,
+                v0: c.v0 + g,
+                u1: c.u1 - g,
+                v1: c.v1 - g,
+            };
+        }
+        Some(out)
     }
 
     /// The slot chart (`1..=slots`) of this layout that holds what the uv stage wrote into
@@ -1145,8 +1326,8 @@ impl Layout {
     }
 
     /// The rectangle of `chart` in this layout (see [`chart_rect`] for the ids; a cap id is its
-    /// square here, or an empty square at the origin without caps). Branch slot `1 + i` is the
-    /// `i`-th of [`Layout::slots`] equal slots of the strip for `i < slots`, and an empty
+    /// square here, or an empty square at the origin without caps). Branch slot `1 + i` is
+    /// [`Layout::slot_rects`]`[i]` for `i < slots`, and an empty
     /// square at the origin for a slot the species does not have (`slots < i + 1 <=
     /// BRANCH_SLOTS`); ids past [`BRANCH_SLOTS`] wrap as in [`chart_rect`].
     pub fn chart_rect(&self, chart: u16) -> ChartRect {
@@ -1165,7 +1346,7 @@ impl Layout {
         } else {
             let slot = (chart - 1) % BRANCH_SLOTS;
             if slot < self.slots {
-                slot_rect(slot, self.slot_pitch)
+                self.slot_rects[usize::from(slot)]
             } else {
                 EMPTY
             }
@@ -1289,6 +1470,58 @@ pub fn chart_rect(chart: u16) -> ChartRect {
     slot_rect((chart - 1) % BRANCH_SLOTS, SLOT_PITCH)
 }
 
+/// The default layout's slot rectangles ([`chart_rect`]'s).
+fn default_slot_rects() -> [ChartRect; BRANCH_SLOTS as usize] {
+    std::array::from_fn(|i| slot_rect(i as u16, SLOT_PITCH))
+}
+
+/// `n` cells `cw × ch` laid in the free rectangles `free`: rectangle by rectangle (the one
+/// holding most first, ties the higher then the left), row by row from its top-left, each
+/// clear of those laid before; `None` where fewer fit.
+fn place_cells(free: &[ChartRect], n: usize, cw: f32, ch: f32) -> Option<Vec<ChartRect>> {
+    let eps = 1e-5;
+    let holds = |f: &ChartRect| {
+        let c = ((f.u1 - f.u0 + eps) / cw).floor().max(0.0);
+        let r = ((f.v1 - f.v0 + eps) / ch).floor().max(0.0);
+        (c * r) as usize
+    };
+    let mut order: Vec<&ChartRect> = free.iter().filter(|f| holds(f) > 0).collect();
+    order.sort_by(|a, b| {
+        holds(b)
+            .cmp(&holds(a))
+            .then(b.v1.total_cmp(&a.v1))
+            .then(a.u0.total_cmp(&b.u0))
+    });
+    let mut cells: Vec<ChartRect> = Vec::with_capacity(n);
+    for f in order {
+        let cols = ((f.u1 - f.u0 + eps) / cw).floor() as usize;
+        let rows = ((f.v1 - f.v0 + eps) / ch).floor() as usize;
+        for r in 0..rows {
+            for c in 0..cols {
+                if cells.len() == n {
+                    return Some(cells);
+                }
+                let cell = ChartRect {
+                    u0: f.u0 + c as f32 * cw,
+                    v0: f.v1 - (r + 1) as f32 * ch,
+                    u1: f.u0 + (c + 1) as f32 * cw,
+                    v1: f.v1 - r as f32 * ch,
+                };
+                let clear = cells.iter().all(|o| {
+                    cell.u1 <= o.u0 + eps
+                        || o.u1 <= cell.u0 + eps
+                        || cell.v1 <= o.v0 + eps
+                        || o.v1 <= cell.v0 + eps
+                });
+                if clear {
+                    cells.push(cell);
+                }
+            }
+        }
+    }
+    (cells.len() == n).then_some(cells)
+}
+
 /// Slot `slot` (0-based) of the branch strip cut into slots `w` wide.
 fn slot_rect(slot: u16, w: f32) -> ChartRect {
     ChartRect {
@@ -1307,8 +1540,8 @@ fn slot_rect(slot: u16, w: f32) -> ChartRect {
 /// as long as wide; at most `fits`, the scale at which what the branch shows still fills the
 /// slot's height. A branch too long for that takes the whole height with texels longer along
 /// it than around: the slot's width stays the branch's whole turn (the ageing grid wraps `u`
-/// across it), which is why a species whose branches can be tubes keeps the default quarter of
-/// the strip ([`Layout::with_branches`]). The skin's branches (`shape::caps::place_body_charts`) and the
+/// across it), which is why a tube's slot is no wider than makes its nominal branch square at
+/// the slot's height ([`Layout::with_branches`]). The skin's branches (`shape::caps::place_body_charts`) and the
 /// ageing metric's nominal branch ([`crate::shape::surface_metric`]) both take their slots so.
 pub fn slot_scale(stretch: f64, fits: f64) -> f64 {
     (1.0 / stretch).min(fits)
@@ -1394,35 +1627,69 @@ mod tests {
         assert_eq!(chart_rect(1), chart_rect(1 + BRANCH_SLOTS));
     }
 
+    /// Every slot of `l`: one size, inside the atlas, clear of the body's charts and the parts
+    /// by the strip's gap, disjoint from each other, found by `chart_at`.
+    fn assert_slots_fit(l: &Layout) {
+        let gap = BRANCH_V_MIN - BODY_V_MAX - 1e-5;
+        let rects: Vec<ChartRect> = (1..=l.slots).map(|c| l.chart_rect(c)).collect();
+        let mut blocks = vec![
+            l.body,
+            part_rect(crate::PartKind::Stalk),
+            part_rect(crate::PartKind::Calyx),
+        ];
+        if let Some(c) = &l.caps {
+            blocks.extend(c.rect);
+        }
+        let apart = |a: &ChartRect, b: &ChartRect, d: f32| {
+            a.u1 + d <= b.u0 || b.u1 + d <= a.u0 || a.v1 + d <= b.v0 || b.v1 + d <= a.v0
+        };
+        for (k, r) in rects.iter().enumerate() {
+            assert!(
+                r.u0 >= 0.0 && r.u1 <= 1.0 && r.v0 >= 0.0 && r.v1 <= 1.0,
+                "{r:?}"
+            );
+            assert!(r.u1 - r.u0 > 0.1, "{r:?}");
+            assert!(
+                ((r.u1 - r.u0) - (rects[0].u1 - rects[0].u0)).abs() < 1e-6
+                    && ((r.v1 - r.v0) - (rects[0].v1 - rects[0].v0)).abs() < 1e-6,
+                "{rects:?}"
+            );
+            for b in &blocks {
+                assert!(apart(r, b, gap), "{r:?} against {b:?}");
+            }
+            for o in &rects[k + 1..] {
+                assert!(apart(r, o, 2.0 * SLOT_GUTTER - 1e-5), "{r:?} {o:?}");
+            }
+            assert_eq!(l.chart_at(r.to_atlas(0.5, 0.5)), Some(k as u16 + 1));
+        }
+    }
+
     #[test]
     fn species_slots_share_the_strip_and_take_the_default_slots() {
-        // (branches, lumps) -> (slots, pitch).
-        for (branches, lumps, slots, pitch) in [
-            (0usize, true, 4u16, SLOT_PITCH),
-            (1, true, 1, LUMP_SLOT_PITCH),
-            (2, true, 2, 0.36),
-            (3, true, 3, 0.24),
-            (12, true, 4, SLOT_PITCH),
-            (1, false, 1, SLOT_PITCH),
-            (12, false, 4, SLOT_PITCH),
+        // (branches, aspect) -> (slots, width) in the default layout, whose body leaves no
+        // room but the strip: lumps an equal share of it up to half, tubes the quarter.
+        let lump = LUMP_ASPECT;
+        let quarter = SLOT_PITCH - 2.0 * SLOT_GUTTER;
+        for (branches, aspect, slots, width) in [
+            (0usize, lump, 4u16, quarter),
+            // One lump: as wide as square at the strip's height less its gap (0.38 by 0.19,
+            // against LUMP_SLOT_PITCH's 0.34 by 0.2).
+            (1, lump, 1, 0.38),
+            (2, lump, 2, 0.34),
+            (3, lump, 3, 0.22),
+            (12, lump, 4, quarter),
+            (1, 2.0, 1, quarter),
+            (12, 1.5, 4, quarter),
         ] {
-            let l = Layout::default().with_branches(branches, lumps);
-            assert_eq!(l.slots, slots, "{branches} {lumps}");
+            let l = Layout::default().with_branches(branches, aspect, f32::INFINITY);
+            assert_eq!(l.slots, slots, "{branches} {aspect}");
+            let r = l.chart_rect(1);
             assert!(
-                (l.slot_pitch - pitch).abs() < 1e-6,
-                "{branches} {lumps}: {l:?}"
+                (r.u1 - r.u0 - width).abs() < 1e-6,
+                "{branches} {aspect}: {l:?}"
             );
-            let rects: Vec<ChartRect> = (1..=l.slots).map(|c| l.chart_rect(c)).collect();
-            for (k, r) in rects.iter().enumerate() {
-                // Inside the strip, clear of the body and the parts, disjoint from each other.
-                assert!(r.u0 >= 0.0 && r.u1 <= BRANCH_U_MAX && r.v0 >= BRANCH_V_MIN && r.v1 <= 1.0);
-                assert!(r.u1 - r.u0 > 0.1, "{r:?}");
-                assert!(r.u1 < part_rect(crate::PartKind::Stalk).u0);
-                for o in &rects[k + 1..] {
-                    assert!(r.u1 <= o.u0 || o.u1 <= r.u0, "{r:?} {o:?}");
-                }
-                assert_eq!(l.chart_at(r.to_atlas(0.5, 0.5)), Some(k as u16 + 1));
-            }
+            assert!(r.v0 == BRANCH_V_MIN && r.v1 >= 0.99, "{r:?}");
+            assert_slots_fit(&l);
             // The slots the species does not have hold nothing.
             for c in l.slots + 1..=BRANCH_SLOTS {
                 let r = l.chart_rect(c);
@@ -1439,6 +1706,33 @@ mod tests {
         let d = Layout::default();
         for c in 1..=BRANCH_SLOTS {
             assert_eq!(d.chart_rect(c), chart_rect(c));
+        }
+    }
+
+    #[test]
+    fn slots_take_the_room_a_body_leaves_when_it_is_wider() {
+        // A long body (a narrow rectangle) leaves the body area's right side: a tube twice as
+        // long as round takes it, square at half its height, wider than the strip's quarter by
+        // more than SLOT_GAIN; a round body with caps leaves room above its caps, where two
+        // lumps get wider slots than the strip's halves.
+        let long = Layout::for_body(0.3, 1.0);
+        assert!(long.body.u1 < 0.3, "{long:?}");
+        let fuji = crate::presets::builtin("fuji").unwrap();
+        let round = crate::shape::pipeline::atlas_layout(&fuji)
+            .unwrap()
+            .with_branches(0, 1.0, f32::INFINITY);
+        for (l, n, aspect) in [(long, 1usize, 2.0f32), (round, 2, LUMP_ASPECT)] {
+            let strip = l.strip_slots(n as u16, aspect <= LUMP_ASPECT);
+            let w0 = (strip[0].u1 - strip[0].u0).min((strip[0].v1 - strip[0].v0) / aspect);
+            let with = l.clone().with_branches(n, aspect, f32::INFINITY);
+            assert_slots_fit(&with);
+            let r = with.chart_rect(1);
+            let w = (r.u1 - r.u0).min((r.v1 - r.v0) / aspect);
+            assert!(
+                w >= SLOT_GAIN * w0,
+                "{w} against the strip's {w0}: {with:?}"
+            );
+            assert!((r.u1 - r.u0) <= (r.v1 - r.v0) / aspect + 1e-5, "{r:?}");
         }
     }
 

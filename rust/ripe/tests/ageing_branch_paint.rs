@@ -85,22 +85,24 @@ fn sample(albedo: &[u8], uv: [f32; 2]) -> [f64; 3] {
 /// corners.
 type Tri = (bool, [f32; 3], [f32; 2], f32, [u32; 3]);
 
-/// Whether an atlas point lies in a branch slot.
-fn in_slot(uv: [f32; 2]) -> bool {
-    // In any species' layout: its slots split the strip left of the parts, and no UV lies in
-    // their gutters.
-    uv[1] >= atlas::BRANCH_V_MIN && uv[0] <= atlas::BRANCH_U_MAX
+/// Whether an atlas point lies in one of `layout`'s branch slots.
+fn in_slot(layout: &atlas::Layout, uv: [f32; 2]) -> bool {
+    (1..=layout.slots).any(|c| layout.chart_rect(c).contains(uv))
 }
 
 /// The join of item `seed` of `id` at `deformity`, or `None` when it has no branch skin.
 fn join(id: &str, seed: u64, deformity: f32, albedo: &[u8]) -> Option<Join> {
     let sp = presets::builtin(id).unwrap();
     let v = ripe::generate(&sp, seed, deformity).unwrap();
-    join_on(&v.lods[0], albedo)
+    join_on(
+        &ripe::stages::shape::atlas_layout(&sp).unwrap(),
+        &v.lods[0],
+        albedo,
+    )
 }
 
 /// The join of an item's LOD 0 mesh `lod` painted with `albedo`.
-fn join_on(lod: &ripe::Mesh, albedo: &[u8]) -> Option<Join> {
+fn join_on(layout: &atlas::Layout, lod: &ripe::Mesh, albedo: &[u8]) -> Option<Join> {
     let skin = &lod.indices[..lod.skin_index_count()];
     // Per triangle: branch or body, centroid (mm), UV centroid, area (mm²), corners.
     let tris: Vec<Tri> = skin
@@ -118,7 +120,7 @@ fn join_on(lod: &ripe::Mesh, albedo: &[u8]) -> Option<Join> {
                 e1[0] * e2[1] - e1[1] * e2[0],
             ];
             let area = 0.5 * (cr[0] * cr[0] + cr[1] * cr[1] + cr[2] * cr[2]).sqrt();
-            (in_slot(m), c, m, area, [t[0], t[1], t[2]])
+            (in_slot(layout, m), c, m, area, [t[0], t[1], t[2]])
         })
         .collect();
     if !tris.iter().any(|t| t.0) {
@@ -220,9 +222,10 @@ fn both_joins(
     let v = ripe::generate(&sp, seed, deformity).unwrap();
     let joins = prep.branch_joins(&v.lods[0]);
     let own = prep.item_base(&joins).unwrap();
+    let layout = ripe::stages::shape::atlas_layout(&sp).unwrap();
     (
-        join_on(&v.lods[0], &prep.base().albedo),
-        join_on(&v.lods[0], &own.albedo),
+        join_on(&layout, &v.lods[0], &prep.base().albedo),
+        join_on(&layout, &v.lods[0], &own.albedo),
         joins,
     )
 }

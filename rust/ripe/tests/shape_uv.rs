@@ -256,20 +256,24 @@ fn every_variant_uses_its_species_layout_and_the_metric_agrees() {
     }
 }
 
-/// Each species' slots (count, pitch) as its layout has them: as many as its items can have
-/// branches (at most 4), half the strip each at most where they are all lumps, the default
-/// quarter where one can be a tube; a species without branches keeps the default four.
+/// Each species' slots (count, width between the gutters) as its layout has them
+/// (`atlas::Layout::with_branches`): as many as its items can have branches (at most 4), where
+/// the atlas has room for them at square texels for its nominal branch and no more than the
+/// body's density (the apples' second strip above their caps, the orange's and the misshapen
+/// tomato's taller slot there, the corner above the banana's caps), else the strip's: half the
+/// strip each at most where they are all lumps, the default quarter where one can be a tube; a
+/// species without branches keeps the default four.
 const SPECIES_SLOTS: [(&str, u16, f32); 10] = [
-    ("granny_smith", 2, 0.36),
-    ("granny_smith_growth", 2, 0.36),
-    ("fuji", 2, 0.36),
-    ("beefsteak_tomato", 4, 0.18),
-    ("beefsteak_tomato_misshapen", 1, 0.36),
-    ("orange", 1, 0.36),
-    ("pear", 1, 0.36),
-    ("banana", 1, 0.18),
-    ("carrot", 4, 0.18),
-    ("bell_pepper", 4, 0.18),
+    ("granny_smith", 2, 0.380),
+    ("granny_smith_growth", 2, 0.34),
+    ("fuji", 2, 0.377),
+    ("beefsteak_tomato", 4, 0.16),
+    ("beefsteak_tomato_misshapen", 1, 0.532),
+    ("orange", 1, 0.577),
+    ("pear", 1, 0.34),
+    ("banana", 1, 0.208),
+    ("carrot", 4, 0.16),
+    ("bell_pepper", 4, 0.16),
 ];
 
 #[test]
@@ -287,10 +291,8 @@ fn every_species_has_a_slot_for_each_branch_its_items_can_have() {
             .find(|r| r.0 == id)
             .expect("a row per preset");
         assert_eq!(layout.slots, want.1, "{id}: bound {bound}");
-        assert!(
-            (layout.slot_pitch - want.2).abs() < 1e-6,
-            "{id}: {layout:?}"
-        );
+        let r = layout.chart_rect(1);
+        assert!((r.u1 - r.u0 - want.2).abs() < 1e-3, "{id}: {layout:?}");
         let (mut most, mut over) = (0usize, 0usize);
         for seed in 0..200u64 {
             for deformity in [0.5f32, 1.0] {
@@ -312,9 +314,9 @@ fn every_species_has_a_slot_for_each_branch_its_items_can_have() {
             }
         }
         println!(
-            "{id}: bound {bound}, {} slots of {}; most {most} branches, {over} of 400 items with \
-             more than the slots",
-            layout.slots, layout.slot_pitch
+            "{id}: bound {bound}, {} slots of {:?}; most {most} branches, {over} of 400 items \
+             with more than the slots",
+            layout.slots, r
         );
         if id != "carrot" {
             assert_eq!(over, 0, "{id}");
@@ -799,11 +801,16 @@ fn the_carrot_metric_measures_its_forks_as_the_skin_maps_them() {
 /// Area-weighted median texel density (UV area over surface area) of `lod`'s skin triangles
 /// whose UV centroid lies in `rect`, or `None` where none has both areas.
 fn median_density(lod: &ripe::Mesh, rect: &atlas::ChartRect) -> Option<f64> {
+    median_density_where(lod, |m| rect.contains(m))
+}
+
+/// [`median_density`] over the triangles whose UV centroid passes `keep`.
+fn median_density_where(lod: &ripe::Mesh, keep: impl Fn([f32; 2]) -> bool) -> Option<f64> {
     let skin = &lod.indices[..lod.skin_index_count()];
     let mut s: Vec<(f64, f64)> = Vec::new();
     for t in skin.chunks_exact(3) {
         let q = [0, 1, 2].map(|k| glam::Vec2::from(lod.uvs[t[k] as usize]));
-        if !rect.contains(((q[0] + q[1] + q[2]) / 3.0).into()) {
+        if !keep(((q[0] + q[1] + q[2]) / 3.0).into()) {
             continue;
         }
         let p = [0, 1, 2].map(|k| glam::Vec3::from(lod.positions[t[k] as usize]));
@@ -821,48 +828,40 @@ fn median_density(lod: &ripe::Mesh, rect: &atlas::ChartRect) -> Option<f64> {
 const BRANCH_DENSITY_GOAL: f64 = 1.0 / 3.0;
 
 /// Where branches miss [`BRANCH_DENSITY_GOAL`]: the least share over [`SEEDS`] at deformity 1
-/// (2026-12-25, seed and chart; slots with a branch in 30 items) less about a tenth. Granny
-/// Smith 0.257 (s21 chart 1; 4 slots), Fuji 0.310 (s21 chart 1; 3), banana 0.216 (s25; 7),
-/// carrot 0.255 (s2; 73); Granny Smith's growth (0.391, s25), the orange (0.521, s10) and the
-/// misshapen tomato (0.688, s16) meet the goal. Since each species' slots are as many as its
-/// items can have branches (`atlas::Layout::slots`; the apples 2 slots of 0.36 of the atlas,
-/// the orange, pear and misshapen tomato 1 of 0.36, against 4 of 0.18 before: Granny Smith
-/// 0.057, its growth 0.087, Fuji 0.069, orange 0.115, misshapen 0.152), a lump has 2.1 times
-/// the texels around (0.34 of the atlas between the gutters against 0.16) and, as long as it fits the slot's height, as many more along
-/// ([`a_branch_takes_its_slot_with_square_texels`]). What is left: the apples' slimmest
-/// branches in their half of the strip (Granny Smith s21, Fuji s21's twin fruit); the banana's
-/// twin finger
-/// and the carrot's forks, tubes longer than the slot's height allows square texels for at
-/// the default width (a wider slot only stretches them around: the banana's finger 11:1 in the
-/// whole strip), so they keep the quarter and the height binds. Open (issue 10).
-const BRANCH_DENSITY_GAPS: [(&str, f64); 4] = [
-    ("granny_smith", 0.23),
-    ("fuji", 0.28),
-    ("banana", 0.195),
-    ("carrot", 0.229),
-];
+/// (2026-12-25, seed and chart) less about a tenth. Banana 0.437 (s25; its twin finger in a
+/// slot 0.21 by 0.59 of the atlas above its caps, `atlas::Layout::with_branches`, against
+/// 0.216 in the strip's quarter, 0.16 by 0.2), carrot 0.255 (s2; its four slots keep the
+/// strip's quarters: at its nominal fork's 1.59 times as long as round no room of the atlas
+/// gives four of them wider square slots). Granny Smith (1.000, s21: the piece its merged
+/// growth left in its slot, scaled up the same both ways, `caps::place_branch_slots`; 0.257
+/// before), Fuji (0.381, s21's twin fruit in a slot 0.38 wide against 0.34; 0.310 before),
+/// Granny Smith's growth (0.391, s25), the orange and the misshapen tomato (1.39 and 1.47: a
+/// slot the width of their lumps' girth at the body's scale above their caps) meet the goal.
+/// Before the per-species slots (4 of 0.18 of the strip each): Granny Smith 0.057, its growth
+/// 0.087, Fuji 0.069, orange 0.115, misshapen 0.152. Open for the carrot (issue 10).
+const BRANCH_DENSITY_GAPS: [(&str, f64); 2] = [("banana", 0.39), ("carrot", 0.229)];
+
+/// Items the CI's density check adds to [`CI_SEEDS`] (deformity 1): the worst branches of
+/// [`SEEDS`] where they are not among the CI's seeds (each fails its row on the strip's slots:
+/// banana 0.216, Fuji 0.310, Granny Smith 0.257).
+const CI_BRANCH_ITEMS: [(&str, u64); 3] = [("banana", 25), ("fuji", 21), ("granny_smith", 21)];
 
 #[test]
 fn a_branch_keeps_its_texel_density_near_the_bodys() {
-    check_branch_density(CI_SEEDS);
+    check_branch_density(CI_SEEDS, &CI_BRANCH_ITEMS);
 }
 
 /// The test above on every seed of [`SEEDS`] (run with `--ignored`).
 #[test]
 #[ignore = "sweep over 30 seeds, minutes: run with --ignored"]
 fn a_branch_keeps_its_texel_density_near_the_bodys_over_30_seeds() {
-    check_branch_density(SEEDS);
+    check_branch_density(SEEDS, &[]);
 }
 
-/// Every preset's branch slots at deformity 1 on `seeds`: each slot's median density at least
-/// [`BRANCH_DENSITY_GOAL`] of the body's (the band and caps), or its species' row.
-fn check_branch_density(seeds: std::ops::Range<u64>) {
-    let body = atlas::ChartRect {
-        u0: 0.0,
-        v0: 0.0,
-        u1: 1.0,
-        v1: atlas::BODY_V_MAX,
-    };
+/// Every preset's branch slots at deformity 1 on `seeds` and the `extra` items: each slot's
+/// median density at least [`BRANCH_DENSITY_GOAL`] of the body's (the band and caps), or its
+/// species' row.
+fn check_branch_density(seeds: std::ops::Range<u64>, extra: &[(&str, u64)]) {
     let mut report = Vec::new();
     for id in presets::ids() {
         let sp = presets::builtin(id).unwrap();
@@ -871,10 +870,16 @@ fn check_branch_density(seeds: std::ops::Range<u64>) {
             .iter()
             .find(|g| g.0 == id)
             .map_or(BRANCH_DENSITY_GOAL, |g| g.1);
-        for seed in seeds.clone() {
+        let more = extra.iter().filter(|e| e.0 == id).map(|e| e.1);
+        for seed in seeds.clone().chain(more) {
             let v = ripe::generate(&sp, seed, 1.0).unwrap();
             let lod = &v.lods[0];
-            let b = median_density(lod, &body).unwrap();
+            let b = median_density_where(lod, |m| {
+                layout
+                    .chart_at(m)
+                    .is_some_and(|c| c == 0 || atlas::CAP_CHARTS.contains(&c))
+            })
+            .unwrap();
             for c in 1..=layout.slots {
                 let Some(d) = median_density(lod, &layout.chart_rect(c)) else {
                     continue;

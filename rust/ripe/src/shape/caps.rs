@@ -466,6 +466,10 @@ pub fn place_body_charts(mesh: &mut Mesh, layout: &Layout) {
 /// the ageing metric's nominal branch takes its slot by the same rule, `shape::surface_metric`).
 pub(crate) const BRANCH_DENSITY_MAX: f64 = 1.5;
 
+/// A slot's skin spanning less than this share of the slot's width in `u` is a piece of its
+/// branch that does not go round it ([`place_branch_slots`]).
+const PIECE_SHARE: f32 = 0.5;
+
 /// Each spawned branch into its species' slot and its use of it. The uv stage writes branch `i`
 /// into default slot `i % BRANCH_SLOTS` ([`atlas::chart_rect`], a quarter of the strip); the
 /// species' layout has [`Layout::slots`] slots, as many as its items can have branches, so the
@@ -491,6 +495,18 @@ fn place_branch_slots(mesh: &mut Mesh, layout: &Layout) {
     {
         return;
     }
+    // The body's density while every branch still lies in the strip (a species' slot may lie
+    // in the body area, above its caps).
+    let body = atlas::ChartRect {
+        u0: 0.0,
+        v0: 0.0,
+        u1: 1.0,
+        v1: atlas::BODY_V_MAX,
+    };
+    let Some(body_density) = median_density(mesh, &mesh.indices[..mesh.skin_index_count()], &body)
+    else {
+        return;
+    };
     // From the default slots into the species' (the parts, which lie right of the strip, come
     // later; every branch UV lies inside its default slot). A slot that stays where it was is
     // not touched (the round trip would move its UVs by an ulp).
@@ -514,15 +530,6 @@ fn place_branch_slots(mesh: &mut Mesh, layout: &Layout) {
     }
     let skin_end = mesh.skin_index_count();
     let skin = &mesh.indices[..skin_end];
-    let body = atlas::ChartRect {
-        u0: 0.0,
-        v0: 0.0,
-        u1: 1.0,
-        v1: atlas::BODY_V_MAX,
-    };
-    let Some(body_density) = median_density(mesh, skin, &body) else {
-        return;
-    };
     for c in 1..=layout.slots {
         let rect = layout.chart_rect(c);
         let Some(ratio) = super::uv_stats::stretch_ratio(mesh, skin, &rect) else {
@@ -545,9 +552,36 @@ fn place_branch_slots(mesh: &mut Mesh, layout: &Layout) {
         if !(scale.is_finite() && scale > 0.0) {
             continue;
         }
+        // A piece that does not go round its branch (what merging a lump into its parent's
+        // charts left in the slot, `super::uv`'s lumps) has no `u` seam to keep at the slot's
+        // edges: it is scaled the same both ways about its middle, up to the body's density
+        // as far as the slot holds it (its tube's girth there, the lump's root inside the
+        // body, left it below a third of the body's: Granny Smith seed 21 at deformity 1).
+        let (mut ulo, mut uhi) = (f32::INFINITY, f32::NEG_INFINITY);
+        for uv in mesh.uvs.iter().filter(|uv| rect.contains(**uv)) {
+            ulo = ulo.min(uv[0]);
+            uhi = uhi.max(uv[0]);
+        }
+        let w = rect.u1 - rect.u0;
+        let k = if uhi - ulo < PIECE_SHARE * w {
+            let scaled = density * f64::from(scale);
+            (libm::sqrt(body_density / scaled) as f32)
+                .min(w / (uhi - ulo).max(1e-6))
+                .min((rect.v1 - rect.v0) / ((hi - lo) * scale))
+                .max(1.0)
+        } else {
+            1.0
+        };
+        let mid = 0.5 * (ulo + uhi);
+        let half = 0.5 * (uhi - ulo) * k;
+        let centre = mid.clamp(rect.u0 + half, (rect.u1 - half).max(rect.u0 + half));
+        let scale = scale * k;
         // Where the join lay, unless the stretched branch would run past the slot's top.
         let base = lo.min(rect.v1 - (hi - lo) * scale).max(rect.v0);
         for uv in mesh.uvs.iter_mut().filter(|uv| rect.contains(**uv)) {
+            if k > 1.0 {
+                uv[0] = (centre + (uv[0] - mid) * k).clamp(rect.u0, rect.u1);
+            }
             uv[1] = (base + (uv[1] - lo) * scale).clamp(rect.v0, rect.v1);
         }
     }

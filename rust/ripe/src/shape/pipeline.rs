@@ -837,10 +837,141 @@ fn run_batch(
 /// texel around as along). Built once per distinct shape spec, on the same cached base skin as
 /// [`base_reference`]; the result does not depend on the cache.
 pub fn atlas_layout(species: &Species) -> Result<atlas::Layout> {
+    let bound = branch_bound(species);
+    let (aspect, girth) = if bound == 0 {
+        (1.0, f32::INFINITY)
+    } else {
+        branch_proportions(species)?
+    };
     Ok(base_shape(&species.shape)?
         .layout
         .clone()
-        .with_branches(branch_bound(species), branches_are_lumps(species)))
+        .with_branches(bound, aspect, girth))
+}
+
+/// The species' nominal branch's proportions, what [`atlas::Layout::with_branches`] sizes its
+/// slots by: how many times as long as round it shows, and its girth as a share of the body's
+/// (each tube's median circumference over the body's, [`Tube::chart_proportions`]), both the
+/// geometric mean over its branches (the preset's side branches, the nominal spawned branch,
+/// [`sample::nominal_spawned_skeleton`], and each malformation that adds branches made alone
+/// at the middle of its intervals on the base shape; `(1, ∞)` where none can be measured).
+/// The aspect is [`atlas::LUMP_ASPECT`] where every branch is a lump ([`branches_are_lumps`]);
+/// else the geometric mean of what shows of each out of its parent (from where it comes out,
+/// `visible_from`) along over around: the
+/// share of the sweep's `v` that shows times the area-weighted median of `|∂S/∂v| / |∂S/∂u|`
+/// over the rows that show (as a slot's skin is measured). Measured once
+/// per distinct shape and malformation spec (a small process-wide cache).
+pub fn branch_proportions(species: &Species) -> Result<(f32, f32)> {
+    type Entry = (super::ShapeSpec, malform::MalformationSpec, (f32, f32));
+    static CACHE: Mutex<Vec<Entry>> = Mutex::new(Vec::new());
+    if let Ok(cache) = CACHE.lock()
+        && let Some(e) = cache
+            .iter()
+            .find(|e| e.0 == species.shape && e.1 == species.malformations)
+    {
+        return Ok(e.2);
+    }
+    let mut skels: Vec<(Skeleton, usize)> = Vec::new();
+    let base = sample::nominal_skeleton(&species.shape)?;
+    let first = base.branches.len();
+    if first > 1 {
+        skels.push((base, 1));
+    }
+    if let Some(s) = sample::nominal_spawned_skeleton(&species.shape)? {
+        skels.push((s, first));
+    }
+    let mid = |i: &super::spec::Interval| {
+        let m = 0.5 * (i.min + i.max);
+        super::spec::Interval { min: m, max: m }
+    };
+    for k in &species.malformations.kinds {
+        if k.kind != malform::MalformationKind::Branch
+            && k.kind != malform::MalformationKind::Growth
+        {
+            continue;
+        }
+        let mut one = k.clone();
+        one.required = true;
+        for i in [
+            &mut one.strength,
+            &mut one.at,
+            &mut one.size,
+            &mut one.angle_deg,
+            &mut one.polar_deg,
+            &mut one.azimuth_deg,
+            &mut one.count,
+        ] {
+            *i = mid(i);
+        }
+        let spec = malform::MalformationSpec {
+            count: super::spec::Interval { min: 1.0, max: 1.0 },
+            onset: super::spec::Interval { min: 0.0, max: 0.0 },
+            kinds: vec![one],
+        };
+        let (shape, _) = malform::apply(&species.shape, &spec, 0, 1.0);
+        skels.push((sample::nominal_skeleton(&shape)?, first));
+    }
+    let mut logs: Vec<f64> = Vec::new();
+    let mut girths: Vec<f64> = Vec::new();
+    for (skel, from) in &skels {
+        let tubes = sweep::tubes(skel)?;
+        let body = tubes[0].chart_proportions().0;
+        for b in *from..tubes.len() {
+            let Some(p) = parent_branch(&skel.branches, b) else {
+                continue;
+            };
+            let from = visible_from(&tubes[b], &tubes[p]);
+            if from >= 1.0 {
+                continue;
+            }
+            let girth = f64::from(tubes[b].chart_proportions().0 / body);
+            if girth.is_finite() && girth > 0.0 {
+                girths.push(libm::log(girth));
+            }
+            // As the skin's slot is measured (`caps::place_branch_slots`): the area-weighted
+            // median of mm along over mm around per unit of the sweep's `v` and `u`, over the
+            // rows that show.
+            let g = METRIC_GRID;
+            let mut cells: Vec<(f64, f64)> = derivative_grid(&tubes[b])
+                .iter()
+                .enumerate()
+                .filter(|&(k, c)| (k / g) as f32 + 0.5 >= from * g as f32 && c.0 > 0.0 && c.1 > 0.0)
+                .map(|(_, c)| (libm::log(f64::from(c.1 / c.0)), f64::from(c.0 * c.1)))
+                .collect();
+            if cells.is_empty() {
+                continue;
+            }
+            let ratio = super::uv_stats::weighted_quantile(&mut cells, 0.5);
+            let a = f64::from(1.0 - from) * libm::exp(ratio);
+            if a.is_finite() && a > 0.0 {
+                logs.push(libm::log(a));
+            }
+        }
+    }
+    let mean = |l: &[f64], none: f32| {
+        if l.is_empty() {
+            none
+        } else {
+            libm::exp(l.iter().sum::<f64>() / l.len() as f64) as f32
+        }
+    };
+    let aspect = if branches_are_lumps(species) {
+        atlas::LUMP_ASPECT
+    } else {
+        mean(&logs, 1.0)
+    };
+    let girth = mean(&girths, f32::INFINITY);
+    if let Ok(mut cache) = CACHE.lock() {
+        if cache.len() >= BASE_CACHE {
+            cache.remove(0);
+        }
+        cache.push((
+            species.shape.clone(),
+            species.malformations.clone(),
+            (aspect, girth),
+        ));
+    }
+    Ok((aspect, girth))
 }
 
 /// Whether every spawned branch a variant of `species` can have is a lump (a growth
