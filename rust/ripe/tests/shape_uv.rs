@@ -268,7 +268,7 @@ const SPECIES_SLOTS: [(&str, u16, f32); 10] = [
     ("granny_smith_growth", 2, 0.34),
     ("fuji", 2, 0.377),
     ("beefsteak_tomato", 4, 0.16),
-    ("beefsteak_tomato_misshapen", 1, 0.532),
+    ("beefsteak_tomato_misshapen", 1, 0.442),
     ("orange", 1, 0.577),
     ("pear", 1, 0.34),
     ("banana", 1, 0.208),
@@ -835,7 +835,7 @@ const BRANCH_DENSITY_GOAL: f64 = 1.0 / 3.0;
 /// gives four of them wider square slots). Granny Smith (1.000, s21: the piece its merged
 /// growth left in its slot, scaled up the same both ways, `caps::place_branch_slots`; 0.257
 /// before), Fuji (0.381, s21's twin fruit in a slot 0.38 wide against 0.34; 0.310 before),
-/// Granny Smith's growth (0.391, s25), the orange and the misshapen tomato (1.39 and 1.47: a
+/// Granny Smith's growth (0.391, s25), the orange and the misshapen tomato (1.39 and 1.10: a
 /// slot the width of their lumps' girth at the body's scale above their caps) meet the goal.
 /// Before the per-species slots (4 of 0.18 of the strip each): Granny Smith 0.057, its growth
 /// 0.087, Fuji 0.069, orange 0.115, misshapen 0.152. Open for the carrot (issue 10).
