@@ -1303,11 +1303,16 @@ impl Layout {
         }
         let (_, _, cells) = best?;
         let mut out = self.strip_slots(slots, false);
+        // Each slot's `u` edges just inside a LAYOUT_STEP line, so a UV on either side of its
+        // seam lies in a texel of its chart at every power-of-two size up to 2048.
+        let eps = LAYOUT_STEP / 32.0;
+        let w = ((cells[0].u1 - cells[0].u0 - 2.0 * g) / LAYOUT_STEP - 1.0).floor() * LAYOUT_STEP;
         for (k, c) in cells.iter().enumerate() {
+            let u0 = ((c.u0 + g) / LAYOUT_STEP).ceil() * LAYOUT_STEP + eps;
             out[k] = ChartRect {
-                u0: c.u0 + g,
+                u0,
                 v0: c.v0 + g,
-                u1: c.u1 - g,
+                u1: u0 + w - 2.0 * eps,
                 v1: c.v1 - g,
             };
         }
