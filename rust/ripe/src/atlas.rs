@@ -3,8 +3,9 @@
 //! UVs come from the sweep: `u` runs around the cross-section (periodic, counter-clockwise seen
 //! looking down the skeleton's tangent), `v` along the skeleton from the root (`v = 0`) to the tip
 //! of a chart's chain (`v = 1`). The body (chart 0) takes a rectangle in the lower part of the
-//! texture; spawned branches (growths, forks) get their own slots in a strip above it, and the
-//! parts their regions at the strip's right.
+//! texture; spawned branches (growths, forks) get their own slots, in a strip above it or
+//! where the body's charts leave room ([`Layout::with_branches`]), and the parts their regions
+//! at the strip's right.
 //!
 //! **Branch slots per species.** A species has [`Layout::slots`] slots, all of one size
 //! ([`Layout::slot_rects`]): as many as a variant of the species can have spawned branches
@@ -18,11 +19,13 @@
 //! slots go there instead when that makes them at least [`SLOT_GAIN`] times as wide at square
 //! texels for the species' nominal branch ([`Layout::with_branches`], sized by
 //! `shape::branch_proportions`: how long it shows against its girth, and how thick it is
-//! against the body): the banana's twin finger (2.4 times as long as round) takes a slot 0.21
+//! against the body): the banana's twin finger (2.4 times as long as round) takes a slot 0.20
 //! by 0.59 of the atlas above its caps instead of the strip's quarter, 0.16 by 0.2, in which
-//! it was squeezed along its length; the apples' lumps two slots 0.38 wide, one in the strip
-//! and one above the caps. Each branch takes as much of its slot's height as makes its texels
-//! square ([`slot_scale`]).
+//! it was squeezed along its length; the apples' lumps two slots 0.375 wide, one in the strip
+//! and one above the caps. A packed slot's `u` edges lie just inside
+//! [`LAYOUT_STEP`] lines ([`SLOT_EDGE_INSET`]), so the texels either side of its `u` seam are
+//! its own at power-of-two sizes from 128 to 4096. Each branch takes as much of its slot's
+//! height as makes its texels square ([`slot_scale`]).
 //!
 //! **Layout per species.** The body's rectangle is sized to the species' base shape
 //! ([`Layout::for_body`]): on a long body (banana, carrot, pear) its width over its height is the
@@ -123,8 +126,8 @@ pub struct Layout {
     /// The cap charts and the band's arc-length map; `None`: the body is one rectangle whose
     /// `v` is the sweep's `v` (the default layout, and the form the uv stage writes).
     pub caps: Option<Caps>,
-    /// Branch slots in the strip, `1..=BRANCH_SLOTS`: chart `1 + i` for `i < slots`
-    /// ([`Layout::chart_rect`]).
+    /// Branch slots, `1..=BRANCH_SLOTS` (in the strip or where the body's charts leave room,
+    /// [`Layout::slot_rects`]): chart `1 + i` for `i < slots` ([`Layout::chart_rect`]).
     pub slots: u16,
     /// Each branch slot's rectangle (slot `i`, chart `1 + i`, for `i < slots`; the rest are
     /// the default layout's and hold nothing): all of one size, disjoint, clear of the body's
@@ -1267,9 +1270,13 @@ impl Layout {
     /// widest (between their gutters) that fit, each as tall as its rectangle's share of rows
     /// and at most `1 / aspect` of that as wide (square texels for a nominal branch `aspect`
     /// times as long as round at the slot's full height) and `widest`. Every size a free rectangle cut into
-    /// `r` rows and `c` columns gives (`r, c` up to `slots`) is tried; its slots are laid
+    /// `r` rows and `c` columns gives (`r, c` up to `slots`) is tried, its width first snapped
+    /// so that each slot's `u` edges lie [`SLOT_EDGE_INSET`] inside [`LAYOUT_STEP`] lines
+    /// (texel-safe at power-of-two sizes from 128 to 4096: the ageing grid holds the texel at
+    /// either side of the slot's `u` seam), so sizes are compared as laid; its slots are laid
     /// rectangle by rectangle (the one holding most first, ties the higher then the left),
-    /// row by row from the rectangle's top-left, each clear of those laid before. `None` where
+    /// row by row from the rectangle's top-left (each left edge just past a line), each clear
+    /// of those laid before. `None` where
     /// no size fits them all. Ties keep the taller slots.
     pub fn pack_slots(
         &self,
@@ -1286,16 +1293,20 @@ impl Layout {
                 for cols in 1..=n {
                     let ch = (f.v1 - f.v0) / rows as f32;
                     let h = ch - 2.0 * g;
-                    let w = ((f.u1 - f.u0) / cols as f32 - 2.0 * g)
-                        .min(h / aspect)
-                        .min(widest);
+                    // Scored as laid: the width snapped to whole LAYOUT_STEPs (less the two
+                    // insets) before it is compared, and each slot's left edge on a line.
+                    let w = snap_slot_width(
+                        ((f.u1 - f.u0) / cols as f32 - 2.0 * g)
+                            .min(h / aspect)
+                            .min(widest),
+                    );
                     if w <= 0.0 || h <= 0.0 {
                         continue;
                     }
                     if best.as_ref().is_some_and(|b| (w, h) <= (b.0, b.1)) {
                         continue;
                     }
-                    if let Some(cells) = place_cells(&free, n, w + 2.0 * g, ch) {
+                    if let Some(cells) = place_cells(&free, n, w, ch) {
                         best = Some((w, h, cells));
                     }
                 }
@@ -1303,19 +1314,7 @@ impl Layout {
         }
         let (_, _, cells) = best?;
         let mut out = self.strip_slots(slots, false);
-        // Each slot's `u` edges just inside a LAYOUT_STEP line, so a UV on either side of its
-        // seam lies in a texel of its chart at every power-of-two size up to 2048.
-        let eps = LAYOUT_STEP / 32.0;
-        let w = ((cells[0].u1 - cells[0].u0 - 2.0 * g) / LAYOUT_STEP - 1.0).floor() * LAYOUT_STEP;
-        for (k, c) in cells.iter().enumerate() {
-            let u0 = ((c.u0 + g) / LAYOUT_STEP).ceil() * LAYOUT_STEP + eps;
-            out[k] = ChartRect {
-                u0,
-                v0: c.v0 + g,
-                u1: u0 + w - 2.0 * eps,
-                v1: c.v1 - g,
-            };
-        }
+        out[..cells.len()].copy_from_slice(&cells);
         Some(out)
     }
 
@@ -1480,15 +1479,55 @@ fn default_slot_rects() -> [ChartRect; BRANCH_SLOTS as usize] {
     std::array::from_fn(|i| slot_rect(i as u16, SLOT_PITCH))
 }
 
-/// `n` cells `cw × ch` laid in the free rectangles `free`: rectangle by rectangle (the one
-/// holding most first, ties the higher then the left), row by row from its top-left, each
-/// clear of those laid before; `None` where fewer fit.
-fn place_cells(free: &[ChartRect], n: usize, cw: f32, ch: f32) -> Option<Vec<ChartRect>> {
+/// How far inside a [`LAYOUT_STEP`] line a packed slot's `u` edges lie ([`Layout::pack_slots`]):
+/// its left edge this far right of a line, its right edge this far left of one. At a texture
+/// size `S` that is a power of two from 128 to 4096 (the default `Limits::max_texture_size`) a line is a texel edge, so the texel a UV on
+/// the slot's `u` seam falls in (either side, turn 0 or 1) has its centre inside the slot: the
+/// ageing grid, whose chart holds the columns whose centres lie in its rectangle
+/// (`stages::ageing::grid`), holds that texel, and both sides of the seam read the slot's
+/// paint. (At other sizes an edge can fall in a column whose centre lies in the gutter, as the
+/// strip's slots can.)
+pub const SLOT_EDGE_INSET: f32 = LAYOUT_STEP / 128.0;
+
+/// The widest slot width up to `w` whose edges, the left one [`SLOT_EDGE_INSET`] past a
+/// [`LAYOUT_STEP`] line, end [`SLOT_EDGE_INSET`] short of one (`w` itself where it is not
+/// positive).
+fn snap_slot_width(w: f32) -> f32 {
+    let steps = ((w + 2.0 * SLOT_EDGE_INSET) / LAYOUT_STEP).floor();
+    if w <= 0.0 || steps < 1.0 {
+        return w.min(0.0);
+    }
+    steps * LAYOUT_STEP - 2.0 * SLOT_EDGE_INSET
+}
+
+/// The left edges of the slots `w` wide (their [`SLOT_GUTTER`] on each side) that one row of the
+/// free rectangle `f` holds, laid from its left: each [`SLOT_EDGE_INSET`] past the first
+/// [`LAYOUT_STEP`] line at or after the gutter past the one before.
+fn row_slots(f: &ChartRect, w: f32) -> Vec<f32> {
+    let g = SLOT_GUTTER;
+    let mut out = Vec::new();
+    let mut x = f.u0;
+    loop {
+        let u0 = ((x + g - SLOT_EDGE_INSET) / LAYOUT_STEP).ceil() * LAYOUT_STEP + SLOT_EDGE_INSET;
+        if u0 + w + g > f.u1 + 1e-5 || out.len() >= usize::from(BRANCH_SLOTS) {
+            return out;
+        }
+        out.push(u0);
+        x = u0 + w + g;
+    }
+}
+
+/// `n` slots `w` wide in cells `ch` tall (the slot and its [`SLOT_GUTTER`] round it) laid in the
+/// free rectangles `free`: rectangle by rectangle (the one holding most first, ties the higher
+/// then the left), row by row from its top-left ([`row_slots`]: each slot's left edge just past
+/// a [`LAYOUT_STEP`] line), each cell clear of those laid before; `None` where fewer fit.
+/// Returns the slots (the cells less their gutters).
+fn place_cells(free: &[ChartRect], n: usize, w: f32, ch: f32) -> Option<Vec<ChartRect>> {
     let eps = 1e-5;
+    let g = SLOT_GUTTER;
     let holds = |f: &ChartRect| {
-        let c = ((f.u1 - f.u0 + eps) / cw).floor().max(0.0);
-        let r = ((f.v1 - f.v0 + eps) / ch).floor().max(0.0);
-        (c * r) as usize
+        let r = ((f.v1 - f.v0 + eps) / ch).floor().max(0.0) as usize;
+        row_slots(f, w).len() * r
     };
     let mut order: Vec<&ChartRect> = free.iter().filter(|f| holds(f) > 0).collect();
     order.sort_by(|a, b| {
@@ -1499,27 +1538,27 @@ fn place_cells(free: &[ChartRect], n: usize, cw: f32, ch: f32) -> Option<Vec<Cha
     });
     let mut cells: Vec<ChartRect> = Vec::with_capacity(n);
     for f in order {
-        let cols = ((f.u1 - f.u0 + eps) / cw).floor() as usize;
+        let starts = row_slots(f, w);
         let rows = ((f.v1 - f.v0 + eps) / ch).floor() as usize;
         for r in 0..rows {
-            for c in 0..cols {
+            for &u0 in &starts {
                 if cells.len() == n {
                     return Some(cells);
                 }
-                let cell = ChartRect {
-                    u0: f.u0 + c as f32 * cw,
-                    v0: f.v1 - (r + 1) as f32 * ch,
-                    u1: f.u0 + (c + 1) as f32 * cw,
-                    v1: f.v1 - r as f32 * ch,
+                let slot = ChartRect {
+                    u0,
+                    v0: f.v1 - (r + 1) as f32 * ch + g,
+                    u1: u0 + w,
+                    v1: f.v1 - r as f32 * ch - g,
                 };
                 let clear = cells.iter().all(|o| {
-                    cell.u1 <= o.u0 + eps
-                        || o.u1 <= cell.u0 + eps
-                        || cell.v1 <= o.v0 + eps
-                        || o.v1 <= cell.v0 + eps
+                    slot.u1 + 2.0 * g <= o.u0 + eps
+                        || o.u1 + 2.0 * g <= slot.u0 + eps
+                        || slot.v1 + 2.0 * g <= o.v0 + eps
+                        || o.v1 + 2.0 * g <= slot.v0 + eps
                 });
                 if clear {
-                    cells.push(cell);
+                    cells.push(slot);
                 }
             }
         }
@@ -1677,9 +1716,10 @@ mod tests {
         let quarter = SLOT_PITCH - 2.0 * SLOT_GUTTER;
         for (branches, aspect, slots, width) in [
             (0usize, lump, 4u16, quarter),
-            // One lump: as wide as square at the strip's height less its gap (0.38 by 0.19,
-            // against LUMP_SLOT_PITCH's 0.34 by 0.2).
-            (1, lump, 1, 0.38),
+            // One lump: as wide as square at the strip's height less its gap (0.38 by 0.19),
+            // snapped to whole LAYOUT_STEPs less the insets (0.375), against LUMP_SLOT_PITCH's
+            // 0.34 by 0.2.
+            (1, lump, 1, snap_slot_width(0.38)),
             (2, lump, 2, 0.34),
             (3, lump, 3, 0.22),
             (12, lump, 4, quarter),

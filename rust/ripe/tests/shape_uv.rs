@@ -264,17 +264,61 @@ fn every_variant_uses_its_species_layout_and_the_metric_agrees() {
 /// strip each at most where they are all lumps, the default quarter where one can be a tube; a
 /// species without branches keeps the default four.
 const SPECIES_SLOTS: [(&str, u16, f32); 10] = [
-    ("granny_smith", 2, 0.380),
+    ("granny_smith", 2, 0.375),
     ("granny_smith_growth", 2, 0.34),
-    ("fuji", 2, 0.377),
+    ("fuji", 2, 0.375),
     ("beefsteak_tomato", 4, 0.16),
-    ("beefsteak_tomato_misshapen", 1, 0.442),
-    ("orange", 1, 0.577),
+    ("beefsteak_tomato_misshapen", 1, 0.437),
+    ("orange", 1, 0.570),
     ("pear", 1, 0.34),
-    ("banana", 1, 0.208),
+    ("banana", 1, 0.203),
     ("carrot", 4, 0.16),
     ("bell_pepper", 4, 0.16),
 ];
+
+#[test]
+fn a_packed_slots_u_seam_lies_in_its_own_texels_at_power_of_two_sizes() {
+    // A slot laid where the atlas has room (not the strip's) has its `u` edges just inside
+    // LAYOUT_STEP lines: at every power-of-two size from 128 to 4096 the texel a UV on either
+    // side of its seam falls in has its centre inside the slot, so the ageing grid's chart (the
+    // columns whose centres lie in its rectangle) holds both sides. Fuji's slot 1 ended at u
+    // 0.387 before, past the centre of its last column at 256 (0.3887 is texel 99's), so the
+    // seam's right side read the gutter.
+    let mut packed = 0;
+    for id in presets::ids() {
+        let sp = presets::builtin(id).unwrap();
+        let layout = atlas_layout(&sp).unwrap();
+        let n = layout.slots;
+        let strips = [layout.strip_slots(n, true), layout.strip_slots(n, false)];
+        for c in 1..=n {
+            let r = layout.chart_rect(c);
+            if strips.iter().any(|s| s[usize::from(c - 1)] == r) {
+                continue;
+            }
+            packed += 1;
+            for size in [128u32, 256, 512, 1024, 2048, 4096] {
+                let s = size as f32;
+                let columns = ripe::stages::ageing::grid::ChartTexels {
+                    x0: (r.u0 * s - 0.5).ceil() as u32,
+                    x1: (r.u1 * s - 0.5).floor() as u32 + 1,
+                    y0: 0,
+                    y1: 0,
+                    wraps: true,
+                };
+                let (left, right) = ((r.u0 * s) as u32, (r.u1 * s) as u32);
+                assert!(
+                    left >= columns.x0 && right < columns.x1,
+                    "{id} slot {c} {r:?} at {size}: seam texels {left}, {right} outside \
+                     columns {}..{}",
+                    columns.x0,
+                    columns.x1
+                );
+            }
+        }
+    }
+    // The apples' two, the orange's, the misshapen tomato's and the banana's.
+    assert!(packed >= 6, "{packed}");
+}
 
 #[test]
 fn every_species_has_a_slot_for_each_branch_its_items_can_have() {

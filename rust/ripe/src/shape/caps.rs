@@ -472,11 +472,11 @@ const PIECE_SHARE: f32 = 0.5;
 
 /// Each spawned branch into its species' slot and its use of it. The uv stage writes branch `i`
 /// into default slot `i % BRANCH_SLOTS` ([`atlas::chart_rect`], a quarter of the strip); the
-/// species' layout has [`Layout::slots`] slots, as many as its items can have branches, so the
-/// default slot's skin is first mapped affinely onto the species' slot
-/// ([`Layout::slot_from_default`]: for a species whose branches are all lumps, up to half the
-/// strip, [`atlas::LUMP_SLOT_PITCH`], a slot 0.34 of the atlas wide against a quarter's 0.16, 2.1
-/// times). The uv stage fills the slot's height with the branch's whole sweep
+/// species' layout has [`Layout::slots`] slots, as many as its items can have branches, in the
+/// strip or where the body's charts leave room ([`Layout::with_branches`]), so the default
+/// slot's skin is first mapped affinely onto the species' slot ([`Layout::slot_from_default`]:
+/// for the apples, two slots 0.375 of the atlas wide, one in the strip and one above the caps,
+/// against a quarter's 0.16, 2.3 times). The uv stage fills the slot's height with the branch's whole sweep
 /// `v` (`0` at its root, inside its parent, to `1` at its tip), so a short, thick growth had
 /// texels 2-4 times as long around as along. Here each slot's skin keeps its full width (the
 /// ageing grid wraps `u` across it) and its `v` is mapped affinely: the skin's lowest `v` (where
