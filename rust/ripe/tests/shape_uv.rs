@@ -872,14 +872,14 @@ fn median_density_where(lod: &ripe::Mesh, keep: impl Fn([f32; 2]) -> bool) -> Op
 const BRANCH_DENSITY_GOAL: f64 = 1.0 / 3.0;
 
 /// Where branches miss [`BRANCH_DENSITY_GOAL`]: the least share over [`SEEDS`] at deformity 1
-/// (2026-12-25, seed and chart) less about a tenth. Banana 0.437 (s25; its twin finger in a
-/// slot 0.21 by 0.59 of the atlas above its caps, `atlas::Layout::with_branches`, against
+/// (2026-12-25, seed and chart) less about a tenth. Banana 0.424 (s25; its twin finger in a
+/// slot 0.20 by 0.59 of the atlas above its caps, `atlas::Layout::with_branches`, against
 /// 0.216 in the strip's quarter, 0.16 by 0.2), carrot 0.255 (s2; its four slots keep the
 /// strip's quarters: at its nominal fork's 1.59 times as long as round no room of the atlas
 /// gives four of them wider square slots). Granny Smith (1.000, s21: the piece its merged
 /// growth left in its slot, scaled up the same both ways, `caps::place_branch_slots`; 0.257
-/// before), Fuji (0.381, s21's twin fruit in a slot 0.38 wide against 0.34; 0.310 before),
-/// Granny Smith's growth (0.391, s25), the orange and the misshapen tomato (1.39 and 1.10: a
+/// before), Fuji (0.378, s21's twin fruit in a slot 0.375 wide against 0.34; 0.310 before),
+/// Granny Smith's growth (0.391, s25), the orange and the misshapen tomato (1.39 and 1.06: a
 /// slot the width of their lumps' girth at the body's scale above their caps) meet the goal.
 /// Before the per-species slots (4 of 0.18 of the strip each): Granny Smith 0.057, its growth
 /// 0.087, Fuji 0.069, orange 0.115, misshapen 0.152. Open for the carrot (issue 10).
