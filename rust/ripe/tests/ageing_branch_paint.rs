@@ -640,8 +640,13 @@ fn time_item_base() {
 /// each side's colour the per-channel median of the texels within 2 of its UV in its own chart.
 #[derive(Debug, Default, Clone, Copy)]
 struct Steps {
-    /// Mean and largest ΔE across the branch chart's own `u` seam (turn 0 against turn 1).
+    /// Mean and largest ΔE across the branch chart's own `u` seam (turn 0 against turn 1):
+    /// pairs whose texels lie in the chart's first and last two columns (copies of the closed
+    /// tip's point, in other columns of its last row, are what `tip` measures).
     u_seam: (f64, f64, usize),
+    /// Largest excess, over those pairs, of a pair's step past the 95th percentile of the
+    /// same measure at the chart's interior columns on the pair's rows ([`virtual_seams`]).
+    u_seam_excess: f64,
     /// Mean and largest ΔE across the seam where the branch meets the body.
     join: (f64, f64, usize),
     /// Mean and largest ΔE between texels on the branch's last rows (its tip, within 3 mm of
@@ -704,7 +709,10 @@ fn steps_on(grid: &ripe::stages::ageing::grid::Grid, lod: &ripe::Mesh, albedo: &
     for &k in &verts {
         cells.entry(cell(lod.positions[k])).or_default().push(k);
     }
-    let mut out = Steps::default();
+    let mut out = Steps {
+        u_seam_excess: f64::NEG_INFINITY,
+        ..Steps::default()
+    };
     let add = |acc: &mut (f64, f64, usize), d: f64| {
         acc.0 += d;
         acc.1 = acc.1.max(d);
@@ -736,9 +744,24 @@ fn steps_on(grid: &ripe::stages::ageing::grid::Grid, lod: &ripe::Mesh, albedo: &
                     continue;
                 };
                 if cb == ca {
-                    // The chart's own u seam (once a pair).
-                    if a < b {
-                        add(&mut out.u_seam, de(la, lb));
+                    // The chart's own u seam (once a pair), when the two texels lie at its
+                    // two ends.
+                    let ct = grid.charts[usize::from(ca)];
+                    let col = |uv: [f32; 2]| {
+                        grid.texel_at(uv[0].clamp(0.0, 1.0), uv[1].clamp(0.0, 1.0))
+                            .map_or(0, |t| (t % s) as u32)
+                    };
+                    let (xa, xb) = (col(ua), col(ub));
+                    let first = |x: u32| x <= ct.x0 + 1;
+                    let last = |x: u32| x + 2 >= ct.x1;
+                    let across = (first(xa) && last(xb)) || (first(xb) && last(xa));
+                    if a < b && across {
+                        let d = de(la, lb);
+                        add(&mut out.u_seam, d);
+                        let row =
+                            |uv: [f32; 2]| ((uv[1].clamp(0.0, 1.0) * s as f32) as usize).min(s - 1);
+                        let p95 = virtual_seams(grid, albedo, ca, &[row(ua), row(ub)]);
+                        out.u_seam_excess = out.u_seam_excess.max(d - p95);
                     }
                 } else if !slot(cb) {
                     add(&mut out.join, de(la, lb));
@@ -782,6 +805,62 @@ fn steps_on(grid: &ripe::stages::ageing::grid::Grid, lod: &ripe::Mesh, albedo: &
         acc.0 /= acc.2.max(1) as f64;
     }
     out
+}
+
+/// The 95th percentile, over the interior columns of slot chart `c` on `rows`, of the step
+/// [`steps_on`] measures across the chart's `u` seam, taken at each cut between neighbouring
+/// columns instead: ΔE between the per-channel medians of the 3 columns left of the cut and
+/// the 3 right of it, over 5 rows (clipped to the chart), as the seam's two 5×5 patches see
+/// them (each its chart's edge column and the two inside it). What a seam step is compared to:
+/// the paint's own variation over the same texels' distance, not a fixed number.
+fn virtual_seams(
+    grid: &ripe::stages::ageing::grid::Grid,
+    albedo: &[u8],
+    c: u8,
+    rows: &[usize],
+) -> f64 {
+    let s = grid.size as usize;
+    let ct = grid.charts[usize::from(c)];
+    let (y0, y1) = (ct.y0 as usize, ct.y1 as usize);
+    let side = |y: usize, xs: std::ops::Range<usize>| -> Option<[f64; 3]> {
+        let mut ch: [Vec<f64>; 3] = Default::default();
+        for yy in y.saturating_sub(2).max(y0)..(y + 3).min(y1) {
+            for x in xs.clone() {
+                let i = yy * s + x;
+                if grid.chart[i] != c {
+                    continue;
+                }
+                for (k, ch) in ch.iter_mut().enumerate() {
+                    ch.push(f64::from(albedo[i * 4 + k]) / 255.0);
+                }
+            }
+        }
+        if ch[0].is_empty() {
+            return None;
+        }
+        Some(lab(ch.map(|mut c| {
+            c.sort_by(f64::total_cmp);
+            c[c.len() / 2]
+        })))
+    };
+    let mut steps = Vec::new();
+    for &y in rows {
+        for k in ct.x0 as usize + 2..(ct.x1 as usize).saturating_sub(3) {
+            if let (Some(a), Some(b)) = (side(y, k - 2..k + 1), side(y, k + 1..k + 4)) {
+                steps.push(
+                    (0..3)
+                        .map(|j| (a[j] - b[j]) * (a[j] - b[j]))
+                        .sum::<f64>()
+                        .sqrt(),
+                );
+            }
+        }
+    }
+    if steps.is_empty() {
+        return 0.0;
+    }
+    steps.sort_by(f64::total_cmp);
+    steps[((steps.len() - 1) as f64 * 0.95).round() as usize]
 }
 
 #[test]
@@ -883,13 +962,18 @@ fn tip_scale(
 }
 
 /// The items a branch's own seams are measured on ([`steps_on`]): Fuji s21's twin, the growth
-/// variety's s25 growth and two carrots' forks, at deformity 1.
-const SEAM_ITEMS: [(&str, u64); 4] = [
-    ("fuji", 21),
-    ("granny_smith_growth", 25),
-    ("carrot", 11),
-    ("carrot", 13),
+/// variety's s25 growth and two carrots' forks, at deformity 1; with the fewest pairs across
+/// each one's branch `u` seam that its mesh must give (22, 1, 2 and 5 now).
+const SEAM_ITEMS: [(&str, u64, usize); 4] = [
+    ("fuji", 21, 16),
+    ("granny_smith_growth", 25, 1),
+    ("carrot", 11, 2),
+    ("carrot", 13, 4),
 ];
+
+/// How far (CIE76 ΔE) a step across a branch chart's `u` seam may lie past the paint's own
+/// steps over the same distance inside the chart ([`virtual_seams`]).
+const SEAM_MARGIN: f64 = 0.5;
 
 #[test]
 fn a_branch_is_one_skin_across_its_own_seams_and_at_its_tip() {
@@ -900,7 +984,14 @@ fn a_branch_is_one_skin_across_its_own_seams_and_at_its_tip() {
     // turn of the closed tip another colour): u seam / tip at most Fuji s21 5.0 / 4.1 (now
     // 0.0 / 0.4), the growth 1.0 / 1.6 (1.9 / 1.4), carrot s11 2.1 / 2.1 (0.0 / 0.9), carrot
     // s13 2.1 / 2.2 (0.8 / 1.3); Fuji s21's join 1.8 on average (1.1).
-    for (id, seed) in SEAM_ITEMS {
+    // The u seam is judged against the paint itself ([`virtual_seams`]): in a packed slot
+    // (Fuji s21's, 22 pairs across its seam) the seam's two edge texels hold the same colour,
+    // yet the one-sided patches step up to 4.0 where a lenticel or a streak falls in one of
+    // them, as they do at any interior cut of those rows (p95 up to 10.6). Worst excess now
+    // -0.45 (carrot s13; Fuji s21 -0.72); with one side's turn shifted by 0.1 (a broken seam)
+    // Fuji s21's is +2.44. (The strip slot's seam gave no pair at all: its left edge's
+    // texels lie in the gutter, and its 6 "seam" pairs were copies of the tip's point.)
+    for (id, seed, min_pairs) in SEAM_ITEMS {
         let sp = presets::builtin(id).unwrap();
         let metric = ripe::stages::shape::surface_metric(&sp, SIZE).unwrap();
         let grid = ripe::stages::ageing::grid::Grid::new(&metric).unwrap();
@@ -909,17 +1000,22 @@ fn a_branch_is_one_skin_across_its_own_seams_and_at_its_tip() {
         let joins = prep.branch_joins(&v.lods[0]);
         let own = prep.item_base(&joins).unwrap();
         let st = steps_on(&grid, &v.lods[0], &own.albedo);
+        println!("{id} s{seed}: {st:?}");
         assert!(
-            st.u_seam.2 >= 4 && st.u_seam.1 <= 2.0 && st.tip.2 >= 5 && st.tip.1 <= 1.5,
+            st.u_seam.2 >= min_pairs
+                && st.u_seam_excess <= SEAM_MARGIN
+                && st.tip.2 >= 5
+                && st.tip.1 <= 1.5,
             "{id} s{seed}: {st:?}"
         );
         if (id, seed) == ("fuji", 21) {
             assert!(st.join.0 <= 1.4, "{id} s{seed}: {st:?}");
         }
         // Lenticels and grain at their size on the mesh near the tip: the paint's lengths there
-        // against the mesh's, 0.96-1.06 (the slot's nominal surface, which the species' base
-        // and the old own base painted them at, printed for comparison: Fuji s21 and the
-        // growth 0.44, so dots 2.3 times their size, stretched into a starburst at the tip).
+        // against the mesh's, 0.88-1.01 (0.8..=1.1 leaves 0.08 either side; the slot's
+        // nominal surface, which the species' base and the old own base painted them at,
+        // printed for comparison: Fuji s21 and the growth 0.44, so dots 2.3 times their size,
+        // stretched into a starburst at the tip).
         for j in joins.iter().filter(|j| !j.on_branch) {
             let (own, nominal, n) = tip_scale(&grid, &v.lods[0], j);
             println!(
@@ -927,7 +1023,7 @@ fn a_branch_is_one_skin_across_its_own_seams_and_at_its_tip() {
                 j.slot
             );
             assert!(
-                n >= 10 && (0.67..=1.5).contains(&own),
+                n >= 10 && (0.8..=1.1).contains(&own),
                 "{id} s{seed} slot {}: tip scale {own:.2} over {n} edges",
                 j.slot
             );
