@@ -22,7 +22,8 @@ pub struct Args {
     pub preset: String,
     /// Seed of the item (shape and ageing).
     pub seed: u64,
-    /// Deformity of the item's shape in `[0, 1]` (0: the standard shape).
+    /// Deformity of the item's shape in `[0, 1]` (0: the standard shape; the command line's
+    /// `common::parse_unit` refuses any other, as `ripe::generate` does).
     pub deformity: f32,
     /// `START:END:STEP` in days, or `None` for the preset's whole range in steps of one day.
     pub days: Option<String>,
@@ -103,12 +104,6 @@ pub fn day_text(t: f32) -> String {
 /// Runs `ripe age`.
 pub fn run(a: &Args) -> Result<(), Failure> {
     let species = load_species(&a.preset)?;
-    if !(0.0..=1.0).contains(&a.deformity) {
-        return Err(Failure::new(format!(
-            "--deformity {}: must be in [0, 1]",
-            a.deformity
-        )));
-    }
     // The item whose ripening the strip shows, aged on its own skin as `generate` ages it.
     let variant = produce::variants(&species, &[(a.seed, a.deformity)], 1, &|_, _| true)?.remove(0);
     let mesh = variant
