@@ -11,7 +11,8 @@
 //! seed and deformity; `--deformity D` keeps one), where on each body chart its texels are
 //! stretched ([`ripe::stages::shape::uv_stats::chart_points`]): binned by how far out they lie
 //! (a cap's UV radius over its radius at the cut on that turn, past 1 its ghosts; the band's arc
-//! share from the root cut to the tip cut) and, separately, by turn around the body, the area
+//! share from the root cut to the tip cut; a branch slot's local `v`, root 0 to tip 1, `v` rows)
+//! and, separately, by turn around the body (a slot: around its branch), the area
 //! share, the share of the skin's texels stretched past 1.6:1 that lie there (`bad`), the
 //! median and p90 anisotropy, the median ratio of the millimetres an atlas unit covers outwards
 //! to around (`out/ar`: above 1 stretched along the meridians), the median of the shear's size
@@ -288,8 +289,10 @@ fn print_where(id: &str, seed: u64, deformity: f32, s: &UvStats, points: &[Chart
     let radii = [0.0, 0.2, 0.4, 0.6, 0.8, 0.9, 1.0, f64::INFINITY];
     const TURNS: usize = 8;
     for chart in charts {
+        let slot = !(chart == 0 || ripe::stages::atlas::CAP_CHARTS.contains(&chart));
         let name = match chart {
             0 => "band".to_owned(),
+            c if slot => format!("slot {c}"),
             c => format!(
                 "cap {}",
                 if c == ripe::stages::atlas::CAP_CHARTS[0] {
@@ -335,10 +338,11 @@ fn print_where(id: &str, seed: u64, deformity: f32, s: &UvStats, points: &[Chart
                 .copied()
                 .filter(|p| p.radius >= w[0] && p.radius < w[1])
                 .collect();
+            let r = if slot { "v" } else { "r" };
             let label = if w[1].is_finite() {
-                format!("r {:.1}-{:.1}", w[0], w[1])
+                format!("{r} {:.1}-{:.1}", w[0], w[1])
             } else {
-                format!("r {:.1}+", w[0])
+                format!("{r} {:.1}+", w[0])
             };
             row(label, bin);
         }

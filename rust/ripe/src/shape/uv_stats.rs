@@ -37,20 +37,21 @@ pub struct UvStats {
     pub flipped: f64,
 }
 
-/// Where on a body chart one skin triangle lies and how its texels are stretched there
-/// ([`chart_points`]): what the `--where` table of the `uv_stats` example bins.
+/// Where on a body chart or a branch slot one skin triangle lies and how its texels are
+/// stretched there ([`chart_points`]): what the `--where` table of the `uv_stats` example bins.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ChartPoint {
-    /// The body chart its UV centroid lies in: 0 the band, else a cap's id
-    /// ([`crate::atlas::CAP_CHARTS`]).
+    /// The skin chart its UV centroid lies in: 0 the band, a branch slot (`1..=`
+    /// [`crate::atlas::Layout::slots`]), else a cap's id ([`crate::atlas::CAP_CHARTS`]).
     pub chart: u16,
     /// How far out it lies: on a cap, its UV distance from the pole over the cap's radius at
     /// the cut on its turn (0 the pole, 1 the cut ring, past 1 the cap's ghosts); on the band,
-    /// its arc share from the root cut (0) to the tip cut (1).
+    /// its arc share from the root cut (0) to the tip cut (1); in a slot, its local `v` (the
+    /// branch's root 0, its tip 1).
     pub radius: f64,
     /// Its turn around the body in the atlas, `[0, 1)` (a cap's sector unrolled): the item's
     /// own turn, which differs from the sweep's `u` where `caps::ItemArcs::turn` spreads it by
-    /// the item's rings.
+    /// the item's rings; in a slot, its local `u` (around its branch).
     pub turn: f64,
     /// Surface area in m².
     pub area: f64,
@@ -68,9 +69,9 @@ pub struct ChartPoint {
 }
 
 /// Per skin triangle of `indices` whose UV centroid lies in a body chart of `layout` (the band
-/// or a cap; branch slots and parts skipped) with surface and UV area: where it lies on that
-/// chart and how its texels are stretched there ([`ChartPoint`]). Empty without cap charts or
-/// when an index is out of range or the count is not a multiple of 3.
+/// or a cap) or one of its branch slots (parts skipped) with surface and UV area: where it lies
+/// on that chart and how its texels are stretched there ([`ChartPoint`]). Empty without cap
+/// charts or when an index is out of range or the count is not a multiple of 3.
 pub fn chart_points(
     mesh: &Mesh,
     indices: &[u32],
@@ -109,6 +110,10 @@ pub fn chart_points(
                 continue;
             }
             (rho / rim, f64::from(u), d / rho)
+        } else if (1..=layout.slots).contains(&chart) {
+            // A branch slot: its local `v` from the root (0) to the tip (1), its turn `u`.
+            let l = layout.chart_rect(chart).to_local(cf);
+            (f64::from(l[1]), f64::from(l[0]), DVec2::Y)
         } else {
             continue;
         };
