@@ -679,8 +679,13 @@ fn merge_lumps(
                 .or_insert_with(|| chart_stats(positions, triangles, coords, parent));
             let mut merged = false;
             let mut moved = Vec::new();
+            // The first fit whose conformal spread did not fit, kept while larger regions try.
+            let mut fallback: Option<Vec<(u32, SweepCoord)>> = None;
             let mean_v = start.iter().map(|m| m.1.v).sum::<f32>() / start.len().max(1) as f32;
             for (n, &(rings, polar)) in RELAX_TRIES.iter().enumerate() {
+                if polar && fallback.is_some() {
+                    break;
+                }
                 let plane = if polar {
                     Plane::Polar(mean_v > 0.5)
                 } else {
@@ -725,6 +730,24 @@ fn merge_lumps(
                     )
                 });
                 merged = bad == 0;
+                // The projection squeezes a lump's walls towards its foot: spread out
+                // conformally ([`conform`]), kept where it still fits; where it does not, the
+                // next try's larger region gets the chance, this fit kept in case none does.
+                if let (true, Plane::Chart, Some(s)) = (merged, plane, parent_stats) {
+                    let mut spread = moved.clone();
+                    if conform(positions, triangles, &tris, coords, &mut spread, &local)
+                        && misfits(
+                            positions, triangles, &tris, coords, &spread, &local, parent, s,
+                        ) == 0
+                    {
+                        moved = spread;
+                    } else {
+                        if fallback.is_none() {
+                            fallback = Some(moved.clone());
+                        }
+                        merged = false;
+                    }
+                }
                 for &t in &tris {
                     for i in triangles[t as usize] {
                         local[i as usize] = NONE;
@@ -733,6 +756,10 @@ fn merge_lumps(
                 if merged || (n == 0 && bad > RETRY_MOST) {
                     break;
                 }
+            }
+            if let (false, Some(f)) = (merged, fallback) {
+                moved = f;
+                merged = true;
             }
             if merged {
                 for (i, c) in moved {
@@ -1044,6 +1071,168 @@ fn relax(
     }
 }
 
+/// Gauss–Seidel sweeps of [`conform`] at most (it stops earlier once no vertex moves by
+/// [`CONFORM_TOLERANCE`]).
+const CONFORM_SWEEPS: usize = 300;
+
+/// A sweep of [`conform`] whose largest move is below this share of the region's mean edge
+/// (in the plane) ends it.
+const CONFORM_TOLERANCE: f32 = 1e-4;
+
+/// Spreads a merged lump's coordinates (`moved`, sorted by vertex; `local` holds each one's
+/// index in it) over the region they span as a discrete harmonic map with Floater's
+/// mean-value weights (Floater 2003, from the skin's 3D angles and edges), the corners of
+/// `tris` outside `moved` fixed: in a plane where the parent's chart is scaled to millimetres
+/// (the mean first fundamental form of the parent's own triangles in `tris`, `u` unwrapped),
+/// so the map is near conformal on the skin. The nearest-point projection [`merge_lumps`]
+/// starts from squeezes a lump's walls into its foot (texels stretched down the wall: the
+/// misshapen tomato's band p90 at deformity 0.5, seed 25, 1.88 merged, 1.57 with its lobe in a
+/// chart of its own, 1.53 spread); a harmonic map of a rotationally symmetric dome on its foot
+/// is the conformal one, its texels square (its density falls towards the crest instead).
+/// `false` (nothing changed) where the parent's scale cannot be measured.
+fn conform(
+    positions: &[Vec3],
+    triangles: &[[u32; 3]],
+    tris: &[u32],
+    coords: &[SweepCoord],
+    moved: &mut [(u32, SweepCoord)],
+    local: &[u32],
+) -> bool {
+    let Some(&(_, first)) = moved.first() else {
+        return false;
+    };
+    let free = moved.len();
+    let index = |i: u32| -> Option<usize> {
+        let k = local[i as usize] as usize;
+        (k < free && moved[k].0 == i).then_some(k)
+    };
+    let parent = moved
+        .iter()
+        .find(|m| coords[m.0 as usize].chart == m.1.chart)
+        .map(|m| m.1.chart);
+    // The fixed corners, after the free ones.
+    let mut fixed: Vec<u32> = tris
+        .iter()
+        .flat_map(|&t| triangles[t as usize])
+        .filter(|&i| index(i).is_none())
+        .collect();
+    fixed.sort_unstable();
+    fixed.dedup();
+    let at = |i: u32| -> usize {
+        index(i).unwrap_or_else(|| free + fixed.binary_search(&i).expect("a corner of tris"))
+    };
+    let coord = |k: usize| -> SweepCoord {
+        if k < free {
+            moved[k].1
+        } else {
+            coords[fixed[k - free] as usize]
+        }
+    };
+    let plain = |c: SweepCoord| Vec2::new(unwrap(c.u, first.u), c.v);
+    // The parent's metric: mean of `JᵀJ` over its own triangles, weighted by 3D area.
+    let (mut g, mut weight) = ([0.0f64; 3], 0.0f64);
+    for &t in tris {
+        let tri = triangles[t as usize];
+        let c = tri.map(|i| coords[i as usize]);
+        if parent.is_none_or(|p| c.iter().any(|c| c.chart != p || is_pole(c))) {
+            continue;
+        }
+        let q = c.map(plain);
+        let p = tri.map(|i| positions[i as usize]);
+        let (d1, d2) = (q[1] - q[0], q[2] - q[0]);
+        let det = d1.perp_dot(d2);
+        if det.abs() < 1e-12 {
+            continue;
+        }
+        let (e1, e2) = (p[1] - p[0], p[2] - p[0]);
+        let pu = (e1 * d2.y - e2 * d1.y) / det;
+        let pv = (e2 * d1.x - e1 * d2.x) / det;
+        let a = f64::from(e1.cross(e2).length());
+        if !(pu.is_finite() && pv.is_finite() && a > 0.0) {
+            continue;
+        }
+        g[0] += a * f64::from(pu.dot(pu));
+        g[1] += a * f64::from(pu.dot(pv));
+        g[2] += a * f64::from(pv.dot(pv));
+        weight += a;
+    }
+    if weight <= 0.0 {
+        return false;
+    }
+    let g = g.map(|x| x / weight);
+    // Cholesky `G = RᵀR`, R = [[a, b], [0, c]]: the plane point is `R (u, v)`.
+    let ra = g[0].sqrt();
+    let rb = g[1] / ra;
+    let rc2 = g[2] - rb * rb;
+    if !(ra.is_finite() && ra > 0.0 && rc2.is_finite() && rc2 > 0.0) {
+        return false;
+    }
+    let (ra, rb, rc) = (ra as f32, rb as f32, rc2.sqrt() as f32);
+    let to = |q: Vec2| Vec2::new(ra * q.x + rb * q.y, rc * q.y);
+    let from = |x: Vec2| {
+        let v = x.y / rc;
+        Vec2::new((x.x - rb * v) / ra, v)
+    };
+    let mut uv: Vec<Vec2> = (0..free + fixed.len())
+        .map(|k| to(plain(coord(k))))
+        .collect();
+    // Mean-value weights: per triangle corner, `tan(θ/2) / |edge|` onto its two edges.
+    let mut nb: Vec<Vec<(usize, f32)>> = vec![Vec::new(); free];
+    for &t in tris {
+        let tri = triangles[t as usize];
+        let k = tri.map(at);
+        let p = tri.map(|i| positions[i as usize]);
+        for c in 0..3 {
+            if k[c] >= free {
+                continue;
+            }
+            let (a, b) = ((c + 1) % 3, (c + 2) % 3);
+            let (e1, e2) = (p[a] - p[c], p[b] - p[c]);
+            let (l1, l2) = (e1.length(), e2.length());
+            let half = e1.cross(e2).length() / (l1 * l2 + e1.dot(e2)).max(f32::MIN_POSITIVE);
+            if !(half.is_finite() && l1 > 0.0 && l2 > 0.0) {
+                return false;
+            }
+            nb[k[c]].push((k[a], half / l1));
+            nb[k[c]].push((k[b], half / l2));
+        }
+    }
+    let edge = {
+        let (mut sum, mut count) = (0.0f32, 0usize);
+        for (a, row) in nb.iter().enumerate() {
+            for &(b, _) in row {
+                sum += (uv[a] - uv[b]).length();
+                count += 1;
+            }
+        }
+        sum / count.max(1) as f32
+    };
+    for _ in 0..CONFORM_SWEEPS {
+        let mut most = 0.0f32;
+        for a in 0..free {
+            let (mut sum, mut w) = (Vec2::ZERO, 0.0f32);
+            for &(b, x) in &nb[a] {
+                sum += uv[b] * x;
+                w += x;
+            }
+            if w > 0.0 {
+                let q = sum / w;
+                most = most.max((q - uv[a]).length());
+                uv[a] = q;
+            }
+        }
+        if most < CONFORM_TOLERANCE * edge {
+            break;
+        }
+    }
+    for ((_, c), x) in moved.iter_mut().zip(&uv) {
+        let q = from(*x);
+        c.u = q.x.rem_euclid(1.0).min(1.0 - f32::EPSILON);
+        c.v = q.y.clamp(0.0, 1.0);
+    }
+    true
+}
+
 /// For every mesh-b vertex that shares a triangle with a vertex of another chart, its sweep
 /// coordinates in that other chart: from the nearest point on the chart's own part of mesh-a (a
 /// lookup over that chart's triangles alone, built for the charts that need one). Keyed by
@@ -1346,6 +1535,122 @@ mod tests {
                 "u {u} around the pole, want {want}"
             );
         }
+    }
+
+    /// A dome standing out of a flat parent chart (a lump merged into its body), its coordinates
+    /// the nearest-point projection [`merge_lumps`] starts from: [`conform`] spreads them so its
+    /// texels are near square (median anisotropy over the dome 1.17 projected, 1.05 after), in a
+    /// chart scaled unevenly (`u` 100 mm a turn, `v` 50 mm), none flipped.
+    #[test]
+    fn a_merged_lumps_walls_spread_out_square() {
+        let (n, h) = (41usize, 0.001f32);
+        let (foot, sphere) = (0.010f32, 0.0125f32);
+        let (girth, length) = (0.1f32, 0.05f32);
+        let mut positions = Vec::new();
+        let mut coords = Vec::new();
+        for i in 0..n {
+            for j in 0..n {
+                let (x, y) = ((j as f32 - 20.0) * h, (i as f32 - 20.0) * h);
+                let r2 = x * x + y * y;
+                let dome = r2 < foot * foot;
+                let z = if dome {
+                    (sphere * sphere - r2).sqrt() - (sphere * sphere - foot * foot).sqrt()
+                } else {
+                    0.0
+                };
+                positions.push(Vec3::new(x, y, z));
+                coords.push(SweepCoord {
+                    chart: if dome { 1 } else { 0 },
+                    u: 0.5 + x / girth,
+                    v: 0.5 + y / length,
+                });
+            }
+        }
+        let mut triangles = Vec::new();
+        for i in 0..n - 1 {
+            for j in 0..n - 1 {
+                let a = (i * n + j) as u32;
+                let (b, c, d) = (a + 1, a + n as u32, a + n as u32 + 1);
+                triangles.push([a, b, d]);
+                triangles.push([a, d, c]);
+            }
+        }
+        // The dome and two rings of the parent around it move (as `merge_lumps` takes them).
+        let reach = foot + 2.5 * h;
+        let mut moved: Vec<(u32, SweepCoord)> = (0..positions.len())
+            .filter(|&k| positions[k].truncate().length() < reach)
+            .map(|k| {
+                (
+                    k as u32,
+                    SweepCoord {
+                        chart: 0,
+                        ..coords[k]
+                    },
+                )
+            })
+            .collect();
+        moved.sort_unstable_by_key(|m| m.0);
+        let mut local = vec![NONE; positions.len()];
+        for (k, m) in moved.iter().enumerate() {
+            local[m.0 as usize] = k as u32;
+        }
+        let tris: Vec<u32> = (0..triangles.len() as u32)
+            .filter(|&t| {
+                triangles[t as usize]
+                    .iter()
+                    .any(|&i| local[i as usize] != NONE)
+            })
+            .collect();
+        // Median anisotropy (and the least signed UV area) over the dome's triangles.
+        let measure = |moved: &[(u32, SweepCoord)]| -> (f32, f32) {
+            let at = |i: u32| match local[i as usize] {
+                NONE => coords[i as usize],
+                k => moved[k as usize].1,
+            };
+            let (mut aniso, mut least) = (Vec::new(), f32::INFINITY);
+            for t in &triangles {
+                let p = t.map(|i| positions[i as usize]);
+                let q = t.map(|i| {
+                    let c = at(i);
+                    Vec2::new(c.u * girth, c.v * length)
+                });
+                let (d1, d2) = (q[1] - q[0], q[2] - q[0]);
+                least = least.min(d1.perp_dot(d2));
+                if !t.iter().all(|&i| coords[i as usize].chart == 1) {
+                    continue;
+                }
+                // The surface's edges in the triangle's own plane, against the UV's.
+                let (e1, e2) = (p[1] - p[0], p[2] - p[0]);
+                let x = e1.normalize();
+                let y = e1.cross(e2).cross(e1).normalize();
+                let s = [
+                    Vec2::new(e1.dot(x), e1.dot(y)),
+                    Vec2::new(e2.dot(x), e2.dot(y)),
+                ];
+                // J maps the surface's frame to UV: J s_k = d_k.
+                let det = s[0].perp_dot(s[1]);
+                let inv = [
+                    Vec2::new(s[1].y, -s[0].y) / det,
+                    Vec2::new(-s[1].x, s[0].x) / det,
+                ];
+                let col0 = d1 * inv[0].x + d2 * inv[0].y;
+                let col1 = d1 * inv[1].x + d2 * inv[1].y;
+                let (a, b, c) = (col0.dot(col0), col0.dot(col1), col1.dot(col1));
+                let disc = (0.25 * (a - c) * (a - c) + b * b).sqrt();
+                let (hi, lo) = (0.5 * (a + c) + disc, 0.5 * (a + c) - disc);
+                aniso.push((hi / lo).sqrt());
+            }
+            aniso.sort_by(f32::total_cmp);
+            (aniso[aniso.len() / 2], least)
+        };
+        let (before, _) = measure(&moved);
+        assert!(before > 1.15, "the projection's median anisotropy {before}");
+        assert!(conform(
+            &positions, &triangles, &tris, &coords, &mut moved, &local
+        ));
+        let (after, least) = measure(&moved);
+        assert!(after < 1.07, "median anisotropy {before} -> {after}");
+        assert!(least > 0.0, "a triangle flipped ({least})");
     }
 
     /// The grid search finds the vertex a scan of every vertex finds (lowest index on ties), for
