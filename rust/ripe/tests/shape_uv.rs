@@ -27,8 +27,8 @@ const CI_SEEDS: std::ops::Range<u64> = 0..5;
 
 /// Where the band-and-caps layout does not reach [`GOAL`] yet at deformity 0 and 0.5, the figures
 /// it does reach: the worst over [`SEEDS`] (LOD 0 skin, 2026-12-25; median / p90 / density p99 over
-/// median, seed) plus about 0.03. Misshapen 1.28 (s21) / 1.76 (s25) / 1.97 at 0.5 (seed 25's
-/// band and tip cap hold its tilted lobe, cc0eb7d; at 0 1.23 / 1.50 / 1.80, within the goal);
+/// median, seed) plus about 0.03. Misshapen 1.26 (s23) / 1.60 (s23) / 1.92 at 0.5 (its merged
+/// lobe's walls spread out square, `shape::uv::conform`; at 0 1.23 / 1.50 / 1.80, within the goal);
 /// carrot 1.26 / 1.70 / 1.95 (s25, at 0.5; at 0 1.21 / 1.58 / 1.84, within the goal). Every
 /// other preset meets the goal on every seed: worst beefsteak 1.22 (s7) / 1.57 (s7) / 1.79 at
 /// 0.5 (1.26 / 1.62 / 2.00 before each item's turn followed its rings, `caps::ItemArcs::turn`;
@@ -36,8 +36,10 @@ const CI_SEEDS: std::ops::Range<u64> = 0..5;
 /// before its lumps' slot widened, a17685c), Fuji 1.16 / 1.32 / 1.85, orange 1.12 / 1.26 /
 /// 1.74, pear 1.14 / 1.36 / 1.75, banana 1.17 / 1.46 / 1.80, bell pepper 1.15 / 1.36 / 1.64.
 ///
-/// Why (per chart, LOD 0, seeds 0-29): at 0.5 the misshapen's band and tip cap (1.31 / 1.89
-/// and 1.28 / 1.91, s21 / s25), which hold the malformations' lobes (0.16-0.25 of the radius); the
+/// Why (per chart, LOD 0, seeds 0-29): at 0.5 the misshapen's band and tip cap (1.28 / 1.62
+/// and 1.28 / 1.64, s21 / s1 / s13 / s21), which hold the malformations' lobes (0.16-0.25 of the
+/// radius; with each lobe in a chart of its own instead, seed 21's skin left is 1.25 / 1.59, its
+/// band stretched along on one side and around on the other, out / around 0.88-1.18); the
 /// band's shear across the ribs' flanks, where its rings (the sweep's scaled copies of the
 /// ribbed section) crossed its `u` rays, is taken half-way out by `u` lines that turn towards
 /// the rings' normals (`atlas::Caps::band_u`; band at 0: misshapen 1.33 / 1.69 -> 1.25 / 1.58,
@@ -61,26 +63,29 @@ const CI_SEEDS: std::ops::Range<u64> = 0..5;
 /// body chart (`caps::ItemArcs::turn`; beefsteak 1.26 / 1.62 / 2.00 -> 1.22 / 1.57 / 1.79, its
 /// row dropped; misshapen, its lobe's tube from 0.65 of its radius (8bfef5f), 1.30 / 1.93 /
 /// 2.29 -> 1.28 / 1.76 / 1.97; band at 0.5: beefsteak 1.27 / 1.63 / 2.14 -> 1.24 / 1.62 /
-/// 1.83).
+/// 1.83); a merged lobe's coordinates, the nearest points on the body's tube below it (its walls
+/// squeezed into its foot, texels stretched down them), spread conformally over that foot
+/// (`shape::uv::conform`; misshapen 1.28 / 1.76 / 1.97 -> 1.26 / 1.60 / 1.92, its band 1.31 /
+/// 1.89 -> 1.28 / 1.62, its tip cap p90 1.91 -> 1.64).
 const KNOWN_GAPS: [(&str, (f64, f64, f64)); 2] = [
-    ("beefsteak_tomato_misshapen", (1.30, 1.79, 3.0)),
+    ("beefsteak_tomato_misshapen", (1.29, 1.63, 3.0)),
     ("carrot", (1.29, 1.73, 3.0)),
 ];
 
 /// At deformity 1, what each species reaches: the worst over [`SEEDS`] plus about 0.03 (LOD 0 skin,
-/// 2026-12-25; median / p90 / density, seed): Fuji 1.26 (s6) / 1.75 (s25) / 2.15, beefsteak 1.29
+/// 2026-12-25; median / p90 / density, seed): Fuji 1.27 (s6) / 1.47 (s6) / 2.14, beefsteak 1.29
 /// (s7) / 1.94 (s7) / 2.38 (s13), misshapen 1.38 (s21) / 2.09 (s25) / 2.48 (s25), banana 1.23 /
 /// 1.65 (s5) / 1.97, carrot 1.31 (s25) / 1.92 (s28) / 2.99 (s19, at the goal's 3), bell pepper
-/// 1.24 / 1.61 (s24) / 1.83; Granny Smith (1.16 / 1.59 / 2.01; 1.17 / 1.63 / 2.07 before each
-/// item's turn followed its rings), the growth (1.16 / 1.52 / 2.15, 2.03 before its slot
+/// 1.24 / 1.61 (s24) / 1.83; Granny Smith (1.16 / 1.44 / 2.00; 1.17 / 1.63 / 2.07 before each
+/// item's turn followed its rings), the growth (1.14 / 1.52 / 2.15, 2.03 before its slot
 /// widened), the orange (1.19 / 1.48 / 1.95) and the pear (1.17 / 1.43 / 1.98) meet [`GOAL`] on
 /// all 30 seeds. Where the worst items miss it (per chart, LOD 0, worst of the 30 seeds;
 /// median / p90 / density): the band, whose rings follow the item's meridians only between the
-/// species' cuts (Fuji's p90 1.72, s25; the beefsteak's 1.35 / 1.98 / 2.70, s7; the misshapen's
-/// 1.45 / 2.24 / 2.89, s5/s18/s25, where its lobe merged); the caps, whose rings follow the item's
+/// species' cuts (Fuji's 1.30 / 1.54, s6 / s10; the beefsteak's 1.35 / 1.98 / 2.70, s7; the
+/// misshapen's 1.44 / 2.07 / 2.89, s21/s25, where its lobe merged); the caps, whose rings follow the item's
 /// meridians inside the same cuts (the beefsteak's root cap 1.45 / 2.11, s7, sheared 15-18° at
 /// every radius on its sweep's `u` rays, `uv_stats --where`; the misshapen's 1.34-1.38 / 2.02-2.15,
-/// Fuji's root cap 1.35 / 1.84, the banana's p90 1.85-2.07); the spawned branches, each in a
+/// Fuji's root cap 1.35 / 1.55, the banana's p90 1.85-2.07); the spawned branches, each in a
 /// slot of one size taking as much of its height as makes the median texel square
 /// ([`a_branch_takes_its_slot_with_square_texels`]), so what is left is the spread along it
 /// (the tip's shrinking rings, the join): Fuji's chart 1 1.26 / 2.76 (s21), the banana's 1.64 /
@@ -104,9 +109,13 @@ const KNOWN_GAPS: [(&str, (f64, f64, f64)); 2] = [
 /// p90 1.93 -> 1.72, beefsteak 1.40 / 1.98 / 3.09 -> 1.35 / 1.98 / 2.70; caps: Fuji's root p90
 /// 1.97 -> 1.84, the banana's p90
 /// 1.88-2.11 -> 1.85-2.07; the beefsteak's root cap, whose fault is the shear, 1.45 / 2.11 ->
-/// 1.45 / 2.11).
+/// 1.45 / 2.11); a merged lump's coordinates spread conformally over its foot
+/// (`shape::uv::conform`; whole skin: Fuji 1.26 / 1.75 / 2.15 -> 1.27 / 1.47 / 2.14, Granny
+/// Smith 1.16 / 1.59 -> 1.16 / 1.44, the growth 1.16 / 1.52 -> 1.14 / 1.52, the misshapen 1.38 /
+/// 2.09 unchanged; band: Fuji 1.30 / 1.72 -> 1.30 / 1.54, misshapen 1.45 / 2.24 -> 1.44 / 2.07;
+/// Fuji's root cap p90 1.84 -> 1.55, its tip cap's 1.74 -> 1.47).
 const KNOWN_GAPS_DEFORMITY_1: [(&str, (f64, f64, f64)); 6] = [
-    ("fuji", (1.29, 1.78, 3.0)),
+    ("fuji", (1.29, 1.50, 3.0)),
     ("beefsteak_tomato", (1.32, 1.97, 3.0)),
     ("beefsteak_tomato_misshapen", (1.41, 2.12, 3.0)),
     ("banana", (1.27, 1.68, 3.0)),
