@@ -17,25 +17,28 @@
 //! median and p90 anisotropy, the median ratio of the millimetres an atlas unit covers outwards
 //! to around (`out/ar`: above 1 stretched along the meridians), the median of the shear's size
 //! (degrees off square between those two directions on the surface) and the median density
-//! over the skin's.
+//! over the skin's. `--overlaps` adds, per item whose LOD 0 skin covers a texel centre of a
+//! 512² atlas twice within one chart (a fold the flipped share can miss,
+//! [`ripe::stages::shape::uv_stats::texel_overlaps`]), the count per chart.
 //!
 //! ```text
 //! cargo run --release -p ripe --example uv_stats -- [--seeds N] [--first S] [--lods]
-//!     [--charts] [--tangents] [--bar DEG] [--where] [--deformity D] [PRESET_ID...]
+//!     [--charts] [--tangents] [--bar DEG] [--where] [--overlaps] [--deformity D] [PRESET_ID...]
 //! ```
 
 use ripe::stages::shape::uv_stats::{
-    ChartPoint, TangentFaults, UvStats, chart_points, tangent_faults, uv_stats, weighted_quantile,
+    ChartPoint, TangentFaults, UvStats, chart_points, tangent_faults, texel_overlaps, uv_stats,
+    weighted_quantile,
 };
 
 fn main() {
     let (mut seeds, mut first, mut charts, mut lods, mut tangents, mut bar) =
         (3u64, 0u64, false, false, false, 20.0f32);
-    let (mut wheres, mut only_deformity) = (false, None::<f32>);
+    let (mut wheres, mut only_deformity, mut overlaps) = (false, None::<f32>, false);
     let mut only = Vec::new();
     let mut args = std::env::args().skip(1);
     let usage = "usage: uv_stats [--seeds N (1..=1000)] [--first S] [--lods] [--charts] \
-                 [--tangents] [--bar DEG] [--where] [--deformity D] [PRESET_ID...]";
+                 [--tangents] [--bar DEG] [--where] [--overlaps] [--deformity D] [PRESET_ID...]";
     let fail = |what: &str, got: Option<String>| -> ! {
         eprintln!("uv_stats: {what} (got {got:?})\n{usage}");
         std::process::exit(2);
@@ -59,6 +62,7 @@ fn main() {
                 _ => fail("--deformity needs a number from 0 to 1", None),
             },
             "--where" => wheres = true,
+            "--overlaps" => overlaps = true,
             "--charts" => charts = true,
             "--lods" => lods = true,
             "--tangents" => tangents = true,
@@ -108,6 +112,14 @@ fn main() {
                 let count = if lods || tangents { v.lods.len() } else { 1 };
                 worst.resize(worst.len().max(count), None);
                 tan.resize(tan.len().max(count), TangentRow::default());
+                if overlaps {
+                    let lod = &v.lods[0];
+                    let skin = &lod.indices[..lod.skin_index_count()];
+                    let o = texel_overlaps(lod, skin, &layout, 512);
+                    if !o.is_empty() {
+                        println!("{id} s{seed} d{deformity}: texel centres covered twice {o:?}");
+                    }
+                }
                 if wheres {
                     let lod = &v.lods[0];
                     let skin = &lod.indices[..lod.skin_index_count()];

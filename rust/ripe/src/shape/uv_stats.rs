@@ -256,6 +256,71 @@ pub fn uv_stats(mesh: &Mesh, indices: &[u32]) -> Result<UvStats> {
     })
 }
 
+/// Per chart of `layout` (the chart of each triangle's UV centroid, [`Layout::chart_at`];
+/// triangles outside every chart skipped), how many texel centres of a `size × size` atlas two
+/// or more of the triangles `indices` of `mesh` cover (strictly inside each): a fold or an
+/// overlap inside one chart, which the flipped share ([`UvStats::flipped`]) misses where the
+/// folded triangles' orientations agree (one region laid over another, both facing up) or
+/// carry little area. Charts with none are left out; sorted by chart. Empty when an index is
+/// out of range or the count is not a multiple of 3.
+///
+/// [`Layout::chart_at`]: crate::atlas::Layout::chart_at
+pub fn texel_overlaps(
+    mesh: &Mesh,
+    indices: &[u32],
+    layout: &crate::atlas::Layout,
+    size: u32,
+) -> Vec<(u16, usize)> {
+    let n = mesh.uvs.len();
+    if indices.len() % 3 != 0 || indices.iter().any(|&i| i as usize >= n) || size == 0 {
+        return Vec::new();
+    }
+    let side = size as usize;
+    let mut cover: std::collections::BTreeMap<u16, Vec<u8>> = std::collections::BTreeMap::new();
+    for t in indices.chunks_exact(3) {
+        let q = [0, 1, 2].map(|k| DVec2::from(mesh.uvs[t[k] as usize].map(f64::from)));
+        let c = (q[0] + q[1] + q[2]) / 3.0;
+        let Some(chart) = layout.chart_at([c.x as f32, c.y as f32]) else {
+            continue;
+        };
+        let det = (q[1] - q[0]).perp_dot(q[2] - q[0]);
+        if det.is_nan() || det == 0.0 {
+            continue;
+        }
+        let grid = cover.entry(chart).or_insert_with(|| vec![0u8; side * side]);
+        let lo = q[0].min(q[1]).min(q[2]) * size as f64 - 0.5;
+        let hi = q[0].max(q[1]).max(q[2]) * size as f64 - 0.5;
+        let (x0, y0) = (lo.x.ceil().max(0.0) as usize, lo.y.ceil().max(0.0) as usize);
+        let (x1, y1) = (
+            (hi.x.floor().min(size as f64 - 1.0)).max(-1.0),
+            (hi.y.floor().min(size as f64 - 1.0)).max(-1.0),
+        );
+        if x1 < 0.0 || y1 < 0.0 {
+            continue;
+        }
+        for y in y0..=y1 as usize {
+            for x in x0..=x1 as usize {
+                let at = DVec2::new(
+                    (x as f64 + 0.5) / size as f64,
+                    (y as f64 + 0.5) / size as f64,
+                );
+                let b1 = (at - q[0]).perp_dot(q[2] - q[0]) / det;
+                let b2 = (q[1] - q[0]).perp_dot(at - q[0]) / det;
+                let eps = 1e-9;
+                if b1 > eps && b2 > eps && b1 + b2 < 1.0 - eps {
+                    let cell = &mut grid[y * side + x];
+                    *cell = cell.saturating_add(1);
+                }
+            }
+        }
+    }
+    cover
+        .into_iter()
+        .map(|(chart, g)| (chart, g.iter().filter(|&&c| c >= 2).count()))
+        .filter(|&(_, count)| count > 0)
+        .collect()
+}
+
 /// The area-weighted median over the triangles of `indices` whose UV centroid lies in `rect` of
 /// `|∂p/∂u| / |∂p/∂v|`, the millimetres one atlas unit covers along `u` over those along `v` (1:
 /// texels as long as wide on the median of that surface); `None` when no triangle with a
@@ -535,6 +600,59 @@ pub(crate) mod tests {
         ]);
         mesh.uvs.extend(uv);
         mesh.indices.extend([b, b + 1, b + 2, b, b + 2, b + 3]);
+    }
+
+    #[test]
+    fn a_region_laid_over_another_in_one_chart_is_counted_and_a_strip_is_not() {
+        // Two 0.1 m squares side by side on the surface, mapped side by side in the body
+        // rectangle: nothing covers a texel centre twice.
+        let layout = crate::atlas::Layout::default();
+        let b = layout.body;
+        let at = |u: f32, v: f32| b.to_atlas(u, v);
+        let mut m = Mesh::default();
+        rect(
+            &mut m,
+            [0.0, 0.0],
+            0.1,
+            0.1,
+            [at(0.0, 0.0), at(0.5, 0.0), at(0.5, 1.0), at(0.0, 1.0)],
+        );
+        rect(
+            &mut m,
+            [0.1, 0.0],
+            0.1,
+            0.1,
+            [at(0.5, 0.0), at(1.0, 0.0), at(1.0, 1.0), at(0.5, 1.0)],
+        );
+        assert!(texel_overlaps(&m, &m.indices, &layout, 128).is_empty());
+        // The second square laid over the first's right half, facing the same way (no
+        // triangle flipped): the shared quarter of the body is counted, in the body's chart.
+        let mut m = Mesh::default();
+        rect(
+            &mut m,
+            [0.0, 0.0],
+            0.1,
+            0.1,
+            [at(0.0, 0.0), at(0.5, 0.0), at(0.5, 1.0), at(0.0, 1.0)],
+        );
+        rect(
+            &mut m,
+            [0.1, 0.0],
+            0.1,
+            0.1,
+            [at(0.25, 0.0), at(0.75, 0.0), at(0.75, 1.0), at(0.25, 1.0)],
+        );
+        let s = uv_stats(&m, &m.indices).unwrap();
+        assert_eq!(s.flipped, 0.0, "{s:?}");
+        let o = texel_overlaps(&m, &m.indices, &layout, 128);
+        let chart = layout.chart_at(at(0.4, 0.5)).unwrap();
+        let texels = (0.25 * (b.u1 - b.u0) * 128.0) * ((b.v1 - b.v0) * 128.0);
+        assert_eq!(o.len(), 1, "{o:?}");
+        assert_eq!(o[0].0, chart, "{o:?}");
+        assert!(
+            (o[0].1 as f32 - texels).abs() <= 0.1 * texels,
+            "{o:?} against {texels}"
+        );
     }
 
     #[test]
