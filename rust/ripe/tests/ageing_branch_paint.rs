@@ -981,9 +981,10 @@ fn a_branch_is_one_skin_across_its_own_seams_and_at_its_tip() {
     // chart's u seam (turn 0 against 1) and around its tip (largest ΔE), and across the join
     // (mean). Before the seam's paint was blended smoothly in mm on the branch (3 nearest seam
     // points by chart (turn, v), which stepped wherever the three changed, and painted each
-    // turn of the closed tip another colour): u seam / tip at most Fuji s21 5.0 / 4.1 (now
-    // 0.0 / 0.4), the growth 1.0 / 1.6 (1.9 / 1.4), carrot s11 2.1 / 2.1 (0.0 / 0.9), carrot
-    // s13 2.1 / 2.2 (0.8 / 1.3); Fuji s21's join 1.8 on average (1.1).
+    // turn of the closed tip another colour): u seam / tip at most Fuji s21 5.0 / 4.1 (after
+    // it, in the strip slot, 0.0 / 0.4, where the 0.0 compared no real seam pair: see below),
+    // the growth 1.0 / 1.6 (1.9 / 1.4), carrot s11 2.1 / 2.1 (0.0 / 0.9), carrot s13 2.1 /
+    // 2.2 (0.8 / 1.3); Fuji s21's join 1.8 on average (1.1).
     // The u seam is judged against the paint itself ([`virtual_seams`]): in a packed slot
     // (Fuji s21's, 22 pairs across its seam) the seam's two edge texels hold the same colour,
     // yet the one-sided patches step up to 4.0 where a lenticel or a streak falls in one of
